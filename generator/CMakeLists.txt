@@ -1,0 +1,16 @@
+# The generator library (one folder per pipeline stage) and the omnigen program.
+add_library(omnigen_core STATIC
+  spec/error.cpp
+  spec/spec.cpp
+  symbolic/symbols.cpp
+  symbolic/vehicle.cpp
+  formalism/quasi_velocity.cpp
+  formalism/plane.cpp
+  analysis/controllability.cpp
+)
+target_include_directories(omnigen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(omnigen_core PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt Eigen3::Eigen)
+target_compile_definitions(omnigen_core PUBLIC OMNIGEN_VERSION="${OMNIGEN_VERSION}")
+
+add_executable(omnigen cli/main.cpp cli/show.cpp)
+target_link_libraries(omnigen PRIVATE omnigen_core)

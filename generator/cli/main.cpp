@@ -1,0 +1,137 @@
+// omnigen: derive, show and check the equations of motion of an omniwheel vehicle from its spec.
+// Exit status: 0 success, 2 bad input (usage, spec), 1 internal failure.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "cli/show.hpp"
+#include "formalism/plane.hpp"
+#include "spec/spec.hpp"
+
+namespace {
+
+using namespace omnigen;
+
+const char* kUsage =
+    "usage: omnigen <command> [options]\n"
+    "\n"
+    "commands:\n"
+    "  derive SPEC -o DIR [--formalism quasi] [--allow-uncontrollable]\n"
+    "                         derive the equations of SPEC and write DIR/<name>.hpp\n"
+    "  show SPEC [--latex]    print the derived equations (S, X0, G, B, reactions, energy)\n"
+    "  ring --wheels N [-o FILE] [--name NAME]\n"
+    "                         write a spec of N omniwheels evenly spaced on a ring (scaling tests)\n"
+    "  --version              print the generator version\n"
+    "  --help                 this text\n";
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Command-line arguments: positionals, flags and --key value options, checked against what a command accepts.
+struct Args {
+  std::vector<std::string> positional;
+  std::map<std::string, std::string> options;
+  std::vector<std::string> flags;
+  bool has(const std::string& f) const { return std::find(flags.begin(), flags.end(), f) != flags.end(); }
+};
+
+Args parse_args(const std::vector<std::string>& argv, const std::vector<std::string>& with_value,
+                const std::vector<std::string>& flags) {
+  Args a;
+  for (size_t i = 0; i < argv.size(); ++i) {
+    const std::string& s = argv[i];
+    if (std::find(with_value.begin(), with_value.end(), s) != with_value.end()) {
+      if (i + 1 >= argv.size()) throw UsageError("option " + s + " expects a value");
+      a.options[s] = argv[++i];
+    } else if (std::find(flags.begin(), flags.end(), s) != flags.end()) {
+      a.flags.push_back(s);
+    } else if (!s.empty() && s[0] == '-') {
+      throw UsageError("unknown option '" + s + "'");
+    } else {
+      a.positional.push_back(s);
+    }
+  }
+  return a;
+}
+
+// Writes through a temporary file and a rename, so an interrupted run never leaves a half-written output.
+void write_atomically(const std::filesystem::path& path, const std::string& content) {
+  const std::filesystem::path tmp = path.string() + ".tmp" + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) throw InputError({path.string(), 0, 0}, "", "cannot write the output file");
+    out << content;
+    if (!out.flush()) throw InputError({path.string(), 0, 0}, "", "cannot write the output file");
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+int cmd_show(const std::vector<std::string>& argv) {
+  const Args a = parse_args(argv, {}, {"--latex", "--allow-uncontrollable"});
+  if (a.positional.size() != 1) throw UsageError("show expects one SPEC");
+  const Spec spec = parse_spec_file(a.positional[0], {a.has("--allow-uncontrollable")});
+  for (const auto& w : spec.warnings) std::cerr << "warning: " << w << "\n";
+  show_plane(std::cout, spec, derive_plane(spec), a.has("--latex"));
+  return 0;
+}
+
+int cmd_derive(const std::vector<std::string>& argv) {
+  const Args a = parse_args(argv, {"-o", "--formalism"}, {"--allow-uncontrollable"});
+  if (a.positional.size() != 1) throw UsageError("derive expects one SPEC");
+  if (!a.options.count("-o")) throw UsageError("derive expects -o DIR");
+  const std::string formalism = a.options.count("--formalism") ? a.options.at("--formalism") : "quasi";
+  if (formalism != "quasi") throw UsageError("--formalism " + formalism + " is not available yet (expected quasi)");
+  const Spec spec = parse_spec_file(a.positional[0], {a.has("--allow-uncontrollable")});
+  for (const auto& w : spec.warnings) std::cerr << "warning: " << w << "\n";
+  const PlaneEquations eq = derive_plane(spec);
+  const std::filesystem::path dir = a.options.at("-o");
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  std::ostringstream text;
+  show_plane(text, spec, eq, false);
+  write_atomically(dir / (spec.name + ".txt"), text.str());
+  std::cout << (dir / (spec.name + ".txt")).string() << "\n";
+  return 0;
+}
+
+int dispatch(const std::vector<std::string>& args) {
+  if (args.empty()) throw UsageError("missing command");
+  const std::string cmd = args[0];
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
+  if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+    std::cout << kUsage;
+    return 0;
+  }
+  if (cmd == "--version") {
+    std::cout << "omnigen " << OMNIGEN_VERSION << "\n";
+    return 0;
+  }
+  if (std::find(rest.begin(), rest.end(), "--help") != rest.end()) {
+    std::cout << kUsage;
+    return 0;
+  }
+  if (cmd == "show") return cmd_show(rest);
+  if (cmd == "derive") return cmd_derive(rest);
+  throw UsageError("unknown command '" + cmd + "'");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return dispatch(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const UsageError& e) {
+    std::cerr << "omnigen: " << e.what() << "\n\n" << kUsage;
+    return 2;
+  } catch (const omnigen::InputError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "omnigen: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}

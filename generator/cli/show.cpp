@@ -1,0 +1,49 @@
+#include "cli/show.hpp"
+
+#include <string>
+
+namespace omnigen {
+
+using GiNaC::ex;
+
+ex tidy(const ex& e) { return GiNaC::collect_common_factors(GiNaC::normal(e)); }
+
+namespace {
+
+void print_matrix(std::ostream& out, const std::string& title, const GiNaC::matrix& M,
+                  const std::vector<std::string>& rows, const std::vector<std::string>& cols, bool latex) {
+  out << title << "\n";
+  for (unsigned i = 0; i < M.rows(); ++i)
+    for (unsigned j = 0; j < M.cols(); ++j) {
+      const ex e = tidy(M(i, j));
+      if (e.is_zero()) continue;
+      out << "  " << title.substr(0, title.find(' ')) << "[" << rows[i] << (cols.empty() ? "" : ", " + cols[j]) << "] = ";
+      if (latex) out << GiNaC::latex;
+      out << e << GiNaC::dflt << "\n";
+    }
+}
+
+}  // namespace
+
+void show_plane(std::ostream& out, const Spec& spec, const PlaneEquations& eq, bool latex) {
+  const Vehicle& v = eq.vehicle;
+  std::vector<std::string> w = {"v1", "v2", "omega"}, wheels, taus;
+  for (const auto& wh : v.wheels) {
+    wheels.push_back(wh.name);
+    taus.push_back("tau_" + wh.name);
+  }
+  out << "model " << spec.name << " (" << spec.file << "): plane, " << v.wheels.size() << " wheels\n";
+  out << "quasi-velocity equations (Borisov et al. 2015, Eq. 2.3):  S zdot = X0(z) + G tau,  z = (v1, v2, omega)\n";
+  out << "  xdot = " << eq.kinematics[0] << "\n  ydot = " << eq.kinematics[1] << "\n  phidot = " << eq.kinematics[2] << "\n";
+  out << "totals: m = " << tidy(v.mass) << ", I_O = " << tidy(v.inertia_O) << ", r_c = (" << tidy(v.com_x) << ", "
+      << tidy(v.com_y) << ")\n";
+  print_matrix(out, "S (reduced mass matrix)", eq.qv.S, w, w, latex);
+  print_matrix(out, "X0 (drift)", eq.qv.X0, w, {}, latex);
+  print_matrix(out, "G (input matrix, columns tau_<wheel>)", eq.qv.G, w, taus, latex);
+  print_matrix(out, "B (wheel rates rate = B z)", eq.qv.B, wheels, w, latex);
+  out << "reactions (Borisov Eq. 2.2): lambda_<wheel> = sum_j L[wheel, j] zdot_j - tau_<wheel>\n";
+  print_matrix(out, "L", eq.qv.L, wheels, w, latex);
+  out << "energy T = " << tidy(eq.qv.energy) << "\n";
+}
+
+}  // namespace omnigen

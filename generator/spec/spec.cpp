@@ -1,0 +1,458 @@
+#include "spec/spec.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "analysis/controllability.hpp"
+#include "symbolic/symbols.hpp"
+
+namespace omnigen {
+
+using GiNaC::ex;
+
+namespace {
+
+// ---------------------------------------------------------------------------------------------------------------
+// Small helpers
+
+SourcePos pos_of(const YAML::Node& node, const std::string& file) {
+  const YAML::Mark m = node.Mark();
+  if (m.line < 0) return {file, 0, 0};
+  return {file, m.line + 1, m.column + 1};
+}
+
+int edit_distance(const std::string& a, const std::string& b) {
+  std::vector<int> prev(b.size() + 1), cur(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) prev[j] = static_cast<int>(j);
+  for (size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = static_cast<int>(i);
+    for (size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::string join(const std::vector<std::string>& v, const std::string& sep) {
+  std::string s;
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? sep : "") + v[i];
+  return s;
+}
+
+bool is_identifier(const std::string& s) {
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+}
+
+// Rewrites decimal literals as exact rationals and "<number>deg" as radians, so that "0.35" stays 7/20 and
+// "45deg" becomes Pi/4 in the symbolic derivation.
+std::string exact_literals(const std::string& s) {
+  std::string out;
+  size_t i = 0;
+  auto ident_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  while (i < s.size()) {
+    const char c = s[i];
+    const bool starts_number = (std::isdigit(static_cast<unsigned char>(c)) ||
+                                (c == '.' && i + 1 < s.size() && std::isdigit(static_cast<unsigned char>(s[i + 1])))) &&
+                               (i == 0 || !ident_char(s[i - 1]));
+    if (!starts_number) {
+      out += c;
+      ++i;
+      continue;
+    }
+    std::string digits;  // mantissa without the point
+    long exponent = 0;
+    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) digits += s[i++];
+    if (i < s.size() && s[i] == '.') {
+      ++i;
+      while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) {
+        digits += s[i++];
+        --exponent;
+      }
+    }
+    if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+      size_t j = i + 1;
+      if (j < s.size() && (s[j] == '+' || s[j] == '-')) ++j;
+      if (j < s.size() && std::isdigit(static_cast<unsigned char>(s[j]))) {
+        const long e = std::stol(s.substr(i + 1));
+        i = j;
+        while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
+        exponent += e;
+      }
+    }
+    digits.erase(0, std::min(digits.find_first_not_of('0'), digits.size() ? digits.size() - 1 : 0));
+    if (digits.empty()) digits = "0";
+    std::string lit = exponent >= 0 ? digits + std::string(static_cast<size_t>(exponent), '0')
+                                    : digits + "/1" + std::string(static_cast<size_t>(-exponent), '0');
+    size_t j = i;
+    while (j < s.size() && s[j] == ' ') ++j;
+    if (s.compare(j, 3, "deg") == 0 && (j + 3 == s.size() || !ident_char(s[j + 3]))) {
+      lit = lit + "*Pi/180";
+      i = j + 3;
+    }
+    out += "(" + lit + ")";
+  }
+  return out;
+}
+
+std::string to_str(const ex& e) {
+  std::ostringstream s;
+  s << e;
+  return s.str();
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// The reader: walks the YAML tree, checks keys and types, builds the Spec.
+
+class Reader {
+ public:
+  Reader(std::string file, const SpecOptions& options) : file_(std::move(file)), options_(options) {}
+
+  Spec read(const std::string& text) {
+    YAML::Node root;
+    try {
+      root = YAML::Load(text);
+    } catch (const YAML::ParserException& e) {
+      throw InputError({file_, e.mark.line + 1, e.mark.column + 1}, "", "YAML syntax error: " + e.msg);
+    }
+    Spec spec;
+    spec.file = file_;
+    spec.text = text;
+    if (!root.IsMap()) throw InputError(pos_of(root, file_), "", "expected a mapping with keys name, surface, parameters, platform, wheels");
+    check_keys(root, "", {"name", "surface", "parameters", "platform", "wheels", "description"});
+    spec.name = string_field(required(root, "name", ""), "name");
+    if (!is_identifier(spec.name))
+      throw InputError(pos_of(root["name"], file_), "name", "expected an identifier (letters, digits, _), got '" + spec.name + "'");
+    read_surface(root, spec);
+    read_parameters(root, spec);
+    read_platform(required(root, "platform", ""), spec);
+    read_wheels(required(root, "wheels", ""), spec);
+    validate(spec);
+    return spec;
+  }
+
+ private:
+  std::string file_;
+  SpecOptions options_;
+  std::vector<std::string> known_;  // parameter names usable in expressions
+  GiNaC::exmap values_;
+
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& field, const std::string& message) const {
+    throw InputError(pos_of(node, file_), field, message);
+  }
+
+  YAML::Node required(const YAML::Node& map, const std::string& key, const std::string& where) const {
+    YAML::Node n = map[key];
+    if (!n) {
+      const std::string field = where.empty() ? key : where + "." + key;
+      fail(map, field, "missing required field '" + key + "'" + (where.empty() ? "" : " in " + where));
+    }
+    return n;
+  }
+
+  // Unknown keys are an error with the nearest valid key suggested; duplicate keys too.
+  void check_keys(const YAML::Node& map, const std::string& where, const std::vector<std::string>& allowed) const {
+    std::set<std::string> seen;
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      const std::string key = it->first.Scalar();
+      const std::string field = where.empty() ? key : where + "." + key;
+      if (!seen.insert(key).second) fail(it->first, field, "duplicate key '" + key + "'");
+      if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+      std::string best;
+      int best_d = 1 << 30;
+      for (const auto& a : allowed) {
+        const int d = edit_distance(key, a);
+        if (d < best_d) best_d = d, best = a;
+      }
+      std::string msg = "unknown key '" + key + "'";
+      if (best_d <= std::max<int>(2, static_cast<int>(key.size()) / 3)) msg += "; did you mean '" + best + "'?";
+      msg += " (valid keys: " + join(allowed, ", ") + ")";
+      fail(it->first, field, msg);
+    }
+  }
+
+  std::string string_field(const YAML::Node& n, const std::string& field) const {
+    if (!n.IsScalar()) fail(n, field, "expected a string");
+    return n.Scalar();
+  }
+
+  ex expression(const YAML::Node& n, const std::string& field) const {
+    if (!n.IsScalar()) fail(n, field, std::string("expected a number or an expression of parameters, got a ") + (n.IsSequence() ? "list" : n.IsMap() ? "mapping" : "null"));
+    return parse_spec_expression(n.Scalar(), known_, pos_of(n, file_), field);
+  }
+
+  Quantity quantity(const YAML::Node& n, const std::string& field) const {
+    return {expression(n, field), pos_of(n, file_), field};
+  }
+
+  Quantity optional_quantity(const YAML::Node& map, const std::string& key, const std::string& where, int fallback) const {
+    if (map[key]) return quantity(map[key], where + "." + key);
+    return {ex(fallback), pos_of(map, file_), where + "." + key};
+  }
+
+  std::pair<Quantity, Quantity> vector2(const YAML::Node& n, const std::string& field) const {
+    if (!n.IsSequence() || n.size() != 2) fail(n, field, "expected a list of two numbers [x, y]");
+    return {quantity(n[0], field + "[0]"), quantity(n[1], field + "[1]")};
+  }
+
+  void read_surface(const YAML::Node& root, Spec& spec) const {
+    spec.surface = "plane";
+    if (!root["surface"]) return;
+    const YAML::Node s = root["surface"];
+    if (s.IsMap() && s["sphere"]) fail(s, "surface", "the sphere is not supported yet (planned: issue 7); use 'surface: plane'");
+    if (!s.IsScalar()) fail(s, "surface", "expected 'plane'");
+    if (s.Scalar() == "sphere") fail(s, "surface", "the sphere is not supported yet (planned: issue 7); use 'surface: plane'");
+    if (s.Scalar() != "plane") fail(s, "surface", "expected 'plane', got '" + s.Scalar() + "'");
+  }
+
+  void read_parameters(const YAML::Node& root, Spec& spec) {
+    if (!root["parameters"]) return;
+    const YAML::Node ps = root["parameters"];
+    if (ps.IsNull()) return;
+    if (!ps.IsMap()) fail(ps, "parameters", "expected a mapping name: value");
+    std::set<std::string> seen;
+    for (auto it = ps.begin(); it != ps.end(); ++it) {
+      Parameter p;
+      p.name = it->first.Scalar();
+      p.pos = pos_of(it->first, file_);
+      const std::string field = "parameters." + p.name;
+      if (!seen.insert(p.name).second) fail(it->first, field, "duplicate parameter name '" + p.name + "'");
+      if (!is_identifier(p.name)) fail(it->first, field, "expected an identifier as parameter name (letters, digits, _)");
+      if (is_reserved_name(p.name)) fail(it->first, field, "'" + p.name + "' is reserved (a state, input, constant or function name); rename the parameter");
+      YAML::Node v = it->second;
+      if (v.IsMap()) {
+        check_keys(v, field, {"value", "unit", "description"});
+        if (v["unit"]) p.unit = string_field(v["unit"], field + ".unit");
+        if (v["description"]) p.description = string_field(v["description"], field + ".description");
+        v = required(v, "value", field);
+      }
+      // A parameter's value is a number or an expression of constants, not of other parameters.
+      p.value = parse_spec_expression(v.IsScalar() ? v.Scalar() : "", {}, pos_of(v, file_), field);
+      if (!v.IsScalar()) fail(v, field, "expected a number");
+      if (!GiNaC::is_a<GiNaC::numeric>(GiNaC::evalf(p.value)))
+        fail(v, field, "expected a number (a parameter's value may not refer to other parameters)");
+      spec.parameters.push_back(p);
+      known_.push_back(p.name);
+      values_[sym(p.name)] = p.value;
+    }
+  }
+
+  void read_platform(const YAML::Node& n, Spec& spec) const {
+    if (!n.IsMap()) fail(n, "platform", "expected a mapping with keys mass, inertia, com");
+    check_keys(n, "platform", {"mass", "inertia", "com"});
+    spec.platform.mass = quantity(required(n, "mass", "platform"), "platform.mass");
+    spec.platform.inertia = quantity(required(n, "inertia", "platform"), "platform.inertia");
+    if (n["com"]) {
+      auto [cx, cy] = vector2(n["com"], "platform.com");
+      spec.platform.com_x = cx;
+      spec.platform.com_y = cy;
+    } else {
+      spec.platform.com_x = {ex(0), pos_of(n, file_), "platform.com[0]"};
+      spec.platform.com_y = {ex(0), pos_of(n, file_), "platform.com[1]"};
+    }
+  }
+
+  void read_wheels(const YAML::Node& n, Spec& spec) const {
+    if (!n.IsSequence()) fail(n, "wheels", "expected a list of wheels");
+    std::set<std::string> names;
+    for (size_t i = 0; i < n.size(); ++i) {
+      const YAML::Node w = n[i];
+      const std::string where = "wheels[" + std::to_string(i) + "]";
+      if (!w.IsMap()) fail(w, where, "expected a mapping with keys name, position, drive_angle, roller_angle, radius, ...");
+      check_keys(w, where, {"name", "position", "drive_angle", "axle", "roller_angle", "roller_axis", "radius", "mass",
+                            "inertia_axial", "inertia_diametral"});
+      WheelSpec ws;
+      ws.pos = pos_of(w, file_);
+      ws.name = string_field(required(w, "name", where), where + ".name");
+      if (!is_identifier(ws.name)) fail(w["name"], where + ".name", "expected an identifier (letters, digits, _)");
+      if (!names.insert(ws.name).second) fail(w["name"], where + ".name", "duplicate wheel name '" + ws.name + "'");
+      auto [x, y] = vector2(required(w, "position", where), where + ".position");
+      ws.x = x;
+      ws.y = y;
+      read_directions(w, where, ws);
+      ws.radius = quantity(required(w, "radius", where), where + ".radius");
+      ws.mass = optional_quantity(w, "mass", where, 0);
+      ws.inertia_axial = quantity(required(w, "inertia_axial", where), where + ".inertia_axial");
+      ws.inertia_diametral = optional_quantity(w, "inertia_diametral", where, 0);
+      spec.wheels.push_back(ws);
+    }
+  }
+
+  // drive_angle | axle gives tau_i; roller_angle | roller_axis gives a_i. Vectors are normalised.
+  void read_directions(const YAML::Node& w, const std::string& where, WheelSpec& ws) const {
+    if (w["drive_angle"] && w["axle"]) fail(w["axle"], where + ".axle", "give either drive_angle or axle, not both");
+    if (w["roller_angle"] && w["roller_axis"]) fail(w["roller_axis"], where + ".roller_axis", "give either roller_angle or roller_axis, not both");
+    if (w["drive_angle"]) {
+      const ex beta = expression(w["drive_angle"], where + ".drive_angle");
+      ws.drive_x = GiNaC::cos(beta);
+      ws.drive_y = GiNaC::sin(beta);
+    } else if (w["axle"]) {
+      auto [nx, ny] = vector2(w["axle"], where + ".axle");
+      const ex len = unit_length(nx, ny, w["axle"], where + ".axle");
+      // n = e_z x tau  <=>  tau = n x e_z = (n_y, -n_x)
+      ws.drive_x = ny.value / len;
+      ws.drive_y = -nx.value / len;
+    } else {
+      fail(w, where + ".drive_angle", "missing required field 'drive_angle' (or 'axle') in " + where);
+    }
+    const ex nx = -ws.drive_y, ny = ws.drive_x;
+    if (w["roller_axis"]) {
+      auto [ax, ay] = vector2(w["roller_axis"], where + ".roller_axis");
+      const ex len = unit_length(ax, ay, w["roller_axis"], where + ".roller_axis");
+      ws.roller_x = ax.value / len;
+      ws.roller_y = ay.value / len;
+      ws.cos_gamma = GiNaC::normal(ws.roller_x * ws.drive_x + ws.roller_y * ws.drive_y);
+      ws.sin_gamma = GiNaC::normal(ws.roller_x * nx + ws.roller_y * ny);
+    } else {
+      const ex gamma = w["roller_angle"] ? expression(w["roller_angle"], where + ".roller_angle") : ex(0);
+      ws.cos_gamma = GiNaC::cos(gamma);
+      ws.sin_gamma = GiNaC::sin(gamma);
+      ws.roller_x = ws.cos_gamma * ws.drive_x + ws.sin_gamma * nx;
+      ws.roller_y = ws.cos_gamma * ws.drive_y + ws.sin_gamma * ny;
+    }
+    const YAML::Node where_gamma = w["roller_axis"] ? w["roller_axis"] : w["roller_angle"] ? w["roller_angle"] : w;
+    if (std::abs(number(ws.cos_gamma, pos_of(where_gamma, file_), where)) < 1e-12)
+      fail(where_gamma, where + (w["roller_axis"] ? ".roller_axis" : ".roller_angle"),
+           "the roller axis is perpendicular to the drive direction (roller_angle = +-90deg, cos gamma = 0): the wheel "
+           "cannot drive and its rolling constraint degenerates; expected |roller_angle| < 90deg");
+  }
+
+  ex unit_length(const Quantity& a, const Quantity& b, const YAML::Node& node, const std::string& field) const {
+    const double na = number(a.value, a.pos, a.field), nb = number(b.value, b.pos, b.field);
+    if (std::hypot(na, nb) < 1e-12) fail(node, field, "expected a non-zero vector, got length 0");
+    return GiNaC::sqrt(a.value * a.value + b.value * b.value);
+  }
+
+  // Numeric value with every parameter at its spec value; a complex or undefined result is the user's error.
+  double number(const ex& e, const SourcePos& pos, const std::string& field) const {
+    try {
+      return evaluate(e, values_);
+    } catch (const std::exception&) {
+      throw InputError(pos, field, "expected a real number, the expression evaluates to " + to_str(GiNaC::evalf(e.subs(values_))));
+    }
+  }
+
+  void require_sign(const Quantity& q, bool strictly_positive) const {
+    const double v = number(q.value, q.pos, q.field);
+    if (strictly_positive ? !(v > 0) : !(v >= 0))
+      throw InputError(q.pos, q.field, std::string("expected a ") + (strictly_positive ? "positive" : "non-negative") +
+                                           " value, got " + fmt_double(v));
+  }
+
+  static std::string fmt_double(double v) {
+    std::ostringstream s;
+    s.precision(6);
+    s << v;
+    return s.str();
+  }
+
+  void validate(Spec& spec) const {
+    require_sign(spec.platform.mass, true);
+    require_sign(spec.platform.inertia, false);
+    for (const auto& w : spec.wheels) {
+      require_sign(w.radius, true);
+      require_sign(w.mass, false);
+      require_sign(w.inertia_axial, false);
+      require_sign(w.inertia_diametral, false);
+    }
+    if (spec.wheels.size() < 3)
+      throw InputError({file_, 0, 0}, "wheels",
+                       "expected at least 3 wheels (a plane vehicle needs three independent rolling constraints to be "
+                       "controllable), got " + std::to_string(spec.wheels.size()));
+    std::vector<WheelGeometry> geo;
+    for (const auto& w : spec.wheels)
+      geo.push_back({w.name, number(w.x.value, w.x.pos, w.x.field), number(w.y.value, w.y.pos, w.y.field),
+                     number(w.roller_x, w.pos, "roller axis"), number(w.roller_y, w.pos, "roller axis")});
+    const ControllabilityReport rep = analyse_controllability(geo);
+    if (rep.rank_G < 3) {
+      const std::string msg = "layout is not controllable: " + rep.explanation();
+      if (!options_.allow_uncontrollable)
+        throw InputError({file_, 0, 0}, "wheels", msg + " (pass --allow-uncontrollable to derive it anyway)");
+      spec.warnings.push_back(msg);
+    }
+  }
+};
+
+}  // namespace
+
+// -----------------------------------------------------------------------------------------------------------------
+
+bool is_reserved_name(const std::string& name) {
+  static const std::set<std::string> reserved = {
+      "x", "y", "phi", "v1", "v2", "omega", "t", "pi", "Pi", "Euler", "Catalan", "I", "sqrt", "sin", "cos", "tan",
+      "exp", "log", "pow", "atan", "asin", "acos", "abs", "deg", "p", "c", "u", "J", "xdot", "T", "tanh",
+      // C++ keywords a parameter could plausibly be called
+      "auto", "const", "double", "float", "int", "long", "short", "char", "default", "delete", "new", "this",
+      "return", "static", "struct", "class", "template", "typename", "namespace", "using", "if", "else", "for",
+      "while", "do", "switch", "case", "break", "continue", "true", "false", "void", "inline", "constexpr"};
+  if (reserved.count(name)) return true;
+  for (const char* prefix : {"tau_", "rate_", "lambda_", "angle_", "omnigen_"})
+    if (name.rfind(prefix, 0) == 0) return true;
+  return false;
+}
+
+GiNaC::ex parse_spec_expression(const std::string& text, const std::vector<std::string>& known, const SourcePos& pos,
+                                const std::string& field) {
+  if (text.find_first_not_of(" \t") == std::string::npos)
+    throw InputError(pos, field, "expected a number or an expression of parameters, got an empty value");
+  GiNaC::symtab table;
+  for (const auto& name : known) table[name] = sym(name);
+  table["pi"] = GiNaC::Pi;
+  table["Pi"] = GiNaC::Pi;
+  GiNaC::parser reader(table, true);
+  try {
+    return reader(exact_literals(text));
+  } catch (const GiNaC::parse_error& e) {
+    std::string what = e.what();
+    // GiNaC reports unknown names as "... unknown symbol \"name\"": say which parameter is undefined.
+    const auto q = what.find('"');
+    if (what.find("unknown symbol") != std::string::npos && q != std::string::npos) {
+      const std::string name = what.substr(q + 1, what.find('"', q + 1) - q - 1);
+      std::string msg = "undefined parameter '" + name + "' in expression '" + text + "'";
+      msg += known.empty() ? " (parameter values must be numbers)" : " (defined parameters: " + join(known, ", ") + ")";
+      throw InputError(pos, field, msg);
+    }
+    throw InputError(pos, field, "expected a number or an expression of parameters, could not parse '" + text + "'");
+  } catch (const std::exception& e) {
+    throw InputError(pos, field, "expected a number or an expression of parameters, could not parse '" + text + "'");
+  }
+}
+
+double evaluate(const GiNaC::ex& e, const GiNaC::exmap& values) {
+  const ex v = GiNaC::evalf(e.subs(values));
+  if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
+    throw std::runtime_error("expression does not evaluate to a real number");
+  return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+}
+
+GiNaC::exmap Spec::parameter_values() const {
+  GiNaC::exmap m;
+  for (const auto& p : parameters) m[sym(p.name)] = p.value;
+  return m;
+}
+
+GiNaC::lst Spec::parameter_symbols() const {
+  GiNaC::lst l;
+  for (const auto& p : parameters) l.append(sym(p.name));
+  return l;
+}
+
+Spec parse_spec_string(const std::string& text, const std::string& filename, const SpecOptions& options) {
+  return Reader(filename, options).read(text);
+}
+
+Spec parse_spec_file(const std::string& path, const SpecOptions& options) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError({path, 0, 0}, "", "cannot open the spec file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_spec_string(ss.str(), path, options);
+}
+
+}  // namespace omnigen

@@ -1,0 +1,82 @@
+// The wheel-layout spec: what a user writes in YAML, parsed and validated, every number an exact GiNaC expression
+// of the spec's named parameters. Key names are a contract (DESIGN.md section 2).
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <string>
+#include <vector>
+
+#include "spec/error.hpp"
+
+namespace omnigen {
+
+// A number from the spec: an expression of named parameters, and where it was written.
+struct Quantity {
+  GiNaC::ex value;
+  SourcePos pos;
+  std::string field;  // e.g. "wheels[2].radius"
+};
+
+struct Parameter {
+  std::string name;
+  GiNaC::ex value;  // exact number (e.g. 31/10, sqrt(2)/2)
+  std::string unit;
+  std::string description;
+  SourcePos pos;
+};
+
+struct PlatformSpec {
+  Quantity mass;     // > 0
+  Quantity inertia;  // yaw inertia about the platform's own centre of mass, >= 0
+  Quantity com_x, com_y;
+};
+
+// A wheel, normalised: whether the spec gave angles or vectors, we keep unit vectors in the body frame.
+struct WheelSpec {
+  std::string name;
+  SourcePos pos;
+  Quantity x, y;                 // centre in the body frame
+  GiNaC::ex drive_x, drive_y;    // tau_i: direction the centre moves when the wheel turns positively
+  GiNaC::ex roller_x, roller_y;  // a_i: roller axis = cos(gamma) tau_i + sin(gamma) n_i, n_i = e_z x tau_i
+  GiNaC::ex cos_gamma;           // a_i . tau_i
+  GiNaC::ex sin_gamma;           // a_i . n_i
+  Quantity radius, mass, inertia_axial, inertia_diametral;
+};
+
+struct SpecOptions {
+  bool allow_uncontrollable = false;  // rank G < 3 becomes a warning instead of an error
+};
+
+struct Spec {
+  std::string name;
+  std::string file;    // as given by the user (used in messages and headers)
+  std::string text;    // the file's content (hashed into generated headers)
+  std::string surface; // "plane"
+  std::vector<Parameter> parameters;
+  PlatformSpec platform;
+  std::vector<WheelSpec> wheels;
+  std::vector<std::string> warnings;
+
+  // Parameter name -> its exact value, for numeric evaluation of any spec expression.
+  GiNaC::exmap parameter_values() const;
+  // The parameter symbols in spec order.
+  GiNaC::lst parameter_symbols() const;
+};
+
+// Parse and validate. Throws InputError on any problem in the file.
+Spec parse_spec_file(const std::string& path, const SpecOptions& options = {});
+Spec parse_spec_string(const std::string& text, const std::string& filename, const SpecOptions& options = {});
+
+// Parse one expression as the spec does ("rho + l", "45deg", "sqrt(2)/2"); `known` are the allowed names.
+// Decimal literals become exact rationals. Throws InputError naming `field` at `pos`.
+GiNaC::ex parse_spec_expression(const std::string& text, const std::vector<std::string>& known, const SourcePos& pos,
+                                const std::string& field);
+
+// Numeric value of a spec expression with every parameter at its value.
+double evaluate(const GiNaC::ex& e, const GiNaC::exmap& values);
+
+// Names the generated code and the state vector use; a parameter may not take them.
+bool is_reserved_name(const std::string& name);
+
+}  // namespace omnigen
