@@ -408,18 +408,16 @@ GiNaC::ex parse_spec_expression(const std::string& text, const std::vector<std::
   GiNaC::parser reader(table, true);
   try {
     return reader(exact_literals(text));
-  } catch (const GiNaC::parse_error& e) {
-    std::string what = e.what();
-    // GiNaC reports unknown names as "... unknown symbol \"name\"": say which parameter is undefined.
+  } catch (const std::exception& e) {
+    // GiNaC reports an unknown name (strict mode) as '... symbol "name" not found': say which parameter.
+    const std::string what = e.what();
     const auto q = what.find('"');
-    if (what.find("unknown symbol") != std::string::npos && q != std::string::npos) {
+    if (what.find("not found") != std::string::npos && q != std::string::npos) {
       const std::string name = what.substr(q + 1, what.find('"', q + 1) - q - 1);
       std::string msg = "undefined parameter '" + name + "' in expression '" + text + "'";
       msg += known.empty() ? " (parameter values must be numbers)" : " (defined parameters: " + join(known, ", ") + ")";
       throw InputError(pos, field, msg);
     }
-    throw InputError(pos, field, "expected a number or an expression of parameters, could not parse '" + text + "'");
-  } catch (const std::exception& e) {
     throw InputError(pos, field, "expected a number or an expression of parameters, could not parse '" + text + "'");
   }
 }

@@ -247,8 +247,10 @@ inline FcVehicle fc_random_vehicle(std::mt19937_64& rng, int n) {
             v.wheels.push_back(w);
         }
         if (n == 1) return v;
-        const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(G).singularValues();
+        // Singular values of G from the eigenvalues of the small Gram matrix (ascending order).
         const int k = std::min(n, 3);
-        if (sv(k - 1) > 0.1 * sv(0)) return v;
+        const Eigen::MatrixXd gram = (n >= 3) ? Eigen::MatrixXd(G.transpose() * G) : Eigen::MatrixXd(G * G.transpose());
+        const Eigen::VectorXd ev = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(gram, Eigen::EigenvaluesOnly).eigenvalues();
+        if (std::sqrt(std::max(ev(ev.size() - k), 0.0)) > 0.1 * std::sqrt(ev(ev.size() - 1))) return v;
     }
 }
