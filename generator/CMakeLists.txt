@@ -7,6 +7,11 @@ add_library(omnigen_core STATIC
   formalism/quasi_velocity.cpp
   formalism/plane.cpp
   analysis/controllability.cpp
+  emit/expr_dag.cpp
+  emit/cse.cpp
+  emit/cpp_printer.cpp
+  emit/plane_model.cpp
+  emit/header.cpp
 )
 target_include_directories(omnigen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(omnigen_core PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt Eigen3::Eigen)

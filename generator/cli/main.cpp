@@ -1,13 +1,19 @@
 // omnigen: derive, show and check the equations of motion of an omniwheel vehicle from its spec.
 // Exit status: 0 success, 2 bad input (usage, spec), 1 internal failure.
+#include <unistd.h>
+
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "cli/show.hpp"
+#include "emit/header.hpp"
+#include "emit/plane_model.hpp"
 #include "formalism/plane.hpp"
 #include "spec/spec.hpp"
 
@@ -19,8 +25,9 @@ const char* kUsage =
     "usage: omnigen <command> [options]\n"
     "\n"
     "commands:\n"
-    "  derive SPEC -o DIR [--formalism quasi] [--allow-uncontrollable]\n"
-    "                         derive the equations of SPEC and write DIR/<name>.hpp\n"
+    "  derive SPEC -o DIR [--formalism quasi] [--fold p1,p2,...|all] [--allow-uncontrollable]\n"
+    "                         derive the equations of SPEC and write the C++ header DIR/<name>.hpp;\n"
+    "                         --fold turns the named parameters into numeric constants\n"
     "  show SPEC [--latex]    print the derived equations (S, X0, G, B, reactions, energy)\n"
     "  ring --wheels N [-o FILE] [--name NAME]\n"
     "                         write a spec of N omniwheels evenly spaced on a ring (scaling tests)\n"
@@ -79,8 +86,23 @@ int cmd_show(const std::vector<std::string>& argv) {
   return 0;
 }
 
+std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char ch : s) {
+    if (ch == ',') {
+      if (!cur.empty()) out.push_back(cur);
+      cur.clear();
+    } else if (ch != ' ') {
+      cur += ch;
+    }
+  }
+  if (!cur.empty()) out.push_back(cur);
+  return out;
+}
+
 int cmd_derive(const std::vector<std::string>& argv) {
-  const Args a = parse_args(argv, {"-o", "--formalism"}, {"--allow-uncontrollable"});
+  const Args a = parse_args(argv, {"-o", "--formalism", "--fold"}, {"--allow-uncontrollable"});
   if (a.positional.size() != 1) throw UsageError("derive expects one SPEC");
   if (!a.options.count("-o")) throw UsageError("derive expects -o DIR");
   const std::string formalism = a.options.count("--formalism") ? a.options.at("--formalism") : "quasi";
@@ -88,13 +110,19 @@ int cmd_derive(const std::vector<std::string>& argv) {
   const Spec spec = parse_spec_file(a.positional[0], {a.has("--allow-uncontrollable")});
   for (const auto& w : spec.warnings) std::cerr << "warning: " << w << "\n";
   const PlaneEquations eq = derive_plane(spec);
+  emit::EmitOptions opt;
+  if (a.options.count("--fold")) opt.fold = split_list(a.options.at("--fold"));
+  // The banner names the command with the spec path as given, never a timestamp or an absolute temp path.
+  opt.command = "omnigen derive " + a.positional[0] + " -o " + a.options.at("-o") +
+                (opt.fold.empty() ? "" : " --fold " + a.options.at("--fold"));
+  const std::string text = emit::print_header(emit::build_plane_model(spec, eq, opt));
   const std::filesystem::path dir = a.options.at("-o");
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  std::ostringstream text;
-  show_plane(text, spec, eq, false);
-  write_atomically(dir / (spec.name + ".txt"), text.str());
-  std::cout << (dir / (spec.name + ".txt")).string() << "\n";
+  if (ec) throw InputError({dir.string(), 0, 0}, "-o", "cannot create the output directory: " + ec.message());
+  const std::filesystem::path out = dir / (spec.name + ".hpp");
+  write_atomically(out, text);
+  std::cout << out.string() << "\n";
   return 0;
 }
 

@@ -386,13 +386,13 @@ class Reader {
 bool is_reserved_name(const std::string& name) {
   static const std::set<std::string> reserved = {
       "x", "y", "phi", "v1", "v2", "omega", "t", "pi", "Pi", "Euler", "Catalan", "I", "sqrt", "sin", "cos", "tan",
-      "exp", "log", "pow", "atan", "asin", "acos", "abs", "deg", "p", "c", "u", "J", "xdot", "T", "tanh",
+      "v1dot", "v2dot", "omegadot", "exp", "log", "pow", "atan", "asin", "acos", "abs", "deg", "p", "c", "u", "xdot", "T", "tanh",
       // C++ keywords a parameter could plausibly be called
       "auto", "const", "double", "float", "int", "long", "short", "char", "default", "delete", "new", "this",
       "return", "static", "struct", "class", "template", "typename", "namespace", "using", "if", "else", "for",
       "while", "do", "switch", "case", "break", "continue", "true", "false", "void", "inline", "constexpr"};
   if (reserved.count(name)) return true;
-  for (const char* prefix : {"tau_", "rate_", "lambda_", "angle_", "omnigen_"})
+  for (const char* prefix : {"tau_", "rate_", "lambda_", "angle_", "omnigen_", "c_", "d_"})
     if (name.rfind(prefix, 0) == 0) return true;
   return false;
 }

@@ -13,7 +13,15 @@
 // Header-only, C++20, Eigen (double).
 #pragma once
 
+// GCC 12 reports a false -Wmaybe-uninitialized inside Eigen 3.4 when Eigen is not an -isystem include.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <Eigen/Dense>
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -187,7 +195,10 @@ inline FcResult fullcoord_solve(const FcVehicle& v, const FcState& s, const std:
     rhs.head(N) = Q - h;
     rhs.tail(n) = -(s.omega * (dA * qd));  // Adot qd, Adot = dA/dphi phi'
 
-    const Vec sol = K.fullPivLu().solve(rhs);
+    // One refinement step: K mixes kg and 1e-5 kg m^2 entries, and tests compare lambda at ~1e-13.
+    const auto lu = K.fullPivLu();
+    Vec sol = lu.solve(rhs);
+    sol += lu.solve(rhs - K * sol);
     const Vec qdd = sol.head(N);
     // The block system reads M qdd + A^T sol = Q - h, so the constraint force is -A^T sol.
     const Vec gen_force = -(A.transpose() * sol.tail(n));

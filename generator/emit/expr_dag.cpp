@@ -1,0 +1,129 @@
+#include "emit/expr_dag.hpp"
+
+#include <algorithm>
+#include <sstream>
+#include <stdexcept>
+
+namespace omnigen::emit {
+
+namespace {
+
+std::uint64_t fnv(const std::string& s, std::uint64_t h = 1469598103934665603ull) {
+  for (unsigned char c : s) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
+  h ^= v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+  return h;
+}
+
+std::string numeric_text(const GiNaC::numeric& v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+bool Dag::same(const Node& a, const Node& b) const {
+  if (a.op != b.op || a.name != b.name || a.children != b.children) return false;
+  if (a.op == Op::Number || a.op == Op::Pow) return a.value.is_equal(b.value);
+  return true;
+}
+
+int Dag::intern(Node n) {
+  std::uint64_t h = mix(fnv(n.name), static_cast<std::uint64_t>(n.op));
+  if (n.op == Op::Number || n.op == Op::Pow) h = mix(h, fnv(numeric_text(n.value)));
+  for (int c : n.children) h = mix(h, nodes_[static_cast<size_t>(c)].hash);
+  n.hash = h;
+  auto range = by_hash_.equal_range(h);
+  for (auto it = range.first; it != range.second; ++it)
+    if (same(nodes_[static_cast<size_t>(it->second)], n)) return it->second;
+  nodes_.push_back(std::move(n));
+  const int id = static_cast<int>(nodes_.size() - 1);
+  by_hash_.emplace(h, id);
+  return id;
+}
+
+int Dag::number(const GiNaC::numeric& v) {
+  Node n{Op::Number, "", v, {}, 0};
+  return intern(std::move(n));
+}
+
+int Dag::symbol(const std::string& name) { return intern(Node{Op::Symbol, name, 0, {}, 0}); }
+
+// Operands are sorted by structural hash (ties are identical subtrees), so the order is independent of GiNaC's.
+static void canonical_sort(std::vector<int>& ids, const Dag& dag) {
+  std::sort(ids.begin(), ids.end(), [&](int a, int b) {
+    const Node &na = dag.node(a), &nb = dag.node(b);
+    if (na.hash != nb.hash) return na.hash < nb.hash;
+    return a < b;
+  });
+}
+
+int Dag::add(std::vector<int> terms) {
+  if (terms.size() == 1) return terms[0];
+  canonical_sort(terms, *this);
+  return intern(Node{Op::Add, "", 0, std::move(terms), 0});
+}
+
+int Dag::mul(std::vector<int> factors) {
+  if (factors.size() == 1) return factors[0];
+  canonical_sort(factors, *this);
+  return intern(Node{Op::Mul, "", 0, std::move(factors), 0});
+}
+
+int Dag::power(int base, const GiNaC::numeric& exponent) {
+  if (exponent.is_equal(1)) return base;
+  return intern(Node{Op::Pow, "", exponent, {base}, 0});
+}
+
+int Dag::function(const std::string& name, int arg) { return intern(Node{Op::Function, name, 0, {arg}, 0}); }
+
+int Dag::from_ex(const GiNaC::ex& e) {
+  auto it = memo_.find(e);
+  if (it != memo_.end()) return it->second;
+  int id;
+  if (GiNaC::is_a<GiNaC::numeric>(e)) {
+    const GiNaC::numeric v = GiNaC::ex_to<GiNaC::numeric>(e);
+    if (!v.is_real()) throw std::invalid_argument("complex number in an expression to emit");
+    id = number(v);
+  } else if (GiNaC::is_a<GiNaC::symbol>(e)) {
+    const std::string name = GiNaC::ex_to<GiNaC::symbol>(e).get_name();
+    auto a = aliases_.find(name);
+    id = a != aliases_.end() ? a->second : symbol(name);
+  } else if (GiNaC::is_a<GiNaC::constant>(e)) {
+    // Pi and friends are printed as their value; keep them exact until printing.
+    id = number(GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e)));
+  } else if (GiNaC::is_a<GiNaC::add>(e)) {
+    std::vector<int> terms;
+    for (size_t i = 0; i < e.nops(); ++i) terms.push_back(from_ex(e.op(i)));
+    id = add(std::move(terms));
+  } else if (GiNaC::is_a<GiNaC::mul>(e)) {
+    std::vector<int> factors;
+    for (size_t i = 0; i < e.nops(); ++i) factors.push_back(from_ex(e.op(i)));
+    id = mul(std::move(factors));
+  } else if (GiNaC::is_a<GiNaC::power>(e)) {
+    const GiNaC::ex ex_exp = e.op(1);
+    if (!GiNaC::is_a<GiNaC::numeric>(ex_exp)) throw std::invalid_argument("symbolic exponent in an expression to emit");
+    id = power(from_ex(e.op(0)), GiNaC::ex_to<GiNaC::numeric>(ex_exp));
+  } else if (GiNaC::is_a<GiNaC::function>(e)) {
+    const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+    static const char* supported[] = {"sin", "cos", "tan", "exp", "log", "tanh", "atan", "abs"};
+    if (std::find(std::begin(supported), std::end(supported), name) == std::end(supported))
+      throw std::invalid_argument("function " + name + " cannot be emitted");
+    id = function(name, from_ex(e.op(0)));
+  } else {
+    std::ostringstream s;
+    s << e;
+    throw std::invalid_argument("cannot emit expression " + s.str());
+  }
+  memo_.emplace(e, id);
+  return id;
+}
+
+}  // namespace omnigen::emit

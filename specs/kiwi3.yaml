@@ -1,0 +1,19 @@
+# Three omniwheels at 120deg on a ring of radius L ("kiwi" drive); drive directions tangent to the ring.
+name: kiwi3
+surface: plane
+parameters:
+  m0: {value: 2.4, unit: kg, description: platform mass}
+  J0: {value: 0.03, unit: kg m^2, description: platform yaw inertia about its centre of mass}
+  mw: {value: 0.2, unit: kg, description: wheel mass}
+  Ja: {value: 9.0e-5, unit: kg m^2, description: wheel axial inertia}
+  Jd: {value: 5.0e-5, unit: kg m^2, description: wheel diametral inertia}
+  r: {value: 0.03, unit: m, description: wheel radius}
+  L: {value: 0.15, unit: m, description: distance of the wheel centres from O}
+platform:
+  mass: m0
+  inertia: J0
+  com: [0, 0]
+wheels:
+  - {name: w1, position: [L, 0],                  drive_angle: 90deg,  radius: r, mass: mw, inertia_axial: Ja, inertia_diametral: Jd}
+  - {name: w2, position: [-L/2, L*sqrt(3)/2],     drive_angle: 210deg, radius: r, mass: mw, inertia_axial: Ja, inertia_diametral: Jd}
+  - {name: w3, position: [-L/2, -L*sqrt(3)/2],    drive_angle: 330deg, radius: r, mass: mw, inertia_axial: Ja, inertia_diametral: Jd}
