@@ -77,13 +77,15 @@ inline constexpr std::array<double, np> default_params = {3.581, 0.0078346509999
 // Computes the nc prepared constants c from the np parameters p; call once per parameter set.
 template <class T>
 void prepare(const T* p, T* c) {
+  const T p_m = p[0];
+  const T p_I_O = p[1];
   const T p_Iw = p[2];
   const T p_h = p[3];
   const T p_a = p[4];
   const T p_b = p[5];
   const T t0 = T(1)/(p_h*p_h);
-  const T c_S_0_0 = c_P_0_0 + T(4)*p_Iw*t0;
-  const T c_S_2_2 = T(4)*p_Iw*t0*(p_a*p_a) + T(4)*p_Iw*t0*(p_b*p_b) + T(8)*p_Iw*t0*p_a*p_b + c_P_2_2;
+  const T c_S_0_0 = p_m + T(4)*p_Iw*t0;
+  const T c_S_2_2 = T(4)*p_Iw*t0*(p_a*p_a) + T(4)*p_Iw*t0*(p_b*p_b) + T(8)*p_Iw*t0*p_a*p_b + p_I_O;
   const T t1 = (c_S_0_0*c_S_0_0);
   const T c_Sinv_det = t1*c_S_2_2;
   const T t2 = T(1)/c_Sinv_det;
@@ -159,8 +161,8 @@ void prepare(const T* p, T* c) {
   c[10] = c_H_0_1;
   c[11] = c_H_2_0;
   c[12] = c_H_2_1;
-  c[13] = c_P_0_0;
-  c[14] = c_P_2_2;
+  c[13] = p_m;
+  c[14] = p_I_O;
   c[15] = c_G_0_0;
   c[16] = c_G_0_1;
   c[17] = c_G_2_0;

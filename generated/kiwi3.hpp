@@ -431,7 +431,7 @@ void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) {
   const T d_Sinv_2_2__Jd = -d_Sinv_det__Jd*t4*t3;
   const T d_Sinv_2_2__r = -t4*t3*d_Sinv_det__r + T(2)*c_S_0_0*t5*d_S_0_0__r;
   const T d_Sinv_2_2__L = -d_Sinv_det__L*t4*t3;
-  const T t6 = sqrt(d_S_0_0__mw);
+  const T t6 = sqrt(T(3));
   const T d_G_0_1__r = T(0.5)*t0*t6;
   const T d_G_0_2__r = -T(0.5)*t0*t6;
   const T d_G_1_0__r = -t0;

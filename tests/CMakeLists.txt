@@ -22,3 +22,47 @@ foreach(src ${OMNIGEN_TEST_SOURCES})
 endforeach()
 
 add_test(NAME cli_exit_codes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/exit_codes.sh $<TARGET_FILE:omnigen> ${PROJECT_SOURCE_DIR})
+
+# ---------------------------------------------------------------------------------------------------------------
+# Generated models used by the tests: the committed generated/ headers, plus random layouts and a folded variant
+# derived at build time.
+find_package(Ceres REQUIRED)
+set(TEST_MODEL_DIR ${CMAKE_CURRENT_BINARY_DIR}/models)
+set(TEST_MODEL_HEADERS)
+foreach(n 3 4 5 6 7 8)
+  set(spec ${CMAKE_CURRENT_SOURCE_DIR}/data/random${n}.yaml)
+  add_custom_command(OUTPUT ${TEST_MODEL_DIR}/random${n}.hpp
+    COMMAND omnigen derive ${spec} -o ${TEST_MODEL_DIR}
+    DEPENDS omnigen ${spec} VERBATIM)
+  list(APPEND TEST_MODEL_HEADERS ${TEST_MODEL_DIR}/random${n}.hpp)
+endforeach()
+add_custom_command(OUTPUT ${TEST_MODEL_DIR}/zeidis2019_folded.hpp
+  COMMAND omnigen derive ${PROJECT_SOURCE_DIR}/specs/zeidis2019.yaml -o ${TEST_MODEL_DIR} --fold all --name zeidis2019_folded
+  DEPENDS omnigen ${PROJECT_SOURCE_DIR}/specs/zeidis2019.yaml VERBATIM)
+list(APPEND TEST_MODEL_HEADERS ${TEST_MODEL_DIR}/zeidis2019_folded.hpp)
+add_custom_target(test_models DEPENDS ${TEST_MODEL_HEADERS})
+
+add_executable(omnigen_model_tests main.cpp emit/test_generated_models.cpp)
+add_dependencies(omnigen_model_tests test_models)
+target_include_directories(omnigen_model_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/generated ${TEST_MODEL_DIR})
+target_link_libraries(omnigen_model_tests PRIVATE omnigen_core omnigen_runtime Ceres::ceres doctest::doctest)
+target_compile_definitions(omnigen_model_tests PRIVATE OMNIGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME test_generated_models COMMAND omnigen_model_tests)
+
+# Every committed header compiles on its own as C++17, warning-free, for double, float and ceres::Jet.
+file(GLOB GENERATED_HEADERS ${PROJECT_SOURCE_DIR}/generated/*.hpp)
+foreach(hdr ${GENERATED_HEADERS} ${TEST_MODEL_DIR}/zeidis2019_folded.hpp)
+  get_filename_component(model ${hdr} NAME_WE)
+  set(MODEL ${model})
+  configure_file(emit/header_standalone.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/standalone/${model}.cpp @ONLY)
+  add_library(standalone_${model} OBJECT ${CMAKE_CURRENT_BINARY_DIR}/standalone/${model}.cpp)
+  add_dependencies(standalone_${model} test_models)
+  set_target_properties(standalone_${model} PROPERTIES CXX_STANDARD 17 CXX_EXTENSIONS OFF)
+  target_compile_options(standalone_${model} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  target_include_directories(standalone_${model} PRIVATE ${PROJECT_SOURCE_DIR}/generated ${TEST_MODEL_DIR})
+  target_link_libraries(standalone_${model} PRIVATE Ceres::ceres)
+  add_dependencies(omnigen_model_tests standalone_${model})
+endforeach()
+
+add_test(NAME generated_fresh COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-generated $<TARGET_FILE:omnigen>)
+add_test(NAME generated_deterministic COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-deterministic $<TARGET_FILE:omnigen> ${PROJECT_SOURCE_DIR}/specs/zeidis2019.yaml)

@@ -27,7 +27,8 @@ const char* kUsage =
     "commands:\n"
     "  derive SPEC -o DIR [--formalism quasi] [--fold p1,p2,...|all] [--allow-uncontrollable]\n"
     "                         derive the equations of SPEC and write the C++ header DIR/<name>.hpp;\n"
-    "                         --fold turns the named parameters into numeric constants\n"
+    "                         --fold turns the named parameters into numeric constants;\n"
+    "                         --name NAME overrides the model (namespace, file) name\n"
     "  show SPEC [--latex]    print the derived equations (S, X0, G, B, reactions, energy)\n"
     "  ring --wheels N [-o FILE] [--name NAME]\n"
     "                         write a spec of N omniwheels evenly spaced on a ring (scaling tests)\n"
@@ -102,19 +103,21 @@ std::vector<std::string> split_list(const std::string& s) {
 }
 
 int cmd_derive(const std::vector<std::string>& argv) {
-  const Args a = parse_args(argv, {"-o", "--formalism", "--fold"}, {"--allow-uncontrollable"});
+  const Args a = parse_args(argv, {"-o", "--formalism", "--fold", "--name"}, {"--allow-uncontrollable"});
   if (a.positional.size() != 1) throw UsageError("derive expects one SPEC");
   if (!a.options.count("-o")) throw UsageError("derive expects -o DIR");
   const std::string formalism = a.options.count("--formalism") ? a.options.at("--formalism") : "quasi";
   if (formalism != "quasi") throw UsageError("--formalism " + formalism + " is not available yet (expected quasi)");
-  const Spec spec = parse_spec_file(a.positional[0], {a.has("--allow-uncontrollable")});
+  Spec spec = parse_spec_file(a.positional[0], {a.has("--allow-uncontrollable")});
   for (const auto& w : spec.warnings) std::cerr << "warning: " << w << "\n";
+  if (a.options.count("--name")) spec.name = a.options.at("--name");
   const PlaneEquations eq = derive_plane(spec);
   emit::EmitOptions opt;
   if (a.options.count("--fold")) opt.fold = split_list(a.options.at("--fold"));
   // The banner names the command with the spec path as given, never a timestamp or an absolute temp path.
   opt.command = "omnigen derive " + a.positional[0] + " -o " + a.options.at("-o") +
-                (opt.fold.empty() ? "" : " --fold " + a.options.at("--fold"));
+                (opt.fold.empty() ? "" : " --fold " + a.options.at("--fold")) +
+                (a.options.count("--name") ? " --name " + spec.name : "");
   const std::string text = emit::print_header(emit::build_plane_model(spec, eq, opt));
   const std::filesystem::path dir = a.options.at("-o");
   std::error_code ec;

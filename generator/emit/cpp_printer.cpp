@@ -205,7 +205,10 @@ PrintedRoutine print_routine(const Routine& r) {
 
   // Named intermediates keep their names (the first, if two are equal); others are t0, t1, ... in order.
   std::map<int, std::string> names;
-  for (size_t i = 0; i < r.locals.size(); ++i) names.emplace(local_roots[i], r.locals[i].first);
+  for (size_t i = 0; i < r.locals.size(); ++i) {
+    const Op op = dag.node(local_roots[i]).op;
+    if (op != Op::Number && op != Op::Symbol) names.emplace(local_roots[i], r.locals[i].first);
+  }
   int t = 0;
   for (int id : cse.temporaries)
     if (!names.count(id)) names[id] = "t" + std::to_string(t++);
@@ -231,8 +234,11 @@ PrintedRoutine print_routine(const Routine& r) {
         out << "  const T " << in.prefix << in.names[i] << " = " << in.argument << "[" << i << "];\n";
         read_arguments.insert(in.argument);
       }
-  for (const auto& a : r.arguments)
-    if (!a.output && !read_arguments.count(a.name)) out << "  (void)" << a.name << ";\n";
+  for (const auto& a : r.arguments) {
+    bool written = false;
+    for (const auto& o : r.outputs) written = written || o.argument == a.name;
+    if (a.output ? !written : !read_arguments.count(a.name)) out << "  (void)" << a.name << ";\n";
+  }
   for (const auto& l : lines) out << l;
   for (const auto& z : r.zero_fill)
     out << "  for (int k = 0; k < " << z.substr(z.find(':') + 1) << "; ++k) " << z.substr(0, z.find(':')) << "[k] = T(0);\n";
