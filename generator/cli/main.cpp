@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -11,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/ring.hpp"
 #include "cli/show.hpp"
 #include "emit/header.hpp"
 #include "emit/plane_model.hpp"
@@ -108,17 +111,30 @@ int cmd_derive(const std::vector<std::string>& argv) {
   if (!a.options.count("-o")) throw UsageError("derive expects -o DIR");
   const std::string formalism = a.options.count("--formalism") ? a.options.at("--formalism") : "quasi";
   if (formalism != "quasi") throw UsageError("--formalism " + formalism + " is not available yet (expected quasi)");
+  // OMNIGEN_TIMING=1 prints the time of each stage to stderr.
+  const bool timing = std::getenv("OMNIGEN_TIMING") != nullptr;
+  auto t0 = std::chrono::steady_clock::now();
+  auto lap = [&](const char* stage) {
+    const auto t1 = std::chrono::steady_clock::now();
+    if (timing) std::cerr << "omnigen: " << stage << " " << std::chrono::duration<double, std::milli>(t1 - t0).count() << " ms\n";
+    t0 = t1;
+  };
   Spec spec = parse_spec_file(a.positional[0], {a.has("--allow-uncontrollable")});
   for (const auto& w : spec.warnings) std::cerr << "warning: " << w << "\n";
   if (a.options.count("--name")) spec.name = a.options.at("--name");
+  lap("parse");
   const PlaneEquations eq = derive_plane(spec);
+  lap("derive");
   emit::EmitOptions opt;
   if (a.options.count("--fold")) opt.fold = split_list(a.options.at("--fold"));
   // The banner names the command with the spec path as given, never a timestamp or an absolute temp path.
   opt.command = "omnigen derive " + a.positional[0] + " -o " + a.options.at("-o") +
                 (opt.fold.empty() ? "" : " --fold " + a.options.at("--fold")) +
                 (a.options.count("--name") ? " --name " + spec.name : "");
-  const std::string text = emit::print_header(emit::build_plane_model(spec, eq, opt));
+  const emit::Model model = emit::build_plane_model(spec, eq, opt);
+  lap("routines");
+  const std::string text = emit::print_header(model);
+  lap("cse+print");
   const std::filesystem::path dir = a.options.at("-o");
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
@@ -126,6 +142,25 @@ int cmd_derive(const std::vector<std::string>& argv) {
   const std::filesystem::path out = dir / (spec.name + ".hpp");
   write_atomically(out, text);
   std::cout << out.string() << "\n";
+  return 0;
+}
+
+int cmd_ring(const std::vector<std::string>& argv) {
+  const Args a = parse_args(argv, {"--wheels", "-o", "--name"}, {});
+  if (!a.positional.empty() || !a.options.count("--wheels")) throw UsageError("ring expects --wheels N");
+  int n = 0;
+  try {
+    size_t used = 0;
+    n = std::stoi(a.options.at("--wheels"), &used);
+    if (used != a.options.at("--wheels").size()) n = 0;
+  } catch (const std::exception&) {
+    n = 0;
+  }
+  if (n < 3 || n > 1024) throw UsageError("--wheels expects a whole number from 3 to 1024");
+  const std::string name = a.options.count("--name") ? a.options.at("--name") : "ring" + std::to_string(n);
+  const std::string text = ring_spec(n, name);
+  if (a.options.count("-o")) write_atomically(a.options.at("-o"), text);
+  else std::cout << text;
   return 0;
 }
 
@@ -147,6 +182,7 @@ int dispatch(const std::vector<std::string>& args) {
   }
   if (cmd == "show") return cmd_show(rest);
   if (cmd == "derive") return cmd_derive(rest);
+  if (cmd == "ring") return cmd_ring(rest);
   throw UsageError("unknown command '" + cmd + "'");
 }
 

@@ -1,5 +1,8 @@
 #include "emit/header.hpp"
 
+#include <chrono>
+#include <cstdlib>
+#include <iostream>
 #include <sstream>
 
 #include "emit/cpp_printer.hpp"
@@ -85,7 +88,11 @@ std::string print_header(const Model& m) {
          return all;
        }()) {
     h << "// " << r->doc << "\n";
+    const auto t0 = std::chrono::steady_clock::now();
     h << print_routine(*r).code << "\n";
+    if (std::getenv("OMNIGEN_TIMING"))
+      std::cerr << "omnigen:   " << r->name << " "
+                << std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() << " ms\n";
   }
   h << "}  // namespace omnigen::models::" << m.name << "\n\n#endif  // " << guard << "\n";
   return h.str();

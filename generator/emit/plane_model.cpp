@@ -26,8 +26,6 @@ std::string content_hash(const std::string& text) {
 
 namespace {
 
-bool vanishes(const ex& e) { return GiNaC::normal(GiNaC::expand(e)).is_zero(); }
-
 // Collects prepared constants: every parameter-only quantity the routines need, computed once in prepare().
 class Constants {
  public:
@@ -235,33 +233,52 @@ Model build_plane_model(const Spec& spec, const PlaneEquations& eq, const EmitOp
   Routine r_jp = routine("jac_p", "Jacobian J[i*np + j] = d xdot_i / d p_j (row-major), through prepare().",
                          {ax, au, ap, ac, {"J", true, "nx*np", "row-major"}}, {bx, bu, bp, bc});
   {
+    // Forward accumulation over the constants rhs needs, in definition order. Each constant's direct
+    // dependencies and partials are computed once, not once per parameter.
     const std::set<std::string> need = constant_closure(rhs, m.constants);
-    std::map<std::string, std::vector<ex>> dc;  // constant -> d/dp_j
+    struct Needed {
+      GiNaC::symbol symbol;
+      std::vector<ex> d;  // d c / d p_j (a local's symbol, or 0)
+    };
+    std::vector<Needed> done;
+    std::map<std::string, size_t> index;
+    auto partials = [&](const ex& e) {
+      // (index into done, de/dc) for each constant e uses directly
+      std::vector<std::pair<size_t, ex>> out;
+      std::set<std::string> names;
+      for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it)
+        if (GiNaC::is_a<GiNaC::symbol>(*it)) names.insert(GiNaC::ex_to<GiNaC::symbol>(*it).get_name());
+      for (const auto& n : names) {
+        auto k = index.find(n);
+        if (k != index.end()) out.emplace_back(k->second, e.diff(done[k->second].symbol));
+      }
+      return out;
+    };
+    auto chain = [&](const ex& e, const std::vector<std::pair<size_t, ex>>& parts, int j) {
+      ex s = e.diff(GiNaC::ex_to<GiNaC::symbol>(params[static_cast<size_t>(j)]));
+      for (const auto& [k, de] : parts)
+        if (!done[k].d[static_cast<size_t>(j)].is_zero()) s += de * done[k].d[static_cast<size_t>(j)];
+      return GiNaC::expand(s);
+    };
     for (const auto& c : m.constants) {
       if (!need.count(c.name)) continue;
       const ex e = c.value.subs(fold);
-      std::vector<ex> d(static_cast<size_t>(np));
+      const auto parts = partials(e);
+      Needed nd{GiNaC::ex_to<GiNaC::symbol>(sym(c.name)), std::vector<ex>(static_cast<size_t>(np))};
       for (int j = 0; j < np; ++j) {
-        ex s = e.diff(GiNaC::ex_to<GiNaC::symbol>(params[static_cast<size_t>(j)]));
-        for (const auto& [name, dl] : dc)
-          if (e.has(sym(name)) && !dl[static_cast<size_t>(j)].is_zero())
-            s += e.diff(sym(name)) * dl[static_cast<size_t>(j)];
-        if (!vanishes(s)) {
-          const std::string local = "d_" + c.name.substr(2) + "__" + param_names[static_cast<size_t>(j)];
-          r_jp.locals.emplace_back(local, s);
-          d[static_cast<size_t>(j)] = sym(local);
-        }
+        const ex s = chain(e, parts, j);
+        if (s.is_zero()) continue;
+        const std::string local = "d_" + c.name.substr(2) + "__" + param_names[static_cast<size_t>(j)];
+        r_jp.locals.emplace_back(local, s);
+        nd.d[static_cast<size_t>(j)] = sym(local);
       }
-      dc[c.name] = d;
+      index[c.name] = done.size();
+      done.push_back(nd);
     }
-    for (int i = 0; i < nx; ++i)
-      for (int j = 0; j < np; ++j) {
-        ex s = rhs[static_cast<size_t>(i)].diff(GiNaC::ex_to<GiNaC::symbol>(params[static_cast<size_t>(j)]));
-        for (const auto& [name, dl] : dc)
-          if (rhs[static_cast<size_t>(i)].has(sym(name)) && !dl[static_cast<size_t>(j)].is_zero())
-            s += rhs[static_cast<size_t>(i)].diff(sym(name)) * dl[static_cast<size_t>(j)];
-        r_jp.outputs.push_back({"J", i * np + j, s});
-      }
+    for (int i = 0; i < nx; ++i) {
+      const auto parts = partials(rhs[static_cast<size_t>(i)]);
+      for (int j = 0; j < np; ++j) r_jp.outputs.push_back({"J", i * np + j, chain(rhs[static_cast<size_t>(i)], parts, j)});
+    }
   }
 
   Routine r_rates = routine("wheel_rates", "Wheel spin rates rate_<wheel> = B z from the rolling constraints.",

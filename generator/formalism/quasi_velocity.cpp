@@ -37,18 +37,21 @@ QuasiVelocityEquations derive_quasi_velocity(const QuasiVelocityProblem& pr) {
 
   // Mass matrix blocks from the Hessian of T; T must be quadratic with configuration-free coefficients here.
   const ex T = GiNaC::expand(pr.kinetic_energy);
-  auto hess = [&](const ex& a, const ex& b) {
-    const ex h = GiNaC::expand(T.diff(GiNaC::ex_to<GiNaC::symbol>(a)).diff(GiNaC::ex_to<GiNaC::symbol>(b)));
+  // Gradient once per velocity (T is large, its gradient entries are small), then the Hessian from it.
+  std::vector<ex> grad;
+  for (const auto& a : all) grad.push_back(GiNaC::expand(T.diff(GiNaC::ex_to<GiNaC::symbol>(a))));
+  auto hess = [&](size_t a, size_t b) {
+    const ex h = grad[a].diff(GiNaC::ex_to<GiNaC::symbol>(all[b]));
     if (depends_on_any(h, all)) throw std::invalid_argument("kinetic energy is not quadratic in the velocities");
     return h;
   };
   matrix Mww(k, k), Mws(k, n), Mss(n, n);
   for (size_t a = 0; a < k; ++a) {
-    for (size_t b = 0; b < k; ++b) Mww(a, b) = hess(w[a], w[b]);
-    for (size_t b = 0; b < n; ++b) Mws(a, b) = hess(w[a], s[b]);
+    for (size_t b = 0; b < k; ++b) Mww(a, b) = hess(a, b);
+    for (size_t b = 0; b < n; ++b) Mws(a, b) = hess(a, k + b);
   }
   for (size_t a = 0; a < n; ++a)
-    for (size_t b = 0; b < n; ++b) Mss(a, b) = hess(s[a], s[b]);
+    for (size_t b = 0; b < n; ++b) Mss(a, b) = a == b || grad[k + a].has(all[k + b]) ? hess(k + a, k + b) : ex(0);
 
   // Constraints f_i = s_i - (B w)_i: read off B from the derivatives and check the form.
   matrix B(n, k);
@@ -83,13 +86,10 @@ QuasiVelocityEquations derive_quasi_velocity(const QuasiVelocityProblem& pr) {
     for (size_t i = 0; i < n; ++i) G(a, i) = Bt(a, i);
   }
 
-  // Energy on the constraint.
-  GiNaC::exmap on_constraint;
-  for (size_t i = 0; i < n; ++i) {
-    ex si = 0;
-    for (size_t a = 0; a < k; ++a) si += B(i, a) * w[a];
-    on_constraint[s[i]] = si;
-  }
+  // Energy on the constraint: T(w, B w) = w^T S w / 2, since S is exactly the Hessian of T restricted to s = B w.
+  ex energy = 0;
+  for (size_t a = 0; a < k; ++a)
+    for (size_t b = 0; b < k; ++b) energy += S(a, b) * w[a] * w[b] / 2;
   QuasiVelocityEquations eq;
   eq.S = S;
   eq.X0 = X0;
@@ -97,7 +97,7 @@ QuasiVelocityEquations derive_quasi_velocity(const QuasiVelocityProblem& pr) {
   eq.B = B;
   eq.P = P;
   eq.L = L;
-  eq.energy = T.subs(on_constraint);
+  eq.energy = energy;
   return eq;
 }
 
