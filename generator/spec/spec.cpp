@@ -260,6 +260,7 @@ class Reader {
 
   void read_wheels(const YAML::Node& n, Spec& spec) const {
     if (!n.IsSequence()) fail(n, "wheels", "expected a list of wheels");
+    spec.wheels_pos = pos_of(n, file_);
     std::set<std::string> names;
     for (size_t i = 0; i < n.size(); ++i) {
       const YAML::Node w = n[i];
@@ -362,7 +363,7 @@ class Reader {
       require_sign(w.inertia_diametral, false);
     }
     if (spec.wheels.size() < 3)
-      throw InputError({file_, 0, 0}, "wheels",
+      throw InputError(spec.wheels_pos, "wheels",
                        "expected at least 3 wheels (a plane vehicle needs three independent rolling constraints to be "
                        "controllable), got " + std::to_string(spec.wheels.size()));
     std::vector<WheelGeometry> geo;
@@ -373,7 +374,7 @@ class Reader {
     if (rep.rank_G < 3) {
       const std::string msg = "layout is not controllable: " + rep.explanation();
       if (!options_.allow_uncontrollable)
-        throw InputError({file_, 0, 0}, "wheels", msg + " (pass --allow-uncontrollable to derive it anyway)");
+        throw InputError(spec.wheels_pos, "wheels", msg + " (pass --allow-uncontrollable to derive it anyway)");
       spec.warnings.push_back(msg);
     }
   }

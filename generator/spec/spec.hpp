@@ -56,6 +56,7 @@ struct Spec {
   std::vector<Parameter> parameters;
   PlatformSpec platform;
   std::vector<WheelSpec> wheels;
+  SourcePos wheels_pos;  // where the wheels list starts
   std::vector<std::string> warnings;
 
   // Parameter name -> its exact value, for numeric evaluation of any spec expression.

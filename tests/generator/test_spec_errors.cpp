@@ -145,13 +145,13 @@ TEST_CASE("spec error catalogue") {
     expect_error(replace_line(kGood, 8, "  - {name: a, position: [L, 0], drive_angle: 90deg, roller_angle: -pi/2, radius: r, inertia_axial: 4e-4}"),
                  {8, "wheels[0].roller_angle", "cannot drive"});
   }
-  SUBCASE("fewer than 3 wheels") { expect_error(replace_line(kGood, 10, ""), {0, "wheels", "at least 3 wheels"}); }
+  SUBCASE("fewer than 3 wheels") { expect_error(replace_line(kGood, 10, ""), {8, "wheels", "at least 3 wheels"}); }
   SUBCASE("all rollers parallel: not controllable") {
     const std::string t = replace_line(replace_line(replace_line(kGood, 8,
         "  - {name: a, position: [L, 0], drive_angle: 0, radius: r, inertia_axial: 4e-4}"), 9,
         "  - {name: b, position: [0, L], drive_angle: 0, radius: r, inertia_axial: 4e-4}"), 10,
         "  - {name: c, position: [0, -L], drive_angle: 0, radius: r, inertia_axial: 4e-4}");
-    expect_error(t, {0, "wheels", "all roller axes are parallel"});
+    expect_error(t, {8, "wheels", "all roller axes are parallel"});
     // With the flag it is a warning, and the spec parses.
     const Spec s = parse_spec_string(t, "case.yaml", {true});
     REQUIRE(s.warnings.size() == 1);
@@ -164,7 +164,7 @@ TEST_CASE("spec error catalogue") {
         "  - {name: a, position: [L, 0], drive_angle: 0, radius: r, inertia_axial: 4e-4}"), 9,
         "  - {name: b, position: [-L, 0], drive_angle: 0, radius: r, inertia_axial: 4e-4}"), 10,
         "  - {name: c, position: [0, 0], drive_angle: 90deg, radius: r, inertia_axial: 4e-4}");
-    expect_error(t, {0, "wheels", "wheels a and b act as one"});
+    expect_error(t, {8, "wheels", "wheels a and b act as one"});
   }
   SUBCASE("sphere is not supported yet") { expect_error(replace_line(kGood, 2, "surface: sphere"), {2, "surface", "not supported yet"}); }
   SUBCASE("unknown surface") { expect_error(replace_line(kGood, 2, "surface: ice"), {2, "surface", "expected 'plane'"}); }
