@@ -4,6 +4,7 @@ add_library(omnigen_core STATIC
   spec/spec.cpp
   symbolic/symbols.cpp
   symbolic/vehicle.cpp
+  symbolic/polynomial.cpp
   formalism/quasi_velocity.cpp
   formalism/plane.cpp
   analysis/controllability.cpp

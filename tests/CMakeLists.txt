@@ -66,3 +66,7 @@ endforeach()
 
 add_test(NAME generated_fresh COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-generated $<TARGET_FILE:omnigen>)
 add_test(NAME generated_deterministic COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-deterministic $<TARGET_FILE:omnigen> ${PROJECT_SOURCE_DIR}/specs/zeidis2019.yaml)
+
+# The model test instantiates every routine of eleven models for several Jet sizes; -O1 keeps its build short
+# (numbers are compared with tolerances that do not depend on optimisation).
+target_compile_options(omnigen_model_tests PRIVATE -O1)

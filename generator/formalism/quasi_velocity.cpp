@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "symbolic/polynomial.hpp"
+
 namespace omnigen {
 
 using GiNaC::ex;
@@ -18,14 +20,6 @@ QuasiVelocityAlgebra se2_algebra(const ex& v1, const ex& v2, const ex& omega) {
   return a;
 }
 
-namespace {
-bool depends_on_any(const ex& e, const std::vector<ex>& syms) {
-  for (const auto& s : syms)
-    if (e.has(s)) return true;
-  return false;
-}
-}  // namespace
-
 QuasiVelocityEquations derive_quasi_velocity(const QuasiVelocityProblem& pr) {
   const auto& w = pr.algebra.w;
   const auto& s = pr.internal;
@@ -35,33 +29,23 @@ QuasiVelocityEquations derive_quasi_velocity(const QuasiVelocityProblem& pr) {
   std::vector<ex> all = w;
   all.insert(all.end(), s.begin(), s.end());
 
-  // Mass matrix blocks from the Hessian of T; T must be quadratic with configuration-free coefficients here.
-  const ex T = GiNaC::expand(pr.kinetic_energy);
-  // Gradient once per velocity (T is large, its gradient entries are small), then the Hessian from it.
-  std::vector<ex> grad;
-  for (const auto& a : all) grad.push_back(GiNaC::expand(T.diff(GiNaC::ex_to<GiNaC::symbol>(a))));
-  auto hess = [&](size_t a, size_t b) {
-    const ex h = grad[a].diff(GiNaC::ex_to<GiNaC::symbol>(all[b]));
-    if (depends_on_any(h, all)) throw std::invalid_argument("kinetic energy is not quadratic in the velocities");
-    return h;
-  };
+  // Mass matrix blocks: T = 1/2 (w, s)^T M (w, s) with coefficients free of the velocities.
+  const matrix M = quadratic_form(pr.kinetic_energy, all);
   matrix Mww(k, k), Mws(k, n), Mss(n, n);
   for (size_t a = 0; a < k; ++a) {
-    for (size_t b = 0; b < k; ++b) Mww(a, b) = hess(a, b);
-    for (size_t b = 0; b < n; ++b) Mws(a, b) = hess(a, k + b);
+    for (size_t b = 0; b < k; ++b) Mww(a, b) = M(a, b);
+    for (size_t b = 0; b < n; ++b) Mws(a, b) = M(a, k + b);
   }
   for (size_t a = 0; a < n; ++a)
-    for (size_t b = 0; b < n; ++b) Mss(a, b) = a == b || grad[k + a].has(all[k + b]) ? hess(k + a, k + b) : ex(0);
+    for (size_t b = 0; b < n; ++b) Mss(a, b) = M(k + a, k + b);
 
-  // Constraints f_i = s_i - (B w)_i: read off B from the derivatives and check the form.
+  // Constraints f_i = s_i - (B w)_i: read off B and check the form.
   matrix B(n, k);
   for (size_t i = 0; i < n; ++i) {
-    const ex f = GiNaC::expand(pr.constraints[i]);
-    for (size_t j = 0; j < n; ++j) {
-      const ex d = f.diff(GiNaC::ex_to<GiNaC::symbol>(s[j]));
-      if (!(d - (i == j ? 1 : 0)).is_zero()) throw std::invalid_argument("constraint i must be s_i - (B w)_i");
-    }
-    for (size_t a = 0; a < k; ++a) B(i, a) = -f.diff(GiNaC::ex_to<GiNaC::symbol>(w[a]));
+    const std::vector<ex> g = linear_form(pr.constraints[i], all);
+    for (size_t j = 0; j < n; ++j)
+      if (!(g[k + j] - (i == j ? 1 : 0)).is_zero()) throw std::invalid_argument("constraint i must be s_i - (B w)_i");
+    for (size_t a = 0; a < k; ++a) B(i, a) = -g[a];
   }
 
   // On the constraint s = B w, hence sdot = B wdot; write the multiplier equations as linear in wdot.
