@@ -14,8 +14,8 @@
 //     x[0] x [m] position of O, world
 //     x[1] y [m] position of O, world
 //     x[2] phi [rad] heading
-//     x[3] v1 [m/s] velocity of O, body axis
-//     x[4] v2 [m/s] velocity of O, body axis
+//     x[3] v1 [m/s] velocity of O, body x axis
+//     x[4] v2 [m/s] velocity of O, body y axis
 //     x[5] omega [rad/s] yaw rate
 //   input u:
 //     u[0] tau_fl [N m] axle torque of wheel fl

@@ -11,6 +11,7 @@ add_library(omnigen_core STATIC
   emit/expr_dag.cpp
   emit/cse.cpp
   emit/cpp_printer.cpp
+  emit/model_builder.cpp
   emit/plane_model.cpp
   emit/header.cpp
 )

@@ -4,15 +4,14 @@
 #include <string>
 #include <vector>
 
-#include "emit/model.hpp"
+#include "emit/model_builder.hpp"
 #include "formalism/plane.hpp"
 
 namespace omnigen::emit {
 
-struct EmitOptions {
-  std::vector<std::string> fold;  // parameter names folded to their spec values ("all" folds every one)
-  std::string command;            // how the header was produced, for its banner
-};
+// Names and units shared by the plane models.
+std::vector<Named> plane_pose_info();
+std::vector<Named> torque_info(const Vehicle& v);
 
 Model build_plane_model(const Spec& spec, const PlaneEquations& eq, const EmitOptions& options);
 
