@@ -7,12 +7,14 @@ add_library(omnigen_core STATIC
   symbolic/polynomial.cpp
   formalism/quasi_velocity.cpp
   formalism/plane.cpp
+  formalism/chaplygin.cpp
   analysis/controllability.cpp
   emit/expr_dag.cpp
   emit/cse.cpp
   emit/cpp_printer.cpp
   emit/model_builder.cpp
   emit/plane_model.cpp
+  emit/chaplygin_model.cpp
   emit/header.cpp
 )
 target_include_directories(omnigen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

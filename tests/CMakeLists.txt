@@ -6,6 +6,7 @@ set(OMNIGEN_TEST_SOURCES
   generator/test_spec_errors.cpp
   generator/test_quasi_velocity_borisov.cpp
   generator/test_zeidis_constraints.cpp
+  formalism/test_chaplygin_zeidis.cpp
 )
 add_executable(omnigen_tests main.cpp ${OMNIGEN_TEST_SOURCES})
 target_link_libraries(omnigen_tests PRIVATE omnigen_core omnigen_runtime doctest::doctest)

@@ -16,7 +16,9 @@
 #include "cli/ring.hpp"
 #include "cli/show.hpp"
 #include "emit/header.hpp"
+#include "emit/chaplygin_model.hpp"
 #include "emit/plane_model.hpp"
+#include "formalism/chaplygin.hpp"
 #include "formalism/plane.hpp"
 #include "spec/spec.hpp"
 
@@ -28,7 +30,8 @@ const char* kUsage =
     "usage: omnigen <command> [options]\n"
     "\n"
     "commands:\n"
-    "  derive SPEC -o DIR [--formalism quasi] [--fold p1,p2,...|all] [--allow-uncontrollable]\n"
+    "  derive SPEC -o DIR [--formalism quasi|chaplygin|pseudoinverse|pseudoinverse_nh] [--independent w1,w2,w3]\n"
+    "                [--fold p1,p2,...|all] [--name NAME] [--allow-uncontrollable]\n"
     "                         derive the equations of SPEC and write the C++ header DIR/<name>.hpp;\n"
     "                         --fold turns the named parameters into numeric constants;\n"
     "                         --name NAME overrides the model (namespace, file) name\n"
@@ -106,11 +109,12 @@ std::vector<std::string> split_list(const std::string& s) {
 }
 
 int cmd_derive(const std::vector<std::string>& argv) {
-  const Args a = parse_args(argv, {"-o", "--formalism", "--fold", "--name"}, {"--allow-uncontrollable"});
+  const Args a = parse_args(argv, {"-o", "--formalism", "--fold", "--name", "--independent"}, {"--allow-uncontrollable"});
   if (a.positional.size() != 1) throw UsageError("derive expects one SPEC");
   if (!a.options.count("-o")) throw UsageError("derive expects -o DIR");
   const std::string formalism = a.options.count("--formalism") ? a.options.at("--formalism") : "quasi";
-  if (formalism != "quasi") throw UsageError("--formalism " + formalism + " is not available yet (expected quasi)");
+  if (formalism != "quasi" && formalism != "chaplygin" && formalism != "pseudoinverse" && formalism != "pseudoinverse_nh")
+    throw UsageError("--formalism expects quasi, chaplygin, pseudoinverse or pseudoinverse_nh, got '" + formalism + "'");
   // OMNIGEN_TIMING=1 prints the time of each stage to stderr.
   const bool timing = std::getenv("OMNIGEN_TIMING") != nullptr;
   auto t0 = std::chrono::steady_clock::now();
@@ -129,9 +133,25 @@ int cmd_derive(const std::vector<std::string>& argv) {
   if (a.options.count("--fold")) opt.fold = split_list(a.options.at("--fold"));
   // The banner names the command with the spec path as given, never a timestamp or an absolute temp path.
   opt.command = "omnigen derive " + a.positional[0] + " -o " + a.options.at("-o") +
+                (formalism == "quasi" ? "" : " --formalism " + formalism) +
+                (a.options.count("--independent") ? " --independent " + a.options.at("--independent") : "") +
                 (opt.fold.empty() ? "" : " --fold " + a.options.at("--fold")) +
                 (a.options.count("--name") ? " --name " + spec.name : "");
-  const emit::Model model = emit::build_plane_model(spec, eq, opt);
+  std::vector<std::string> independent = spec.chaplygin_independent;
+  if (a.options.count("--independent")) independent = split_list(a.options.at("--independent"));
+  emit::Model model;
+  if (formalism == "quasi") {
+    model = emit::build_plane_model(spec, eq, opt);
+  } else {
+    const ChaplyginEquations ch = formalism == "chaplygin" ? derive_chaplygin(spec, eq, independent)
+                                                           : derive_pseudoinverse(eq, formalism == "pseudoinverse_nh");
+    if (formalism == "chaplygin") {
+      std::cerr << "omnigen: independent coordinates:";
+      for (size_t k : ch.independent) std::cerr << " angle_" << eq.vehicle.wheels[k].name;
+      std::cerr << (independent.empty() ? " (automatic: best-conditioned constraint rows)\n" : "\n");
+    }
+    model = emit::build_chaplygin_model(spec, eq, ch, opt);
+  }
   lap("routines");
   const std::string text = emit::print_header(model);
   lap("cse+print");

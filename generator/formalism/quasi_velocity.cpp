@@ -81,6 +81,7 @@ QuasiVelocityEquations derive_quasi_velocity(const QuasiVelocityProblem& pr) {
   eq.B = B;
   eq.P = P;
   eq.L = L;
+  eq.M = M;
   eq.energy = energy;
   return eq;
 }

@@ -43,6 +43,7 @@ struct QuasiVelocityEquations {
   GiNaC::matrix B;       // n x k: wheel rates s = B w on the constraint
   GiNaC::matrix P;       // k x k: momentum dT/dw = P w on the constraint
   GiNaC::matrix L;       // n x k: reactions lambda = L wdot - tau
+  GiNaC::matrix M;       // (k+n) x (k+n): T = (w, s)^T M (w, s) / 2, unconstrained
   GiNaC::ex energy;      // T on the constraint, quadratic in w
 };
 

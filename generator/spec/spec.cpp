@@ -125,7 +125,7 @@ class Reader {
     spec.file = file_;
     spec.text = text;
     if (!root.IsMap()) throw InputError(pos_of(root, file_), "", "expected a mapping with keys name, surface, parameters, platform, wheels");
-    check_keys(root, "", {"name", "surface", "parameters", "platform", "wheels", "description"});
+    check_keys(root, "", {"name", "surface", "parameters", "platform", "wheels", "description", "chaplygin"});
     spec.name = string_field(required(root, "name", ""), "name");
     if (!is_identifier(spec.name))
       throw InputError(pos_of(root["name"], file_), "name", "expected an identifier (letters, digits, _), got '" + spec.name + "'");
@@ -133,6 +133,7 @@ class Reader {
     read_parameters(root, spec);
     read_platform(required(root, "platform", ""), spec);
     read_wheels(required(root, "wheels", ""), spec);
+    if (root["chaplygin"]) read_chaplygin(root["chaplygin"], spec);
     validate(spec);
     return spec;
   }
@@ -282,6 +283,21 @@ class Reader {
       ws.inertia_axial = quantity(required(w, "inertia_axial", where), where + ".inertia_axial");
       ws.inertia_diametral = optional_quantity(w, "inertia_diametral", where, 0);
       spec.wheels.push_back(ws);
+    }
+  }
+
+  // chaplygin: {independent: [w1, w2, w3]}: the wheel angles used as independent coordinates.
+  void read_chaplygin(const YAML::Node& n, Spec& spec) const {
+    if (!n.IsMap()) fail(n, "chaplygin", "expected a mapping with key independent");
+    check_keys(n, "chaplygin", {"independent"});
+    const YAML::Node ind = required(n, "independent", "chaplygin");
+    if (!ind.IsSequence() || ind.size() != 3) fail(ind, "chaplygin.independent", "expected a list of three wheel names");
+    for (size_t i = 0; i < ind.size(); ++i) {
+      const std::string w = string_field(ind[i], "chaplygin.independent");
+      bool known = false;
+      for (const auto& ws : spec.wheels) known = known || ws.name == w;
+      if (!known) fail(ind[i], "chaplygin.independent", "unknown wheel '" + w + "'");
+      spec.chaplygin_independent.push_back(w);
     }
   }
 

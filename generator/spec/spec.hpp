@@ -57,6 +57,7 @@ struct Spec {
   PlatformSpec platform;
   std::vector<WheelSpec> wheels;
   SourcePos wheels_pos;  // where the wheels list starts
+  std::vector<std::string> chaplygin_independent;  // chaplygin: {independent: [...]}; empty = automatic
   std::vector<std::string> warnings;
 
   // Parameter name -> its exact value, for numeric evaluation of any spec expression.

@@ -1,0 +1,74 @@
+#include "emit/chaplygin_model.hpp"
+
+#include "emit/plane_model.hpp"
+#include "symbolic/polynomial.hpp"
+
+namespace omnigen::emit {
+
+using GiNaC::ex;
+using GiNaC::matrix;
+
+Model build_chaplygin_model(const Spec& spec, const PlaneEquations& eq, const ChaplyginEquations& ch,
+                            const EmitOptions& options) {
+  ModelBuilder b(spec, ch.kind, options);
+  const Vehicle& v = eq.vehicle;
+  const size_t m = ch.qdot.size();
+  std::vector<ex> state = {v.x, v.y, v.phi};
+  std::vector<Named> info = plane_pose_info();
+  for (size_t k = 0; k < m; ++k) {
+    state.push_back(ch.qdot[k]);
+    info.push_back({GiNaC::ex_to<GiNaC::symbol>(ch.qdot[k]).get_name(), "rad/s",
+                    "spin rate of wheel " + v.wheels[ch.independent[k]].name + " (independent)"});
+  }
+  b.set_state(state, info);
+  b.set_inputs(eq.inputs(), torque_info(v));
+
+  const matrix Ms = b.hoist("Mstar", b.folded(ch.Mstar), "kinetic energy T* = qdot^T Mstar qdot / 2");
+  const matrix Minv = b.inverse("Minv", Ms, "Mstar");
+  const matrix H = b.hoist("H", Minv.mul(b.folded(ch.W).transpose()), "Mstar^-1 W^T (torques to accelerations)");
+  const matrix P = b.hoist("P", b.folded(ch.P), "body velocity z = P qdot");
+  const matrix W = b.hoist("W", b.folded(ch.W), "all wheel rates = W qdot");
+  std::vector<matrix> E;  // P_s = qdot^T E_s qdot / 2
+  for (size_t s = 0; s < m; ++s)
+    E.push_back(b.hoist("E" + std::to_string(s), b.folded(quadratic_form(ch.extra[s], ch.qdot)),
+                        "nonholonomic term P_" + std::to_string(s) + " = qdot^T E qdot / 2"));
+  b.finish_constants();
+
+  const matrix qd = column(ch.qdot);
+  const matrix z = P.mul(qd);
+  const ex c = GiNaC::cos(v.phi), s = GiNaC::sin(v.phi);
+  std::vector<ex> rhs = {c * z(0, 0) - s * z(1, 0), s * z(0, 0) + c * z(1, 0), z(2, 0)};
+  matrix extra(static_cast<unsigned>(m), 1);
+  for (unsigned k = 0; k < m; ++k) extra(k, 0) = qd.transpose().mul(E[k]).mul(qd)(0, 0) / 2;
+  const matrix qdd = H.mul(column(eq.inputs())).sub(Minv.mul(extra));
+  for (unsigned k = 0; k < m; ++k) rhs.push_back(qdd(k, 0));
+  b.add_dynamics_routines(rhs, ch.kind == "chaplygin"
+                                   ? "State derivative: Chaplygin's equations M* qddot + P_s = Q (Zeidis & Zimmermann 2019, Eq. 22-25)."
+                                   : "State derivative of the pseudo-inverse model (Zeidis & Zimmermann 2019, Eq. 36 with 41 or 55).");
+
+  Model& mo = b.model();
+  Routine r_rates = b.routine("wheel_rates", "Spin rates of all wheels, W qdot.", {b.arg_x(), b.arg_c(), {"rates", true, "nw", "order of wheel_names"}},
+                              {b.x(), b.c()});
+  const matrix rates = W.mul(qd);
+  for (unsigned i = 0; i < rates.rows(); ++i) r_rates.outputs.push_back({"rates", static_cast<int>(i), rates(i, 0)});
+  Routine r_body = b.routine("body_velocity", "Body velocities (v1, v2, omega) = P qdot.", {b.arg_x(), b.arg_c(), {"z", true, "3", "v1, v2, omega"}},
+                             {b.x(), b.c()});
+  for (unsigned i = 0; i < 3; ++i) r_body.outputs.push_back({"z", static_cast<int>(i), z(i, 0)});
+  Routine r_energy = b.routine("energy", "Kinetic energy T* = qdot^T M* qdot / 2 (J).", {b.arg_x(), b.arg_c(), {"E", true, "1", "energy"}},
+                               {b.x(), b.c()});
+  r_energy.outputs.push_back({"E", 0, qd.transpose().mul(Ms).mul(qd)(0, 0) / 2});
+  mo.routines.insert(mo.routines.end(), {r_rates, r_body, r_energy});
+  std::string ind;
+  for (size_t k : ch.independent) ind += (ind.empty() ? "" : ", ") + v.wheels[k].name;
+  mo.summary = ch.kind == "chaplygin"
+                   ? "Chaplygin's equations (Zeidis & Zimmermann 2019, Eq. 22-25) with the angles of " + ind +
+                         " as independent coordinates: M* qddot + P_s(qdot) = W^T tau; phi and the other wheel angles are "
+                         "integrable, xdot and ydot are the nonholonomic constraints."
+                   : std::string("The pseudo-inverse model of robotics papers (Zeidis & Zimmermann 2019, Eq. 31-36): ") +
+                         "z = B^+ rates, all wheel angles independent, " +
+                         (ch.kind == "pseudoinverse_nh" ? "with the nonholonomic terms P_s of Eq. 51 (Eq. 55-56)."
+                                                        : "Lagrange's equations of the second kind (Eq. 40-43).");
+  return mo;
+}
+
+}  // namespace omnigen::emit

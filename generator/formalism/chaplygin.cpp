@@ -1,0 +1,184 @@
+#include "formalism/chaplygin.hpp"
+
+#include <Eigen/Dense>
+
+#include "symbolic/polynomial.hpp"
+#include "symbolic/symbols.hpp"
+
+namespace omnigen {
+
+using GiNaC::ex;
+using GiNaC::matrix;
+
+namespace {
+
+// Reduces a polynomial in sin(phi), cos(phi) modulo sin^2 + cos^2 = 1 (sin to degree <= 1): the rotation R(phi)
+// drops out of P_s this way (R^T R = E).
+ex trig_simplify(const ex& e, const ex& phi) {
+  const GiNaC::realsymbol S("omnigen_sin"), C("omnigen_cos");
+  const ex p = GiNaC::expand(e.subs(GiNaC::lst{GiNaC::sin(phi), GiNaC::cos(phi)}, GiNaC::lst{S, C}));
+  ex out = 0;
+  for (int k = p.ldegree(S); k <= p.degree(S); ++k)
+    out += p.coeff(S, k) * GiNaC::pow(S, k % 2) * GiNaC::pow(1 - C * C, k / 2);
+  return GiNaC::expand(out).subs(GiNaC::lst{S, C}, GiNaC::lst{GiNaC::sin(phi), GiNaC::cos(phi)});
+}
+
+ChaplyginEquations from_maps(const PlaneEquations& eq, const matrix& P, const matrix& W, std::vector<size_t> independent,
+                             std::vector<ex> q, std::vector<ex> qdot, std::string kind, bool with_extra) {
+  const Vehicle& v = eq.vehicle;
+  const size_t m = qdot.size(), n = v.wheels.size();
+  ChaplyginEquations ch;
+  ch.kind = std::move(kind);
+  ch.independent = std::move(independent);
+  ch.q = std::move(q);
+  ch.qdot = std::move(qdot);
+  ch.P = P;
+  ch.W = W;
+  const ex phi = v.phi;
+  const ex c = GiNaC::cos(phi), s = GiNaC::sin(phi);
+
+  // T* = 1/2 qdot^T [P; W]^T M [P; W] qdot.
+  matrix PW(static_cast<unsigned>(3 + n), static_cast<unsigned>(m));
+  for (unsigned j = 0; j < m; ++j) {
+    for (unsigned i = 0; i < 3; ++i) PW(i, j) = P(i, j);
+    for (unsigned i = 0; i < n; ++i) PW(3 + i, j) = W(i, j);
+  }
+  ch.Mstar = PW.transpose().mul(eq.qv.M).mul(PW);
+  for (unsigned i = 0; i < m; ++i)
+    for (unsigned j = 0; j < m; ++j) ch.Mstar(i, j) = GiNaC::normal(ch.Mstar(i, j));
+
+  // Nonholonomic constraints (Eq. 17): (xdot, ydot) = R(phi) P_xy qdot.
+  for (unsigned j = 0; j < m; ++j) {
+    ch.a.push_back(c * P(0, j) - s * P(1, j));
+    ch.b.push_back(s * P(0, j) + c * P(1, j));
+  }
+  // Bracket coefficients (Eq. 19): the coefficients depend on q only through phi = P_phi . q.
+  ch.alpha = matrix(static_cast<unsigned>(m), static_cast<unsigned>(m));
+  ch.beta = matrix(static_cast<unsigned>(m), static_cast<unsigned>(m));
+  const GiNaC::symbol& ph = GiNaC::ex_to<GiNaC::symbol>(phi);
+  for (unsigned i = 0; i < m; ++i)
+    for (unsigned j = 0; j < m; ++j) {
+      ch.alpha(i, j) = GiNaC::expand(ch.a[i].diff(ph) * P(2, j) - ch.a[j].diff(ph) * P(2, i));
+      ch.beta(i, j) = GiNaC::expand(ch.b[i].diff(ph) * P(2, j) - ch.b[j].diff(ph) * P(2, i));
+    }
+
+  // dT/dxdot, dT/dydot of T with the holonomic relations used but xdot, ydot kept (Eq. 23), then on the constraint.
+  const GiNaC::realsymbol xd("omnigen_xdot"), yd("omnigen_ydot");
+  std::vector<ex> vel(3 + n);
+  vel[0] = c * xd + s * yd;  // body components of the world velocity
+  vel[1] = -s * xd + c * yd;
+  ex omega = 0;
+  for (unsigned j = 0; j < m; ++j) omega += P(2, j) * ch.qdot[j];
+  vel[2] = omega;
+  for (unsigned i = 0; i < n; ++i) {
+    ex r = 0;
+    for (unsigned j = 0; j < m; ++j) r += W(i, j) * ch.qdot[j];
+    vel[3 + i] = r;
+  }
+  ex Th = 0;
+  for (unsigned i = 0; i < 3 + n; ++i)
+    for (unsigned j = 0; j < 3 + n; ++j)
+      if (!eq.qv.M(i, j).is_zero()) Th += eq.qv.M(i, j) * vel[i] * vel[j] / 2;
+  ex xdot = 0, ydot = 0;
+  for (unsigned j = 0; j < m; ++j) xdot += ch.a[j] * ch.qdot[j], ydot += ch.b[j] * ch.qdot[j];
+  const GiNaC::exmap on = {{xd, xdot}, {yd, ydot}};
+  const ex px = Th.diff(xd).subs(on), py = Th.diff(yd).subs(on);
+
+  for (unsigned s_ = 0; s_ < m; ++s_) {
+    ex Ps = 0;
+    if (with_extra)
+      for (unsigned k = 0; k < m; ++k) Ps += (px * ch.alpha(k, s_) + py * ch.beta(k, s_)) * ch.qdot[k];
+    ch.extra.push_back(GiNaC::normal(trig_simplify(Ps, phi)));
+    ex Q = 0;
+    for (unsigned i = 0; i < n; ++i) Q += W(i, s_) * v.wheels[i].torque;
+    ch.forces.push_back(Q);
+  }
+  ex phi_rel = 0;
+  for (unsigned j = 0; j < m; ++j) phi_rel += P(2, j) * ch.q[j];
+  ch.integrable.emplace_back(phi, GiNaC::normal(phi_rel));
+  return ch;
+}
+
+}  // namespace
+
+std::vector<size_t> best_conditioned_triple(const Spec& spec, const PlaneEquations& eq) {
+  const GiNaC::exmap values = spec.parameter_values();
+  const size_t n = eq.vehicle.wheels.size();
+  Eigen::MatrixXd B(n, 3);
+  for (size_t i = 0; i < n; ++i)
+    for (unsigned j = 0; j < 3; ++j) B(i, j) = evaluate(eq.qv.B(static_cast<unsigned>(i), j), values);
+  std::vector<size_t> best;
+  double best_sigma = 0;
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 1; j < n; ++j)
+      for (size_t k = j + 1; k < n; ++k) {
+        Eigen::Matrix3d Bi;
+        Bi << B.row(i), B.row(j), B.row(k);
+        const Eigen::Vector3d sv = Bi.jacobiSvd().singularValues();
+        // Strictly better by a margin, so that rounding does not pick between equally good triples.
+        if (sv(2) / sv(0) > best_sigma * (1 + 1e-9)) best_sigma = sv(2) / sv(0), best = {i, j, k};
+      }
+  return best;
+}
+
+ChaplyginEquations derive_chaplygin(const Spec& spec, const PlaneEquations& eq, const std::vector<std::string>& names) {
+  const Vehicle& v = eq.vehicle;
+  const size_t n = v.wheels.size();
+  std::vector<size_t> ind;
+  if (names.empty()) {
+    ind = best_conditioned_triple(spec, eq);
+  } else {
+    if (names.size() != 3)
+      throw InputError({spec.file, 0, 0}, "--independent", "expected three wheel names (the plane vehicle has 3 degrees of freedom)");
+    for (const auto& name : names) {
+      size_t k = n;
+      for (size_t i = 0; i < n; ++i)
+        if (v.wheels[i].name == name) k = i;
+      if (k == n) throw InputError({spec.file, 0, 0}, "--independent", "unknown wheel '" + name + "'");
+      ind.push_back(k);
+    }
+  }
+  matrix BI(3, 3);
+  for (unsigned r = 0; r < 3; ++r)
+    for (unsigned j = 0; j < 3; ++j) BI(r, j) = eq.qv.B(static_cast<unsigned>(ind[r]), j);
+  const ex det = GiNaC::normal(BI.determinant());
+  if (det.is_zero() || ind.size() != 3)
+    throw InputError({spec.file, 0, 0}, "--independent", "the rolling constraints of these wheels are dependent; choose three wheels whose rows of B are independent");
+  const matrix P = BI.inverse();
+  const matrix W = eq.qv.B.mul(P);
+  std::vector<ex> q, qd;
+  for (size_t k : ind) {
+    q.push_back(v.wheels[k].angle);
+    qd.push_back(v.wheels[k].rate);
+  }
+  ChaplyginEquations ch = from_maps(eq, P, W, ind, q, qd, "chaplygin", true);
+  for (size_t i = 0; i < n; ++i) {
+    if (std::find(ind.begin(), ind.end(), i) != ind.end()) continue;
+    ex rel = 0;
+    for (unsigned j = 0; j < 3; ++j) rel += GiNaC::normal(W(static_cast<unsigned>(i), j)) * q[j];
+    ch.integrable.emplace_back(v.wheels[i].angle, rel);
+  }
+  return ch;
+}
+
+ChaplyginEquations derive_pseudoinverse(const PlaneEquations& eq, bool with_nonholonomic_terms) {
+  const Vehicle& v = eq.vehicle;
+  const size_t n = v.wheels.size();
+  const matrix& B = eq.qv.B;
+  const matrix Bt = B.transpose();
+  matrix P = Bt.mul(B).inverse().mul(Bt);  // (B^T B)^-1 B^T, Eq. (35)-(36)
+  for (unsigned i = 0; i < P.rows(); ++i)
+    for (unsigned j = 0; j < P.cols(); ++j) P(i, j) = GiNaC::normal(P(i, j));
+  matrix W(static_cast<unsigned>(n), static_cast<unsigned>(n));
+  std::vector<size_t> ind;
+  std::vector<ex> q, qd;
+  for (size_t i = 0; i < n; ++i) {
+    W(static_cast<unsigned>(i), static_cast<unsigned>(i)) = 1;
+    ind.push_back(i);
+    q.push_back(v.wheels[i].angle);
+    qd.push_back(v.wheels[i].rate);
+  }
+  return from_maps(eq, P, W, ind, q, qd, with_nonholonomic_terms ? "pseudoinverse_nh" : "pseudoinverse", with_nonholonomic_terms);
+}
+
+}  // namespace omnigen
