@@ -37,13 +37,31 @@ foreach(n 3 4 5 6 7 8)
     DEPENDS omnigen ${spec} VERBATIM)
   list(APPEND TEST_MODEL_HEADERS ${TEST_MODEL_DIR}/random${n}.hpp)
 endforeach()
+foreach(n 3 4 5 6 7 8)
+  set(spec ${CMAKE_CURRENT_SOURCE_DIR}/data/random${n}.yaml)
+  add_custom_command(OUTPUT ${TEST_MODEL_DIR}/random${n}_chaplygin.hpp
+    COMMAND omnigen derive ${spec} -o ${TEST_MODEL_DIR} --formalism chaplygin --name random${n}_chaplygin
+    DEPENDS omnigen ${spec} VERBATIM)
+  list(APPEND TEST_MODEL_HEADERS ${TEST_MODEL_DIR}/random${n}_chaplygin.hpp)
+endforeach()
+set(ZSPEC ${PROJECT_SOURCE_DIR}/specs/zeidis2019.yaml)
+add_custom_command(OUTPUT ${TEST_MODEL_DIR}/zeidis2019_chaplygin.hpp
+  COMMAND omnigen derive ${ZSPEC} -o ${TEST_MODEL_DIR} --formalism chaplygin --independent fl,fr,rl --name zeidis2019_chaplygin
+  DEPENDS omnigen ${ZSPEC} VERBATIM)
+add_custom_command(OUTPUT ${TEST_MODEL_DIR}/zeidis2019_pinv.hpp
+  COMMAND omnigen derive ${ZSPEC} -o ${TEST_MODEL_DIR} --formalism pseudoinverse --name zeidis2019_pinv
+  DEPENDS omnigen ${ZSPEC} VERBATIM)
+add_custom_command(OUTPUT ${TEST_MODEL_DIR}/zeidis2019_pinv_nh.hpp
+  COMMAND omnigen derive ${ZSPEC} -o ${TEST_MODEL_DIR} --formalism pseudoinverse_nh --name zeidis2019_pinv_nh
+  DEPENDS omnigen ${ZSPEC} VERBATIM)
+list(APPEND TEST_MODEL_HEADERS ${TEST_MODEL_DIR}/zeidis2019_chaplygin.hpp ${TEST_MODEL_DIR}/zeidis2019_pinv.hpp ${TEST_MODEL_DIR}/zeidis2019_pinv_nh.hpp)
 add_custom_command(OUTPUT ${TEST_MODEL_DIR}/zeidis2019_folded.hpp
   COMMAND omnigen derive ${PROJECT_SOURCE_DIR}/specs/zeidis2019.yaml -o ${TEST_MODEL_DIR} --fold all --name zeidis2019_folded
   DEPENDS omnigen ${PROJECT_SOURCE_DIR}/specs/zeidis2019.yaml VERBATIM)
 list(APPEND TEST_MODEL_HEADERS ${TEST_MODEL_DIR}/zeidis2019_folded.hpp)
 add_custom_target(test_models DEPENDS ${TEST_MODEL_HEADERS})
 
-add_executable(omnigen_model_tests main.cpp emit/test_generated_models.cpp)
+add_executable(omnigen_model_tests main.cpp emit/test_generated_models.cpp formalism/test_formalisms_agree.cpp)
 add_dependencies(omnigen_model_tests test_models)
 target_include_directories(omnigen_model_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/generated ${TEST_MODEL_DIR})
 target_link_libraries(omnigen_model_tests PRIVATE omnigen_core omnigen_runtime Ceres::ceres doctest::doctest)

@@ -143,14 +143,12 @@ int cmd_derive(const std::vector<std::string>& argv) {
   if (formalism == "quasi") {
     model = emit::build_plane_model(spec, eq, opt);
   } else {
-    const ChaplyginEquations ch = formalism == "chaplygin" ? derive_chaplygin(spec, eq, independent)
-                                                           : derive_pseudoinverse(eq, formalism == "pseudoinverse_nh");
     if (formalism == "chaplygin") {
       std::cerr << "omnigen: independent coordinates:";
-      for (size_t k : ch.independent) std::cerr << " angle_" << eq.vehicle.wheels[k].name;
+      for (size_t k : resolve_independent(spec, eq, independent)) std::cerr << " angle_" << eq.vehicle.wheels[k].name;
       std::cerr << (independent.empty() ? " (automatic: best-conditioned constraint rows)\n" : "\n");
     }
-    model = emit::build_chaplygin_model(spec, eq, ch, opt);
+    model = emit::build_chaplygin_model(spec, eq, formalism, independent, opt);
   }
   lap("routines");
   const std::string text = emit::print_header(model);

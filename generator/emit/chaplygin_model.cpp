@@ -8,10 +8,36 @@ namespace omnigen::emit {
 using GiNaC::ex;
 using GiNaC::matrix;
 
-Model build_chaplygin_model(const Spec& spec, const PlaneEquations& eq, const ChaplyginEquations& ch,
-                            const EmitOptions& options) {
-  ModelBuilder b(spec, ch.kind, options);
+Model build_chaplygin_model(const Spec& spec, const PlaneEquations& eq, const std::string& kind,
+                            const std::vector<std::string>& names, const EmitOptions& options) {
+  ModelBuilder b(spec, kind, options);
   const Vehicle& v = eq.vehicle;
+  const size_t n = v.wheels.size();
+  // Constants for the maps: B (rows of the independent wheels, or all), P = B_I^-1 or (B^T B)^-1 B^T, W.
+  const matrix Mfull = b.hoist("M", b.folded(eq.qv.M), "unconstrained kinetic energy T = (z, rates)^T M (z, rates) / 2");
+  const matrix B = b.hoist("B", b.folded(eq.qv.B), "wheel rates rate = B z");
+  std::vector<size_t> ind;
+  std::vector<ex> q, qdot;
+  matrix P, W;
+  if (kind == "chaplygin") {
+    ind = resolve_independent(spec, eq, names);
+    matrix BI(3, 3);
+    for (unsigned r = 0; r < 3; ++r)
+      for (unsigned j = 0; j < 3; ++j) BI(r, j) = B(static_cast<unsigned>(ind[r]), j);
+    P = b.inverse("P", BI, "rows of B for the independent wheels");
+    W = b.hoist("W", B.mul(P), "all wheel rates = W qdot");
+  } else {
+    for (size_t i = 0; i < n; ++i) ind.push_back(i);
+    const matrix BtBinv = b.inverse("BtBinv", b.hoist("BtB", B.transpose().mul(B), "B^T B"), "B^T B");
+    P = b.hoist("P", BtBinv.mul(B.transpose()), "pseudo-inverse B^+ = (B^T B)^-1 B^T");
+    W = matrix(static_cast<unsigned>(n), static_cast<unsigned>(n));
+    for (unsigned i = 0; i < n; ++i) W(i, i) = 1;
+  }
+  for (size_t k : ind) {
+    q.push_back(v.wheels[k].angle);
+    qdot.push_back(v.wheels[k].rate);
+  }
+  const ChaplyginEquations ch = chaplygin_equations(eq, Mfull, P, W, ind, q, qdot, kind, kind != "pseudoinverse");
   const size_t m = ch.qdot.size();
   std::vector<ex> state = {v.x, v.y, v.phi};
   std::vector<Named> info = plane_pose_info();
@@ -23,14 +49,12 @@ Model build_chaplygin_model(const Spec& spec, const PlaneEquations& eq, const Ch
   b.set_state(state, info);
   b.set_inputs(eq.inputs(), torque_info(v));
 
-  const matrix Ms = b.hoist("Mstar", b.folded(ch.Mstar), "kinetic energy T* = qdot^T Mstar qdot / 2");
+  const matrix Ms = b.hoist("Mstar", ch.Mstar, "kinetic energy T* = qdot^T Mstar qdot / 2");
   const matrix Minv = b.inverse("Minv", Ms, "Mstar");
-  const matrix H = b.hoist("H", Minv.mul(b.folded(ch.W).transpose()), "Mstar^-1 W^T (torques to accelerations)");
-  const matrix P = b.hoist("P", b.folded(ch.P), "body velocity z = P qdot");
-  const matrix W = b.hoist("W", b.folded(ch.W), "all wheel rates = W qdot");
+  const matrix H = b.hoist("H", Minv.mul(W.transpose()), "Mstar^-1 W^T (torques to accelerations)");
   std::vector<matrix> E;  // P_s = qdot^T E_s qdot / 2
   for (size_t s = 0; s < m; ++s)
-    E.push_back(b.hoist("E" + std::to_string(s), b.folded(quadratic_form(ch.extra[s], ch.qdot)),
+    E.push_back(b.hoist("E" + std::to_string(s), quadratic_form(ch.extra[s], ch.qdot),
                         "nonholonomic term P_" + std::to_string(s) + " = qdot^T E qdot / 2"));
   b.finish_constants();
 
@@ -58,10 +82,10 @@ Model build_chaplygin_model(const Spec& spec, const PlaneEquations& eq, const Ch
                                {b.x(), b.c()});
   r_energy.outputs.push_back({"E", 0, qd.transpose().mul(Ms).mul(qd)(0, 0) / 2});
   mo.routines.insert(mo.routines.end(), {r_rates, r_body, r_energy});
-  std::string ind;
-  for (size_t k : ch.independent) ind += (ind.empty() ? "" : ", ") + v.wheels[k].name;
+  std::string ind_names;
+  for (size_t k : ch.independent) ind_names += (ind_names.empty() ? "" : ", ") + v.wheels[k].name;
   mo.summary = ch.kind == "chaplygin"
-                   ? "Chaplygin's equations (Zeidis & Zimmermann 2019, Eq. 22-25) with the angles of " + ind +
+                   ? "Chaplygin's equations (Zeidis & Zimmermann 2019, Eq. 22-25) with the angles of " + ind_names +
                          " as independent coordinates: M* qddot + P_s(qdot) = W^T tau; phi and the other wheel angles are "
                          "integrable, xdot and ydot are the nonholonomic constraints."
                    : std::string("The pseudo-inverse model of robotics papers (Zeidis & Zimmermann 2019, Eq. 31-36): ") +

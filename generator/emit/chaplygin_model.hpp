@@ -7,7 +7,9 @@
 
 namespace omnigen::emit {
 
-Model build_chaplygin_model(const Spec& spec, const PlaneEquations& eq, const ChaplyginEquations& ch,
-                            const EmitOptions& options);
+// kind: "chaplygin" (with `independent` wheel names, empty = automatic), "pseudoinverse", "pseudoinverse_nh".
+// The maps P, W and the mass matrix enter as prepared constants, so the equations stay small for any layout.
+Model build_chaplygin_model(const Spec& spec, const PlaneEquations& eq, const std::string& kind,
+                            const std::vector<std::string>& independent, const EmitOptions& options);
 
 }  // namespace omnigen::emit

@@ -1,6 +1,8 @@
 #include "formalism/chaplygin.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
 
 #include "symbolic/polynomial.hpp"
 #include "symbolic/symbols.hpp"
@@ -23,8 +25,29 @@ ex trig_simplify(const ex& e, const ex& phi) {
   return GiNaC::expand(out).subs(GiNaC::lst{S, C}, GiNaC::lst{GiNaC::sin(phi), GiNaC::cos(phi)});
 }
 
-ChaplyginEquations from_maps(const PlaneEquations& eq, const matrix& P, const matrix& W, std::vector<size_t> independent,
-                             std::vector<ex> q, std::vector<ex> qdot, std::string kind, bool with_extra) {
+}  // namespace
+
+matrix adjugate_inverse(const matrix& A) {
+  const unsigned k = A.rows();
+  const ex det = A.determinant();
+  matrix Inv(k, k);
+  for (unsigned i = 0; i < k; ++i)
+    for (unsigned j = 0; j < k; ++j) {
+      matrix minor(k - 1, k - 1);
+      for (unsigned a = 0, ra = 0; a < k; ++a) {
+        if (a == j) continue;
+        for (unsigned b = 0, cb = 0; b < k; ++b)
+          if (b != i) minor(ra, cb++) = A(a, b);
+        ++ra;
+      }
+      Inv(i, j) = ((i + j) % 2 ? -1 : 1) * (k == 1 ? ex(1) : minor.determinant()) / det;
+    }
+  return Inv;
+}
+
+ChaplyginEquations chaplygin_equations(const PlaneEquations& eq, const matrix& Mfull, const matrix& P, const matrix& W,
+                                       std::vector<size_t> independent, std::vector<ex> q, std::vector<ex> qdot,
+                                       std::string kind, bool with_extra) {
   const Vehicle& v = eq.vehicle;
   const size_t m = qdot.size(), n = v.wheels.size();
   ChaplyginEquations ch;
@@ -43,7 +66,7 @@ ChaplyginEquations from_maps(const PlaneEquations& eq, const matrix& P, const ma
     for (unsigned i = 0; i < 3; ++i) PW(i, j) = P(i, j);
     for (unsigned i = 0; i < n; ++i) PW(3 + i, j) = W(i, j);
   }
-  ch.Mstar = PW.transpose().mul(eq.qv.M).mul(PW);
+  ch.Mstar = PW.transpose().mul(Mfull).mul(PW);
   for (unsigned i = 0; i < m; ++i)
     for (unsigned j = 0; j < m; ++j) ch.Mstar(i, j) = GiNaC::normal(ch.Mstar(i, j));
 
@@ -78,7 +101,7 @@ ChaplyginEquations from_maps(const PlaneEquations& eq, const matrix& P, const ma
   ex Th = 0;
   for (unsigned i = 0; i < 3 + n; ++i)
     for (unsigned j = 0; j < 3 + n; ++j)
-      if (!eq.qv.M(i, j).is_zero()) Th += eq.qv.M(i, j) * vel[i] * vel[j] / 2;
+      if (!Mfull(i, j).is_zero()) Th += Mfull(i, j) * vel[i] * vel[j] / 2;
   ex xdot = 0, ydot = 0;
   for (unsigned j = 0; j < m; ++j) xdot += ch.a[j] * ch.qdot[j], ydot += ch.b[j] * ch.qdot[j];
   const GiNaC::exmap on = {{xd, xdot}, {yd, ydot}};
@@ -98,8 +121,6 @@ ChaplyginEquations from_maps(const PlaneEquations& eq, const matrix& P, const ma
   ch.integrable.emplace_back(phi, GiNaC::normal(phi_rel));
   return ch;
 }
-
-}  // namespace
 
 std::vector<size_t> best_conditioned_triple(const Spec& spec, const PlaneEquations& eq) {
   const GiNaC::exmap values = spec.parameter_values();
@@ -121,7 +142,7 @@ std::vector<size_t> best_conditioned_triple(const Spec& spec, const PlaneEquatio
   return best;
 }
 
-ChaplyginEquations derive_chaplygin(const Spec& spec, const PlaneEquations& eq, const std::vector<std::string>& names) {
+std::vector<size_t> resolve_independent(const Spec& spec, const PlaneEquations& eq, const std::vector<std::string>& names) {
   const Vehicle& v = eq.vehicle;
   const size_t n = v.wheels.size();
   std::vector<size_t> ind;
@@ -141,17 +162,26 @@ ChaplyginEquations derive_chaplygin(const Spec& spec, const PlaneEquations& eq, 
   matrix BI(3, 3);
   for (unsigned r = 0; r < 3; ++r)
     for (unsigned j = 0; j < 3; ++j) BI(r, j) = eq.qv.B(static_cast<unsigned>(ind[r]), j);
-  const ex det = GiNaC::normal(BI.determinant());
-  if (det.is_zero() || ind.size() != 3)
+  if (ind.size() != 3 || std::abs(evaluate(BI.determinant(), spec.parameter_values())) < 1e-12)
     throw InputError({spec.file, 0, 0}, "--independent", "the rolling constraints of these wheels are dependent; choose three wheels whose rows of B are independent");
-  const matrix P = BI.inverse();
+  return ind;
+}
+
+ChaplyginEquations derive_chaplygin(const Spec& spec, const PlaneEquations& eq, const std::vector<std::string>& names) {
+  const Vehicle& v = eq.vehicle;
+  const size_t n = v.wheels.size();
+  const std::vector<size_t> ind = resolve_independent(spec, eq, names);
+  matrix BI(3, 3);
+  for (unsigned r = 0; r < 3; ++r)
+    for (unsigned j = 0; j < 3; ++j) BI(r, j) = eq.qv.B(static_cast<unsigned>(ind[r]), j);
+  const matrix P = adjugate_inverse(BI);
   const matrix W = eq.qv.B.mul(P);
   std::vector<ex> q, qd;
   for (size_t k : ind) {
     q.push_back(v.wheels[k].angle);
     qd.push_back(v.wheels[k].rate);
   }
-  ChaplyginEquations ch = from_maps(eq, P, W, ind, q, qd, "chaplygin", true);
+  ChaplyginEquations ch = chaplygin_equations(eq, eq.qv.M, P, W, ind, q, qd, "chaplygin", true);
   for (size_t i = 0; i < n; ++i) {
     if (std::find(ind.begin(), ind.end(), i) != ind.end()) continue;
     ex rel = 0;
@@ -166,7 +196,7 @@ ChaplyginEquations derive_pseudoinverse(const PlaneEquations& eq, bool with_nonh
   const size_t n = v.wheels.size();
   const matrix& B = eq.qv.B;
   const matrix Bt = B.transpose();
-  matrix P = Bt.mul(B).inverse().mul(Bt);  // (B^T B)^-1 B^T, Eq. (35)-(36)
+  matrix P = adjugate_inverse(Bt.mul(B)).mul(Bt);  // (B^T B)^-1 B^T, Eq. (35)-(36)
   for (unsigned i = 0; i < P.rows(); ++i)
     for (unsigned j = 0; j < P.cols(); ++j) P(i, j) = GiNaC::normal(P(i, j));
   matrix W(static_cast<unsigned>(n), static_cast<unsigned>(n));
@@ -178,7 +208,8 @@ ChaplyginEquations derive_pseudoinverse(const PlaneEquations& eq, bool with_nonh
     q.push_back(v.wheels[i].angle);
     qd.push_back(v.wheels[i].rate);
   }
-  return from_maps(eq, P, W, ind, q, qd, with_nonholonomic_terms ? "pseudoinverse_nh" : "pseudoinverse", with_nonholonomic_terms);
+  return chaplygin_equations(eq, eq.qv.M, P, W, ind, q, qd, with_nonholonomic_terms ? "pseudoinverse_nh" : "pseudoinverse",
+                             with_nonholonomic_terms);
 }
 
 }  // namespace omnigen

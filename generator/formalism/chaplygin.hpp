@@ -41,6 +41,18 @@ ChaplyginEquations derive_chaplygin(const Spec& spec, const PlaneEquations& eq, 
 // with_nonholonomic_terms adds the P_s of Eq. (51), otherwise Lagrange's equations of the second kind (Eq. 40-43).
 ChaplyginEquations derive_pseudoinverse(const PlaneEquations& eq, bool with_nonholonomic_terms);
 
+// The equations for given maps z = P qdot, rates = W qdot and the unconstrained T = (z, rates)^T M (z, rates)/2;
+// the entries may be symbols standing for prepared constants (the emitter's use), or expressions.
+ChaplyginEquations chaplygin_equations(const PlaneEquations& eq, const GiNaC::matrix& M, const GiNaC::matrix& P,
+                                       const GiNaC::matrix& W, std::vector<size_t> independent, std::vector<GiNaC::ex> q,
+                                       std::vector<GiNaC::ex> qdot, std::string kind, bool with_extra);
+
+// Indices of the named independent wheels (empty: automatic); throws InputError for unknown or dependent choices.
+std::vector<size_t> resolve_independent(const Spec& spec, const PlaneEquations& eq, const std::vector<std::string>& names);
+
+// Inverse by cofactors over the (unnormalised) determinant.
+GiNaC::matrix adjugate_inverse(const GiNaC::matrix& A);
+
 // The automatic choice: indices of the three wheels whose constraint rows are best conditioned.
 std::vector<size_t> best_conditioned_triple(const Spec& spec, const PlaneEquations& eq);
 
