@@ -9,6 +9,7 @@ add_library(omnigen_core STATIC
   formalism/plane.cpp
   formalism/chaplygin.cpp
   analysis/controllability.cpp
+  analysis/certificate.cpp
   emit/expr_dag.cpp
   emit/cse.cpp
   emit/cpp_printer.cpp

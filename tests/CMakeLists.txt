@@ -7,6 +7,7 @@ set(OMNIGEN_TEST_SOURCES
   generator/test_quasi_velocity_borisov.cpp
   generator/test_zeidis_constraints.cpp
   formalism/test_chaplygin_zeidis.cpp
+  analysis/test_certificate.cpp
 )
 add_executable(omnigen_tests main.cpp ${OMNIGEN_TEST_SOURCES})
 target_link_libraries(omnigen_tests PRIVATE omnigen_core omnigen_runtime doctest::doctest)
@@ -61,7 +62,8 @@ add_custom_command(OUTPUT ${TEST_MODEL_DIR}/zeidis2019_folded.hpp
 list(APPEND TEST_MODEL_HEADERS ${TEST_MODEL_DIR}/zeidis2019_folded.hpp)
 add_custom_target(test_models DEPENDS ${TEST_MODEL_HEADERS})
 
-add_executable(omnigen_model_tests main.cpp emit/test_generated_models.cpp formalism/test_formalisms_agree.cpp)
+add_executable(omnigen_model_tests main.cpp emit/test_generated_models.cpp formalism/test_formalisms_agree.cpp
+  analysis/test_free_motion.cpp)
 add_dependencies(omnigen_model_tests test_models)
 target_include_directories(omnigen_model_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/generated ${TEST_MODEL_DIR})
 target_link_libraries(omnigen_model_tests PRIVATE omnigen_core omnigen_runtime Ceres::ceres doctest::doctest)

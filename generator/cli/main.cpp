@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/certificate.hpp"
 #include "cli/ring.hpp"
 #include "cli/show.hpp"
 #include "emit/header.hpp"
@@ -35,7 +36,10 @@ const char* kUsage =
     "                         derive the equations of SPEC and write the C++ header DIR/<name>.hpp;\n"
     "                         --fold turns the named parameters into numeric constants;\n"
     "                         --name NAME overrides the model (namespace, file) name\n"
-    "  show SPEC [--latex]    print the derived equations (S, X0, G, B, reactions, energy)\n"
+    "  show SPEC [--latex]    print the derived equations (S, X0, G, B, reactions, energy; Chaplygin's form)\n"
+    "  check SPEC [--json] [--independent w1,w2,w3]\n"
+    "                         the certificate: integrable and nonholonomic constraints, brackets, ranks,\n"
+    "                         controllability, free-motion integrals (Borisov Sec. 3)\n"
     "  ring --wheels N [-o FILE] [--name NAME]\n"
     "                         write a spec of N omniwheels evenly spaced on a ring (scaling tests)\n"
     "  --version              print the generator version\n"
@@ -163,6 +167,19 @@ int cmd_derive(const std::vector<std::string>& argv) {
   return 0;
 }
 
+int cmd_check(const std::vector<std::string>& argv) {
+  const Args a = parse_args(argv, {"--independent"}, {"--json"});
+  if (a.positional.size() != 1) throw UsageError("check expects one SPEC");
+  // Uncontrollable layouts are reported, not refused.
+  const Spec spec = parse_spec_file(a.positional[0], {true});
+  const PlaneEquations eq = derive_plane(spec);
+  std::vector<std::string> independent = spec.chaplygin_independent;
+  if (a.options.count("--independent")) independent = split_list(a.options.at("--independent"));
+  const Certificate c = make_certificate(spec, eq, independent);
+  std::cout << (a.has("--json") ? certificate_json(c) : certificate_text(c));
+  return 0;
+}
+
 int cmd_ring(const std::vector<std::string>& argv) {
   const Args a = parse_args(argv, {"--wheels", "-o", "--name"}, {});
   if (!a.positional.empty() || !a.options.count("--wheels")) throw UsageError("ring expects --wheels N");
@@ -201,6 +218,7 @@ int dispatch(const std::vector<std::string>& args) {
   if (cmd == "show") return cmd_show(rest);
   if (cmd == "derive") return cmd_derive(rest);
   if (cmd == "ring") return cmd_ring(rest);
+  if (cmd == "check") return cmd_check(rest);
   throw UsageError("unknown command '" + cmd + "'");
 }
 

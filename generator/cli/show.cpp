@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "formalism/chaplygin.hpp"
+
 namespace omnigen {
 
 using GiNaC::ex;
@@ -44,6 +46,23 @@ void show_plane(std::ostream& out, const Spec& spec, const PlaneEquations& eq, b
   out << "reactions (Borisov Eq. 2.2): lambda_<wheel> = sum_j L[wheel, j] zdot_j - tau_<wheel>\n";
   print_matrix(out, "L", eq.qv.L, wheels, w, latex);
   out << "energy T = " << tidy(eq.qv.energy) << "\n";
+
+  // Chaplygin's form (Zeidis & Zimmermann 2019, Eq. 22-25).
+  const ChaplyginEquations ch = derive_chaplygin(spec, eq, spec.chaplygin_independent);
+  std::vector<std::string> q;
+  for (const auto& e : ch.qdot) q.push_back(GiNaC::ex_to<GiNaC::symbol>(e).get_name());
+  out << "\nChaplygin's equations: M* qddot + P_s(qdot) = Q, qdot = (";
+  for (size_t k = 0; k < q.size(); ++k) out << (k ? ", " : "") << q[k];
+  out << ")" << (spec.chaplygin_independent.empty() ? " (automatic choice)" : "") << "\n";
+  out << "integrable relations:\n";
+  for (const auto& [lhs, rhs] : ch.integrable) out << "  " << lhs << " = " << tidy(rhs) << " + const\n";
+  print_matrix(out, "M* (T* = qdot^T M* qdot / 2)", ch.Mstar, q, q, latex);
+  for (size_t s = 0; s < ch.extra.size(); ++s) {
+    out << "  P_" << s + 1 << " = ";
+    if (latex) out << GiNaC::latex;
+    out << GiNaC::factor(tidy(ch.extra[s])) << GiNaC::dflt << "\n";
+  }
+  for (size_t s = 0; s < ch.forces.size(); ++s) out << "  Q_" << s + 1 << " = " << tidy(ch.forces[s]) << "\n";
 }
 
 }  // namespace omnigen
