@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <set>
 #include <sstream>
 
 #include "symbolic/symbols.hpp"
@@ -120,6 +121,29 @@ int control_rank(const PlaneEquations& eq, const GiNaC::exmap& values) {
   return numeric_rank(M);
 }
 
+// Parameters that enter trigonometric functions (drive or roller angles) are replaced by their values (floats)
+// for the symbolic formulas: with them symbolic, the rational simplification of the Chaplygin maps grows without
+// bound, and formulas in cos(beta_i) are not what a reader wants anyway.
+Spec fold_angle_parameters(const Spec& spec) {
+  std::set<std::string> inside;
+  auto scan = [&](const ex& e) {
+    for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it)
+      if (GiNaC::is_a<GiNaC::function>(*it))
+        for (auto jt = it->preorder_begin(); jt != it->preorder_end(); ++jt)
+          if (GiNaC::is_a<GiNaC::symbol>(*jt)) inside.insert(GiNaC::ex_to<GiNaC::symbol>(*jt).get_name());
+  };
+  for (const auto& w : spec.wheels)
+    for (const ex* e : {&w.drive_x, &w.drive_y, &w.roller_x, &w.roller_y, &w.cos_gamma}) scan(*e);
+  if (inside.empty()) return spec;
+  GiNaC::exmap at;
+  for (const auto& p : spec.parameters)
+    if (inside.count(p.name)) at[sym(p.name)] = p.value;
+  Spec out = spec;
+  for (auto& w : out.wheels)
+    for (ex* e : {&w.drive_x, &w.drive_y, &w.roller_x, &w.roller_y, &w.cos_gamma, &w.sin_gamma}) *e = GiNaC::evalf(e->subs(at));
+  return out;
+}
+
 }  // namespace
 
 FreeMotion analyse_free_motion(const Spec& spec, const PlaneEquations& eq) {
@@ -179,12 +203,14 @@ FreeMotion analyse_free_motion(const Spec& spec, const PlaneEquations& eq) {
     f.a1 = G1 * xi(1) / (m * xi(0));
     f.a2 = G2 * xi(0) / (m * xi(1));
     f.b = f.Ihat / (m * xi(0) * xi(1));
+    f.omega0 = std::sqrt((f.a1 + f.a2 + f.b) / (f.a1 * f.a2 * f.b));
     f.sigma1 = "h = f^2 / (2 (a1 + a2 + b))";
     f.sigma2 = "h = f^2 / (2 (a1 + a2))";
   } else {
     f.a1 = G1 / m;
     f.a2 = G2 / m;
     f.b = f.kase == 2 ? f.Ihat / (m * xi(1) * xi(1)) : 0;
+    if (f.kase == 2) f.omega0 = std::sqrt((f.a1 + f.b) / (f.a1 * f.a2 * f.b));
     f.sigma1 = f.kase == 2 ? "h = f^2 / (2 (a1 + b))" : "none (F = omega)";
     f.sigma2 = f.kase == 2 ? "h = f^2 / (2 a1)" : "none";
   }
@@ -228,7 +254,9 @@ Certificate make_certificate(const Spec& spec, const PlaneEquations& eq, const s
   c.reachable_dim = closure;
   c.control_fields_rank = control_rank(eq, values);
   if (c.controllable) {
-    const ChaplyginEquations ch = derive_chaplygin(spec, eq, independent);
+    const Spec folded = fold_angle_parameters(spec);
+    const PlaneEquations feq = &folded == &spec ? eq : derive_plane(folded);
+    const ChaplyginEquations ch = derive_chaplygin(folded, feq, independent);
     for (size_t k : ch.independent) c.independent.push_back(v.wheels[k].name);
     for (size_t i = 0; i < ch.integrable.size(); ++i)
       c.integrable.push_back(str(ch.integrable[i].first) + " = " + str(ch.integrable[i].second) + " + C" + std::to_string(i + 1));
@@ -277,7 +305,7 @@ std::string certificate_text(const Certificate& c) {
   o << "  Gamma eigenvalues " << num(f.gamma1) << ", " << num(f.gamma2) << "; special axes at " << num(f.axis_angle)
     << " rad, origin O' = (" << num(f.origin_x) << ", " << num(f.origin_y) << ")\n";
   o << "  xi = (" << num(f.xi1) << ", " << num(f.xi2) << "): case " << f.kase << "; a1 = " << num(f.a1) << ", a2 = " << num(f.a2)
-    << ", b = " << num(f.b) << "\n";
+    << ", b = " << num(f.b) << ", omega0 = " << (f.kase == 3 ? std::string("F (the constant yaw rate)") : num(f.omega0)) << "\n";
   o << "  energy E = z^T S z / 2 with S = [[" << num(f.energy[0][0]) << ", " << num(f.energy[0][1]) << ", " << num(f.energy[0][2])
     << "], [" << num(f.energy[1][0]) << ", " << num(f.energy[1][1]) << ", " << num(f.energy[1][2]) << "], [" << num(f.energy[2][0])
     << ", " << num(f.energy[2][1]) << ", " << num(f.energy[2][2]) << "]]\n";
@@ -314,6 +342,7 @@ std::string certificate_json(const Certificate& c) {
   list(pairs, false);
   o << ",\n  \"control_fields_rank\": " << c.control_fields_rank << ",\n";
   o << "  \"free_motion\": {\"case\": " << f.kase << ", \"a1\": " << num(f.a1) << ", \"a2\": " << num(f.a2) << ", \"b\": " << num(f.b)
+    << ", \"omega0\": " << num(f.omega0)
     << ", \"xi\": [" << num(f.xi1) << ", " << num(f.xi2) << "], \"gamma\": [" << num(f.gamma1) << ", " << num(f.gamma2)
     << "], \"axis_angle\": " << num(f.axis_angle) << ", \"origin\": [" << num(f.origin_x) << ", " << num(f.origin_y)
     << "], \"linear_integral\": [" << num(f.linear[0]) << ", " << num(f.linear[1]) << ", " << num(f.linear[2])

@@ -24,6 +24,7 @@ struct FreeMotion {
   double xi1 = 0, xi2 = 0;            // centre of mass in the special axes
   int kase = 3;                       // 1, 2 or 3
   double a1 = 0, a2 = 0, b = 0;       // Eq. (3.2)/(3.3); b = 0 in case 3
+  double omega0 = 0;                  // frequency of omega(phi): case 1 (a1+a2+b)/(a1 a2 b), case 2 (a1+b)/(a1 a2 b), squared; 0 in case 3 (omega0 = F there)
   double m = 0, Ihat = 0;
   // Integrals in the original body frame: E = z^T S z / 2, F = f . (v1, v2, omega).
   double energy[3][3] = {};
