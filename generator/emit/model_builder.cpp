@@ -104,7 +104,8 @@ matrix ModelBuilder::hoist(const std::string& name, const matrix& M, const std::
   std::map<ex, ex, GiNaC::ex_is_less> seen;  // normalised value -> its constant
   for (unsigned i = 0; i < M.rows(); ++i)
     for (unsigned j = 0; j < M.cols(); ++j) {
-      const ex v = GiNaC::normal(M(i, j));
+      // expand, not normal: canonical enough for sharing equal entries, and linear in the size of the entry.
+      const ex v = GiNaC::expand(M(i, j));
       if (GiNaC::is_a<GiNaC::numeric>(v)) {
         R(i, j) = v;
         continue;
@@ -247,7 +248,9 @@ void ModelBuilder::add_dynamics_routines(const std::vector<ex>& rhs, const std::
       return out;
     };
     auto chain = [&](const ex& e, const std::vector<std::pair<size_t, ex>>& parts, int j) {
-      ex s = e.diff(GiNaC::ex_to<GiNaC::symbol>(params[static_cast<size_t>(j)]));
+      // has() first: differentiating a large constant that does not contain p_j still walks all of it.
+      const GiNaC::symbol& pj = GiNaC::ex_to<GiNaC::symbol>(params[static_cast<size_t>(j)]);
+      ex s = e.has(pj) ? e.diff(pj) : ex(0);
       for (const auto& [k, de] : parts)
         if (!done[k].d[static_cast<size_t>(j)].is_zero()) s += de * done[k].d[static_cast<size_t>(j)];
       return GiNaC::expand(s);
