@@ -5,6 +5,7 @@ add_library(omnigen_core STATIC
   symbolic/symbols.cpp
   symbolic/vehicle.cpp
   symbolic/polynomial.cpp
+  symbolic/linalg.cpp
   formalism/quasi_velocity.cpp
   formalism/plane.cpp
   formalism/chaplygin.cpp

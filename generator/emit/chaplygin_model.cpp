@@ -53,9 +53,13 @@ Model build_chaplygin_model(const Spec& spec, const PlaneEquations& eq, const st
   const matrix Minv = b.inverse("Minv", Ms, "Mstar");
   const matrix H = b.hoist("H", Minv.mul(W.transpose()), "Mstar^-1 W^T (torques to accelerations)");
   std::vector<matrix> E;  // P_s = qdot^T E_s qdot / 2
-  for (size_t s = 0; s < m; ++s)
-    E.push_back(b.hoist("E" + std::to_string(s), quadratic_form(ch.extra[s], ch.qdot),
-                        "nonholonomic term P_" + std::to_string(s) + " = qdot^T E qdot / 2"));
+  for (size_t s = 0; s < m; ++s) {
+    const std::string k = std::to_string(s);
+    std::string name = "E", doc = "nonholonomic term P_";  // appended, not concatenated: g++ 12 -Wrestrict false positive
+    name.append(k);
+    doc.append(k).append(" = qdot^T E qdot / 2");
+    E.push_back(b.hoist(name, quadratic_form(ch.extra[s], ch.qdot), doc));
+  }
   b.finish_constants();
 
   const matrix qd = column(ch.qdot);

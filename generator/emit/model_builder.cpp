@@ -5,6 +5,7 @@
 #include <set>
 
 #include "emit/cpp_printer.hpp"
+#include "symbolic/linalg.hpp"
 #include "symbolic/symbols.hpp"
 
 namespace omnigen::emit {
@@ -123,21 +124,7 @@ matrix ModelBuilder::inverse(const std::string& name, const matrix& M, const std
   const unsigned k = M.rows();
   if (k <= 3) {
     const ex det = constant(name + "_det", M.determinant(), "determinant of " + doc);
-    matrix Inv(k, k);
-    for (unsigned i = 0; i < k; ++i)
-      for (unsigned j = 0; j < k; ++j) {
-        matrix minor(k - 1, k - 1);
-        for (unsigned a = 0, ra = 0; a < k; ++a) {
-          if (a == j) continue;
-          for (unsigned b = 0, cb = 0; b < k; ++b) {
-            if (b == i) continue;
-            minor(ra, cb++) = M(a, b);
-          }
-          ++ra;
-        }
-        const ex cof = ((i + j) % 2 ? -1 : 1) * (k == 1 ? ex(1) : minor.determinant());
-        Inv(i, j) = cof / det;
-      }
+    const matrix Inv = GiNaC::ex_to<matrix>(adjugate(M).mul_scalar(1 / det));
     return hoist(name, Inv, "inverse of " + doc);
   }
   // M = L L^T, then M^-1 = L^-T L^-1; every entry a named constant so the chain stays small.

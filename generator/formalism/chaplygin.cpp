@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "symbolic/linalg.hpp"
 #include "symbolic/polynomial.hpp"
 #include "symbolic/symbols.hpp"
 
@@ -26,24 +27,6 @@ ex trig_simplify(const ex& e, const ex& phi) {
 }
 
 }  // namespace
-
-matrix adjugate_inverse(const matrix& A) {
-  const unsigned k = A.rows();
-  const ex det = A.determinant();
-  matrix Inv(k, k);
-  for (unsigned i = 0; i < k; ++i)
-    for (unsigned j = 0; j < k; ++j) {
-      matrix minor(k - 1, k - 1);
-      for (unsigned a = 0, ra = 0; a < k; ++a) {
-        if (a == j) continue;
-        for (unsigned b = 0, cb = 0; b < k; ++b)
-          if (b != i) minor(ra, cb++) = A(a, b);
-        ++ra;
-      }
-      Inv(i, j) = ((i + j) % 2 ? -1 : 1) * (k == 1 ? ex(1) : minor.determinant()) / det;
-    }
-  return Inv;
-}
 
 ChaplyginEquations chaplygin_equations(const PlaneEquations& eq, const matrix& Mfull, const matrix& P, const matrix& W,
                                        std::vector<size_t> independent, std::vector<ex> q, std::vector<ex> qdot,

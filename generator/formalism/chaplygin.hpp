@@ -50,9 +50,6 @@ ChaplyginEquations chaplygin_equations(const PlaneEquations& eq, const GiNaC::ma
 // Indices of the named independent wheels (empty: automatic); throws InputError for unknown or dependent choices.
 std::vector<size_t> resolve_independent(const Spec& spec, const PlaneEquations& eq, const std::vector<std::string>& names);
 
-// Inverse by cofactors over the (unnormalised) determinant.
-GiNaC::matrix adjugate_inverse(const GiNaC::matrix& A);
-
 // The automatic choice: indices of the three wheels whose constraint rows are best conditioned.
 std::vector<size_t> best_conditioned_triple(const Spec& spec, const PlaneEquations& eq);
 
