@@ -92,3 +92,5 @@ add_test(NAME generated_deterministic COMMAND ${PROJECT_SOURCE_DIR}/scripts/chec
 # The model test instantiates every routine of eleven models for several Jet sizes; -O1 keeps its build short
 # (numbers are compared with tolerances that do not depend on optimisation).
 target_compile_options(omnigen_model_tests PRIVATE -O1)
+
+add_test(NAME cli_omnisim COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/omnisim.sh $<TARGET_FILE:omnisim> ${PROJECT_SOURCE_DIR})

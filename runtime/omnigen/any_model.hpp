@@ -1,0 +1,47 @@
+// A generated plane model behind a runtime interface (names, sizes, and the routines as std::function), so a
+// program can pick a model by name. The generated templates stay the fast path for users who know their model.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace omnigen {
+
+struct AnyModel {
+  std::string name;
+  std::string formalism;
+  int nx = 0, nu = 0, np = 0, nc = 0, nw = 0;
+  std::vector<std::string> state_names, input_names, param_names, wheel_names;
+  std::vector<double> default_params;
+  std::function<void(const double* p, double* c)> prepare;
+  std::function<void(const double* x, const double* u, const double* c, double* xdot)> rhs;
+  std::function<void(const double* x, const double* u, const double* c, double* J)> jac_x;
+  std::function<void(const double* x, const double* c, double* rates)> wheel_rates;
+  std::function<void(const double* x, const double* u, const double* c, double* lambda)> reactions;  // may be empty
+  std::function<void(const double* x, const double* c, double* E)> energy;
+};
+
+}  // namespace omnigen
+
+// AnyModel of the quasi-velocity header omnigen::models::NS.
+#define OMNIGEN_ANY_QUASI_MODEL(NS)                                                                               \
+  [] {                                                                                                            \
+    namespace m = omnigen::models::NS;                                                                            \
+    omnigen::AnyModel a;                                                                                          \
+    a.name = m::model_name;                                                                                       \
+    a.formalism = m::formalism;                                                                                   \
+    a.nx = m::nx, a.nu = m::nu, a.np = m::np, a.nc = m::nc, a.nw = m::nw;                                         \
+    a.state_names.assign(m::state_names.begin(), m::state_names.end());                                           \
+    a.input_names.assign(m::input_names.begin(), m::input_names.end());                                           \
+    a.param_names.assign(m::param_names.begin(), m::param_names.end());                                           \
+    a.wheel_names.assign(m::wheel_names.begin(), m::wheel_names.end());                                           \
+    a.default_params.assign(m::default_params.begin(), m::default_params.end());                                  \
+    a.prepare = [](const double* p, double* c) { m::prepare(p, c); };                                             \
+    a.rhs = [](const double* x, const double* u, const double* c, double* f) { m::rhs(x, u, c, f); };             \
+    a.jac_x = [](const double* x, const double* u, const double* c, double* J) { m::jac_x(x, u, c, J); };         \
+    a.wheel_rates = [](const double* x, const double* c, double* r) { m::wheel_rates(x, c, r); };                 \
+    a.reactions = [](const double* x, const double* u, const double* c, double* l) { m::reactions(x, u, c, l); }; \
+    a.energy = [](const double* x, const double* c, double* e) { m::energy(x, c, e); };                           \
+    return a;                                                                                                     \
+  }()

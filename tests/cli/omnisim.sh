@@ -1,0 +1,42 @@
+#!/bin/bash
+# omnisim's contract: compiled-in models (one per bundled spec), eval JSON keys, simulate CSV header and values
+# (zeidis2019 under Zeidis' torques (102) against the first-principles reference at t = 1 s), and exit status 2
+# with a clear message for bad input, writing nothing.
+set -u
+omnisim="$1"; root="$2"
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+fail=0
+expect() {  # expect STATUS PATTERN -- command...
+  local want="$1" pattern="$2"; shift 3
+  "$@" > "$tmp/out" 2> "$tmp/err"; local got=$?
+  if [ "$got" != "$want" ]; then echo "FAIL: '$*' exited $got, expected $want"; cat "$tmp/err"; fail=1; return; fi
+  if [ -n "$pattern" ] && ! grep -q -- "$pattern" "$tmp/err" "$tmp/out"; then
+    echo "FAIL: '$*' did not print '$pattern'"; cat "$tmp/out" "$tmp/err"; fail=1; fi
+}
+"$omnisim" list > "$tmp/list"
+for spec in "$root"/specs/*.yaml; do
+  grep -q "^$(basename "$spec" .yaml) " "$tmp/list" || { echo "FAIL: $(basename "$spec") is not compiled into omnisim"; fail=1; }
+done
+T102="tau_fl=0.05,tau_fr=0.25,tau_rl=-0.05,tau_rr=0.2"
+expect 0 '"xdot": {"x": ' -- "$omnisim" eval --model zeidis2019 --state v1=0.5 --input "$T102" --json
+for key in '"wheel_rates": {"rate_fl"' '"reactions": {"lambda_fl"' '"energy": '; do
+  grep -q -- "$key" "$tmp/out" || { echo "FAIL: eval JSON lacks $key"; fail=1; }
+done
+expect 2 "unknown model 'nosuch'" -- "$omnisim" eval --model nosuch --state x=0
+expect 2 "unknown name 'speed'" -- "$omnisim" eval --model kiwi3 --state speed=1
+expect 2 "expected one of: x, y, phi, v1, v2, omega" -- "$omnisim" eval --model kiwi3 --state speed=1
+expect 2 "expected a finite number" -- "$omnisim" eval --model kiwi3 --state v1=fast
+expect 2 "unknown option '--bogus'" -- "$omnisim" eval --model kiwi3 --bogus 1
+expect 2 "unknown command" -- "$omnisim" frobnicate
+expect 2 "0 < --dt <= --t-end" -- "$omnisim" simulate --model kiwi3 --t-end 1 --dt -1 -o "$tmp/bad.csv"
+[ -e "$tmp/bad.csv" ] && { echo "FAIL: output written for bad input"; fail=1; }
+expect 0 "" -- "$omnisim" simulate --model zeidis2019 --input "$T102" --t-end 1 --dt 0.25 --rtol 1e-12 -o "$tmp/z.csv"
+head -1 "$tmp/z.csv" | grep -q '^t,x,y,phi,v1,v2,omega,rate_fl,rate_fr,rate_rl,rate_rr,lambda_fl,lambda_fr,lambda_rl,lambda_rr$' ||
+  { echo "FAIL: CSV header"; head -1 "$tmp/z.csv"; fail=1; }
+# zz_fig4_exact_102.json, snapshots_tight_tolerance at t = 1: x_c, y_c, psi.
+tail -1 "$tmp/z.csv" | awk -F, '{ dx = $2 - 0.22617725672576994; dy = $3 - 0.361243098586712; dp = $4 - 7.248244314155018;
+  if (dx < 0) dx = -dx; if (dy < 0) dy = -dy; if (dp < 0) dp = -dp;
+  if (dx > 1e-8 || dy > 1e-8 || dp > 1e-7) { print "FAIL: t = 1 s state " $2 ", " $3 ", " $4; exit 1 } }' || fail=1
+[ "$(wc -l < "$tmp/z.csv")" = 6 ] || { echo "FAIL: expected 5 rows at t = 0, 0.25, ..., 1"; fail=1; }
+[ "$fail" = 0 ] && echo "omnisim cli: all passed"
+exit $fail
