@@ -13,6 +13,7 @@
 
 #include "bundled_models.hpp"
 #include "omnigen/integrate.hpp"
+#include "omnigen/plan.hpp"
 
 namespace {
 
@@ -28,6 +29,10 @@ const char* kUsage =
     "  simulate --model M --t-end T --dt D [--init k=v,...] [--input k=v,...] [--param k=v,...]\n"
     "           [--method dopri5|rk4] [--rtol R] [-o out.csv]\n"
     "                                         CSV: t, the states, rate_<wheel>..., lambda_<wheel>...\n"
+    "  plan --model M --trajectory line-rotate|sine [--set k=v,...] --t-end T --dt D [--param k=v,...] [-o out.csv]\n"
+    "                                         torques (minimum norm) and reactions along Borisov Eq. 4.6\n"
+    "                                         (line-rotate: l0, psi0) or Eq. 4.7 (sine: R, l0); CSV: t, x, y, phi,\n"
+    "                                         their derivatives, tau_<wheel>..., lambda_<wheel>...\n"
     "  --version, --help\n"
     "\n"
     "M is a compiled-in model name (omnisim list). Names not given in --state/--init/--input are 0; parameters\n"
@@ -213,6 +218,51 @@ int cmd_simulate(const std::vector<std::string>& argv) {
   return 0;
 }
 
+int cmd_plan(const std::vector<std::string>& argv) {
+  const auto o = options(argv, {});
+  require_known(o, {"--model", "--trajectory", "--set", "--param", "--t-end", "--dt", "-o"});
+  Setup s = setup(o, "--no-state");
+  const AnyModel& m = *s.model;
+  if (m.nx != 6) throw BadInput("plan needs a quasi-velocity plane model");
+  if (!o.count("--trajectory")) throw BadInput("plan expects --trajectory line-rotate|sine");
+  if (!o.count("--t-end") || !o.count("--dt")) throw BadInput("plan expects --t-end T and --dt D");
+  const double t_end = number(o.at("--t-end"), "--t-end"), dt = number(o.at("--dt"), "--dt");
+  if (!(t_end > 0) || !(dt > 0) || dt > t_end) throw BadInput("expected 0 < --dt <= --t-end");
+  if (t_end / dt > 1e8) throw BadInput("--t-end / --dt asks for more than 1e8 output rows");
+  const std::string kind = o.at("--trajectory");
+  PoseTrajectory traj;
+  if (kind == "line-rotate") {
+    std::vector<double> v = {1.0, 2 * 3.14159265358979323846};  // l0, psi0 (the paper's Example 1)
+    if (o.count("--set")) assign(o.at("--set"), {"l0", "psi0"}, v, "--set");
+    traj = line_rotate(v[0], v[1]);
+  } else if (kind == "sine") {
+    std::vector<double> v = {0.1, 1.0};  // R, l0 (Example 2)
+    if (o.count("--set")) assign(o.at("--set"), {"R", "l0"}, v, "--set");
+    if (!(v[1] > 0)) throw BadInput("--set l0: expected a positive period length");
+    traj = sine(v[0], v[1]);
+  } else {
+    throw BadInput("--trajectory expects line-rotate or sine (CSV pose files are not supported yet), got '" + kind + "'");
+  }
+  const auto rows = plan(m, s.c, traj, t_end, dt);
+  std::ostringstream csv;
+  csv << "t,x,y,phi,xdot,ydot,phidot,xddot,yddot,phiddot";
+  for (const auto& n : m.input_names) csv << "," << n;
+  for (const auto& w : m.wheel_names) csv << ",lambda_" << w;
+  csv << "\n";
+  for (const auto& r : rows) {
+    csv << fmt(r.t);
+    for (double v : r.pose.p) csv << "," << fmt(v);
+    for (double v : r.pose.v) csv << "," << fmt(v);
+    for (double v : r.pose.a) csv << "," << fmt(v);
+    for (double v : r.tau) csv << "," << fmt(v);
+    for (double v : r.lambda) csv << "," << fmt(v);
+    csv << "\n";
+  }
+  if (o.count("-o")) write_atomically(o.at("-o"), csv.str());
+  else std::cout << csv.str();
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -234,6 +284,7 @@ int main(int argc, char** argv) {
     }
     if (args[0] == "eval") return cmd_eval(rest);
     if (args[0] == "simulate") return cmd_simulate(rest);
+    if (args[0] == "plan") return cmd_plan(rest);
     throw BadInput("unknown command '" + args[0] + "'");
   } catch (const BadInput& e) {
     std::cerr << "omnisim: " << e.what() << "\n";

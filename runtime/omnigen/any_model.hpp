@@ -20,6 +20,7 @@ struct AnyModel {
   std::function<void(const double* x, const double* c, double* rates)> wheel_rates;
   std::function<void(const double* x, const double* u, const double* c, double* lambda)> reactions;  // may be empty
   std::function<void(const double* x, const double* c, double* E)> energy;
+  std::function<void(const double* x, const double* zdot, const double* c, double* u)> inverse_dynamics;  // may be empty
 };
 
 }  // namespace omnigen
@@ -43,5 +44,6 @@ struct AnyModel {
     a.wheel_rates = [](const double* x, const double* c, double* r) { m::wheel_rates(x, c, r); };                 \
     a.reactions = [](const double* x, const double* u, const double* c, double* l) { m::reactions(x, u, c, l); }; \
     a.energy = [](const double* x, const double* c, double* e) { m::energy(x, c, e); };                           \
+    a.inverse_dynamics = [](const double* x, const double* a_, const double* c, double* u) { m::inverse_dynamics(x, a_, c, u); }; \
     return a;                                                                                                     \
   }()

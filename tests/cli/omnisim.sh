@@ -38,5 +38,12 @@ tail -1 "$tmp/z.csv" | awk -F, '{ dx = $2 - 0.22617725672576994; dy = $3 - 0.361
   if (dx < 0) dx = -dx; if (dy < 0) dy = -dy; if (dp < 0) dp = -dp;
   if (dx > 1e-8 || dy > 1e-8 || dp > 1e-7) { print "FAIL: t = 1 s state " $2 ", " $3 ", " $4; exit 1 } }' || fail=1
 [ "$(wc -l < "$tmp/z.csv")" = 6 ] || { echo "FAIL: expected 5 rows at t = 0, 0.25, ..., 1"; fail=1; }
+expect 0 "" -- "$omnisim" plan --model borisov2015_mecanum --trajectory sine --set R=0.1,l0=1 --t-end 1 --dt 0.5 -o "$tmp/p.csv"
+head -1 "$tmp/p.csv" | grep -q '^t,x,y,phi,xdot,ydot,phidot,xddot,yddot,phiddot,tau_w1,tau_w2,tau_w3,tau_w4,lambda_w1,lambda_w2,lambda_w3,lambda_w4$' ||
+  { echo "FAIL: plan CSV header"; head -1 "$tmp/p.csv"; fail=1; }
+# bkm_example2_eq47.csv, t = 0.5: M1 = -5.727804460564102e-02 in the reference axle convention (ours: -M1).
+sed -n 3p "$tmp/p.csv" | awk -F, '{ d = $11 - 5.727804460564102e-02; if (d < 0) d = -d; if (d > 1e-9) { print "FAIL: tau_w1 at 0.5 s = " $11; exit 1 } }' || fail=1
+expect 2 "expects line-rotate or sine" -- "$omnisim" plan --model kiwi3 --trajectory circle --t-end 1 --dt 0.1
+expect 2 "unknown name 'psi'" -- "$omnisim" plan --model kiwi3 --trajectory line-rotate --set psi=1 --t-end 1 --dt 0.1
 [ "$fail" = 0 ] && echo "omnisim cli: all passed"
 exit $fail

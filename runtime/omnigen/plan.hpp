@@ -1,0 +1,93 @@
+// Control along a prescribed trajectory (Borisov, Kilin, Mamaev 2015, Sec. 4.2): the pose (x, y, phi)(t) with its
+// first two derivatives gives the body velocities and accelerations,
+//     v = R(phi)^T (xdot, ydot),  omega = phidot,  vdot = R(phi)^T (xddot, yddot) - omega J v,  omegadot = phiddot,
+// and the generated inverse dynamics gives the axle torques (minimum norm for more than three wheels); the
+// reactions of Eq. (2.2) follow from the model at those torques.
+#pragma once
+
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "omnigen/any_model.hpp"
+
+namespace omnigen {
+
+// Pose, velocity and acceleration in the world at time t.
+struct PoseSample {
+  double p[3], v[3], a[3];
+};
+using PoseTrajectory = std::function<PoseSample(double t)>;
+
+// s(t) = sin^2(pi t / 2) and its derivatives: the smooth 0 -> 1 ramp of Eq. (4.6)/(4.7).
+inline void ramp(double t, double& s, double& sd, double& sdd) {
+  const double pi = 3.14159265358979323846;
+  s = std::sin(pi * t / 2) * std::sin(pi * t / 2);
+  sd = pi / 2 * std::sin(pi * t);
+  sdd = pi * pi / 2 * std::cos(pi * t);
+}
+
+// Eq. (4.6): x = 0, y = l0 s, phi = psi0 s.
+inline PoseTrajectory line_rotate(double l0, double psi0) {
+  return [=](double t) {
+    double s, sd, sdd;
+    ramp(t, s, sd, sdd);
+    return PoseSample{{0, l0 * s, psi0 * s}, {0, l0 * sd, psi0 * sd}, {0, l0 * sdd, psi0 * sdd}};
+  };
+}
+
+// Eq. (4.7): x = l0 s, y = R sin(2 pi s), phi = atan(2 pi R / l0 cos(2 pi s)).
+inline PoseTrajectory sine(double R, double l0) {
+  return [=](double t) {
+    const double pi = 3.14159265358979323846, w = 2 * pi;
+    double s, sd, sdd;
+    ramp(t, s, sd, sdd);
+    const double c = std::cos(w * s), sn = std::sin(w * s), k = w * R / l0;
+    // y(s) and phi(s) = atan(g(s)), g = k cos(w s); derivatives in s, then the chain rule in t.
+    const double y_s = R * w * c, y_ss = -R * w * w * sn;
+    const double g = k * c, g_s = -k * w * sn, g_ss = -k * w * w * c;
+    const double phi_s = g_s / (1 + g * g), phi_ss = (g_ss * (1 + g * g) - 2 * g * g_s * g_s) / ((1 + g * g) * (1 + g * g));
+    return PoseSample{{l0 * s, R * sn, std::atan(g)},
+                      {l0 * sd, y_s * sd, phi_s * sd},
+                      {l0 * sdd, y_ss * sd * sd + y_s * sdd, phi_ss * sd * sd + phi_s * sdd}};
+  };
+}
+
+// State (x, y, phi, v1, v2, omega) and body accelerations (v1dot, v2dot, omegadot) of a pose sample.
+inline void body_motion(const PoseSample& q, double x[6], double zdot[3]) {
+  const double c = std::cos(q.p[2]), s = std::sin(q.p[2]);
+  x[0] = q.p[0], x[1] = q.p[1], x[2] = q.p[2];
+  x[3] = c * q.v[0] + s * q.v[1];
+  x[4] = -s * q.v[0] + c * q.v[1];
+  x[5] = q.v[2];
+  // vdot = R^T a - omega J v, J v = (-v2, v1).
+  zdot[0] = c * q.a[0] + s * q.a[1] + x[5] * x[4];
+  zdot[1] = -s * q.a[0] + c * q.a[1] - x[5] * x[3];
+  zdot[2] = q.a[2];
+}
+
+struct PlanRow {
+  double t;
+  PoseSample pose;
+  std::vector<double> tau, lambda;
+};
+
+// Torques and reactions along the trajectory at t = 0, dt, ..., t_end.
+inline std::vector<PlanRow> plan(const AnyModel& m, const std::vector<double>& c, const PoseTrajectory& traj, double t_end,
+                                 double dt) {
+  std::vector<PlanRow> rows;
+  const long n = std::lround(t_end / dt);
+  for (long k = 0; k <= n; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    PlanRow r{t, traj(t), std::vector<double>(static_cast<size_t>(m.nu)), std::vector<double>(static_cast<size_t>(m.nw))};
+    double x[6], zdot[3];
+    body_motion(r.pose, x, zdot);
+    m.inverse_dynamics(x, zdot, c.data(), r.tau.data());
+    m.reactions(x, r.tau.data(), c.data(), r.lambda.data());
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
+}  // namespace omnigen

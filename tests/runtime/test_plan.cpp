@@ -1,0 +1,81 @@
+// Control along Borisov's trajectories (Sec. 4.2, Example 1: Eq. 4.6 with psi0 = 2 pi, l0 = 1 m; Example 2: Eq. 4.7
+// with R = 0.1, l0 = 1) on borisov2015_mecanum: the minimum-norm torques and the reactions against the reference
+// (../shared/reference/data/bkm_example{1,2}_eq4{6,7}.csv, t = 0:0.005:1), the paper's condition
+// mu1 + mu2 - mu3 - mu4 = 0, and a simulation with the planned torques that follows the trajectory to 1e-8.
+#include <doctest/doctest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "borisov2015_mecanum.hpp"
+#include "omnigen/integrate.hpp"
+#include "omnigen/plan.hpp"
+
+using namespace omnigen;
+
+namespace {
+
+std::vector<std::vector<double>> read_csv(const std::string& path) {
+  std::ifstream in(path);
+  REQUIRE(in.good());
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> r;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) r.push_back(std::stod(cell));
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+void check_example(const PoseTrajectory& traj, const std::string& csv) {
+  const AnyModel m = OMNIGEN_ANY_QUASI_MODEL(borisov2015_mecanum);
+  std::vector<double> c(static_cast<size_t>(m.nc) + 1);
+  m.prepare(m.default_params.data(), c.data());
+  const auto rows = plan(m, c, traj, 1.0, 0.005);
+  const auto ref = read_csv(OMNIGEN_SHARED_DIR "/reference/data/" + csv);
+  REQUIRE(rows.size() == ref.size());
+  double peak = 0;
+  for (const auto& r : ref)
+    for (int i = 14; i < 18; ++i) peak = std::max(peak, std::abs(r[static_cast<size_t>(i)]));
+  for (size_t k = 0; k < rows.size(); ++k) {
+    INFO("t = ", rows[k].t);
+    // Columns: 0 t, 1-3 pose, 14-17 M1..M4, 18-21 lambda1..4. The reference wheels have axle +e1 (FINDINGS.md
+    // section 1, realisation A); ours, drive_angle 90deg, have axle -e1, so each spin angle, torque and
+    // reaction changes sign.
+    for (int i = 0; i < 3; ++i) CHECK(std::abs(rows[k].pose.p[i] - ref[k][static_cast<size_t>(1 + i)]) <= 1e-12);
+    for (int i = 0; i < 4; ++i) {
+      // 1e-9 of the peak torque: both are exact formulas in double; the reference solves (2.3) with pinv.
+      CHECK(std::abs(-rows[k].tau[static_cast<size_t>(i)] - ref[k][static_cast<size_t>(14 + i)]) <= 1e-9 * peak);
+      CHECK(std::abs(-rows[k].lambda[static_cast<size_t>(i)] - ref[k][static_cast<size_t>(18 + i)]) <= 1e-9 * peak);
+    }
+    // Minimum norm: mu1 + mu2 - mu3 - mu4 = 0 (equal s_i h_i, so the same for the torques).
+    const auto& t = rows[k].tau;
+    CHECK(std::abs(t[0] + t[1] - t[2] - t[3]) <= 1e-12 * peak);
+  }
+  // Simulate with the planned torques (evaluated at each instant) from the trajectory's initial state.
+  const Rhs f = [&](double t, const Vec& x, Vec& xdot) {
+    double xs[6], zdot[3], u[4];
+    body_motion(traj(t), xs, zdot);
+    m.inverse_dynamics(xs, zdot, c.data(), u);
+    xdot.resize(6);
+    m.rhs(x.data(), u, c.data(), xdot.data());
+  };
+  double x0[6], z0[3];
+  body_motion(traj(0), x0, z0);
+  Dopri5Options opt;
+  opt.rtol = 1e-12;
+  opt.atol = Vec::Constant(6, 1e-12);
+  const auto xs = dopri5(f, 0, Eigen::Map<Vec>(x0, 6), {0.5, 1.0}, opt);
+  double want[6], zd[3];
+  body_motion(traj(1.0), want, zd);
+  for (int i = 0; i < 6; ++i) CHECK(std::abs(xs[1](i) - want[i]) <= 1e-8);
+}
+
+}  // namespace
+
+TEST_CASE("Borisov Example 1 (Eq. 4.6): minimum-norm torques and reactions") { check_example(line_rotate(1.0, 2 * 3.14159265358979323846), "bkm_example1_eq46.csv"); }
+TEST_CASE("Borisov Example 2 (Eq. 4.7): minimum-norm torques and reactions") { check_example(sine(0.1, 1.0), "bkm_example2_eq47.csv"); }
