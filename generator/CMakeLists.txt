@@ -30,3 +30,4 @@ add_custom_target(regenerate
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/regenerate $<TARGET_FILE:omnigen>
   DEPENDS omnigen WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} VERBATIM)
 target_link_libraries(omnigen PRIVATE omnigen_core)
+target_include_directories(omnigen PRIVATE ${PROJECT_SOURCE_DIR}/runtime)

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "analysis/certificate.hpp"
+#include "omnigen/atomic_file.hpp"
 #include "cli/ring.hpp"
 #include "cli/show.hpp"
 #include "emit/header.hpp"
@@ -76,16 +77,12 @@ Args parse_args(const std::vector<std::string>& argv, const std::vector<std::str
   return a;
 }
 
-// Writes through a temporary file and a rename, so an interrupted run never leaves a half-written output.
 void write_atomically(const std::filesystem::path& path, const std::string& content) {
-  const std::filesystem::path tmp = path.string() + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw InputError({path.string(), 0, 0}, "", "cannot write the output file");
-    out << content;
-    if (!out.flush()) throw InputError({path.string(), 0, 0}, "", "cannot write the output file");
+  try {
+    write_file_atomically(path, content);
+  } catch (const std::runtime_error& e) {
+    throw InputError({path.string(), 0, 0}, "", e.what());
   }
-  std::filesystem::rename(tmp, path);
 }
 
 int cmd_show(const std::vector<std::string>& argv) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "bundled_models.hpp"
+#include "omnigen/atomic_file.hpp"
 #include "omnigen/integrate.hpp"
 #include "omnigen/plan.hpp"
 
@@ -158,14 +159,11 @@ int cmd_eval(const std::vector<std::string>& argv) {
 }
 
 void write_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw BadInput("-o: cannot write '" + path + "'");
-    out << text;
-    if (!out.flush()) throw BadInput("-o: cannot write '" + path + "'");
+  try {
+    write_file_atomically(path, text);
+  } catch (const std::runtime_error& e) {
+    throw BadInput(std::string("-o: ") + e.what());
   }
-  std::filesystem::rename(tmp, path);
 }
 
 int cmd_simulate(const std::vector<std::string>& argv) {
