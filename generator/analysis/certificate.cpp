@@ -274,6 +274,7 @@ Certificate make_certificate(const Spec& spec, const PlaneEquations& eq, const s
       }
   }
   c.free = analyse_free_motion(spec, eq);
+  c.energy_formula = str(GiNaC::collect(GiNaC::expand(eq.qv.energy), GiNaC::lst{v.v1, v.v2, v.omega}));
   return c;
 }
 
@@ -309,6 +310,7 @@ std::string certificate_text(const Certificate& c) {
   o << "  energy E = z^T S z / 2 with S = [[" << num(f.energy[0][0]) << ", " << num(f.energy[0][1]) << ", " << num(f.energy[0][2])
     << "], [" << num(f.energy[1][0]) << ", " << num(f.energy[1][1]) << ", " << num(f.energy[1][2]) << "], [" << num(f.energy[2][0])
     << ", " << num(f.energy[2][1]) << ", " << num(f.energy[2][2]) << "]]\n";
+  o << "  E = " << c.energy_formula << "\n";
   o << "  linear integral F = " << num(f.linear[0]) << " v1 + " << num(f.linear[1]) << " v2 + " << num(f.linear[2]) << " omega\n";
   o << "  bifurcation curves: sigma1: " << f.sigma1 << "; sigma2: " << f.sigma2 << "\n";
   return o.str();
@@ -346,7 +348,7 @@ std::string certificate_json(const Certificate& c) {
     << ", \"xi\": [" << num(f.xi1) << ", " << num(f.xi2) << "], \"gamma\": [" << num(f.gamma1) << ", " << num(f.gamma2)
     << "], \"axis_angle\": " << num(f.axis_angle) << ", \"origin\": [" << num(f.origin_x) << ", " << num(f.origin_y)
     << "], \"linear_integral\": [" << num(f.linear[0]) << ", " << num(f.linear[1]) << ", " << num(f.linear[2])
-    << "], \"sigma1\": " << json_string(f.sigma1) << ", \"sigma2\": " << json_string(f.sigma2) << "}\n}\n";
+    << "], \"energy_formula\": " << json_string(c.energy_formula) << ", \"sigma1\": " << json_string(f.sigma1) << ", \"sigma2\": " << json_string(f.sigma2) << "}\n}\n";
   return o.str();
 }
 

@@ -49,6 +49,7 @@ struct Certificate {
   bool controllable = false;
   int control_fields_rank = 0;               // rank of {X_i, [X_0, X_i]} in the 6-dimensional phase space
   FreeMotion free;
+  std::string energy_formula;                // E = T on the constraint, symbolic
 };
 
 Certificate make_certificate(const Spec& spec, const PlaneEquations& eq, const std::vector<std::string>& independent);

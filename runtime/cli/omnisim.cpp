@@ -15,6 +15,7 @@
 #include "omnigen/atomic_file.hpp"
 #include "omnigen/integrate.hpp"
 #include "omnigen/plan.hpp"
+#include "omnigen/rosenbrock.hpp"
 
 namespace {
 
@@ -28,7 +29,7 @@ const char* kUsage =
     "  eval --model M --state k=v,... [--input k=v,...] [--param k=v,...] [--json]\n"
     "                                         xdot, wheel rates, reactions and energy at one state\n"
     "  simulate --model M --t-end T --dt D [--init k=v,...] [--input k=v,...] [--param k=v,...]\n"
-    "           [--method dopri5|rk4] [--rtol R] [-o out.csv]\n"
+    "           [--method dopri5|rk4|ros2] [--rtol R] [-o out.csv]\n"
     "                                         CSV: t, the states, rate_<wheel>..., lambda_<wheel>...\n"
     "  plan --model M --trajectory line-rotate|sine [--set k=v,...] --t-end T --dt D [--param k=v,...] [-o out.csv]\n"
     "                                         torques (minimum norm) and reactions along Borisov Eq. 4.6\n"
@@ -48,7 +49,7 @@ std::map<std::string, std::string> options(const std::vector<std::string>& argv,
   for (size_t i = 0; i < argv.size(); ++i) {
     const std::string& a = argv[i];
     if (std::find(flags.begin(), flags.end(), a) != flags.end()) {
-      o[a] = "1";
+      o[a].assign(1, '1');  // assign, not = "1": g++ 12 -Wrestrict false positive
       continue;
     }
     if (a.size() < 2 || a[0] != '-') throw BadInput("unexpected argument '" + a + "'");
@@ -176,7 +177,8 @@ int cmd_simulate(const std::vector<std::string>& argv) {
   if (!(t_end > 0) || !(dt > 0) || dt > t_end) throw BadInput("expected 0 < --dt <= --t-end");
   if (t_end / dt > 1e8) throw BadInput("--t-end / --dt asks for more than 1e8 output rows");
   const std::string method = o.count("--method") ? o.at("--method") : "dopri5";
-  if (method != "dopri5" && method != "rk4") throw BadInput("--method expects dopri5 or rk4, got '" + method + "'");
+  if (method != "dopri5" && method != "rk4" && method != "ros2")
+    throw BadInput("--method expects dopri5, rk4 or ros2, got '" + method + "'");
   const Rhs f = [&](double, const Vec& x, Vec& xdot) {
     xdot.resize(m.nx);
     m.rhs(x.data(), s.u.data(), s.c.data(), xdot.data());
@@ -189,6 +191,17 @@ int cmd_simulate(const std::vector<std::string>& argv) {
   if (method == "rk4") {
     xs.push_back(x0);
     for (long k = 1; k <= rows; ++k) xs.push_back(rk4(f, times[static_cast<size_t>(k - 1)], xs.back(), dt, 1));
+  } else if (method == "ros2") {
+    // Linearly implicit, with the generated Jacobian (row-major in the header).
+    const Jacobian jac = [&](double, const Vec& x, Eigen::MatrixXd& J) {
+      std::vector<double> Jr(static_cast<size_t>(m.nx * m.nx));
+      m.jac_x(x.data(), s.u.data(), s.c.data(), Jr.data());
+      for (int i = 0; i < m.nx; ++i)
+        for (int j = 0; j < m.nx; ++j) J(i, j) = Jr[static_cast<size_t>(i * m.nx + j)];
+    };
+    Ros2Options opt;
+    opt.rtol = opt.atol = o.count("--rtol") ? number(o.at("--rtol"), "--rtol") : 1e-8;
+    xs = ros2(f, jac, 0, x0, times, opt);
   } else {
     Dopri5Options opt;
     opt.rtol = o.count("--rtol") ? number(o.at("--rtol"), "--rtol") : 1e-10;

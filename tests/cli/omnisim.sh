@@ -37,6 +37,10 @@ head -1 "$tmp/z.csv" | grep -q '^t,x,y,phi,v1,v2,omega,rate_fl,rate_fr,rate_rl,r
 tail -1 "$tmp/z.csv" | awk -F, '{ dx = $2 - 0.22617725672576994; dy = $3 - 0.361243098586712; dp = $4 - 7.248244314155018;
   if (dx < 0) dx = -dx; if (dy < 0) dy = -dy; if (dp < 0) dp = -dp;
   if (dx > 1e-8 || dy > 1e-8 || dp > 1e-7) { print "FAIL: t = 1 s state " $2 ", " $3 ", " $4; exit 1 } }' || fail=1
+expect 0 "" -- "$omnisim" simulate --model zeidis2019 --input "$T102" --t-end 1 --dt 0.25 --method ros2 --rtol 1e-10 -o "$tmp/r.csv"
+# The implicit method agrees with the reference at t = 1 s to 1e-6 (order 2 at rtol 1e-10).
+tail -1 "$tmp/r.csv" | awk -F, '{ dx = $2 - 0.22617725672576994; dy = $3 - 0.361243098586712;
+  if (dx < 0) dx = -dx; if (dy < 0) dy = -dy; if (dx > 1e-6 || dy > 1e-6) { print "FAIL: ros2 t = 1 s state " $2 ", " $3; exit 1 } }' || fail=1
 [ "$(wc -l < "$tmp/z.csv")" = 6 ] || { echo "FAIL: expected 5 rows at t = 0, 0.25, ..., 1"; fail=1; }
 expect 0 "" -- "$omnisim" plan --model borisov2015_mecanum --trajectory sine --set R=0.1,l0=1 --t-end 1 --dt 0.5 -o "$tmp/p.csv"
 head -1 "$tmp/p.csv" | grep -q '^t,x,y,phi,xdot,ydot,phidot,xddot,yddot,phiddot,tau_w1,tau_w2,tau_w3,tau_w4,lambda_w1,lambda_w2,lambda_w3,lambda_w4$' ||
