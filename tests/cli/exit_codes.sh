@@ -2,15 +2,7 @@
 # The CLI contract: bad input exits 2 with a message naming the file, and writes nothing; success exits 0.
 set -u
 omnigen="$1"; root="$2"
-tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-fail=0
-expect() {  # expect STATUS PATTERN -- command...
-  local want="$1" pattern="$2"; shift 3
-  "$@" > "$tmp/out" 2> "$tmp/err"; local got=$?
-  if [ "$got" != "$want" ]; then echo "FAIL: '$*' exited $got, expected $want"; cat "$tmp/err"; fail=1; return; fi
-  if [ -n "$pattern" ] && ! grep -q -- "$pattern" "$tmp/err" "$tmp/out"; then
-    echo "FAIL: '$*' did not print '$pattern'"; cat "$tmp/err"; fail=1; fi
-}
+source "$(dirname "$0")/expect.sh"
 printf 'name: bad\nplatform: {mass: -1, inertia: 1}\nwheels: []\n' > "$tmp/bad.yaml"
 expect 2 "bad.yaml:2:" -- "$omnigen" derive "$tmp/bad.yaml" -o "$tmp/gen"
 [ -e "$tmp/gen/bad.hpp" ] && { echo "FAIL: output written for a bad spec"; fail=1; }

@@ -4,15 +4,7 @@
 # with a clear message for bad input, writing nothing.
 set -u
 omnisim="$1"; root="$2"
-tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-fail=0
-expect() {  # expect STATUS PATTERN -- command...
-  local want="$1" pattern="$2"; shift 3
-  "$@" > "$tmp/out" 2> "$tmp/err"; local got=$?
-  if [ "$got" != "$want" ]; then echo "FAIL: '$*' exited $got, expected $want"; cat "$tmp/err"; fail=1; return; fi
-  if [ -n "$pattern" ] && ! grep -q -- "$pattern" "$tmp/err" "$tmp/out"; then
-    echo "FAIL: '$*' did not print '$pattern'"; cat "$tmp/out" "$tmp/err"; fail=1; fi
-}
+source "$(dirname "$0")/expect.sh"
 "$omnisim" list > "$tmp/list"
 for spec in "$root"/specs/*.yaml; do
   grep -q "^$(basename "$spec" .yaml) " "$tmp/list" || { echo "FAIL: $(basename "$spec") is not compiled into omnisim"; fail=1; }
