@@ -24,10 +24,4 @@ const GiNaC::realsymbol& sym(const std::string& name) {
   return it->second;
 }
 
-bool has_sym(const std::string& name) {
-  Registry& r = registry();
-  std::lock_guard<std::mutex> lock(r.mutex);
-  return r.table.count(name) != 0;
-}
-
 }  // namespace omnigen

@@ -10,7 +10,4 @@ namespace omnigen {
 
 const GiNaC::realsymbol& sym(const std::string& name);
 
-// True if the factory has handed out a symbol with this name.
-bool has_sym(const std::string& name);
-
 }  // namespace omnigen

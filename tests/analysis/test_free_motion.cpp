@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "analysis/certificate.hpp"
+#include "omnigen/model.hpp"
 #include "kiwi3.hpp"
 #include "omni4_x.hpp"
 #include "random3.hpp"
@@ -39,25 +40,21 @@ void check_integrals(const char* spec_path, int expected_case, Rhs rhs) {
 }
 
 
+OMNIGEN_MODEL_TYPE(random3);
+OMNIGEN_MODEL_TYPE(omni4_x);
+OMNIGEN_MODEL_TYPE(kiwi3);
+
 }  // namespace
 
+template <class M>
+void check_model(const char* spec_path, int expected_case) {
+  const omnigen::Prepared<M> m;
+  const double u[M::nu] = {};
+  check_integrals(spec_path, expected_case, [&](const double* x, double* f) { m.rhs(x, u, f); });
+}
+
 TEST_CASE("free-motion integrals are conserved over 100 s in cases 1, 2 and 3") {
-  {
-    namespace m = omnigen::models::random3;
-    std::vector<double> c(m::nc + 1), u(m::nu, 0.0);
-    m::prepare(m::default_params.data(), c.data());
-    check_integrals(OMNIGEN_SOURCE_DIR "/tests/data/random3.yaml", 1, [&](const double* x, double* f) { m::rhs(x, u.data(), c.data(), f); });
-  }
-  {
-    namespace m = omnigen::models::omni4_x;
-    std::vector<double> c(m::nc + 1), u(m::nu, 0.0);
-    m::prepare(m::default_params.data(), c.data());
-    check_integrals(OMNIGEN_SOURCE_DIR "/specs/omni4_x.yaml", 2, [&](const double* x, double* f) { m::rhs(x, u.data(), c.data(), f); });
-  }
-  {
-    namespace m = omnigen::models::kiwi3;
-    std::vector<double> c(m::nc + 1), u(m::nu, 0.0);
-    m::prepare(m::default_params.data(), c.data());
-    check_integrals(OMNIGEN_SOURCE_DIR "/specs/kiwi3.yaml", 3, [&](const double* x, double* f) { m::rhs(x, u.data(), c.data(), f); });
-  }
+  check_model<random3_model>(OMNIGEN_SOURCE_DIR "/tests/data/random3.yaml", 1);
+  check_model<omni4_x_model>(OMNIGEN_SOURCE_DIR "/specs/omni4_x.yaml", 2);
+  check_model<kiwi3_model>(OMNIGEN_SOURCE_DIR "/specs/kiwi3.yaml", 3);
 }

@@ -1,17 +1,15 @@
-// Wraps a generated model namespace in a struct, so tests can be written once as templates over models.
+// Wraps a generated quasi-velocity model namespace in a struct, so tests can be written once as templates over
+// models: the runtime's OMNIGEN_MODEL_TYPE (sizes, names, prepare, rhs, jac_x) plus the spec path and the
+// routines only the quasi-velocity headers have.
 #pragma once
 
+#include "omnigen/model.hpp"
+
 #define OMNIGEN_MODEL_OPS(NS, SPEC_PATH)                                                                    \
-  struct NS##_ops {                                                                                         \
-    static constexpr int nx = omnigen::models::NS::nx, nu = omnigen::models::NS::nu,                        \
-                         np = omnigen::models::NS::np, nc = omnigen::models::NS::nc,                        \
-                         nw = omnigen::models::NS::nw;                                                      \
+  OMNIGEN_MODEL_TYPE(NS);                                                                                   \
+  struct NS##_ops : NS##_model {                                                                            \
+    static constexpr int nw = omnigen::models::NS::nw;                                                      \
     static constexpr const char* spec = SPEC_PATH;                                                          \
-    static constexpr const auto& default_params = omnigen::models::NS::default_params;                      \
-    static constexpr const auto& param_names = omnigen::models::NS::param_names;                            \
-    template <class T> static void prepare(const T* p, T* c) { omnigen::models::NS::prepare(p, c); }        \
-    template <class T> static void rhs(const T* x, const T* u, const T* c, T* f) { omnigen::models::NS::rhs(x, u, c, f); } \
-    template <class T> static void jac_x(const T* x, const T* u, const T* c, T* J) { omnigen::models::NS::jac_x(x, u, c, J); } \
     template <class T> static void rhs_jac_x(const T* x, const T* u, const T* c, T* f, T* J) { omnigen::models::NS::rhs_jac_x(x, u, c, f, J); } \
     template <class T> static void jac_u(const T* x, const T* u, const T* c, T* J) { omnigen::models::NS::jac_u(x, u, c, J); } \
     template <class T> static void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) { omnigen::models::NS::jac_p(x, u, p, c, J); } \

@@ -3,18 +3,11 @@
 
 #include <ginac/ginac.h>
 
-#include <string>
 
 namespace omnigen::test {
 
 inline bool sym_equal(const GiNaC::ex& a, const GiNaC::ex& b) {
   return GiNaC::normal(GiNaC::expand(a - b)).is_zero();
-}
-
-inline std::string str(const GiNaC::ex& e) {
-  std::ostringstream s;
-  s << e;
-  return s.str();
 }
 
 }  // namespace omnigen::test
