@@ -3,7 +3,25 @@ add_library(omnigen_runtime INTERFACE)
 target_include_directories(omnigen_runtime INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(omnigen_runtime INTERFACE Eigen3::Eigen)
 
-add_executable(omnisim cli/omnisim.cpp cli/bundled_models.cpp)
-target_include_directories(omnisim PRIVATE ${PROJECT_SOURCE_DIR}/generated)
-target_link_libraries(omnisim PRIVATE omnigen_runtime)
-target_compile_definitions(omnisim PRIVATE OMNIGEN_VERSION="${OMNIGEN_VERSION}")
+# omnisim compiles in every bundled spec: the committed quasi-velocity headers (generated/), and the Chaplygin and
+# pseudo-inverse headers derived here at build time.
+set(OMNISIM_SPECS borisov2015_mecanum hex6 kiwi3 omni4_x zeidis2019)
+set(OMNISIM_MODEL_DIR ${CMAKE_CURRENT_BINARY_DIR}/models)
+set(OMNISIM_MODEL_HEADERS)
+foreach(spec ${OMNISIM_SPECS})
+  foreach(formalism chaplygin pseudoinverse)
+    set(header ${OMNISIM_MODEL_DIR}/${spec}_${formalism}.hpp)
+    add_custom_command(OUTPUT ${header}
+      COMMAND omnigen derive ${PROJECT_SOURCE_DIR}/specs/${spec}.yaml -o ${OMNISIM_MODEL_DIR}
+              --formalism ${formalism} --name ${spec}_${formalism} > /dev/null 2>&1
+      DEPENDS omnigen ${PROJECT_SOURCE_DIR}/specs/${spec}.yaml VERBATIM)
+    list(APPEND OMNISIM_MODEL_HEADERS ${header})
+  endforeach()
+endforeach()
+
+add_executable(omnisim cli/omnisim.cpp cli/bundled_models.cpp cli/models.cpp cli/spec_models.cpp cli/plot.cpp
+  ${OMNISIM_MODEL_HEADERS})
+target_include_directories(omnisim PRIVATE ${PROJECT_SOURCE_DIR}/generated ${OMNISIM_MODEL_DIR})
+target_link_libraries(omnisim PRIVATE omnigen_runtime ${CMAKE_DL_LIBS})
+target_compile_definitions(omnisim PRIVATE OMNIGEN_VERSION="${OMNIGEN_VERSION}"
+  OMNISIM_RUNTIME_INCLUDE="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -1,4 +1,4 @@
-// The models compiled into omnisim: the quasi-velocity header of every bundled spec (generated/).
+// The models compiled into omnisim: every bundled spec in the quasi, chaplygin and pseudoinverse formalisms.
 #pragma once
 
 #include <vector>

@@ -1,276 +1,404 @@
-// omnisim: evaluate and simulate generated models. Exit status: 0 success, 2 bad input, 1 internal failure.
+// omnisim: evaluate, simulate and plan with generated models. Exit status: 0 success, 2 bad input, 1 internal failure.
 #include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <map>
+#include <optional>
 #include <sstream>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "bundled_models.hpp"
+#include "models.hpp"
 #include "omnigen/atomic_file.hpp"
+#include "omnigen/input_series.hpp"
 #include "omnigen/integrate.hpp"
 #include "omnigen/plan.hpp"
 #include "omnigen/rosenbrock.hpp"
+#include "omnigen/track.hpp"
+#include "options.hpp"
+#include "plot.hpp"
 
 namespace {
 
 using namespace omnigen;
+using namespace omnisim;
+
+const char* kModelHelp =
+    "  --model M          a compiled-in model (omnisim list) or the path of a spec: generated, compiled and cached\n"
+    "                     (in $OMNIGEN_CACHE_DIR, else $XDG_CACHE_HOME/omnigen, else ~/.cache/omnigen)\n"
+    "  --formalism F      quasi (default), chaplygin or pseudoinverse\n"
+    "  --param k=v,...    parameters (default: the spec's values)\n";
 
 const char* kUsage =
-    "usage: omnisim <command> [options]\n"
+    "usage: omnisim <command> [options]     (omnisim <command> --help for its options)\n"
     "\n"
     "commands:\n"
-    "  list                                   the compiled-in models\n"
-    "  eval --model M --state k=v,... [--input k=v,...] [--param k=v,...] [--json]\n"
-    "                                         xdot, wheel rates, reactions and energy at one state\n"
-    "  simulate --model M --t-end T --dt D [--init k=v,...] [--input k=v,...] [--param k=v,...]\n"
-    "           [--method dopri5|rk4|ros2] [--rtol R] [-o out.csv]\n"
-    "                                         CSV: t, the states, rate_<wheel>..., lambda_<wheel>...\n"
-    "  plan --model M --trajectory line-rotate|sine [--set k=v,...] --t-end T --dt D [--param k=v,...] [-o out.csv]\n"
-    "                                         torques (minimum norm) and reactions along Borisov Eq. 4.6\n"
-    "                                         (line-rotate: l0, psi0) or Eq. 4.7 (sine: R, l0); CSV: t, x, y, phi,\n"
-    "                                         their derivatives, tau_<wheel>..., lambda_<wheel>...\n"
+    "  list       the compiled-in models and their formalisms\n"
+    "  eval       xdot, wheel rates, reactions and energy at one state (text or --json)\n"
+    "  simulate   integrate from an initial state under constant inputs or an input CSV; CSV out, --plot\n"
+    "  plan       torques (minimum norm) and reactions along a trajectory (Borisov Sec. 4.2); --track closes the\n"
+    "             loop (computed torque + PD) from an initial state off the trajectory\n"
     "  --version, --help\n"
     "\n"
-    "M is a compiled-in model name (omnisim list). Names not given in --state/--init/--input are 0; parameters\n"
-    "default to the spec's values.\n";
+    "Names (DESIGN.md section 2): states x, y, phi, v1, v2, omega (quasi) or x, y, phi, rate_<wheel>... (chaplygin,\n"
+    "pseudoinverse); every formalism also takes v1, v2, omega in --state/--init. Inputs tau_<wheel>.\n";
 
-struct BadInput : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+const char* kEvalUsage =
+    "usage: omnisim eval --model M --state k=v,... [--input k=v,...] [--param k=v,...] [--formalism F] [--json]\n"
+    "  Prints xdot, wheel_rates (rate_<wheel>), reactions (lambda_<wheel>; null for formalisms without them) and\n"
+    "  energy; --json as one object with those keys. Names not given are 0.\n";
 
-std::map<std::string, std::string> options(const std::vector<std::string>& argv, const std::vector<std::string>& flags) {
-  std::map<std::string, std::string> o;
-  for (size_t i = 0; i < argv.size(); ++i) {
-    const std::string& a = argv[i];
-    if (std::find(flags.begin(), flags.end(), a) != flags.end()) {
-      o[a].assign(1, '1');  // assign, not = "1": g++ 12 -Wrestrict false positive
-      continue;
-    }
-    if (a.size() < 2 || a[0] != '-') throw BadInput("unexpected argument '" + a + "'");
-    if (i + 1 >= argv.size()) throw BadInput("option " + a + " expects a value");
-    o[a] = argv[++i];
-  }
-  return o;
-}
+const char* kSimulateUsage =
+    "usage: omnisim simulate --model M --t-end T --dt D [--init k=v,...] [--input k=v,... | --input-csv F\n"
+    "                        [--hold zoh|linear]] [--param k=v,...] [--formalism F] [--method dopri5|rk4|ros2]\n"
+    "                        [--rtol R] [-o out.csv] [--plot out.png|svg]\n"
+    "  CSV: t, the states, v1, v2, omega (if not states), rate_<wheel> (if not states), lambda_<wheel> (quasi).\n"
+    "  --input-csv: a CSV with t and some of tau_<wheel> (others from --input, else 0), held between samples\n"
+    "  (--hold zoh, default) or interpolated (--hold linear); held at the end values outside its time range.\n"
+    "  --method: dopri5 (adaptive, default rtol 1e-10), rk4 (fixed step --dt), ros2 (linearly implicit with the\n"
+    "  generated jac_x, for stiff runs; default rtol 1e-8).\n";
 
-void require_known(const std::map<std::string, std::string>& o, const std::vector<std::string>& known) {
-  for (const auto& [k, v] : o)
-    if (std::find(known.begin(), known.end(), k) == known.end()) throw BadInput("unknown option '" + k + "'");
-}
-
-double number(const std::string& s, const std::string& what) {
-  size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(s, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != s.size() || s.empty() || !std::isfinite(v)) throw BadInput(what + ": expected a finite number, got '" + s + "'");
-  return v;
-}
-
-std::string join(const std::vector<std::string>& v) {
-  std::string s;
-  for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + v[i];
-  return s;
-}
-
-// "k=v,k=v" into values[index of k in names]; unknown names are an error that lists the valid ones.
-void assign(const std::string& list, const std::vector<std::string>& names, std::vector<double>& values, const std::string& option) {
-  std::stringstream ss(list);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    if (item.empty()) continue;
-    const auto eq = item.find('=');
-    if (eq == std::string::npos) throw BadInput(option + ": expected name=value, got '" + item + "'");
-    const std::string k = item.substr(0, eq);
-    const auto it = std::find(names.begin(), names.end(), k);
-    if (it == names.end()) throw BadInput(option + ": unknown name '" + k + "' (expected one of: " + join(names) + ")");
-    values[static_cast<size_t>(it - names.begin())] = number(item.substr(eq + 1), option + " " + k);
-  }
-}
-
-const AnyModel& find_model(const std::string& name) {
-  std::vector<std::string> names;
-  for (const auto& m : bundled_models()) {
-    if (m.name == name) return m;
-    names.push_back(m.name);
-  }
-  throw BadInput("unknown model '" + name + "' (compiled-in models: " + join(names) + "; spec paths are not supported yet)");
-}
+const char* kPlanUsage =
+    "usage: omnisim plan --model M --trajectory line-rotate|sine|F.csv [--set k=v,...] --t-end T --dt D\n"
+    "                    [--param k=v,...] [--track [--init k=v,...]] [-o out.csv] [--plot out.png|svg]\n"
+    "  line-rotate: Borisov Eq. 4.6 (--set l0=1,psi0=6.2832); sine: Eq. 4.7 (--set R=0.1,l0=1);\n"
+    "  F.csv: poses t, x, y, phi, smoothed and differentiated with a cubic smoothing spline (continuous\n"
+    "  acceleration; --set smooth=alpha, default 0 = interpolate).\n"
+    "  CSV: t, x, y, phi, xdot, ydot, phidot, xddot, yddot, phiddot, tau_<wheel>..., lambda_<wheel>...\n"
+    "  --track: simulate the closed loop (computed torque + PD on the pose error, --set kp=25,kd=10) from --init\n"
+    "  (default: the trajectory's start); CSV: t, x, y, phi, v1, v2, omega, x_ref, y_ref, phi_ref, tau_..., lambda_...\n"
+    "  Needs the quasi-velocity model (inverse dynamics).\n";
 
 struct Setup {
   const AnyModel* model;
   std::vector<double> x, u, p, c;
 };
 
-Setup setup(const std::map<std::string, std::string>& o, const std::string& state_option) {
-  if (!o.count("--model")) throw BadInput("missing --model");
-  Setup s{&find_model(o.at("--model")), {}, {}, {}, {}};
+Setup setup(const Options& o, const std::string& state_option) {
+  Setup s{&find_model(o), {}, {}, {}, {}};
   const AnyModel& m = *s.model;
-  s.x.assign(static_cast<size_t>(m.nx), 0.0);
   s.u.assign(static_cast<size_t>(m.nu), 0.0);
   s.p = m.default_params;
   s.c.assign(static_cast<size_t>(m.nc) + 1, 0.0);
-  if (o.count(state_option)) assign(o.at(state_option), m.state_names, s.x, state_option);
   if (o.count("--input")) assign(o.at("--input"), m.input_names, s.u, "--input");
   if (o.count("--param")) assign(o.at("--param"), m.param_names, s.p, "--param");
   m.prepare(s.p.data(), s.c.data());
+  s.x = state_from(m, s.c, o.count(state_option) ? o.at(state_option) : "", state_option);
   return s;
 }
 
-std::string fmt(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
-
-int cmd_eval(const std::vector<std::string>& argv) {
-  const auto o = options(argv, {"--json"});
-  require_known(o, {"--model", "--state", "--input", "--param", "--json"});
-  Setup s = setup(o, "--state");
-  const AnyModel& m = *s.model;
-  std::vector<double> f(static_cast<size_t>(m.nx)), r(static_cast<size_t>(m.nw)), l(static_cast<size_t>(m.nw)), e(1);
-  m.rhs(s.x.data(), s.u.data(), s.c.data(), f.data());
-  m.wheel_rates(s.x.data(), s.c.data(), r.data());
-  m.reactions(s.x.data(), s.u.data(), s.c.data(), l.data());
-  m.energy(s.x.data(), s.c.data(), e.data());
-  auto object = [](const std::vector<std::string>& names, const std::string& prefix, const std::vector<double>& v) {
-    std::string out = "{";
-    for (size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + std::string("\"") + prefix + names[i] + "\": " + fmt(v[i]);
-    return out + "}";
-  };
-  if (o.count("--json")) {
-    std::cout << "{\"xdot\": " << object(m.state_names, "", f) << ", \"wheel_rates\": " << object(m.wheel_names, "rate_", r)
-              << ", \"reactions\": " << object(m.wheel_names, "lambda_", l) << ", \"energy\": " << fmt(e[0]) << "}\n";
-  } else {
-    for (int i = 0; i < m.nx; ++i) std::cout << "d" << m.state_names[static_cast<size_t>(i)] << "/dt = " << fmt(f[static_cast<size_t>(i)]) << "\n";
-    for (int i = 0; i < m.nw; ++i) std::cout << "rate_" << m.wheel_names[static_cast<size_t>(i)] << " = " << fmt(r[static_cast<size_t>(i)]) << "\n";
-    for (int i = 0; i < m.nw; ++i) std::cout << "lambda_" << m.wheel_names[static_cast<size_t>(i)] << " = " << fmt(l[static_cast<size_t>(i)]) << "\n";
-    std::cout << "energy = " << fmt(e[0]) << "\n";
+void write_output(const Options& o, const std::string& text) {
+  if (!o.count("-o")) {
+    std::cout << text;
+    return;
   }
-  return 0;
-}
-
-void write_atomically(const std::string& path, const std::string& text) {
   try {
-    write_file_atomically(path, text);
+    write_file_atomically(o.at("-o"), text);
   } catch (const std::runtime_error& e) {
     throw BadInput(std::string("-o: ") + e.what());
   }
 }
 
-int cmd_simulate(const std::vector<std::string>& argv) {
-  const auto o = options(argv, {});
-  require_known(o, {"--model", "--init", "--input", "--param", "--t-end", "--dt", "--method", "--rtol", "-o"});
-  Setup s = setup(o, "--init");
+// --plot: the figures of the CSV just made (from -o, or a temporary copy when it went to stdout).
+void maybe_plot(const Options& o, const std::vector<std::string>& columns, const std::string& text, const std::string& title) {
+  if (!o.count("--plot")) return;
+  std::string csv = o.count("-o") ? o.at("-o") : "";
+  const bool temporary = csv.empty();
+  if (temporary) {
+    csv = (std::filesystem::temp_directory_path() / ("omnisim-plot-" + std::to_string(getpid()) + ".csv")).string();
+    write_file_atomically(csv, text);
+  }
+  try {
+    plot_csv(csv, columns, o.at("--plot"), title);
+  } catch (...) {
+    if (temporary) std::filesystem::remove(csv);
+    throw;
+  }
+  if (temporary) std::filesystem::remove(csv);
+}
+
+std::string csv_line(const std::vector<std::string>& columns) {
+  std::string s;
+  for (const auto& c : columns) s.append(s.empty() ? "" : ",").append(c);
+  return s.append("\n");
+}
+
+int cmd_eval(const std::vector<std::string>& argv) {
+  const auto o = options(argv, {"--json"});
+  require_known(o, {"--model", "--formalism", "--state", "--input", "--param", "--json"});
+  Setup s = setup(o, "--state");
   const AnyModel& m = *s.model;
-  if (!o.count("--t-end") || !o.count("--dt")) throw BadInput("simulate expects --t-end T and --dt D");
-  const double t_end = number(o.at("--t-end"), "--t-end"), dt = number(o.at("--dt"), "--dt");
-  if (!(t_end > 0) || !(dt > 0) || dt > t_end) throw BadInput("expected 0 < --dt <= --t-end");
-  if (t_end / dt > 1e8) throw BadInput("--t-end / --dt asks for more than 1e8 output rows");
-  const std::string method = o.count("--method") ? o.at("--method") : "dopri5";
-  if (method != "dopri5" && method != "rk4" && method != "ros2")
-    throw BadInput("--method expects dopri5, rk4 or ros2, got '" + method + "'");
-  const Rhs f = [&](double, const Vec& x, Vec& xdot) {
-    xdot.resize(m.nx);
-    m.rhs(x.data(), s.u.data(), s.c.data(), xdot.data());
+  std::vector<double> f(static_cast<size_t>(m.nx)), r(static_cast<size_t>(m.nw)), l(static_cast<size_t>(m.nw)), e(1);
+  m.rhs(s.x.data(), s.u.data(), s.c.data(), f.data());
+  m.wheel_rates(s.x.data(), s.c.data(), r.data());
+  if (m.reactions) m.reactions(s.x.data(), s.u.data(), s.c.data(), l.data());
+  m.energy(s.x.data(), s.c.data(), e.data());
+  auto object = [](const std::vector<std::string>& names, const std::string& prefix, const std::vector<double>& v) {
+    std::string out = "{";
+    for (size_t i = 0; i < v.size(); ++i) out.append(i ? ", " : "").append("\"" + prefix + names[i] + "\": ").append(fmt(v[i]));
+    return out.append("}");
   };
-  const long rows = std::lround(t_end / dt);
-  std::vector<double> times;
-  for (long k = 0; k <= rows; ++k) times.push_back(static_cast<double>(k) * dt);
-  std::vector<Vec> xs;
-  const Vec x0 = Eigen::Map<const Vec>(s.x.data(), m.nx);
+  if (o.count("--json")) {
+    std::cout << "{\"xdot\": " << object(m.state_names, "", f) << ", \"wheel_rates\": " << object(m.wheel_names, "rate_", r)
+              << ", \"reactions\": " << (m.reactions ? object(m.wheel_names, "lambda_", l) : "null")
+              << ", \"energy\": " << fmt(e[0]) << "}\n";
+    return 0;
+  }
+  for (size_t i = 0; i < f.size(); ++i) std::cout << "d" << m.state_names[i] << "/dt = " << fmt(f[i]) << "\n";
+  for (size_t i = 0; i < r.size(); ++i) std::cout << "rate_" << m.wheel_names[i] << " = " << fmt(r[i]) << "\n";
+  if (m.reactions)
+    for (size_t i = 0; i < l.size(); ++i) std::cout << "lambda_" << m.wheel_names[i] << " = " << fmt(l[i]) << "\n";
+  std::cout << "energy = " << fmt(e[0]) << "\n";
+  return 0;
+}
+
+// States at `times` from x0 (times[0] = t0), under inputs u(t).
+std::vector<Vec> integrate(const AnyModel& m, const std::vector<double>& c, const std::function<void(double, double*)>& input,
+                           const std::string& method, double rtol, const Vec& x0, const std::vector<double>& times) {
+  std::vector<double> u(static_cast<size_t>(m.nu));
+  const Rhs f = [&](double t, const Vec& x, Vec& xdot) {
+    xdot.resize(m.nx);
+    input(t, u.data());
+    m.rhs(x.data(), u.data(), c.data(), xdot.data());
+  };
   if (method == "rk4") {
-    xs.push_back(x0);
-    for (long k = 1; k <= rows; ++k) xs.push_back(rk4(f, times[static_cast<size_t>(k - 1)], xs.back(), dt, 1));
-  } else if (method == "ros2") {
-    // Linearly implicit, with the generated Jacobian (row-major in the header).
-    const Jacobian jac = [&](double, const Vec& x, Eigen::MatrixXd& J) {
-      std::vector<double> Jr(static_cast<size_t>(m.nx * m.nx));
-      m.jac_x(x.data(), s.u.data(), s.c.data(), Jr.data());
+    std::vector<Vec> xs = {x0};
+    for (size_t k = 1; k < times.size(); ++k) xs.push_back(rk4(f, times[k - 1], xs.back(), times[k] - times[k - 1], 1));
+    return xs;
+  }
+  if (method == "ros2") {
+    std::vector<double> Jr(static_cast<size_t>(m.nx * m.nx));
+    const Jacobian jac = [&](double t, const Vec& x, Eigen::MatrixXd& J) {
+      input(t, u.data());
+      m.jac_x(x.data(), u.data(), c.data(), Jr.data());
       for (int i = 0; i < m.nx; ++i)
         for (int j = 0; j < m.nx; ++j) J(i, j) = Jr[static_cast<size_t>(i * m.nx + j)];
     };
     Ros2Options opt;
-    opt.rtol = opt.atol = o.count("--rtol") ? number(o.at("--rtol"), "--rtol") : 1e-8;
-    xs = ros2(f, jac, 0, x0, times, opt);
-  } else {
-    Dopri5Options opt;
-    opt.rtol = o.count("--rtol") ? number(o.at("--rtol"), "--rtol") : 1e-10;
-    opt.atol = Vec::Constant(m.nx, opt.rtol);
-    xs = dopri5(f, 0, x0, times, opt);
+    opt.rtol = opt.atol = rtol;
+    return ros2(f, jac, times.front(), x0, times, opt);
   }
+  Dopri5Options opt;
+  opt.rtol = rtol;
+  opt.atol = Vec::Constant(m.nx, rtol);
+  return dopri5(f, times.front(), x0, times, opt);
+}
+
+int cmd_simulate(const std::vector<std::string>& argv) {
+  const auto o = options(argv, {});
+  require_known(o, {"--model", "--formalism", "--init", "--input", "--input-csv", "--hold", "--param", "--t-end", "--dt",
+                    "--method", "--rtol", "-o", "--plot"});
+  double t_end, dt;
+  times(o, "simulate", t_end, dt);
+  const std::string method = o.count("--method") ? o.at("--method") : "dopri5";
+  if (method != "dopri5" && method != "rk4" && method != "ros2")
+    throw BadInput("--method expects dopri5, rk4 or ros2, got '" + method + "'");
+  const std::string hold = o.count("--hold") ? o.at("--hold") : "zoh";
+  if (hold != "zoh" && hold != "linear") throw BadInput("--hold expects zoh or linear, got '" + hold + "'");
+  if (o.count("--hold") && !o.count("--input-csv")) throw BadInput("--hold applies to --input-csv only");
+  if (o.count("--plot")) check_plot_path(o.at("--plot"));
+  Setup s = setup(o, "--init");
+  const AnyModel& m = *s.model;
+  const double rtol = o.count("--rtol") ? number(o.at("--rtol"), "--rtol") : (method == "ros2" ? 1e-8 : 1e-10);
+
+  std::vector<double> out_times;
+  const long rows = std::lround(t_end / dt);
+  for (long k = 0; k <= rows; ++k) out_times.push_back(static_cast<double>(k) * dt);
+  const Vec x0 = Eigen::Map<const Vec>(s.x.data(), m.nx);
+  std::optional<InputSeries> series;
+  if (o.count("--input-csv"))
+    series.emplace(read_csv(o.at("--input-csv")), m.input_names, s.u, hold == "zoh" ? Hold::zero_order : Hold::linear);
+  const std::function<void(double, double*)> input = [&](double t, double* u) {
+    if (series) series->at(t, u);
+    else std::copy(s.u.begin(), s.u.end(), u);
+  };
+  std::vector<Vec> xs;
+  if (!series || method == "rk4") {
+    xs = integrate(m, s.c, input, method, rtol, x0, out_times);
+  } else {
+    // The adaptive methods restart at every input sample: the input has a jump or a kink there.
+    std::vector<double> breaks;
+    for (double t : series->times())
+      if (t > 0 && t < out_times.back()) breaks.push_back(t);
+    breaks.push_back(out_times.back());
+    Vec x = x0;
+    double t0 = 0;
+    size_t next = 1;
+    xs.push_back(x0);
+    for (double b : breaks) {
+      std::vector<double> seg = {t0};
+      while (next < out_times.size() && out_times[next] < b) seg.push_back(out_times[next++]);
+      seg.push_back(b);
+      const auto part = integrate(m, s.c, input, method, rtol, x, seg);
+      for (size_t k = 1; k + 1 < part.size(); ++k) xs.push_back(part[k]);
+      x = part.back();
+      if (next < out_times.size() && out_times[next] == b) xs.push_back(x), ++next;
+      t0 = b;
+    }
+  }
+
+  // Columns: t, states, body velocities and wheel rates that are not states, reactions if the model has them.
+  std::vector<std::string> columns = {"t"};
+  columns.insert(columns.end(), m.state_names.begin(), m.state_names.end());
+  const bool body = !m.is_quasi();
+  if (body) columns.insert(columns.end(), {"v1", "v2", "omega"});
+  std::vector<int> rate_cols;
+  for (int w = 0; w < m.nw; ++w) {
+    const std::string name = "rate_" + m.wheel_names[static_cast<size_t>(w)];
+    if (std::find(m.state_names.begin(), m.state_names.end(), name) == m.state_names.end())
+      columns.push_back(name), rate_cols.push_back(w);
+  }
+  if (m.reactions)
+    for (const auto& w : m.wheel_names) columns.push_back("lambda_" + w);
   std::ostringstream csv;
-  csv << "t";
-  for (const auto& n : m.state_names) csv << "," << n;
-  for (const auto& w : m.wheel_names) csv << ",rate_" << w;
-  for (const auto& w : m.wheel_names) csv << ",lambda_" << w;
-  csv << "\n";
-  std::vector<double> r(static_cast<size_t>(m.nw)), l(static_cast<size_t>(m.nw));
+  csv << csv_line(columns);
+  std::vector<double> r(static_cast<size_t>(m.nw)), l(static_cast<size_t>(m.nw)), u(static_cast<size_t>(m.nu));
   for (size_t k = 0; k < xs.size(); ++k) {
-    m.wheel_rates(xs[k].data(), s.c.data(), r.data());
-    m.reactions(xs[k].data(), s.u.data(), s.c.data(), l.data());
-    csv << fmt(times[k]);
+    csv << fmt(out_times[k]);
     for (int i = 0; i < m.nx; ++i) csv << "," << fmt(xs[k](i));
-    for (double v : r) csv << "," << fmt(v);
-    for (double v : l) csv << "," << fmt(v);
+    if (body) {
+      double z[3];
+      body_velocity(m, xs[k].data(), s.c, z);
+      csv << "," << fmt(z[0]) << "," << fmt(z[1]) << "," << fmt(z[2]);
+    }
+    m.wheel_rates(xs[k].data(), s.c.data(), r.data());
+    for (int w : rate_cols) csv << "," << fmt(r[static_cast<size_t>(w)]);
+    if (m.reactions) {
+      input(out_times[k], u.data());
+      m.reactions(xs[k].data(), u.data(), s.c.data(), l.data());
+      for (double v : l) csv << "," << fmt(v);
+    }
     csv << "\n";
   }
-  if (o.count("-o")) write_atomically(o.at("-o"), csv.str());
-  else std::cout << csv.str();
+  write_output(o, csv.str());
+  maybe_plot(o, columns, csv.str(), m.name + " (" + m.formalism + ")");
   return 0;
 }
 
+// The trajectory of --trajectory with its --set values; `extra` collects the --set names the caller handles.
+PoseTrajectory trajectory(const Options& o, std::vector<std::pair<std::string, double>>& extra, double& last_time) {
+  const std::string kind = o.at("--trajectory");
+  std::vector<std::pair<std::string, double>> set = o.count("--set") ? pairs(o.at("--set"), "--set") : decltype(set){};
+  std::vector<std::string> names;
+  std::vector<double> v;
+  const bool csv = kind != "line-rotate" && kind != "sine";
+  if (kind == "line-rotate") names = {"l0", "psi0"}, v = {1.0, 2 * 3.14159265358979323846};  // Example 1
+  else if (kind == "sine") names = {"R", "l0"}, v = {0.1, 1.0};                             // Example 2
+  else names = {"smooth"}, v = {0.0};
+  const bool track = o.count("--track") > 0;
+  for (const auto& [k, val] : set) {
+    const auto it = std::find(names.begin(), names.end(), k);
+    if (it != names.end()) v[static_cast<size_t>(it - names.begin())] = val;
+    else if (track && (k == "kp" || k == "kd")) extra.emplace_back(k, val);
+    else {
+      std::vector<std::string> valid = names;
+      if (track) valid.insert(valid.end(), {"kp", "kd"});
+      throw BadInput("--set: unknown name '" + k + "' for --trajectory " + kind + " (expected one of: " + join(valid) + ")");
+    }
+  }
+  last_time = 1e300;
+  if (kind == "line-rotate") return line_rotate(v[0], v[1]);
+  if (kind == "sine") {
+    if (!(v[1] > 0)) throw BadInput("--set l0: expected a positive period length");
+    return sine(v[0], v[1]);
+  }
+  if (!csv || !(kind.size() > 4 && kind.compare(kind.size() - 4, 4, ".csv") == 0))
+    throw BadInput("--trajectory expects line-rotate, sine or a CSV file of poses (t, x, y, phi), got '" + kind + "'");
+  if (v[0] < 0) throw BadInput("--set smooth: expected alpha >= 0");
+  const CsvTable table = read_csv(kind);
+  for (const char* need : {"t", "x", "y", "phi"}) (void)table.column(need);
+  last_time = table.column("t").back();
+  return spline_trajectory(table, v[0]);
+}
+
 int cmd_plan(const std::vector<std::string>& argv) {
-  const auto o = options(argv, {});
-  require_known(o, {"--model", "--trajectory", "--set", "--param", "--t-end", "--dt", "-o"});
+  const auto o = options(argv, {"--track"});
+  require_known(o, {"--model", "--formalism", "--trajectory", "--set", "--param", "--t-end", "--dt", "-o", "--plot",
+                    "--track", "--init"});
+  double t_end, dt;
+  times(o, "plan", t_end, dt);
+  if (!o.count("--trajectory")) throw BadInput("plan expects --trajectory line-rotate|sine|F.csv");
+  if (o.count("--init") && !o.count("--track")) throw BadInput("--init applies to plan --track only");
+  if (o.count("--plot")) check_plot_path(o.at("--plot"));
   Setup s = setup(o, "--no-state");
   const AnyModel& m = *s.model;
-  if (m.nx != 6) throw BadInput("plan needs a quasi-velocity plane model");
-  if (!o.count("--trajectory")) throw BadInput("plan expects --trajectory line-rotate|sine");
-  if (!o.count("--t-end") || !o.count("--dt")) throw BadInput("plan expects --t-end T and --dt D");
-  const double t_end = number(o.at("--t-end"), "--t-end"), dt = number(o.at("--dt"), "--dt");
-  if (!(t_end > 0) || !(dt > 0) || dt > t_end) throw BadInput("expected 0 < --dt <= --t-end");
-  if (t_end / dt > 1e8) throw BadInput("--t-end / --dt asks for more than 1e8 output rows");
-  const std::string kind = o.at("--trajectory");
-  PoseTrajectory traj;
-  if (kind == "line-rotate") {
-    std::vector<double> v = {1.0, 2 * 3.14159265358979323846};  // l0, psi0 (the paper's Example 1)
-    if (o.count("--set")) assign(o.at("--set"), {"l0", "psi0"}, v, "--set");
-    traj = line_rotate(v[0], v[1]);
-  } else if (kind == "sine") {
-    std::vector<double> v = {0.1, 1.0};  // R, l0 (Example 2)
-    if (o.count("--set")) assign(o.at("--set"), {"R", "l0"}, v, "--set");
-    if (!(v[1] > 0)) throw BadInput("--set l0: expected a positive period length");
-    traj = sine(v[0], v[1]);
-  } else {
-    throw BadInput("--trajectory expects line-rotate or sine (CSV pose files are not supported yet), got '" + kind + "'");
-  }
-  const auto rows = plan(m, s.c, traj, t_end, dt);
+  if (!m.is_quasi() || !m.inverse_dynamics)
+    throw BadInput("plan needs the quasi-velocity model (its inverse dynamics); drop --formalism " + m.formalism);
+  std::vector<std::pair<std::string, double>> extra;
+  double last_time;
+  const PoseTrajectory traj = trajectory(o, extra, last_time);
+  if (t_end > last_time * (1 + 1e-12))
+    throw BadInput("--t-end " + fmt(t_end) + " is after the trajectory's last time " + fmt(last_time));
+
+  std::vector<std::string> columns = {"t", "x", "y", "phi"};
   std::ostringstream csv;
-  csv << "t,x,y,phi,xdot,ydot,phidot,xddot,yddot,phiddot";
-  for (const auto& n : m.input_names) csv << "," << n;
-  for (const auto& w : m.wheel_names) csv << ",lambda_" << w;
-  csv << "\n";
-  for (const auto& r : rows) {
-    csv << fmt(r.t);
-    for (double v : r.pose.p) csv << "," << fmt(v);
-    for (double v : r.pose.v) csv << "," << fmt(v);
-    for (double v : r.pose.a) csv << "," << fmt(v);
-    for (double v : r.tau) csv << "," << fmt(v);
-    for (double v : r.lambda) csv << "," << fmt(v);
-    csv << "\n";
+  if (!o.count("--track")) {
+    columns.insert(columns.end(), {"xdot", "ydot", "phidot", "xddot", "yddot", "phiddot"});
+    for (const auto& n : m.input_names) columns.push_back(n);
+    for (const auto& w : m.wheel_names) columns.push_back("lambda_" + w);
+    csv << csv_line(columns);
+    for (const auto& r : plan(m, s.c, traj, t_end, dt)) {
+      csv << fmt(r.t);
+      for (double v : r.pose.p) csv << "," << fmt(v);
+      for (double v : r.pose.v) csv << "," << fmt(v);
+      for (double v : r.pose.a) csv << "," << fmt(v);
+      for (double v : r.tau) csv << "," << fmt(v);
+      for (double v : r.lambda) csv << "," << fmt(v);
+      csv << "\n";
+    }
+  } else {
+    TrackingGains gains;
+    for (const auto& [k, v] : extra) (k == "kp" ? gains.kp : gains.kd) = v;
+    // Start on the trajectory unless --init moves the start.
+    double x0[6], zdot[3];
+    body_motion(traj(0), x0, zdot);
+    std::vector<double> start(x0, x0 + 6);
+    if (o.count("--init")) {
+      std::vector<double> offset = start;
+      assign(o.at("--init"), m.state_names, offset, "--init");
+      start = offset;
+    }
+    std::vector<double> ts;
+    const long rows = std::lround(t_end / dt);
+    for (long k = 0; k <= rows; ++k) ts.push_back(static_cast<double>(k) * dt);
+    Dopri5Options opt;
+    opt.rtol = 1e-10;
+    opt.atol = Vec::Constant(m.nx, 1e-10);
+    const auto xs = track(m, s.c, traj, gains, Eigen::Map<const Vec>(start.data(), 6), ts, opt);
+    columns.insert(columns.end(), {"v1", "v2", "omega", "x_ref", "y_ref", "phi_ref"});
+    for (const auto& n : m.input_names) columns.push_back(n);
+    for (const auto& w : m.wheel_names) columns.push_back("lambda_" + w);
+    csv << csv_line(columns);
+    std::vector<double> u(static_cast<size_t>(m.nu)), l(static_cast<size_t>(m.nw));
+    for (size_t k = 0; k < xs.size(); ++k) {
+      tracking_torques(m, s.c, traj, gains, ts[k], xs[k].data(), u.data());
+      m.reactions(xs[k].data(), u.data(), s.c.data(), l.data());
+      const PoseSample ref = traj(ts[k]);
+      csv << fmt(ts[k]);
+      for (int i = 0; i < 6; ++i) csv << "," << fmt(xs[k](i));
+      for (double v : ref.p) csv << "," << fmt(v);
+      for (double v : u) csv << "," << fmt(v);
+      for (double v : l) csv << "," << fmt(v);
+      csv << "\n";
+    }
   }
-  if (o.count("-o")) write_atomically(o.at("-o"), csv.str());
-  else std::cout << csv.str();
+  write_output(o, csv.str());
+  maybe_plot(o, columns, csv.str(), m.name + ": plan along " + o.at("--trajectory"));
+  return 0;
+}
+
+int cmd_list() {
+  std::string last;
+  for (const auto& m : bundled_models()) {
+    if (m.spec == last) continue;
+    last = m.spec;
+    std::vector<std::string> f;
+    for (const auto& k : bundled_models())
+      if (k.spec == m.spec) f.push_back(k.formalism);
+    std::cout << m.spec << " (" << join(f) << "; " << m.nw << " wheels)\n";
+  }
   return 0;
 }
 
@@ -279,25 +407,20 @@ int cmd_plan(const std::vector<std::string>& argv) {
 int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   try {
-    if (args.empty()) throw BadInput("missing command");
+    if (args.empty()) throw BadInput("missing command (omnisim --help lists them)");
     const std::vector<std::string> rest(args.begin() + 1, args.end());
-    if (args[0] == "--help" || args[0] == "-h" || std::find(rest.begin(), rest.end(), "--help") != rest.end()) {
-      std::cout << kUsage;
-      return 0;
-    }
-    if (args[0] == "--version") {
-      std::cout << "omnisim " << OMNIGEN_VERSION << "\n";
-      return 0;
-    }
-    if (args[0] == "list") {
-      for (const auto& m : bundled_models()) std::cout << m.name << " (" << m.formalism << ", " << m.nw << " wheels)\n";
-      return 0;
-    }
-    if (args[0] == "eval") return cmd_eval(rest);
-    if (args[0] == "simulate") return cmd_simulate(rest);
-    if (args[0] == "plan") return cmd_plan(rest);
-    throw BadInput("unknown command '" + args[0] + "'");
+    const bool help = std::find(rest.begin(), rest.end(), "--help") != rest.end();
+    if (args[0] == "--help" || args[0] == "-h") return std::cout << kUsage, 0;
+    if (args[0] == "--version") return std::cout << "omnisim " << OMNIGEN_VERSION << "\n", 0;
+    if (args[0] == "list") return help ? (std::cout << "usage: omnisim list\n", 0) : cmd_list();
+    if (args[0] == "eval") return help ? (std::cout << kEvalUsage << kModelHelp, 0) : cmd_eval(rest);
+    if (args[0] == "simulate") return help ? (std::cout << kSimulateUsage << kModelHelp, 0) : cmd_simulate(rest);
+    if (args[0] == "plan") return help ? (std::cout << kPlanUsage << kModelHelp, 0) : cmd_plan(rest);
+    throw BadInput("unknown command '" + args[0] + "' (omnisim --help lists them)");
   } catch (const BadInput& e) {
+    std::cerr << "omnisim: " << e.what() << "\n";
+    return 2;
+  } catch (const CsvError& e) {
     std::cerr << "omnisim: " << e.what() << "\n";
     return 2;
   } catch (const IntegrationError& e) {

@@ -10,7 +10,8 @@ namespace omnigen {
 
 struct AnyModel {
   std::string name;
-  std::string formalism;
+  std::string spec;       // the spec's name (several formalisms share one)
+  std::string formalism;  // quasi, chaplygin, pseudoinverse, pseudoinverse_nh
   int nx = 0, nu = 0, np = 0, nc = 0, nw = 0;
   std::vector<std::string> state_names, input_names, param_names, wheel_names;
   std::vector<double> default_params;
@@ -21,6 +22,9 @@ struct AnyModel {
   std::function<void(const double* x, const double* u, const double* c, double* lambda)> reactions;  // may be empty
   std::function<void(const double* x, const double* c, double* E)> energy;
   std::function<void(const double* x, const double* zdot, const double* c, double* u)> inverse_dynamics;  // may be empty
+  std::function<void(const double* x, const double* c, double* z)> body_velocity;  // (v1, v2, omega); empty for quasi
+
+  bool is_quasi() const { return formalism == "quasi"; }
 };
 
 }  // namespace omnigen
@@ -31,6 +35,7 @@ struct AnyModel {
     namespace m = omnigen::models::NS;                                                                            \
     omnigen::AnyModel a;                                                                                          \
     a.name = m::model_name;                                                                                       \
+    a.spec = m::model_name;                                                                                       \
     a.formalism = m::formalism;                                                                                   \
     a.nx = m::nx, a.nu = m::nu, a.np = m::np, a.nc = m::nc, a.nw = m::nw;                                         \
     a.state_names.assign(m::state_names.begin(), m::state_names.end());                                           \
@@ -45,5 +50,29 @@ struct AnyModel {
     a.reactions = [](const double* x, const double* u, const double* c, double* l) { m::reactions(x, u, c, l); }; \
     a.energy = [](const double* x, const double* c, double* e) { m::energy(x, c, e); };                           \
     a.inverse_dynamics = [](const double* x, const double* a_, const double* c, double* u) { m::inverse_dynamics(x, a_, c, u); }; \
+    return a;                                                                                                     \
+  }()
+
+// AnyModel of a Chaplygin or pseudo-inverse header omnigen::models::NS derived from the spec named SPEC: states
+// (x, y, phi, wheel rates...), body velocities through body_velocity; no reactions or inverse dynamics.
+#define OMNIGEN_ANY_CHAPLYGIN_MODEL(NS, SPEC)                                                                     \
+  [] {                                                                                                            \
+    namespace m = omnigen::models::NS;                                                                            \
+    omnigen::AnyModel a;                                                                                          \
+    a.name = m::model_name;                                                                                       \
+    a.spec = SPEC;                                                                                                \
+    a.formalism = m::formalism;                                                                                   \
+    a.nx = m::nx, a.nu = m::nu, a.np = m::np, a.nc = m::nc, a.nw = m::nw;                                         \
+    a.state_names.assign(m::state_names.begin(), m::state_names.end());                                           \
+    a.input_names.assign(m::input_names.begin(), m::input_names.end());                                           \
+    a.param_names.assign(m::param_names.begin(), m::param_names.end());                                           \
+    a.wheel_names.assign(m::wheel_names.begin(), m::wheel_names.end());                                           \
+    a.default_params.assign(m::default_params.begin(), m::default_params.end());                                  \
+    a.prepare = [](const double* p, double* c) { m::prepare(p, c); };                                             \
+    a.rhs = [](const double* x, const double* u, const double* c, double* f) { m::rhs(x, u, c, f); };             \
+    a.jac_x = [](const double* x, const double* u, const double* c, double* J) { m::jac_x(x, u, c, J); };         \
+    a.wheel_rates = [](const double* x, const double* c, double* r) { m::wheel_rates(x, c, r); };                 \
+    a.energy = [](const double* x, const double* c, double* e) { m::energy(x, c, e); };                           \
+    a.body_velocity = [](const double* x, const double* c, double* z) { m::body_velocity(x, c, z); };             \
     return a;                                                                                                     \
   }()

@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "omnigen/any_model.hpp"
+#include "omnigen/csv.hpp"
+#include "omnigen/spline.hpp"
 
 namespace omnigen {
 
@@ -51,6 +53,23 @@ inline PoseTrajectory sine(double R, double l0) {
     return PoseSample{{l0 * s, R * sn, std::atan(g)},
                       {l0 * sd, y_s * sd, phi_s * sd},
                       {l0 * sdd, y_ss * sd * sd + y_s * sdd, phi_ss * sd * sd + phi_s * sdd}};
+  };
+}
+
+// Poses from a CSV with columns t, x, y, phi (strictly increasing t, at least 4 rows), through a smoothing spline
+// per coordinate (alpha = 0 interpolates); phi is unwrapped first, so a log that wraps at +-pi turns smoothly.
+inline PoseTrajectory spline_trajectory(const CsvTable& table, double alpha) {
+  require_increasing(table, "t", 4);
+  std::vector<double> phi = table.column("phi");
+  const double pi = 3.14159265358979323846;
+  for (std::size_t r = 1; r < phi.size(); ++r) phi[r] -= 2 * pi * std::round((phi[r] - phi[r - 1]) / (2 * pi));
+  const std::vector<SmoothingSpline> s = {SmoothingSpline(table.column("t"), table.column("x"), alpha),
+                                          SmoothingSpline(table.column("t"), table.column("y"), alpha),
+                                          SmoothingSpline(table.column("t"), phi, alpha)};
+  return [s](double t) {
+    PoseSample q;
+    for (int i = 0; i < 3; ++i) s[static_cast<size_t>(i)].eval(t, q.p[i], q.v[i], q.a[i]);
+    return q;
   };
 }
 

@@ -39,7 +39,7 @@ head -1 "$tmp/p.csv" | grep -q '^t,x,y,phi,xdot,ydot,phidot,xddot,yddot,phiddot,
   { echo "FAIL: plan CSV header"; head -1 "$tmp/p.csv"; fail=1; }
 # bkm_example2_eq47.csv, t = 0.5: M1 = -5.727804460564102e-02 in the reference axle convention (ours: -M1).
 sed -n 3p "$tmp/p.csv" | awk -F, '{ d = $11 - 5.727804460564102e-02; if (d < 0) d = -d; if (d > 1e-9) { print "FAIL: tau_w1 at 0.5 s = " $11; exit 1 } }' || fail=1
-expect 2 "expects line-rotate or sine" -- "$omnisim" plan --model kiwi3 --trajectory circle --t-end 1 --dt 0.1
+expect 2 "expects line-rotate, sine or a CSV file of poses" -- "$omnisim" plan --model kiwi3 --trajectory circle --t-end 1 --dt 0.1
 expect 2 "unknown name 'psi'" -- "$omnisim" plan --model kiwi3 --trajectory line-rotate --set psi=1 --t-end 1 --dt 0.1
 [ "$fail" = 0 ] && echo "omnisim cli: all passed"
 exit $fail

@@ -1,0 +1,81 @@
+#include "models.hpp"
+
+#include <Eigen/Dense>
+
+#include "bundled_models.hpp"
+
+namespace omnisim {
+
+using omnigen::AnyModel;
+
+namespace {
+
+bool is_path(const std::string& m) {
+  auto ends = [&](const std::string& s) { return m.size() >= s.size() && m.compare(m.size() - s.size(), s.size(), s) == 0; };
+  return m.find('/') != std::string::npos || ends(".yaml") || ends(".yml");
+}
+
+const std::vector<std::string> kFormalisms = {"quasi", "chaplygin", "pseudoinverse"};
+
+}  // namespace
+
+const AnyModel& find_model(const Options& o) {
+  if (!o.count("--model")) throw BadInput("missing --model M (a compiled-in model, see omnisim list, or a spec path)");
+  const std::string name = o.at("--model");
+  const std::string formalism = o.count("--formalism") ? o.at("--formalism") : "quasi";
+  if (std::find(kFormalisms.begin(), kFormalisms.end(), formalism) == kFormalisms.end())
+    throw BadInput("--formalism expects one of: " + join(kFormalisms) + "; got '" + formalism + "'");
+  if (is_path(name)) return load_spec_model(name, formalism);
+  std::vector<std::string> names;
+  for (const auto& m : omnigen::bundled_models()) {
+    if (m.spec == name && m.formalism == formalism) return m;
+    if (names.empty() || names.back() != m.spec) names.push_back(m.spec);
+  }
+  throw BadInput("unknown model '" + name + "' (compiled-in models: " + join(names) +
+                 "; or give the path of a spec, e.g. specs/kiwi3.yaml)");
+}
+
+void body_velocity(const AnyModel& m, const double* x, const std::vector<double>& c, double z[3]) {
+  if (m.is_quasi()) {
+    z[0] = x[3], z[1] = x[4], z[2] = x[5];
+  } else {
+    m.body_velocity(x, c.data(), z);
+  }
+}
+
+std::vector<double> state_from(const AnyModel& m, const std::vector<double>& c, const std::string& list,
+                               const std::string& option) {
+  std::vector<double> x(static_cast<size_t>(m.nx), 0.0);
+  if (m.is_quasi()) {
+    assign(list, m.state_names, x, option);
+    return x;
+  }
+  // Chaplygin / pseudo-inverse: own names, plus v1, v2, omega converted to wheel rates.
+  std::vector<std::string> names = m.state_names;
+  for (const char* n : {"v1", "v2", "omega"}) names.push_back(n);
+  std::vector<double> values(names.size(), 0.0);
+  assign(list, names, values, option);
+  std::copy(values.begin(), values.begin() + m.nx, x.begin());
+  const Eigen::Vector3d z(values[names.size() - 3], values[names.size() - 2], values[names.size() - 1]);
+  if (z.isZero()) return x;
+  for (const auto& [k, v] : pairs(list, option))
+    if (k.rfind("rate_", 0) == 0)
+      throw BadInput(option + ": give the body velocities (v1, v2, omega) or the wheel rates, not both ('" + k + "')");
+  // body_velocity is linear in the rates (x[3..]): its columns by unit rates, then the least-squares rates. For
+  // the pseudo-inverse model (z = B^+ rates) the minimum-norm solution is B z, the rates that roll without slip.
+  const int nr = m.nx - 3;
+  Eigen::MatrixXd K(3, nr);
+  std::vector<double> probe = x;
+  for (int j = 0; j < nr; ++j) {
+    std::fill(probe.begin() + 3, probe.end(), 0.0);
+    probe[static_cast<size_t>(3 + j)] = 1.0;
+    double col[3];
+    m.body_velocity(probe.data(), c.data(), col);
+    K.col(j) = Eigen::Vector3d(col[0], col[1], col[2]);
+  }
+  const Eigen::VectorXd r = K.completeOrthogonalDecomposition().solve(z);
+  for (int j = 0; j < nr; ++j) x[static_cast<size_t>(3 + j)] = r(j);
+  return x;
+}
+
+}  // namespace omnisim

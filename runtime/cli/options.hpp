@@ -1,0 +1,98 @@
+// omnisim's command-line helpers: options, numbers and name=value lists, each failing with BadInput (exit 2).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace omnisim {
+
+struct BadInput : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+using Options = std::map<std::string, std::string>;
+
+// "--key value" pairs, and the given flags (no value) as "1".
+inline Options options(const std::vector<std::string>& argv, const std::vector<std::string>& flags) {
+  Options o;
+  for (size_t i = 0; i < argv.size(); ++i) {
+    const std::string& a = argv[i];
+    if (std::find(flags.begin(), flags.end(), a) != flags.end()) {
+      o[a].assign(1, '1');  // assign, not = "1": g++ 12 -Wrestrict false positive
+      continue;
+    }
+    if (a.size() < 2 || a[0] != '-') throw BadInput("unexpected argument '" + a + "'");
+    if (i + 1 >= argv.size()) throw BadInput("option " + a + " expects a value");
+    o[a] = argv[++i];
+  }
+  return o;
+}
+
+inline void require_known(const Options& o, const std::vector<std::string>& known) {
+  for (const auto& [k, v] : o)
+    if (std::find(known.begin(), known.end(), k) == known.end()) throw BadInput("unknown option '" + k + "'");
+}
+
+inline double number(const std::string& s, const std::string& what) {
+  size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(s, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != s.size() || s.empty() || !std::isfinite(v)) throw BadInput(what + ": expected a finite number, got '" + s + "'");
+  return v;
+}
+
+inline std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (size_t i = 0; i < v.size(); ++i) s.append(i ? ", " : "").append(v[i]);
+  return s;
+}
+
+// "k=v,k=v" as (name, value) pairs in order.
+inline std::vector<std::pair<std::string, double>> pairs(const std::string& list, const std::string& option) {
+  std::vector<std::pair<std::string, double>> out;
+  std::stringstream ss(list);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    if (item.empty()) continue;
+    const auto eq = item.find('=');
+    if (eq == std::string::npos) throw BadInput(option + ": expected name=value, got '" + item + "'");
+    out.emplace_back(item.substr(0, eq), number(item.substr(eq + 1), option + " " + item.substr(0, eq)));
+  }
+  return out;
+}
+
+// "k=v,k=v" into values[index of k in names]; unknown names are an error that lists the valid ones.
+inline void assign(const std::string& list, const std::vector<std::string>& names, std::vector<double>& values,
+                   const std::string& option) {
+  for (const auto& [k, v] : pairs(list, option)) {
+    const auto it = std::find(names.begin(), names.end(), k);
+    if (it == names.end()) throw BadInput(option + ": unknown name '" + k + "' (expected one of: " + join(names) + ")");
+    values[static_cast<size_t>(it - names.begin())] = v;
+  }
+}
+
+inline std::string fmt(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
+// --t-end and --dt, checked.
+inline void times(const Options& o, const std::string& command, double& t_end, double& dt) {
+  if (!o.count("--t-end") || !o.count("--dt")) throw BadInput(command + " expects --t-end T and --dt D");
+  t_end = number(o.at("--t-end"), "--t-end"), dt = number(o.at("--dt"), "--dt");
+  if (!(t_end > 0) || !(dt > 0) || dt > t_end) throw BadInput("expected 0 < --dt <= --t-end");
+  if (t_end / dt > 1e8) throw BadInput("--t-end / --dt asks for more than 1e8 output rows");
+}
+
+}  // namespace omnisim

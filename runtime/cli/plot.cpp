@@ -1,0 +1,102 @@
+#include "plot.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "options.hpp"
+
+namespace omnisim {
+
+namespace {
+
+bool ends_with(const std::string& s, const std::string& e) {
+  return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
+}
+
+// 1-based gnuplot column of `name`, 0 if absent.
+int col(const std::vector<std::string>& columns, const std::string& name) {
+  for (size_t k = 0; k < columns.size(); ++k)
+    if (columns[k] == name) return static_cast<int>(k) + 1;
+  return 0;
+}
+
+std::string esc(const std::string& s) {
+  std::string q;
+  for (char ch : s) q.append(ch == '"' || ch == '\\' ? std::string("\\") + ch : std::string(1, ch));
+  return q;
+}
+
+// One panel: every column whose name starts with `prefix` (or equals one of `names`) against t.
+void panel(std::ostream& gp, const std::string& data, const std::vector<std::string>& columns, const std::string& title,
+           const std::string& ylabel, const std::vector<int>& which) {
+  gp << "set title \"" << esc(title) << "\"\nset xlabel \"t [s]\"\nset ylabel \"" << esc(ylabel) << "\"\nplot ";
+  for (size_t i = 0; i < which.size(); ++i)
+    gp << (i ? ", " : "") << "\"" << esc(data) << "\" using 1:" << which[i] << " with lines lw 1.5 title \""
+       << esc(columns[static_cast<size_t>(which[i] - 1)]) << "\"";
+  gp << "\n";
+}
+
+}  // namespace
+
+void check_plot_path(const std::string& out) {
+  if (!ends_with(out, ".png") && !ends_with(out, ".svg"))
+    throw BadInput("--plot expects a file name ending in .png or .svg, got '" + out + "'");
+}
+
+void plot_csv(const std::string& csv, const std::vector<std::string>& columns, const std::string& out,
+              const std::string& title) {
+  check_plot_path(out);
+  std::vector<std::pair<std::string, std::vector<int>>> panels;  // (title, columns)
+  auto group = [&](const std::string& name, const std::string& prefix) {
+    std::vector<int> w;
+    for (size_t k = 0; k < columns.size(); ++k)
+      if (columns[k].rfind(prefix, 0) == 0) w.push_back(static_cast<int>(k) + 1);
+    if (!w.empty()) panels.emplace_back(name, w);
+  };
+  const int cx = col(columns, "x"), cy = col(columns, "y"), cphi = col(columns, "phi");
+  if (cx && cy) panels.emplace_back("coordinates", std::vector<int>{cx, cy});
+  if (cphi) panels.emplace_back("heading", std::vector<int>{cphi});
+  group("wheel rates", "rate_");
+  group("axle torques", "tau_");
+  group("reactions (constraint torques, Eq. 2.2)", "lambda_");
+  const int n = (cx && cy ? 1 : 0) + static_cast<int>(panels.size()), cols = n <= 2 ? n : (n <= 4 ? 2 : 3), rows = (n + cols - 1) / cols;
+  const std::string tmp = out + ".tmp." + std::to_string(getpid()) + (ends_with(out, ".svg") ? ".svg" : ".png");
+  const std::string script = tmp + ".gp";
+  {
+    std::ofstream gp(script);
+    gp << "set datafile separator \",\"\n";
+    if (ends_with(out, ".svg")) gp << "set terminal svg size " << 480 * cols << "," << 380 * rows << " dynamic font \"sans,11\"\n";
+    else gp << "set terminal pngcairo size " << 480 * cols << "," << 380 * rows << " font \"sans,10\"\n";
+    gp << "set termoption noenhanced\n";
+    gp << "set output \"" << esc(tmp) << "\"\nset grid\nset key top left\n";
+    gp << "set multiplot layout " << rows << "," << cols << " title \"" << esc(title) << "\"\n";
+    if (cx && cy) {
+      gp << "set title \"path of the reference point\"\nset xlabel \"x [m]\"\nset ylabel \"y [m]\"\nset size ratio -1\n"
+         << "plot \"" << esc(csv) << "\" using " << cx << ":" << cy << " every ::1 with lines lw 1.5 notitle\nset size noratio\n";
+    }
+    for (const auto& [name, which] : panels) {
+      const std::string unit = name == "coordinates" ? "[m]" : name == "heading" ? "[rad]" : name == "wheel rates" ? "[rad/s]" : "[N m]";
+      panel(gp, csv, columns, name, unit, which);
+    }
+    gp << "unset multiplot\n";
+  }
+  const std::string command = "gnuplot '" + script + "' > '" + script + ".log' 2>&1";
+  const int status = std::system(command.c_str());
+  std::error_code ec;
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !std::filesystem::exists(tmp)) {
+    std::ifstream log(script + ".log");
+    std::stringstream msg;
+    msg << log.rdbuf();
+    std::filesystem::remove(tmp, ec), std::filesystem::remove(script, ec), std::filesystem::remove(script + ".log", ec);
+    throw std::runtime_error("gnuplot failed (is gnuplot installed? scripts/setup installs gnuplot-nox): " + msg.str());
+  }
+  std::filesystem::rename(tmp, out);
+  std::filesystem::remove(script, ec), std::filesystem::remove(script + ".log", ec);
+}
+
+}  // namespace omnisim

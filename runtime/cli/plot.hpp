@@ -1,0 +1,18 @@
+// Figures of an omnisim CSV with gnuplot, as the papers draw them: the path in the plane, the coordinates and the
+// heading over time, and whichever of wheel rates, torques and reactions the CSV has.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace omnisim {
+
+// Draws the CSV at `csv` (header `columns`) into `out` (.png or .svg), written atomically; throws BadInput for
+// an unknown extension, std::runtime_error when gnuplot fails.
+void plot_csv(const std::string& csv, const std::vector<std::string>& columns, const std::string& out,
+              const std::string& title);
+
+// Checks --plot's extension before any work is done.
+void check_plot_path(const std::string& out);
+
+}  // namespace omnisim

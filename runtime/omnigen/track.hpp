@@ -1,0 +1,46 @@
+// Closed-loop tracking of a pose trajectory: computed torque plus PD on the pose error. The commanded world
+// acceleration a = a_ref + kd (v_ref - v) + kp (p_ref - p) (x, y and phi alike) becomes body accelerations with
+// the current heading and velocities, and the generated inverse dynamics turns those into torques. On the exact
+// model the pose error then obeys e'' + kd e' + kp e = 0.
+#pragma once
+
+#include <cmath>
+#include <vector>
+
+#include "omnigen/integrate.hpp"
+#include "omnigen/plan.hpp"
+
+namespace omnigen {
+
+struct TrackingGains {
+  double kp = 25, kd = 10;  // critically damped at 5 rad/s
+};
+
+// Torques u[nu] at time t and quasi-velocity state x (x, y, phi, v1, v2, omega).
+inline void tracking_torques(const AnyModel& m, const std::vector<double>& c, const PoseTrajectory& traj,
+                             const TrackingGains& k, double t, const double* x, double* u) {
+  const PoseSample ref = traj(t);
+  const double ph = x[2], cs = std::cos(ph), sn = std::sin(ph);
+  // World velocity of the state.
+  const double v[3] = {cs * x[3] - sn * x[4], sn * x[3] + cs * x[4], x[5]};
+  PoseSample cmd{{x[0], x[1], x[2]}, {v[0], v[1], v[2]}, {}};
+  for (int i = 0; i < 3; ++i) cmd.a[i] = ref.a[i] + k.kd * (ref.v[i] - v[i]) + k.kp * (ref.p[i] - x[i]);
+  double state[6], zdot[3];
+  body_motion(cmd, state, zdot);
+  m.inverse_dynamics(x, zdot, c.data(), u);
+}
+
+// Simulates the closed loop from x0 with DOPRI5; returns the states at `times`.
+inline std::vector<Vec> track(const AnyModel& m, const std::vector<double>& c, const PoseTrajectory& traj,
+                              const TrackingGains& k, const Vec& x0, const std::vector<double>& times,
+                              const Dopri5Options& opt = {}) {
+  std::vector<double> u(static_cast<size_t>(m.nu));
+  const Rhs f = [&](double t, const Vec& x, Vec& xdot) {
+    xdot.resize(m.nx);
+    tracking_torques(m, c, traj, k, t, x.data(), u.data());
+    m.rhs(x.data(), u.data(), c.data(), xdot.data());
+  };
+  return dopri5(f, times.front(), x0, times, opt);
+}
+
+}  // namespace omnigen
