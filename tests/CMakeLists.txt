@@ -64,15 +64,16 @@ list(APPEND TEST_MODEL_HEADERS ${TEST_MODEL_DIR}/zeidis2019_folded.hpp)
 add_custom_target(test_models DEPENDS ${TEST_MODEL_HEADERS})
 
 add_executable(omnigen_model_tests main.cpp emit/test_generated_models.cpp formalism/test_formalisms_agree.cpp
-  analysis/test_free_motion.cpp runtime/test_integrators.cpp runtime/test_rosenbrock.cpp runtime/test_plan.cpp)
+  analysis/test_free_motion.cpp runtime/test_integrators.cpp runtime/test_rosenbrock.cpp runtime/test_plan.cpp
+  runtime/test_spline_track.cpp)
 add_dependencies(omnigen_model_tests test_models)
 target_include_directories(omnigen_model_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/generated ${TEST_MODEL_DIR})
 target_link_libraries(omnigen_model_tests PRIVATE omnigen_core omnigen_runtime Ceres::ceres doctest::doctest)
 target_compile_definitions(omnigen_model_tests PRIVATE OMNIGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   OMNIGEN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
-add_test(NAME test_generated_models COMMAND omnigen_model_tests -sfe=*test_integrators.cpp,*test_rosenbrock.cpp,*test_plan.cpp)
+add_test(NAME test_generated_models COMMAND omnigen_model_tests -sfe=*test_integrators.cpp,*test_rosenbrock.cpp,*test_plan.cpp,*test_spline_track.cpp)
 add_test(NAME test_integrators COMMAND omnigen_model_tests -sf=*test_integrators.cpp,*test_rosenbrock.cpp)
-add_test(NAME test_plan COMMAND omnigen_model_tests -sf=*test_plan.cpp)
+add_test(NAME test_plan COMMAND omnigen_model_tests -sf=*test_plan.cpp,*test_spline_track.cpp)
 
 # Every committed header compiles on its own as C++17, warning-free, for double, float and ceres::Jet.
 file(GLOB GENERATED_HEADERS ${PROJECT_SOURCE_DIR}/generated/*.hpp)
