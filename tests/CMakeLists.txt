@@ -98,3 +98,4 @@ add_test(NAME generated_deterministic COMMAND ${PROJECT_SOURCE_DIR}/scripts/chec
 target_compile_options(omnigen_model_tests PRIVATE -O1)
 
 add_test(NAME cli_omnisim COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/omnisim.sh $<TARGET_FILE:omnisim> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_omnisim_inputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/omnisim_inputs.sh $<TARGET_FILE:omnisim> ${PROJECT_SOURCE_DIR})

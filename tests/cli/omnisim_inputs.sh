@@ -1,0 +1,97 @@
+#!/bin/bash
+# omnisim beyond the compiled-in quasi models: models by spec path (first run compiles, second loads the cache, a
+# corrupt entry is rebuilt), the other formalisms, body velocities in --init, input CSVs (and their errors), pose
+# CSV trajectories, --track and --plot. Every bad input exits 2 and writes nothing.
+set -u
+omnisim="$1"; root="$2"
+source "$(dirname "$0")/expect.sh"
+export OMNIGEN_CACHE_DIR="$tmp/cache"
+close() {  # close A B TOL: |A - B| <= TOL
+  awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= t) }'
+}
+col() {  # col FILE NAME: the last row's value of column NAME
+  awk -F, -v n="$2" 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == n) k = i } END { print $k }' "$1"
+}
+
+# --- models by spec path --------------------------------------------------------------------------------------
+expect 0 "compiling the model of" -- "$omnisim" simulate --model "$root/specs/kiwi3.yaml" --input tau_w1=0.1 --t-end 1 --dt 0.5 -o "$tmp/a.csv"
+expect 0 "" -- "$omnisim" simulate --model "$root/specs/kiwi3.yaml" --input tau_w1=0.1 --t-end 1 --dt 0.5 -o "$tmp/b.csv"
+grep -q "compiling" "$tmp/err" && { echo "FAIL: second run recompiled"; fail=1; }
+"$omnisim" simulate --model kiwi3 --input tau_w1=0.1 --t-end 1 --dt 0.5 -o "$tmp/c.csv"
+cmp -s "$tmp/a.csv" "$tmp/c.csv" || { echo "FAIL: spec-path model differs from the compiled-in one"; fail=1; }
+entry=$(ls -d "$tmp"/cache/*/ | head -1)
+echo "garbage" > "$entry/model.so"
+expect 0 "stale or corrupt; rebuilding" -- "$omnisim" eval --model "$root/specs/kiwi3.yaml" --state v1=1
+printf 'name: broken\nparameters: {m0: 1}\nplatform: {mass: m0, inertia: J}\nwheels: []\n' > "$tmp/broken.yaml"
+expect 2 "broken.yaml:3" -- "$omnisim" eval --model "$tmp/broken.yaml" --state v1=1
+expect 2 "no such file" -- "$omnisim" eval --model "$tmp/none.yaml" --state v1=1
+
+# --- formalisms, body velocities in --init ---------------------------------------------------------------------
+T102="tau_fl=0.05,tau_fr=0.25,tau_rl=-0.05,tau_rr=0.2"
+for f in quasi chaplygin; do
+  expect 0 "" -- "$omnisim" simulate --model zeidis2019 --formalism $f --init v1=0.2,omega=0.5 --input "$T102" --t-end 1 --dt 1 -o "$tmp/$f.csv"
+done
+# Chaplygin's form and the quasi-velocity equations are the same mechanics: same pose at 1 s (rtol 1e-10).
+for n in x y phi v1 omega; do
+  close "$(col "$tmp/quasi.csv" $n)" "$(col "$tmp/chaplygin.csv" $n)" 1e-8 || { echo "FAIL: chaplygin vs quasi $n"; fail=1; }
+done
+expect 0 '"reactions": null' -- "$omnisim" eval --model zeidis2019 --formalism pseudoinverse --state v1=1 --json
+expect 2 "not both" -- "$omnisim" eval --model zeidis2019 --formalism chaplygin --state v1=1,rate_fl=2
+expect 2 "--formalism expects one of" -- "$omnisim" eval --model zeidis2019 --formalism lagrange --state v1=1
+expect 2 "needs the quasi-velocity model" -- "$omnisim" plan --model zeidis2019 --formalism chaplygin --trajectory sine --t-end 1 --dt 0.1
+
+# --- input CSV ---------------------------------------------------------------------------------------------------
+printf 't,tau_fl,tau_fr,tau_rl,tau_rr\n0,0.05,0.25,-0.05,0.2\n0.3,0.05,0.25,-0.05,0.2\n2,0.05,0.25,-0.05,0.2\n' > "$tmp/const.csv"
+expect 0 "" -- "$omnisim" simulate --model zeidis2019 --input-csv "$tmp/const.csv" --t-end 1 --dt 0.25 -o "$tmp/csvin.csv"
+expect 0 "" -- "$omnisim" simulate --model zeidis2019 --input "$T102" --t-end 1 --dt 0.25 -o "$tmp/const_out.csv"
+close "$(col "$tmp/csvin.csv" x)" "$(col "$tmp/const_out.csv" x)" 1e-9 || { echo "FAIL: constant input CSV != --input"; fail=1; }
+# A step at t = 0.5 held (zoh) equals two runs chained by hand: 0.5 s under A from rest, then 0.5 s under B.
+printf 't,tau_fl\n0,0.2\n0.5,-0.1\n' > "$tmp/step.csv"
+expect 0 "" -- "$omnisim" simulate --model zeidis2019 --input-csv "$tmp/step.csv" --t-end 1 --dt 0.5 -o "$tmp/step_out.csv"
+"$omnisim" simulate --model zeidis2019 --input tau_fl=0.2 --t-end 0.5 --dt 0.5 -o "$tmp/h1.csv"
+init=$(awk -F, 'NR == 1 { for (i = 2; i <= 7; ++i) n[i] = $i } END { s = ""; for (i = 2; i <= 7; ++i) s = s (i > 2 ? "," : "") n[i] "=" $i; print s }' "$tmp/h1.csv")
+"$omnisim" simulate --model zeidis2019 --init "$init" --input tau_fl=-0.1 --t-end 0.5 --dt 0.5 -o "$tmp/h2.csv"
+for n in x y phi v1; do
+  close "$(col "$tmp/step_out.csv" $n)" "$(col "$tmp/h2.csv" $n)" 1e-9 || { echo "FAIL: zoh step vs chained runs: $n"; fail=1; }
+done
+expect 0 "" -- "$omnisim" simulate --model zeidis2019 --input-csv "$tmp/step.csv" --hold linear --t-end 1 --dt 0.5 -o "$tmp/lin.csv"
+cmp -s "$tmp/lin.csv" "$tmp/step_out.csv" && { echo "FAIL: linear hold equals zoh"; fail=1; }
+printf 't,tau_fl\n0,0.1\n0.5,abc\n' > "$tmp/text.csv"
+expect 2 "text.csv:3:5: error: column 'tau_fl': expected a number, got 'abc'" -- "$omnisim" simulate --model zeidis2019 --input-csv "$tmp/text.csv" --t-end 1 --dt 0.5 -o "$tmp/no1.csv"
+printf 't,tau_fl\n0,0.1\n0.5,0.2\n0.5,0.3\n' > "$tmp/dup.csv"
+expect 2 "dup.csv:4: error: column 't': duplicate time 0.5" -- "$omnisim" simulate --model zeidis2019 --input-csv "$tmp/dup.csv" --t-end 1 --dt 0.5 -o "$tmp/no2.csv"
+printf 't,tau_fl\n0,0.1\n0.5,0.2\n0.4,0.3\n' > "$tmp/back.csv"
+expect 2 "expected strictly increasing times" -- "$omnisim" simulate --model zeidis2019 --input-csv "$tmp/back.csv" --t-end 1 --dt 0.5 -o "$tmp/no3.csv"
+printf 't,tau_xx\n0,0.1\n0.5,0.2\n' > "$tmp/unk.csv"
+expect 2 "unknown column 'tau_xx'" -- "$omnisim" simulate --model zeidis2019 --input-csv "$tmp/unk.csv" --t-end 1 --dt 0.5 -o "$tmp/no4.csv"
+printf 'time,tau_fl\n0,0.1\n0.5,0.2\n' > "$tmp/hdr.csv"
+expect 2 "missing column 't'" -- "$omnisim" simulate --model zeidis2019 --input-csv "$tmp/hdr.csv" --t-end 1 --dt 0.5 -o "$tmp/no5.csv"
+printf 't,tau_fl\n0,0.1\n0.5,nan\n' > "$tmp/nan.csv"
+expect 2 "expected a finite number, got 'nan'" -- "$omnisim" simulate --model zeidis2019 --input-csv "$tmp/nan.csv" --t-end 1 --dt 0.5 -o "$tmp/no6.csv"
+: > "$tmp/empty.csv"
+expect 2 "the file is empty" -- "$omnisim" simulate --model zeidis2019 --input-csv "$tmp/empty.csv" --t-end 1 --dt 0.5 -o "$tmp/no7.csv"
+expect 2 "cannot open" -- "$omnisim" simulate --model zeidis2019 --input-csv "$tmp/missing.csv" --t-end 1 --dt 0.5 -o "$tmp/no8.csv"
+expect 2 "--hold expects zoh or linear" -- "$omnisim" simulate --model zeidis2019 --input-csv "$tmp/step.csv" --hold cubic --t-end 1 --dt 0.5
+for f in "$tmp"/no*.csv; do [ -e "$f" ] && { echo "FAIL: output $f written for bad input"; fail=1; }; done
+
+# --- pose CSV trajectories, tracking, plots ----------------------------------------------------------------------
+"$omnisim" plan --model borisov2015_mecanum --trajectory sine --t-end 1 --dt 0.002 -o "$tmp/sine.csv"
+cut -d, -f1-4 "$tmp/sine.csv" > "$tmp/poses.csv"
+expect 0 "" -- "$omnisim" plan --model borisov2015_mecanum --trajectory "$tmp/poses.csv" --t-end 1 --dt 0.1 -o "$tmp/from_poses.csv"
+# Interior row t = 0.5: torques from the splined samples equal the closed form's to 1e-4 N m (peak ~0.5 N m).
+a=$(awk -F, '$1 == 0.5 { print $11 }' "$tmp/sine.csv"); b=$(awk -F, '$1 == 0.5 { print $11 }' "$tmp/from_poses.csv")
+close "$a" "$b" 1e-4 || { echo "FAIL: pose-CSV torque at 0.5 s: $b vs $a"; fail=1; }
+expect 2 "after the trajectory's last time" -- "$omnisim" plan --model borisov2015_mecanum --trajectory "$tmp/poses.csv" --t-end 2 --dt 0.1
+cut -d, -f1-3 "$tmp/sine.csv" > "$tmp/nophi.csv"
+expect 2 "missing column 'phi'" -- "$omnisim" plan --model borisov2015_mecanum --trajectory "$tmp/nophi.csv" --t-end 1 --dt 0.1
+expect 0 "" -- "$omnisim" plan --model borisov2015_mecanum --trajectory sine --track --init x=0.05,phi=0.1 --t-end 2 --dt 0.5 -o "$tmp/track.csv"
+# Critically damped at 5 rad/s: the 5 cm offset is 0.05 (1 + 10) exp(-10) = 2.5e-5 m after 2 s.
+close "$(col "$tmp/track.csv" x)" "$(col "$tmp/track.csv" x_ref)" 3e-5 || { echo "FAIL: tracking did not converge"; fail=1; }
+expect 0 "" -- "$omnisim" simulate --model zeidis2019 --input "$T102" --t-end 1 --dt 0.05 --plot "$tmp/fig.png"
+head -c 8 "$tmp/fig.png" | grep -q PNG || { echo "FAIL: --plot wrote no PNG"; fail=1; }
+expect 0 "" -- "$omnisim" plan --model borisov2015_mecanum --trajectory sine --t-end 1 --dt 0.05 -o "$tmp/p.csv" --plot "$tmp/fig.svg"
+grep -q "<svg" "$tmp/fig.svg" || { echo "FAIL: --plot wrote no SVG"; fail=1; }
+expect 2 "ending in .png or .svg" -- "$omnisim" simulate --model zeidis2019 --t-end 1 --dt 0.5 --plot "$tmp/fig.pdf"
+for c in eval simulate plan list; do expect 0 "usage: omnisim $c" -- "$omnisim" $c --help; done
+[ "$fail" = 0 ] && echo "omnisim inputs: all passed"
+exit $fail
