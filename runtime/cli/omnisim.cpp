@@ -385,7 +385,9 @@ int cmd_plan(const std::vector<std::string>& argv) {
     }
   }
   write_output(o, csv.str());
-  maybe_plot(o, columns, csv.str(), m.name + ": plan along " + o.at("--trajectory"));
+  maybe_plot(o, columns, csv.str(),
+             m.name + (o.count("--track") ? ": tracking " : ": plan along ") + o.at("--trajectory") +
+                 (o.count("--init") ? " from " + o.at("--init") : ""));
   return 0;
 }
 

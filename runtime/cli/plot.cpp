@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -59,8 +60,13 @@ void plot_csv(const std::string& csv, const std::vector<std::string>& columns, c
     if (!w.empty()) panels.emplace_back(name, w);
   };
   const int cx = col(columns, "x"), cy = col(columns, "y"), cphi = col(columns, "phi");
-  if (cx && cy) panels.emplace_back("coordinates", std::vector<int>{cx, cy});
-  if (cphi) panels.emplace_back("heading", std::vector<int>{cphi});
+  const int rx = col(columns, "x_ref"), ry = col(columns, "y_ref"), rphi = col(columns, "phi_ref");
+  auto present = [](std::vector<int> v) {
+    v.erase(std::remove(v.begin(), v.end(), 0), v.end());
+    return v;
+  };
+  if (cx && cy) panels.emplace_back("coordinates", present({cx, cy, rx, ry}));
+  if (cphi) panels.emplace_back("heading", present({cphi, rphi}));
   group("wheel rates", "rate_");
   group("axle torques", "tau_");
   group("reactions (constraint torques, Eq. 2.2)", "lambda_");
@@ -76,8 +82,14 @@ void plot_csv(const std::string& csv, const std::vector<std::string>& columns, c
     gp << "set output \"" << esc(tmp) << "\"\nset grid\nset key top left\n";
     gp << "set multiplot layout " << rows << "," << cols << " title \"" << esc(title) << "\"\n";
     if (cx && cy) {
-      gp << "set title \"path of the reference point\"\nset xlabel \"x [m]\"\nset ylabel \"y [m]\"\nset size ratio -1\n"
-         << "plot \"" << esc(csv) << "\" using " << cx << ":" << cy << " every ::1 with lines lw 1.5 notitle\nset size noratio\n";
+      // Equal axes unless the path is much longer one way than the other (a line would shrink to nothing).
+      gp << "stats \"" << esc(csv) << "\" using " << cx << ":" << cy << " nooutput\n"
+         << "if (STATS_max_y - STATS_min_y > 0.25 * (STATS_max_x - STATS_min_x) && "
+         << "STATS_max_x - STATS_min_x > 0.25 * (STATS_max_y - STATS_min_y)) set size ratio -1\n"
+         << "set title \"path of the reference point\"\nset xlabel \"x [m]\"\nset ylabel \"y [m]\"\n"
+         << "plot \"" << esc(csv) << "\" using " << cx << ":" << cy << " with lines lw 1.5 title \"path\"";
+      if (rx && ry) gp << ", \"" << esc(csv) << "\" using " << rx << ":" << ry << " with lines dt 2 lw 1.5 title \"reference\"";
+      gp << "\nset size noratio\n";
     }
     for (const auto& [name, which] : panels) {
       const std::string unit = name == "coordinates" ? "[m]" : name == "heading" ? "[rad]" : name == "wheel rates" ? "[rad/s]" : "[N m]";
