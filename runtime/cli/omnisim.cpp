@@ -15,7 +15,7 @@
 #include "omnigen/input_series.hpp"
 #include "omnigen/integrate.hpp"
 #include "omnigen/plan.hpp"
-#include "omnigen/rosenbrock.hpp"
+#include "omnigen/simulate.hpp"
 #include "omnigen/track.hpp"
 #include "options.hpp"
 #include "plot.hpp"
@@ -62,11 +62,13 @@ const char* kSimulateUsage =
 
 const char* kPlanUsage =
     "usage: omnisim plan --model M --trajectory line-rotate|sine|F.csv [--set k=v,...] --t-end T --dt D\n"
-    "                    [--param k=v,...] [--track [--init k=v,...]] [-o out.csv] [--plot out.png|svg]\n"
+    "                    [--param k=v,...] [--weights tau_<wheel>=w,...] [--track [--init k=v,...]] [-o out.csv]\n"
+    "                    [--plot out.png|svg]\n"
     "  line-rotate: Borisov Eq. 4.6 (--set l0=1,psi0=6.2832); sine: Eq. 4.7 (--set R=0.1,l0=1);\n"
     "  F.csv: poses t, x, y, phi, smoothed and differentiated with a cubic smoothing spline (continuous\n"
     "  acceleration; --set smooth=alpha, default 0 = interpolate).\n"
     "  CSV: t, x, y, phi, xdot, ydot, phidot, xddot, yddot, phiddot, tau_<wheel>..., lambda_<wheel>...\n"
+    "  Torques: sum tau_i^2 minimal, or sum w_i tau_i^2 with --weights (default weight 1).\n"
     "  --track: simulate the closed loop (computed torque + PD on the pose error, --set kp=25,kd=10) from --init\n"
     "  (default: the trajectory's start); CSV: t, x, y, phi, v1, v2, omega, x_ref, y_ref, phi_ref, tau_..., lambda_...\n"
     "  Needs the quasi-velocity model (inverse dynamics).\n";
@@ -154,38 +156,6 @@ int cmd_eval(const std::vector<std::string>& argv) {
   return 0;
 }
 
-// States at `times` from x0 (times[0] = t0), under inputs u(t).
-std::vector<Vec> integrate(const AnyModel& m, const std::vector<double>& c, const std::function<void(double, double*)>& input,
-                           const std::string& method, double rtol, const Vec& x0, const std::vector<double>& times) {
-  std::vector<double> u(static_cast<size_t>(m.nu));
-  const Rhs f = [&](double t, const Vec& x, Vec& xdot) {
-    xdot.resize(m.nx);
-    input(t, u.data());
-    m.rhs(x.data(), u.data(), c.data(), xdot.data());
-  };
-  if (method == "rk4") {
-    std::vector<Vec> xs = {x0};
-    for (size_t k = 1; k < times.size(); ++k) xs.push_back(rk4(f, times[k - 1], xs.back(), times[k] - times[k - 1], 1));
-    return xs;
-  }
-  if (method == "ros2") {
-    std::vector<double> Jr(static_cast<size_t>(m.nx * m.nx));
-    const Jacobian jac = [&](double t, const Vec& x, Eigen::MatrixXd& J) {
-      input(t, u.data());
-      m.jac_x(x.data(), u.data(), c.data(), Jr.data());
-      for (int i = 0; i < m.nx; ++i)
-        for (int j = 0; j < m.nx; ++j) J(i, j) = Jr[static_cast<size_t>(i * m.nx + j)];
-    };
-    Ros2Options opt;
-    opt.rtol = opt.atol = rtol;
-    return ros2(f, jac, times.front(), x0, times, opt);
-  }
-  Dopri5Options opt;
-  opt.rtol = rtol;
-  opt.atol = Vec::Constant(m.nx, rtol);
-  return dopri5(f, times.front(), x0, times, opt);
-}
-
 int cmd_simulate(const std::vector<std::string>& argv) {
   const auto o = options(argv, {});
   require_known(o, {"--model", "--formalism", "--init", "--input", "--input-csv", "--hold", "--param", "--t-end", "--dt",
@@ -210,34 +180,15 @@ int cmd_simulate(const std::vector<std::string>& argv) {
   std::optional<InputSeries> series;
   if (o.count("--input-csv"))
     series.emplace(read_csv(o.at("--input-csv")), m.input_names, s.u, hold == "zoh" ? Hold::zero_order : Hold::linear);
-  const std::function<void(double, double*)> input = [&](double t, double* u) {
+  const InputFn input = [&](double t, const double*, double* u) {
     if (series) series->at(t, u);
     else std::copy(s.u.begin(), s.u.end(), u);
   };
-  std::vector<Vec> xs;
-  if (!series || method == "rk4") {
-    xs = integrate(m, s.c, input, method, rtol, x0, out_times);
-  } else {
-    // The adaptive methods restart at every input sample: the input has a jump or a kink there.
-    std::vector<double> breaks;
-    for (double t : series->times())
-      if (t > 0 && t < out_times.back()) breaks.push_back(t);
-    breaks.push_back(out_times.back());
-    Vec x = x0;
-    double t0 = 0;
-    size_t next = 1;
-    xs.push_back(x0);
-    for (double b : breaks) {
-      std::vector<double> seg = {t0};
-      while (next < out_times.size() && out_times[next] < b) seg.push_back(out_times[next++]);
-      seg.push_back(b);
-      const auto part = integrate(m, s.c, input, method, rtol, x, seg);
-      for (size_t k = 1; k + 1 < part.size(); ++k) xs.push_back(part[k]);
-      x = part.back();
-      if (next < out_times.size() && out_times[next] == b) xs.push_back(x), ++next;
-      t0 = b;
-    }
-  }
+  SimulateOptions opt;
+  opt.method = method == "rk4" ? Method::rk4 : method == "ros2" ? Method::ros2 : Method::dopri5;
+  opt.rtol = rtol;
+  if (series) opt.breakpoints = series->times();  // the input jumps (zoh) or kinks (linear) at its samples
+  const std::vector<Vec> xs = simulate(m, s.c, input, x0, out_times, opt);
 
   // Columns: t, states, body velocities and wheel rates that are not states, reactions if the model has them.
   std::vector<std::string> columns = {"t"};
@@ -266,7 +217,7 @@ int cmd_simulate(const std::vector<std::string>& argv) {
     m.wheel_rates(xs[k].data(), s.c.data(), r.data());
     for (int w : rate_cols) csv << "," << fmt(r[static_cast<size_t>(w)]);
     if (m.reactions) {
-      input(out_times[k], u.data());
+      input(out_times[k], xs[k].data(), u.data());
       m.reactions(xs[k].data(), u.data(), s.c.data(), l.data());
       for (double v : l) csv << "," << fmt(v);
     }
@@ -316,7 +267,7 @@ PoseTrajectory trajectory(const Options& o, std::vector<std::pair<std::string, d
 int cmd_plan(const std::vector<std::string>& argv) {
   const auto o = options(argv, {"--track"});
   require_known(o, {"--model", "--formalism", "--trajectory", "--set", "--param", "--t-end", "--dt", "-o", "--plot",
-                    "--track", "--init"});
+                    "--track", "--init", "--weights"});
   double t_end, dt;
   times(o, "plan", t_end, dt);
   if (!o.count("--trajectory")) throw BadInput("plan expects --trajectory line-rotate|sine|F.csv");
@@ -329,6 +280,13 @@ int cmd_plan(const std::vector<std::string>& argv) {
   std::vector<std::pair<std::string, double>> extra;
   double last_time;
   const PoseTrajectory traj = trajectory(o, extra, last_time);
+  std::vector<double> weights;
+  if (o.count("--weights")) {
+    weights.assign(static_cast<size_t>(m.nu), 1.0);
+    assign(o.at("--weights"), m.input_names, weights, "--weights");
+    for (size_t i = 0; i < weights.size(); ++i)
+      if (!(weights[i] > 0)) throw BadInput("--weights " + m.input_names[i] + ": expected a positive weight");
+  }
   if (t_end > last_time * (1 + 1e-12))
     throw BadInput("--t-end " + fmt(t_end) + " is after the trajectory's last time " + fmt(last_time));
 
@@ -339,7 +297,7 @@ int cmd_plan(const std::vector<std::string>& argv) {
     for (const auto& n : m.input_names) columns.push_back(n);
     for (const auto& w : m.wheel_names) columns.push_back("lambda_" + w);
     csv << csv_line(columns);
-    for (const auto& r : plan(m, s.c, traj, t_end, dt)) {
+    for (const auto& r : plan(m, s.c, traj, t_end, dt, weights)) {
       csv << fmt(r.t);
       for (double v : r.pose.p) csv << "," << fmt(v);
       for (double v : r.pose.v) csv << "," << fmt(v);
@@ -350,6 +308,7 @@ int cmd_plan(const std::vector<std::string>& argv) {
     }
   } else {
     TrackingGains gains;
+    gains.weights = weights;
     for (const auto& [k, v] : extra) (k == "kp" ? gains.kp : gains.kd) = v;
     // Start on the trajectory unless --init moves the start.
     double x0[6], zdot[3];
@@ -363,10 +322,7 @@ int cmd_plan(const std::vector<std::string>& argv) {
     std::vector<double> ts;
     const long rows = std::lround(t_end / dt);
     for (long k = 0; k <= rows; ++k) ts.push_back(static_cast<double>(k) * dt);
-    Dopri5Options opt;
-    opt.rtol = 1e-10;
-    opt.atol = Vec::Constant(m.nx, 1e-10);
-    const auto xs = track(m, s.c, traj, gains, Eigen::Map<const Vec>(start.data(), 6), ts, opt);
+    const auto xs = track(m, s.c, traj, gains, Eigen::Map<const Vec>(start.data(), 6), ts);
     columns.insert(columns.end(), {"v1", "v2", "omega", "x_ref", "y_ref", "phi_ref"});
     for (const auto& n : m.input_names) columns.push_back(n);
     for (const auto& w : m.wheel_names) columns.push_back("lambda_" + w);

@@ -5,6 +5,7 @@
 // reactions of Eq. (2.2) follow from the model at those torques.
 #pragma once
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <functional>
 #include <string>
@@ -86,15 +87,39 @@ inline void body_motion(const PoseSample& q, double x[6], double zdot[3]) {
   zdot[2] = q.a[2];
 }
 
+// Torques with sum w_i tau_i^2 minimal that give the body accelerations zdot at state x. The model is affine in
+// the torques, (v1, v2, omega)' = a(x) + K(x) tau, so a and K are read off the generated rhs; then
+// tau = W^-1 K^T (K W^-1 K^T)^-1 (zdot - a). Equal weights give the generated inverse_dynamics.
+inline void weighted_inverse_dynamics(const AnyModel& m, const std::vector<double>& c, const double* x,
+                                      const double* zdot, const std::vector<double>& w, double* tau) {
+  const int nu = m.nu;
+  std::vector<double> u(static_cast<size_t>(nu), 0.0), f(static_cast<size_t>(m.nx));
+  m.rhs(x, u.data(), c.data(), f.data());
+  const Eigen::Vector3d a(f[3], f[4], f[5]);
+  Eigen::MatrixXd K(3, nu);
+  for (int j = 0; j < nu; ++j) {
+    u.assign(static_cast<size_t>(nu), 0.0);
+    u[static_cast<size_t>(j)] = 1.0;
+    m.rhs(x, u.data(), c.data(), f.data());
+    K.col(j) = Eigen::Vector3d(f[3], f[4], f[5]) - a;
+  }
+  const Eigen::VectorXd winv = Eigen::Map<const Eigen::VectorXd>(w.data(), nu).cwiseInverse();
+  const Eigen::MatrixXd KW = K * winv.asDiagonal();
+  const Eigen::Vector3d rhs = Eigen::Vector3d(zdot[0], zdot[1], zdot[2]) - a;
+  const Eigen::VectorXd t = KW.transpose() * (KW * K.transpose()).ldlt().solve(rhs);
+  for (int j = 0; j < nu; ++j) tau[j] = t(j);
+}
+
 struct PlanRow {
   double t;
   PoseSample pose;
   std::vector<double> tau, lambda;
 };
 
-// Torques and reactions along the trajectory at t = 0, dt, ..., t_end.
+// Torques and reactions along the trajectory at t = 0, dt, ..., t_end: minimum norm, or with sum w_i tau_i^2
+// minimal for the given weights (one per input, positive).
 inline std::vector<PlanRow> plan(const AnyModel& m, const std::vector<double>& c, const PoseTrajectory& traj, double t_end,
-                                 double dt) {
+                                 double dt, const std::vector<double>& weights = {}) {
   std::vector<PlanRow> rows;
   const long n = std::lround(t_end / dt);
   for (long k = 0; k <= n; ++k) {
@@ -102,7 +127,8 @@ inline std::vector<PlanRow> plan(const AnyModel& m, const std::vector<double>& c
     PlanRow r{t, traj(t), std::vector<double>(static_cast<size_t>(m.nu)), std::vector<double>(static_cast<size_t>(m.nw))};
     double x[6], zdot[3];
     body_motion(r.pose, x, zdot);
-    m.inverse_dynamics(x, zdot, c.data(), r.tau.data());
+    if (weights.empty()) m.inverse_dynamics(x, zdot, c.data(), r.tau.data());
+    else weighted_inverse_dynamics(m, c, x, zdot, weights, r.tau.data());
     m.reactions(x, r.tau.data(), c.data(), r.lambda.data());
     rows.push_back(std::move(r));
   }

@@ -7,13 +7,14 @@
 #include <cmath>
 #include <vector>
 
-#include "omnigen/integrate.hpp"
 #include "omnigen/plan.hpp"
+#include "omnigen/simulate.hpp"
 
 namespace omnigen {
 
 struct TrackingGains {
-  double kp = 25, kd = 10;  // critically damped at 5 rad/s
+  double kp = 25, kd = 10;      // critically damped at 5 rad/s
+  std::vector<double> weights;  // torque weights (weighted_inverse_dynamics); empty = minimum norm
 };
 
 // Torques u[nu] at time t and quasi-velocity state x (x, y, phi, v1, v2, omega).
@@ -27,20 +28,16 @@ inline void tracking_torques(const AnyModel& m, const std::vector<double>& c, co
   for (int i = 0; i < 3; ++i) cmd.a[i] = ref.a[i] + k.kd * (ref.v[i] - v[i]) + k.kp * (ref.p[i] - x[i]);
   double state[6], zdot[3];
   body_motion(cmd, state, zdot);
-  m.inverse_dynamics(x, zdot, c.data(), u);
+  if (k.weights.empty()) m.inverse_dynamics(x, zdot, c.data(), u);
+  else weighted_inverse_dynamics(m, c, x, zdot, k.weights, u);
 }
 
-// Simulates the closed loop from x0 with DOPRI5; returns the states at `times`.
+// Simulates the closed loop from x0; returns the states at `times`.
 inline std::vector<Vec> track(const AnyModel& m, const std::vector<double>& c, const PoseTrajectory& traj,
                               const TrackingGains& k, const Vec& x0, const std::vector<double>& times,
-                              const Dopri5Options& opt = {}) {
-  std::vector<double> u(static_cast<size_t>(m.nu));
-  const Rhs f = [&](double t, const Vec& x, Vec& xdot) {
-    xdot.resize(m.nx);
-    tracking_torques(m, c, traj, k, t, x.data(), u.data());
-    m.rhs(x.data(), u.data(), c.data(), xdot.data());
-  };
-  return dopri5(f, times.front(), x0, times, opt);
+                              const SimulateOptions& opt = {}) {
+  const InputFn controller = [&](double t, const double* x, double* u) { tracking_torques(m, c, traj, k, t, x, u); };
+  return simulate(m, c, controller, x0, times, opt);
 }
 
 }  // namespace omnigen

@@ -92,6 +92,10 @@ head -c 8 "$tmp/fig.png" | grep -q PNG || { echo "FAIL: --plot wrote no PNG"; fa
 expect 0 "" -- "$omnisim" plan --model borisov2015_mecanum --trajectory sine --t-end 1 --dt 0.05 -o "$tmp/p.csv" --plot "$tmp/fig.svg"
 grep -q "<svg" "$tmp/fig.svg" || { echo "FAIL: --plot wrote no SVG"; fail=1; }
 expect 2 "ending in .png or .svg" -- "$omnisim" simulate --model zeidis2019 --t-end 1 --dt 0.5 --plot "$tmp/fig.pdf"
+expect 0 "" -- "$omnisim" plan --model borisov2015_mecanum --trajectory sine --weights tau_w1=10 --t-end 1 --dt 0.5 -o "$tmp/w.csv"
+"$omnisim" plan --model borisov2015_mecanum --trajectory sine --t-end 1 --dt 0.5 -o "$tmp/w1.csv"
+cmp -s "$tmp/w.csv" "$tmp/w1.csv" && { echo "FAIL: --weights changed nothing"; fail=1; }
+expect 2 "expected a positive weight" -- "$omnisim" plan --model borisov2015_mecanum --trajectory sine --weights tau_w1=0 --t-end 1 --dt 0.5
 for c in eval simulate plan list; do expect 0 "usage: omnisim $c" -- "$omnisim" $c --help; done
 [ "$fail" = 0 ] && echo "omnisim inputs: all passed"
 exit $fail

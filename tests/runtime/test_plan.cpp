@@ -79,3 +79,49 @@ void check_example(const PoseTrajectory& traj, const std::string& csv) {
 
 TEST_CASE("Borisov Example 1 (Eq. 4.6): minimum-norm torques and reactions") { check_example(line_rotate(1.0, 2 * 3.14159265358979323846), "bkm_example1_eq46.csv"); }
 TEST_CASE("Borisov Example 2 (Eq. 4.7): minimum-norm torques and reactions") { check_example(sine(0.1, 1.0), "bkm_example2_eq47.csv"); }
+
+TEST_CASE("weighted torques: equal weights give the generated minimum norm; others satisfy the optimality conditions") {
+  const AnyModel m = OMNIGEN_ANY_QUASI_MODEL(borisov2015_mecanum);
+  std::vector<double> c(static_cast<size_t>(m.nc) + 1);
+  m.prepare(m.default_params.data(), c.data());
+  const PoseTrajectory traj = sine(0.1, 1.0);
+  const std::vector<double> w = {1, 4, 0.5, 2};
+  const auto plain = plan(m, c, traj, 1.0, 0.1), ones = plan(m, c, traj, 1.0, 0.1, {1, 1, 1, 1}),
+             weighted = plan(m, c, traj, 1.0, 0.1, w);
+  for (size_t k = 0; k < plain.size(); ++k) {
+    double x[6], zdot[3];
+    body_motion(plain[k].pose, x, zdot);
+    double peak = 0;
+    for (double v : plain[k].tau) peak = std::max(peak, std::abs(v));
+    for (size_t i = 0; i < 4; ++i) CHECK(std::abs(ones[k].tau[i] - plain[k].tau[i]) < 1e-12 * std::max(1.0, peak));
+    // Feasible: the model driven by the weighted torques has the trajectory's accelerations.
+    std::vector<double> f(6);
+    m.rhs(x, weighted[k].tau.data(), c.data(), f.data());
+    for (int i = 0; i < 3; ++i) CHECK(f[static_cast<size_t>(3 + i)] == doctest::Approx(zdot[i]).epsilon(1e-10));
+    // Optimal (the KKT condition of the convex problem): W tau is orthogonal to every torque change that leaves the
+    // motion unchanged, the kernel of the torque-to-acceleration map K read off the model (rhs is affine in tau).
+    Eigen::MatrixXd K(3, 4);
+    std::vector<double> u(4, 0.0), f0(6);
+    m.rhs(x, u.data(), c.data(), f0.data());
+    for (int j = 0; j < 4; ++j) {
+      std::fill(u.begin(), u.end(), 0.0);
+      u[static_cast<size_t>(j)] = 1;
+      m.rhs(x, u.data(), c.data(), f.data());
+      for (int i = 0; i < 3; ++i) K(i, j) = f[static_cast<size_t>(3 + i)] - f0[static_cast<size_t>(3 + i)];
+    }
+    const Eigen::FullPivLU<Eigen::MatrixXd> lu(K);
+    const Eigen::MatrixXd N = lu.kernel();
+    REQUIRE(N.cols() == 1);
+    double g = 0, scale = 0;
+    for (int i = 0; i < 4; ++i) {
+      const double term = N(i, 0) * w[static_cast<size_t>(i)] * weighted[k].tau[static_cast<size_t>(i)];
+      g += term;
+      scale += std::abs(term);
+    }
+    CHECK(std::abs(g) <= 1e-12 * std::max(scale, 1e-300) + 1e-15);
+    // And it differs from the unweighted choice (the weights matter).
+    double diff = 0;
+    for (size_t i = 0; i < 4; ++i) diff = std::max(diff, std::abs(weighted[k].tau[i] - plain[k].tau[i]));
+    CHECK(diff > 1e-6 * peak);
+  }
+}

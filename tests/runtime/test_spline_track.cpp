@@ -162,11 +162,11 @@ TEST_CASE("closed-loop tracking from off the trajectory: the pose error obeys e'
   const double e0[3] = {0.05, -0.03, 0.1};
   Vec x0 = Eigen::Map<const Vec>(x, 6);
   for (int i = 0; i < 3; ++i) x0(i) -= e0[i];  // e = ref - actual; velocities start on the trajectory
-  const TrackingGains k{25, 10};                 // critically damped, w = 5 rad/s: e(t) = e0 (1 + w t) exp(-w t)
+  TrackingGains k;  // critically damped, w = 5 rad/s: e(t) = e0 (1 + w t) exp(-w t)
+  k.kp = 25, k.kd = 10;
   const std::vector<double> ts = {0, 0.25, 0.5, 1.0, 2.0};
-  Dopri5Options opt;
+  SimulateOptions opt;
   opt.rtol = 1e-11;
-  opt.atol = Vec::Constant(6, 1e-12);
   const auto xs = track(m, c, ref, k, x0, ts, opt);
   for (size_t j = 0; j < ts.size(); ++j) {
     const PoseSample r = ref(ts[j]);
