@@ -188,7 +188,6 @@ int cmd_simulate(const std::vector<std::string>& argv) {
   opt.method = method == "rk4" ? Method::rk4 : method == "ros2" ? Method::ros2 : Method::dopri5;
   opt.rtol = rtol;
   if (series) opt.breakpoints = series->times();  // the input jumps (zoh) or kinks (linear) at its samples
-  const std::vector<Vec> xs = simulate(m, s.c, input, x0, out_times, opt);
 
   // Columns: t, states, body velocities and wheel rates that are not states, reactions if the model has them.
   std::vector<std::string> columns = {"t"};
@@ -205,24 +204,24 @@ int cmd_simulate(const std::vector<std::string>& argv) {
     for (const auto& w : m.wheel_names) columns.push_back("lambda_" + w);
   std::ostringstream csv;
   csv << csv_line(columns);
-  std::vector<double> r(static_cast<size_t>(m.nw)), l(static_cast<size_t>(m.nw)), u(static_cast<size_t>(m.nu));
-  for (size_t k = 0; k < xs.size(); ++k) {
-    csv << fmt(out_times[k]);
-    for (int i = 0; i < m.nx; ++i) csv << "," << fmt(xs[k](i));
+  std::vector<double> r(static_cast<size_t>(m.nw)), l(static_cast<size_t>(m.nw));
+  opt.observer = [&](double t, const double* x, const double* u) {
+    csv << fmt(t);
+    for (int i = 0; i < m.nx; ++i) csv << "," << fmt(x[i]);
     if (body) {
       double z[3];
-      body_velocity(m, xs[k].data(), s.c, z);
+      body_velocity(m, x, s.c, z);
       csv << "," << fmt(z[0]) << "," << fmt(z[1]) << "," << fmt(z[2]);
     }
-    m.wheel_rates(xs[k].data(), s.c.data(), r.data());
+    m.wheel_rates(x, s.c.data(), r.data());
     for (int w : rate_cols) csv << "," << fmt(r[static_cast<size_t>(w)]);
     if (m.reactions) {
-      input(out_times[k], xs[k].data(), u.data());
-      m.reactions(xs[k].data(), u.data(), s.c.data(), l.data());
+      m.reactions(x, u, s.c.data(), l.data());
       for (double v : l) csv << "," << fmt(v);
     }
     csv << "\n";
-  }
+  };
+  simulate(m, s.c, input, x0, out_times, opt);
   write_output(o, csv.str());
   maybe_plot(o, columns, csv.str(), m.name + " (" + m.formalism + ")");
   return 0;

@@ -16,10 +16,14 @@ using InputFn = std::function<void(double t, const double* x, double* u)>;  // u
 
 enum class Method { dopri5, rk4, ros2 };
 
+// Called at every output time with the state and the input applied there.
+using Observer = std::function<void(double t, const double* x, const double* u)>;
+
 struct SimulateOptions {
   Method method = Method::dopri5;
   double rtol = 1e-10;             // dopri5 and ros2 (atol = rtol)
   std::vector<double> breakpoints;  // times where the input jumps or kinks: the adaptive methods restart there
+  Observer observer;                // optional
 };
 
 namespace detail {
@@ -56,11 +60,8 @@ inline std::vector<Vec> integrate_segment(const AnyModel& m, const std::vector<d
   return dopri5(f, times.front(), x0, times, o);
 }
 
-}  // namespace detail
-
-// States at `times` (increasing, times[0] the start) from x0.
-inline std::vector<Vec> simulate(const AnyModel& m, const std::vector<double>& c, const InputFn& input, const Vec& x0,
-                                 const std::vector<double>& times, const SimulateOptions& opt = {}) {
+inline std::vector<Vec> simulate_states(const AnyModel& m, const std::vector<double>& c, const InputFn& input,
+                                        const Vec& x0, const std::vector<double>& times, const SimulateOptions& opt) {
   std::vector<double> breaks;
   for (double b : opt.breakpoints)
     if (b > times.front() && b < times.back()) breaks.push_back(b);
@@ -79,6 +80,22 @@ inline std::vector<Vec> simulate(const AnyModel& m, const std::vector<double>& c
     x = part.back();
     if (next < times.size() && times[next] == b) xs.push_back(x), ++next;
     t0 = b;
+  }
+  return xs;
+}
+
+}  // namespace detail
+
+// States at `times` (increasing, times[0] the start) from x0; the observer, if any, sees each of them.
+inline std::vector<Vec> simulate(const AnyModel& m, const std::vector<double>& c, const InputFn& input, const Vec& x0,
+                                 const std::vector<double>& times, const SimulateOptions& opt = {}) {
+  std::vector<Vec> xs = detail::simulate_states(m, c, input, x0, times, opt);
+  if (opt.observer) {
+    std::vector<double> u(static_cast<size_t>(m.nu));
+    for (size_t k = 0; k < xs.size(); ++k) {
+      input(times[k], xs[k].data(), u.data());
+      opt.observer(times[k], xs[k].data(), u.data());
+    }
   }
   return xs;
 }
