@@ -97,3 +97,20 @@ add_test(NAME generated_deterministic COMMAND ${PROJECT_SOURCE_DIR}/scripts/chec
 target_compile_options(omnigen_model_tests PRIVATE -O1)
 
 add_test(NAME cli_omnisim COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/omnisim.sh $<TARGET_FILE:omnisim> ${PROJECT_SOURCE_DIR})
+
+# ---- paper reproductions ----
+# Zeidis Figs. 5-7 and Borisov Sec. 3 free motions on the generated headers (tests/papers/). Their own executable:
+# the test_generated_models entry above runs every file of omnigen_model_tests not excluded by name.
+set(PAPER_MODEL_HEADERS ${TEST_MODEL_DIR}/omni3_offset_com.hpp)
+add_custom_command(OUTPUT ${TEST_MODEL_DIR}/omni3_offset_com.hpp
+  COMMAND omnigen derive ${CMAKE_CURRENT_SOURCE_DIR}/data/omni3_offset_com.yaml -o ${TEST_MODEL_DIR}
+  DEPENDS omnigen ${CMAKE_CURRENT_SOURCE_DIR}/data/omni3_offset_com.yaml VERBATIM)
+add_custom_target(paper_test_models DEPENDS ${PAPER_MODEL_HEADERS})
+add_executable(omnigen_paper_tests main.cpp papers/test_zeidis_figures.cpp papers/test_borisov_free_motion.cpp)
+add_dependencies(omnigen_paper_tests test_models paper_test_models)
+target_include_directories(omnigen_paper_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/generated ${TEST_MODEL_DIR})
+target_link_libraries(omnigen_paper_tests PRIVATE omnigen_core omnigen_runtime doctest::doctest)
+target_compile_definitions(omnigen_paper_tests PRIVATE OMNIGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  OMNIGEN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+add_test(NAME test_zeidis_figures COMMAND omnigen_paper_tests -sf=*test_zeidis_figures.cpp)
+add_test(NAME test_borisov_free_motion COMMAND omnigen_paper_tests -sf=*test_borisov_free_motion.cpp)
