@@ -29,50 +29,44 @@ struct AnyModel {
 
 }  // namespace omnigen
 
+// The members every generated header has, from namespace alias m into AnyModel a (used by the macros below).
+#define OMNIGEN_ANY_MODEL_COMMON_(m, a)                                                                 \
+  a.name = m::model_name;                                                                               \
+  a.formalism = m::formalism;                                                                           \
+  a.nx = m::nx, a.nu = m::nu, a.np = m::np, a.nc = m::nc, a.nw = m::nw;                                 \
+  a.state_names.assign(m::state_names.begin(), m::state_names.end());                                   \
+  a.input_names.assign(m::input_names.begin(), m::input_names.end());                                   \
+  a.param_names.assign(m::param_names.begin(), m::param_names.end());                                   \
+  a.wheel_names.assign(m::wheel_names.begin(), m::wheel_names.end());                                   \
+  a.default_params.assign(m::default_params.begin(), m::default_params.end());                          \
+  a.prepare = [](const double* p, double* c) { m::prepare(p, c); };                                     \
+  a.rhs = [](const double* x, const double* u, const double* c, double* f) { m::rhs(x, u, c, f); };     \
+  a.jac_x = [](const double* x, const double* u, const double* c, double* J) { m::jac_x(x, u, c, J); }; \
+  a.wheel_rates = [](const double* x, const double* c, double* r) { m::wheel_rates(x, c, r); };         \
+  a.energy = [](const double* x, const double* c, double* e) { m::energy(x, c, e); }
+
 // AnyModel of the quasi-velocity header omnigen::models::NS.
 #define OMNIGEN_ANY_QUASI_MODEL(NS)                                                                               \
   [] {                                                                                                            \
     namespace m = omnigen::models::NS;                                                                            \
     omnigen::AnyModel a;                                                                                          \
-    a.name = m::model_name;                                                                                       \
+    OMNIGEN_ANY_MODEL_COMMON_(m, a);                                                                              \
     a.spec = m::model_name;                                                                                       \
-    a.formalism = m::formalism;                                                                                   \
-    a.nx = m::nx, a.nu = m::nu, a.np = m::np, a.nc = m::nc, a.nw = m::nw;                                         \
-    a.state_names.assign(m::state_names.begin(), m::state_names.end());                                           \
-    a.input_names.assign(m::input_names.begin(), m::input_names.end());                                           \
-    a.param_names.assign(m::param_names.begin(), m::param_names.end());                                           \
-    a.wheel_names.assign(m::wheel_names.begin(), m::wheel_names.end());                                           \
-    a.default_params.assign(m::default_params.begin(), m::default_params.end());                                  \
-    a.prepare = [](const double* p, double* c) { m::prepare(p, c); };                                             \
-    a.rhs = [](const double* x, const double* u, const double* c, double* f) { m::rhs(x, u, c, f); };             \
-    a.jac_x = [](const double* x, const double* u, const double* c, double* J) { m::jac_x(x, u, c, J); };         \
-    a.wheel_rates = [](const double* x, const double* c, double* r) { m::wheel_rates(x, c, r); };                 \
     a.reactions = [](const double* x, const double* u, const double* c, double* l) { m::reactions(x, u, c, l); }; \
-    a.energy = [](const double* x, const double* c, double* e) { m::energy(x, c, e); };                           \
-    a.inverse_dynamics = [](const double* x, const double* a_, const double* c, double* u) { m::inverse_dynamics(x, a_, c, u); }; \
+    a.inverse_dynamics = [](const double* x, const double* z, const double* c, double* u) {                       \
+      m::inverse_dynamics(x, z, c, u);                                                                            \
+    };                                                                                                            \
     return a;                                                                                                     \
   }()
 
 // AnyModel of a Chaplygin or pseudo-inverse header omnigen::models::NS derived from the spec named SPEC: states
 // (x, y, phi, wheel rates...), body velocities through body_velocity; no reactions or inverse dynamics.
-#define OMNIGEN_ANY_CHAPLYGIN_MODEL(NS, SPEC)                                                                     \
-  [] {                                                                                                            \
-    namespace m = omnigen::models::NS;                                                                            \
-    omnigen::AnyModel a;                                                                                          \
-    a.name = m::model_name;                                                                                       \
-    a.spec = SPEC;                                                                                                \
-    a.formalism = m::formalism;                                                                                   \
-    a.nx = m::nx, a.nu = m::nu, a.np = m::np, a.nc = m::nc, a.nw = m::nw;                                         \
-    a.state_names.assign(m::state_names.begin(), m::state_names.end());                                           \
-    a.input_names.assign(m::input_names.begin(), m::input_names.end());                                           \
-    a.param_names.assign(m::param_names.begin(), m::param_names.end());                                           \
-    a.wheel_names.assign(m::wheel_names.begin(), m::wheel_names.end());                                           \
-    a.default_params.assign(m::default_params.begin(), m::default_params.end());                                  \
-    a.prepare = [](const double* p, double* c) { m::prepare(p, c); };                                             \
-    a.rhs = [](const double* x, const double* u, const double* c, double* f) { m::rhs(x, u, c, f); };             \
-    a.jac_x = [](const double* x, const double* u, const double* c, double* J) { m::jac_x(x, u, c, J); };         \
-    a.wheel_rates = [](const double* x, const double* c, double* r) { m::wheel_rates(x, c, r); };                 \
-    a.energy = [](const double* x, const double* c, double* e) { m::energy(x, c, e); };                           \
-    a.body_velocity = [](const double* x, const double* c, double* z) { m::body_velocity(x, c, z); };             \
-    return a;                                                                                                     \
+#define OMNIGEN_ANY_CHAPLYGIN_MODEL(NS, SPEC)                                                         \
+  [] {                                                                                                \
+    namespace m = omnigen::models::NS;                                                                \
+    omnigen::AnyModel a;                                                                              \
+    OMNIGEN_ANY_MODEL_COMMON_(m, a);                                                                  \
+    a.spec = SPEC;                                                                                    \
+    a.body_velocity = [](const double* x, const double* c, double* z) { m::body_velocity(x, c, z); }; \
+    return a;                                                                                         \
   }()
