@@ -1,8 +1,7 @@
 #include "models.hpp"
 
-#include <Eigen/Dense>
-
 #include "bundled_models.hpp"
+#include "omnigen/body.hpp"
 
 namespace omnisim {
 
@@ -35,14 +34,6 @@ const AnyModel& find_model(const Options& o) {
                  "; or give the path of a spec, e.g. specs/kiwi3.yaml)");
 }
 
-void body_velocity(const AnyModel& m, const double* x, const std::vector<double>& c, double z[3]) {
-  if (m.is_quasi()) {
-    z[0] = x[3], z[1] = x[4], z[2] = x[5];
-  } else {
-    m.body_velocity(x, c.data(), z);
-  }
-}
-
 std::vector<double> state_from(const AnyModel& m, const std::vector<double>& c, const std::string& list,
                                const std::string& option) {
   std::vector<double> x(static_cast<size_t>(m.nx), 0.0);
@@ -61,21 +52,7 @@ std::vector<double> state_from(const AnyModel& m, const std::vector<double>& c, 
   for (const auto& [k, v] : pairs(list, option))
     if (k.rfind("rate_", 0) == 0)
       throw BadInput(option + ": give the body velocities (v1, v2, omega) or the wheel rates, not both ('" + k + "')");
-  // body_velocity is linear in the rates (x[3..]): its columns by unit rates, then the least-squares rates. For
-  // the pseudo-inverse model (z = B^+ rates) the minimum-norm solution is B z, the rates that roll without slip.
-  const int nr = m.nx - 3;
-  Eigen::MatrixXd K(3, nr);
-  std::vector<double> probe = x;
-  for (int j = 0; j < nr; ++j) {
-    std::fill(probe.begin() + 3, probe.end(), 0.0);
-    probe[static_cast<size_t>(3 + j)] = 1.0;
-    double col[3];
-    m.body_velocity(probe.data(), c.data(), col);
-    K.col(j) = Eigen::Vector3d(col[0], col[1], col[2]);
-  }
-  const Eigen::VectorXd r = K.completeOrthogonalDecomposition().solve(z);
-  for (int j = 0; j < nr; ++j) x[static_cast<size_t>(3 + j)] = r(j);
-  return x;
+  return omnigen::state_from_body(m, c, x.data(), z.data());
 }
 
 }  // namespace omnisim

@@ -22,7 +22,4 @@ const omnigen::AnyModel& load_spec_model(const std::string& spec_path, const std
 std::vector<double> state_from(const omnigen::AnyModel& m, const std::vector<double>& c, const std::string& list,
                                const std::string& option);
 
-// Body velocities (v1, v2, omega) at state x.
-void body_velocity(const omnigen::AnyModel& m, const double* x, const std::vector<double>& c, double z[3]);
-
 }  // namespace omnisim

@@ -71,7 +71,8 @@ const char* kPlanUsage =
     "  Torques: sum tau_i^2 minimal, or sum w_i tau_i^2 with --weights (default weight 1).\n"
     "  --track: simulate the closed loop (computed torque + PD on the pose error, --set kp=25,kd=10) from --init\n"
     "  (default: the trajectory's start); CSV: t, x, y, phi, v1, v2, omega, x_ref, y_ref, phi_ref, tau_..., lambda_...\n"
-    "  Needs the quasi-velocity model (inverse dynamics).\n";
+    "  Any formalism: the torques are those that give the model itself the trajectory's accelerations (reactions:\n"
+    "  quasi only). --init names among x, y, phi, v1, v2, omega.\n";
 
 struct Setup {
   const AnyModel* model;
@@ -210,7 +211,7 @@ int cmd_simulate(const std::vector<std::string>& argv) {
     for (int i = 0; i < m.nx; ++i) csv << "," << fmt(x[i]);
     if (body) {
       double z[3];
-      body_velocity(m, x, s.c, z);
+      body_velocity_of(m, s.c, x, z);
       csv << "," << fmt(z[0]) << "," << fmt(z[1]) << "," << fmt(z[2]);
     }
     m.wheel_rates(x, s.c.data(), r.data());
@@ -274,8 +275,6 @@ int cmd_plan(const std::vector<std::string>& argv) {
   if (o.count("--plot")) check_plot_path(o.at("--plot"));
   Setup s = setup(o, "--no-state");
   const AnyModel& m = *s.model;
-  if (!m.is_quasi() || !m.inverse_dynamics)
-    throw BadInput("plan needs the quasi-velocity model (its inverse dynamics); drop --formalism " + m.formalism);
   std::vector<std::pair<std::string, double>> extra;
   double last_time;
   const PoseTrajectory traj = trajectory(o, extra, last_time);
@@ -294,7 +293,8 @@ int cmd_plan(const std::vector<std::string>& argv) {
   if (!o.count("--track")) {
     columns.insert(columns.end(), {"xdot", "ydot", "phidot", "xddot", "yddot", "phiddot"});
     for (const auto& n : m.input_names) columns.push_back(n);
-    for (const auto& w : m.wheel_names) columns.push_back("lambda_" + w);
+    if (m.reactions)
+      for (const auto& w : m.wheel_names) columns.push_back("lambda_" + w);
     csv << csv_line(columns);
     for (const auto& r : plan(m, s.c, traj, t_end, dt, weights)) {
       csv << fmt(r.t);
@@ -309,33 +309,36 @@ int cmd_plan(const std::vector<std::string>& argv) {
     TrackingGains gains;
     gains.weights = weights;
     for (const auto& [k, v] : extra) (k == "kp" ? gains.kp : gains.kd) = v;
-    // Start on the trajectory unless --init moves the start.
-    double x0[6], zdot[3];
-    body_motion(traj(0), x0, zdot);
-    std::vector<double> start(x0, x0 + 6);
-    if (o.count("--init")) {
-      std::vector<double> offset = start;
-      assign(o.at("--init"), m.state_names, offset, "--init");
-      start = offset;
-    }
+    // Start on the trajectory, at the pose and body velocities --init does not name.
+    double q0[6], zdot[3];
+    body_motion(traj(0), q0, zdot);
+    std::vector<double> pose_body(q0, q0 + 6);
+    if (o.count("--init")) assign(o.at("--init"), {"x", "y", "phi", "v1", "v2", "omega"}, pose_body, "--init");
+    const std::vector<double> start = state_from_body(m, s.c, pose_body.data(), pose_body.data() + 3);
     std::vector<double> ts;
     const long rows = std::lround(t_end / dt);
     for (long k = 0; k <= rows; ++k) ts.push_back(static_cast<double>(k) * dt);
-    const auto xs = track(m, s.c, traj, gains, Eigen::Map<const Vec>(start.data(), 6), ts);
+    const auto xs = track(m, s.c, traj, gains, Eigen::Map<const Vec>(start.data(), m.nx), ts);
     columns.insert(columns.end(), {"v1", "v2", "omega", "x_ref", "y_ref", "phi_ref"});
     for (const auto& n : m.input_names) columns.push_back(n);
-    for (const auto& w : m.wheel_names) columns.push_back("lambda_" + w);
+    if (m.reactions)
+      for (const auto& w : m.wheel_names) columns.push_back("lambda_" + w);
     csv << csv_line(columns);
     std::vector<double> u(static_cast<size_t>(m.nu)), l(static_cast<size_t>(m.nw));
     for (size_t k = 0; k < xs.size(); ++k) {
       tracking_torques(m, s.c, traj, gains, ts[k], xs[k].data(), u.data());
-      m.reactions(xs[k].data(), u.data(), s.c.data(), l.data());
       const PoseSample ref = traj(ts[k]);
+      double z[3];
+      body_velocity_of(m, s.c, xs[k].data(), z);
       csv << fmt(ts[k]);
-      for (int i = 0; i < 6; ++i) csv << "," << fmt(xs[k](i));
+      for (int i = 0; i < 3; ++i) csv << "," << fmt(xs[k](i));
+      for (double v : z) csv << "," << fmt(v);
       for (double v : ref.p) csv << "," << fmt(v);
       for (double v : u) csv << "," << fmt(v);
-      for (double v : l) csv << "," << fmt(v);
+      if (m.reactions) {
+        m.reactions(xs[k].data(), u.data(), s.c.data(), l.data());
+        for (double v : l) csv << "," << fmt(v);
+      }
       csv << "\n";
     }
   }

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "omnigen/any_model.hpp"
+#include "omnigen/body.hpp"
 #include "omnigen/csv.hpp"
 #include "omnigen/spline.hpp"
 
@@ -87,26 +88,31 @@ inline void body_motion(const PoseSample& q, double x[6], double zdot[3]) {
   zdot[2] = q.a[2];
 }
 
-// Torques with sum w_i tau_i^2 minimal that give the body accelerations zdot at state x. The model is affine in
-// the torques, (v1, v2, omega)' = a(x) + K(x) tau, so a and K are read off the generated rhs; then
-// tau = W^-1 K^T (K W^-1 K^T)^-1 (zdot - a). Equal weights give the generated inverse_dynamics.
-inline void weighted_inverse_dynamics(const AnyModel& m, const std::vector<double>& c, const double* x,
-                                      const double* zdot, const std::vector<double>& w, double* tau) {
-  const int nu = m.nu;
+// Torques with sum w_i tau_i^2 minimal (w empty: all 1) that give model m, of any formalism, the body
+// accelerations zdot at state x. Every model is affine in the torques, xdot = a(x) + K(x) tau, so a and K are read
+// off the generated rhs; the velocity rows of xdot must equal zdot (quasi) or the rate accelerations R zdot
+// (Chaplygin, pseudo-inverse: rates = R z, body.hpp); then tau = W^-1 K^T (K W^-1 K^T)^-1 (target - a). For the
+// quasi-velocity model with equal weights this is the generated inverse_dynamics, which is used.
+inline void inverse_dynamics_of(const AnyModel& m, const std::vector<double>& c, const double* x, const double* zdot,
+                                const std::vector<double>& w, double* tau) {
+  if (m.is_quasi() && w.empty()) return m.inverse_dynamics(x, zdot, c.data(), tau);
+  const int nu = m.nu, nv = m.nx - 3;
+  const Eigen::Vector3d zd(zdot[0], zdot[1], zdot[2]);
+  const Eigen::VectorXd target = m.is_quasi() ? Eigen::VectorXd(zd) : Eigen::VectorXd(rates_of_body_velocity(m, c) * zd);
   std::vector<double> u(static_cast<size_t>(nu), 0.0), f(static_cast<size_t>(m.nx));
   m.rhs(x, u.data(), c.data(), f.data());
-  const Eigen::Vector3d a(f[3], f[4], f[5]);
-  Eigen::MatrixXd K(3, nu);
+  const Eigen::VectorXd a = Eigen::Map<const Eigen::VectorXd>(f.data() + 3, nv);
+  Eigen::MatrixXd K(nv, nu);
   for (int j = 0; j < nu; ++j) {
     u.assign(static_cast<size_t>(nu), 0.0);
     u[static_cast<size_t>(j)] = 1.0;
     m.rhs(x, u.data(), c.data(), f.data());
-    K.col(j) = Eigen::Vector3d(f[3], f[4], f[5]) - a;
+    K.col(j) = Eigen::Map<const Eigen::VectorXd>(f.data() + 3, nv) - a;
   }
-  const Eigen::VectorXd winv = Eigen::Map<const Eigen::VectorXd>(w.data(), nu).cwiseInverse();
+  Eigen::VectorXd winv = Eigen::VectorXd::Ones(nu);
+  if (!w.empty()) winv = Eigen::Map<const Eigen::VectorXd>(w.data(), nu).cwiseInverse();
   const Eigen::MatrixXd KW = K * winv.asDiagonal();
-  const Eigen::Vector3d rhs = Eigen::Vector3d(zdot[0], zdot[1], zdot[2]) - a;
-  const Eigen::VectorXd t = KW.transpose() * (KW * K.transpose()).ldlt().solve(rhs);
+  const Eigen::VectorXd t = KW.transpose() * (KW * K.transpose()).ldlt().solve(target - a);
   for (int j = 0; j < nu; ++j) tau[j] = t(j);
 }
 
@@ -116,8 +122,8 @@ struct PlanRow {
   std::vector<double> tau, lambda;
 };
 
-// Torques and reactions along the trajectory at t = 0, dt, ..., t_end: minimum norm, or with sum w_i tau_i^2
-// minimal for the given weights (one per input, positive).
+// Torques and reactions (quasi-velocity models only; empty otherwise) along the trajectory at t = 0, dt, ..., t_end:
+// minimum norm, or with sum w_i tau_i^2 minimal for the given weights (one per input, positive).
 inline std::vector<PlanRow> plan(const AnyModel& m, const std::vector<double>& c, const PoseTrajectory& traj, double t_end,
                                  double dt, const std::vector<double>& weights = {}) {
   std::vector<PlanRow> rows;
@@ -125,11 +131,12 @@ inline std::vector<PlanRow> plan(const AnyModel& m, const std::vector<double>& c
   for (long k = 0; k <= n; ++k) {
     const double t = static_cast<double>(k) * dt;
     PlanRow r{t, traj(t), std::vector<double>(static_cast<size_t>(m.nu)), std::vector<double>(static_cast<size_t>(m.nw))};
-    double x[6], zdot[3];
-    body_motion(r.pose, x, zdot);
-    if (weights.empty()) m.inverse_dynamics(x, zdot, c.data(), r.tau.data());
-    else weighted_inverse_dynamics(m, c, x, zdot, weights, r.tau.data());
-    m.reactions(x, r.tau.data(), c.data(), r.lambda.data());
+    double q[6], zdot[3];
+    body_motion(r.pose, q, zdot);
+    const std::vector<double> x = state_from_body(m, c, q, q + 3);
+    inverse_dynamics_of(m, c, x.data(), zdot, weights, r.tau.data());
+    if (m.reactions) m.reactions(x.data(), r.tau.data(), c.data(), r.lambda.data());
+    else r.lambda.clear();
     rows.push_back(std::move(r));
   }
   return rows;

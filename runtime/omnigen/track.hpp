@@ -14,22 +14,23 @@ namespace omnigen {
 
 struct TrackingGains {
   double kp = 25, kd = 10;      // critically damped at 5 rad/s
-  std::vector<double> weights;  // torque weights (weighted_inverse_dynamics); empty = minimum norm
+  std::vector<double> weights;  // torque weights (inverse_dynamics_of); empty = minimum norm
 };
 
-// Torques u[nu] at time t and quasi-velocity state x (x, y, phi, v1, v2, omega).
+// Torques u[nu] at time t and state x of model m (any formalism).
 inline void tracking_torques(const AnyModel& m, const std::vector<double>& c, const PoseTrajectory& traj,
                              const TrackingGains& k, double t, const double* x, double* u) {
   const PoseSample ref = traj(t);
+  double z[3];
+  body_velocity_of(m, c, x, z);
   const double ph = x[2], cs = std::cos(ph), sn = std::sin(ph);
   // World velocity of the state.
-  const double v[3] = {cs * x[3] - sn * x[4], sn * x[3] + cs * x[4], x[5]};
+  const double v[3] = {cs * z[0] - sn * z[1], sn * z[0] + cs * z[1], z[2]};
   PoseSample cmd{{x[0], x[1], x[2]}, {v[0], v[1], v[2]}, {}};
   for (int i = 0; i < 3; ++i) cmd.a[i] = ref.a[i] + k.kd * (ref.v[i] - v[i]) + k.kp * (ref.p[i] - x[i]);
   double state[6], zdot[3];
   body_motion(cmd, state, zdot);
-  if (k.weights.empty()) m.inverse_dynamics(x, zdot, c.data(), u);
-  else weighted_inverse_dynamics(m, c, x, zdot, k.weights, u);
+  inverse_dynamics_of(m, c, x, zdot, k.weights, u);
 }
 
 // Simulates the closed loop from x0; returns the states at `times`.

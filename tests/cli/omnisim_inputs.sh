@@ -38,7 +38,13 @@ done
 expect 0 '"reactions": null' -- "$omnisim" eval --model zeidis2019 --formalism pseudoinverse --state v1=1 --json
 expect 2 "not both" -- "$omnisim" eval --model zeidis2019 --formalism chaplygin --state v1=1,rate_fl=2
 expect 2 "--formalism expects one of" -- "$omnisim" eval --model zeidis2019 --formalism lagrange --state v1=1
-expect 2 "needs the quasi-velocity model" -- "$omnisim" plan --model zeidis2019 --formalism chaplygin --trajectory sine --t-end 1 --dt 0.1
+# Planning in Chaplygin's form gives the quasi-velocity torques (one mechanics; the same minimum-norm choice).
+"$omnisim" plan --model zeidis2019 --trajectory sine --t-end 1 --dt 0.25 -o "$tmp/pq.csv"
+expect 0 "" -- "$omnisim" plan --model zeidis2019 --formalism chaplygin --trajectory sine --t-end 1 --dt 0.25 -o "$tmp/pc.csv"
+for n in tau_fl tau_fr tau_rl tau_rr; do
+  close "$(col "$tmp/pq.csv" $n)" "$(col "$tmp/pc.csv" $n)" 1e-9 || { echo "FAIL: chaplygin plan $n"; fail=1; }
+done
+head -1 "$tmp/pc.csv" | grep -q lambda && { echo "FAIL: chaplygin plan claims reactions"; fail=1; }
 
 # --- input CSV ---------------------------------------------------------------------------------------------------
 printf 't,tau_fl,tau_fr,tau_rl,tau_rr\n0,0.05,0.25,-0.05,0.2\n0.3,0.05,0.25,-0.05,0.2\n2,0.05,0.25,-0.05,0.2\n' > "$tmp/const.csv"

@@ -125,3 +125,59 @@ TEST_CASE("weighted torques: equal weights give the generated minimum norm; othe
     CHECK(diff > 1e-6 * peak);
   }
 }
+
+// Plans for the other formalisms: Chaplygin's form is the same mechanics, so its minimum-norm torques are the
+// quasi-velocity ones; the pseudo-inverse model is other dynamics, and its torques must make it follow the path.
+#include "zeidis2019.hpp"
+#include "zeidis2019_chaplygin.hpp"
+#include "zeidis2019_pinv.hpp"
+
+TEST_CASE("planning for Chaplygin and pseudo-inverse models: torques that make each model follow Eq. 4.7") {
+  const AnyModel quasi = OMNIGEN_ANY_QUASI_MODEL(zeidis2019);
+  const AnyModel chap = OMNIGEN_ANY_CHAPLYGIN_MODEL(zeidis2019_chaplygin, "zeidis2019");
+  const AnyModel pinv = OMNIGEN_ANY_CHAPLYGIN_MODEL(zeidis2019_pinv, "zeidis2019");
+  auto prepared = [](const AnyModel& m) {
+    std::vector<double> c(static_cast<size_t>(m.nc) + 1);
+    m.prepare(m.default_params.data(), c.data());
+    return c;
+  };
+  const auto cq = prepared(quasi), cc = prepared(chap), cp = prepared(pinv);
+  const PoseTrajectory traj = sine(0.1, 1.0);
+  const auto pq = plan(quasi, cq, traj, 1.0, 0.05), pc = plan(chap, cc, traj, 1.0, 0.05), pp = plan(pinv, cp, traj, 1.0, 0.05);
+  double peak = 0, diff_chap = 0, diff_pinv = 0;
+  for (size_t k = 0; k < pq.size(); ++k)
+    for (size_t i = 0; i < 4; ++i) {
+      peak = std::max(peak, std::abs(pq[k].tau[i]));
+      diff_chap = std::max(diff_chap, std::abs(pq[k].tau[i] - pc[k].tau[i]));
+      diff_pinv = std::max(diff_pinv, std::abs(pq[k].tau[i] - pp[k].tau[i]));
+    }
+  MESSAGE("peak torque " << peak << " N m; Chaplygin - quasi " << diff_chap << ", pseudo-inverse - quasi " << diff_pinv);
+  CHECK(diff_chap < 1e-10 * peak);
+  CHECK(diff_pinv > 1e-3 * peak);  // a different model needs different torques
+  CHECK(pc[0].lambda.empty());
+  // Each model driven by its own planned torques (recomputed at every time) follows the trajectory.
+  for (const auto* mc : {&chap, &pinv}) {
+    const AnyModel& m = *mc;
+    const auto& c = &m == &chap ? cc : cp;
+    const Rhs f = [&](double t, const Vec& x, Vec& xdot) {
+      double q[6], zdot[3];
+      body_motion(traj(t), q, zdot);
+      const std::vector<double> xr = state_from_body(m, c, q, q + 3);
+      std::vector<double> u(4);
+      inverse_dynamics_of(m, c, xr.data(), zdot, {}, u.data());
+      xdot.resize(m.nx);
+      m.rhs(x.data(), u.data(), c.data(), xdot.data());
+    };
+    double q0[6], zd0[3];
+    body_motion(traj(0), q0, zd0);
+    const std::vector<double> x0 = state_from_body(m, c, q0, q0 + 3);
+    Dopri5Options opt;
+    opt.rtol = 1e-12;
+    opt.atol = Vec::Constant(m.nx, 1e-12);
+    const auto xs = dopri5(f, 0, Eigen::Map<const Vec>(x0.data(), m.nx), {0.5, 1.0}, opt);
+    for (size_t j = 0; j < 2; ++j) {
+      const PoseSample r = traj(0.5 * static_cast<double>(j + 1));
+      for (int i = 0; i < 3; ++i) CHECK(std::abs(xs[j](i) - r.p[i]) < 1e-8);
+    }
+  }
+}
