@@ -27,3 +27,6 @@ include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+
+# cmake --install: programs, runtime headers, the CMake package (cmake/).
+include(cmake/install.cmake)
