@@ -102,3 +102,4 @@ add_test(NAME cli_omnisim COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/omnisim.sh $<T
 # by g++ and clang++, -Werror; the objects need nothing from the C++ runtime.
 add_test(NAME header_firmware COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/emit/firmware.sh ${PROJECT_SOURCE_DIR}
   ${GENERATED_HEADERS} ${TEST_MODEL_DIR}/zeidis2019_folded.hpp)
+add_test(NAME version COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/version.sh $<TARGET_FILE:omnigen> $<TARGET_FILE:omnisim> ${PROJECT_SOURCE_DIR})
