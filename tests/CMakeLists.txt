@@ -116,3 +116,10 @@ target_compile_definitions(omnigen_paper_tests PRIVATE OMNIGEN_SOURCE_DIR="${PRO
   OMNIGEN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 add_test(NAME test_zeidis_figures COMMAND omnigen_paper_tests -sf=*test_zeidis_figures.cpp)
 add_test(NAME test_borisov_free_motion COMMAND omnigen_paper_tests -sf=*test_borisov_free_motion.cpp)
+
+# ---- embedding and hardening (issue 8) ----
+# Firmware: every committed header (and a fully folded one) compiled alone with -fno-exceptions -fno-rtti, T = float,
+# by g++ and clang++, -Werror; the objects need nothing from the C++ runtime.
+add_test(NAME header_firmware COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/emit/firmware.sh ${PROJECT_SOURCE_DIR}
+  ${GENERATED_HEADERS} ${TEST_MODEL_DIR}/zeidis2019_folded.hpp)
+add_test(NAME version COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/version.sh $<TARGET_FILE:omnigen> $<TARGET_FILE:omnisim> ${PROJECT_SOURCE_DIR})
