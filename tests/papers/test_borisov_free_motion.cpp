@@ -255,6 +255,23 @@ double reach(const Sec3& s, const Run& r, double fraction) {
   return d;
 }
 
+// Largest deviations of the simulated omega and (u1, u2) from the closed forms at the simulated heading (phi
+// counted from the start), and the largest |u|; `printed` uses the paper's printed u1.
+struct CfError {
+  double omega = 0, u = 0, u_range = 0;
+};
+CfError closed_form_error(const Sec3& s, const ClosedForm& cf, const Run& r, bool printed = false) {
+  CfError e;
+  const double phi0 = r.x.front()(2);
+  for (const Vec& x : r.x) {
+    const Eigen::Vector3d z = s.reduced(x), c = cf.at(x(2) - phi0, printed);
+    e.omega = std::max(e.omega, std::abs(z(2) - c(0)));
+    e.u = std::max({e.u, std::abs(z(0) - c(1)), std::abs(z(1) - c(2))});
+    e.u_range = std::max({e.u_range, std::abs(z(0)), std::abs(z(1))});
+  }
+  return e;
+}
+
 void check_integrals(const Sec3& s, const Run& r) {
   const double E0 = s.E(r.x.front()), F0 = s.F(r.x.front());
   double dE = 0, dF = 0;
@@ -374,25 +391,20 @@ TEST_CASE("Borisov Sec. 3 case 1 (omni3_offset_com): the reference frame, consta
 
   const Run r = free_run(m, x0, 100, 0.1);
   check_integrals(s, r);
-  double dw = 0, du = 0, du_printed = 0, urange = 0;
-  for (const Vec& x : r.x) {
-    const Eigen::Vector3d z = s.reduced(x), c = cf.at(x(2) - x0(2)), c_printed = cf.at(x(2) - x0(2), true);
-    dw = std::max(dw, std::abs(z(2) - c(0)));
-    du = std::max({du, std::abs(z(0) - c(1)), std::abs(z(1) - c(2))});
-    du_printed = std::max(du_printed, std::abs(z(0) - c_printed(1)));
-    urange = std::max({urange, std::abs(z(0)), std::abs(z(1))});
-  }
   // omega ~ 2 rad/s over 200 rad of heading; u1, u2 range over +-180 (reference: 1.6e-11 and 1.9e-9).
-  CHECK(dw <= 1e-9);
-  CHECK(du <= 1e-9 * urange);
-  CHECK(du_printed > 10);  // the printed u1 is off by tens (reference: 77.4)
+  const CfError e = closed_form_error(s, cf, r), e_printed = closed_form_error(s, cf, r, true);
+  CHECK(e.omega <= 1e-9);
+  CHECK(e.u <= 1e-9 * e.u_range);
+  CHECK(e_printed.u > 10);  // the printed u1 is off by tens (reference: 77.4)
   CHECK(observed_type(s, r) == 4);
   CHECK(reach(s, r, 1.0) <= 1.05 * reach(s, r, 0.5));  // bounded: the path stays in a ring
   check_ros2(m, r, 20);
 }
 
 TEST_CASE("Borisov Sec. 3 trajectory types 1-4 (Fig. 7), case 1 (omni3_offset_com) and case 2 (omni4_x)") {
-  const std::vector<double> p4 = {2.0, 0.12, 0.3, 1e-3, 5e-4, 0.02, 0.2, 0.1};  // omni4_x: heavy wheels, cx = 0.1 m
+  // omni4_x with heavy ring-like wheels (1.5 kg, axial inertia m r^2, the most a wheel of radius r can have) and the
+  // platform's centre of mass 0.1 m ahead: Gamma large enough against m for a far-off xi.
+  const std::vector<double> p4 = {2.0, 0.12, 1.5, 2.4e-3, 1.2e-3, 0.04, 0.2, 0.1};  // m0, J0, mw, Ja, Jd, r, L, cx
   const Prepared<omni3_offset_com_model> m3;
   const Prepared<omni4_x_model> m4(p4.data());
   const Sec3 s3 = section3(omni3()), s4 = section3(omni4(p4));
@@ -442,13 +454,20 @@ TEST_CASE("Borisov Sec. 3 trajectory types 1-4 (Fig. 7), case 1 (omni3_offset_co
       for (size_t j = 0; j < r.x.size(); ++j) dl = std::max(dl, (s.origin_world(r.x[j]) - s.origin_world(x0) - Vw * r.t[j]).norm());
       CHECK(dl <= 1e-10);
       CHECK((Vw - Vprinted).norm() > 0.1);
-      // Stable when the centre of mass is in front (v . xi > 0: a small omega dies out), unstable behind.
-      const Run ahead = run(s.body_state(0.5 * xi_hat, 1e-3), 10, 10), behind = run(s.body_state(-0.5 * xi_hat, 1e-3), 10, 10);
-      CHECK(std::abs(ahead.x.back()(5)) < 0.5e-3);
-      CHECK(std::abs(behind.x.back()(5)) > 2e-3);
+      // Stable when the centre of mass is in front (v . xi > 0: a small omega dies out), unstable behind. Linearised,
+      // omega' = -m (v . xi) omega / I-hat: run for three e-folding times (e^3 = 20).
+      const double speed = 1, T_s = 3 * s.Ihat / (s.m * speed * s.xi.norm()), w_small = 1e-3;
+      const Run ahead = run(s.body_state(speed * xi_hat, w_small), T_s, T_s);
+      const Run behind = run(s.body_state(-speed * xi_hat, w_small), T_s, T_s);
+      CHECK(std::abs(ahead.x.back()(5)) < 0.2 * w_small);
+      CHECK(std::abs(behind.x.back()(5)) > 5 * w_small);
     }
-    {  // Type 3: fast along xi (centre of mass in front) with a little rotation: h above sigma2.
-      const Vec x0 = s.body_state(3.0 * xi_hat + 0.5 * Jm * xi_hat, 0.5);
+    {  // Type 3: fast along xi (centre of mass in front) with a little rotation, h above sigma2: twice the first speed
+      // of 1, 1.5, 2.25, ... m/s whose integrals lie there.
+      const double Om = 0.5;
+      double sp = 1;
+      while (predicted_type(s, s.reduced(s.body_state(sp * xi_hat, Om))) != 3) sp *= 1.5;
+      const Vec x0 = s.body_state(2 * sp * xi_hat + 0.5 * Jm * xi_hat, Om);
       const Eigen::Vector3d z0 = s.reduced(x0);
       CHECK(predicted_type(s, z0) == 3);
       const double T = 40;
@@ -457,6 +476,9 @@ TEST_CASE("Borisov Sec. 3 trajectory types 1-4 (Fig. 7), case 1 (omni3_offset_co
       CHECK(observed_type(s, r) == 3);
       // The heading turns through the finite angle where omega(phi) first vanishes (closed form) ...
       const ClosedForm cf(s, z0);
+      const CfError e = closed_form_error(s, cf, r);
+      CHECK(e.omega <= 1e-9);
+      CHECK(e.u <= 1e-9 * e.u_range);
       const double turn = cf.first_zero(z0(2) > 0 ? 1 : -1);
       REQUIRE(std::isfinite(turn));
       CHECK(std::abs(r.x.back()(2) - x0(2) - turn) <= 1e-6);
@@ -472,9 +494,9 @@ TEST_CASE("Borisov Sec. 3 trajectory types 1-4 (Fig. 7), case 1 (omni3_offset_co
       check_integrals(s, r);
       CHECK(observed_type(s, r) == 4);
       const ClosedForm cf(s, z0);
-      double dw = 0;
-      for (const Vec& x : r.x) dw = std::max(dw, std::abs(s.reduced(x)(2) - cf.at(x(2) - x0(2))(0)));
-      CHECK(dw <= 1e-9);
+      const CfError e = closed_form_error(s, cf, r);
+      CHECK(e.omega <= 1e-9);
+      CHECK(e.u <= 1e-9 * e.u_range);
       CHECK(std::isnan(cf.first_zero(1)));
       CHECK(reach(s, r, 1.0) <= 1.05 * reach(s, r, 0.5));
       ros2(r, 20);
