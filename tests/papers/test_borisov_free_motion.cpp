@@ -211,7 +211,7 @@ struct Run {
 template <class M>
 Run free_run(const Prepared<M>& m, const Vec& x0, double T, double dt, bool implicit = false) {
   Run r;
-  for (double t = 0; t <= T + 1e-9; t += dt) r.t.push_back(t);
+  for (long k = 0; static_cast<double>(k) * dt <= T + 1e-9; ++k) r.t.push_back(static_cast<double>(k) * dt);
   const std::vector<double> u(static_cast<size_t>(M::nu), 0.0);
   r.x = implicit ? test::simulate_ros2(m, u, x0, r.t, 1e-9) : test::simulate_dopri5(m, u, x0, r.t, 1e-13);
   return r;
@@ -284,13 +284,15 @@ void check_integrals(const Sec3& s, const Run& r) {
   CHECK(dF <= 1e-10 * (std::abs(s.Ihat * r.x.front()(5)) + std::sqrt(2 * E0 * (s.G1 + s.m)) * s.xi.norm()));
 }
 
+// ROS2 at rtol = atol = 1e-9 over the first T seconds against the DOPRI5 run (rtol 1e-13): a second-order method at
+// that tolerance stays within ~1e-7 relative over 20 s here; 1e-6.
 template <class M>
 void check_ros2(const Prepared<M>& m, const Run& ref, double T) {
   const Run a = free_run(m, ref.x.front(), T, T / 4, true);
   for (size_t k = 0; k < a.t.size(); ++k) {
     const size_t j = static_cast<size_t>(std::lround(a.t[k] / (ref.t[1] - ref.t[0])));
     INFO("ROS2 vs DOPRI5 at t = ", a.t[k]);
-    for (int i = 0; i < 6; ++i) CHECK(std::abs(a.x[k](i) - ref.x[j](i)) <= 1e-5 * (1 + std::abs(ref.x[j](i))));
+    for (int i = 0; i < 6; ++i) CHECK(std::abs(a.x[k](i) - ref.x[j](i)) <= 1e-6 * (1 + std::abs(ref.x[j](i))));
   }
 }
 
