@@ -8,8 +8,9 @@
 //    with A + 2B - C as corrected in (76); wheel rates (92) exact, (89) pseudo-inverse;
 //  - Fig. 5 (pseudo-inverse Lagrange-II model, torques (102)): the snapshots at t = 5 and 10 s and the closed form
 //    (97) at every reference time (the circle (98) and the t = 1, 2 s snapshots are in test_formalisms_agree.cpp).
-// x_c, y_c, psi at t = 1, 2, 5, 10 s and at every row of the reference CSVs within 1e-8. DOPRI5 at rtol 1e-12
-// drives the exact (quasi-velocity) and pseudo-inverse headers; ROS2 with the generated jac_x agrees with it.
+// x_c, y_c, psi at t = 1, 2, 5, 10 s and at every row of the reference CSVs within 1e-8 (m; psi relative to
+// 1 + |psi|, which reaches 725 rad), the tolerance of the issue. DOPRI5 at rtol 1e-12 drives the exact
+// (quasi-velocity) and pseudo-inverse headers; ROS2 with the generated jac_x agrees with it.
 #include <doctest/doctest.h>
 
 #include <cmath>
