@@ -397,7 +397,9 @@ TEST_CASE("Borisov Sec. 3 case 1 (omni3_offset_com): the reference frame, consta
   const CfError e = closed_form_error(s, cf, r), e_printed = closed_form_error(s, cf, r, true);
   CHECK(e.omega <= 1e-9);
   CHECK(e.u <= 1e-9 * e.u_range);
-  CHECK(e_printed.u > 10);  // the printed u1 is off by tens (reference: 77.4)
+  // The printed u1 is off by tens: findings_evidence.json "B case1 u1" gives 77.398 as its largest error (the
+  // maximum over our 0.1 s samples can only be a little smaller).
+  CHECK(e_printed.u == doctest::Approx(77.39787564949108).epsilon(1e-3));
   CHECK(observed_type(s, r) == 4);
   CHECK(reach(s, r, 1.0) <= 1.05 * reach(s, r, 0.5));  // bounded: the path stays in a ring
   check_ros2(m, r, 20);
@@ -433,6 +435,7 @@ TEST_CASE("Borisov Sec. 3 trajectory types 1-4 (Fig. 7), case 1 (omni3_offset_co
       const V2 C0 = s.com_world(r.x.front());
       CHECK(V.norm() / Om == doctest::Approx(s.xi.norm()).epsilon(1e-12));
       CHECK(std::abs(V.squaredNorm() / (Om * Om) - s.xi.norm()) > 0.5 * s.xi.norm());
+      if (k == 0) CHECK(s.xi.norm() == doctest::Approx(0.004337112451314987).epsilon(1e-10));  // "B Sec.3 type1"
       double dc = 0, dp = 0;
       for (const Vec& x : r.x) {
         dc = std::max(dc, (s.com_world(x) - C0).norm());
@@ -456,6 +459,11 @@ TEST_CASE("Borisov Sec. 3 trajectory types 1-4 (Fig. 7), case 1 (omni3_offset_co
       for (size_t j = 0; j < r.x.size(); ++j) dl = std::max(dl, (s.origin_world(r.x[j]) - s.origin_world(x0) - Vw * r.t[j]).norm());
       CHECK(dl <= 1e-10);
       CHECK((Vw - Vprinted).norm() > 0.1);
+      if (k == 0) {  // the numbers of findings_evidence.json "B Sec.3 type2" (phi0 = 0.7, V = (0.3, -0.2))
+        CHECK(Vw(0) == doctest::Approx(0.3582961936328848).epsilon(1e-14));
+        CHECK(Vw(1) == doctest::Approx(0.04029686871440957).epsilon(1e-14));
+        CHECK(Vprinted(0) == doctest::Approx(0.10060911873780837).epsilon(1e-14));
+      }
       // Stable when the centre of mass is in front (v . xi > 0: a small omega dies out), unstable behind. Linearised,
       // omega' = -m (v . xi) omega / I-hat: run for three e-folding times (e^3 = 20).
       const double speed = 1, T_s = 3 * s.Ihat / (s.m * speed * s.xi.norm()), w_small = 1e-3;
