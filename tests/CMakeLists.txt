@@ -69,6 +69,10 @@ add_executable(omnigen_model_tests main.cpp emit/test_generated_models.cpp forma
 add_dependencies(omnigen_model_tests test_models)
 target_include_directories(omnigen_model_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/generated ${TEST_MODEL_DIR})
 target_link_libraries(omnigen_model_tests PRIVATE omnigen_core omnigen_runtime Ceres::ceres doctest::doctest)
+# GCC 12 at -O1 reports -Wmaybe-uninitialized inside Eigen's VectorXd copy constructor (a known false positive).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(omnigen_model_tests PRIVATE -Wno-maybe-uninitialized)
+endif()
 target_compile_definitions(omnigen_model_tests PRIVATE OMNIGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   OMNIGEN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 add_test(NAME test_generated_models COMMAND omnigen_model_tests -sfe=*test_integrators.cpp,*test_rosenbrock.cpp,*test_plan.cpp,*test_spline_track.cpp)

@@ -18,7 +18,7 @@
 #include "omnigen/simulate.hpp"
 #include "omnigen/track.hpp"
 #include "options.hpp"
-#include "plot.hpp"
+#include "output.hpp"
 
 namespace {
 
@@ -92,42 +92,6 @@ Setup setup(const Options& o, const std::string& state_option) {
   return s;
 }
 
-void write_output(const Options& o, const std::string& text) {
-  if (!o.count("-o")) {
-    std::cout << text;
-    return;
-  }
-  try {
-    write_file_atomically(o.at("-o"), text);
-  } catch (const std::runtime_error& e) {
-    throw BadInput(std::string("-o: ") + e.what());
-  }
-}
-
-// --plot: the figures of the CSV just made (from -o, or a temporary copy when it went to stdout).
-void maybe_plot(const Options& o, const std::vector<std::string>& columns, const std::string& text, const std::string& title) {
-  if (!o.count("--plot")) return;
-  std::string csv = o.count("-o") ? o.at("-o") : "";
-  const bool temporary = csv.empty();
-  if (temporary) {
-    csv = (std::filesystem::temp_directory_path() / ("omnisim-plot-" + std::to_string(getpid()) + ".csv")).string();
-    write_file_atomically(csv, text);
-  }
-  try {
-    plot_csv(csv, columns, o.at("--plot"), title);
-  } catch (...) {
-    if (temporary) std::filesystem::remove(csv);
-    throw;
-  }
-  if (temporary) std::filesystem::remove(csv);
-}
-
-std::string csv_line(const std::vector<std::string>& columns) {
-  std::string s;
-  for (const auto& c : columns) s.append(s.empty() ? "" : ",").append(c);
-  return s.append("\n");
-}
-
 int cmd_eval(const std::vector<std::string>& argv) {
   const auto o = options(argv, {"--json"});
   require_known(o, {"--model", "--formalism", "--state", "--input", "--param", "--json"});
@@ -170,13 +134,13 @@ int cmd_simulate(const std::vector<std::string>& argv) {
   if (hold != "zoh" && hold != "linear") throw BadInput("--hold expects zoh or linear, got '" + hold + "'");
   if (o.count("--hold") && !o.count("--input-csv")) throw BadInput("--hold applies to --input-csv only");
   if (o.count("--plot")) check_plot_path(o.at("--plot"));
+  if (o.count("--rtol") && method == "rk4") throw BadInput("--rtol applies to dopri5 and ros2; rk4 takes fixed steps of --dt");
   Setup s = setup(o, "--init");
   const AnyModel& m = *s.model;
   const double rtol = o.count("--rtol") ? number(o.at("--rtol"), "--rtol") : (method == "ros2" ? 1e-8 : 1e-10);
+  if (!(rtol >= 1e-14 && rtol < 1)) throw BadInput("--rtol: expected a tolerance in [1e-14, 1), got " + o.at("--rtol"));
 
-  std::vector<double> out_times;
-  const long rows = std::lround(t_end / dt);
-  for (long k = 0; k <= rows; ++k) out_times.push_back(static_cast<double>(k) * dt);
+  const std::vector<double> out_times = output_times(t_end, dt);
   const Vec x0 = Eigen::Map<const Vec>(s.x.data(), m.nx);
   std::optional<InputSeries> series;
   if (o.count("--input-csv"))
@@ -203,8 +167,9 @@ int cmd_simulate(const std::vector<std::string>& argv) {
   }
   if (m.reactions)
     for (const auto& w : m.wheel_names) columns.push_back("lambda_" + w);
-  std::ostringstream csv;
-  csv << csv_line(columns);
+  CsvOutput sink(o, m.name + " (" + m.formalism + ")");
+  sink.header(columns);
+  std::ostream& csv = sink.out();
   std::vector<double> r(static_cast<size_t>(m.nw)), l(static_cast<size_t>(m.nw));
   opt.observer = [&](double t, const double* x, const double* u) {
     csv << fmt(t);
@@ -223,8 +188,7 @@ int cmd_simulate(const std::vector<std::string>& argv) {
     csv << "\n";
   };
   simulate(m, s.c, input, x0, out_times, opt);
-  write_output(o, csv.str());
-  maybe_plot(o, columns, csv.str(), m.name + " (" + m.formalism + ")");
+  sink.finish();
   return 0;
 }
 
@@ -284,18 +248,23 @@ int cmd_plan(const std::vector<std::string>& argv) {
     assign(o.at("--weights"), m.input_names, weights, "--weights");
     for (size_t i = 0; i < weights.size(); ++i)
       if (!(weights[i] > 0)) throw BadInput("--weights " + m.input_names[i] + ": expected a positive weight");
+    if (m.nx - 3 >= m.nu)
+      throw BadInput("--weights: the " + m.formalism + " model has as many velocity equations as torques, so its torques "
+                     "are unique and weights do not apply");
   }
   if (t_end > last_time * (1 + 1e-12))
     throw BadInput("--t-end " + fmt(t_end) + " is after the trajectory's last time " + fmt(last_time));
 
   std::vector<std::string> columns = {"t", "x", "y", "phi"};
-  std::ostringstream csv;
+  CsvOutput sink(o, m.name + (o.count("--track") ? ": tracking " : ": plan along ") + o.at("--trajectory") +
+                        (o.count("--init") ? " from " + o.at("--init") : ""));
+  std::ostream& csv = sink.out();
   if (!o.count("--track")) {
     columns.insert(columns.end(), {"xdot", "ydot", "phidot", "xddot", "yddot", "phiddot"});
     for (const auto& n : m.input_names) columns.push_back(n);
     if (m.reactions)
       for (const auto& w : m.wheel_names) columns.push_back("lambda_" + w);
-    csv << csv_line(columns);
+    sink.header(columns);
     for (const auto& r : plan(m, s.c, traj, t_end, dt, weights)) {
       csv << fmt(r.t);
       for (double v : r.pose.p) csv << "," << fmt(v);
@@ -315,15 +284,13 @@ int cmd_plan(const std::vector<std::string>& argv) {
     std::vector<double> pose_body(q0, q0 + 6);
     if (o.count("--init")) assign(o.at("--init"), {"x", "y", "phi", "v1", "v2", "omega"}, pose_body, "--init");
     const std::vector<double> start = state_from_body(m, s.c, pose_body.data(), pose_body.data() + 3);
-    std::vector<double> ts;
-    const long rows = std::lround(t_end / dt);
-    for (long k = 0; k <= rows; ++k) ts.push_back(static_cast<double>(k) * dt);
+    const std::vector<double> ts = output_times(t_end, dt);
     const auto xs = track(m, s.c, traj, gains, Eigen::Map<const Vec>(start.data(), m.nx), ts);
     columns.insert(columns.end(), {"v1", "v2", "omega", "x_ref", "y_ref", "phi_ref"});
     for (const auto& n : m.input_names) columns.push_back(n);
     if (m.reactions)
       for (const auto& w : m.wheel_names) columns.push_back("lambda_" + w);
-    csv << csv_line(columns);
+    sink.header(columns);
     std::vector<double> u(static_cast<size_t>(m.nu)), l(static_cast<size_t>(m.nw));
     for (size_t k = 0; k < xs.size(); ++k) {
       tracking_torques(m, s.c, traj, gains, ts[k], xs[k].data(), u.data());
@@ -342,10 +309,7 @@ int cmd_plan(const std::vector<std::string>& argv) {
       csv << "\n";
     }
   }
-  write_output(o, csv.str());
-  maybe_plot(o, columns, csv.str(),
-             m.name + (o.count("--track") ? ": tracking " : ": plan along ") + o.at("--trajectory") +
-                 (o.count("--init") ? " from " + o.at("--init") : ""));
+  sink.finish();
   return 0;
 }
 

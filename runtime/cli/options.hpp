@@ -81,18 +81,36 @@ inline void assign(const std::string& list, const std::vector<std::string>& name
   }
 }
 
+// A word for /bin/sh: single-quoted, with embedded single quotes closed, escaped and reopened.
+inline std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char ch : s) q.append(ch == '\'' ? "'\\''" : std::string(1, ch));
+  return q.append("'");
+}
+
 inline std::string fmt(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.17g", v);
   return b;
 }
 
-// --t-end and --dt, checked.
+// --t-end and --dt, checked: the output times are 0, dt, ..., t_end, so t_end must be a whole number of steps.
 inline void times(const Options& o, const std::string& command, double& t_end, double& dt) {
   if (!o.count("--t-end") || !o.count("--dt")) throw BadInput(command + " expects --t-end T and --dt D");
   t_end = number(o.at("--t-end"), "--t-end"), dt = number(o.at("--dt"), "--dt");
   if (!(t_end > 0) || !(dt > 0) || dt > t_end) throw BadInput("expected 0 < --dt <= --t-end");
-  if (t_end / dt > 1e8) throw BadInput("--t-end / --dt asks for more than 1e8 output rows");
+  if (t_end / dt > 1e7) throw BadInput("--t-end / --dt asks for more than 1e7 output rows");
+  const double steps = t_end / dt;
+  if (std::abs(steps - std::round(steps)) > 1e-9 * steps)
+    throw BadInput("--t-end " + o.at("--t-end") + " is not a whole number of --dt " + o.at("--dt") + " steps");
+}
+
+// 0, dt, ..., t_end with the last one exactly t_end (k t_end / n, not k dt, which can overshoot by rounding).
+inline std::vector<double> output_times(double t_end, double dt) {
+  const long n = std::lround(t_end / dt);
+  std::vector<double> t(static_cast<size_t>(n) + 1);
+  for (long k = 0; k <= n; ++k) t[static_cast<size_t>(k)] = t_end * static_cast<double>(k) / static_cast<double>(n);
+  return t;
 }
 
 }  // namespace omnisim

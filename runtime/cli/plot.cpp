@@ -47,6 +47,8 @@ void panel(std::ostream& gp, const std::string& data, const std::vector<std::str
 void check_plot_path(const std::string& out) {
   if (!ends_with(out, ".png") && !ends_with(out, ".svg"))
     throw BadInput("--plot expects a file name ending in .png or .svg, got '" + out + "'");
+  const auto dir = std::filesystem::absolute(out).parent_path();
+  if (!std::filesystem::is_directory(dir)) throw BadInput("--plot: the folder '" + dir.string() + "' does not exist");
 }
 
 void plot_csv(const std::string& csv, const std::vector<std::string>& columns, const std::string& out,
@@ -97,7 +99,7 @@ void plot_csv(const std::string& csv, const std::vector<std::string>& columns, c
     }
     gp << "unset multiplot\n";
   }
-  const std::string command = "gnuplot '" + script + "' > '" + script + ".log' 2>&1";
+  const std::string command = "gnuplot " + shell_quote(script) + " > " + shell_quote(script + ".log") + " 2>&1";
   const int status = std::system(command.c_str());
   std::error_code ec;
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !std::filesystem::exists(tmp)) {

@@ -6,10 +6,12 @@
 // spaces around fields, and lines starting with '#' (comments).
 #pragma once
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <cstdio>
+#include <fstream>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -63,10 +65,17 @@ inline void split(std::string_view line, std::vector<std::string_view>& fields, 
   }
 }
 
-inline bool parse_double(std::string_view s, double& v) {
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+// A number in full, or false; `range` tells a number that does not fit a double (1e400) from text.
+inline bool parse_double(std::string_view s, double& v, bool* range = nullptr) {
+  if (s.size() > 1 && s.front() == '+' && (std::isdigit(static_cast<unsigned char>(s[1])) || s[1] == '.')) s.remove_prefix(1);
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (range) *range = ec == std::errc::result_out_of_range && end == s.data() + s.size();
   return ec == std::errc() && end == s.data() + s.size() && !s.empty();
+}
+
+// At most 60 characters of `s`, for messages.
+inline std::string shown(std::string_view s) {
+  return s.size() <= 60 ? std::string(s) : std::string(s.substr(0, 57)) + "...";
 }
 
 }  // namespace detail
@@ -78,17 +87,19 @@ class CsvReader {
     std::string text;
     if (!next_line(text))
       throw CsvError(path_, 1, 1, "the file is empty; expected a header row of column names (e.g. t,tau_fl,...)");
+    header_line_ = line_;
     detail::split(text, fields_, columns_);
+    std::set<std::string> seen;
     for (std::size_t k = 0; k < fields_.size(); ++k) {
       const std::string name(fields_[k]);
       double ignored;
       if (name.empty()) throw CsvError(path_, line_, columns_[k], "empty column name in the header row");
       if (detail::parse_double(name, ignored))
         throw CsvError(path_, line_, columns_[k],
-                       "the first row is '" + std::string(detail::trim(text)) +
+                       "the first row is '" + detail::shown(detail::trim(text)) +
                            "': expected a header row of column names (e.g. t,tau_fl,...), got a number");
-      for (const auto& seen : names_)
-        if (seen == name) throw CsvError(path_, line_, columns_[k], "column '" + name + "' appears twice in the header");
+      if (!seen.insert(name).second)
+        throw CsvError(path_, line_, columns_[k], "column '" + detail::shown(name) + "' appears twice in the header");
       names_.push_back(name);
     }
   }
@@ -96,6 +107,7 @@ class CsvReader {
   const std::string& path() const { return path_; }
   const std::vector<std::string>& names() const { return names_; }
   long line() const { return line_; }                     // line of the row last read
+  long header_line() const { return header_line_; }
   long column(std::size_t k) const { return columns_[k]; }  // where field k of that row starts
 
   // The next data row; false at the end of the file.
@@ -109,12 +121,14 @@ class CsvReader {
                          std::to_string(fields_.size()));
     row.resize(names_.size());
     for (std::size_t k = 0; k < fields_.size(); ++k) {
-      if (!detail::parse_double(fields_[k], row[k]))
+      bool range = false;
+      if (!detail::parse_double(fields_[k], row[k], &range))
         throw CsvError(path_, line_, columns_[k],
-                       "column '" + names_[k] + "': expected a number, got '" + std::string(fields_[k]) + "'");
+                       "column '" + names_[k] + "': expected a " + (range ? "number within the range of a double" : "number") +
+                           ", got '" + detail::shown(fields_[k]) + "'");
       if (!std::isfinite(row[k]))
         throw CsvError(path_, line_, columns_[k],
-                       "column '" + names_[k] + "': expected a finite number, got '" + std::string(fields_[k]) + "'");
+                       "column '" + names_[k] + "': expected a finite number, got '" + detail::shown(fields_[k]) + "'");
     }
     return true;
   }
@@ -135,7 +149,7 @@ class CsvReader {
 
   std::string path_;
   std::ifstream in_;
-  long line_ = 0;
+  long line_ = 0, header_line_ = 0;
   std::vector<std::string> names_;
   std::vector<std::string_view> fields_;
   std::vector<long> columns_;
@@ -147,7 +161,7 @@ struct CsvTable {
   std::vector<std::string> names;
   std::vector<std::vector<double>> columns;  // columns[k][row]
   std::vector<long> lines;                   // lines[row]
-
+  long header_line = 1;
   std::size_t rows() const { return lines.size(); }
   bool has(const std::string& name) const { return index(name) >= 0; }
   int index(const std::string& name) const {
@@ -160,7 +174,7 @@ struct CsvTable {
     if (k < 0) {
       std::string have;
       for (const auto& n : names) have.append(have.empty() ? "" : ", ").append(n);
-      throw CsvError(path, 1, 0, "missing column '" + name + "' (the header has: " + have + ")");
+      throw CsvError(path, header_line, 0, "missing column '" + name + "' (the header has: " + have + ")");
     }
     return columns[static_cast<std::size_t>(k)];
   }
@@ -171,6 +185,7 @@ inline CsvTable read_csv(const std::string& path) {
   CsvTable table;
   table.path = path;
   table.names = reader.names();
+  table.header_line = reader.header_line();
   table.columns.resize(table.names.size());
   std::vector<double> row;
   while (reader.next(row)) {

@@ -94,7 +94,8 @@ inline std::vector<Vec> dopri5(const Rhs& f, double t0, const Vec& x0, const std
   }
   while (next < times.size()) {
     if (st.steps + st.rejected >= opt.max_steps) throw IntegrationError("dopri5: too many steps at t = " + std::to_string(t));
-    if (h < opt.h_min * std::max(1.0, std::abs(t)))
+    // Underflow: a step below h_min that is not just the (short) rest of the interval.
+    if (h < opt.h_min * std::max(1.0, std::abs(t)) && h < t_end - t)
       throw IntegrationError("dopri5: step size underflow at t = " + std::to_string(t) + " (h = " + std::to_string(h) + ")");
     h = std::min(h, t_end - t);
     f(t + c2 * h, x + h * (a21 * k1), k2);

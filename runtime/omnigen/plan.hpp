@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -60,14 +61,17 @@ inline PoseTrajectory sine(double R, double l0) {
 
 // Poses from a CSV with columns t, x, y, phi (strictly increasing t, at least 4 rows), through a smoothing spline
 // per coordinate (alpha = 0 interpolates); phi is unwrapped first, so a log that wraps at +-pi turns smoothly.
+// Time is counted from the first row (a log that starts at t = 1234.5 s plans from t = 0).
 inline PoseTrajectory spline_trajectory(const CsvTable& table, double alpha) {
   require_increasing(table, "t", 4);
+  std::vector<double> t = table.column("t");
+  const double t0 = t.front();
+  for (double& v : t) v -= t0;
   std::vector<double> phi = table.column("phi");
   const double pi = 3.14159265358979323846;
   for (std::size_t r = 1; r < phi.size(); ++r) phi[r] -= 2 * pi * std::round((phi[r] - phi[r - 1]) / (2 * pi));
-  const std::vector<SmoothingSpline> s = {SmoothingSpline(table.column("t"), table.column("x"), alpha),
-                                          SmoothingSpline(table.column("t"), table.column("y"), alpha),
-                                          SmoothingSpline(table.column("t"), phi, alpha)};
+  const std::vector<SmoothingSpline> s = {SmoothingSpline(t, table.column("x"), alpha), SmoothingSpline(t, table.column("y"), alpha),
+                                          SmoothingSpline(t, phi, alpha)};
   return [s](double t) {
     PoseSample q;
     for (int i = 0; i < 3; ++i) s[static_cast<size_t>(i)].eval(t, q.p[i], q.v[i], q.a[i]);
@@ -112,7 +116,11 @@ inline void inverse_dynamics_of(const AnyModel& m, const std::vector<double>& c,
   Eigen::VectorXd winv = Eigen::VectorXd::Ones(nu);
   if (!w.empty()) winv = Eigen::Map<const Eigen::VectorXd>(w.data(), nu).cwiseInverse();
   const Eigen::MatrixXd KW = K * winv.asDiagonal();
-  const Eigen::VectorXd t = KW.transpose() * (KW * K.transpose()).ldlt().solve(target - a);
+  const Eigen::MatrixXd A = KW * K.transpose();
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(A);
+  if (ldlt.info() != Eigen::Success || ldlt.vectorD().minCoeff() <= 1e-12 * ldlt.vectorD().maxCoeff())
+    throw std::runtime_error("no torques give this motion: the torque-to-acceleration map is rank deficient here");
+  const Eigen::VectorXd t = KW.transpose() * ldlt.solve(target - a);
   for (int j = 0; j < nu; ++j) tau[j] = t(j);
 }
 
@@ -129,7 +137,7 @@ inline std::vector<PlanRow> plan(const AnyModel& m, const std::vector<double>& c
   std::vector<PlanRow> rows;
   const long n = std::lround(t_end / dt);
   for (long k = 0; k <= n; ++k) {
-    const double t = static_cast<double>(k) * dt;
+    const double t = t_end * static_cast<double>(k) / static_cast<double>(n);  // ends exactly at t_end
     PlanRow r{t, traj(t), std::vector<double>(static_cast<size_t>(m.nu)), std::vector<double>(static_cast<size_t>(m.nw))};
     double q[6], zdot[3];
     body_motion(r.pose, q, zdot);

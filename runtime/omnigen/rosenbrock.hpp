@@ -63,7 +63,7 @@ inline std::vector<Vec> ros2(const Rhs& f, const Jacobian& jac, double t0, const
   for (double target : times) {
     while (t < target) {
       if (++steps > opt.max_steps) throw IntegrationError("ros2: too many steps at t = " + std::to_string(t));
-      if (h < opt.h_min * std::max(1.0, std::abs(t))) throw IntegrationError("ros2: step size underflow at t = " + std::to_string(t));
+      if (h < opt.h_min * std::max(1.0, std::abs(t)) && h < target - t) throw IntegrationError("ros2: step size underflow at t = " + std::to_string(t));
       const double hs = std::min(h, target - t);
       ros2_step(f, jac, t, x, hs, xn, err);
       double e = 0;

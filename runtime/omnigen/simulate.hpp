@@ -2,6 +2,8 @@
 // the requested times, and an observer called at each of them with everything the model can say there.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -14,26 +16,32 @@ namespace omnigen {
 
 using InputFn = std::function<void(double t, const double* x, double* u)>;  // u[nu] at (t, x)
 
-enum class Method { dopri5, rk4, ros2 };
-
 // Called at every output time with the state and the input applied there.
 using Observer = std::function<void(double t, const double* x, const double* u)>;
 
+enum class Method { dopri5, rk4, ros2 };
+
 struct SimulateOptions {
   Method method = Method::dopri5;
-  double rtol = 1e-10;             // dopri5 and ros2 (atol = rtol)
-  std::vector<double> breakpoints;  // times where the input jumps or kinks: the adaptive methods restart there
-  Observer observer;                // optional
+  double rtol = 1e-10;  // dopri5 and ros2 (atol = rtol)
+  // Times where the input jumps or kinks. Every method integrates up to each one and restarts there, and inside
+  // an interval the input is held from the left, so a jump at t_k acts from t_k on, for every method alike.
+  std::vector<double> breakpoints;
+  Observer observer;  // optional
 };
 
 namespace detail {
 
+// Integrates over [times.front(), times.back()], an interval with no breakpoint inside, with the input seen from
+// the left of the interval's end.
 inline std::vector<Vec> integrate_segment(const AnyModel& m, const std::vector<double>& c, const InputFn& input,
                                           const SimulateOptions& opt, const Vec& x0, const std::vector<double>& times) {
   std::vector<double> u(static_cast<size_t>(m.nu));
+  const double last = std::nextafter(times.back(), times.front());
+  const auto held = [&](double t, const double* x) { input(std::min(t, last), x, u.data()); };
   const Rhs f = [&](double t, const Vec& x, Vec& xdot) {
     xdot.resize(m.nx);
-    input(t, x.data(), u.data());
+    held(t, x.data());
     m.rhs(x.data(), u.data(), c.data(), xdot.data());
   };
   if (opt.method == Method::rk4) {  // one step per output interval
@@ -45,7 +53,7 @@ inline std::vector<Vec> integrate_segment(const AnyModel& m, const std::vector<d
     std::vector<double> Jr(static_cast<size_t>(m.nx * m.nx));
     const Jacobian jac = [&](double t, const Vec& x, Eigen::MatrixXd& J) {
       // d xdot / dx at fixed input: the generated Jacobian (row-major).
-      input(t, x.data(), u.data());
+      held(t, x.data());
       m.jac_x(x.data(), u.data(), c.data(), Jr.data());
       for (int i = 0; i < m.nx; ++i)
         for (int j = 0; j < m.nx; ++j) J(i, j) = Jr[static_cast<size_t>(i * m.nx + j)];
@@ -60,22 +68,36 @@ inline std::vector<Vec> integrate_segment(const AnyModel& m, const std::vector<d
   return dopri5(f, times.front(), x0, times, o);
 }
 
+// Breakpoints strictly inside (t0, t1), sorted, without duplicates, and snapped to an output time when within
+// rounding of one (a sample at 0.3 and an output time at 3 * 0.1 are the same instant).
+inline std::vector<double> clean_breakpoints(std::vector<double> b, const std::vector<double>& times) {
+  const double t0 = times.front(), t1 = times.back();
+  const auto close = [](double a, double c) { return std::abs(a - c) <= 1e-12 * std::max({1.0, std::abs(a), std::abs(c)}); };
+  for (double& t : b) {
+    const auto it = std::lower_bound(times.begin(), times.end(), t);
+    if (it != times.end() && close(*it, t)) t = *it;
+    else if (it != times.begin() && close(*(it - 1), t)) t = *(it - 1);
+  }
+  std::sort(b.begin(), b.end());
+  std::vector<double> out;
+  for (double t : b)
+    if (t > t0 && t < t1 && !close(t, t0) && !close(t, t1) && (out.empty() || !close(out.back(), t))) out.push_back(t);
+  return out;
+}
+
 inline std::vector<Vec> simulate_states(const AnyModel& m, const std::vector<double>& c, const InputFn& input,
                                         const Vec& x0, const std::vector<double>& times, const SimulateOptions& opt) {
-  std::vector<double> breaks;
-  for (double b : opt.breakpoints)
-    if (b > times.front() && b < times.back()) breaks.push_back(b);
-  if (breaks.empty() || opt.method == Method::rk4) return detail::integrate_segment(m, c, input, opt, x0, times);
-  breaks.push_back(times.back());
+  std::vector<double> ends = clean_breakpoints(opt.breakpoints, times);
+  ends.push_back(times.back());
   std::vector<Vec> xs = {x0};
   Vec x = x0;
   double t0 = times.front();
   size_t next = 1;
-  for (double b : breaks) {
+  for (double b : ends) {
     std::vector<double> seg = {t0};
     while (next < times.size() && times[next] < b) seg.push_back(times[next++]);
     seg.push_back(b);
-    const auto part = detail::integrate_segment(m, c, input, opt, x, seg);
+    const auto part = integrate_segment(m, c, input, opt, x, seg);
     for (size_t k = 1; k + 1 < part.size(); ++k) xs.push_back(part[k]);
     x = part.back();
     if (next < times.size() && times[next] == b) xs.push_back(x), ++next;

@@ -15,7 +15,11 @@ class SmoothingSpline {
  public:
   SmoothingSpline(std::vector<double> t, const std::vector<double>& y, double alpha) : t_(std::move(t)) {
     const std::size_t n = t_.size();
-    if (n < 3 || y.size() != n) throw std::invalid_argument("SmoothingSpline: expected at least 3 samples");
+    if (y.size() != n) throw std::invalid_argument("SmoothingSpline: as many values as times expected");
+    if (n < 3) throw std::invalid_argument("SmoothingSpline: expected at least 3 samples");
+    if (!(alpha >= 0)) throw std::invalid_argument("SmoothingSpline: expected alpha >= 0");
+    for (std::size_t i = 0; i + 1 < n; ++i)
+      if (!(t_[i + 1] > t_[i])) throw std::invalid_argument("SmoothingSpline: expected strictly increasing times");
     std::vector<double> h(n - 1);
     for (std::size_t i = 0; i + 1 < n; ++i) h[i] = t_[i + 1] - t_[i];
     // Q (n x n-2) and R (n-2 x n-2); unknowns gamma = f'' at the interior knots.

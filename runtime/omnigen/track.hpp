@@ -1,7 +1,7 @@
 // Closed-loop tracking of a pose trajectory: computed torque plus PD on the pose error. The commanded world
 // acceleration a = a_ref + kd (v_ref - v) + kp (p_ref - p) (x, y and phi alike) becomes body accelerations with
 // the current heading and velocities, and the generated inverse dynamics turns those into torques. On the exact
-// model the pose error then obeys e'' + kd e' + kp e = 0.
+// model the pose error then obeys e'' + kd e' + kp e = 0 (heading error modulo 2 pi).
 #pragma once
 
 #include <cmath>
@@ -27,7 +27,10 @@ inline void tracking_torques(const AnyModel& m, const std::vector<double>& c, co
   // World velocity of the state.
   const double v[3] = {cs * z[0] - sn * z[1], sn * z[0] + cs * z[1], z[2]};
   PoseSample cmd{{x[0], x[1], x[2]}, {v[0], v[1], v[2]}, {}};
-  for (int i = 0; i < 3; ++i) cmd.a[i] = ref.a[i] + k.kd * (ref.v[i] - v[i]) + k.kp * (ref.p[i] - x[i]);
+  // The heading error is taken modulo 2 pi: the shortest turn to the reference heading.
+  const double pi = 3.14159265358979323846;
+  const double e[3] = {ref.p[0] - x[0], ref.p[1] - x[1], std::remainder(ref.p[2] - x[2], 2 * pi)};
+  for (int i = 0; i < 3; ++i) cmd.a[i] = ref.a[i] + k.kd * (ref.v[i] - v[i]) + k.kp * e[i];
   double state[6], zdot[3];
   body_motion(cmd, state, zdot);
   inverse_dynamics_of(m, c, x, zdot, k.weights, u);

@@ -20,8 +20,18 @@ grep -q "compiling" "$tmp/err" && { echo "FAIL: second run recompiled"; fail=1; 
 "$omnisim" simulate --model kiwi3 --input tau_w1=0.1 --t-end 1 --dt 0.5 -o "$tmp/c.csv"
 cmp -s "$tmp/a.csv" "$tmp/c.csv" || { echo "FAIL: spec-path model differs from the compiled-in one"; fail=1; }
 entry=$(ls -d "$tmp"/cache/*/ | head -1)
-echo "garbage" > "$entry/model.so"
-expect 0 "stale or corrupt; rebuilding" -- "$omnisim" eval --model "$root/specs/kiwi3.yaml" --state v1=1
+for so in "$entry"/model-*.so; do echo "garbage" > "$so"; done
+expect 0 "stale or corrupt (.*); rebuilding" -- "$omnisim" eval --model "$root/specs/kiwi3.yaml" --state v1=1
+# A library that loads but was built for another key (here: the quasi model under the Chaplygin entry) is rebuilt,
+# and the rebuilt one loads in the same run.
+"$omnisim" eval --model "$root/specs/kiwi3.yaml" --formalism chaplygin --state v1=1 > /dev/null 2>&1
+quasi_so=$(ls "$entry"/model-*.so)
+for e in "$tmp"/cache/*/; do [ "$e" = "$entry" ] || chap="$e"; done
+for so in "$chap"/model-*.so; do cp "$quasi_so" "$so"; done
+expect 0 "built for another spec, formalism or generator); rebuilding" -- "$omnisim" eval --model "$root/specs/kiwi3.yaml" --formalism chaplygin --state v1=1
+grep -q "rate_w1" "$tmp/out" || { echo "FAIL: the rebuilt Chaplygin model did not run"; fail=1; }
+printf 'corrupt' > "$chap/stamp"
+expect 0 "its stamp does not match" -- "$omnisim" eval --model "$root/specs/kiwi3.yaml" --formalism chaplygin --state v1=1
 printf 'name: broken\nparameters: {m0: 1}\nplatform: {mass: m0, inertia: J}\nwheels: []\n' > "$tmp/broken.yaml"
 expect 2 "broken.yaml:3" -- "$omnisim" eval --model "$tmp/broken.yaml" --state v1=1
 expect 2 "no such file" -- "$omnisim" eval --model "$tmp/none.yaml" --state v1=1
@@ -60,6 +70,18 @@ init=$(awk -F, 'NR == 1 { for (i = 2; i <= 7; ++i) n[i] = $i } END { s = ""; for
 for n in x y phi v1; do
   close "$(col "$tmp/step_out.csv" $n)" "$(col "$tmp/h2.csv" $n)" 1e-9 || { echo "FAIL: zoh step vs chained runs: $n"; fail=1; }
 done
+# Every method sees the step at 0.5 s from 0.5 s on (rk4 with 0.1 s steps: its own error, about 1e-6 here).
+for method in rk4 ros2; do
+  expect 0 "" -- "$omnisim" simulate --model zeidis2019 --input-csv "$tmp/step.csv" --method $method --t-end 1 --dt 0.1 -o "$tmp/step_$method.csv"
+  close "$(col "$tmp/step_$method.csv" v1)" "$(col "$tmp/h2.csv" v1)" 1e-5 || { echo "FAIL: $method with the zoh step: v1"; fail=1; }
+done
+# A sample time that is the end time up to rounding (0.3 vs 3 x 0.1) is the same instant.
+printf 't,tau_fl\n0,0\n0.3,1\n' > "$tmp/end.csv"
+expect 0 "" -- "$omnisim" simulate --model zeidis2019 --input-csv "$tmp/end.csv" --t-end 0.3 --dt 0.1 -o "$tmp/end_out.csv"
+[ "$(tail -1 "$tmp/end_out.csv" | cut -d, -f1)" = 0.29999999999999999 ] || { echo "FAIL: the last row is not t = 0.3"; fail=1; }
+expect 2 "is not a whole number of --dt" -- "$omnisim" simulate --model zeidis2019 --t-end 1 --dt 0.3
+expect 2 "expected a tolerance" -- "$omnisim" simulate --model zeidis2019 --t-end 1 --dt 0.5 --rtol 0
+expect 2 "rk4 takes fixed steps" -- "$omnisim" simulate --model zeidis2019 --t-end 1 --dt 0.5 --method rk4 --rtol 1e-6
 expect 0 "" -- "$omnisim" simulate --model zeidis2019 --input-csv "$tmp/step.csv" --hold linear --t-end 1 --dt 0.5 -o "$tmp/lin.csv"
 cmp -s "$tmp/lin.csv" "$tmp/step_out.csv" && { echo "FAIL: linear hold equals zoh"; fail=1; }
 printf 't,tau_fl\n0,0.1\n0.5,abc\n' > "$tmp/text.csv"
@@ -87,16 +109,31 @@ expect 0 "" -- "$omnisim" plan --model borisov2015_mecanum --trajectory "$tmp/po
 # Interior row t = 0.5: torques from the splined samples equal the closed form's to 1e-4 N m (peak ~0.5 N m).
 a=$(awk -F, '$1 == 0.5 { print $11 }' "$tmp/sine.csv"); b=$(awk -F, '$1 == 0.5 { print $11 }' "$tmp/from_poses.csv")
 close "$a" "$b" 1e-4 || { echo "FAIL: pose-CSV torque at 0.5 s: $b vs $a"; fail=1; }
+# A log whose clock starts at 10 s plans the same, from its first row.
+awk -F, 'NR == 1 { print; next } { printf "%.17g,%s,%s,%s\n", $1 + 10, $2, $3, $4 }' "$tmp/poses.csv" > "$tmp/late.csv"
+expect 0 "" -- "$omnisim" plan --model borisov2015_mecanum --trajectory "$tmp/late.csv" --t-end 1 --dt 0.1 -o "$tmp/from_late.csv"
+c=$(awk -F, '$1 == 0.5 { print $11 }' "$tmp/from_late.csv")
+close "$b" "$c" 1e-9 || { echo "FAIL: a shifted clock changed the plan: $c vs $b"; fail=1; }
 expect 2 "after the trajectory's last time" -- "$omnisim" plan --model borisov2015_mecanum --trajectory "$tmp/poses.csv" --t-end 2 --dt 0.1
 cut -d, -f1-3 "$tmp/sine.csv" > "$tmp/nophi.csv"
 expect 2 "missing column 'phi'" -- "$omnisim" plan --model borisov2015_mecanum --trajectory "$tmp/nophi.csv" --t-end 1 --dt 0.1
-expect 0 "" -- "$omnisim" plan --model borisov2015_mecanum --trajectory sine --track --init x=0.05,phi=0.1 --t-end 2 --dt 0.5 -o "$tmp/track.csv"
-# Critically damped at 5 rad/s: the 5 cm offset is 0.05 (1 + 10) exp(-10) = 2.5e-5 m after 2 s.
-close "$(col "$tmp/track.csv" x)" "$(col "$tmp/track.csv" x_ref)" 3e-5 || { echo "FAIL: tracking did not converge"; fail=1; }
+expect 0 "" -- "$omnisim" plan --model borisov2015_mecanum --trajectory sine --track --init x=-0.05,phi=0.461 --t-end 0.5 --dt 0.5 -o "$tmp/track.csv"
+# Critically damped at 5 rad/s, from 5 cm and 0.1 rad off (Eq. 4.7 starts at x = 0, phi = atan(0.2 pi) = 0.5610):
+# e(t) = e0 (1 + 5 t) exp(-5 t), 0.05 * 3.5 * exp(-2.5) = 0.0143646 m at 0.5 s (DOPRI5 at rtol 1e-10).
+close "$(col "$tmp/track.csv" x_ref)" "$(awk -v x="$(col "$tmp/track.csv" x)" 'BEGIN { print x + 0.05 * 3.5 * exp(-2.5) }')" 1e-7 ||
+  { echo "FAIL: tracking x error at 0.5 s"; fail=1; }
+close "$(col "$tmp/track.csv" phi_ref)" "$(awk -v p="$(col "$tmp/track.csv" phi)" 'BEGIN { print p + (atan2(0.2 * 3.14159265358979, 1) - 0.461) * 3.5 * exp(-2.5) }')" 1e-6 ||
+  { echo "FAIL: tracking phi error at 0.5 s"; fail=1; }
 expect 0 "" -- "$omnisim" simulate --model zeidis2019 --input "$T102" --t-end 1 --dt 0.05 --plot "$tmp/fig.png"
 head -c 8 "$tmp/fig.png" | grep -q PNG || { echo "FAIL: --plot wrote no PNG"; fail=1; }
 expect 0 "" -- "$omnisim" plan --model borisov2015_mecanum --trajectory sine --t-end 1 --dt 0.05 -o "$tmp/p.csv" --plot "$tmp/fig.svg"
 grep -q "<svg" "$tmp/fig.svg" || { echo "FAIL: --plot wrote no SVG"; fail=1; }
+expect 0 "" -- "$omnisim" simulate --model zeidis2019 --t-end 1 --dt 0.5 --plot "$tmp/it's a \$(touch INJECTED).png"
+[ -e "$tmp/it's a \$(touch INJECTED).png" ] || { echo "FAIL: a plot path with quotes"; fail=1; }
+[ -e INJECTED ] || [ -e "$tmp/INJECTED" ] && { echo "FAIL: the plot path reached the shell"; fail=1; }
+expect 2 "does not exist" -- "$omnisim" simulate --model zeidis2019 --t-end 1 --dt 0.5 -o "$tmp/noplot.csv" --plot "$tmp/nodir/f.png"
+[ -e "$tmp/noplot.csv" ] && { echo "FAIL: -o written although --plot was bad"; fail=1; }
+expect 2 "weights do not apply" -- "$omnisim" plan --model zeidis2019 --formalism pseudoinverse --trajectory sine --weights tau_fl=2 --t-end 1 --dt 0.5
 expect 2 "ending in .png or .svg" -- "$omnisim" simulate --model zeidis2019 --t-end 1 --dt 0.5 --plot "$tmp/fig.pdf"
 expect 0 "" -- "$omnisim" plan --model borisov2015_mecanum --trajectory sine --weights tau_w1=10 --t-end 1 --dt 0.5 -o "$tmp/w.csv"
 "$omnisim" plan --model borisov2015_mecanum --trajectory sine --t-end 1 --dt 0.5 -o "$tmp/w1.csv"

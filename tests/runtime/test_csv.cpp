@@ -57,6 +57,10 @@ TEST_CASE("csv: each malformed file names the place and what was expected") {
   CHECK(error_of("same", "t,x\n0,1\n1,1\n1,1\n") ==
         f + "same.csv:4: error: column 't': duplicate time 1 (also on line 3); expected strictly increasing times");
   CHECK(error_of("missing", "time,x\n0,1\n1,1\n") == f + "missing.csv:1: error: missing column 't' (the header has: time, x)");
+  CHECK(error_of("late", "# log\n\ntime,x\n0,1\n1,1\n") == f + "late.csv:3: error: missing column 't' (the header has: time, x)");
+  CHECK(error_of("sign", "t,x\n0,+-1\n") == f + "sign.csv:2:3: error: column 'x': expected a number, got '+-1'");
+  CHECK(error_of("range", "t,x\n0,1e400\n") ==
+        f + "range.csv:2:3: error: column 'x': expected a number within the range of a double, got '1e400'");
 }
 
 TEST_CASE("csv: a file that does not exist") {

@@ -18,7 +18,7 @@ const Rhs oscillator = [](double, const Vec& x, Vec& f) {
   f.resize(2);
   f << x(1), -x(0);
 };
-Vec start() { return (Vec(2) << 1.0, 0.0).finished(); }
+Vec start() { return Vec::Unit(2, 0); }  // (1, 0)
 
 OMNIGEN_MODEL_TYPE(zeidis2019);
 }  // namespace

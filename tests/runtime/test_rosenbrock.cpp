@@ -25,7 +25,7 @@ TEST_CASE("ROS2 converges with order 2") {
   double prev = 0, order = 0;
   for (int k = 0; k < 4; ++k) {
     const long steps = 200L << k;
-    const Vec x = ros2(f, J, 0, (Vec(2) << 1, 0).finished(), 10.0 / static_cast<double>(steps), steps);
+    const Vec x = ros2(f, J, 0, Vec::Unit(2, 0), 10.0 / static_cast<double>(steps), steps);
     const double e = std::abs(x(0) - std::cos(10.0));
     if (k > 0) order = std::log2(prev / e);
     prev = e;
@@ -42,7 +42,8 @@ TEST_CASE("ROS2 is stable on a stiff problem where RK4 with the same step is not
     d << -k * (x(0) - x(1)), -x(1);
   };
   const Jacobian J = [=](double, const Vec&, Eigen::MatrixXd& M) { M << -k, k, 0, -1; };
-  const Vec x0 = (Vec(2) << k / (k - 1), 1.0).finished();
+  Vec x0(2);
+  x0(0) = k / (k - 1), x0(1) = 1.0;
   const Vec x = ros2(f, J, 0, x0, 0.01, 100);
   // Second order with error constant ~|x'''|/6: about 1e-5 at h = 0.01.
   CHECK(std::abs(x(0) - k / (k - 1) * std::exp(-1.0)) < 1e-4);

@@ -76,6 +76,43 @@ TEST_CASE("smoothing spline: interpolates at alpha = 0 with C2 joins, is exact o
   CHECK(e1 / e2 > 3.5);  // 4 for order 2
 }
 
+TEST_CASE("smoothing spline: at alpha > 0 the knot values solve (I + alpha Q R^-1 Q^T) g = y, with C2 joins") {
+  // Green & Silverman Thm 2.1 written densely, independently of the banded solve in spline.hpp.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> U(0, 1);
+  std::vector<double> t = {0}, y;
+  for (int k = 0; k < 12; ++k) t.push_back(t.back() + 0.1 + 0.2 * U(rng));
+  for (size_t k = 0; k < t.size(); ++k) y.push_back(std::sin(3 * t[k]) + 0.1 * U(rng));
+  const int n = static_cast<int>(t.size());
+  Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(n, n - 2), R = Eigen::MatrixXd::Zero(n - 2, n - 2);
+  for (int j = 1; j + 1 < n; ++j) {
+    const double h0 = t[static_cast<size_t>(j)] - t[static_cast<size_t>(j - 1)], h1 = t[static_cast<size_t>(j + 1)] - t[static_cast<size_t>(j)];
+    Q(j - 1, j - 1) = 1 / h0, Q(j, j - 1) = -1 / h0 - 1 / h1, Q(j + 1, j - 1) = 1 / h1;
+    R(j - 1, j - 1) = (h0 + h1) / 3;
+    if (j + 2 < n) R(j - 1, j) = R(j, j - 1) = h1 / 6;
+  }
+  const double alpha = 0.01;
+  const Eigen::MatrixXd A = Eigen::MatrixXd::Identity(n, n) + alpha * Q * R.inverse() * Q.transpose();
+  const Eigen::VectorXd g = A.lu().solve(Eigen::Map<const Eigen::VectorXd>(y.data(), n));
+  const SmoothingSpline sp(t, y, alpha);
+  double moved = 0;
+  for (int k = 0; k < n; ++k) {
+    double f, df, ddf;
+    sp.eval(t[static_cast<size_t>(k)], f, df, ddf);
+    CHECK(f == doctest::Approx(g(k)).epsilon(1e-10));
+    moved = std::max(moved, std::abs(f - y[static_cast<size_t>(k)]));
+    if (k > 0 && k + 1 < n) {
+      double fl, dfl, ddfl;
+      sp.eval(t[static_cast<size_t>(k)] - 1e-12, fl, dfl, ddfl);
+      CHECK(std::abs(dfl - df) < 1e-9);
+      CHECK(std::abs(ddfl - ddf) < 1e-7);
+    }
+  }
+  CHECK(moved > 1e-3);  // it smooths: the curve leaves the samples
+  CHECK_THROWS_AS(SmoothingSpline({0, 1, 1, 2}, {0, 1, 2, 3}, 0), std::invalid_argument);
+  CHECK_THROWS_AS(SmoothingSpline({0, 1, 2}, {0, 1, 2}, -1), std::invalid_argument);
+}
+
 TEST_CASE("smoothing spline: alpha > 0 filters noise that interpolation keeps") {
   std::mt19937 rng(11);
   std::normal_distribution<double> noise(0, 1e-3);
