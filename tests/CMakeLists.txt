@@ -127,3 +127,4 @@ add_test(NAME test_borisov_free_motion COMMAND omnigen_paper_tests -sf=*test_bor
 add_test(NAME header_firmware COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/emit/firmware.sh ${PROJECT_SOURCE_DIR}
   ${GENERATED_HEADERS} ${TEST_MODEL_DIR}/zeidis2019_folded.hpp)
 add_test(NAME version COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/version.sh $<TARGET_FILE:omnigen> $<TARGET_FILE:omnisim> ${PROJECT_SOURCE_DIR})
+add_test(NAME emit_big_integers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/emit/big_integers.sh $<TARGET_FILE:omnigen> ${PROJECT_SOURCE_DIR})

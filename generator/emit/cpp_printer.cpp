@@ -65,8 +65,10 @@ class Printer {
   std::set<std::string> used_symbols_;
   int ops_ = 0;
 
+  // Integers print exactly while a double holds them exactly (|v| < 2^53); larger ones, which exact decimals such
+  // as 0.8682431421244592 squared produce, would overflow an integer literal: they print as doubles.
   static std::string number(const GiNaC::numeric& v) {
-    if (v.is_integer()) {
+    if (v.is_integer() && abs(v) < GiNaC::numeric(9007199254740992)) {
       std::ostringstream s;
       s << v;
       return "T(" + s.str() + ")";
