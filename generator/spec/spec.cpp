@@ -52,6 +52,82 @@ bool is_identifier(const std::string& s) {
 
 // Rewrites decimal literals as exact rationals and "<number>deg" as radians, so that "0.35" stays 7/20 and
 // "45deg" becomes Pi/4 in the symbolic derivation.
+// Bounds on what an expression may ask of exact arithmetic, checked on the text before GiNaC sees it: an
+// exact 10^(10^10), 1e999999999 or zeta(1e6) would hang or exhaust memory (regression inputs: tests/data/fuzz/).
+// Returns an empty string when the text is acceptable, else what is wrong and what was expected.
+std::string expression_limits(const std::string& s) {
+  static const std::vector<std::string> kFunctions = {"sqrt", "sin", "cos", "tan", "asin", "acos", "atan"};
+  auto ident_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  auto digit = [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; };
+  for (size_t i = 0; i < s.size();) {
+    const char c = s[i];
+    if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
+      size_t j = i;
+      while (j < s.size() && ident_char(s[j])) ++j;
+      const std::string name = s.substr(i, j - i);
+      size_t k = j;
+      while (k < s.size() && s[k] == ' ') ++k;
+      if (k < s.size() && s[k] == '(' && std::find(kFunctions.begin(), kFunctions.end(), name) == kFunctions.end())
+        return "unknown function '" + name + "' (expected one of sqrt, sin, cos, tan, asin, acos, atan)";
+      i = j;
+    } else if (digit(c) || (c == '.' && i + 1 < s.size() && digit(s[i + 1]))) {
+      size_t digits = 0, j = i;
+      while (j < s.size() && (digit(s[j]) || s[j] == '.')) digits += digit(s[j++]) ? 1 : 0;
+      long exponent = 0;
+      if (j < s.size() && (s[j] == 'e' || s[j] == 'E')) {
+        size_t k = j + 1;
+        if (k < s.size() && (s[k] == '+' || s[k] == '-')) ++k;
+        const size_t first = k;
+        while (k < s.size() && digit(s[k])) ++k;
+        if (k > first) {
+          exponent = k - first > 6 ? 1000000 : std::stol(s.substr(first, k - first));  // magnitude: 1e-999 too
+          j = k;
+        }
+      }
+      if (digits > 100 || exponent > 300)
+        return "number '" + s.substr(i, std::min<size_t>(j - i, 40)) + (j - i > 40 ? "..." : "") +
+               "' out of range (expected at most 100 digits and a decimal exponent of at most 300)";
+      i = j;
+    } else if (c == '^') {
+      // The exponent: a plain number of magnitude at most 64, optionally signed, a fraction, in parentheses.
+      size_t j = i + 1;
+      while (j < s.size() && s[j] == ' ') ++j;
+      const bool paren = j < s.size() && s[j] == '(';
+      if (paren) ++j;
+      while (j < s.size() && (s[j] == ' ' || s[j] == '+' || s[j] == '-')) ++j;
+      const size_t first = j;
+      while (j < s.size() && (digit(s[j]) || s[j] == '.' || s[j] == '/' || s[j] == ' ')) ++j;
+      const std::string number = s.substr(first, j - first);
+      const bool closed = !paren || (j < s.size() && s[j] == ')');
+      double value = 0;
+      try {
+        value = number.empty() ? 1e9 : std::stod(number);
+      } catch (const std::exception&) {
+        value = 1e9;
+      }
+      if (!closed || value > 64 || (j < s.size() && !paren && (s[j] == 'e' || s[j] == 'E' || s[j] == '^')))
+        return "exponent not allowed (expected a number from -64 to 64: x^2, x^(-1), x^(1/2))";
+      // (a^b)^c: nested powers multiply the exponents.
+      size_t k = i;
+      while (k > 0 && s[k - 1] == ' ') --k;
+      if (k > 0 && s[k - 1] == ')') {
+        int depth = 0;
+        for (size_t m = k; m-- > 0;) {
+          if (s[m] == ')') ++depth;
+          if (s[m] == '(' && --depth == 0) {
+            if (s.substr(m, k - m).find('^') != std::string::npos) return "power of a power (expected one power: write (a^2)^3 as a^6)";
+            break;
+          }
+        }
+      }
+      i = paren ? j + 1 : j;
+    } else {
+      ++i;
+    }
+  }
+  return "";
+}
+
 std::string exact_literals(const std::string& s) {
   std::string out;
   size_t i = 0;
@@ -348,11 +424,14 @@ class Reader {
 
   // Numeric value with every parameter at its spec value; a complex or undefined result is the user's error.
   double number(const ex& e, const SourcePos& pos, const std::string& field) const {
+    double v = 0;
     try {
-      return evaluate(e, values_);
+      v = evaluate(e, values_);
     } catch (const std::exception&) {
       throw InputError(pos, field, "expected a real number, the expression evaluates to " + to_str(GiNaC::evalf(e.subs(values_))));
     }
+    if (!(std::abs(v) <= 1e300)) throw InputError(pos, field, "expected a number of magnitude at most 1e300");
+    return v;
   }
 
   void require_sign(const Quantity& q, bool strictly_positive) const {
@@ -418,6 +497,8 @@ GiNaC::ex parse_spec_expression(const std::string& text, const std::vector<std::
                                 const std::string& field) {
   if (text.find_first_not_of(" \t") == std::string::npos)
     throw InputError(pos, field, "expected a number or an expression of parameters, got an empty value");
+  if (const std::string limit = expression_limits(text); !limit.empty())
+    throw InputError(pos, field, limit + " in expression '" + text.substr(0, 80) + (text.size() > 80 ? "...'" : "'"));
   GiNaC::symtab table;
   for (const auto& name : known) table[name] = sym(name);
   table["pi"] = GiNaC::Pi;
