@@ -123,3 +123,15 @@ add_test(NAME test_borisov_free_motion COMMAND omnigen_paper_tests -sf=*test_bor
 add_test(NAME header_firmware COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/emit/firmware.sh ${PROJECT_SOURCE_DIR}
   ${GENERATED_HEADERS} ${TEST_MODEL_DIR}/zeidis2019_folded.hpp)
 add_test(NAME version COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/version.sh $<TARGET_FILE:omnigen> $<TARGET_FILE:omnisim> ${PROJECT_SOURCE_DIR})
+if(OMNIGEN_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+add_test(NAME output_safety COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/output_safety.sh $<TARGET_FILE:omnigen> $<TARGET_FILE:omnisim> ${PROJECT_SOURCE_DIR})
+# The bad-log catalogue at the CSV reader level; the big-log (peak memory) case in a process of its own.
+target_sources(omnigen_tests PRIVATE runtime/test_csv_catalogue.cpp)
+add_test(NAME test_csv_catalogue COMMAND omnigen_tests -sf=*test_csv_catalogue.cpp "-tce=*big log*")
+add_test(NAME csv_streaming COMMAND omnigen_tests "-tc=*big log*")
+# Inputs that once broke a reader (tests/data/fuzz/): each ends in the reader's error, quickly.
+target_sources(omnigen_tests PRIVATE generator/test_fuzz_regressions.cpp)
+add_test(NAME test_fuzz_regressions COMMAND omnigen_tests -sf=*test_fuzz_regressions.cpp)
+set_tests_properties(test_fuzz_regressions PROPERTIES TIMEOUT 60)

@@ -23,7 +23,14 @@ inline void write_file_atomically(const std::filesystem::path& path, const std::
       throw std::runtime_error("cannot write '" + path.string() + "'");
     }
   }
-  std::filesystem::rename(tmp, path);
+  // A failed rename (the target is a folder, another file system, ...) must not leave the temporary behind.
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw std::runtime_error("cannot write '" + path.string() + "': " + ec.message());
+  }
 }
 
 }  // namespace omnigen

@@ -78,7 +78,12 @@ class CsvReader {
     std::string text;
     if (!next_line(text))
       throw CsvError(path_, 1, 1, "the file is empty; expected a header row of column names (e.g. t,tau_fl,...)");
+    // Old Mac line ends (CR alone) would make the whole file one header line.
+    if (const std::size_t cr = text.find('\r'); cr != std::string::npos)
+      throw CsvError(path_, line_, static_cast<long>(cr + 1),
+                     "line ends are a bare carriage return (CR); expected LF or CRLF line ends");
     detail::split(text, fields_, columns_);
+    header_columns_ = columns_;
     for (std::size_t k = 0; k < fields_.size(); ++k) {
       const std::string name(fields_[k]);
       double ignored;
@@ -97,6 +102,7 @@ class CsvReader {
   const std::vector<std::string>& names() const { return names_; }
   long line() const { return line_; }                     // line of the row last read
   long column(std::size_t k) const { return columns_[k]; }  // where field k of that row starts
+  long header_column(std::size_t k) const { return header_columns_[k]; }  // where name k starts in the header
 
   // The next data row; false at the end of the file.
   bool next(std::vector<double>& row) {
@@ -139,6 +145,7 @@ class CsvReader {
   std::vector<std::string> names_;
   std::vector<std::string_view> fields_;
   std::vector<long> columns_;
+  std::vector<long> header_columns_;
 };
 
 // A whole CSV file, column by column, with the file line of every row (for errors found later).
@@ -147,6 +154,8 @@ struct CsvTable {
   std::vector<std::string> names;
   std::vector<std::vector<double>> columns;  // columns[k][row]
   std::vector<long> lines;                   // lines[row]
+  std::vector<long> name_columns;            // where names[k] starts in the header row (line 1 or after comments)
+  long header_line = 1;
 
   std::size_t rows() const { return lines.size(); }
   bool has(const std::string& name) const { return index(name) >= 0; }
@@ -160,7 +169,7 @@ struct CsvTable {
     if (k < 0) {
       std::string have;
       for (const auto& n : names) have.append(have.empty() ? "" : ", ").append(n);
-      throw CsvError(path, 1, 0, "missing column '" + name + "' (the header has: " + have + ")");
+      throw CsvError(path, header_line, 0, "missing column '" + name + "' (the header has: " + have + ")");
     }
     return columns[static_cast<std::size_t>(k)];
   }
@@ -171,6 +180,8 @@ inline CsvTable read_csv(const std::string& path) {
   CsvTable table;
   table.path = path;
   table.names = reader.names();
+  table.header_line = reader.line();
+  for (std::size_t k = 0; k < table.names.size(); ++k) table.name_columns.push_back(reader.header_column(k));
   table.columns.resize(table.names.size());
   std::vector<double> row;
   while (reader.next(row)) {
