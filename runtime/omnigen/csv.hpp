@@ -88,7 +88,12 @@ class CsvReader {
     if (!next_line(text))
       throw CsvError(path_, 1, 1, "the file is empty; expected a header row of column names (e.g. t,tau_fl,...)");
     header_line_ = line_;
+    // Old Mac line ends (CR alone) would make the whole file one header line.
+    if (const std::size_t cr = text.find('\r'); cr != std::string::npos)
+      throw CsvError(path_, line_, static_cast<long>(cr + 1),
+                     "line ends are a bare carriage return (CR); expected LF or CRLF line ends");
     detail::split(text, fields_, columns_);
+    header_columns_ = columns_;
     std::set<std::string> seen;
     for (std::size_t k = 0; k < fields_.size(); ++k) {
       const std::string name(fields_[k]);
@@ -109,6 +114,7 @@ class CsvReader {
   long line() const { return line_; }                     // line of the row last read
   long header_line() const { return header_line_; }
   long column(std::size_t k) const { return columns_[k]; }  // where field k of that row starts
+  long header_column(std::size_t k) const { return header_columns_[k]; }  // where name k starts in the header
 
   // The next data row; false at the end of the file.
   bool next(std::vector<double>& row) {
@@ -153,6 +159,7 @@ class CsvReader {
   std::vector<std::string> names_;
   std::vector<std::string_view> fields_;
   std::vector<long> columns_;
+  std::vector<long> header_columns_;
 };
 
 // A whole CSV file, column by column, with the file line of every row (for errors found later).
@@ -161,7 +168,9 @@ struct CsvTable {
   std::vector<std::string> names;
   std::vector<std::vector<double>> columns;  // columns[k][row]
   std::vector<long> lines;                   // lines[row]
-  long header_line = 1;
+  std::vector<long> name_columns;            // where names[k] starts in the header row
+  long header_line = 1;                      // the header row's line (after comments and blank lines)
+
   std::size_t rows() const { return lines.size(); }
   bool has(const std::string& name) const { return index(name) >= 0; }
   int index(const std::string& name) const {
@@ -186,6 +195,7 @@ inline CsvTable read_csv(const std::string& path) {
   table.path = path;
   table.names = reader.names();
   table.header_line = reader.header_line();
+  for (std::size_t k = 0; k < table.names.size(); ++k) table.name_columns.push_back(reader.header_column(k));
   table.columns.resize(table.names.size());
   std::vector<double> row;
   while (reader.next(row)) {
