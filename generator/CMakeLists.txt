@@ -31,3 +31,8 @@ add_custom_target(regenerate
   DEPENDS omnigen WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} VERBATIM)
 target_link_libraries(omnigen PRIVATE omnigen_core)
 target_include_directories(omnigen PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
+
+# ---- sphere (issue 7) ----
+target_sources(omnigen_core PRIVATE spec/fields.cpp spec/sphere_spec.cpp)
+target_sources(omnigen_core PRIVATE symbolic/sphere_vehicle.cpp formalism/sphere.cpp)
+target_sources(omnigen_core PRIVATE emit/sphere_model.cpp)

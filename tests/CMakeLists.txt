@@ -96,3 +96,7 @@ add_test(NAME generated_deterministic COMMAND ${PROJECT_SOURCE_DIR}/scripts/chec
 target_compile_options(omnigen_model_tests PRIVATE -O1)
 
 add_test(NAME cli_omnisim COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/omnisim.sh $<TARGET_FILE:omnisim> ${PROJECT_SOURCE_DIR})
+
+# ---- sphere (issue 7) ----
+target_sources(omnigen_tests PRIVATE generator/test_sphere_spec.cpp)
+add_test(NAME test_sphere_spec COMMAND omnigen_tests -sf=*test_sphere_spec.cpp)

@@ -20,8 +20,10 @@
 #include "emit/header.hpp"
 #include "emit/chaplygin_model.hpp"
 #include "emit/plane_model.hpp"
+#include "emit/sphere_model.hpp"
 #include "formalism/chaplygin.hpp"
 #include "formalism/plane.hpp"
+#include "formalism/sphere.hpp"
 #include "spec/spec.hpp"
 
 namespace {
@@ -128,7 +130,9 @@ int cmd_derive(const std::vector<std::string>& argv) {
   for (const auto& w : spec.warnings) std::cerr << "warning: " << w << "\n";
   if (a.options.count("--name")) spec.name = a.options.at("--name");
   lap("parse");
-  const PlaneEquations eq = derive_plane(spec);
+  if (spec.surface == "sphere" && formalism != "quasi")
+    throw UsageError("--formalism " + formalism + ": a vehicle on a sphere has the quasi-velocity formalism only (SO(3), Borisov Eq. 5.2)");
+  const PlaneEquations eq = spec.surface == "sphere" ? PlaneEquations{} : derive_plane(spec);
   lap("derive");
   emit::EmitOptions opt;
   if (a.options.count("--fold")) opt.fold = split_list(a.options.at("--fold"));
@@ -141,7 +145,9 @@ int cmd_derive(const std::vector<std::string>& argv) {
   std::vector<std::string> independent = spec.chaplygin_independent;
   if (a.options.count("--independent")) independent = split_list(a.options.at("--independent"));
   emit::Model model;
-  if (formalism == "quasi") {
+  if (spec.surface == "sphere") {
+    model = emit::build_sphere_model(spec, derive_sphere(spec), opt);
+  } else if (formalism == "quasi") {
     model = emit::build_plane_model(spec, eq, opt);
   } else {
     if (formalism == "chaplygin") {

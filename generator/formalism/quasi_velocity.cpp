@@ -20,6 +20,16 @@ QuasiVelocityAlgebra se2_algebra(const ex& v1, const ex& v2, const ex& omega) {
   return a;
 }
 
+QuasiVelocityAlgebra so3_algebra(const ex& omega1, const ex& omega2, const ex& omega3) {
+  QuasiVelocityAlgebra a;
+  a.name = "so3";
+  a.w = {omega1, omega2, omega3};
+  a.coadjoint = [](const std::vector<ex>& w, const std::vector<ex>& p) {
+    return std::vector<ex>{p[1] * w[2] - p[2] * w[1], p[2] * w[0] - p[0] * w[2], p[0] * w[1] - p[1] * w[0]};
+  };
+  return a;
+}
+
 QuasiVelocityEquations derive_quasi_velocity(const QuasiVelocityProblem& pr) {
   const auto& w = pr.algebra.w;
   const auto& s = pr.internal;

@@ -27,6 +27,9 @@ struct QuasiVelocityAlgebra {
 // se(2) with w = (v1, v2, omega): K_v = -omega J p_v, K_omega = -(J v, p_v)  (Borisov Eq. before 2.2).
 QuasiVelocityAlgebra se2_algebra(const GiNaC::ex& v1, const GiNaC::ex& v2, const GiNaC::ex& omega);
 
+// so(3) with w = omega (body axes): d/dt p + omega x p = ..., so K(omega, p) = p x omega (Borisov Sec. 5).
+QuasiVelocityAlgebra so3_algebra(const GiNaC::ex& omega1, const GiNaC::ex& omega2, const GiNaC::ex& omega3);
+
 struct QuasiVelocityProblem {
   QuasiVelocityAlgebra algebra;
   std::vector<GiNaC::ex> internal;     // s_i: wheel rates

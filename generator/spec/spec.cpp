@@ -10,45 +10,19 @@
 #include <sstream>
 
 #include "analysis/controllability.hpp"
+#include "spec/fields.hpp"
+#include "spec/sphere_spec.hpp"
 #include "symbolic/symbols.hpp"
 
 namespace omnigen {
 
 using GiNaC::ex;
+using namespace spec_detail;
 
 namespace {
 
 // ---------------------------------------------------------------------------------------------------------------
 // Small helpers
-
-SourcePos pos_of(const YAML::Node& node, const std::string& file) {
-  const YAML::Mark m = node.Mark();
-  if (m.line < 0) return {file, 0, 0};
-  return {file, m.line + 1, m.column + 1};
-}
-
-int edit_distance(const std::string& a, const std::string& b) {
-  std::vector<int> prev(b.size() + 1), cur(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) prev[j] = static_cast<int>(j);
-  for (size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = static_cast<int>(i);
-    for (size_t j = 1; j <= b.size(); ++j)
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
-}
-
-std::string join(const std::vector<std::string>& v, const std::string& sep) {
-  std::string s;
-  for (size_t i = 0; i < v.size(); ++i) s += (i ? sep : "") + v[i];
-  return s;
-}
-
-bool is_identifier(const std::string& s) {
-  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
-  return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
-}
 
 // Rewrites decimal literals as exact rationals and "<number>deg" as radians, so that "0.35" stays 7/20 and
 // "45deg" becomes Pi/4 in the symbolic derivation.
@@ -101,18 +75,12 @@ std::string exact_literals(const std::string& s) {
   return out;
 }
 
-std::string to_str(const ex& e) {
-  std::ostringstream s;
-  s << e;
-  return s.str();
-}
-
 // ---------------------------------------------------------------------------------------------------------------
 // The reader: walks the YAML tree, checks keys and types, builds the Spec.
 
-class Reader {
+class Reader : public FieldReader {
  public:
-  Reader(std::string file, const SpecOptions& options) : file_(std::move(file)), options_(options) {}
+  Reader(std::string file, const SpecOptions& options) : FieldReader(std::move(file)), options_(options) {}
 
   Spec read(const std::string& text) {
     YAML::Node root;
@@ -125,11 +93,15 @@ class Reader {
     spec.file = file_;
     spec.text = text;
     if (!root.IsMap()) throw InputError(pos_of(root, file_), "", "expected a mapping with keys name, surface, parameters, platform, wheels");
+    read_surface(root, spec);
+    if (spec.surface == "sphere") {  // its own keys, reader and validation (sphere_spec.cpp)
+      read_sphere_spec(*this, root, spec, options_, [&] { read_parameters(root, spec); });
+      return spec;
+    }
     check_keys(root, "", {"name", "surface", "parameters", "platform", "wheels", "description", "chaplygin"});
     spec.name = string_field(required(root, "name", ""), "name");
     if (!is_identifier(spec.name))
       throw InputError(pos_of(root["name"], file_), "name", "expected an identifier (letters, digits, _), got '" + spec.name + "'");
-    read_surface(root, spec);
     read_parameters(root, spec);
     read_platform(required(root, "platform", ""), spec);
     read_wheels(required(root, "wheels", ""), spec);
@@ -139,77 +111,19 @@ class Reader {
   }
 
  private:
-  std::string file_;
   SpecOptions options_;
-  std::vector<std::string> known_;  // parameter names usable in expressions
-  GiNaC::exmap values_;
-
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& field, const std::string& message) const {
-    throw InputError(pos_of(node, file_), field, message);
-  }
-
-  YAML::Node required(const YAML::Node& map, const std::string& key, const std::string& where) const {
-    YAML::Node n = map[key];
-    if (!n) {
-      const std::string field = where.empty() ? key : where + "." + key;
-      fail(map, field, "missing required field '" + key + "'" + (where.empty() ? "" : " in " + where));
-    }
-    return n;
-  }
-
-  // Unknown keys are an error with the nearest valid key suggested; duplicate keys too.
-  void check_keys(const YAML::Node& map, const std::string& where, const std::vector<std::string>& allowed) const {
-    std::set<std::string> seen;
-    for (auto it = map.begin(); it != map.end(); ++it) {
-      const std::string key = it->first.Scalar();
-      const std::string field = where.empty() ? key : where + "." + key;
-      if (!seen.insert(key).second) fail(it->first, field, "duplicate key '" + key + "'");
-      if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-      std::string best;
-      int best_d = 1 << 30;
-      for (const auto& a : allowed) {
-        const int d = edit_distance(key, a);
-        if (d < best_d) best_d = d, best = a;
-      }
-      std::string msg = "unknown key '" + key + "'";
-      if (best_d <= std::max<int>(2, static_cast<int>(key.size()) / 3)) msg += "; did you mean '" + best + "'?";
-      msg += " (valid keys: " + join(allowed, ", ") + ")";
-      fail(it->first, field, msg);
-    }
-  }
-
-  std::string string_field(const YAML::Node& n, const std::string& field) const {
-    if (!n.IsScalar()) fail(n, field, "expected a string");
-    return n.Scalar();
-  }
-
-  ex expression(const YAML::Node& n, const std::string& field) const {
-    if (!n.IsScalar()) fail(n, field, std::string("expected a number or an expression of parameters, got a ") + (n.IsSequence() ? "list" : n.IsMap() ? "mapping" : "null"));
-    return parse_spec_expression(n.Scalar(), known_, pos_of(n, file_), field);
-  }
-
-  Quantity quantity(const YAML::Node& n, const std::string& field) const {
-    return {expression(n, field), pos_of(n, file_), field};
-  }
-
-  Quantity optional_quantity(const YAML::Node& map, const std::string& key, const std::string& where, int fallback) const {
-    if (map[key]) return quantity(map[key], where + "." + key);
-    return {ex(fallback), pos_of(map, file_), where + "." + key};
-  }
-
-  std::pair<Quantity, Quantity> vector2(const YAML::Node& n, const std::string& field) const {
-    if (!n.IsSequence() || n.size() != 2) fail(n, field, "expected a list of two numbers [x, y]");
-    return {quantity(n[0], field + "[0]"), quantity(n[1], field + "[1]")};
-  }
 
   void read_surface(const YAML::Node& root, Spec& spec) const {
     spec.surface = "plane";
     if (!root["surface"]) return;
     const YAML::Node s = root["surface"];
-    if (s.IsMap() && s["sphere"]) fail(s, "surface", "the sphere is not supported yet (planned: issue 7); use 'surface: plane'");
-    if (!s.IsScalar()) fail(s, "surface", "expected 'plane'");
-    if (s.Scalar() == "sphere") fail(s, "surface", "the sphere is not supported yet (planned: issue 7); use 'surface: plane'");
-    if (s.Scalar() != "plane") fail(s, "surface", "expected 'plane', got '" + s.Scalar() + "'");
+    if (s.IsMap() && s["sphere"]) {
+      spec.surface = "sphere";
+      return;
+    }
+    if (!s.IsScalar()) fail(s, "surface", "expected 'plane' or {sphere: {radius: R, side: inside|outside}}");
+    if (s.Scalar() == "sphere") fail(s, "surface", "expected {sphere: {radius: R, side: inside|outside}}: the sphere needs its radius and side");
+    if (s.Scalar() != "plane") fail(s, "surface", "expected 'plane' or {sphere: {...}}, got '" + s.Scalar() + "'");
   }
 
   void read_parameters(const YAML::Node& root, Spec& spec) {
@@ -346,29 +260,6 @@ class Reader {
     return GiNaC::sqrt(a.value * a.value + b.value * b.value);
   }
 
-  // Numeric value with every parameter at its spec value; a complex or undefined result is the user's error.
-  double number(const ex& e, const SourcePos& pos, const std::string& field) const {
-    try {
-      return evaluate(e, values_);
-    } catch (const std::exception&) {
-      throw InputError(pos, field, "expected a real number, the expression evaluates to " + to_str(GiNaC::evalf(e.subs(values_))));
-    }
-  }
-
-  void require_sign(const Quantity& q, bool strictly_positive) const {
-    const double v = number(q.value, q.pos, q.field);
-    if (strictly_positive ? !(v > 0) : !(v >= 0))
-      throw InputError(q.pos, q.field, std::string("expected a ") + (strictly_positive ? "positive" : "non-negative") +
-                                           " value, got " + fmt_double(v));
-  }
-
-  static std::string fmt_double(double v) {
-    std::ostringstream s;
-    s.precision(6);
-    s << v;
-    return s.str();
-  }
-
   void validate(Spec& spec) const {
     require_sign(spec.platform.mass, true);
     require_sign(spec.platform.inertia, false);
@@ -404,6 +295,8 @@ bool is_reserved_name(const std::string& name) {
   static const std::set<std::string> reserved = {
       "x", "y", "phi", "v1", "v2", "omega", "t", "pi", "Pi", "Euler", "Catalan", "I", "sqrt", "sin", "cos", "tan",
       "v1dot", "v2dot", "omegadot", "exp", "log", "pow", "atan", "asin", "acos", "abs", "deg", "p", "c", "u", "xdot", "T", "tanh",
+      // sphere states and accelerations
+      "omega1", "omega2", "omega3", "gamma1", "gamma2", "gamma3", "omega1dot", "omega2dot", "omega3dot",
       // C++ keywords a parameter could plausibly be called
       "auto", "const", "double", "float", "int", "long", "short", "char", "default", "delete", "new", "this",
       "return", "static", "struct", "class", "template", "typename", "namespace", "using", "if", "else", "for",

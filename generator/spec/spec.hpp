@@ -4,6 +4,7 @@
 
 #include <ginac/ginac.h>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,38 @@ struct WheelSpec {
   Quantity radius, mass, inertia_axial, inertia_diametral;
 };
 
+// The vehicle on a sphere (Borisov, Kilin, Mamaev 2015, Sec. 5): body frame with origin at the sphere's centre.
+// Read and validated by sphere_spec.cpp.
+using Vector3 = std::array<Quantity, 3>;
+using Tensor3 = std::array<std::array<Quantity, 3>, 3>;
+
+struct SphereWheelSpec {
+  std::string name;
+  SourcePos pos;
+  Vector3 position;                // r_i: wheel centre in the body frame, |r_i| = R - h_i inside, R + h_i outside
+  std::array<GiNaC::ex, 3> axle;   // n_i, unit, tangent to the sphere at the wheel
+  std::array<GiNaC::ex, 3> roller; // alpha_i, unit, tangent: cos(gamma) tau_i + sin(gamma) n_i
+  std::array<GiNaC::ex, 3> drive;  // tau_i = n_i x u_i (u_i: the local up, away from the surface into the vehicle)
+  GiNaC::ex cos_gamma;             // alpha_i . tau_i
+  bool s_given = false;            // s: overrides Borisov's s_i (not physical unless equal to the geometric value)
+  Quantity s;
+  Quantity radius, mass, inertia_axial, inertia_diametral;
+};
+
+struct SphereSpec {
+  Quantity radius;        // R
+  bool inside = true;     // side: inside (wheels inside a fixed spherical shell) | outside
+  Quantity gravity;       // g along the world vertical, default 9.81
+  // Either the platform (mass, inertia about its own centre of mass, centre of mass) or the totals of the whole
+  // vehicle (mass, inertia about the sphere's centre, centre of mass r0), wheels included.
+  bool totals = false;
+  Quantity mass;
+  Vector3 com;
+  Tensor3 inertia;
+  std::vector<SphereWheelSpec> wheels;
+  SourcePos wheels_pos;
+};
+
 struct SpecOptions {
   bool allow_uncontrollable = false;  // rank G < 3 becomes a warning instead of an error
 };
@@ -52,7 +85,8 @@ struct Spec {
   std::string name;
   std::string file;    // as given by the user (used in messages and headers)
   std::string text;    // the file's content (hashed into generated headers)
-  std::string surface; // "plane"
+  std::string surface; // "plane" or "sphere"
+  SphereSpec sphere;   // surface == "sphere" (then platform and wheels are empty)
   std::vector<Parameter> parameters;
   PlatformSpec platform;
   std::vector<WheelSpec> wheels;

@@ -166,7 +166,8 @@ TEST_CASE("spec error catalogue") {
         "  - {name: c, position: [0, 0], drive_angle: 90deg, radius: r, inertia_axial: 4e-4}");
     expect_error(t, {8, "wheels", "wheels a and b act as one"});
   }
-  SUBCASE("sphere is not supported yet") { expect_error(replace_line(kGood, 2, "surface: sphere"), {2, "surface", "not supported yet"}); }
+  // The sphere's own validation cases are in test_sphere_spec.cpp.
+  SUBCASE("sphere without radius and side") { expect_error(replace_line(kGood, 2, "surface: sphere"), {2, "surface", "needs its radius and side"}); }
   SUBCASE("unknown surface") { expect_error(replace_line(kGood, 2, "surface: ice"), {2, "surface", "expected 'plane'"}); }
   SUBCASE("name is not an identifier") { expect_error(replace_line(kGood, 1, "name: my robot"), {1, "name", "expected an identifier"}); }
 }

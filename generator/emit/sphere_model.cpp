@@ -1,0 +1,119 @@
+#include "emit/sphere_model.hpp"
+
+#include "symbolic/symbols.hpp"
+
+namespace omnigen::emit {
+
+using GiNaC::ex;
+using GiNaC::matrix;
+
+namespace {
+
+matrix cross(const matrix& a, const matrix& b) {
+  matrix c(3, 1);
+  c(0, 0) = a(1, 0) * b(2, 0) - a(2, 0) * b(1, 0);
+  c(1, 0) = a(2, 0) * b(0, 0) - a(0, 0) * b(2, 0);
+  c(2, 0) = a(0, 0) * b(1, 0) - a(1, 0) * b(0, 0);
+  return c;
+}
+
+ex dot(const matrix& a, const matrix& b) { return a(0, 0) * b(0, 0) + a(1, 0) * b(1, 0) + a(2, 0) * b(2, 0); }
+
+}  // namespace
+
+Model build_sphere_model(const Spec& spec, const SphereEquations& eq, const EmitOptions& options) {
+  ModelBuilder b(spec, "quasi", options);
+  const SphereVehicle& v = eq.vehicle;
+  const std::vector<ex> inputs = eq.inputs();
+  std::vector<Named> states;
+  for (int k = 1; k <= 3; ++k)
+    states.push_back({"omega" + std::to_string(k), "rad/s", "angular velocity of the vehicle about the sphere's centre, body axis " + std::to_string(k)});
+  for (int k = 1; k <= 3; ++k)
+    states.push_back({"gamma" + std::to_string(k), "1", "unit upward vertical in body axes, component " + std::to_string(k)});
+  b.set_state(eq.state(), states);
+  std::vector<Named> u;
+  for (const auto& w : v.wheels) u.push_back({"tau_" + w.geo.name, "N m", "axle torque of wheel " + w.geo.name});
+  b.set_inputs(inputs, u);
+  for (const auto& w : v.wheels) b.model().wheels.push_back(w.geo.name);
+
+  // Prepared constants.
+  const matrix S = b.hoist("Ihat", b.folded(eq.qv.S), "I-hat of Eq. 5.2 (the reduced inertia, S)");
+  const matrix Sinv = b.inverse("Ihatinv", S, "I-hat");
+  const matrix P = b.hoist("Jhat", b.folded(eq.qv.P), "J-hat of Eq. 5.2 (momentum dT/domega = J-hat omega)");
+  const matrix G = b.hoist("G", b.folded(eq.qv.G), "input matrix G = -(rho_i / (s_i h_i))");
+  const matrix H = b.hoist("H", Sinv.mul(G), "I-hat^-1 G");
+  const matrix B = b.hoist("B", b.folded(eq.qv.B), "wheel rates rate = B omega");
+  const matrix L = b.hoist("L", b.folded(eq.qv.L), "reaction map lambda = L omegadot - tau");
+  matrix gm_raw(3, 1);
+  for (unsigned k = 0; k < 3; ++k) gm_raw(k, 0) = v.g * v.moment[k];
+  const matrix gm = b.hoist("gmr0", b.folded(gm_raw), "g m r0 (gravity times the first moment about the centre)");
+  const matrix GGt = b.hoist("GGt", G.mul(G.transpose()), "G G^T");
+  const matrix GGtinv = b.inverse("GGtinv", GGt, "G G^T");
+  const matrix Gpinv = b.hoist("Gpinv", G.transpose().mul(GGtinv), "minimum-norm right inverse G^T (G G^T)^-1");
+  b.finish_constants();
+
+  const std::vector<ex> w = {v.omega[0], v.omega[1], v.omega[2]};
+  const matrix wc = column(w);
+  const matrix gam = column({v.gamma[0], v.gamma[1], v.gamma[2]});
+  const matrix Pw = P.mul(wc);
+  const std::vector<ex> K = so3_algebra(w[0], w[1], w[2]).coadjoint(w, {Pw(0, 0), Pw(1, 0), Pw(2, 0)});
+  const matrix drift = column(K).sub(cross(gm, gam));  // J-hat omega x omega - g m r0 x gamma
+  const matrix wdot = Sinv.mul(drift).add(H.mul(column(inputs)));
+  std::vector<ex> rhs;
+  for (unsigned a = 0; a < 3; ++a) rhs.push_back(wdot(a, 0));
+  for (const auto& e : eq.poisson) rhs.push_back(e);
+  b.add_dynamics_routines(rhs, "State derivative: I-hat omegadot = J-hat omega x omega - g m r0 x gamma + G tau (Borisov Eq. 5.2), "
+                               "gammadot = gamma x omega.");
+
+  Model& m = b.model();
+  const Argument ax = b.arg_x(), au = b.arg_u(), ac = b.arg_c();
+  Routine r_rates = b.routine("wheel_rates", "Wheel spin rates rate_<wheel> = B omega from the rolling constraints.",
+                              {ax, ac, {"rates", true, "nw", "order of wheel_names"}}, {b.x(), b.c()});
+  const matrix rates = B.mul(wc);
+  for (unsigned i = 0; i < rates.rows(); ++i) r_rates.outputs.push_back({"rates", static_cast<int>(i), rates(i, 0)});
+
+  Routine r_react = b.routine("reactions", "Constraint torques on the wheel spins: lambda = L omegadot - tau (N m).",
+                              {ax, au, ac, {"lambda", true, "nw", "order of wheel_names"}}, {b.x(), b.u(), b.c()});
+  const matrix lam = L.mul(wdot).sub(column(inputs));
+  for (unsigned i = 0; i < lam.rows(); ++i) r_react.outputs.push_back({"lambda", static_cast<int>(i), lam(i, 0)});
+
+  ex E = 0;
+  for (unsigned a = 0; a < 3; ++a)
+    for (unsigned c = 0; c < 3; ++c) E += S(a, c) * w[a] * w[c];
+  E = E / 2;
+  const ex U = dot(gm, gam);
+  Routine r_energy = b.routine("energy", "Kinetic energy on the constraint, Borisov's E = (I-hat omega, omega) / 2 (J).",
+                               {ax, ac, {"E", true, "1", "energy"}}, {b.x(), b.c()});
+  r_energy.outputs.push_back({"E", 0, E});
+  Routine r_pot = b.routine("potential_energy", "Potential energy in gravity, U = g m (r0, gamma) (J); E + U is conserved without torques.",
+                            {ax, ac, {"U", true, "1", "potential energy"}}, {b.x(), b.c()});
+  r_pot.outputs.push_back({"U", 0, U});
+  const matrix Sw = S.mul(wc);
+  Routine r_int = b.routine("integrals",
+                            "F[0] = F0 = (gamma, gamma); F[1] = F1 = (I-hat omega, J-hat omega) (an integral only if g = 0 and "
+                            "I-hat, J-hat commute, J-hat symmetric; see omnigen check); F[2] = E + U.",
+                            {ax, ac, {"F", true, "3", "F0, F1, E + U"}}, {b.x(), b.c()});
+  r_int.outputs.push_back({"F", 0, dot(gam, gam)});
+  r_int.outputs.push_back({"F", 1, dot(Sw, Pw)});
+  r_int.outputs.push_back({"F", 2, E + U});
+
+  const std::vector<ex> acc = {sym("omega1dot"), sym("omega2dot"), sym("omega3dot")};
+  Routine r_inv = b.routine("inverse_dynamics",
+                            "Axle torques that produce the angular acceleration zdot = omegadot at state x; for more than three "
+                            "wheels the minimum-norm solution (sum tau_i^2 minimal).",
+                            {ax, {"zdot", false, "3", "desired (omega1dot, omega2dot, omega3dot)"}, ac, {"u", true, "nu", "axle torques"}},
+                            {b.x(), {"zdot", names_of(acc), "a_"}, b.c()});
+  const matrix tau = Gpinv.mul(S.mul(column(acc)).sub(drift));
+  for (unsigned i = 0; i < tau.rows(); ++i) r_inv.outputs.push_back({"u", static_cast<int>(i), tau(i, 0)});
+
+  m.routines.insert(m.routines.end(), {r_rates, r_react, r_energy, r_pot, r_int, r_inv});
+  m.summary =
+      std::string("Vehicle on a sphere (") + (v.inside ? "inside" : "outside") +
+      "; Borisov, Kilin, Mamaev 2015, Sec. 5): quasi-velocity equations on SO(3) derived from the kinetic energy (5.1) "
+      "and the rolling constraints, I-hat omegadot + omega x J-hat omega = G tau - g m r0 x gamma (Eq. 5.2) with "
+      "gammadot = gamma x omega. I-hat, J-hat, G and everything else that depends only on the parameters is computed "
+      "once by prepare().";
+  return m;
+}
+
+}  // namespace omnigen::emit

@@ -1,0 +1,124 @@
+#include "spec/fields.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <set>
+#include <sstream>
+
+namespace omnigen::spec_detail {
+
+using GiNaC::ex;
+
+SourcePos pos_of(const YAML::Node& node, const std::string& file) {
+  const YAML::Mark m = node.Mark();
+  if (m.line < 0) return {file, 0, 0};
+  return {file, m.line + 1, m.column + 1};
+}
+
+int edit_distance(const std::string& a, const std::string& b) {
+  std::vector<int> prev(b.size() + 1), cur(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) prev[j] = static_cast<int>(j);
+  for (size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = static_cast<int>(i);
+    for (size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::string join(const std::vector<std::string>& v, const std::string& sep) {
+  std::string s;
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? sep : "") + v[i];
+  return s;
+}
+
+bool is_identifier(const std::string& s) {
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+}
+
+std::string fmt_double(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
+void FieldReader::fail(const YAML::Node& node, const std::string& field, const std::string& message) const {
+  throw InputError(pos_of(node, file_), field, message);
+}
+
+YAML::Node FieldReader::required(const YAML::Node& map, const std::string& key, const std::string& where) const {
+  YAML::Node n = map[key];
+  if (!n) {
+    const std::string field = where.empty() ? key : where + "." + key;
+    fail(map, field, "missing required field '" + key + "'" + (where.empty() ? "" : " in " + where));
+  }
+  return n;
+}
+
+void FieldReader::check_keys(const YAML::Node& map, const std::string& where, const std::vector<std::string>& allowed) const {
+  std::set<std::string> seen;
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    const std::string key = it->first.Scalar();
+    const std::string field = where.empty() ? key : where + "." + key;
+    if (!seen.insert(key).second) fail(it->first, field, "duplicate key '" + key + "'");
+    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+    std::string best;
+    int best_d = 1 << 30;
+    for (const auto& a : allowed) {
+      const int d = edit_distance(key, a);
+      if (d < best_d) best_d = d, best = a;
+    }
+    std::string msg = "unknown key '" + key + "'";
+    if (best_d <= std::max<int>(2, static_cast<int>(key.size()) / 3)) msg += "; did you mean '" + best + "'?";
+    msg += " (valid keys: " + join(allowed, ", ") + ")";
+    fail(it->first, field, msg);
+  }
+}
+
+std::string FieldReader::string_field(const YAML::Node& n, const std::string& field) const {
+  if (!n.IsScalar()) fail(n, field, "expected a string");
+  return n.Scalar();
+}
+
+ex FieldReader::expression(const YAML::Node& n, const std::string& field) const {
+  if (!n.IsScalar())
+    fail(n, field, std::string("expected a number or an expression of parameters, got a ") +
+                       (n.IsSequence() ? "list" : n.IsMap() ? "mapping" : "null"));
+  return parse_spec_expression(n.Scalar(), known_, pos_of(n, file_), field);
+}
+
+Quantity FieldReader::quantity(const YAML::Node& n, const std::string& field) const {
+  return {expression(n, field), pos_of(n, file_), field};
+}
+
+Quantity FieldReader::optional_quantity(const YAML::Node& map, const std::string& key, const std::string& where, int fallback) const {
+  if (map[key]) return quantity(map[key], where + "." + key);
+  return {ex(fallback), pos_of(map, file_), where + "." + key};
+}
+
+std::pair<Quantity, Quantity> FieldReader::vector2(const YAML::Node& n, const std::string& field) const {
+  if (!n.IsSequence() || n.size() != 2) fail(n, field, "expected a list of two numbers [x, y]");
+  return {quantity(n[0], field + "[0]"), quantity(n[1], field + "[1]")};
+}
+
+double FieldReader::number(const ex& e, const SourcePos& pos, const std::string& field) const {
+  try {
+    return evaluate(e, values_);
+  } catch (const std::exception&) {
+    std::ostringstream s;
+    s << GiNaC::evalf(e.subs(values_));
+    throw InputError(pos, field, "expected a real number, the expression evaluates to " + s.str());
+  }
+}
+
+void FieldReader::require_sign(const Quantity& q, bool strictly_positive) const {
+  const double v = number(q.value, q.pos, q.field);
+  if (strictly_positive ? !(v > 0) : !(v >= 0))
+    throw InputError(q.pos, q.field, std::string("expected a ") + (strictly_positive ? "positive" : "non-negative") +
+                                         " value, got " + fmt_double(v));
+}
+
+}  // namespace omnigen::spec_detail

@@ -1,0 +1,183 @@
+// The sphere spec (surface: {sphere: ...}): what a good spec parses to, and its error catalogue, each case naming
+// the file, line, field and what was expected.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <string>
+
+#include "spec/sphere_spec.hpp"
+#include "spec/spec.hpp"
+#include "support/symbolic.hpp"
+
+using namespace omnigen;
+
+namespace {
+
+// Fig. 8b of Borisov et al. (Sec. 5): three omniwheels inside a sphere, 2h = R. Cases replace one line.
+const std::string kSphere =
+    "name: fig8b\n"                                                                                          // 1
+    "surface: {sphere: {radius: R, side: inside, gravity: 0}}\n"                                             // 2
+    "parameters: {R: 0.2, h: 0.1, a: 0.06, b: 0.05, J: 1.5e-3}\n"                                            // 3
+    "vehicle: {mass: 0, inertia: [[0.06, 0, 0], [0, 0.05, 0.006], [0, 0.006, 0.04]]}\n"                      // 4
+    "wheels:\n"                                                                                              // 5
+    "  - {name: w1, position: [a, 0, sqrt((R-h)^2 - a^2)], axle: [-sqrt((R-h)^2 - a^2), 0, a], roller_axis: [0, 1, 0], radius: h, inertia_axial: J}\n"  // 6
+    "  - {name: w2, position: [-a, 0, sqrt((R-h)^2 - a^2)], axle: [-sqrt((R-h)^2 - a^2), 0, -a], roller_axis: [0, 1, 0], radius: h, inertia_axial: J}\n"  // 7
+    "  - {name: w3, position: [0, b, sqrt((R-h)^2 - b^2)], axle: [0, sqrt((R-h)^2 - b^2), -b], roller_axis: [1, 0, 0], radius: h, inertia_axial: J}\n";  // 8
+
+std::string replace_line(const std::string& text, int line, const std::string& with) {
+  std::string out;
+  int n = 1;
+  size_t start = 0;
+  while (start < text.size()) {
+    const size_t end = text.find('\n', start);
+    out += (n == line ? with : text.substr(start, end - start));
+    out += "\n";
+    ++n;
+    start = end + 1;
+  }
+  return out;
+}
+
+void expect_error(const std::string& text, int line, const std::string& field, const std::string& fragment) {
+  try {
+    parse_spec_string(text, "sphere.yaml");
+    FAIL("no error for a spec that should be rejected: ", fragment);
+  } catch (const InputError& err) {
+    INFO(std::string(err.what()));
+    CHECK(err.pos().file == "sphere.yaml");
+    CHECK(err.pos().line == line);
+    CHECK(err.field() == field);
+    CHECK(std::string(err.what()).find(fragment) != std::string::npos);
+  }
+}
+
+double value(const Spec& s, const GiNaC::ex& e) { return evaluate(e, s.parameter_values()); }
+
+}  // namespace
+
+TEST_CASE("a sphere spec parses: unit axles, tangent rollers, Borisov's s_i from the geometry") {
+  const Spec s = parse_spec_string(kSphere, "good.yaml");
+  REQUIRE(s.surface == "sphere");
+  CHECK(s.wheels.empty());
+  REQUIRE(s.sphere.wheels.size() == 3);
+  CHECK(s.sphere.inside);
+  CHECK(s.sphere.totals);
+  CHECK(value(s, s.sphere.gravity.value) == 0);
+  for (const auto& w : s.sphere.wheels) {
+    double n2 = 0, nr = 0;
+    for (int k = 0; k < 3; ++k) {
+      n2 += value(s, w.axle[k]) * value(s, w.axle[k]);
+      nr += value(s, w.axle[k]) * value(s, w.position[k].value);
+    }
+    CHECK(n2 == doctest::Approx(1).epsilon(1e-15));
+    CHECK(std::abs(nr) < 1e-15);
+    // FINDINGS.md item 6: s_i = (n_i x r_i, alpha_i)/R = (R - h)/R = 1/2 for this layout.
+    CHECK(value(s, sphere_geometric_s(s.sphere, w)) == doctest::Approx(0.5).epsilon(1e-14));
+  }
+  // The drive direction tau = n x u with u = -r/|r| (the local up inside): wheel 1 drives along -e2, so its
+  // roller axis e2 is gamma = 180deg from it: cos gamma = -1.
+  CHECK(value(s, s.sphere.wheels[0].cos_gamma) == doctest::Approx(-1).epsilon(1e-14));
+  // The default gravity is 9.81.
+  const Spec s2 = parse_spec_string(replace_line(kSphere, 2, "surface: {sphere: {radius: R, side: inside}}"), "g.yaml");
+  CHECK(value(s2, s2.sphere.gravity.value) == doctest::Approx(9.81));
+}
+
+TEST_CASE("a sphere wheel given by roller_angle: alpha = cos(gamma) tau + sin(gamma) n, s_i = -(R -+ h) cos(gamma) / R") {
+  const Spec s = parse_spec_string(
+      replace_line(kSphere, 6, "  - {name: w1, position: [a, 0, sqrt((R-h)^2 - a^2)], axle: [-sqrt((R-h)^2 - a^2), 0, a], roller_angle: 30deg, radius: h, inertia_axial: J}"),
+      "angle.yaml");
+  const auto& w = s.sphere.wheels[0];
+  CHECK(value(s, sphere_geometric_s(s.sphere, w)) == doctest::Approx(-0.5 * std::cos(M_PI / 6)).epsilon(1e-14));
+  double ar = 0;
+  for (int k = 0; k < 3; ++k) ar += value(s, w.roller[k]) * value(s, w.position[k].value);
+  CHECK(std::abs(ar) < 1e-15);
+}
+
+TEST_CASE("a platform with its own inertia and centre of mass, outside the sphere") {
+  const std::string t = replace_line(replace_line(replace_line(replace_line(replace_line(kSphere,
+      2, "surface: {sphere: {radius: R, side: outside}}"),
+      4, "platform: {mass: 3, inertia: [0.1, 0.2, 0.3], com: [0, 0, 0.35]}"),
+      6, "  - {name: w1, position: [a, 0, sqrt((R+h)^2 - a^2)], axle: [-sqrt((R+h)^2 - a^2), 0, a], roller_axis: [0, 1, 0], radius: h, inertia_axial: J}"),
+      7, "  - {name: w2, position: [-a, 0, sqrt((R+h)^2 - a^2)], axle: [-sqrt((R+h)^2 - a^2), 0, -a], roller_axis: [0, 1, 0], radius: h, inertia_axial: J}"),
+      8, "  - {name: w3, position: [0, b, sqrt((R+h)^2 - b^2)], axle: [0, sqrt((R+h)^2 - b^2), -b], roller_axis: [1, 0, 0], radius: h, inertia_axial: J}");
+  const Spec s = parse_spec_string(t, "outside.yaml");
+  CHECK_FALSE(s.sphere.inside);
+  CHECK_FALSE(s.sphere.totals);
+  CHECK(value(s, s.sphere.inertia[1][1].value) == doctest::Approx(0.2));
+  CHECK(value(s, s.sphere.inertia[0][1].value) == 0);
+  // Outside, s_i = -(n_i x r_i, alpha_i)/R = -(R + h)/R.
+  CHECK(value(s, sphere_geometric_s(s.sphere, s.sphere.wheels[0])) == doctest::Approx(-1.5).epsilon(1e-14));
+}
+
+TEST_CASE("sphere spec error catalogue") {
+  SUBCASE("wheel centre not at distance R - h") {
+    expect_error(replace_line(kSphere, 6, "  - {name: w1, position: [a, 0, 0.1], axle: [-0.1, 0, a], roller_axis: [0, 1, 0], radius: h, inertia_axial: J}"),
+                 6, "wheels[0].position", "must be at distance R - h = 0.1");
+  }
+  SUBCASE("wheel centre not at distance R + h outside") {
+    expect_error(replace_line(kSphere, 2, "surface: {sphere: {radius: R, side: outside}}"), 6, "wheels[0].position", "R + h = 0.3");
+  }
+  SUBCASE("axle not tangent") {
+    expect_error(replace_line(kSphere, 6, "  - {name: w1, position: [a, 0, sqrt((R-h)^2 - a^2)], axle: [0, 0, 1], roller_axis: [0, 1, 0], radius: h, inertia_axial: J}"),
+                 6, "wheels[0].axle", "must be tangent to the sphere");
+  }
+  SUBCASE("roller axis not tangent") {
+    expect_error(replace_line(kSphere, 6, "  - {name: w1, position: [a, 0, sqrt((R-h)^2 - a^2)], axle: [-sqrt((R-h)^2 - a^2), 0, a], roller_axis: [1, 0, 0], radius: h, inertia_axial: J}"),
+                 6, "wheels[0].roller_axis", "roller axis must be tangent");
+  }
+  SUBCASE("s_i = 0: roller axis along the axle") {
+    expect_error(replace_line(kSphere, 6, "  - {name: w1, position: [a, 0, sqrt((R-h)^2 - a^2)], axle: [-sqrt((R-h)^2 - a^2), 0, a], roller_axis: [-sqrt((R-h)^2 - a^2), 0, a], radius: h, inertia_axial: J}"),
+                 6, "wheels[0].roller_axis", "s_i = (n_i x r_i, alpha_i)/R = 0");
+  }
+  SUBCASE("s_i = 0: roller angle 90deg") {
+    expect_error(replace_line(kSphere, 6, "  - {name: w1, position: [a, 0, sqrt((R-h)^2 - a^2)], axle: [-sqrt((R-h)^2 - a^2), 0, a], roller_angle: 90deg, radius: h, inertia_axial: J}"),
+                 6, "wheels[0].roller_angle", "s_i = (n_i x r_i, alpha_i)/R = 0");
+  }
+  SUBCASE("s override of 0") {
+    expect_error(replace_line(kSphere, 6, "  - {name: w1, position: [a, 0, sqrt((R-h)^2 - a^2)], axle: [-sqrt((R-h)^2 - a^2), 0, a], roller_axis: [0, 1, 0], radius: h, inertia_axial: J, s: 0}"),
+                 6, "wheels[0].s", "non-zero s_i");
+  }
+  SUBCASE("wheel as large as the sphere") {
+    expect_error(replace_line(kSphere, 3, "parameters: {R: 0.2, h: 0.2, a: 0.06, b: 0.05, J: 1.5e-3}"), 6, "wheels[0].radius", "needs radius h < R");
+  }
+  SUBCASE("unknown side") { expect_error(replace_line(kSphere, 2, "surface: {sphere: {radius: R, side: above}}"), 2, "surface.sphere.side", "expected 'inside'"); }
+  SUBCASE("missing side") { expect_error(replace_line(kSphere, 2, "surface: {sphere: {radius: R}}"), 2, "surface.sphere.side", "missing required field 'side'"); }
+  SUBCASE("sphere radius not positive") {
+    expect_error(replace_line(kSphere, 2, "surface: {sphere: {radius: -R, side: inside}}"), 2, "surface.sphere.radius", "positive");
+  }
+  SUBCASE("unknown key in the sphere mapping") {
+    expect_error(replace_line(kSphere, 2, "surface: {sphere: {radius: R, side: inside, gravty: 0}}"), 2, "surface.sphere.gravty", "did you mean 'gravity'?");
+  }
+  SUBCASE("both platform and vehicle") {
+    expect_error(replace_line(kSphere, 4, "vehicle: {mass: 0, inertia: [1, 1, 1]}\nplatform: {mass: 0, inertia: [1, 1, 1]}"), 4, "vehicle", "not both");
+  }
+  SUBCASE("neither platform nor vehicle") { expect_error(replace_line(kSphere, 4, ""), 1, "platform", "missing required field 'platform'"); }
+  SUBCASE("inertia not symmetric") {
+    expect_error(replace_line(kSphere, 4, "vehicle: {mass: 0, inertia: [[0.06, 0, 0], [0, 0.05, 0.006], [0, 0.007, 0.04]]}"), 4,
+                 "vehicle.inertia[2][1]", "must be symmetric");
+  }
+  SUBCASE("inertia of the wrong shape") {
+    expect_error(replace_line(kSphere, 4, "vehicle: {mass: 0, inertia: [[0.06, 0], [0, 0.05], [0, 0.04]]}"), 4, "vehicle.inertia", "symmetric 3x3");
+  }
+  SUBCASE("negative mass") { expect_error(replace_line(kSphere, 4, "vehicle: {mass: -1, inertia: [1, 1, 1]}"), 4, "vehicle.mass", "non-negative"); }
+  SUBCASE("position of two numbers") {
+    expect_error(replace_line(kSphere, 6, "  - {name: w1, position: [a, 0], axle: [0, 1, 0], radius: h, inertia_axial: J}"),
+                 6, "wheels[0].position", "three numbers");
+  }
+  SUBCASE("plane keys in a sphere wheel") {
+    expect_error(replace_line(kSphere, 6, "  - {name: w1, position: [a, 0, 0.08], drive_angle: 0, radius: h, inertia_axial: J}"),
+                 6, "wheels[0].drive_angle", "unknown key");
+  }
+  SUBCASE("uncontrollable: two wheels") {
+    expect_error(replace_line(kSphere, 8, ""), 6, "wheels", "span rank 2 < 3");
+  }
+}
+
+TEST_CASE("an s override that differs from the geometry is a warning") {
+  const Spec s = parse_spec_string(
+      replace_line(kSphere, 6, "  - {name: w1, position: [a, 0, sqrt((R-h)^2 - a^2)], axle: [-sqrt((R-h)^2 - a^2), 0, a], roller_axis: [0, 1, 0], radius: h, inertia_axial: J, s: 1}"),
+      "s1.yaml");
+  REQUIRE(s.warnings.size() == 1);
+  CHECK(s.warnings[0].find("not physical") != std::string::npos);
+  CHECK(s.sphere.wheels[0].s_given);
+}
