@@ -100,3 +100,4 @@ add_test(NAME cli_omnisim COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/omnisim.sh $<T
 # ---- sphere (issue 7) ----
 target_sources(omnigen_tests PRIVATE generator/test_sphere_spec.cpp)
 add_test(NAME test_sphere_spec COMMAND omnigen_tests -sf=*test_sphere_spec.cpp)
+add_test(NAME generated_deterministic_sphere COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-deterministic $<TARGET_FILE:omnigen> ${PROJECT_SOURCE_DIR}/specs/sphere_fig8b.yaml)

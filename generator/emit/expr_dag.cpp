@@ -84,6 +84,34 @@ int Dag::power(int base, const GiNaC::numeric& exponent) {
 
 int Dag::function(const std::string& name, int arg) { return intern(Node{Op::Function, name, 0, {arg}, 0}); }
 
+bool Dag::is_sum_power(const GiNaC::ex& e) {
+  return GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::add>(e.op(0)) && GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
+         GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_integer();
+}
+
+// GiNaC makes (a - b)^n "unit normal" by the sign of the sum's first term in its own, run-dependent order: (R - h)^-3
+// in one run is -(h - R)^-3 in the next. Here the choice between the sum and its negation is ours: fewer negative
+// terms, then the smaller structural hash. flip says that the power then carries a factor -1.
+int Dag::sum_power(const GiNaC::ex& e, bool& flip) {
+  const GiNaC::numeric n = GiNaC::ex_to<GiNaC::numeric>(e.op(1));
+  auto negatives = [&](int sum) {
+    int k = 0;
+    for (int t : node(sum).children) {
+      const Node& c = node(t);
+      if (c.op == Op::Number && c.value.is_negative()) ++k;
+      if (c.op == Op::Mul)
+        for (int f : c.children)
+          if (node(f).op == Op::Number && node(f).value.is_negative()) ++k;
+    }
+    return k;
+  };
+  const int base = from_ex(e.op(0)), neg = from_ex(GiNaC::expand(-e.op(0)));
+  const int kb = negatives(base), kn = negatives(neg);
+  const bool use_neg = kn < kb || (kn == kb && node(neg).hash < node(base).hash);
+  flip = use_neg && n.is_odd();
+  return power(use_neg ? neg : base, n);
+}
+
 int Dag::from_ex(const GiNaC::ex& e) {
   auto it = memo_.find(e);
   if (it != memo_.end()) return it->second;
@@ -105,8 +133,23 @@ int Dag::from_ex(const GiNaC::ex& e) {
     id = add(std::move(terms));
   } else if (GiNaC::is_a<GiNaC::mul>(e)) {
     std::vector<int> factors;
-    for (size_t i = 0; i < e.nops(); ++i) factors.push_back(from_ex(e.op(i)));
+    bool negate = false;
+    for (size_t i = 0; i < e.nops(); ++i) {
+      if (GiNaC::is_a<GiNaC::numeric>(e.op(i))) continue;  // the coefficient, below with the signs of the powers
+      bool flip = false;
+      factors.push_back(is_sum_power(e.op(i)) ? sum_power(e.op(i), flip) : from_ex(e.op(i)));
+      negate = negate != flip;
+    }
+    GiNaC::numeric coeff = 1;
+    for (size_t i = 0; i < e.nops(); ++i)
+      if (GiNaC::is_a<GiNaC::numeric>(e.op(i))) coeff = coeff.mul(GiNaC::ex_to<GiNaC::numeric>(e.op(i)));
+    if (negate) coeff = -coeff;
+    if (!coeff.is_equal(1)) factors.push_back(number(coeff));
     id = mul(std::move(factors));
+  } else if (is_sum_power(e)) {
+    bool flip = false;
+    id = sum_power(e, flip);
+    if (flip) id = mul({id, number(-1)});
   } else if (GiNaC::is_a<GiNaC::power>(e)) {
     const GiNaC::ex ex_exp = e.op(1);
     if (!GiNaC::is_a<GiNaC::numeric>(ex_exp)) throw std::invalid_argument("symbolic exponent in an expression to emit");

@@ -45,6 +45,9 @@ class Dag {
 
  private:
   int intern(Node n);
+  static bool is_sum_power(const GiNaC::ex& e);  // (sum)^integer
+  int sum_power(const GiNaC::ex& e, bool& flip);
+  bool leading_negative(int sum) const;  // the first operand of a sorted Add has a negative coefficient
   bool same(const Node& a, const Node& b) const;
   std::vector<Node> nodes_;
   std::unordered_multimap<std::uint64_t, int> by_hash_;

@@ -86,7 +86,8 @@ SphereVehicle build_sphere_vehicle(const SphereGeometry& geo) {
       for (unsigned k = 0; k < 3; ++k) f += w[k] * sw.rho[k] / (sw.s * wg.radius);
     } else {
       sw.s = sw.s_geometric;
-      for (unsigned k = 0; k < 3; ++k) f += w[k] * GiNaC::normal(c[k] / c[3]);
+      // No normal(): its choice of signs for the denominators varies from run to run, the header must not.
+      for (unsigned k = 0; k < 3; ++k) f += w[k] * c[k] / c[3];
     }
     v.constraints.push_back(f);
     v.wheels.push_back(sw);
