@@ -101,3 +101,5 @@ add_test(NAME cli_omnisim COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/omnisim.sh $<T
 target_sources(omnigen_tests PRIVATE generator/test_sphere_spec.cpp)
 add_test(NAME test_sphere_spec COMMAND omnigen_tests -sf=*test_sphere_spec.cpp)
 add_test(NAME generated_deterministic_sphere COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-deterministic $<TARGET_FILE:omnigen> ${PROJECT_SOURCE_DIR}/specs/sphere_fig8b.yaml)
+target_sources(omnigen_tests PRIVATE formalism/test_sphere_derivation.cpp)
+add_test(NAME test_sphere_derivation COMMAND omnigen_tests -sf=*test_sphere_derivation.cpp)
