@@ -1,0 +1,178 @@
+// The generated sphere header (generated/sphere_fig8b.hpp, Borisov Sec. 5, Fig. 8b):
+//  - rhs, wheel rates, reactions, energies against the independent Newton-Euler model, with gravity switched on
+//    through the parameters; jac_x against central differences;
+//  - integrals along DOPRI5 runs: F0 = gamma^2 and E over 100 s without gravity, E + U with gravity, F1 drifting by
+//    the 0.32 % of ../shared/reference/data/sphere_fig8b.json with the paper's s_i (I-hat and J-hat do not
+//    commute) and conserved when they commute (isotropic I).
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "omnigen/integrate.hpp"
+#include "sphere_fig8b.hpp"
+#include "support/sphere_newton_euler.hpp"
+
+namespace m = omnigen::models::sphere_fig8b;
+using omnigen::Vec;
+
+namespace {
+
+// Parameters by name (J, I11, I22, I23, I33, m, r0, g).
+std::vector<double> params(double g = 0, double mass = 0, double r0 = 0, double I22 = 0.05, double I23 = 0.006, double I33 = 0.04) {
+  std::vector<double> p(m::default_params.begin(), m::default_params.end());
+  auto set = [&](const char* name, double v) {
+    for (int i = 0; i < m::np; ++i)
+      if (std::string(m::param_names[static_cast<size_t>(i)]) == name) p[static_cast<size_t>(i)] = v;
+  };
+  set("g", g);
+  set("m", mass);
+  set("r0", r0);
+  set("I22", I22);
+  set("I23", I23);
+  set("I33", I33);
+  return p;
+}
+
+double param(const std::vector<double>& p, const char* name) {
+  for (int i = 0; i < m::np; ++i)
+    if (std::string(m::param_names[static_cast<size_t>(i)]) == name) return p[static_cast<size_t>(i)];
+  return NAN;
+}
+
+// The Fig. 8b vehicle for the Newton-Euler model: massless wheels with axial inertia J, the platform carrying the
+// rest of the total tensor I (about the centre), mass m with centre of mass (0, 0, r0).
+ne::Vehicle fig8b(const std::vector<double>& p) {
+  ne::Vehicle v;
+  v.R = 0.2;
+  v.g = param(p, "g");
+  v.inside = true;
+  const double J = param(p, "J"), mass = param(p, "m"), r0 = param(p, "r0");
+  const double z = std::sqrt(3.0) / 20;
+  v.wheels = {{{0.06, 0, 0.08}, {-0.8, 0, 0.6}, {0, 1, 0}, 0.1, 0, J, 0},
+              {{-0.06, 0, 0.08}, {-0.8, 0, -0.6}, {0, 1, 0}, 0.1, 0, J, 0},
+              {{0, 0.05, z}, {0, std::sqrt(3.0) / 2, -0.5}, {1, 0, 0}, 0.1, 0, J, 0}};
+  ne::M3 I;
+  I << param(p, "I11"), 0, 0, 0, param(p, "I22"), param(p, "I23"), 0, param(p, "I23"), param(p, "I33");
+  for (const auto& w : v.wheels) I -= ne::wheel_inertia(w);
+  v.m0 = mass;
+  v.c0 = ne::V3(0, 0, r0);
+  v.Ic = I - ne::point_inertia(mass, v.c0);
+  return v;
+}
+
+struct Run {
+  std::vector<double> c;
+  std::vector<Vec> xs;
+};
+
+Run integrate(const std::vector<double>& p, const std::vector<double>& x0, double t_end, int samples, const std::vector<double>& u = {0, 0, 0}) {
+  Run r;
+  r.c.assign(static_cast<size_t>(m::nc) + 1, 0);
+  m::prepare(p.data(), r.c.data());
+  const omnigen::Rhs f = [&](double, const Vec& x, Vec& xdot) {
+    xdot.resize(m::nx);
+    m::rhs(x.data(), u.data(), r.c.data(), xdot.data());
+  };
+  std::vector<double> times;
+  for (int k = 0; k <= samples; ++k) times.push_back(t_end * k / samples);
+  omnigen::Dopri5Options opt;
+  opt.rtol = 1e-12;
+  opt.atol = Vec::Constant(m::nx, 1e-14);
+  r.xs = omnigen::dopri5(f, 0, Eigen::Map<const Vec>(x0.data(), m::nx), times, opt);
+  return r;
+}
+
+// max_t |F(t) - F(0)| / |F(0)| for integral k (0: F0, 1: F1, 2: E + U) and for E alone (k = 3).
+double drift(const Run& r, int k) {
+  auto value = [&](const Vec& x) {
+    double F[3], E;
+    m::integrals(x.data(), r.c.data(), F);
+    m::energy(x.data(), r.c.data(), &E);
+    return k < 3 ? F[k] : E;
+  };
+  const double v0 = value(r.xs.front());
+  double worst = 0;
+  for (const auto& x : r.xs) worst = std::max(worst, std::abs(value(x) - v0) / std::abs(v0));
+  return worst;
+}
+
+// sphere_fig8b.json "initial".
+const std::vector<double> kX0 = {0.7, -0.4, 1.1, 0.3, 0.4, 0.8660254037844386};
+
+}  // namespace
+
+TEST_CASE("sphere header: rhs, rates, reactions and energies equal the Newton-Euler model, with gravity") {
+  std::mt19937_64 rng(85);
+  auto U = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+  double worst = 0;
+  for (int k = 0; k < 20; ++k) {
+    const std::vector<double> p = params(9.81, U(0.5, 3), U(-0.1, 0.1), U(0.04, 0.06), U(-0.01, 0.01), U(0.03, 0.05));
+    std::vector<double> c(static_cast<size_t>(m::nc) + 1);
+    m::prepare(p.data(), c.data());
+    const ne::V3 omega(U(-2, 2), U(-2, 2), U(-2, 2)), gamma = ne::V3(U(-1, 1), U(-1, 1), U(-1, 1)).normalized();
+    const std::vector<double> tau = {U(-0.1, 0.1), U(-0.1, 0.1), U(-0.1, 0.1)};
+    const ne::Result ref = ne::solve(fig8b(p), omega, gamma, tau);
+    const double x[6] = {omega(0), omega(1), omega(2), gamma(0), gamma(1), gamma(2)};
+    double f[6], rates[3], lam[3], E, Upot;
+    m::rhs(x, tau.data(), c.data(), f);
+    m::wheel_rates(x, c.data(), rates);
+    m::reactions(x, tau.data(), c.data(), lam);
+    m::energy(x, c.data(), &E);
+    m::potential_energy(x, c.data(), &Upot);
+    const ne::V3 gdot = gamma.cross(omega);
+    for (int a = 0; a < 3; ++a) {
+      worst = std::max(worst, std::abs(f[a] - ref.omegadot(a)) / std::max(1.0, ref.omegadot.norm()));
+      worst = std::max(worst, std::abs(f[3 + a] - gdot(a)));
+      worst = std::max(worst, std::abs(rates[a] - ref.rate[static_cast<size_t>(a)]) / std::max(1.0, std::abs(ref.rate[static_cast<size_t>(a)])));
+      worst = std::max(worst, std::abs(lam[a] - ref.lambda[static_cast<size_t>(a)]) / std::max(1.0, std::abs(ref.lambda[static_cast<size_t>(a)])));
+    }
+    worst = std::max(worst, std::abs(E - ref.kinetic) / ref.kinetic);
+    worst = std::max(worst, std::abs(Upot - ref.potential) / std::max(1.0, std::abs(ref.potential)));
+    // jac_x against central differences of rhs.
+    double J[36];
+    m::jac_x(x, tau.data(), c.data(), J);
+    for (int j = 0; j < 6; ++j) {
+      double xp[6], xm[6], fp[6], fm[6];
+      std::copy(x, x + 6, xp);
+      std::copy(x, x + 6, xm);
+      xp[j] += 1e-6;
+      xm[j] -= 1e-6;
+      m::rhs(xp, tau.data(), c.data(), fp);
+      m::rhs(xm, tau.data(), c.data(), fm);
+      for (int i = 0; i < 6; ++i) CHECK(J[i * 6 + j] == doctest::Approx((fp[i] - fm[i]) / 2e-6).epsilon(1e-7).scale(1));
+    }
+  }
+  MESSAGE("sphere_fig8b header vs Newton-Euler, 20 states with gravity: worst relative difference " << worst);
+  CHECK(worst < 1e-12);
+}
+
+TEST_CASE("sphere header: F0 and E conserved over 100 s without gravity, F1 drifts 0.32 % (Fig. 8b, paper's s_i)") {
+  const Run r = integrate(params(), kX0, 100, 2000);
+  const double dF0 = drift(r, 0), dE = drift(r, 3);
+  const Run r50 = integrate(params(), kX0, 50, 5000);
+  const double dF1 = drift(r50, 1);
+  MESSAGE("100 s: F0 " << dF0 << ", E " << dE << "; 50 s: F1 " << dF1);
+  CHECK(dF0 < 1e-10);
+  CHECK(dE < 1e-10);
+  // sphere_fig8b.json, eq52_s_paper_definition.F1_rel = 0.0031602263087257133 (max over 50 s, sampled every 0.01 s).
+  CHECK(dF1 == doctest::Approx(0.0031602263087257133).epsilon(1e-4));
+}
+
+TEST_CASE("sphere header: F1 is conserved when I-hat and J-hat commute (isotropic I: [I, N] = 0)") {
+  const Run r = integrate(params(0, 0, 0, 0.06, 0, 0.06), kX0, 100, 2000);
+  const double dF1 = drift(r, 1), dE = drift(r, 3);
+  MESSAGE("isotropic I, 100 s: F1 " << dF1 << ", E " << dE);
+  CHECK(dF1 < 1e-10);
+  CHECK(dE < 1e-10);
+}
+
+TEST_CASE("sphere header: E + U conserved with gravity (centre of mass below the centre)") {
+  const Run r = integrate(params(9.81, 2.0, -0.05), kX0, 20, 2000);
+  const double dEU = drift(r, 2), dF0 = drift(r, 0), dE = drift(r, 3);
+  MESSAGE("gravity, 20 s: E + U " << dEU << " (E alone " << dE << "), F0 " << dF0);
+  CHECK(dEU < 1e-10);
+  CHECK(dF0 < 1e-10);
+  CHECK(dE > 1e-3);  // energy is exchanged with the potential: the test can fail
+}
