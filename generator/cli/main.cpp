@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "analysis/certificate.hpp"
+#include "analysis/sphere_certificate.hpp"
 #include "omnigen/atomic_file.hpp"
 #include "cli/ring.hpp"
 #include "cli/show.hpp"
@@ -175,6 +176,12 @@ int cmd_check(const std::vector<std::string>& argv) {
   if (a.positional.size() != 1) throw UsageError("check expects one SPEC");
   // Uncontrollable layouts are reported, not refused.
   const Spec spec = parse_spec_file(a.positional[0], {true});
+  if (spec.surface == "sphere") {
+    for (const auto& w : spec.warnings) std::cerr << "warning: " << w << "\n";
+    const SphereCertificate c = make_sphere_certificate(spec, derive_sphere(spec));
+    std::cout << (a.has("--json") ? sphere_certificate_json(c) : sphere_certificate_text(c));
+    return 0;
+  }
   const PlaneEquations eq = derive_plane(spec);
   std::vector<std::string> independent = spec.chaplygin_independent;
   if (a.options.count("--independent")) independent = split_list(a.options.at("--independent"));

@@ -1,0 +1,192 @@
+#include "analysis/sphere_certificate.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace omnigen {
+
+using GiNaC::ex;
+
+namespace {
+
+double value(const ex& e, const GiNaC::exmap& at) { return evaluate(e, at); }
+
+Eigen::Matrix3d numeric3(const GiNaC::matrix& M, const GiNaC::exmap& at) {
+  Eigen::Matrix3d A;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) A(i, j) = value(M(static_cast<unsigned>(i), static_cast<unsigned>(j)), at);
+  return A;
+}
+
+Mat3 to_array(const Eigen::Matrix3d& A) {
+  Mat3 m{};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m[static_cast<size_t>(i)][static_cast<size_t>(j)] = A(i, j);
+  return m;
+}
+
+std::string num(double v) {
+  if (v == 0) v = 0;
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+std::string mat(const Mat3& m) {
+  std::string s = "[";
+  for (size_t i = 0; i < 3; ++i) {
+    s += i ? ", [" : "[";
+    for (size_t j = 0; j < 3; ++j) s.append(j ? ", " : "").append(num(m[i][j]));
+    s += "]";
+  }
+  return s + "]";
+}
+
+std::string vec3(const std::array<double, 3>& v) {
+  std::string s = "[";
+  s.append(num(v[0])).append(", ").append(num(v[1])).append(", ").append(num(v[2])).append("]");
+  return s;
+}
+
+}  // namespace
+
+SphereCertificate make_sphere_certificate(const Spec& spec, const SphereEquations& eq) {
+  SphereCertificate c;
+  c.name = spec.name;
+  c.side = spec.sphere.inside ? "inside" : "outside";
+  const GiNaC::exmap at = spec.parameter_values();
+  c.g = value(spec.sphere.gravity.value, at);
+  for (const auto& w : eq.vehicle.wheels) {
+    c.wheels.push_back(w.geo.name);
+    c.s.push_back(value(w.s, at));
+    c.s_geometric.push_back(value(w.s_geometric, at));
+  }
+  const Eigen::Matrix3d I = numeric3(eq.qv.S, at), J = numeric3(eq.qv.P, at);
+  const Eigen::Matrix3d C = I * J - J * I;
+  c.Ihat = to_array(I);
+  c.Jhat = to_array(J);
+  c.commutator = to_array(C);
+  c.commutator_rel = C.norm() / I.squaredNorm();
+  c.commute = c.commutator_rel < 1e-12;
+  c.jhat_symmetric = (J - J.transpose()).norm() < 1e-12 * J.norm();
+  c.standard_measure = c.commute;
+
+  // dF1/dt along free motion without gravity, F1 = (I omega, J omega): a cubic form in omega, sampled.
+  const Eigen::Matrix3d Iinv = I.inverse();
+  double worst = 0;
+  for (int k = 0; k < 16; ++k) {
+    const double t = 0.7 * k + 0.3;
+    const Eigen::Vector3d w(std::cos(t) * std::sin(1.3 * t + 0.2), std::sin(t) * std::sin(1.3 * t + 0.2), std::cos(1.3 * t + 0.2));
+    const Eigen::Vector3d wdot = Iinv * (J * w).cross(w);
+    const double d = (I * wdot).dot(J * w) + (I * w).dot(J * wdot);
+    const double scale = I.norm() * J.norm() * w.squaredNorm() * std::max(wdot.norm(), 1e-300);
+    worst = std::max(worst, std::abs(d) / scale);
+  }
+  c.dF1_rel = worst;
+  c.F1_integral = c.g == 0 && worst < 1e-12;
+
+  // Eq. (5.4): g = 0, I-hat and J-hat simultaneously diagonal, J-hat I-hat positive definite.
+  const bool I_diag = std::abs(I(0, 1)) + std::abs(I(0, 2)) + std::abs(I(1, 2)) < 1e-14 * I.norm();
+  const bool J_diag = (J - Eigen::Matrix3d(J.diagonal().asDiagonal())).norm() < 1e-14 * J.norm();
+  Eigen::Matrix3d Q = Eigen::Matrix3d::Identity();  // rows: axes
+  if (c.g == 0 && c.commute && c.jhat_symmetric) {
+    if (I_diag && J_diag) {
+      c.axes = "body";
+    } else {
+      // A common eigenbasis: eigenvectors of I-hat + t J-hat for a generic t separate the joint eigenspaces.
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(I + 0.6180339887 * J * (I.norm() / J.norm()));
+      Q = es.eigenvectors().transpose();
+      c.axes = "common eigenbasis";
+    }
+    const Eigen::Matrix3d Id = Q * I * Q.transpose(), Jd = Q * J * Q.transpose();
+    bool pd = true;
+    for (int k = 0; k < 3; ++k) pd = pd && Id(k, k) * Jd(k, k) > 0 && Jd(k, k) > 0;
+    if (pd && !c.axes.empty()) {
+      c.diagonal = true;
+      c.basis = to_array(Q);
+      const double D = std::sqrt(Jd.diagonal().prod() / Id.diagonal().prod());
+      for (size_t k = 0; k < 3; ++k) {
+        const int K = static_cast<int>(k);
+        c.a[k] = D / Jd(K, K);
+        c.b[k] = 1 / std::sqrt(Jd(K, K) * Id(K, K));
+      }
+      // Eq. (5.5): k^2 a23 a21 a13 = a32 b1^2 + a13 b2^2 + a21 b3^2, a_ij = a_i - a_j.
+      const auto& a = c.a;
+      const auto& b = c.b;
+      const double den = (a[1] - a[2]) * (a[1] - a[0]) * (a[0] - a[2]);
+      const double numr = (a[2] - a[1]) * b[0] * b[0] + (a[0] - a[2]) * b[1] * b[1] + (a[1] - a[0]) * b[2] * b[2];
+      const double scale = std::pow(std::max({std::abs(a[0]), std::abs(a[1]), std::abs(a[2])}), 3);
+      if (std::abs(den) < 1e-12 * scale) {
+        const bool holds = std::abs(numr) < 1e-12 * scale * std::max(1.0, (b[0] * b[0] + b[1] * b[1] + b[2] * b[2]) / (a[0] * a[0]));
+        c.k2 = std::numeric_limits<double>::quiet_NaN();
+        c.bt = holds ? "holds for every k (two of a_i equal)" : "holds for no k (two of a_i equal)";
+        c.smallest_odd_k = holds ? 1 : 0;
+      } else {
+        c.k2 = numr / den;
+        if (c.k2 > 0) {
+          const double k = std::sqrt(c.k2), kr = std::round(k);
+          const bool odd = std::abs(k - kr) < 1e-9 * std::max(1.0, k) && static_cast<long>(kr) % 2 == 1;
+          c.smallest_odd_k = odd ? static_cast<int>(kr) : 0;
+          c.bt = std::string("k = ") + num(k) + (odd ? ": an odd integer, an integral F2 = (gamma, S(M)) of degree k may exist"
+                                        : ": not an odd integer (no integral linear in gamma of odd degree k)");
+        } else {
+          c.bt = std::string("k^2 = ") + num(c.k2) + " <= 0: no real k";
+        }
+      }
+    }
+  }
+  std::ostringstream e;
+  e << eq.qv.energy.subs(at);
+  c.energy_formula = e.str();
+  return c;
+}
+
+std::string sphere_certificate_text(const SphereCertificate& c) {
+  std::ostringstream o;
+  o << "certificate for " << c.name << " (vehicle on a sphere, " << c.side << ", " << c.wheels.size() << " wheels, g = " << num(c.g) << ")\n";
+  o << "Borisov's s_i = sigma (n_i x r_i, alpha_i)/R:";
+  for (size_t i = 0; i < c.wheels.size(); ++i) {
+    o << " " << c.wheels[i] << " " << num(c.s[i]);
+    if (std::abs(c.s[i] - c.s_geometric[i]) > 1e-12 * std::abs(c.s_geometric[i])) o << " (overridden; geometry gives " << num(c.s_geometric[i]) << ", not physical)";
+  }
+  o << "\nI-hat = " << mat(c.Ihat) << "\nJ-hat = " << mat(c.Jhat) << (c.jhat_symmetric ? " (symmetric)" : " (not symmetric)") << "\n";
+  o << "[I-hat, J-hat] = " << mat(c.commutator) << ", |.|/|I-hat|^2 = " << num(c.commutator_rel) << "\n";
+  o << "standard invariant measure d omega d gamma: " << (c.standard_measure ? "yes ([I-hat, J-hat] = 0)" : "not shown ([I-hat, J-hat] != 0)") << "\n";
+  o << "F1 = (I-hat omega, J-hat omega): " << (c.F1_integral ? "an integral" : "not an integral")
+    << " (max |dF1/dt| relative " << num(c.dF1_rel) << (c.g != 0 ? "; g != 0" : "") << ")\n";
+  o << "integrals: F0 = gamma^2, E + U with E = " << c.energy_formula << ", U = g m (r0, gamma)\n";
+  if (c.diagonal) {
+    o << "Eq. (5.4) in the " << c.axes << " axes " << mat(c.basis) << ": A = diag" << vec3(c.a) << ", B = diag" << vec3(c.b) << "\n";
+    o << "Borisov-Tsygvintsev condition (5.5): " << c.bt << "; smallest odd k: " << (c.smallest_odd_k ? std::to_string(c.smallest_odd_k) : "none") << "\n";
+  } else {
+    o << "Eq. (5.4)/(5.5): not applicable (needs g = 0 and I-hat, J-hat simultaneously diagonal)\n";
+  }
+  return o.str();
+}
+
+std::string sphere_certificate_json(const SphereCertificate& c) {
+  std::ostringstream o;
+  o << "{\"model\": \"" << c.name << "\", \"surface\": \"sphere\", \"side\": \"" << c.side << "\", \"wheels\": " << c.wheels.size()
+    << ", \"g\": " << num(c.g) << ", \"s\": [";
+  for (size_t i = 0; i < c.s.size(); ++i) o << (i ? ", " : "") << num(c.s[i]);
+  o << "], \"s_geometric\": [";
+  for (size_t i = 0; i < c.s.size(); ++i) o << (i ? ", " : "") << num(c.s_geometric[i]);
+  o << "], \"Ihat\": " << mat(c.Ihat) << ", \"Jhat\": " << mat(c.Jhat) << ", \"Jhat_symmetric\": " << (c.jhat_symmetric ? "true" : "false")
+    << ", \"commutator\": " << mat(c.commutator) << ", \"commutator_rel\": " << num(c.commutator_rel)
+    << ", \"commute\": " << (c.commute ? "true" : "false") << ", \"standard_measure\": " << (c.standard_measure ? "true" : "false")
+    << ", \"F1_integral\": " << (c.F1_integral ? "true" : "false") << ", \"dF1_rel\": " << num(c.dF1_rel);
+  if (c.diagonal) {
+    o << ", \"eq54\": {\"axes\": \"" << c.axes << "\", \"basis\": " << mat(c.basis) << ", \"a\": " << vec3(c.a) << ", \"b\": " << vec3(c.b)
+      << ", \"k2\": " << (std::isnan(c.k2) ? std::string("null") : num(c.k2)) << ", \"smallest_odd_k\": "
+      << (c.smallest_odd_k ? std::to_string(c.smallest_odd_k) : std::string("null")) << "}";
+  } else {
+    o << ", \"eq54\": null";
+  }
+  o << "}\n";
+  return o.str();
+}
+
+}  // namespace omnigen

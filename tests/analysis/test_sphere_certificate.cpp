@@ -1,0 +1,70 @@
+// omnigen check for the sphere: the Fig. 8b example of Borisov Sec. 5 against ../shared/reference/data/sphere_fig8b.json
+// (FINDINGS.md items 6-7): with the paper's own s_i = (R - h)/R the matrices do not commute and F1 is no integral;
+// with s_i = 1 (the override) they are the printed I-hat and J-hat (but for the misprinted (3,3) entry of J-hat),
+// equal, commute, F1 is an integral, and Eq. (5.4) has B = A, so (5.5) holds with k = 1.
+#include <doctest/doctest.h>
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "analysis/sphere_certificate.hpp"
+#include "spec/spec.hpp"
+
+using namespace omnigen;
+
+namespace {
+
+std::string fig8b_text() {
+  std::ifstream in(std::string(OMNIGEN_SOURCE_DIR) + "/specs/sphere_fig8b.yaml");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+SphereCertificate check(const std::string& text) {
+  const Spec spec = parse_spec_string(text, "sphere_fig8b.yaml");
+  return make_sphere_certificate(spec, derive_sphere(spec));
+}
+
+}  // namespace
+
+TEST_CASE("sphere check, Fig. 8b with the paper's s_i: [I-hat, J-hat] != 0, F1 not an integral") {
+  const SphereCertificate c = check(fig8b_text());
+  for (double s : c.s) CHECK(s == doctest::Approx(0.5).epsilon(1e-14));
+  // sphere_fig8b.json eq52_s_paper_definition
+  const double Jhat[3][3] = {{0.05616, 0, 0}, {0, 0.04775, 0.007299038105676658}, {0, 0.007299038105676658, 0.037090000000000005}};
+  const double Ihat[3][3] = {{0.06, 0, 0}, {0, 0.05, 0.006}, {0, 0.006, 0.04}};
+  for (size_t i = 0; i < 3; ++i)
+    for (size_t j = 0; j < 3; ++j) {
+      CHECK(c.Jhat[i][j] == doctest::Approx(Jhat[i][j]).epsilon(1e-12).scale(1e-3));
+      CHECK(c.Ihat[i][j] == doctest::Approx(Ihat[i][j]).epsilon(1e-12).scale(1e-3));
+    }
+  CHECK(c.commutator[1][2] == doctest::Approx(9.030381056766585e-06).epsilon(1e-9));
+  CHECK(c.commutator_rel == doctest::Approx(0.001643191889330467).epsilon(1e-9));
+  CHECK_FALSE(c.commute);
+  CHECK_FALSE(c.F1_integral);
+  CHECK_FALSE(c.diagonal);
+  CHECK(sphere_certificate_json(c).find("\"F1_integral\": false") != std::string::npos);
+}
+
+TEST_CASE("sphere check, Fig. 8b with s_i = 1: the printed matrices, I-hat = J-hat, F1 an integral, (5.5) with k = 1") {
+  const std::string text = std::regex_replace(fig8b_text(), std::regex("inertia_axial: J\\}"), "inertia_axial: J, s: 1}");
+  const SphereCertificate c = check(text);
+  for (double s : c.s) CHECK(s == 1);
+  // sphere_fig8b.json eq52_s_equal_1_as_printed (= printed_matrices_fig8b except J-hat[2][2], printed 0.041455).
+  const double M[3][3] = {{0.05808, 0, 0}, {0, 0.048875, 0.00664951905283833}, {0, 0.00664951905283833, 0.038545}};
+  for (size_t i = 0; i < 3; ++i)
+    for (size_t j = 0; j < 3; ++j) {
+      CHECK(c.Ihat[i][j] == doctest::Approx(M[i][j]).epsilon(1e-12).scale(1e-3));
+      CHECK(c.Jhat[i][j] == doctest::Approx(M[i][j]).epsilon(1e-12).scale(1e-3));
+    }
+  CHECK(0.041455 - c.Jhat[2][2] == doctest::Approx(0.00291).epsilon(1e-9));
+  CHECK(c.commute);
+  CHECK(c.F1_integral);
+  REQUIRE(c.diagonal);
+  CHECK(c.axes == "common eigenbasis");
+  // I-hat = J-hat = K: A = sqrt(det K / det K) K^-1 and B = (K K)^(-1/2) = K^-1, so B = A and (5.5) holds with k = 1.
+  for (size_t k = 0; k < 3; ++k) CHECK(c.b[k] == doctest::Approx(c.a[k]).epsilon(1e-12));
+  CHECK(c.smallest_odd_k == 1);
+}
