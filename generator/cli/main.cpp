@@ -93,6 +93,10 @@ int cmd_show(const std::vector<std::string>& argv) {
   if (a.positional.size() != 1) throw UsageError("show expects one SPEC");
   const Spec spec = parse_spec_file(a.positional[0], {a.has("--allow-uncontrollable")});
   for (const auto& w : spec.warnings) std::cerr << "warning: " << w << "\n";
+  if (spec.surface == "sphere") {  // I-hat, J-hat and the integrals (no LaTeX form yet)
+    std::cout << sphere_certificate_text(make_sphere_certificate(spec, derive_sphere(spec)));
+    return 0;
+  }
   show_plane(std::cout, spec, derive_plane(spec), a.has("--latex"));
   return 0;
 }
