@@ -108,3 +108,8 @@ add_test(NAME test_sphere_model COMMAND omnigen_model_tests -sf=*test_sphere_mod
 target_sources(omnigen_tests PRIVATE analysis/test_sphere_certificate.cpp)
 add_test(NAME test_sphere_certificate COMMAND omnigen_tests -sf=*test_sphere_certificate.cpp)
 add_test(NAME cli_sphere COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sphere.sh $<TARGET_FILE:omnigen> $<TARGET_FILE:omnisim> ${PROJECT_SOURCE_DIR})
+add_custom_command(OUTPUT ${TEST_MODEL_DIR}/sphere_quat.hpp
+  COMMAND omnigen derive ${CMAKE_CURRENT_SOURCE_DIR}/data/sphere_quat.yaml -o ${TEST_MODEL_DIR}
+  DEPENDS omnigen ${CMAKE_CURRENT_SOURCE_DIR}/data/sphere_quat.yaml VERBATIM)
+add_custom_target(sphere_test_models DEPENDS ${TEST_MODEL_DIR}/sphere_quat.hpp)
+add_dependencies(omnigen_model_tests sphere_test_models)

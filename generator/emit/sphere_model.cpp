@@ -27,12 +27,23 @@ Model build_sphere_model(const Spec& spec, const SphereEquations& eq, const Emit
   const std::vector<ex> inputs = eq.inputs();
   std::vector<Named> states;
   for (int k = 1; k <= 3; ++k)
-    states.push_back({"omega" + std::to_string(k), "rad/s", "angular velocity of the vehicle about the sphere's centre, body axis " + std::to_string(k)});
+    states.push_back({std::string("omega") + std::to_string(k), "rad/s", std::string("angular velocity of the vehicle about the sphere's centre, body axis ") + std::to_string(k)});
   for (int k = 1; k <= 3; ++k)
-    states.push_back({"gamma" + std::to_string(k), "1", "unit upward vertical in body axes, component " + std::to_string(k)});
-  b.set_state(eq.state(), states);
+    states.push_back({std::string("gamma") + std::to_string(k), "1", std::string("unit upward vertical in body axes, component ") + std::to_string(k)});
+  std::vector<ex> state = eq.state();
+  const std::vector<ex> q = {sym("q0"), sym("q1"), sym("q2"), sym("q3")};
+  if (spec.sphere.quaternion) {
+    for (int k = 0; k < 4; ++k) {
+      state.push_back(q[static_cast<size_t>(k)]);
+      std::string name = "q", doc = "unit quaternion of the orientation (body to world), ";
+      name.append(std::to_string(k));
+      doc.append(k == 0 ? "scalar part" : "vector part ").append(k == 0 ? "" : std::to_string(k));
+      states.push_back({name, "1", doc});
+    }
+  }
+  b.set_state(state, states);
   std::vector<Named> u;
-  for (const auto& w : v.wheels) u.push_back({"tau_" + w.geo.name, "N m", "axle torque of wheel " + w.geo.name});
+  for (const auto& w : v.wheels) u.push_back({std::string("tau_").append(w.geo.name), "N m", std::string("axle torque of wheel ").append(w.geo.name)});
   b.set_inputs(inputs, u);
   for (const auto& w : v.wheels) b.model().wheels.push_back(w.geo.name);
 
@@ -62,8 +73,15 @@ Model build_sphere_model(const Spec& spec, const SphereEquations& eq, const Emit
   std::vector<ex> rhs;
   for (unsigned a = 0; a < 3; ++a) rhs.push_back(wdot(a, 0));
   for (const auto& e : eq.poisson) rhs.push_back(e);
-  b.add_dynamics_routines(rhs, "State derivative: I-hat omegadot = J-hat omega x omega - g m r0 x gamma + G tau (Borisov Eq. 5.2), "
-                               "gammadot = gamma x omega.");
+  if (spec.sphere.quaternion) {
+    // qdot = q (x) (0, omega) / 2 with omega in body axes; then gamma = R(q)^T e_z along the motion.
+    rhs.push_back(-(q[1] * w[0] + q[2] * w[1] + q[3] * w[2]) / 2);
+    rhs.push_back((q[0] * w[0] + q[2] * w[2] - q[3] * w[1]) / 2);
+    rhs.push_back((q[0] * w[1] + q[3] * w[0] - q[1] * w[2]) / 2);
+    rhs.push_back((q[0] * w[2] + q[1] * w[1] - q[2] * w[0]) / 2);
+  }
+  b.add_dynamics_routines(rhs, std::string("State derivative: I-hat omegadot = J-hat omega x omega - g m r0 x gamma + G tau (Borisov Eq. 5.2), "
+                               "gammadot = gamma x omega") + (spec.sphere.quaternion ? ", qdot = q (x) (0, omega) / 2." : "."));
 
   Model& m = b.model();
   const Argument ax = b.arg_x(), au = b.arg_u(), ac = b.arg_c();

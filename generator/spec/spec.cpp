@@ -296,7 +296,7 @@ bool is_reserved_name(const std::string& name) {
       "x", "y", "phi", "v1", "v2", "omega", "t", "pi", "Pi", "Euler", "Catalan", "I", "sqrt", "sin", "cos", "tan",
       "v1dot", "v2dot", "omegadot", "exp", "log", "pow", "atan", "asin", "acos", "abs", "deg", "p", "c", "u", "xdot", "T", "tanh",
       // sphere states and accelerations
-      "omega1", "omega2", "omega3", "gamma1", "gamma2", "gamma3", "omega1dot", "omega2dot", "omega3dot",
+      "omega1", "omega2", "omega3", "gamma1", "gamma2", "gamma3", "omega1dot", "omega2dot", "omega3dot", "q0", "q1", "q2", "q3",
       // C++ keywords a parameter could plausibly be called
       "auto", "const", "double", "float", "int", "long", "short", "char", "default", "delete", "new", "this",
       "return", "static", "struct", "class", "template", "typename", "namespace", "using", "if", "else", "for",

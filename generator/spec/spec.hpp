@@ -67,6 +67,7 @@ struct SphereSpec {
   Quantity radius;        // R
   bool inside = true;     // side: inside (wheels inside a fixed spherical shell) | outside
   Quantity gravity;       // g along the world vertical, default 9.81
+  bool quaternion = false; // orientation: quaternion: the state also carries the unit quaternion q0..q3 (body to world)
   // Either the platform (mass, inertia about its own centre of mass, centre of mass) or the totals of the whole
   // vehicle (mass, inertia about the sphere's centre, centre of mass r0), wheels included.
   bool totals = false;

@@ -47,7 +47,13 @@ class SphereReader {
     r_.check_keys(s, "surface", {"sphere"});
     const YAML::Node n = s["sphere"];
     if (!n.IsMap()) r_.fail(n, "surface.sphere", "expected a mapping with keys radius, side, gravity");
-    r_.check_keys(n, "surface.sphere", {"radius", "side", "gravity"});
+    r_.check_keys(n, "surface.sphere", {"radius", "side", "gravity", "orientation"});
+    if (n["orientation"]) {
+      const std::string o = r_.string_field(n["orientation"], "surface.sphere.orientation");
+      if (o != "quaternion" && o != "none")
+        r_.fail(n["orientation"], "surface.sphere.orientation", "expected 'quaternion' (adds q0..q3 to the state) or 'none', got '" + o + "'");
+      sp.quaternion = o == "quaternion";
+    }
     sp.radius = r_.quantity(r_.required(n, "radius", "surface.sphere"), "surface.sphere.radius");
     r_.require_sign(sp.radius, true);
     const std::string side = r_.string_field(r_.required(n, "side", "surface.sphere"), "surface.sphere.side");

@@ -176,3 +176,50 @@ TEST_CASE("sphere header: E + U conserved with gravity (centre of mass below the
   CHECK(dF0 < 1e-10);
   CHECK(dE > 1e-3);  // energy is exchanged with the potential: the test can fail
 }
+
+#include "sphere_quat.hpp"
+
+TEST_CASE("sphere header with the orientation quaternion: |q| = 1 and gamma = R(q)^T e_z along the motion, same (omega, gamma)") {
+  namespace mq = omnigen::models::sphere_quat;
+  static_assert(mq::nx == 10);
+  CHECK(std::string(mq::state_names[6]) == "q0");
+  const std::vector<double> p = params(9.81, 2.0, -0.05);
+  std::vector<double> c(static_cast<size_t>(mq::nc) + 1), ca(static_cast<size_t>(m::nc) + 1);
+  mq::prepare(p.data(), c.data());
+  m::prepare(p.data(), ca.data());
+  // q turning the initial gamma onto the world vertical: axis gamma x e_z, angle acos(gamma3).
+  const ne::V3 g0(kX0[3], kX0[4], kX0[5]), axis = g0.cross(ne::V3::UnitZ()).normalized();
+  const double th = std::acos(g0(2));
+  std::vector<double> x0(kX0);
+  x0.insert(x0.end(), {std::cos(th / 2), std::sin(th / 2) * axis(0), std::sin(th / 2) * axis(1), std::sin(th / 2) * axis(2)});
+  const std::vector<double> u = {0.02, -0.01, 0.015};
+  const omnigen::Rhs f = [&](double, const Vec& x, Vec& xdot) {
+    xdot.resize(mq::nx);
+    mq::rhs(x.data(), u.data(), c.data(), xdot.data());
+  };
+  const omnigen::Rhs fa = [&](double, const Vec& x, Vec& xdot) {
+    xdot.resize(m::nx);
+    m::rhs(x.data(), u.data(), ca.data(), xdot.data());
+  };
+  std::vector<double> times;
+  for (int k = 0; k <= 200; ++k) times.push_back(0.05 * k);
+  omnigen::Dopri5Options opt;
+  opt.rtol = 1e-12;
+  opt.atol = Vec::Constant(mq::nx, 1e-14);
+  const auto xs = omnigen::dopri5(f, 0, Eigen::Map<const Vec>(x0.data(), mq::nx), times, opt);
+  opt.atol = Vec::Constant(m::nx, 1e-14);
+  const auto ys = omnigen::dopri5(fa, 0, Eigen::Map<const Vec>(kX0.data(), m::nx), times, opt);
+  double dq = 0, dg = 0, dsame = 0;
+  for (size_t k = 0; k < xs.size(); ++k) {
+    const Vec& x = xs[k];
+    const double q0 = x(6), q1 = x(7), q2 = x(8), q3 = x(9);
+    dq = std::max(dq, std::abs(q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3 - 1));
+    const ne::V3 up(2 * (q1 * q3 - q0 * q2), 2 * (q2 * q3 + q0 * q1), 1 - 2 * (q1 * q1 + q2 * q2));  // R(q)^T e_z
+    dg = std::max(dg, (up - ne::V3(x(3), x(4), x(5))).norm());
+    dsame = std::max(dsame, (x.head(6) - ys[k]).norm());
+  }
+  MESSAGE("quaternion, 10 s with gravity and torques: |q| - 1 " << dq << ", |R(q)^T e_z - gamma| " << dg << ", (omega, gamma) vs sphere_fig8b " << dsame);
+  CHECK(dq < 1e-10);
+  CHECK(dg < 1e-9);
+  CHECK(dsame < 1e-9);  // two DOPRI5 runs with rtol 1e-12 and different step sequences (10 vs 6 states)
+}

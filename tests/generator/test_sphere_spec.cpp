@@ -141,6 +141,9 @@ TEST_CASE("sphere spec error catalogue") {
     expect_error(replace_line(kSphere, 3, "parameters: {R: 0.2, h: 0.2, a: 0.06, b: 0.05, J: 1.5e-3}"), 6, "wheels[0].radius", "needs radius h < R");
   }
   SUBCASE("unknown side") { expect_error(replace_line(kSphere, 2, "surface: {sphere: {radius: R, side: above}}"), 2, "surface.sphere.side", "expected 'inside'"); }
+  SUBCASE("unknown orientation") {
+    expect_error(replace_line(kSphere, 2, "surface: {sphere: {radius: R, side: inside, orientation: euler}}"), 2, "surface.sphere.orientation", "expected 'quaternion'");
+  }
   SUBCASE("missing side") { expect_error(replace_line(kSphere, 2, "surface: {sphere: {radius: R}}"), 2, "surface.sphere.side", "missing required field 'side'"); }
   SUBCASE("sphere radius not positive") {
     expect_error(replace_line(kSphere, 2, "surface: {sphere: {radius: -R, side: inside}}"), 2, "surface.sphere.radius", "positive");
