@@ -8,6 +8,7 @@ set(OMNIGEN_TEST_SOURCES
   generator/test_zeidis_constraints.cpp
   formalism/test_chaplygin_zeidis.cpp
   analysis/test_certificate.cpp
+  runtime/test_csv.cpp
 )
 add_executable(omnigen_tests main.cpp ${OMNIGEN_TEST_SOURCES})
 target_link_libraries(omnigen_tests PRIVATE omnigen_core omnigen_runtime doctest::doctest)
@@ -63,15 +64,20 @@ list(APPEND TEST_MODEL_HEADERS ${TEST_MODEL_DIR}/zeidis2019_folded.hpp)
 add_custom_target(test_models DEPENDS ${TEST_MODEL_HEADERS})
 
 add_executable(omnigen_model_tests main.cpp emit/test_generated_models.cpp formalism/test_formalisms_agree.cpp
-  analysis/test_free_motion.cpp runtime/test_integrators.cpp runtime/test_rosenbrock.cpp runtime/test_plan.cpp)
+  analysis/test_free_motion.cpp runtime/test_integrators.cpp runtime/test_rosenbrock.cpp runtime/test_plan.cpp
+  runtime/test_spline_track.cpp)
 add_dependencies(omnigen_model_tests test_models)
 target_include_directories(omnigen_model_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/generated ${TEST_MODEL_DIR})
 target_link_libraries(omnigen_model_tests PRIVATE omnigen_core omnigen_runtime Ceres::ceres doctest::doctest)
+# GCC 12 at -O1 reports -Wmaybe-uninitialized inside Eigen's VectorXd copy constructor (a known false positive).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(omnigen_model_tests PRIVATE -Wno-maybe-uninitialized)
+endif()
 target_compile_definitions(omnigen_model_tests PRIVATE OMNIGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   OMNIGEN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
-add_test(NAME test_generated_models COMMAND omnigen_model_tests -sfe=*test_integrators.cpp,*test_rosenbrock.cpp,*test_plan.cpp)
+add_test(NAME test_generated_models COMMAND omnigen_model_tests -sfe=*test_integrators.cpp,*test_rosenbrock.cpp,*test_plan.cpp,*test_spline_track.cpp)
 add_test(NAME test_integrators COMMAND omnigen_model_tests -sf=*test_integrators.cpp,*test_rosenbrock.cpp)
-add_test(NAME test_plan COMMAND omnigen_model_tests -sf=*test_plan.cpp)
+add_test(NAME test_plan COMMAND omnigen_model_tests -sf=*test_plan.cpp,*test_spline_track.cpp)
 
 # Every committed header compiles on its own as C++17, warning-free, for double, float and ceres::Jet.
 file(GLOB GENERATED_HEADERS ${PROJECT_SOURCE_DIR}/generated/*.hpp)
@@ -96,6 +102,32 @@ add_test(NAME generated_deterministic COMMAND ${PROJECT_SOURCE_DIR}/scripts/chec
 target_compile_options(omnigen_model_tests PRIVATE -O1)
 
 add_test(NAME cli_omnisim COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/omnisim.sh $<TARGET_FILE:omnisim> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_omnisim_inputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/omnisim_inputs.sh $<TARGET_FILE:omnisim> ${PROJECT_SOURCE_DIR})
+
+# ---- paper reproductions ----
+# Zeidis Figs. 5-7 and Borisov Sec. 3 free motions on the generated headers (tests/papers/). Their own executable:
+# the test_generated_models entry above runs every file of omnigen_model_tests not excluded by name.
+set(PAPER_MODEL_HEADERS ${TEST_MODEL_DIR}/omni3_offset_com.hpp)
+add_custom_command(OUTPUT ${TEST_MODEL_DIR}/omni3_offset_com.hpp
+  COMMAND omnigen derive ${CMAKE_CURRENT_SOURCE_DIR}/data/omni3_offset_com.yaml -o ${TEST_MODEL_DIR}
+  DEPENDS omnigen ${CMAKE_CURRENT_SOURCE_DIR}/data/omni3_offset_com.yaml VERBATIM)
+add_custom_target(paper_test_models DEPENDS ${PAPER_MODEL_HEADERS})
+add_executable(omnigen_paper_tests main.cpp papers/test_zeidis_figures.cpp papers/test_borisov_free_motion.cpp)
+add_dependencies(omnigen_paper_tests test_models paper_test_models)
+target_include_directories(omnigen_paper_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/generated ${TEST_MODEL_DIR})
+target_link_libraries(omnigen_paper_tests PRIVATE omnigen_core omnigen_runtime doctest::doctest)
+target_compile_definitions(omnigen_paper_tests PRIVATE OMNIGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  OMNIGEN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+add_test(NAME test_zeidis_figures COMMAND omnigen_paper_tests -sf=*test_zeidis_figures.cpp)
+add_test(NAME test_borisov_free_motion COMMAND omnigen_paper_tests -sf=*test_borisov_free_motion.cpp)
+
+# ---- embedding and hardening (issue 8) ----
+# Firmware: every committed header (and a fully folded one) compiled alone with -fno-exceptions -fno-rtti, T = float,
+# by g++ and clang++, -Werror; the objects need nothing from the C++ runtime.
+add_test(NAME header_firmware COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/emit/firmware.sh ${PROJECT_SOURCE_DIR}
+  ${GENERATED_HEADERS} ${TEST_MODEL_DIR}/zeidis2019_folded.hpp)
+add_test(NAME version COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/version.sh $<TARGET_FILE:omnigen> $<TARGET_FILE:omnisim> ${PROJECT_SOURCE_DIR})
+add_test(NAME emit_big_integers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/emit/big_integers.sh $<TARGET_FILE:omnigen> ${PROJECT_SOURCE_DIR})
 
 # ---- sphere (issue 7) ----
 target_sources(omnigen_tests PRIVATE generator/test_sphere_spec.cpp)
