@@ -75,7 +75,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
 endif()
 target_compile_definitions(omnigen_model_tests PRIVATE OMNIGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   OMNIGEN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
-add_test(NAME test_generated_models COMMAND omnigen_model_tests -sfe=*test_integrators.cpp,*test_rosenbrock.cpp,*test_plan.cpp,*test_spline_track.cpp)
+add_test(NAME test_generated_models COMMAND omnigen_model_tests -sfe=*test_integrators.cpp,*test_rosenbrock.cpp,*test_plan.cpp,*test_spline_track.cpp,*test_sphere_model.cpp)
 add_test(NAME test_integrators COMMAND omnigen_model_tests -sf=*test_integrators.cpp,*test_rosenbrock.cpp)
 add_test(NAME test_plan COMMAND omnigen_model_tests -sf=*test_plan.cpp,*test_spline_track.cpp)
 
@@ -140,3 +140,20 @@ add_test(NAME csv_streaming COMMAND omnigen_tests "-tc=*big log*")
 target_sources(omnigen_tests PRIVATE generator/test_fuzz_regressions.cpp)
 add_test(NAME test_fuzz_regressions COMMAND omnigen_tests -sf=*test_fuzz_regressions.cpp)
 set_tests_properties(test_fuzz_regressions PROPERTIES TIMEOUT 60)
+
+# ---- sphere (issue 7) ----
+target_sources(omnigen_tests PRIVATE generator/test_sphere_spec.cpp)
+add_test(NAME test_sphere_spec COMMAND omnigen_tests -sf=*test_sphere_spec.cpp)
+add_test(NAME generated_deterministic_sphere COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-deterministic $<TARGET_FILE:omnigen> ${PROJECT_SOURCE_DIR}/specs/sphere_fig8b.yaml)
+target_sources(omnigen_tests PRIVATE formalism/test_sphere_derivation.cpp)
+add_test(NAME test_sphere_derivation COMMAND omnigen_tests -sf=*test_sphere_derivation.cpp)
+target_sources(omnigen_model_tests PRIVATE emit/test_sphere_model.cpp)
+add_test(NAME test_sphere_model COMMAND omnigen_model_tests -sf=*test_sphere_model.cpp)
+target_sources(omnigen_tests PRIVATE analysis/test_sphere_certificate.cpp)
+add_test(NAME test_sphere_certificate COMMAND omnigen_tests -sf=*test_sphere_certificate.cpp)
+add_test(NAME cli_sphere COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sphere.sh $<TARGET_FILE:omnigen> $<TARGET_FILE:omnisim> ${PROJECT_SOURCE_DIR})
+add_custom_command(OUTPUT ${TEST_MODEL_DIR}/sphere_quat.hpp
+  COMMAND omnigen derive ${CMAKE_CURRENT_SOURCE_DIR}/data/sphere_quat.yaml -o ${TEST_MODEL_DIR}
+  DEPENDS omnigen ${CMAKE_CURRENT_SOURCE_DIR}/data/sphere_quat.yaml VERBATIM)
+add_custom_target(sphere_test_models DEPENDS ${TEST_MODEL_DIR}/sphere_quat.hpp)
+add_dependencies(omnigen_model_tests sphere_test_models)

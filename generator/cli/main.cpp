@@ -14,14 +14,17 @@
 #include <vector>
 
 #include "analysis/certificate.hpp"
+#include "analysis/sphere_certificate.hpp"
 #include "omnigen/atomic_file.hpp"
 #include "cli/ring.hpp"
 #include "cli/show.hpp"
 #include "emit/header.hpp"
 #include "emit/chaplygin_model.hpp"
 #include "emit/plane_model.hpp"
+#include "emit/sphere_model.hpp"
 #include "formalism/chaplygin.hpp"
 #include "formalism/plane.hpp"
+#include "formalism/sphere.hpp"
 #include "spec/spec.hpp"
 
 namespace {
@@ -90,6 +93,10 @@ int cmd_show(const std::vector<std::string>& argv) {
   if (a.positional.size() != 1) throw UsageError("show expects one SPEC");
   const Spec spec = parse_spec_file(a.positional[0], {a.has("--allow-uncontrollable")});
   for (const auto& w : spec.warnings) std::cerr << "warning: " << w << "\n";
+  if (spec.surface == "sphere") {  // I-hat, J-hat and the integrals (no LaTeX form yet)
+    std::cout << sphere_certificate_text(make_sphere_certificate(spec, derive_sphere(spec)));
+    return 0;
+  }
   show_plane(std::cout, spec, derive_plane(spec), a.has("--latex"));
   return 0;
 }
@@ -128,7 +135,9 @@ int cmd_derive(const std::vector<std::string>& argv) {
   for (const auto& w : spec.warnings) std::cerr << "warning: " << w << "\n";
   if (a.options.count("--name")) spec.name = a.options.at("--name");
   lap("parse");
-  const PlaneEquations eq = derive_plane(spec);
+  if (spec.surface == "sphere" && formalism != "quasi")
+    throw UsageError("--formalism " + formalism + ": a vehicle on a sphere has the quasi-velocity formalism only (SO(3), Borisov Eq. 5.2)");
+  const PlaneEquations eq = spec.surface == "sphere" ? PlaneEquations{} : derive_plane(spec);
   lap("derive");
   emit::EmitOptions opt;
   if (a.options.count("--fold")) opt.fold = split_list(a.options.at("--fold"));
@@ -141,7 +150,9 @@ int cmd_derive(const std::vector<std::string>& argv) {
   std::vector<std::string> independent = spec.chaplygin_independent;
   if (a.options.count("--independent")) independent = split_list(a.options.at("--independent"));
   emit::Model model;
-  if (formalism == "quasi") {
+  if (spec.surface == "sphere") {
+    model = emit::build_sphere_model(spec, derive_sphere(spec), opt);
+  } else if (formalism == "quasi") {
     model = emit::build_plane_model(spec, eq, opt);
   } else {
     if (formalism == "chaplygin") {
@@ -169,6 +180,12 @@ int cmd_check(const std::vector<std::string>& argv) {
   if (a.positional.size() != 1) throw UsageError("check expects one SPEC");
   // Uncontrollable layouts are reported, not refused.
   const Spec spec = parse_spec_file(a.positional[0], {true});
+  if (spec.surface == "sphere") {
+    for (const auto& w : spec.warnings) std::cerr << "warning: " << w << "\n";
+    const SphereCertificate c = make_sphere_certificate(spec, derive_sphere(spec));
+    std::cout << (a.has("--json") ? sphere_certificate_json(c) : sphere_certificate_text(c));
+    return 0;
+  }
   const PlaneEquations eq = derive_plane(spec);
   std::vector<std::string> independent = spec.chaplygin_independent;
   if (a.options.count("--independent")) independent = split_list(a.options.at("--independent"));

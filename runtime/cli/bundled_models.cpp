@@ -12,6 +12,7 @@
 #include "omni4_x.hpp"
 #include "omni4_x_chaplygin.hpp"
 #include "omni4_x_pseudoinverse.hpp"
+#include "sphere_fig8b.hpp"
 #include "zeidis2019.hpp"
 #include "zeidis2019_chaplygin.hpp"
 #include "zeidis2019_pseudoinverse.hpp"
@@ -25,7 +26,9 @@ namespace omnigen {
 const std::vector<AnyModel>& bundled_models() {
   static const std::vector<AnyModel> models = {OMNISIM_BUNDLED(borisov2015_mecanum), OMNISIM_BUNDLED(hex6),
                                                OMNISIM_BUNDLED(kiwi3), OMNISIM_BUNDLED(omni4_x),
-                                               OMNISIM_BUNDLED(zeidis2019)};
+                                               OMNISIM_BUNDLED(zeidis2019),
+                                               // the vehicle on a sphere (issue 7): quasi-velocities only
+                                               OMNIGEN_ANY_QUASI_MODEL(sphere_fig8b)};
   return models;
 }
 
