@@ -3,6 +3,7 @@
 // case: CsvReader streams (its own test, in a fresh process, because it measures the peak memory).
 #include <doctest/doctest.h>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <omnigen/csv.hpp>
 #include <omnigen/input_series.hpp>
@@ -13,7 +14,8 @@
 
 namespace {
 
-const std::string kDir = "/tmp/omnigen_test_csvcat_";
+// Per process: two test runs (e.g. CI's two build folders, or parallel ctest) must not share a file.
+const std::string kDir = "/tmp/omnigen_test_csvcat_" + std::to_string(::getpid()) + "_";
 
 std::string write_temp(const std::string& name, const std::string& text) {
   const std::string path = kDir + name + ".csv";
