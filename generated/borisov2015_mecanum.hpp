@@ -50,6 +50,10 @@
 //         Kinetic energy of platform and wheels on the constraint, E[0] = z^T S z / 2 (J).
 //     void inverse_dynamics(const T* x[nx], const T* zdot[3], const T* c[nc], T* u[nu])
 //         Axle torques that produce the body accelerations zdot = (v1dot, v2dot, omegadot) at state x; for more than three wheels the minimum-norm solution (sum tau_i^2 minimal).
+//     void regressor(const T* x[nx], const T* zdot[3], const T* u[nu], const T* p[np], T* Y[3*ntheta], T* bu[3])
+//         Inverse-dynamics regressor: residual = Y theta - bu = S zdot - X0(z) - G tau_axle(u, rates), zero exactly on the equations of motion; Y[a*ntheta + j] (row-major 3 x ntheta) = d residual_a / d theta_j, theta = p[theta_index[j]] (masses, inertias, friction); bu = the theta-free part (actuator torques through G). Geometry and actuator constants are read from p.
+//     void base_parameters(const T* p[np], T* beta[nbase])
+//         Base parameters beta[k] (formulas in base_formulas): Y theta = Y[:, base_columns] beta for every state, so beta is what the data can determine.
 
 #ifndef OMNIGEN_MODEL_borisov2015_mecanum
 #define OMNIGEN_MODEL_borisov2015_mecanum
@@ -73,6 +77,14 @@ inline constexpr std::array<const char*, nu> input_names = {"tau_w1", "tau_w2", 
 inline constexpr std::array<const char*, np> param_names = {"m", "I_O", "Iw", "h", "a", "b"};
 inline constexpr std::array<const char*, nw> wheel_names = {"w1", "w2", "w3", "w4"};
 inline constexpr std::array<double, np> default_params = {3.581, 0.0078346509999999998, 0.000119607, 0.043499999999999997, 0.24440000000000001, 0.1522};
+// Regressor (see regressor()): theta = the parameters the equations are linear in, theta_index their
+// places in p; base parameters = the combinations of theta the equations depend on (base_parameters()).
+inline constexpr int ntheta = 3;
+inline constexpr int nbase = 3;
+inline constexpr std::array<const char*, ntheta> theta_names = {"m", "I_O", "Iw"};
+inline constexpr std::array<int, ntheta> theta_index = {0, 1, 2};
+inline constexpr std::array<int, nbase> base_columns = {0, 1, 2};  // theta column of each base parameter
+inline constexpr std::array<const char*, nbase> base_formulas = {"m", "I_O", "Iw"};
 
 // Computes the nc prepared constants c from the np parameters p; call once per parameter set.
 template <class T>
@@ -620,6 +632,51 @@ void inverse_dynamics(const T* x, const T* zdot, const T* c, T* u) {
   u[1] = c_S_0_0*c_Gpinv_1_0*a_v1dot + c_S_0_0*a_v2dot*c_Gpinv_1_1 - x_v2*x_omega*c_Gpinv_1_0*c_P_0_0 + c_S_2_2*a_omegadot*c_Gpinv_1_2 + x_v1*x_omega*c_Gpinv_1_1*c_P_0_0;
   u[2] = c_Gpinv_2_2*c_S_2_2*a_omegadot + c_S_0_0*c_Gpinv_2_1*a_v2dot + c_Gpinv_2_1*x_v1*x_omega*c_P_0_0 + c_S_0_0*c_Gpinv_2_0*a_v1dot - c_Gpinv_2_0*x_v2*x_omega*c_P_0_0;
   u[3] = x_v1*x_omega*c_Gpinv_3_1*c_P_0_0 + c_S_0_0*a_v2dot*c_Gpinv_3_1 + c_S_0_0*a_v1dot*c_Gpinv_3_0 + c_S_2_2*a_omegadot*c_Gpinv_3_2 - x_v2*x_omega*c_Gpinv_3_0*c_P_0_0;
+}
+
+// Inverse-dynamics regressor: residual = Y theta - bu = S zdot - X0(z) - G tau_axle(u, rates), zero exactly on the equations of motion; Y[a*ntheta + j] (row-major 3 x ntheta) = d residual_a / d theta_j, theta = p[theta_index[j]] (masses, inertias, friction); bu = the theta-free part (actuator torques through G). Geometry and actuator constants are read from p.
+template <class T>
+void regressor(const T* x, const T* zdot, const T* u, const T* p, T* Y, T* bu) {
+  const T x_v1 = x[3];
+  const T x_v2 = x[4];
+  const T x_omega = x[5];
+  const T a_v1dot = zdot[0];
+  const T a_v2dot = zdot[1];
+  const T a_omegadot = zdot[2];
+  const T u_tau_w1 = u[0];
+  const T u_tau_w2 = u[1];
+  const T u_tau_w3 = u[2];
+  const T u_tau_w4 = u[3];
+  const T p_h = p[3];
+  const T p_a = p[4];
+  const T p_b = p[5];
+  const T t0 = T(1)/(p_h*p_h);
+  const T t1 = T(1)/p_h;
+  const T t2 = t1*u_tau_w2;
+  const T t3 = t1*u_tau_w4;
+  Y[0] = a_v1dot - x_v2*x_omega;
+  Y[1] = T(0);
+  Y[2] = T(4)*t0*a_v1dot;
+  bu[0] = t2 + t3 - t1*u_tau_w1 - t1*u_tau_w3;
+  Y[3] = x_v1*x_omega + a_v2dot;
+  Y[4] = T(0);
+  Y[5] = T(4)*t0*a_v2dot;
+  bu[1] = t2 + t3 + t1*u_tau_w3 + t1*u_tau_w1;
+  Y[6] = T(0);
+  Y[7] = a_omegadot;
+  Y[8] = T(4)*t0*(p_b*p_b)*a_omegadot + T(4)*t0*(p_a*p_a)*a_omegadot + T(8)*t0*p_a*p_b*a_omegadot;
+  bu[2] = -t1*p_b*u_tau_w2 - t1*p_b*u_tau_w3 - t1*p_a*u_tau_w3 - t1*p_a*u_tau_w2 + t1*p_b*u_tau_w4 + t1*p_b*u_tau_w1 + t1*p_a*u_tau_w4 + t1*p_a*u_tau_w1;
+}
+
+// Base parameters beta[k] (formulas in base_formulas): Y theta = Y[:, base_columns] beta for every state, so beta is what the data can determine.
+template <class T>
+void base_parameters(const T* p, T* beta) {
+  const T p_m = p[0];
+  const T p_I_O = p[1];
+  const T p_Iw = p[2];
+  beta[0] = p_m;
+  beta[1] = p_I_O;
+  beta[2] = p_Iw;
 }
 
 }  // namespace omnigen::models::borisov2015_mecanum

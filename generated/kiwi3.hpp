@@ -50,6 +50,10 @@
 //         Kinetic energy of platform and wheels on the constraint, E[0] = z^T S z / 2 (J).
 //     void inverse_dynamics(const T* x[nx], const T* zdot[3], const T* c[nc], T* u[nu])
 //         Axle torques that produce the body accelerations zdot = (v1dot, v2dot, omegadot) at state x; for more than three wheels the minimum-norm solution (sum tau_i^2 minimal).
+//     void regressor(const T* x[nx], const T* zdot[3], const T* u[nu], const T* p[np], T* Y[3*ntheta], T* bu[3])
+//         Inverse-dynamics regressor: residual = Y theta - bu = S zdot - X0(z) - G tau_axle(u, rates), zero exactly on the equations of motion; Y[a*ntheta + j] (row-major 3 x ntheta) = d residual_a / d theta_j, theta = p[theta_index[j]] (masses, inertias, friction); bu = the theta-free part (actuator torques through G). Geometry and actuator constants are read from p.
+//     void base_parameters(const T* p[np], T* beta[nbase])
+//         Base parameters beta[k] (formulas in base_formulas): Y theta = Y[:, base_columns] beta for every state, so beta is what the data can determine.
 
 #ifndef OMNIGEN_MODEL_kiwi3
 #define OMNIGEN_MODEL_kiwi3
@@ -73,6 +77,14 @@ inline constexpr std::array<const char*, nu> input_names = {"tau_w1", "tau_w2", 
 inline constexpr std::array<const char*, np> param_names = {"m0", "J0", "mw", "Ja", "Jd", "r", "L"};
 inline constexpr std::array<const char*, nw> wheel_names = {"w1", "w2", "w3"};
 inline constexpr std::array<double, np> default_params = {2.3999999999999999, 0.029999999999999999, 0.20000000000000001, 9.0000000000000006e-05, 5.0000000000000002e-05, 0.029999999999999999, 0.14999999999999999};
+// Regressor (see regressor()): theta = the parameters the equations are linear in, theta_index their
+// places in p; base parameters = the combinations of theta the equations depend on (base_parameters()).
+inline constexpr int ntheta = 5;
+inline constexpr int nbase = 3;
+inline constexpr std::array<const char*, ntheta> theta_names = {"m0", "J0", "mw", "Ja", "Jd"};
+inline constexpr std::array<int, ntheta> theta_index = {0, 1, 2, 3, 4};
+inline constexpr std::array<int, nbase> base_columns = {0, 1, 3};  // theta column of each base parameter
+inline constexpr std::array<const char*, nbase> base_formulas = {"m0 + 3*mw", "J0 + 3*L^2*mw + 3*Jd", "Ja"};
 
 // Computes the nc prepared constants c from the np parameters p; call once per parameter set.
 template <class T>
@@ -603,6 +615,59 @@ void inverse_dynamics(const T* x, const T* zdot, const T* c, T* u) {
   u[0] = x_v1*x_omega*c_Gpinv_0_1*c_P_0_0 + c_Gpinv_0_2*c_S_2_2*a_omegadot + c_S_0_0*c_Gpinv_0_0*a_v1dot - x_v2*x_omega*c_Gpinv_0_0*c_P_0_0 + c_S_0_0*c_Gpinv_0_1*a_v2dot;
   u[1] = c_S_0_0*c_Gpinv_1_0*a_v1dot + c_S_0_0*a_v2dot*c_Gpinv_1_1 - x_v2*x_omega*c_Gpinv_1_0*c_P_0_0 + c_S_2_2*a_omegadot*c_Gpinv_1_2 + x_v1*x_omega*c_Gpinv_1_1*c_P_0_0;
   u[2] = c_Gpinv_2_2*c_S_2_2*a_omegadot + c_S_0_0*c_Gpinv_2_1*a_v2dot + c_Gpinv_2_1*x_v1*x_omega*c_P_0_0 + c_S_0_0*c_Gpinv_2_0*a_v1dot - c_Gpinv_2_0*x_v2*x_omega*c_P_0_0;
+}
+
+// Inverse-dynamics regressor: residual = Y theta - bu = S zdot - X0(z) - G tau_axle(u, rates), zero exactly on the equations of motion; Y[a*ntheta + j] (row-major 3 x ntheta) = d residual_a / d theta_j, theta = p[theta_index[j]] (masses, inertias, friction); bu = the theta-free part (actuator torques through G). Geometry and actuator constants are read from p.
+template <class T>
+void regressor(const T* x, const T* zdot, const T* u, const T* p, T* Y, T* bu) {
+  using std::sqrt;
+  const T x_v1 = x[3];
+  const T x_v2 = x[4];
+  const T x_omega = x[5];
+  const T a_v1dot = zdot[0];
+  const T a_v2dot = zdot[1];
+  const T a_omegadot = zdot[2];
+  const T u_tau_w1 = u[0];
+  const T u_tau_w2 = u[1];
+  const T u_tau_w3 = u[2];
+  const T p_r = p[5];
+  const T p_L = p[6];
+  const T t0 = T(1)/(p_r*p_r);
+  const T t1 = T(1)/p_r;
+  const T t2 = sqrt(T(3));
+  const T t3 = (p_L*p_L);
+  Y[0] = a_v1dot - x_v2*x_omega;
+  Y[1] = T(0);
+  Y[2] = T(3)*a_v1dot - T(3)*x_v2*x_omega;
+  Y[3] = T(1.5)*t0*a_v1dot;
+  Y[4] = T(0);
+  bu[0] = -T(0.5)*t1*t2*u_tau_w2 + T(0.5)*t1*t2*u_tau_w3;
+  Y[5] = x_v1*x_omega + a_v2dot;
+  Y[6] = T(0);
+  Y[7] = T(3)*a_v2dot + T(3)*x_v1*x_omega;
+  Y[8] = T(1.5)*t0*a_v2dot;
+  Y[9] = T(0);
+  bu[1] = t1*u_tau_w1 - T(0.5)*t1*u_tau_w3 - T(0.5)*t1*u_tau_w2;
+  Y[10] = T(0);
+  Y[11] = a_omegadot;
+  Y[12] = T(3)*t3*a_omegadot;
+  Y[13] = T(3)*t0*t3*a_omegadot;
+  Y[14] = T(3)*a_omegadot;
+  bu[2] = t1*p_L*u_tau_w1 + t1*p_L*u_tau_w3 + t1*p_L*u_tau_w2;
+}
+
+// Base parameters beta[k] (formulas in base_formulas): Y theta = Y[:, base_columns] beta for every state, so beta is what the data can determine.
+template <class T>
+void base_parameters(const T* p, T* beta) {
+  const T p_m0 = p[0];
+  const T p_J0 = p[1];
+  const T p_mw = p[2];
+  const T p_Ja = p[3];
+  const T p_Jd = p[4];
+  const T p_L = p[6];
+  beta[0] = p_m0 + T(3)*p_mw;
+  beta[1] = p_J0 + T(3)*p_mw*(p_L*p_L) + T(3)*p_Jd;
+  beta[2] = p_Ja;
 }
 
 }  // namespace omnigen::models::kiwi3

@@ -52,6 +52,10 @@
 //         Kinetic energy of platform and wheels on the constraint, E[0] = z^T S z / 2 (J).
 //     void inverse_dynamics(const T* x[nx], const T* zdot[3], const T* c[nc], T* u[nu])
 //         Axle torques that produce the body accelerations zdot = (v1dot, v2dot, omegadot) at state x; for more than three wheels the minimum-norm solution (sum tau_i^2 minimal).
+//     void regressor(const T* x[nx], const T* zdot[3], const T* u[nu], const T* p[np], T* Y[3*ntheta], T* bu[3])
+//         Inverse-dynamics regressor: residual = Y theta - bu = S zdot - X0(z) - G tau_axle(u, rates), zero exactly on the equations of motion; Y[a*ntheta + j] (row-major 3 x ntheta) = d residual_a / d theta_j, theta = p[theta_index[j]] (masses, inertias, friction); bu = the theta-free part (actuator torques through G). Geometry and actuator constants are read from p.
+//     void base_parameters(const T* p[np], T* beta[nbase])
+//         Base parameters beta[k] (formulas in base_formulas): Y theta = Y[:, base_columns] beta for every state, so beta is what the data can determine.
 
 #ifndef OMNIGEN_MODEL_zeidis2019
 #define OMNIGEN_MODEL_zeidis2019
@@ -75,6 +79,14 @@ inline constexpr std::array<const char*, nu> input_names = {"tau_fl", "tau_fr", 
 inline constexpr std::array<const char*, np> param_names = {"m0", "J0", "m1", "J1", "J2", "R", "rho", "l"};
 inline constexpr std::array<const char*, nw> wheel_names = {"fl", "fr", "rl", "rr"};
 inline constexpr std::array<double, np> default_params = {3.1000000000000001, 0.032000000000000001, 0.34999999999999998, 0.00062500000000000001, 0.00031300000000000002, 0.050000000000000003, 0.14999999999999999, 0.14999999999999999};
+// Regressor (see regressor()): theta = the parameters the equations are linear in, theta_index their
+// places in p; base parameters = the combinations of theta the equations depend on (base_parameters()).
+inline constexpr int ntheta = 5;
+inline constexpr int nbase = 3;
+inline constexpr std::array<const char*, ntheta> theta_names = {"m0", "J0", "m1", "J1", "J2"};
+inline constexpr std::array<int, ntheta> theta_index = {0, 1, 2, 3, 4};
+inline constexpr std::array<int, nbase> base_columns = {0, 1, 3};  // theta column of each base parameter
+inline constexpr std::array<const char*, nbase> base_formulas = {"m0 + 4*m1", "J0 + (4*l^2 + 4*rho^2)*m1 + 4*J2", "J1"};
 
 // Computes the nc prepared constants c from the np parameters p; call once per parameter set.
 template <class T>
@@ -673,6 +685,63 @@ void inverse_dynamics(const T* x, const T* zdot, const T* c, T* u) {
   u[1] = c_S_0_0*c_Gpinv_1_0*a_v1dot + c_S_0_0*a_v2dot*c_Gpinv_1_1 - x_v2*x_omega*c_Gpinv_1_0*c_P_0_0 + c_S_2_2*a_omegadot*c_Gpinv_1_2 + x_v1*x_omega*c_Gpinv_1_1*c_P_0_0;
   u[2] = c_Gpinv_2_2*c_S_2_2*a_omegadot + c_S_0_0*c_Gpinv_2_1*a_v2dot + c_Gpinv_2_1*x_v1*x_omega*c_P_0_0 + c_S_0_0*c_Gpinv_2_0*a_v1dot - c_Gpinv_2_0*x_v2*x_omega*c_P_0_0;
   u[3] = x_v1*x_omega*c_Gpinv_3_1*c_P_0_0 + c_S_0_0*a_v2dot*c_Gpinv_3_1 + c_S_0_0*a_v1dot*c_Gpinv_3_0 + c_S_2_2*a_omegadot*c_Gpinv_3_2 - x_v2*x_omega*c_Gpinv_3_0*c_P_0_0;
+}
+
+// Inverse-dynamics regressor: residual = Y theta - bu = S zdot - X0(z) - G tau_axle(u, rates), zero exactly on the equations of motion; Y[a*ntheta + j] (row-major 3 x ntheta) = d residual_a / d theta_j, theta = p[theta_index[j]] (masses, inertias, friction); bu = the theta-free part (actuator torques through G). Geometry and actuator constants are read from p.
+template <class T>
+void regressor(const T* x, const T* zdot, const T* u, const T* p, T* Y, T* bu) {
+  const T x_v1 = x[3];
+  const T x_v2 = x[4];
+  const T x_omega = x[5];
+  const T a_v1dot = zdot[0];
+  const T a_v2dot = zdot[1];
+  const T a_omegadot = zdot[2];
+  const T u_tau_fl = u[0];
+  const T u_tau_fr = u[1];
+  const T u_tau_rl = u[2];
+  const T u_tau_rr = u[3];
+  const T p_R = p[5];
+  const T p_rho = p[6];
+  const T p_l = p[7];
+  const T t0 = T(1)/(p_R*p_R);
+  const T t1 = T(1)/p_R;
+  const T t2 = t1*u_tau_fr;
+  const T t3 = t1*u_tau_rl;
+  const T t4 = (p_l*p_l);
+  const T t5 = (p_rho*p_rho);
+  Y[0] = a_v1dot - x_v2*x_omega;
+  Y[1] = T(0);
+  Y[2] = T(4)*a_v1dot - T(4)*x_v2*x_omega;
+  Y[3] = T(4)*t0*a_v1dot;
+  Y[4] = T(0);
+  bu[0] = t1*u_tau_fl + t2 + t3 + t1*u_tau_rr;
+  Y[5] = x_v1*x_omega + a_v2dot;
+  Y[6] = T(0);
+  Y[7] = T(4)*a_v2dot + T(4)*x_v1*x_omega;
+  Y[8] = T(4)*t0*a_v2dot;
+  Y[9] = T(0);
+  bu[1] = t2 + t3 - t1*u_tau_fl - t1*u_tau_rr;
+  Y[10] = T(0);
+  Y[11] = a_omegadot;
+  Y[12] = T(4)*t4*a_omegadot + T(4)*a_omegadot*t5;
+  Y[13] = T(4)*t0*a_omegadot*t5 + T(8)*t0*p_l*a_omegadot*p_rho + T(4)*t0*t4*a_omegadot;
+  Y[14] = T(4)*a_omegadot;
+  bu[2] = -t1*u_tau_fl*p_rho - t1*p_l*u_tau_rl - t1*p_l*u_tau_fl + t1*p_rho*u_tau_rr + t1*u_tau_fr*p_rho + t1*p_l*u_tau_rr + t1*p_l*u_tau_fr - t1*p_rho*u_tau_rl;
+}
+
+// Base parameters beta[k] (formulas in base_formulas): Y theta = Y[:, base_columns] beta for every state, so beta is what the data can determine.
+template <class T>
+void base_parameters(const T* p, T* beta) {
+  const T p_m0 = p[0];
+  const T p_J0 = p[1];
+  const T p_m1 = p[2];
+  const T p_J1 = p[3];
+  const T p_J2 = p[4];
+  const T p_rho = p[6];
+  const T p_l = p[7];
+  beta[0] = p_m0 + T(4)*p_m1;
+  beta[1] = T(4)*p_m1*(p_l*p_l) + p_J0 + T(4)*p_m1*(p_rho*p_rho) + T(4)*p_J2;
+  beta[2] = p_J1;
 }
 
 }  // namespace omnigen::models::zeidis2019

@@ -31,3 +31,6 @@ add_custom_target(regenerate
   DEPENDS omnigen WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} VERBATIM)
 target_link_libraries(omnigen PRIVATE omnigen_core)
 target_include_directories(omnigen PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
+
+# ---- fit: actuators/friction and the inertial-parameter regressor ----
+target_sources(omnigen_core PRIVATE symbolic/drive.cpp formalism/regressor.cpp)

@@ -96,3 +96,24 @@ add_test(NAME generated_deterministic COMMAND ${PROJECT_SOURCE_DIR}/scripts/chec
 target_compile_options(omnigen_model_tests PRIVATE -O1)
 
 add_test(NAME cli_omnisim COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/omnisim.sh $<TARGET_FILE:omnisim> ${PROJECT_SOURCE_DIR})
+
+# ---- fit: friction/actuator specs, regressor, identification ----
+set(FIT_MODEL_HEADERS)
+foreach(name kiwi3_friction kiwi3_pwm)
+  add_custom_command(OUTPUT ${TEST_MODEL_DIR}/${name}.hpp
+    COMMAND omnigen derive ${CMAKE_CURRENT_SOURCE_DIR}/data/${name}.yaml -o ${TEST_MODEL_DIR}
+    DEPENDS omnigen ${CMAKE_CURRENT_SOURCE_DIR}/data/${name}.yaml VERBATIM)
+  list(APPEND FIT_MODEL_HEADERS ${TEST_MODEL_DIR}/${name}.hpp)
+endforeach()
+add_custom_target(fit_test_models DEPENDS ${FIT_MODEL_HEADERS})
+target_sources(omnigen_tests PRIVATE generator/test_spec_drive.cpp formalism/test_regressor_zeidis.cpp)
+add_test(NAME test_spec_drive COMMAND omnigen_tests -sf=*test_spec_drive.cpp)
+add_test(NAME test_regressor_zeidis COMMAND omnigen_tests -sf=*test_regressor_zeidis.cpp)
+add_executable(omnigen_fit_tests main.cpp fit/test_regressor_models.cpp fit/test_fit_synthetic.cpp)
+add_dependencies(omnigen_fit_tests fit_test_models)
+target_include_directories(omnigen_fit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/generated ${TEST_MODEL_DIR})
+target_link_libraries(omnigen_fit_tests PRIVATE omnigen_runtime Ceres::ceres doctest::doctest)
+target_compile_definitions(omnigen_fit_tests PRIVATE OMNIGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  OMNIGEN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+add_test(NAME test_regressor_models COMMAND omnigen_fit_tests -sf=*test_regressor_models.cpp)
+add_test(NAME test_fit_synthetic COMMAND omnigen_fit_tests -sf=*test_fit_synthetic.cpp)

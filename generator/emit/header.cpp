@@ -81,7 +81,9 @@ std::string print_header(const Model& m) {
   h << "inline constexpr std::array<const char*, nw> wheel_names = {" << quoted_list(m.wheels) << "};\n";
   h << "inline constexpr std::array<double, np> default_params = {";
   for (size_t i = 0; i < m.param_values.size(); ++i) h << (i ? ", " : "") << m.param_values[i];
-  h << "};\n\n";
+  h << "};\n";
+  for (const auto& d : m.declarations) h << d << "\n";
+  h << "\n";
   for (const Routine* r : [&] {
          std::vector<const Routine*> all = {&m.prepare};
          for (const auto& x : m.routines) all.push_back(&x);

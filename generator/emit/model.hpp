@@ -36,6 +36,7 @@ struct Model {
   std::vector<PreparedConstant> constants;
   std::vector<Routine> routines;           // every routine after prepare
   Routine prepare;
+  std::vector<std::string> declarations;   // extra namespace-scope lines after default_params (regressor sizes)
 };
 
 // 64-bit FNV-1a of a text, as 16 hex digits.

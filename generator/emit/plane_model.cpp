@@ -1,5 +1,7 @@
 #include "emit/plane_model.hpp"
 
+#include "formalism/regressor.hpp"
+#include "symbolic/drive.hpp"
 #include "symbolic/symbols.hpp"
 
 namespace omnigen::emit {
@@ -20,13 +22,21 @@ std::vector<Named> torque_info(const Vehicle& v) {
 Model build_plane_model(const Spec& spec, const PlaneEquations& eq, const EmitOptions& options) {
   ModelBuilder b(spec, "quasi", options);
   const Vehicle& v = eq.vehicle;
-  const std::vector<ex> inputs = eq.inputs();
+  // Inputs: the axle torques, or what the spec's actuators take (current, voltage, PWM).
+  std::vector<ex> inputs;
+  std::vector<Named> input_info;
+  std::vector<AxleTorqueLaw> laws;
+  for (const auto& w : spec.wheels) {
+    laws.push_back(axle_torque_law(w));
+    inputs.push_back(sym(laws.back().input_name));
+    input_info.push_back({laws.back().input_name, laws.back().unit, laws.back().description});
+  }
   std::vector<Named> states = plane_pose_info();
   states.push_back({"v1", "m/s", "velocity of O, body x axis"});
   states.push_back({"v2", "m/s", "velocity of O, body y axis"});
   states.push_back({"omega", "rad/s", "yaw rate"});
   b.set_state(eq.state(), states);
-  b.set_inputs(inputs, torque_info(v));
+  b.set_inputs(inputs, input_info);
 
   // Prepared constants.
   const matrix S = b.hoist("S", b.folded(eq.qv.S), "reduced mass matrix S");
@@ -39,13 +49,29 @@ Model build_plane_model(const Spec& spec, const PlaneEquations& eq, const EmitOp
   const matrix GGt = b.hoist("GGt", G.mul(G.transpose()), "G G^T");
   const matrix GGtinv = b.inverse("GGtinv", GGt, "G G^T");
   const matrix Gpinv = b.hoist("Gpinv", G.transpose().mul(GGtinv), "minimum-norm right inverse G^T (G G^T)^-1");
+  // Axle torques from inputs and wheel rates (actuator and friction law; its coefficients are constants).
+  const std::vector<ex> z = {v.v1, v.v2, v.omega};
+  const matrix rates = B.mul(column(z));
+  std::vector<ex> axle = inputs;
+  for (size_t i = 0; i < laws.size(); ++i) {
+    if (laws[i].plain) continue;
+    const std::string& w = spec.wheels[i].name;
+    auto coefficient = [&](const std::string& what, const ex& value, const std::string& doc) {
+      const ex f = GiNaC::expand(value.subs(b.fold()));
+      return GiNaC::is_a<GiNaC::numeric>(f) ? f : b.constant(what + "_" + w, f, doc + " of wheel " + w);
+    };
+    axle[i] = axle_torque(coefficient("gain", laws[i].gain, "axle torque per unit input"),
+                          coefficient("damping", laws[i].damping, "viscous and back-EMF damping (N m s)"),
+                          coefficient("coulomb", laws[i].coulomb, "Coulomb friction torque (N m)"),
+                          coefficient("eps", laws[i].eps, "Coulomb smoothing rate (rad/s)"), inputs[i],
+                          rates(static_cast<unsigned>(i), 0));
+  }
   b.finish_constants();
 
-  // z = (v1, v2, omega); zdot = S^-1 K(z, P z) + H tau.
-  const std::vector<ex> z = {v.v1, v.v2, v.omega};
+  // zdot = S^-1 K(z, P z) + H tau.
   const matrix Pz = P.mul(column(z));
   const std::vector<ex> K = se2_algebra(v.v1, v.v2, v.omega).coadjoint(z, {Pz(0, 0), Pz(1, 0), Pz(2, 0)});
-  const matrix zdot = Sinv.mul(column(K)).add(H.mul(column(inputs)));
+  const matrix zdot = Sinv.mul(column(K)).add(H.mul(column(axle)));
   std::vector<ex> rhs = eq.kinematics;
   for (unsigned a = 0; a < 3; ++a) rhs.push_back(zdot(a, 0));
   b.add_dynamics_routines(rhs, "State derivative xdot = f(x, u) (Borisov Eq. 2.3 with the kinematics).");
@@ -54,12 +80,11 @@ Model build_plane_model(const Spec& spec, const PlaneEquations& eq, const EmitOp
   const Argument ax = b.arg_x(), au = b.arg_u(), ac = b.arg_c();
   Routine r_rates = b.routine("wheel_rates", "Wheel spin rates rate_<wheel> = B z from the rolling constraints.",
                               {ax, ac, {"rates", true, "nw", "order of wheel_names"}}, {b.x(), b.c()});
-  const matrix rates = B.mul(column(z));
   for (unsigned i = 0; i < rates.rows(); ++i) r_rates.outputs.push_back({"rates", static_cast<int>(i), rates(i, 0)});
 
   Routine r_react = b.routine("reactions", "Constraint torques on the wheel spins, Borisov Eq. 2.2: lambda = L zdot - tau (N m).",
                               {ax, au, ac, {"lambda", true, "nw", "order of wheel_names"}}, {b.x(), b.u(), b.c()});
-  const matrix lam = L.mul(zdot).sub(column(inputs));
+  const matrix lam = L.mul(zdot).sub(column(axle));
   for (unsigned i = 0; i < lam.rows(); ++i) r_react.outputs.push_back({"lambda", static_cast<int>(i), lam(i, 0)});
 
   Routine r_energy = b.routine("energy", "Kinetic energy of platform and wheels on the constraint, E[0] = z^T S z / 2 (J).",
@@ -77,9 +102,61 @@ Model build_plane_model(const Spec& spec, const PlaneEquations& eq, const EmitOp
                             {ax, {"zdot", false, "3", "desired (v1dot, v2dot, omegadot)"}, ac, {"u", true, "nu", "axle torques"}},
                             {b.x(), {"zdot", names_of(acc), "a_"}, b.c()});
   const matrix tau = Gpinv.mul(S.mul(column(acc)).sub(column(K)));
-  for (unsigned i = 0; i < tau.rows(); ++i) r_inv.outputs.push_back({"u", static_cast<int>(i), tau(i, 0)});
+  for (unsigned i = 0; i < tau.rows(); ++i) {
+    // With an actuator or friction: solve tau_axle(u, rate) = tau for u (the law is affine in u).
+    ex ui = tau(i, 0);
+    if (!laws[i].plain) {
+      const GiNaC::symbol& s = GiNaC::ex_to<GiNaC::symbol>(inputs[i]);
+      ui = (tau(i, 0) - axle[i].subs(s == 0)) / axle[i].diff(s);
+    }
+    r_inv.outputs.push_back({"u", static_cast<int>(i), ui});
+  }
 
-  m.routines.insert(m.routines.end(), {r_rates, r_react, r_energy, r_inv});
+  // The regressor: S zdot - X0 - G tau_axle = Y theta - bu, linear in theta (masses, inertias, friction).
+  const Regressor reg = derive_regressor(spec, eq, b.fold());
+  const int nt = static_cast<int>(reg.theta.size()), nb = static_cast<int>(reg.base.size());
+  const std::vector<std::string> theta_names = names_of(reg.theta);
+  std::string theta_list, index_list, base_cols, base_list;
+  for (int j = 0; j < nt; ++j) {
+    int idx = 0;
+    for (size_t k = 0; k < m.params.size(); ++k)
+      if (m.params[k].name == theta_names[static_cast<size_t>(j)]) idx = static_cast<int>(k);
+    theta_list += std::string(j ? ", " : "") + "\"" + theta_names[static_cast<size_t>(j)] + "\"";
+    index_list += (j ? ", " : "") + std::to_string(idx);
+  }
+  for (int k = 0; k < nb; ++k) {
+    base_cols += (k ? ", " : "") + std::to_string(reg.base_columns[static_cast<size_t>(k)]);
+    base_list += std::string(k ? ", " : "") + "\"" + reg.base_formulas[static_cast<size_t>(k)] + "\"";
+  }
+  m.declarations = {
+      "// Regressor (see regressor()): theta = the parameters the equations are linear in, theta_index their",
+      "// places in p; base parameters = the combinations of theta the equations depend on (base_parameters()).",
+      "inline constexpr int ntheta = " + std::to_string(nt) + ";",
+      "inline constexpr int nbase = " + std::to_string(nb) + ";",
+      "inline constexpr std::array<const char*, ntheta> theta_names = {" + theta_list + "};",
+      "inline constexpr std::array<int, ntheta> theta_index = {" + index_list + "};",
+      "inline constexpr std::array<int, nbase> base_columns = {" + base_cols + "};  // theta column of each base parameter",
+      "inline constexpr std::array<const char*, nbase> base_formulas = {" + base_list + "};"};
+  Routine r_reg = b.routine(
+      "regressor",
+      "Inverse-dynamics regressor: residual = Y theta - bu = S zdot - X0(z) - G tau_axle(u, rates), zero exactly on "
+      "the equations of motion; Y[a*ntheta + j] (row-major 3 x ntheta) = d residual_a / d theta_j, theta = "
+      "p[theta_index[j]] (masses, inertias, friction); bu = the theta-free part (actuator torques through G). "
+      "Geometry and actuator constants are read from p.",
+      {ax, {"zdot", false, "3", "body accelerations (v1dot, v2dot, omegadot)"}, au, b.arg_p(),
+       {"Y", true, "3*ntheta", "row-major"}, {"bu", true, "3", "theta-free part"}},
+      {b.x(), {"zdot", names_of(acc), "a_"}, b.u(), b.p()});
+  for (unsigned a = 0; a < 3; ++a) {
+    for (int j = 0; j < nt; ++j) r_reg.outputs.push_back({"Y", static_cast<int>(a) * nt + j, reg.Y(a, static_cast<unsigned>(j))});
+    r_reg.outputs.push_back({"bu", static_cast<int>(a), reg.bu(a, 0)});
+  }
+  Routine r_base = b.routine("base_parameters",
+                             "Base parameters beta[k] (formulas in base_formulas): Y theta = Y[:, base_columns] beta for "
+                             "every state, so beta is what the data can determine.",
+                             {b.arg_p(), {"beta", true, "nbase", "base parameters"}}, {b.p()});
+  for (int k = 0; k < nb; ++k) r_base.outputs.push_back({"beta", k, reg.base[static_cast<size_t>(k)]});
+
+  m.routines.insert(m.routines.end(), {r_rates, r_react, r_energy, r_inv, r_reg, r_base});
   m.summary =
       "Quasi-velocity equations (Borisov, Kilin, Mamaev 2015, Eq. 2.3) derived from the kinetic energy and the "
       "rolling constraints: S zdot = X0(z) + G tau with z = (v1, v2, omega), plus xdot = v1 cos phi - v2 sin phi, "

@@ -32,6 +32,24 @@ struct PlatformSpec {
   Quantity com_x, com_y;
 };
 
+// Friction on a wheel's axle (optional): torque -viscous * rate - coulomb * tanh(rate / eps).
+struct FrictionSpec {
+  bool present = false;
+  Quantity viscous, coulomb, eps;  // eps default 1/100 rad/s
+};
+
+// What drives a wheel (optional; default torque): the logged input and how it becomes an axle torque.
+//   torque:  input tau_<wheel> [N m], the axle torque itself
+//   current: input current_<wheel> [A], tau = gear_ratio * torque_constant * current
+//   voltage: input voltage_<wheel> [V], DC motor (inductance neglected): current = (V - k N rate) / R,
+//            tau = N k current, with k = torque_constant = back-EMF constant, N = gear_ratio, R = resistance
+//   pwm:     input pwm_<wheel> [1, duty in -1..1], V = pwm * supply_voltage, then as voltage
+struct ActuatorSpec {
+  std::string type = "torque";
+  SourcePos pos;
+  Quantity torque_constant, gear_ratio, resistance, supply_voltage;  // unused ones stay 0 (gear_ratio default 1)
+};
+
 // A wheel, normalised: whether the spec gave angles or vectors, we keep unit vectors in the body frame.
 struct WheelSpec {
   std::string name;
@@ -42,6 +60,8 @@ struct WheelSpec {
   GiNaC::ex cos_gamma;           // a_i . tau_i
   GiNaC::ex sin_gamma;           // a_i . n_i
   Quantity radius, mass, inertia_axial, inertia_diametral;
+  FrictionSpec friction;
+  ActuatorSpec actuator;
 };
 
 struct SpecOptions {

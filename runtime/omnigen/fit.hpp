@@ -1,0 +1,690 @@
+// Identification of inertia, friction and motor parameters from logged runs (issue 6).
+//
+// 1. equation_error(): body velocities and accelerations from the logged wheel angles / rates or pose (local
+//    cubic fits, smoothing_half_width), the generated regressor stacked over the samples, and linear least
+//    squares for the free parameters the equations are linear in. Columns that are combinations of earlier
+//    columns (in theta order) are found numerically on the data; those parameters are not separately
+//    identifiable: they stay at their reference values and the combination (a base parameter) is reported.
+// 2. output_error(): the model simulated from candidate parameters and compared with the logged signals
+//    (Ceres, Levenberg-Marquardt). Multiple shooting: the log is cut into segments, each with its own initial
+//    state among the unknowns, so a poor start does not diverge over the whole run. Gradients are exact
+//    derivatives of the RK4 discretisation: the variational equations integrated with the generated jac_x and
+//    jac_p (no numeric differentiation). Lower bounds keep every free parameter >= 0. Starts from (1).
+//    Standard errors from ceres::Covariance with residuals weighted by the per-signal RMS.
+#pragma once
+
+#include <ceres/ceres.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "omnigen/fit_model.hpp"
+#include "omnigen/fit_signals.hpp"
+
+namespace omnigen {
+
+struct BaseParameter {
+  std::string formula;
+  double value = 0, std_error = 0;
+};
+
+struct FitReport {
+  std::vector<std::string> free;          // as requested
+  std::vector<double> estimate, std_error;  // per free parameter (std_error 0 for one held at its reference)
+  std::vector<BaseParameter> base;
+  std::vector<std::string> unidentifiable;
+  std::vector<std::pair<std::string, std::string>> correlated;  // |correlation| > 0.95
+  std::map<std::string, double> residual_rms;                   // by signal
+  std::vector<double> params;                                   // full parameter vector at the estimate
+  bool converged = false;
+  std::string message;
+  int iterations = 0;
+};
+
+// ------------------------------------------------------------------------------------------------------------
+// Body velocities z = (v1, v2, omega) and their derivatives from the log.
+
+struct BodyKinematics {
+  std::vector<std::array<double, 3>> z, zdot;
+  std::string source;  // "wheel angles", "wheel rates", "pose"
+};
+
+// Wheel-rate map B (nw x 3) at parameters p: rates = B z.
+inline Eigen::MatrixXd wheel_rate_map(const FitModel& m, const std::vector<double>& p) {
+  std::vector<double> c(static_cast<size_t>(m.nc) + 1), x(static_cast<size_t>(m.nx), 0.0), r(static_cast<size_t>(m.nw));
+  m.prepare(p.data(), c.data());
+  Eigen::MatrixXd B(m.nw, 3);
+  for (int a = 0; a < 3; ++a) {
+    std::fill(x.begin(), x.end(), 0.0);
+    x[static_cast<size_t>(3 + a)] = 1;
+    m.wheel_rates(x.data(), c.data(), r.data());
+    for (int i = 0; i < m.nw; ++i) B(i, a) = r[static_cast<size_t>(i)];
+  }
+  return B;
+}
+
+inline bool has_all(const FitLog& log, const std::string& prefix, const std::vector<std::string>& wheels) {
+  for (const auto& w : wheels)
+    if (!log.has(prefix + w)) return false;
+  return true;
+}
+
+inline BodyKinematics body_kinematics(const FitModel& m, const std::vector<double>& p, const FitLog& log) {
+  const size_t n = log.size();
+  const int half = smoothing_half_width(log.t);
+  BodyKinematics k;
+  k.z.assign(n, {0, 0, 0});
+  k.zdot.assign(n, {0, 0, 0});
+  const bool angles = has_all(log, "angle_", m.wheel_names), rates = has_all(log, "rate_", m.wheel_names);
+  if (angles || rates) {
+    k.source = angles ? "wheel angles" : "wheel rates";
+    const Eigen::MatrixXd B = wheel_rate_map(m, p);
+    const Eigen::MatrixXd Bp = (B.transpose() * B).ldlt().solve(B.transpose());  // z = B^+ rates
+    for (int i = 0; i < m.nw; ++i) {
+      const Smoothed s = smooth_derivatives(log.t, log.at((angles ? "angle_" : "rate_") + m.wheel_names[static_cast<size_t>(i)]), half);
+      const std::vector<double>& rate = angles ? s.d1 : s.value;
+      const std::vector<double>& acc = angles ? s.d2 : s.d1;
+      for (size_t j = 0; j < n; ++j)
+        for (int a = 0; a < 3; ++a) {
+          k.z[j][static_cast<size_t>(a)] += Bp(a, i) * rate[j];
+          k.zdot[j][static_cast<size_t>(a)] += Bp(a, i) * acc[j];
+        }
+    }
+    return k;
+  }
+  if (log.has("x") && log.has("y") && log.has("phi")) {
+    // v = R(phi)^T pdot, omega = phidot; vdot = R^T pddot - omega J v.
+    k.source = "pose";
+    std::vector<double> phi = log.at("phi");
+    for (size_t j = 1; j < n; ++j) phi[j] = phi[j - 1] + std::remainder(phi[j] - phi[j - 1], 2 * M_PI);  // unwrap
+    const Smoothed X = smooth_derivatives(log.t, log.at("x"), half), Yy = smooth_derivatives(log.t, log.at("y"), half),
+                   P = smooth_derivatives(log.t, phi, half);
+    for (size_t j = 0; j < n; ++j) {
+      const double c = std::cos(P.value[j]), s = std::sin(P.value[j]);
+      const double v1 = c * X.d1[j] + s * Yy.d1[j], v2 = -s * X.d1[j] + c * Yy.d1[j], om = P.d1[j];
+      k.z[j] = {v1, v2, om};
+      k.zdot[j] = {c * X.d2[j] + s * Yy.d2[j] + om * v2, -s * X.d2[j] + c * Yy.d2[j] - om * v1, P.d2[j]};
+    }
+    return k;
+  }
+  throw std::invalid_argument("log " + log.file + " has neither all wheel angles (angle_<wheel>), all wheel rates (rate_<wheel>) nor the pose (x, y, phi)");
+}
+
+// ------------------------------------------------------------------------------------------------------------
+// Equation error.
+
+struct EquationErrorResult {
+  std::vector<int> free_theta;      // theta columns that are free, in theta order
+  std::vector<int> pivots;          // positions in free_theta that are base columns
+  std::vector<int> dependent;       // positions in free_theta held at their reference value
+  Eigen::MatrixXd C;                // column dependent[j] = sum_k C(k, j) column pivots[k]
+  std::vector<BaseParameter> base;  // one per pivot
+  std::vector<double> params;       // reference parameters with the pivots estimated
+  std::array<double, 3> rms{};      // residual RMS of the three equations
+  int rows = 0;
+};
+
+inline std::string format_number(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
+// `free`: parameter indices (into p) to estimate; those not in theta are left at `reference`.
+inline EquationErrorResult equation_error(const FitModel& m, const std::vector<FitLog>& logs, const std::vector<int>& free,
+                                          const std::vector<double>& reference) {
+  EquationErrorResult r;
+  r.params = reference;
+  for (int j = 0; j < m.ntheta; ++j)
+    if (std::find(free.begin(), free.end(), m.theta_index[static_cast<size_t>(j)]) != free.end()) r.free_theta.push_back(j);
+  const int nf = static_cast<int>(r.free_theta.size());
+  if (nf == 0) return r;
+  // Stack A theta_free = b over the interior samples (the window's edge samples have biased derivatives).
+  std::vector<Eigen::MatrixXd> As;
+  std::vector<Eigen::VectorXd> bs;
+  int rows = 0;
+  std::vector<double> Y(static_cast<size_t>(3 * m.ntheta) + 1), bu(3), x(static_cast<size_t>(m.nx), 0.0), u(static_cast<size_t>(m.nu));
+  for (const auto& log : logs) {
+    const BodyKinematics k = body_kinematics(m, reference, log);
+    const int half = smoothing_half_width(log.t), n = static_cast<int>(log.size());
+    const int count = std::max(0, n - 2 * half);
+    Eigen::MatrixXd A(3 * count, nf);
+    Eigen::VectorXd b(3 * count);
+    for (int s = 0; s < count; ++s) {
+      const size_t j = static_cast<size_t>(s + half);
+      for (int a = 0; a < 3; ++a) x[static_cast<size_t>(3 + a)] = k.z[j][static_cast<size_t>(a)];
+      for (int i = 0; i < m.nu; ++i) u[static_cast<size_t>(i)] = log.at(m.input_names[static_cast<size_t>(i)])[j];
+      m.regressor(x.data(), k.zdot[j].data(), u.data(), reference.data(), Y.data(), bu.data());
+      for (int a = 0; a < 3; ++a) {
+        double rhs = bu[static_cast<size_t>(a)];
+        for (int t = 0, q = 0; t < m.ntheta; ++t) {
+          const double y = Y[static_cast<size_t>(a * m.ntheta + t)];
+          if (q < nf && r.free_theta[static_cast<size_t>(q)] == t) A(3 * s + a, q++) = y;
+          else rhs -= y * reference[static_cast<size_t>(m.theta_index[static_cast<size_t>(t)])];
+        }
+        b(3 * s + a) = rhs;
+      }
+    }
+    As.push_back(A);
+    bs.push_back(b);
+    rows += 3 * count;
+  }
+  if (rows < 3 * nf) throw std::invalid_argument("too few samples for the equation-error fit");
+  Eigen::MatrixXd A(rows, nf);
+  Eigen::VectorXd b(rows);
+  for (size_t i = 0, at = 0; i < As.size(); at += static_cast<size_t>(As[i].rows()), ++i) {
+    A.middleRows(static_cast<long>(at), As[i].rows()) = As[i];
+    b.segment(static_cast<long>(at), bs[i].size()) = bs[i];
+  }
+  r.rows = rows;
+  // Weight the three equations (force x, force y, torque: different units) by their residual RMS: two passes.
+  Eigen::Vector3d w(1, 1, 1);
+  for (int a = 0; a < 3; ++a) {
+    double ss = 0;
+    for (int i = a; i < rows; i += 3) ss += b(i) * b(i);
+    w(a) = 1 / std::max(1e-300, std::sqrt(ss / (rows / 3)));
+  }
+  Eigen::VectorXd beta;
+  Eigen::MatrixXd Ap;
+  for (int pass = 0; pass < 2; ++pass) {
+    Eigen::MatrixXd Aw = A;
+    Eigen::VectorXd bw = b;
+    for (int i = 0; i < rows; ++i) Aw.row(i) *= w(i % 3), bw(i) *= w(i % 3);
+    // Base columns: in theta order, a column within 1e-7 (relative) of the span of the earlier ones is dependent.
+    Eigen::VectorXd norms = Aw.colwise().norm();
+    r.pivots.clear();
+    r.dependent.clear();
+    Eigen::MatrixXd Q(rows, 0);
+    for (int j = 0; j < nf; ++j) {
+      Eigen::VectorXd v = Aw.col(j);
+      for (int rep = 0; rep < 2; ++rep) v -= Q * (Q.transpose() * v);
+      if (norms(j) > 0 && v.norm() > 1e-7 * norms(j)) {
+        Q.conservativeResize(Eigen::NoChange, Q.cols() + 1);
+        Q.col(Q.cols() - 1) = v / v.norm();
+        r.pivots.push_back(j);
+      } else {
+        r.dependent.push_back(j);
+      }
+    }
+    Ap = Eigen::MatrixXd(rows, static_cast<long>(r.pivots.size()));
+    for (size_t k = 0; k < r.pivots.size(); ++k) Ap.col(static_cast<long>(k)) = Aw.col(r.pivots[k]);
+    Eigen::VectorXd rhs = bw;
+    for (int j : r.dependent) rhs -= Aw.col(j) * reference[static_cast<size_t>(m.theta_index[static_cast<size_t>(r.free_theta[static_cast<size_t>(j)])])];
+    beta = Ap.colPivHouseholderQr().solve(rhs);
+    r.C = Eigen::MatrixXd(static_cast<long>(r.pivots.size()), static_cast<long>(r.dependent.size()));
+    for (size_t j = 0; j < r.dependent.size(); ++j) r.C.col(static_cast<long>(j)) = Ap.colPivHouseholderQr().solve(Aw.col(r.dependent[j]));
+    const Eigen::VectorXd res = Ap * beta - rhs;
+    for (int a = 0; a < 3; ++a) {
+      double ss = 0;
+      for (int i = a; i < rows; i += 3) ss += res(i) * res(i);
+      const double rms_w = std::sqrt(ss / (rows / 3));
+      r.rms[static_cast<size_t>(a)] = rms_w / w(a);
+      if (pass == 0) w(a) /= std::max(1e-300, rms_w);
+    }
+  }
+  // Standard errors: sigma^2 (Ap^T Ap)^-1 on the weighted problem (weights make the residual variance ~1).
+  const double dof = std::max(1, r.rows - static_cast<int>(r.pivots.size()));
+  const Eigen::VectorXd resw = Ap * beta - [&] {
+    Eigen::VectorXd bw = b;
+    for (int i = 0; i < rows; ++i) bw(i) *= w(i % 3);
+    for (int j : r.dependent) {
+      Eigen::VectorXd col = A.col(j);
+      for (int i = 0; i < rows; ++i) col(i) *= w(i % 3);
+      bw -= col * reference[static_cast<size_t>(m.theta_index[static_cast<size_t>(r.free_theta[static_cast<size_t>(j)])])];
+    }
+    return bw;
+  }();
+  const double s2 = resw.squaredNorm() / dof;
+  const Eigen::MatrixXd cov = s2 * (Ap.transpose() * Ap).inverse();
+  for (size_t k = 0; k < r.pivots.size(); ++k) {
+    const int tp = r.free_theta[static_cast<size_t>(r.pivots[k])];
+    const int pi = m.theta_index[static_cast<size_t>(tp)];
+    BaseParameter bp;
+    bp.formula = m.theta_names[static_cast<size_t>(tp)];
+    bp.value = beta(static_cast<long>(k));
+    double held = 0;
+    for (size_t j = 0; j < r.dependent.size(); ++j) {
+      const double c = r.C(static_cast<long>(k), static_cast<long>(j));
+      if (std::abs(c) < 1e-9) continue;
+      const int td = r.free_theta[static_cast<size_t>(r.dependent[j])];
+      // Unweighted coefficient: the weights scale rows, not columns, so C is already in parameter units.
+      bp.formula += (c < 0 ? " - " : " + ") + format_number(std::abs(c)) + "*" + m.theta_names[static_cast<size_t>(td)];
+      held += c * reference[static_cast<size_t>(m.theta_index[static_cast<size_t>(td)])];
+    }
+    bp.value += held;
+    bp.std_error = std::sqrt(cov(static_cast<long>(k), static_cast<long>(k)));
+    r.base.push_back(bp);
+    r.params[static_cast<size_t>(pi)] = beta(static_cast<long>(k));
+  }
+  return r;
+}
+
+// ------------------------------------------------------------------------------------------------------------
+// Output error.
+
+struct OutputErrorOptions {
+  double segment_seconds = 2.0;   // multiple-shooting segment length
+  double max_step = 0.001;        // s: RK4 step bound (the Coulomb tanh is stiff near zero rate); a fast log is subsampled to it
+  int max_iterations = 100;
+  bool progress = false;          // Ceres' per-iteration lines on stderr
+};
+
+// The measured signals of a log the simulation is compared with.
+struct Measured {
+  std::string name;
+  int kind;  // 0 state x[index], 1 wheel angle (augmented state 6 + index), 2 wheel rate index
+  int index;
+  const std::vector<double>* values;
+  double sigma = 1;
+};
+
+inline std::vector<Measured> measured_signals(const FitModel& m, const FitLog& log) {
+  std::vector<Measured> out;
+  for (int i = 0; i < m.nw; ++i)
+    if (log.has("angle_" + m.wheel_names[static_cast<size_t>(i)]))
+      out.push_back({"angle_" + m.wheel_names[static_cast<size_t>(i)], 1, i, &log.at("angle_" + m.wheel_names[static_cast<size_t>(i)])});
+  for (int i = 0; i < m.nw; ++i)
+    if (log.has("rate_" + m.wheel_names[static_cast<size_t>(i)]) && !log.has("angle_" + m.wheel_names[static_cast<size_t>(i)]))
+      out.push_back({"rate_" + m.wheel_names[static_cast<size_t>(i)], 2, i, &log.at("rate_" + m.wheel_names[static_cast<size_t>(i)])});
+  for (int s = 0; s < 6; ++s)
+    if (log.has(m.state_names[static_cast<size_t>(s)]))
+      out.push_back({m.state_names[static_cast<size_t>(s)], 0, s, &log.at(m.state_names[static_cast<size_t>(s)])});
+  return out;
+}
+
+// One multiple-shooting segment: samples [first, last] of one log (every `stride`-th), unknowns = the free
+// parameters and the segment's initial augmented state X0 = (x, y, phi, v1, v2, omega, angle_1..angle_nw).
+class SegmentCost : public ceres::CostFunction {
+ public:
+  SegmentCost(const FitModel& m, const FitLog& log, std::vector<Measured> signals, std::vector<int> samples,
+              std::vector<int> fitted, std::vector<double> params, Eigen::MatrixXd B)
+      : m_(m), log_(log), sig_(std::move(signals)), samples_(std::move(samples)), fitted_(std::move(fitted)),
+        params_(std::move(params)), B_(std::move(B)), n_(6 + m.nw) {
+    set_num_residuals(static_cast<int>(samples_.size() * sig_.size()));
+    mutable_parameter_block_sizes()->push_back(static_cast<int>(fitted_.size()));
+    mutable_parameter_block_sizes()->push_back(n_);
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    const int nf = static_cast<int>(fitted_.size()), n = n_, nu = m_.nu, nsig = static_cast<int>(sig_.size());
+    std::vector<double> p = params_;
+    for (int k = 0; k < nf; ++k) p[static_cast<size_t>(fitted_[static_cast<size_t>(k)])] = parameters[0][k];
+    for (int k = 0; k < nf; ++k)
+      if (!std::isfinite(parameters[0][k])) return false;
+    std::vector<double> c(static_cast<size_t>(m_.nc) + 1);
+    m_.prepare(p.data(), c.data());
+    Eigen::VectorXd X = Eigen::Map<const Eigen::VectorXd>(parameters[1], n);
+    const bool jac = jacobians != nullptr;
+    Eigen::MatrixXd S = Eigen::MatrixXd::Zero(n, n + nf);  // [dX/dX0, dX/dp]
+    S.leftCols(n).setIdentity();
+    Eigen::MatrixXd Jx(6, 6), Jp(6, m_.np), Ja = Eigen::MatrixXd::Zero(n, n), Jpa = Eigen::MatrixXd::Zero(n, nf);
+    std::vector<double> u0(static_cast<size_t>(nu)), u1(static_cast<size_t>(nu)), um(static_cast<size_t>(nu)), f(6);
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Jxr(6, 6), Jpr(6, m_.np);
+    // Augmented derivative (rhs, B z) and its Jacobians at (X, u).
+    auto deriv = [&](const Eigen::VectorXd& Xs, const std::vector<double>& u, Eigen::VectorXd& F, Eigen::MatrixXd* dS,
+                     const Eigen::MatrixXd& Ss) {
+      m_.rhs(Xs.data(), u.data(), c.data(), f.data());
+      F.resize(n);
+      for (int i = 0; i < 6; ++i) F(i) = f[static_cast<size_t>(i)];
+      F.tail(m_.nw) = B_ * Xs.segment(3, 3);
+      if (!dS) return;
+      m_.jac_x(Xs.data(), u.data(), c.data(), Jxr.data());
+      m_.jac_p(Xs.data(), u.data(), p.data(), c.data(), Jpr.data());
+      Ja.topLeftCorner(6, 6) = Jxr;
+      Ja.block(6, 3, m_.nw, 3) = B_;
+      for (int k = 0; k < nf; ++k) Jpa.block(0, k, 6, 1) = Jpr.col(fitted_[static_cast<size_t>(k)]);
+      *dS = Ja * Ss;
+      dS->rightCols(nf) += Jpa;
+    };
+    auto input_at = [&](double t, std::vector<double>& u) {
+      // Linear interpolation of the logged inputs.
+      const auto& T = log_.t;
+      size_t j = static_cast<size_t>(std::upper_bound(T.begin(), T.end(), t) - T.begin());
+      j = std::clamp<size_t>(j, 1, T.size() - 1);
+      const double a = (t - T[j - 1]) / (T[j] - T[j - 1]);
+      for (int i = 0; i < nu; ++i) {
+        const auto& col = log_.at(m_.input_names[static_cast<size_t>(i)]);
+        u[static_cast<size_t>(i)] = (1 - a) * col[j - 1] + a * col[j];
+      }
+    };
+    Eigen::VectorXd k1, k2, k3, k4, Xt;
+    Eigen::MatrixXd K1, K2, K3, K4, St;
+    for (size_t s = 0; s < samples_.size(); ++s) {
+      if (s > 0) {
+        // RK4 from the previous sample to this one, in substeps of at most max_step.
+        const double t0 = log_.t[static_cast<size_t>(samples_[s - 1])], t1 = log_.t[static_cast<size_t>(samples_[s])];
+        const int steps = std::max(1, static_cast<int>(std::ceil((t1 - t0) / max_step_ - 1e-9)));
+        const double h = (t1 - t0) / steps;
+        for (int q = 0; q < steps; ++q) {
+          const double ta = t0 + q * h;
+          input_at(ta, u0);
+          input_at(ta + h / 2, um);
+          input_at(ta + h, u1);
+          deriv(X, u0, k1, jac ? &K1 : nullptr, S);
+          Xt = X + h / 2 * k1;
+          if (jac) St = S + h / 2 * K1;
+          deriv(Xt, um, k2, jac ? &K2 : nullptr, St);
+          Xt = X + h / 2 * k2;
+          if (jac) St = S + h / 2 * K2;
+          deriv(Xt, um, k3, jac ? &K3 : nullptr, St);
+          Xt = X + h * k3;
+          if (jac) St = S + h * K3;
+          deriv(Xt, u1, k4, jac ? &K4 : nullptr, St);
+          X += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+          if (jac) S += h / 6 * (K1 + 2 * K2 + 2 * K3 + K4);
+          if (!X.allFinite()) return false;
+        }
+      }
+      const size_t j = static_cast<size_t>(samples_[s]);
+      for (int g = 0; g < nsig; ++g) {
+        const Measured& ms = sig_[static_cast<size_t>(g)];
+        Eigen::RowVectorXd dh = Eigen::RowVectorXd::Zero(n);
+        double h;
+        if (ms.kind == 2) {
+          h = B_.row(ms.index).dot(X.segment(3, 3));
+          dh.segment(3, 3) = B_.row(ms.index);
+        } else {
+          const int idx = ms.kind == 0 ? ms.index : 6 + ms.index;
+          h = X(idx);
+          dh(idx) = 1;
+        }
+        double e = h - (*ms.values)[j];
+        if (ms.kind == 0 && ms.index == 2) e = std::remainder(e, 2 * M_PI);  // heading
+        const int row = static_cast<int>(s) * nsig + g;
+        residuals[row] = e / ms.sigma;
+        if (jac) {
+          const Eigen::RowVectorXd d = dh * S / ms.sigma;
+          if (jacobians[0])
+            for (int k = 0; k < nf; ++k) jacobians[0][row * nf + k] = d(n + k);
+          if (jacobians[1])
+            for (int k = 0; k < n; ++k) jacobians[1][row * n + k] = d(k);
+        }
+      }
+    }
+    return true;
+  }
+
+  double max_step_ = 0.004;
+
+ private:
+  const FitModel& m_;
+  const FitLog& log_;
+  std::vector<Measured> sig_;
+  std::vector<int> samples_, fitted_;
+  std::vector<double> params_;
+  Eigen::MatrixXd B_;
+  int n_;
+};
+
+// The free parameters' estimates with standard errors, from the logs; `reference` = values of everything not
+// estimated (and the starting point of the equation-error fit).
+inline FitReport fit_parameters(const FitModel& m, const std::vector<FitLog>& logs, const std::vector<std::string>& free,
+                                const std::vector<double>& reference, const OutputErrorOptions& opt = {}) {
+  FitReport rep;
+  rep.free = free;
+  std::vector<int> free_idx;
+  for (const auto& f : free) {
+    const int k = m.param(f);
+    if (k < 0) throw std::invalid_argument("unknown parameter '" + f + "' in --free");
+    free_idx.push_back(k);
+  }
+  // A parameter that changes the wheel-rate map (geometry) cannot be fitted here: the measurement maps use B.
+  const Eigen::MatrixXd B = wheel_rate_map(m, reference);
+  for (int k : free_idx) {
+    std::vector<double> q = reference;
+    q[static_cast<size_t>(k)] = q[static_cast<size_t>(k)] * 1.5 + 0.1;
+    if ((wheel_rate_map(m, q) - B).norm() > 1e-12 * B.norm())
+      throw std::invalid_argument("parameter '" + m.param_names[static_cast<size_t>(k)] + "' is geometry (it changes the wheel-rate map); only inertial, friction and actuator parameters can be fitted");
+  }
+  // 1. Equation error: start values and the identifiable structure.
+  const EquationErrorResult ee = equation_error(m, logs, free_idx, reference);
+  std::vector<double> p = ee.params;
+  std::vector<int> fitted;  // free parameters Ceres estimates (dependent theta columns held)
+  std::vector<std::string> held;
+  for (int k : free_idx) {
+    bool dependent = false;
+    for (int j : ee.dependent) dependent = dependent || m.theta_index[static_cast<size_t>(ee.free_theta[static_cast<size_t>(j)])] == k;
+    if (dependent) held.push_back(m.param_names[static_cast<size_t>(k)]);
+    else fitted.push_back(k);
+  }
+  // Unidentifiable: the held parameters and the base columns they are combined with.
+  for (size_t k = 0; k < ee.pivots.size(); ++k) {
+    bool combined = false;
+    for (size_t j = 0; j < ee.dependent.size(); ++j) combined = combined || std::abs(ee.C(static_cast<long>(k), static_cast<long>(j))) > 1e-9;
+    if (combined) rep.unidentifiable.push_back(m.theta_names[static_cast<size_t>(ee.free_theta[static_cast<size_t>(ee.pivots[k])])]);
+  }
+  rep.unidentifiable.insert(rep.unidentifiable.end(), held.begin(), held.end());
+
+  // 2. Output error with multiple shooting.
+  const int nf = static_cast<int>(fitted.size());
+  std::vector<double> theta(static_cast<size_t>(nf));
+  for (int k = 0; k < nf; ++k) theta[static_cast<size_t>(k)] = std::max(0.0, p[static_cast<size_t>(fitted[static_cast<size_t>(k)])]);
+  struct Seg {
+    std::vector<double> x0;
+    SegmentCost* cost;
+    const FitLog* log;
+  };
+  std::vector<Seg> segs;
+  std::vector<std::vector<Measured>> sigs;
+  for (const auto& log : logs) {
+    std::vector<Measured> sg = measured_signals(m, log);
+    if (sg.empty()) throw std::invalid_argument("log " + log.file + " has no signal to compare with (wheel angles or rates, pose, body velocities)");
+    // Per-signal scale: the deviation from a local cubic fit (noise), floored at 1e-9 of the signal's range.
+    for (auto& s : sg) {
+      const Smoothed sm = smooth_derivatives(log.t, *s.values, smoothing_half_width(log.t));
+      double ss = 0, lo = 1e300, hi = -1e300;
+      for (size_t j = 0; j < log.size(); ++j) {
+        ss += std::pow((*s.values)[j] - sm.value[j], 2);
+        lo = std::min(lo, (*s.values)[j]), hi = std::max(hi, (*s.values)[j]);
+      }
+      s.sigma = std::max(std::sqrt(ss / static_cast<double>(log.size())), 1e-9 * std::max(1e-9, hi - lo));
+    }
+    sigs.push_back(sg);
+  }
+  ceres::Problem problem;
+  if (nf == 0) throw std::invalid_argument("no free parameter the data can determine");
+  problem.AddParameterBlock(theta.data(), nf);
+  for (int k = 0; k < nf; ++k) problem.SetParameterLowerBound(theta.data(), k, 0.0);
+  segs.reserve(1000);
+  for (size_t L = 0; L < logs.size(); ++L) {
+    const FitLog& log = logs[L];
+    const BodyKinematics kin = body_kinematics(m, reference, log);
+    const double dt = (log.t.back() - log.t.front()) / static_cast<double>(log.size() - 1);
+    const int stride = std::max(1, static_cast<int>(std::lround(opt.max_step / dt)));
+    const int per_seg = std::max(2, static_cast<int>(std::lround(opt.segment_seconds / dt)));
+    for (int first = 0; first + 1 < static_cast<int>(log.size()); first += per_seg) {
+      const int last = std::min(static_cast<int>(log.size()) - 1, first + per_seg);
+      if (last - first < 2 * stride) break;
+      std::vector<int> samples;
+      for (int j = first; j <= last; j += stride) samples.push_back(j);
+      Seg sg;
+      sg.log = &log;
+      sg.x0.assign(static_cast<size_t>(6 + m.nw), 0.0);
+      for (int a = 0; a < 3; ++a) sg.x0[static_cast<size_t>(3 + a)] = kin.z[static_cast<size_t>(first)][static_cast<size_t>(a)];
+      std::vector<int> constant;
+      for (int s = 0; s < 3; ++s) {
+        if (log.has(m.state_names[static_cast<size_t>(s)])) sg.x0[static_cast<size_t>(s)] = log.at(m.state_names[static_cast<size_t>(s)])[static_cast<size_t>(first)];
+        else constant.push_back(s);
+      }
+      for (int i = 0; i < m.nw; ++i) {
+        const std::string a = "angle_" + m.wheel_names[static_cast<size_t>(i)];
+        if (log.has(a)) sg.x0[static_cast<size_t>(6 + i)] = log.at(a)[static_cast<size_t>(first)];
+        else constant.push_back(6 + i);
+      }
+      // x, y do not act on the dynamics; unmeasured pose and angles stay fixed (unobservable).
+      sg.cost = new SegmentCost(m, log, sigs[L], samples, fitted, p, B);
+      sg.cost->max_step_ = opt.max_step;
+      segs.push_back(sg);
+      Seg& back = segs.back();
+      problem.AddResidualBlock(back.cost, nullptr, theta.data(), back.x0.data());
+      if (!constant.empty()) problem.SetManifold(back.x0.data(), new ceres::SubsetManifold(6 + m.nw, constant));
+    }
+  }
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_SCHUR;
+  so.max_num_iterations = opt.max_iterations;
+  so.minimizer_progress_to_stdout = opt.progress;
+  so.function_tolerance = 1e-12;
+  so.parameter_tolerance = 1e-12;
+  so.gradient_tolerance = 1e-14;
+  so.num_threads = 1;
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+  rep.iterations = static_cast<int>(summary.iterations.size());
+  rep.converged = summary.termination_type == ceres::CONVERGENCE;
+  rep.message = summary.message;
+  for (int k = 0; k < nf; ++k) p[static_cast<size_t>(fitted[static_cast<size_t>(k)])] = theta[static_cast<size_t>(k)];
+  rep.params = p;
+
+  // Residual RMS per signal, then standard errors with the residuals weighted by those RMS values.
+  std::map<std::string, std::pair<double, int>> acc;
+  for (auto& sg : segs) {
+    std::vector<double> res(static_cast<size_t>(sg.cost->num_residuals()));
+    const double* blocks[2] = {theta.data(), sg.x0.data()};
+    sg.cost->Evaluate(blocks, res.data(), nullptr);
+    const auto& sl = sigs[static_cast<size_t>(sg.log - logs.data())];
+    for (size_t r = 0; r < res.size(); ++r) {
+      const Measured& ms = sl[r % sl.size()];
+      auto& a = acc[ms.name];
+      a.first += std::pow(res[r] * ms.sigma, 2);
+      a.second += 1;
+    }
+  }
+  for (const auto& [name, a] : acc) rep.residual_rms[name] = std::sqrt(a.first / std::max(1, a.second));
+  // The cost functions hold copies of the signal descriptions: rescale their residuals to RMS 1 per signal.
+  double chi2 = 0;
+  int nres = 0;
+  for (const auto& [name, a] : acc) {
+    double sigma0 = 1;
+    for (const auto& sl : sigs)
+      for (const auto& ms : sl)
+        if (ms.name == name) sigma0 = ms.sigma;
+    chi2 += a.first / (sigma0 * sigma0);
+    nres += a.second;
+  }
+  // Residuals of a simulation are not white (input noise is integrated; quantisation is correlated from sample
+  // to sample): the covariance is inflated by (1 + rho) / (1 - rho), rho the lag-one autocorrelation of the
+  // residuals (the effective number of independent samples of an AR(1) sequence), taken over all signals.
+  double lag0 = 0, lag1 = 0;
+  for (auto& sg : segs) {
+    std::vector<double> res(static_cast<size_t>(sg.cost->num_residuals()));
+    const double* blocks[2] = {theta.data(), sg.x0.data()};
+    sg.cost->Evaluate(blocks, res.data(), nullptr);
+    const size_t ns = sigs[static_cast<size_t>(sg.log - logs.data())].size();
+    for (size_t r = 0; r < res.size(); ++r) {
+      lag0 += res[r] * res[r];
+      if (r + ns < res.size()) lag1 += res[r] * res[r + ns];
+    }
+  }
+  const double rho = std::clamp(lag0 > 0 ? lag1 / lag0 : 0.0, 0.0, 0.9999);
+  const double inflation = (1 + rho) / (1 - rho);
+  const double s2 = inflation * chi2 / std::max(1, nres - nf - static_cast<int>(segs.size()) * (6 + m.nw));
+  ceres::Covariance::Options co;
+  co.algorithm_type = ceres::DENSE_SVD;
+  co.null_space_rank = -1;
+  ceres::Covariance cov(co);
+  std::vector<std::pair<const double*, const double*>> blocks = {{theta.data(), theta.data()}};
+  Eigen::MatrixXd Cv = Eigen::MatrixXd::Zero(nf, nf);
+  if (cov.Compute(blocks, &problem)) {
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> c(nf, nf);
+    cov.GetCovarianceBlock(theta.data(), theta.data(), c.data());
+    Cv = c * s2;  // the signals' sigma were noise estimates; s2 rescales to the actual residual level
+  }
+  for (int k : free_idx) {
+    rep.estimate.push_back(p[static_cast<size_t>(k)]);
+    double se = 0;
+    for (int q = 0; q < nf; ++q)
+      if (fitted[static_cast<size_t>(q)] == k) se = std::sqrt(std::max(0.0, Cv(q, q)));
+    rep.std_error.push_back(se);
+  }
+  for (int a = 0; a < nf; ++a)
+    for (int b = a + 1; b < nf; ++b) {
+      const double d = std::sqrt(Cv(a, a) * Cv(b, b));
+      if (d > 0 && std::abs(Cv(a, b) / d) > 0.95)
+        rep.correlated.emplace_back(m.param_names[static_cast<size_t>(fitted[static_cast<size_t>(a)])],
+                                    m.param_names[static_cast<size_t>(fitted[static_cast<size_t>(b)])]);
+    }
+  // Base parameters (equation-error structure) at the output-error estimate.
+  for (size_t k = 0; k < ee.pivots.size(); ++k) {
+    BaseParameter bp = ee.base[k];
+    const int pi = m.theta_index[static_cast<size_t>(ee.free_theta[static_cast<size_t>(ee.pivots[k])])];
+    bp.value += p[static_cast<size_t>(pi)] - ee.params[static_cast<size_t>(pi)];
+    for (int q = 0; q < nf; ++q)
+      if (fitted[static_cast<size_t>(q)] == pi) bp.std_error = std::sqrt(std::max(0.0, Cv(q, q)));
+    rep.base.push_back(bp);
+  }
+  return rep;
+}
+
+// Prediction error on a held-out log: the model at `params` simulated over segments, only each segment's
+// initial state fitted (it is not logged); RMS per signal.
+inline std::map<std::string, double> prediction_rms(const FitModel& m, const FitLog& log, const std::vector<double>& params,
+                                                    const OutputErrorOptions& opt) {
+  std::vector<Measured> sg = measured_signals(m, log);
+  const Eigen::MatrixXd B = wheel_rate_map(m, params);
+  const BodyKinematics kin = body_kinematics(m, params, log);
+  ceres::Problem problem;
+  std::vector<double> dummy = {params[0]};
+  problem.AddParameterBlock(dummy.data(), 1);
+  problem.SetParameterBlockConstant(dummy.data());
+  std::vector<std::vector<double>> x0s;
+  std::vector<SegmentCost*> costs;
+  const double dt = (log.t.back() - log.t.front()) / static_cast<double>(log.size() - 1);
+  const int stride = std::max(1, static_cast<int>(std::lround(opt.max_step / dt)));
+  const int per_seg = std::max(2, static_cast<int>(std::lround(opt.segment_seconds / dt)));
+  x0s.reserve(log.size());
+  for (int first = 0; first + 2 * stride < static_cast<int>(log.size()); first += per_seg) {
+    const int last = std::min(static_cast<int>(log.size()) - 1, first + per_seg);
+    std::vector<int> samples;
+    for (int j = first; j <= last; j += stride) samples.push_back(j);
+    std::vector<double> x0(static_cast<size_t>(6 + m.nw), 0.0);
+    std::vector<int> constant;
+    for (int a = 0; a < 3; ++a) x0[static_cast<size_t>(3 + a)] = kin.z[static_cast<size_t>(first)][static_cast<size_t>(a)];
+    for (int s = 0; s < 3; ++s) {
+      if (log.has(m.state_names[static_cast<size_t>(s)])) x0[static_cast<size_t>(s)] = log.at(m.state_names[static_cast<size_t>(s)])[static_cast<size_t>(first)];
+      else constant.push_back(s);
+    }
+    for (int i = 0; i < m.nw; ++i) {
+      const std::string a = "angle_" + m.wheel_names[static_cast<size_t>(i)];
+      if (log.has(a)) x0[static_cast<size_t>(6 + i)] = log.at(a)[static_cast<size_t>(first)];
+      else constant.push_back(6 + i);
+    }
+    x0s.push_back(x0);
+    SegmentCost* c = new SegmentCost(m, log, sg, samples, {0}, params, B);
+    c->max_step_ = opt.max_step;
+    costs.push_back(c);
+    problem.AddResidualBlock(c, nullptr, dummy.data(), x0s.back().data());
+    if (!constant.empty()) problem.SetManifold(x0s.back().data(), new ceres::SubsetManifold(6 + m.nw, constant));
+  }
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_SCHUR;
+  so.max_num_iterations = 50;
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+  std::map<std::string, std::pair<double, int>> acc;
+  for (size_t q = 0; q < costs.size(); ++q) {
+    std::vector<double> res(static_cast<size_t>(costs[q]->num_residuals()));
+    const double* blocks[2] = {dummy.data(), x0s[q].data()};
+    costs[q]->Evaluate(blocks, res.data(), nullptr);
+    for (size_t r = 0; r < res.size(); ++r) {
+      auto& a = acc[sg[r % sg.size()].name];
+      a.first += std::pow(res[r] * sg[r % sg.size()].sigma, 2);
+      a.second += 1;
+    }
+  }
+  std::map<std::string, double> out;
+  for (const auto& [n, a] : acc) out[n] = std::sqrt(a.first / std::max(1, a.second));
+  return out;
+}
+
+}  // namespace omnigen

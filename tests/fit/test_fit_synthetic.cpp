@@ -1,0 +1,174 @@
+// Identification on synthetic logs simulated here with known parameters (zeidis2019, kiwi3, kiwi3 with axle
+// friction): noise-free logs give the base parameters back to 1e-6; encoder quantisation and 1 % input noise
+// keep them within 2 % with the truth inside 3 standard errors; m0 and m1 of zeidis2019 are reported as not
+// separately identifiable; a friction log fitted without friction shows the misfit.
+// Ceres (through fit.hpp) brings glog, whose CHECK macros would shadow doctest's: include it first, undefine them.
+#include "omnigen/fit.hpp"
+#undef CHECK
+#undef CHECK_EQ
+#undef CHECK_NE
+#undef CHECK_LT
+#undef CHECK_GT
+#undef CHECK_LE
+#undef CHECK_GE
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "kiwi3.hpp"
+#include "kiwi3_friction.hpp"
+#include "zeidis2019.hpp"
+
+using omnigen::FitLog;
+using omnigen::FitModel;
+
+namespace {
+
+struct LogOptions {
+  double seconds = 20, rate_hz = 200, torque = 0.3;
+  double encoder_counts = 0;  // per revolution; 0 = exact angles
+  double input_noise = 0;     // relative (of the input amplitude)
+  unsigned seed = 1;
+};
+
+// Simulates the model from rest with smooth multi-sine torques (linear between samples, as the fit assumes) by
+// RK4 with 8 substeps per sample; logs t, the inputs and the wheel angles.
+FitLog simulate_log(const FitModel& m, const std::vector<double>& p, const LogOptions& o) {
+  std::vector<double> c(static_cast<size_t>(m.nc) + 1);
+  m.prepare(p.data(), c.data());
+  const int n = static_cast<int>(o.seconds * o.rate_hz) + 1, nx = m.nx, nw = m.nw, nu = m.nu;
+  const double dt = 1 / o.rate_hz;
+  FitLog log;
+  log.file = "synthetic.csv";
+  std::vector<std::vector<double>> U(static_cast<size_t>(nu), std::vector<double>(static_cast<size_t>(n)));
+  for (int i = 0; i < nu; ++i)
+    for (int k = 0; k < n; ++k) {
+      const double t = k * dt;
+      U[static_cast<size_t>(i)][static_cast<size_t>(k)] =
+          o.torque * (std::sin(2 * M_PI * (0.31 + 0.17 * i) * t + i) + 0.6 * std::sin(2 * M_PI * (0.93 + 0.11 * i) * t + 2 * i) +
+                      0.4 * std::cos(2 * M_PI * (1.7 - 0.2 * i) * t));
+    }
+  std::vector<double> X(static_cast<size_t>(nx + nw), 0.0), f(static_cast<size_t>(nx)), r(static_cast<size_t>(nw)), u(static_cast<size_t>(nu));
+  auto deriv = [&](const std::vector<double>& s, double t, std::vector<double>& d) {
+    const double kk = std::min(t / dt, n - 1.000001);
+    const int k = static_cast<int>(kk);
+    const double a = kk - k;
+    for (int i = 0; i < nu; ++i) u[static_cast<size_t>(i)] = (1 - a) * U[static_cast<size_t>(i)][static_cast<size_t>(k)] + a * U[static_cast<size_t>(i)][static_cast<size_t>(k + 1)];
+    m.rhs(s.data(), u.data(), c.data(), f.data());
+    m.wheel_rates(s.data(), c.data(), r.data());
+    d.assign(s.size(), 0);
+    for (int i = 0; i < nx; ++i) d[static_cast<size_t>(i)] = f[static_cast<size_t>(i)];
+    for (int i = 0; i < nw; ++i) d[static_cast<size_t>(nx + i)] = r[static_cast<size_t>(i)];
+  };
+  std::vector<std::vector<double>> angles(static_cast<size_t>(nw));
+  std::vector<double> k1, k2, k3, k4, tmp(X.size());
+  const int sub = 8;
+  for (int k = 0; k < n; ++k) {
+    log.t.push_back(k * dt);
+    for (int i = 0; i < nw; ++i) angles[static_cast<size_t>(i)].push_back(X[static_cast<size_t>(nx + i)]);
+    if (k == n - 1) break;
+    const double h = dt / sub;
+    for (int q = 0; q < sub; ++q) {
+      const double t = k * dt + q * h;
+      deriv(X, t, k1);
+      for (size_t j = 0; j < X.size(); ++j) tmp[j] = X[j] + h / 2 * k1[j];
+      deriv(tmp, t + h / 2, k2);
+      for (size_t j = 0; j < X.size(); ++j) tmp[j] = X[j] + h / 2 * k2[j];
+      deriv(tmp, t + h / 2, k3);
+      for (size_t j = 0; j < X.size(); ++j) tmp[j] = X[j] + h * k3[j];
+      deriv(tmp, t + h, k4);
+      for (size_t j = 0; j < X.size(); ++j) X[j] += h / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
+    }
+  }
+  std::mt19937 rng(o.seed);
+  std::normal_distribution<double> N01(0, 1);
+  for (int i = 0; i < nw; ++i) {
+    auto a = angles[static_cast<size_t>(i)];
+    if (o.encoder_counts > 0) {
+      const double q = 2 * M_PI / o.encoder_counts;
+      for (auto& v : a) v = q * std::floor(v / q);
+    }
+    log.columns["angle_" + m.wheel_names[static_cast<size_t>(i)]] = a;
+  }
+  for (int i = 0; i < nu; ++i) {
+    auto col = U[static_cast<size_t>(i)];
+    for (auto& v : col) v += o.input_noise * o.torque * N01(rng);
+    log.columns[m.input_names[static_cast<size_t>(i)]] = col;
+  }
+  return log;
+}
+
+std::vector<double> base_of(void (*base)(const double*, double*), const std::vector<double>& p, int nb) {
+  std::vector<double> b(static_cast<size_t>(nb));
+  base(p.data(), b.data());
+  return b;
+}
+
+bool contains(const std::vector<std::string>& v, const std::string& s) { return std::find(v.begin(), v.end(), s) != v.end(); }
+
+}  // namespace
+
+TEST_CASE("zeidis2019, noise-free: base parameters to 1e-6; m0 and m1 not separately identifiable") {
+  const FitModel m = OMNIGEN_FIT_MODEL(zeidis2019);
+  std::vector<double> truth = m.default_params;
+  truth[0] *= 1.15, truth[1] *= 0.8, truth[2] *= 1.2, truth[3] *= 0.9, truth[4] *= 1.3;  // m0 J0 m1 J1 J2
+  const FitLog log = simulate_log(m, truth, {10, 200, 0.3, 0, 0, 1});
+  const omnigen::FitReport r = omnigen::fit_parameters(m, {log}, {"m0", "J0", "m1", "J1", "J2"}, m.default_params);
+  INFO(r.message);
+  CHECK(r.converged);
+  const std::vector<double> bt = base_of(omnigen::models::zeidis2019::base_parameters<double>, truth, 3);
+  REQUIRE(r.base.size() == 3);
+  for (int k = 0; k < 3; ++k) {
+    INFO(r.base[static_cast<size_t>(k)].formula);
+    CHECK(std::abs(r.base[static_cast<size_t>(k)].value / bt[static_cast<size_t>(k)] - 1) < 1e-6);
+  }
+  CHECK(r.base[0].formula == "m0 + 4*m1");
+  CHECK(contains(r.unidentifiable, "m0"));
+  CHECK(contains(r.unidentifiable, "m1"));
+  CHECK_FALSE(contains(r.unidentifiable, "J1"));
+}
+
+TEST_CASE("kiwi3, noise-free and with encoder quantisation and 1 % input noise") {
+  const FitModel m = OMNIGEN_FIT_MODEL(kiwi3);
+  std::vector<double> truth = m.default_params;
+  truth[0] *= 1.2, truth[1] *= 0.85, truth[3] *= 1.25;  // m0, J0, Ja
+  const std::vector<std::string> free = {"m0", "J0", "Ja"};
+  {
+    const omnigen::FitReport r = omnigen::fit_parameters(m, {simulate_log(m, truth, {10, 200, 0.3, 0, 0, 2})}, free, m.default_params);
+    CHECK(r.converged);
+    for (size_t k = 0; k < free.size(); ++k) CHECK(std::abs(r.estimate[k] / truth[static_cast<size_t>(m.param(free[k]))] - 1) < 1e-6);
+    CHECK(r.unidentifiable.empty());
+  }
+  // 4096 counts per revolution, 1 % (of the amplitude) white noise on the logged torques.
+  const omnigen::FitReport r = omnigen::fit_parameters(m, {simulate_log(m, truth, {20, 200, 0.3, 4096, 0.01, 3})}, free, m.default_params);
+  CHECK(r.converged);
+  for (size_t k = 0; k < free.size(); ++k) {
+    const double t = truth[static_cast<size_t>(m.param(free[k]))];
+    INFO(free[k], " estimate ", r.estimate[k], " +- ", r.std_error[k], " truth ", t);
+    CHECK(std::abs(r.estimate[k] / t - 1) < 0.02);
+    CHECK(std::abs(r.estimate[k] - t) < 3 * r.std_error[k]);
+    CHECK(r.std_error[k] > 0);
+  }
+}
+
+TEST_CASE("a friction log: the model without friction misfits, with friction it fits") {
+  const FitModel mf = OMNIGEN_FIT_MODEL(kiwi3_friction);
+  const FitModel m0 = OMNIGEN_FIT_MODEL(kiwi3);
+  std::vector<double> truth = mf.default_params;
+  truth[static_cast<size_t>(mf.param("b"))] = 0.004, truth[static_cast<size_t>(mf.param("cf"))] = 0.02;
+  const FitLog log = simulate_log(mf, truth, {20, 200, 0.3, 4096, 0, 4});
+  const omnigen::FitReport with = omnigen::fit_parameters(mf, {log}, {"m0", "J0", "Ja", "b", "cf"}, mf.default_params);
+  const omnigen::FitReport without = omnigen::fit_parameters(m0, {log}, {"m0", "J0", "Ja"}, m0.default_params);
+  CHECK(with.converged);
+  const double q = 2 * M_PI / 4096 / std::sqrt(12.0);  // quantisation noise of an angle
+  for (const auto& [name, rms] : with.residual_rms) {
+    INFO(name, " rms with friction ", rms, " without ", without.residual_rms.at(name));
+    CHECK(rms < 1.5 * q);                               // fits to the encoder resolution
+    CHECK(without.residual_rms.at(name) > 20 * q);      // the misfit the report shows
+  }
+  CHECK(std::abs(with.estimate[3] / 0.004 - 1) < 0.02);
+  CHECK(std::abs(with.estimate[4] / 0.02 - 1) < 0.02);
+}
