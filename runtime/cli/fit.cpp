@@ -1,0 +1,207 @@
+// omnisim fit --model M --log F.csv [--log ...] [--map F.yaml] --free p1,p2,... [--validate F.csv] [--json]
+//             [--set k=v,...] [--segment S] [--progress]
+// Equation-error then output-error identification (runtime/omnigen/fit.hpp); prints the report as text or JSON
+// (DESIGN.md section 5). Bad input: exit status 2 with file:line:column; a fit that does not converge: the
+// report says so with Ceres' message and the exit status is 1.
+#include "fit.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "omnigen/fit.hpp"
+#include "omnigen/fit_log_io.hpp"
+
+#include "borisov2015_mecanum.hpp"
+#include "hex6.hpp"
+#include "kiwi3.hpp"
+#include "maverick_kiwi3.hpp"
+#include "omni4_x.hpp"
+#include "zeidis2019.hpp"
+
+namespace {
+
+const char* kFitUsage =
+    "usage: omnisim fit --model M --log F.csv [--log F2.csv ...] [--map F.yaml] --free p1,p2,...\n"
+    "                   [--validate F.csv] [--set k=v,...] [--segment SECONDS] [--max-iterations N] [--progress] [--json]\n"
+    "  Fits the free parameters (masses, inertias, friction, motor constants) to logged runs: equation error on\n"
+    "  the regressor for a start, then output error with Ceres (multiple shooting). --map renames columns and\n"
+    "  converts units (see docs/fit.md); --validate reports the prediction error on a held-out log.\n";
+
+std::vector<omnigen::FitModel> fit_models() {
+  return {OMNIGEN_FIT_MODEL(zeidis2019), OMNIGEN_FIT_MODEL(kiwi3), OMNIGEN_FIT_MODEL(omni4_x), OMNIGEN_FIT_MODEL(hex6),
+          OMNIGEN_FIT_MODEL(borisov2015_mecanum), OMNIGEN_FIT_MODEL(maverick_kiwi3)};
+}
+
+struct Usage : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, sep))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+std::string json_string(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\', o += c;
+    else if (c == '\n') o += "\\n";
+    else o += c;
+  }
+  return o + "\"";
+}
+
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.10g", v);
+  return b;
+}
+
+}  // namespace
+
+int cmd_fit(const std::vector<std::string>& argv) {
+  try {
+    std::string model, map_file, validate;
+    std::vector<std::string> logs, free, sets;
+    bool json = false, progress = false;
+    double segment = 2.0;
+    int max_iterations = 100;
+    for (size_t i = 0; i < argv.size(); ++i) {
+      const std::string& a = argv[i];
+      auto value = [&]() -> std::string {
+        if (i + 1 >= argv.size()) throw Usage("option '" + a + "' expects a value");
+        return argv[++i];
+      };
+      if (a == "--model") model = value();
+      else if (a == "--log") logs.push_back(value());
+      else if (a == "--map") map_file = value();
+      else if (a == "--free") free = split(value(), ',');
+      else if (a == "--validate") validate = value();
+      else if (a == "--set") sets = split(value(), ',');
+      else if (a == "--segment") segment = std::stod(value());
+      else if (a == "--max-iterations") max_iterations = std::stoi(value());
+      else if (a == "--json") json = true;
+      else if (a == "--progress") progress = true;
+      else if (a == "--help" || a == "-h") return std::cout << kFitUsage, 0;
+      else throw Usage("unknown option '" + a + "'");
+    }
+    if (model.empty()) throw Usage("fit expects --model M");
+    if (logs.empty()) throw Usage("fit expects at least one --log F.csv");
+    if (free.empty()) throw Usage("fit expects --free p1,p2,... (the parameters to estimate)");
+    const std::vector<omnigen::FitModel> models = fit_models();
+    const omnigen::FitModel* m = nullptr;
+    std::string names;
+    for (const auto& x : models) {
+      names += (names.empty() ? "" : ", ") + x.name;
+      if (x.name == model) m = &x;
+    }
+    if (!m) throw Usage("unknown model '" + model + "' for fit (compiled-in quasi models: " + names + ")");
+    std::vector<double> reference = m->default_params;
+    for (const auto& kv : sets) {
+      const auto eq = kv.find('=');
+      const int k = eq == std::string::npos ? -1 : m->param(kv.substr(0, eq));
+      if (k < 0) throw Usage("--set: expected name=value with a parameter of " + m->name + ", got '" + kv + "'");
+      reference[static_cast<size_t>(k)] = std::stod(kv.substr(eq + 1));
+    }
+    for (const auto& f : free)
+      if (m->param(f) < 0) {
+        std::string p;
+        for (const auto& n : m->param_names) p += (p.empty() ? "" : ", ") + n;
+        throw Usage("--free: unknown parameter '" + f + "' (parameters of " + m->name + ": " + p + ")");
+      }
+    omnigen::LogMapping mapping;
+    const bool mapped = !map_file.empty();
+    if (mapped) mapping = omnigen::read_mapping(map_file, *m);
+    std::vector<omnigen::FitLog> data;
+    for (const auto& f : logs) data.push_back(omnigen::read_fit_log(f, *m, mapped ? &mapping : nullptr));
+    std::vector<omnigen::FitLog> held;
+    if (!validate.empty()) held.push_back(omnigen::read_fit_log(validate, *m, mapped ? &mapping : nullptr));
+
+    omnigen::OutputErrorOptions opt;
+    opt.segment_seconds = segment;
+    opt.progress = progress;
+    opt.max_iterations = max_iterations;
+    const omnigen::FitReport r = omnigen::fit_parameters(*m, data, free, reference, opt);
+    std::map<std::string, double> prediction;
+    if (!held.empty()) prediction = omnigen::prediction_rms(*m, held[0], r.params, opt);
+
+    std::ostringstream o;
+    if (json) {
+      o << "{\"model\": " << json_string(m->name) << ", \"estimates\": {";
+      for (size_t k = 0; k < free.size(); ++k) o << (k ? ", " : "") << json_string(free[k]) << ": " << num(r.estimate[k]);
+      o << "}, \"std_errors\": {";
+      for (size_t k = 0; k < free.size(); ++k) o << (k ? ", " : "") << json_string(free[k]) << ": " << num(r.std_error[k]);
+      o << "}, \"base_parameters\": [";
+      for (size_t k = 0; k < r.base.size(); ++k)
+        o << (k ? ", " : "") << "{\"formula\": " << json_string(r.base[k].formula) << ", \"value\": " << num(r.base[k].value)
+          << ", \"std_error\": " << num(r.base[k].std_error) << "}";
+      o << "], \"unidentifiable\": [";
+      for (size_t k = 0; k < r.unidentifiable.size(); ++k) o << (k ? ", " : "") << json_string(r.unidentifiable[k]);
+      o << "], \"correlated\": [";
+      for (size_t k = 0; k < r.correlated.size(); ++k)
+        o << (k ? ", " : "") << "[" << json_string(r.correlated[k].first) << ", " << json_string(r.correlated[k].second) << "]";
+      o << "], \"residual_rms\": {";
+      size_t k = 0;
+      for (const auto& [n, v] : r.residual_rms) o << (k++ ? ", " : "") << json_string(n) << ": " << num(v);
+      o << "}";
+      if (!held.empty()) {
+        o << ", \"validation\": {\"file\": " << json_string(validate) << ", \"residual_rms\": {";
+        k = 0;
+        for (const auto& [n, v] : prediction) o << (k++ ? ", " : "") << json_string(n) << ": " << num(v);
+        o << "}}";
+      }
+      o << ", \"iterations\": " << r.iterations << ", \"converged\": " << (r.converged ? "true" : "false")
+        << ", \"message\": " << json_string(r.message) << "}\n";
+    } else {
+      o << "fit of " << m->name << " to " << logs.size() << " log(s): " << (r.converged ? "converged" : "NOT converged")
+        << " after " << r.iterations << " iterations (" << r.message << ")\n";
+      for (size_t q = 0; q < free.size(); ++q) o << "  " << free[q] << " = " << num(r.estimate[q]) << " +- " << num(r.std_error[q]) << "\n";
+      o << "base parameters (what the data determines):\n";
+      for (const auto& b : r.base) o << "  " << b.formula << " = " << num(b.value) << " +- " << num(b.std_error) << "\n";
+      if (!r.unidentifiable.empty()) {
+        o << "not separately identifiable:";
+        for (const auto& u : r.unidentifiable) o << " " << u;
+        o << " (only the combinations above; the rest held at their reference values)\n";
+      }
+      for (const auto& [a, b] : r.correlated) o << "correlation |" << a << ", " << b << "| > 0.95\n";
+      o << "residual RMS:";
+      for (const auto& [n, v] : r.residual_rms) o << " " << n << " " << num(v);
+      o << "\n";
+      if (!held.empty()) {
+        o << "prediction RMS on " << validate << ":";
+        for (const auto& [n, v] : prediction) o << " " << n << " " << num(v);
+        o << "\n";
+      }
+    }
+    std::cout << o.str();
+    if (!r.converged) {
+      std::cerr << "omnisim fit: error: the fit did not converge: " << r.message << "\n";
+      return 1;
+    }
+    return 0;
+  } catch (const Usage& e) {
+    std::cerr << "omnisim fit: error: " << e.what() << "\n" << kFitUsage;
+    return 2;
+  } catch (const omnigen::CsvError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const omnigen::LogError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "omnisim fit: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "omnisim fit: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}

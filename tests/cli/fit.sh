@@ -1,0 +1,42 @@
+#!/bin/bash
+# omnisim fit: a fit of a log simulated by omnisim itself (kiwi3 with m0 and J0 changed), the JSON keys of
+# DESIGN.md section 5, and every bad-log error (exit status 2, file:line:column) and a non-converged fit (exit 1).
+set -u
+omnisim="$1"; root="$2"
+source "$(dirname "$0")/expect.sh"
+# 3 s from rest under constant torques, m0 = 3, J0 = 0.04 (defaults 2.4, 0.03); add the torques as columns.
+"$omnisim" simulate --model kiwi3 --input tau_w1=0.05,tau_w2=-0.02,tau_w3=0.03 --param m0=3,J0=0.04 --t-end 3 --dt 0.01 -o "$tmp/sim.csv" || fail=1
+awk -F, 'NR == 1 { print $0 ",tau_w1,tau_w2,tau_w3"; next } { print $0 ",0.05,-0.02,0.03" }' "$tmp/sim.csv" > "$tmp/log.csv"
+expect 0 '"estimates": {"m0": ' -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --free m0,J0 --json
+for key in '"std_errors": {' '"base_parameters": \[{"formula": ' '"unidentifiable": \[' '"residual_rms": {"omega"' '"converged": true' '"message": '; do
+  grep -q -- "$key" "$tmp/out" || { echo "FAIL: fit JSON lacks $key"; cat "$tmp/out"; fail=1; }
+done
+# m0 back to 1e-4 relative from a noise-free log.
+grep -o '"m0": [0-9.e+-]*' "$tmp/out" | head -1 | awk '{ if ($2 < 2.9997 || $2 > 3.0003) { print "FAIL: m0 = " $2; exit 1 } }' || fail=1
+# Bad logs.
+cut -d, -f1-13 "$tmp/log.csv" | sed '1s/$/,tau_w2,tau_w3/; 2,$s/$/,0,0/' > "$tmp/nocol.csv"
+expect 2 "missing column 'tau_w1'" -- "$omnisim" fit --model kiwi3 --log "$tmp/nocol.csv" --free m0
+sed '5s/^\([^,]*\),[^,]*,/\1,nan,/' "$tmp/log.csv" > "$tmp/nan.csv"
+expect 2 "nan.csv:5:.*expected a finite number" -- "$omnisim" fit --model kiwi3 --log "$tmp/nan.csv" --free m0
+sed '7s/^\([^,]*\),[^,]*,/\1,inf,/' "$tmp/log.csv" > "$tmp/inf.csv"
+expect 2 "inf.csv:7:.*expected a finite number" -- "$omnisim" fit --model kiwi3 --log "$tmp/inf.csv" --free m0
+awk -F, -v OFS=, 'NR == 10 { $1 = "0.05" } { print }' "$tmp/log.csv" > "$tmp/back.csv"
+expect 2 "back.csv:10: error: column 't': time 0.05 is before" -- "$omnisim" fit --model kiwi3 --log "$tmp/back.csv" --free m0
+awk -F, -v OFS=, 'NR == 10 { $1 = "0.07" } { print }' "$tmp/log.csv" > "$tmp/dup.csv"
+expect 2 "dup.csv:10: error: column 't': duplicate time 0.07" -- "$omnisim" fit --model kiwi3 --log "$tmp/dup.csv" --free m0
+head -20 "$tmp/log.csv" > "$tmp/short.csv"
+expect 2 "too few samples: 19 rows" -- "$omnisim" fit --model kiwi3 --log "$tmp/short.csv" --free m0
+printf 'columns:\n  phi: {column: phi, unit: mm}\n' > "$tmp/badunit.yaml"
+expect 2 "badunit.yaml:2:.*unit 'mm' is a unit of length; 'phi' is an angle" -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --map "$tmp/badunit.yaml" --free m0
+printf 'columns:\n  heading: {column: phi}\n' > "$tmp/badname.yaml"
+expect 2 "badname.yaml:2:3: error: field 'columns.heading': unknown signal name" -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --map "$tmp/badname.yaml" --free m0
+expect 2 "unknown parameter 'mass'" -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --free mass
+expect 2 "is geometry" -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --free L
+expect 2 "cannot open" -- "$omnisim" fit --model kiwi3 --log "$tmp/none.csv" --free m0
+# A mapping that renames and converts: t in ms, phi in degrees.
+awk -F, -v OFS=, 'NR == 1 { $1 = "time_ms"; $4 = "heading_deg"; print; next } { $1 = $1 * 1000; $4 = $4 * 180 / 3.141592653589793; print }' "$tmp/log.csv" > "$tmp/renamed.csv"
+printf 'time: {column: time_ms, unit: ms}\ncolumns:\n  phi: {column: heading_deg, unit: deg}\n' > "$tmp/map.yaml"
+expect 0 '"converged": true' -- "$omnisim" fit --model kiwi3 --log "$tmp/renamed.csv" --map "$tmp/map.yaml" --free m0,J0 --json
+# Not converged: Ceres' own message, exit status 1.
+expect 1 "did not converge: Maximum number of iterations reached" -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --set m0=20 --free m0,J0 --max-iterations 1
+exit $fail
