@@ -1,0 +1,12 @@
+# Column mapping for the MaverickST logs (sensor_data/exp*.txt, rotation_tests, motor_tests): wheel speeds w1..w3
+# [rad/s], PWM u1..u3 [%], IMU yaw alpha [rad].
+description: MaverickST kiwi robot, ../shared/data/real/maverickst_kiwi3
+time: {column: t, unit: s}
+columns:
+  rate_w1: {column: w1, unit: rad/s}
+  rate_w2: {column: w2, unit: rad/s}
+  rate_w3: {column: w3, unit: rad/s}
+  pwm_w1: {column: u1, unit: "%"}
+  pwm_w2: {column: u2, unit: "%"}
+  pwm_w3: {column: u3, unit: "%"}
+  phi: {column: alpha, unit: rad}
