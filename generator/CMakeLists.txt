@@ -37,3 +37,6 @@ target_sources(omnigen_core PRIVATE spec/fields.cpp spec/sphere_spec.cpp)
 target_sources(omnigen_core PRIVATE symbolic/sphere_vehicle.cpp formalism/sphere.cpp)
 target_sources(omnigen_core PRIVATE emit/sphere_model.cpp)
 target_sources(omnigen_core PRIVATE analysis/sphere_certificate.cpp)
+
+# ---- fit: actuators/friction and the inertial-parameter regressor ----
+target_sources(omnigen_core PRIVATE symbolic/drive.cpp formalism/regressor.cpp)

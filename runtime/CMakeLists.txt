@@ -25,3 +25,15 @@ target_include_directories(omnisim PRIVATE ${PROJECT_SOURCE_DIR}/generated ${OMN
 target_link_libraries(omnisim PRIVATE omnigen_runtime ${CMAKE_DL_LIBS})
 target_compile_definitions(omnisim PRIVATE OMNIGEN_VERSION="${OMNIGEN_VERSION}"
   OMNISIM_RUNTIME_INCLUDE="${CMAKE_CURRENT_SOURCE_DIR}")
+
+# ---- fit: omnisim fit (Ceres, yaml-cpp for the log mapping files) ----
+find_package(Ceres REQUIRED)
+target_sources(omnisim PRIVATE cli/fit.cpp)
+target_link_libraries(omnisim PRIVATE Ceres::ceres yaml-cpp)
+# The real robots of docs/fit.md, compiled in for fit (their specs live with their mapping files in docs/fit/).
+foreach(spec maverick_kiwi3)
+  add_custom_command(OUTPUT ${OMNISIM_MODEL_DIR}/${spec}.hpp
+    COMMAND omnigen derive ${PROJECT_SOURCE_DIR}/docs/fit/${spec}.yaml -o ${OMNISIM_MODEL_DIR} > /dev/null
+    DEPENDS omnigen ${PROJECT_SOURCE_DIR}/docs/fit/${spec}.yaml VERBATIM)
+  target_sources(omnisim PRIVATE ${OMNISIM_MODEL_DIR}/${spec}.hpp)
+endforeach()

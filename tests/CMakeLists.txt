@@ -157,3 +157,31 @@ add_custom_command(OUTPUT ${TEST_MODEL_DIR}/sphere_quat.hpp
   DEPENDS omnigen ${CMAKE_CURRENT_SOURCE_DIR}/data/sphere_quat.yaml VERBATIM)
 add_custom_target(sphere_test_models DEPENDS ${TEST_MODEL_DIR}/sphere_quat.hpp)
 add_dependencies(omnigen_model_tests sphere_test_models)
+
+
+# ---- fit: friction/actuator specs, regressor, identification ----
+set(FIT_MODEL_HEADERS)
+foreach(name kiwi3_friction kiwi3_pwm)
+  add_custom_command(OUTPUT ${TEST_MODEL_DIR}/${name}.hpp
+    COMMAND omnigen derive ${CMAKE_CURRENT_SOURCE_DIR}/data/${name}.yaml -o ${TEST_MODEL_DIR}
+    DEPENDS omnigen ${CMAKE_CURRENT_SOURCE_DIR}/data/${name}.yaml VERBATIM)
+  list(APPEND FIT_MODEL_HEADERS ${TEST_MODEL_DIR}/${name}.hpp)
+endforeach()
+add_custom_target(fit_test_models DEPENDS ${FIT_MODEL_HEADERS})
+target_sources(omnigen_tests PRIVATE generator/test_spec_drive.cpp formalism/test_regressor_zeidis.cpp)
+add_test(NAME test_spec_drive COMMAND omnigen_tests -sf=*test_spec_drive.cpp)
+add_test(NAME test_regressor_zeidis COMMAND omnigen_tests -sf=*test_regressor_zeidis.cpp)
+add_executable(omnigen_fit_tests main.cpp fit/test_regressor_models.cpp fit/test_fit_synthetic.cpp)
+add_dependencies(omnigen_fit_tests fit_test_models)
+target_include_directories(omnigen_fit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/generated ${TEST_MODEL_DIR})
+target_link_libraries(omnigen_fit_tests PRIVATE omnigen_runtime Ceres::ceres doctest::doctest)
+target_compile_definitions(omnigen_fit_tests PRIVATE OMNIGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  OMNIGEN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+add_test(NAME test_regressor_models COMMAND omnigen_fit_tests -sf=*test_regressor_models.cpp)
+add_test(NAME test_fit_synthetic COMMAND omnigen_fit_tests -sf=*test_fit_synthetic.cpp)
+add_test(NAME cli_fit COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fit.sh $<TARGET_FILE:omnisim> ${PROJECT_SOURCE_DIR})
+# Identification benchmark (tests/bench/run_fit), built on demand.
+add_executable(bench_fit EXCLUDE_FROM_ALL bench/bench_fit.cpp)
+target_include_directories(bench_fit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/generated)
+target_link_libraries(bench_fit PRIVATE omnigen_runtime Ceres::ceres)
+target_compile_options(bench_fit PRIVATE -O3)

@@ -18,6 +18,7 @@
 #include "omnigen/simulate.hpp"
 #include "omnigen/track.hpp"
 #include "options.hpp"
+#include "fit.hpp"
 #include "output.hpp"
 
 namespace {
@@ -340,6 +341,7 @@ int main(int argc, char** argv) {
     if (args[0] == "eval") return help ? (std::cout << kEvalUsage << kModelHelp, 0) : cmd_eval(rest);
     if (args[0] == "simulate") return help ? (std::cout << kSimulateUsage << kModelHelp, 0) : cmd_simulate(rest);
     if (args[0] == "plan") return help ? (std::cout << kPlanUsage << kModelHelp, 0) : cmd_plan(rest);
+    if (args[0] == "fit") return cmd_fit(rest);
     throw BadInput("unknown command '" + args[0] + "' (omnisim --help lists them)");
   } catch (const BadInput& e) {
     std::cerr << "omnisim: " << e.what() << "\n";
