@@ -12,22 +12,22 @@ AxleTorqueLaw axle_torque_law(const WheelSpec& w) {
   law.coulomb = w.friction.coulomb.value;
   law.eps = w.friction.eps.value;
   if (a.type == "current") {
-    law.input_name = "current_" + w.name;
-    law.unit = "A";
-    law.description = "motor current of wheel " + w.name;
+    law.input_name = std::string("current_").append(w.name);  // not "lit" + s: g++ 12 -Wrestrict false positive
+    law.unit = std::string("A");
+    law.description = std::string("motor current of wheel ").append(w.name);
     law.gain = N * k;
   } else if (a.type == "voltage" || a.type == "pwm") {
     // Armature current (V - k N rate) / R (inductance neglected: electrical time constants are ms), torque N k i.
     const bool pwm = a.type == "pwm";
-    law.input_name = (pwm ? "pwm_" : "voltage_") + w.name;
-    law.unit = pwm ? "1" : "V";
-    law.description = pwm ? "PWM duty cycle (-1..1) of the motor of wheel " + w.name : "motor voltage of wheel " + w.name;
+    law.input_name = std::string(pwm ? "pwm_" : "voltage_").append(w.name);
+    law.unit = std::string(pwm ? "1" : "V");
+    law.description = pwm ? std::string("PWM duty cycle (-1..1) of the motor of wheel ").append(w.name) : std::string("motor voltage of wheel ").append(w.name);
     law.gain = N * k / R * (pwm ? a.supply_voltage.value : ex(1));
     law.damping += N * N * k * k / R;
   } else {
-    law.input_name = "tau_" + w.name;
-    law.unit = "N m";
-    law.description = "axle torque of wheel " + w.name;
+    law.input_name = std::string("tau_").append(w.name);
+    law.unit = std::string("N m");
+    law.description = std::string("axle torque of wheel ").append(w.name);
     law.gain = 1;
   }
   law.plain = a.type == "torque" && !w.friction.present;
