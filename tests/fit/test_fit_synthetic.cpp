@@ -93,7 +93,9 @@ TEST_CASE("a friction log: the model without friction misfits, with friction it 
   const omnigen::FitReport without = omnigen::fit_parameters(m0, {log}, {"m0", "J0", "Ja"}, m0.default_params);
   CHECK(with.converged);
   const double q = 2 * M_PI / 4096 / std::sqrt(12.0);  // quantisation noise of an angle
-  for (const auto& [name, rms] : with.residual_rms) {
+  for (const auto& entry : with.residual_rms) {
+    const std::string name = entry.first;  // not a structured binding: INFO captures it, which clang 14 refuses
+    const double rms = entry.second;
     INFO(name, " rms with friction ", rms, " without ", without.residual_rms.at(name));
     CHECK(rms < 1.5 * q);                               // fits to the encoder resolution
     CHECK(without.residual_rms.at(name) > 20 * q);      // the misfit the report shows
