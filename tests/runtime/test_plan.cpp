@@ -4,8 +4,6 @@
 // mu1 + mu2 - mu3 - mu4 = 0, and a simulation with the planned torques that follows the trajectory to 1e-8.
 #include <doctest/doctest.h>
 
-#include <fstream>
-#include <sstream>
 
 #include "borisov2015_mecanum.hpp"
 #include "omnigen/integrate.hpp"
@@ -15,19 +13,12 @@ using namespace omnigen;
 
 namespace {
 
-std::vector<std::vector<double>> read_csv(const std::string& path) {
-  std::ifstream in(path);
-  REQUIRE(in.good());
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::vector<double>> rows;
-  while (std::getline(in, line)) {
-    std::vector<double> r;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) r.push_back(std::stod(cell));
-    rows.push_back(r);
-  }
+// The reference CSV as rows (the runtime's reader; the header names are not needed here).
+std::vector<std::vector<double>> reference_rows(const std::string& path) {
+  const CsvTable table = omnigen::read_csv(path);
+  std::vector<std::vector<double>> rows(table.rows(), std::vector<double>(table.names.size()));
+  for (size_t k = 0; k < table.names.size(); ++k)
+    for (size_t r = 0; r < table.rows(); ++r) rows[r][k] = table.columns[k][r];
   return rows;
 }
 
@@ -36,7 +27,7 @@ void check_example(const PoseTrajectory& traj, const std::string& csv) {
   std::vector<double> c(static_cast<size_t>(m.nc) + 1);
   m.prepare(m.default_params.data(), c.data());
   const auto rows = plan(m, c, traj, 1.0, 0.005);
-  const auto ref = read_csv(OMNIGEN_SHARED_DIR "/reference/data/" + csv);
+  const auto ref = reference_rows(OMNIGEN_SHARED_DIR "/reference/data/" + csv);
   REQUIRE(rows.size() == ref.size());
   double peak = 0;
   for (const auto& r : ref)
