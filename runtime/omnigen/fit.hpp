@@ -56,6 +56,7 @@ struct FitReport {
 struct BodyKinematics {
   std::vector<std::array<double, 3>> z, zdot;
   std::string source;  // "wheel angles", "wheel rates", "pose"
+  int half = 3;        // smoothing half-width (samples): the first and last `half` samples have biased derivatives
 };
 
 // Wheel-rate map B (nw x 3) at parameters p: rates = B z.
@@ -80,7 +81,6 @@ inline bool has_all(const FitLog& log, const std::string& prefix, const std::vec
 
 inline BodyKinematics body_kinematics(const FitModel& m, const std::vector<double>& p, const FitLog& log) {
   const size_t n = log.size();
-  const int half = smoothing_half_width(log.t);
   BodyKinematics k;
   k.z.assign(n, {0, 0, 0});
   k.zdot.assign(n, {0, 0, 0});
@@ -89,8 +89,11 @@ inline BodyKinematics body_kinematics(const FitModel& m, const std::vector<doubl
     k.source = angles ? "wheel angles" : "wheel rates";
     const Eigen::MatrixXd B = wheel_rate_map(m, p);
     const Eigen::MatrixXd Bp = (B.transpose() * B).ldlt().solve(B.transpose());  // z = B^+ rates
+    std::vector<const std::vector<double>*> signals;
+    for (const auto& w : m.wheel_names) signals.push_back(&log.at((angles ? "angle_" : "rate_") + w));
+    const int half = k.half = choose_half_width(log.t, signals);
     for (int i = 0; i < m.nw; ++i) {
-      const Smoothed s = smooth_derivatives(log.t, log.at((angles ? "angle_" : "rate_") + m.wheel_names[static_cast<size_t>(i)]), half);
+      const Smoothed s = smooth_derivatives(log.t, *signals[static_cast<size_t>(i)], half);
       const std::vector<double>& rate = angles ? s.d1 : s.value;
       const std::vector<double>& acc = angles ? s.d2 : s.d1;
       for (size_t j = 0; j < n; ++j)
@@ -106,6 +109,7 @@ inline BodyKinematics body_kinematics(const FitModel& m, const std::vector<doubl
     k.source = "pose";
     std::vector<double> phi = log.at("phi");
     for (size_t j = 1; j < n; ++j) phi[j] = phi[j - 1] + std::remainder(phi[j] - phi[j - 1], 2 * M_PI);  // unwrap
+    const int half = k.half = choose_half_width(log.t, {&log.at("x"), &log.at("y"), &phi});
     const Smoothed X = smooth_derivatives(log.t, log.at("x"), half), Yy = smooth_derivatives(log.t, log.at("y"), half),
                    P = smooth_derivatives(log.t, phi, half);
     for (size_t j = 0; j < n; ++j) {
@@ -149,103 +153,91 @@ inline EquationErrorResult equation_error(const FitModel& m, const std::vector<F
     if (std::find(free.begin(), free.end(), m.theta_index[static_cast<size_t>(j)]) != free.end()) r.free_theta.push_back(j);
   const int nf = static_cast<int>(r.free_theta.size());
   if (nf == 0) return r;
-  // Stack A theta_free = b over the interior samples (the window's edge samples have biased derivatives).
-  std::vector<Eigen::MatrixXd> As;
-  std::vector<Eigen::VectorXd> bs;
+  // Stack A theta_free = b over the interior samples (the window's edge samples have biased derivatives), in
+  // one matrix [A | b] with a row per equation and sample.
+  std::vector<BodyKinematics> kin;
   int rows = 0;
-  std::vector<double> Y(static_cast<size_t>(3 * m.ntheta) + 1), bu(3), x(static_cast<size_t>(m.nx), 0.0), u(static_cast<size_t>(m.nu));
   for (const auto& log : logs) {
-    const BodyKinematics k = body_kinematics(m, reference, log);
-    const int half = smoothing_half_width(log.t), n = static_cast<int>(log.size());
-    const int count = std::max(0, n - 2 * half);
-    Eigen::MatrixXd A(3 * count, nf);
-    Eigen::VectorXd b(3 * count);
-    for (int s = 0; s < count; ++s) {
-      const size_t j = static_cast<size_t>(s + half);
-      for (int a = 0; a < 3; ++a) x[static_cast<size_t>(3 + a)] = k.z[j][static_cast<size_t>(a)];
-      for (int i = 0; i < m.nu; ++i) u[static_cast<size_t>(i)] = log.at(m.input_names[static_cast<size_t>(i)])[j];
-      m.regressor(x.data(), k.zdot[j].data(), u.data(), reference.data(), Y.data(), bu.data());
+    kin.push_back(body_kinematics(m, reference, log));
+    rows += 3 * std::max(0, static_cast<int>(log.size()) - 2 * kin.back().half);
+  }
+  if (rows < 3 * nf) throw std::invalid_argument("too few samples for the equation-error fit");
+  Eigen::MatrixXd Ab(rows, nf + 1);
+  std::vector<double> Y(static_cast<size_t>(3 * m.ntheta) + 1), bu(3), x(static_cast<size_t>(m.nx), 0.0), u(static_cast<size_t>(m.nu));
+  int row = 0;
+  for (size_t L = 0; L < logs.size(); ++L) {
+    const BodyKinematics& k = kin[L];
+    std::vector<const double*> inputs;
+    for (const auto& name : m.input_names) inputs.push_back(logs[L].at(name).data());
+    for (int j = k.half; j + k.half < static_cast<int>(logs[L].size()); ++j, row += 3) {
+      const size_t js = static_cast<size_t>(j);
+      for (int a = 0; a < 3; ++a) x[static_cast<size_t>(3 + a)] = k.z[js][static_cast<size_t>(a)];
+      for (int i = 0; i < m.nu; ++i) u[static_cast<size_t>(i)] = inputs[static_cast<size_t>(i)][js];
+      m.regressor(x.data(), k.zdot[js].data(), u.data(), reference.data(), Y.data(), bu.data());
       for (int a = 0; a < 3; ++a) {
         double rhs = bu[static_cast<size_t>(a)];
         for (int t = 0, q = 0; t < m.ntheta; ++t) {
           const double y = Y[static_cast<size_t>(a * m.ntheta + t)];
-          if (q < nf && r.free_theta[static_cast<size_t>(q)] == t) A(3 * s + a, q++) = y;
+          if (q < nf && r.free_theta[static_cast<size_t>(q)] == t) Ab(row + a, q++) = y;
           else rhs -= y * reference[static_cast<size_t>(m.theta_index[static_cast<size_t>(t)])];
         }
-        b(3 * s + a) = rhs;
+        Ab(row + a, nf) = rhs;
       }
     }
-    As.push_back(A);
-    bs.push_back(b);
-    rows += 3 * count;
-  }
-  if (rows < 3 * nf) throw std::invalid_argument("too few samples for the equation-error fit");
-  Eigen::MatrixXd A(rows, nf);
-  Eigen::VectorXd b(rows);
-  for (size_t i = 0, at = 0; i < As.size(); at += static_cast<size_t>(As[i].rows()), ++i) {
-    A.middleRows(static_cast<long>(at), As[i].rows()) = As[i];
-    b.segment(static_cast<long>(at), bs[i].size()) = bs[i];
   }
   r.rows = rows;
-  // Weight the three equations (force x, force y, torque: different units) by their residual RMS: two passes.
-  Eigen::Vector3d w(1, 1, 1);
+  // The three equations (force x, force y, torque: different units) are weighted by their residual RMS, in two
+  // passes (the first weights by the RMS of b). Each pass: one Householder QR of the weighted [A | b] without
+  // pivoting, so the columns stay in theta order and |R(j, j)| is the distance of column j from the span of the
+  // earlier ones (Gram-Schmidt in theta order); everything after that works on the small R: Aw = Q R.
+  Eigen::Vector3d w;
   for (int a = 0; a < 3; ++a) {
     double ss = 0;
-    for (int i = a; i < rows; i += 3) ss += b(i) * b(i);
+    for (int i = a; i < rows; i += 3) ss += Ab(i, nf) * Ab(i, nf);
     w(a) = 1 / std::max(1e-300, std::sqrt(ss / (rows / 3)));
   }
+  auto reference_of = [&](int j) { return reference[static_cast<size_t>(m.theta_index[static_cast<size_t>(r.free_theta[static_cast<size_t>(j)])])]; };
+  Eigen::MatrixXd Aw(rows, nf + 1);
   Eigen::VectorXd beta;
-  Eigen::MatrixXd Ap;
+  Eigen::MatrixXd Rp;  // R restricted to the pivot columns
+  double s2 = 0;
   for (int pass = 0; pass < 2; ++pass) {
-    Eigen::MatrixXd Aw = A;
-    Eigen::VectorXd bw = b;
-    for (int i = 0; i < rows; ++i) Aw.row(i) *= w(i % 3), bw(i) *= w(i % 3);
+    Eigen::VectorXd wr(rows);
+    for (int i = 0; i < rows; ++i) wr(i) = w(i % 3);
+    Aw = wr.asDiagonal() * Ab;
+    const Eigen::VectorXd norms = Aw.colwise().norm();
+    Eigen::HouseholderQR<Eigen::Ref<Eigen::MatrixXd>> qr(Aw);  // in place: Aw now holds the factorisation
+    const Eigen::MatrixXd R = qr.matrixQR().topRows(nf + 1).triangularView<Eigen::Upper>();
     // Base columns: in theta order, a column within 1e-7 (relative) of the span of the earlier ones is dependent.
-    Eigen::VectorXd norms = Aw.colwise().norm();
     r.pivots.clear();
     r.dependent.clear();
-    Eigen::MatrixXd Q(rows, 0);
-    for (int j = 0; j < nf; ++j) {
-      Eigen::VectorXd v = Aw.col(j);
-      for (int rep = 0; rep < 2; ++rep) v -= Q * (Q.transpose() * v);
-      if (norms(j) > 0 && v.norm() > 1e-7 * norms(j)) {
-        Q.conservativeResize(Eigen::NoChange, Q.cols() + 1);
-        Q.col(Q.cols() - 1) = v / v.norm();
-        r.pivots.push_back(j);
-      } else {
-        r.dependent.push_back(j);
-      }
-    }
-    Ap = Eigen::MatrixXd(rows, static_cast<long>(r.pivots.size()));
-    for (size_t k = 0; k < r.pivots.size(); ++k) Ap.col(static_cast<long>(k)) = Aw.col(r.pivots[k]);
-    Eigen::VectorXd rhs = bw;
-    for (int j : r.dependent) rhs -= Aw.col(j) * reference[static_cast<size_t>(m.theta_index[static_cast<size_t>(r.free_theta[static_cast<size_t>(j)])])];
-    beta = Ap.colPivHouseholderQr().solve(rhs);
-    r.C = Eigen::MatrixXd(static_cast<long>(r.pivots.size()), static_cast<long>(r.dependent.size()));
-    for (size_t j = 0; j < r.dependent.size(); ++j) r.C.col(static_cast<long>(j)) = Ap.colPivHouseholderQr().solve(Aw.col(r.dependent[j]));
-    const Eigen::VectorXd res = Ap * beta - rhs;
+    for (int j = 0; j < nf; ++j) (norms(j) > 0 && std::abs(R(j, j)) > 1e-7 * norms(j) ? r.pivots : r.dependent).push_back(j);
+    const long np = static_cast<long>(r.pivots.size());
+    Rp = Eigen::MatrixXd(nf + 1, np);
+    for (long k = 0; k < np; ++k) Rp.col(k) = R.col(r.pivots[static_cast<size_t>(k)]);
+    Eigen::VectorXd rhs = R.col(nf);  // Q^T bw, minus the dependent columns at their reference values
+    for (int j : r.dependent) rhs -= R.col(j) * reference_of(j);
+    const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> small(Rp);
+    beta = small.solve(rhs);
+    r.C = Eigen::MatrixXd(np, static_cast<long>(r.dependent.size()));
+    for (size_t j = 0; j < r.dependent.size(); ++j) r.C.col(static_cast<long>(j)) = small.solve(R.col(r.dependent[j]));
+    // Residual per equation (unweighted), for the report and the next pass's weights.
+    Eigen::VectorXd coef = Eigen::VectorXd::Zero(nf + 1);
+    coef(nf) = -1;
+    for (long k = 0; k < np; ++k) coef(r.pivots[static_cast<size_t>(k)]) = beta(k);
+    for (int j : r.dependent) coef(j) = reference_of(j);
+    const Eigen::VectorXd e = Ab * coef;
+    Eigen::Vector3d ss = Eigen::Vector3d::Zero();
+    for (int i = 0; i < rows; ++i) ss(i % 3) += e(i) * e(i);
+    const double sw = ss.dot(w.cwiseAbs2());
     for (int a = 0; a < 3; ++a) {
-      double ss = 0;
-      for (int i = a; i < rows; i += 3) ss += res(i) * res(i);
-      const double rms_w = std::sqrt(ss / (rows / 3));
-      r.rms[static_cast<size_t>(a)] = rms_w / w(a);
-      if (pass == 0) w(a) /= std::max(1e-300, rms_w);
+      r.rms[static_cast<size_t>(a)] = std::sqrt(ss(a) / (rows / 3));
+      if (pass == 0) w(a) = 1 / std::max(1e-300, r.rms[static_cast<size_t>(a)]);
     }
+    s2 = sw / std::max(1, rows - static_cast<int>(np));
   }
-  // Standard errors: sigma^2 (Ap^T Ap)^-1 on the weighted problem (weights make the residual variance ~1).
-  const double dof = std::max(1, r.rows - static_cast<int>(r.pivots.size()));
-  const Eigen::VectorXd resw = Ap * beta - [&] {
-    Eigen::VectorXd bw = b;
-    for (int i = 0; i < rows; ++i) bw(i) *= w(i % 3);
-    for (int j : r.dependent) {
-      Eigen::VectorXd col = A.col(j);
-      for (int i = 0; i < rows; ++i) col(i) *= w(i % 3);
-      bw -= col * reference[static_cast<size_t>(m.theta_index[static_cast<size_t>(r.free_theta[static_cast<size_t>(j)])])];
-    }
-    return bw;
-  }();
-  const double s2 = resw.squaredNorm() / dof;
-  const Eigen::MatrixXd cov = s2 * (Ap.transpose() * Ap).inverse();
+  // Standard errors: sigma^2 (Ap^T Ap)^-1 = sigma^2 (Rp^T Rp)^-1 on the weighted problem.
+  const Eigen::MatrixXd cov = s2 * (Rp.transpose() * Rp).inverse();
   for (size_t k = 0; k < r.pivots.size(); ++k) {
     const int tp = r.free_theta[static_cast<size_t>(r.pivots[k])];
     const int pi = m.theta_index[static_cast<size_t>(tp)];
@@ -481,7 +473,7 @@ inline FitReport fit_parameters(const FitModel& m, const std::vector<FitLog>& lo
     if (sg.empty()) throw std::invalid_argument("log " + log.file + " has no signal to compare with (wheel angles or rates, pose, body velocities)");
     // Per-signal scale: the deviation from a local cubic fit (noise), floored at 1e-9 of the signal's range.
     for (auto& s : sg) {
-      const Smoothed sm = smooth_derivatives(log.t, *s.values, smoothing_half_width(log.t));
+      const Smoothed sm = smooth_derivatives(log.t, *s.values, choose_half_width(log.t, {s.values}));
       double ss = 0, lo = 1e300, hi = -1e300;
       for (size_t j = 0; j < log.size(); ++j) {
         ss += std::pow((*s.values)[j] - sm.value[j], 2);

@@ -22,7 +22,8 @@ struct FitLog {
   size_t size() const { return t.size(); }
 };
 
-// Half-width (samples) of the smoothing window: 50 ms each side, at least 3 samples (a cubic needs 7 points).
+// Longest half-width (samples) of the smoothing window: 50 ms each side, at least 3 samples (a cubic needs 7
+// points). choose_half_width() picks the window actually used, at most this long.
 inline int smoothing_half_width(const std::vector<double>& t) {
   if (t.size() < 2) return 3;
   const double dt = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
@@ -74,6 +75,59 @@ inline Smoothed smooth_derivatives(const std::vector<double>& t, const std::vect
     else apply(weights(lo, hi, k), lo, k);
   }
   return s;
+}
+
+// The smoothing window for a set of signals, from the sampling rate and from the signals themselves: the widest
+// half-width h <= smoothing_half_width(t) whose fit residual is still noise, not model error. The residual of
+// a cubic fit at the window's centre has variance sigma^2 (1 - w_h) for white noise (w_h the centre weight of
+// the smoother), so sigma^2 is estimated from the narrowest window (h = 3) and a window is accepted while its
+// mean square residual stays within 1.5 sigma^2 (1 - w_h): bias below ~0.7 sigma. A log of a fast motion
+// (a platform spinning at 9 Hz sampled at 1 kHz) gets a few milliseconds, a slow noisy one the full 50 ms; a
+// fixed 50 ms window would differentiate the fast one into nonsense. Evaluated on at most ~2000 centres.
+inline int choose_half_width(const std::vector<double>& t, const std::vector<const std::vector<double>*>& signals) {
+  const int n = static_cast<int>(t.size()), hmax = smoothing_half_width(t);
+  if (n < 2 * hmax + 1 || hmax <= 3) return hmax;
+  const double dt = (t.back() - t.front()) / (n - 1);
+  bool uniform = true;
+  for (int k = 1; k < n && uniform; ++k) uniform = std::abs(t[static_cast<size_t>(k)] - t[static_cast<size_t>(k - 1)] - dt) <= 1e-6 * dt;
+  auto centre_weights = [&](int h, int k) {  // value row of the cubic fit on [k - h, k + h]
+    Eigen::MatrixXd V(2 * h + 1, 4);
+    const double scale = t[static_cast<size_t>(k + h)] - t[static_cast<size_t>(k)];
+    for (int j = -h; j <= h; ++j) {
+      const double x = (t[static_cast<size_t>(k + j)] - t[static_cast<size_t>(k)]) / scale;
+      V.row(j + h) << 1, x, x * x, x * x * x;
+    }
+    return Eigen::VectorXd((V.transpose() * V).ldlt().solve(V.transpose()).row(0).transpose());
+  };
+  auto residual = [&](int h, const std::vector<double>& y, double& centre_weight) {
+    const int step = std::max(1, (n - 2 * h) / 2000);
+    double ss = 0, wsum = 0;
+    int count = 0;
+    Eigen::VectorXd w;
+    if (uniform) w = centre_weights(h, h);
+    for (int k = h; k + h < n; k += step, ++count) {
+      if (!uniform) w = centre_weights(h, k);
+      double fit = 0;
+      for (int j = -h; j <= h; ++j) fit += w(j + h) * y[static_cast<size_t>(k + j)];
+      ss += std::pow(y[static_cast<size_t>(k)] - fit, 2);
+      wsum += w(h);
+    }
+    centre_weight = wsum / count;
+    return ss / count;
+  };
+  int best = hmax;
+  for (const auto* y : signals) {
+    double w3 = 0;
+    const double sigma2 = residual(3, *y, w3) / (1 - w3);
+    int h = 3;
+    for (int cand = 4; cand <= hmax; cand = std::max(cand + 1, cand * 5 / 4)) {
+      double w = 0;
+      if (residual(cand, *y, w) > 1.5 * sigma2 * (1 - w)) break;
+      h = cand;
+    }
+    best = std::min(best, h);
+  }
+  return best;
 }
 
 }  // namespace omnigen
