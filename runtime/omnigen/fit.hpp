@@ -10,7 +10,8 @@
 //    state among the unknowns, so a poor start does not diverge over the whole run. Gradients are exact
 //    derivatives of the RK4 discretisation: the variational equations integrated with the generated jac_x and
 //    jac_p (no numeric differentiation). Lower bounds keep every free parameter >= 0. Starts from (1).
-//    Standard errors from ceres::Covariance with residuals weighted by the per-signal RMS.
+//    Standard errors from the Gauss-Newton information of the parameters with the segments' initial states
+//    eliminated, residuals weighted by the per-signal RMS.
 #pragma once
 
 #include <ceres/ceres.h>
@@ -25,6 +26,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "omnigen/fit_model.hpp"
@@ -268,6 +270,7 @@ struct OutputErrorOptions {
   double segment_seconds = 2.0;   // multiple-shooting segment length
   double max_step = 0.001;        // s: RK4 step bound (the Coulomb tanh is stiff near zero rate); a fast log is subsampled to it
   int max_iterations = 100;
+  int threads = 0;                // segments evaluated in parallel; 0 = one per hardware thread
   bool progress = false;          // Ceres' per-iteration lines on stderr
 };
 
@@ -305,63 +308,59 @@ class SegmentCost : public ceres::CostFunction {
     set_num_residuals(static_cast<int>(samples_.size() * sig_.size()));
     mutable_parameter_block_sizes()->push_back(static_cast<int>(fitted_.size()));
     mutable_parameter_block_sizes()->push_back(n_);
+    for (const auto& name : m.input_names) inputs_.push_back(log.at(name).data());
   }
 
+  // Thread-safe (Ceres evaluates segments in parallel): all work space is local to the call, sized once.
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
-    const int nf = static_cast<int>(fitted_.size()), n = n_, nu = m_.nu, nsig = static_cast<int>(sig_.size());
-    std::vector<double> p = params_;
-    for (int k = 0; k < nf; ++k) p[static_cast<size_t>(fitted_[static_cast<size_t>(k)])] = parameters[0][k];
+    const int nf = static_cast<int>(fitted_.size()), n = n_, nw = m_.nw, nu = m_.nu, nsig = static_cast<int>(sig_.size());
     for (int k = 0; k < nf; ++k)
       if (!std::isfinite(parameters[0][k])) return false;
+    std::vector<double> p = params_;
+    for (int k = 0; k < nf; ++k) p[static_cast<size_t>(fitted_[static_cast<size_t>(k)])] = parameters[0][k];
     std::vector<double> c(static_cast<size_t>(m_.nc) + 1);
     m_.prepare(p.data(), c.data());
-    Eigen::VectorXd X = Eigen::Map<const Eigen::VectorXd>(parameters[1], n);
     const bool jac = jacobians != nullptr;
-    Eigen::MatrixXd S = Eigen::MatrixXd::Zero(n, n + nf);  // [dX/dX0, dX/dp]
+    Eigen::VectorXd X = Eigen::Map<const Eigen::VectorXd>(parameters[1], n), Xt(n), k1(n), k2(n), k3(n), k4(n);
+    // Sensitivities S = [dX/dX0, dX/dp]. Only the velocity rows of the augmented Jacobian are full: pose rows
+    // depend on (phi, z), angle rows on z (through B), so dS = Ja S is formed from the nonzero blocks.
+    Eigen::MatrixXd S = Eigen::MatrixXd::Zero(n, n + nf), St(n, n + nf), K1(n, n + nf), K2(n, n + nf), K3(n, n + nf), K4(n, n + nf);
     S.leftCols(n).setIdentity();
-    Eigen::MatrixXd Jx(6, 6), Jp(6, m_.np), Ja = Eigen::MatrixXd::Zero(n, n), Jpa = Eigen::MatrixXd::Zero(n, nf);
-    std::vector<double> u0(static_cast<size_t>(nu)), u1(static_cast<size_t>(nu)), um(static_cast<size_t>(nu)), f(6);
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Jxr(6, 6), Jpr(6, m_.np);
-    // Augmented derivative (rhs, B z) and its Jacobians at (X, u).
-    auto deriv = [&](const Eigen::VectorXd& Xs, const std::vector<double>& u, Eigen::VectorXd& F, Eigen::MatrixXd* dS,
-                     const Eigen::MatrixXd& Ss) {
-      m_.rhs(Xs.data(), u.data(), c.data(), f.data());
-      F.resize(n);
-      for (int i = 0; i < 6; ++i) F(i) = f[static_cast<size_t>(i)];
-      F.tail(m_.nw) = B_ * Xs.segment(3, 3);
+    Eigen::Matrix<double, 6, 6, Eigen::RowMajor> Jx;
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Jp(6, m_.np);
+    Eigen::MatrixXd Jpf(6, nf);
+    Eigen::VectorXd u0(nu), um(nu), u1(nu);
+    double f[6];
+    auto deriv = [&](const Eigen::VectorXd& Xs, const Eigen::VectorXd& u, Eigen::VectorXd& F, Eigen::MatrixXd* dS, const Eigen::MatrixXd& Ss) {
+      m_.rhs(Xs.data(), u.data(), c.data(), f);
+      for (int i = 0; i < 6; ++i) F(i) = f[i];
+      F.tail(nw).noalias() = B_ * Xs.segment<3>(3);
       if (!dS) return;
-      m_.jac_x(Xs.data(), u.data(), c.data(), Jxr.data());
-      m_.jac_p(Xs.data(), u.data(), p.data(), c.data(), Jpr.data());
-      Ja.topLeftCorner(6, 6) = Jxr;
-      Ja.block(6, 3, m_.nw, 3) = B_;
-      for (int k = 0; k < nf; ++k) Jpa.block(0, k, 6, 1) = Jpr.col(fitted_[static_cast<size_t>(k)]);
-      *dS = Ja * Ss;
-      dS->rightCols(nf) += Jpa;
+      m_.jac_x(Xs.data(), u.data(), c.data(), Jx.data());
+      m_.jac_p(Xs.data(), u.data(), p.data(), c.data(), Jp.data());
+      for (int k = 0; k < nf; ++k) Jpf.col(k) = Jp.col(fitted_[static_cast<size_t>(k)]);
+      dS->topRows<6>().noalias() = Jx * Ss.topRows<6>();
+      dS->topRightCorner(6, nf) += Jpf;
+      dS->bottomRows(nw).noalias() = B_ * Ss.middleRows<3>(3);
     };
-    auto input_at = [&](double t, std::vector<double>& u) {
-      // Linear interpolation of the logged inputs.
-      const auto& T = log_.t;
-      size_t j = static_cast<size_t>(std::upper_bound(T.begin(), T.end(), t) - T.begin());
-      j = std::clamp<size_t>(j, 1, T.size() - 1);
-      const double a = (t - T[j - 1]) / (T[j] - T[j - 1]);
-      for (int i = 0; i < nu; ++i) {
-        const auto& col = log_.at(m_.input_names[static_cast<size_t>(i)]);
-        u[static_cast<size_t>(i)] = (1 - a) * col[j - 1] + a * col[j];
-      }
+    const std::vector<double>& T = log_.t;
+    auto input_at = [&](double t, size_t& j, Eigen::VectorXd& u) {  // linear interpolation; j: interval hint
+      while (j + 1 < T.size() - 1 && T[j + 1] <= t) ++j;
+      const double a = (t - T[j]) / (T[j + 1] - T[j]);
+      for (int i = 0; i < nu; ++i) u(i) = (1 - a) * inputs_[static_cast<size_t>(i)][j] + a * inputs_[static_cast<size_t>(i)][j + 1];
     };
-    Eigen::VectorXd k1, k2, k3, k4, Xt;
-    Eigen::MatrixXd K1, K2, K3, K4, St;
+    size_t hint = static_cast<size_t>(std::max(0, samples_.front() - 1));
     for (size_t s = 0; s < samples_.size(); ++s) {
       if (s > 0) {
         // RK4 from the previous sample to this one, in substeps of at most max_step.
-        const double t0 = log_.t[static_cast<size_t>(samples_[s - 1])], t1 = log_.t[static_cast<size_t>(samples_[s])];
+        const double t0 = T[static_cast<size_t>(samples_[s - 1])], t1 = T[static_cast<size_t>(samples_[s])];
         const int steps = std::max(1, static_cast<int>(std::ceil((t1 - t0) / max_step_ - 1e-9)));
         const double h = (t1 - t0) / steps;
         for (int q = 0; q < steps; ++q) {
           const double ta = t0 + q * h;
-          input_at(ta, u0);
-          input_at(ta + h / 2, um);
-          input_at(ta + h, u1);
+          input_at(ta, hint, u0);
+          input_at(ta + h / 2, hint, um);
+          input_at(ta + h, hint, u1);
           deriv(X, u0, k1, jac ? &K1 : nullptr, S);
           Xt = X + h / 2 * k1;
           if (jac) St = S + h / 2 * K1;
@@ -380,26 +379,21 @@ class SegmentCost : public ceres::CostFunction {
       const size_t j = static_cast<size_t>(samples_[s]);
       for (int g = 0; g < nsig; ++g) {
         const Measured& ms = sig_[static_cast<size_t>(g)];
-        Eigen::RowVectorXd dh = Eigen::RowVectorXd::Zero(n);
-        double h;
-        if (ms.kind == 2) {
-          h = B_.row(ms.index).dot(X.segment(3, 3));
-          dh.segment(3, 3) = B_.row(ms.index);
-        } else {
-          const int idx = ms.kind == 0 ? ms.index : 6 + ms.index;
-          h = X(idx);
-          dh(idx) = 1;
-        }
+        // The measurement is a state (pose, angle) or a wheel rate B_i z.
+        const int idx = ms.kind == 0 ? ms.index : 6 + ms.index;
+        const double h = ms.kind == 2 ? B_.row(ms.index).dot(X.segment<3>(3)) : X(idx);
         double e = h - (*ms.values)[j];
         if (ms.kind == 0 && ms.index == 2) e = std::remainder(e, 2 * M_PI);  // heading
         const int row = static_cast<int>(s) * nsig + g;
         residuals[row] = e / ms.sigma;
-        if (jac) {
-          const Eigen::RowVectorXd d = dh * S / ms.sigma;
-          if (jacobians[0])
-            for (int k = 0; k < nf; ++k) jacobians[0][row * nf + k] = d(n + k);
-          if (jacobians[1])
-            for (int k = 0; k < n; ++k) jacobians[1][row * n + k] = d(k);
+        if (!jac) continue;
+        for (int k = 0; k < n + nf; ++k) {
+          const double d = (ms.kind == 2 ? B_.row(ms.index).dot(S.col(k).segment<3>(3)) : S(idx, k)) / ms.sigma;
+          if (k >= n) {
+            if (jacobians[0]) jacobians[0][row * nf + (k - n)] = d;
+          } else if (jacobians[1]) {
+            jacobians[1][row * n + k] = d;
+          }
         }
       }
     }
@@ -416,6 +410,7 @@ class SegmentCost : public ceres::CostFunction {
   std::vector<double> params_;
   Eigen::MatrixXd B_;
   int n_;
+  std::vector<const double*> inputs_;
 };
 
 // The free parameters' estimates with standard errors, from the logs; `reference` = values of everything not
@@ -465,6 +460,7 @@ inline FitReport fit_parameters(const FitModel& m, const std::vector<FitLog>& lo
     std::vector<double> x0;
     SegmentCost* cost;
     const FitLog* log;
+    std::vector<int> constant;  // components of x0 held (unmeasured pose and angles)
   };
   std::vector<Seg> segs;
   std::vector<std::vector<Measured>> sigs;
@@ -514,6 +510,7 @@ inline FitReport fit_parameters(const FitModel& m, const std::vector<FitLog>& lo
         else constant.push_back(6 + i);
       }
       // x, y do not act on the dynamics; unmeasured pose and angles stay fixed (unobservable).
+      sg.constant = constant;
       sg.cost = new SegmentCost(m, log, sigs[L], samples, fitted, p, B);
       sg.cost->max_step_ = opt.max_step;
       segs.push_back(sg);
@@ -526,10 +523,11 @@ inline FitReport fit_parameters(const FitModel& m, const std::vector<FitLog>& lo
   so.linear_solver_type = ceres::DENSE_SCHUR;
   so.max_num_iterations = opt.max_iterations;
   so.minimizer_progress_to_stdout = opt.progress;
-  so.function_tolerance = 1e-12;
-  so.parameter_tolerance = 1e-12;
+  // Relative tolerances far below the statistical uncertainty (standard errors are ~1e-3 relative and more).
+  so.function_tolerance = 1e-10;
+  so.parameter_tolerance = 1e-10;
   so.gradient_tolerance = 1e-14;
-  so.num_threads = 1;
+  so.num_threads = opt.threads > 0 ? opt.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);
   rep.iterations = static_cast<int>(summary.iterations.size());
@@ -538,59 +536,65 @@ inline FitReport fit_parameters(const FitModel& m, const std::vector<FitLog>& lo
   for (int k = 0; k < nf; ++k) p[static_cast<size_t>(fitted[static_cast<size_t>(k)])] = theta[static_cast<size_t>(k)];
   rep.params = p;
 
-  // Residual RMS per signal, then standard errors with the residuals weighted by those RMS values.
+  // One pass over the segments at the estimate: residual RMS per signal, their lag-one autocorrelation, and the
+  // Gauss-Newton information of theta with every segment's initial state eliminated (Schur complement):
+  //   H = sum_s [ Jt^T Jt - Jt^T Jx (Jx^T Jx)^+ Jx^T Jt ],
+  // Jt, Jx the segment's Jacobians in theta and in its free initial-state components. Its inverse is the
+  // marginal covariance of theta (what ceres::Covariance would give from the whole sparse problem, at a
+  // fraction of the cost: a dense SVD of all residuals took 15 s on the 60 s / 1 kHz log).
   std::map<std::string, std::pair<double, int>> acc;
+  double chi2 = 0, lag0 = 0, lag1 = 0;
+  int nres = 0, nstate = 0;
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(nf, nf);
   for (auto& sg : segs) {
-    std::vector<double> res(static_cast<size_t>(sg.cost->num_residuals()));
+    const int nr = sg.cost->num_residuals(), nx0 = 6 + m.nw;
+    std::vector<double> res(static_cast<size_t>(nr));
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Jt(nr, nf), Jx(nr, nx0);
     const double* blocks[2] = {theta.data(), sg.x0.data()};
-    sg.cost->Evaluate(blocks, res.data(), nullptr);
+    double* jacs[2] = {Jt.data(), Jx.data()};
+    sg.cost->Evaluate(blocks, res.data(), jacs);
     const auto& sl = sigs[static_cast<size_t>(sg.log - logs.data())];
+    const size_t ns = sl.size();
     for (size_t r = 0; r < res.size(); ++r) {
-      const Measured& ms = sl[r % sl.size()];
+      const Measured& ms = sl[r % ns];
       auto& a = acc[ms.name];
       a.first += std::pow(res[r] * ms.sigma, 2);
       a.second += 1;
-    }
-  }
-  for (const auto& [name, a] : acc) rep.residual_rms[name] = std::sqrt(a.first / std::max(1, a.second));
-  // The cost functions hold copies of the signal descriptions: rescale their residuals to RMS 1 per signal.
-  double chi2 = 0;
-  int nres = 0;
-  for (const auto& [name, a] : acc) {
-    double sigma0 = 1;
-    for (const auto& sl : sigs)
-      for (const auto& ms : sl)
-        if (ms.name == name) sigma0 = ms.sigma;
-    chi2 += a.first / (sigma0 * sigma0);
-    nres += a.second;
-  }
-  // Residuals of a simulation are not white (input noise is integrated; quantisation is correlated from sample
-  // to sample): the covariance is inflated by (1 + rho) / (1 - rho), rho the lag-one autocorrelation of the
-  // residuals (the effective number of independent samples of an AR(1) sequence), taken over all signals.
-  double lag0 = 0, lag1 = 0;
-  for (auto& sg : segs) {
-    std::vector<double> res(static_cast<size_t>(sg.cost->num_residuals()));
-    const double* blocks[2] = {theta.data(), sg.x0.data()};
-    sg.cost->Evaluate(blocks, res.data(), nullptr);
-    const size_t ns = sigs[static_cast<size_t>(sg.log - logs.data())].size();
-    for (size_t r = 0; r < res.size(); ++r) {
+      chi2 += res[r] * res[r];
       lag0 += res[r] * res[r];
       if (r + ns < res.size()) lag1 += res[r] * res[r + ns];
     }
+    nres += nr;
+    std::vector<int> free_x0;
+    for (int q = 0; q < nx0; ++q)
+      if (std::find(sg.constant.begin(), sg.constant.end(), q) == sg.constant.end()) free_x0.push_back(q);
+    nstate += static_cast<int>(free_x0.size());
+    Eigen::MatrixXd Jf(nr, static_cast<long>(free_x0.size()));
+    for (size_t q = 0; q < free_x0.size(); ++q) Jf.col(static_cast<long>(q)) = Jx.col(free_x0[q]);
+    const Eigen::MatrixXd Hss = Jf.transpose() * Jf, Hst = Jf.transpose() * Jt;
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(Hss);
+    const Eigen::VectorXd ev = eig.eigenvalues();
+    Eigen::VectorXd inv = Eigen::VectorXd::Zero(ev.size());
+    for (long q = 0; q < ev.size(); ++q)
+      if (ev(q) > 1e-12 * std::max(1e-300, ev.maxCoeff())) inv(q) = 1 / ev(q);
+    const Eigen::MatrixXd V = eig.eigenvectors().transpose() * Hst;  // eigenbasis
+    H += Jt.transpose() * Jt - V.transpose() * inv.asDiagonal() * V;
   }
+  for (const auto& [name, a] : acc) rep.residual_rms[name] = std::sqrt(a.first / std::max(1, a.second));
+  // Residuals of a simulation are not white (input noise is integrated; quantisation is correlated from sample
+  // to sample): the covariance is inflated by (1 + rho) / (1 - rho), rho the lag-one autocorrelation of the
+  // residuals (the effective number of independent samples of an AR(1) sequence), taken over all signals.
   const double rho = std::clamp(lag0 > 0 ? lag1 / lag0 : 0.0, 0.0, 0.9999);
   const double inflation = (1 + rho) / (1 - rho);
-  const double s2 = inflation * chi2 / std::max(1, nres - nf - static_cast<int>(segs.size()) * (6 + m.nw));
-  ceres::Covariance::Options co;
-  co.algorithm_type = ceres::DENSE_SVD;
-  co.null_space_rank = -1;
-  ceres::Covariance cov(co);
-  std::vector<std::pair<const double*, const double*>> blocks = {{theta.data(), theta.data()}};
+  // The signals' sigma were noise estimates; s2 rescales to the actual residual level.
+  const double s2 = inflation * chi2 / std::max(1, nres - nf - nstate);
   Eigen::MatrixXd Cv = Eigen::MatrixXd::Zero(nf, nf);
-  if (cov.Compute(blocks, &problem)) {
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> c(nf, nf);
-    cov.GetCovarianceBlock(theta.data(), theta.data(), c.data());
-    Cv = c * s2;  // the signals' sigma were noise estimates; s2 rescales to the actual residual level
+  {
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (H + H.transpose()));
+    const Eigen::VectorXd ev = eig.eigenvalues();
+    for (long q = 0; q < ev.size(); ++q)
+      if (ev(q) > 1e-14 * std::max(1e-300, ev.maxCoeff()))
+        Cv += eig.eigenvectors().col(q) * eig.eigenvectors().col(q).transpose() * (s2 / ev(q));
   }
   for (int k : free_idx) {
     rep.estimate.push_back(p[static_cast<size_t>(k)]);
