@@ -9,4 +9,6 @@ columns:
   pwm_w1: {column: u1, unit: "%"}
   pwm_w2: {column: u2, unit: "%"}
   pwm_w3: {column: u3, unit: "%"}
-  phi: {column: alpha, unit: rad}
+  # The IMU yaw turns clockwise-positive in the wheel/command convention (z up, drive directions counter-clockwise):
+  # exp1 at t > 10 s commands wb_sp = -1.2 rad/s, all three PWM are about -20 %, and alpha rises by ~2 rad/s.
+  phi: {column: alpha, unit: rad, scale: -1}

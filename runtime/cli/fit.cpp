@@ -1,5 +1,5 @@
 // omnisim fit --model M --log F.csv [--log ...] [--map F.yaml] --free p1,p2,... [--validate F.csv] [--json]
-//             [--set k=v,...] [--segment S] [--progress]
+//             [--set k=v,...] [--segment S] [--robust | --huber K] [--plot F.png|svg] [--progress | --quiet]
 // Equation-error then output-error identification (runtime/omnigen/fit.hpp); prints the report as text or JSON
 // (DESIGN.md section 5). Bad input: exit status 2 with file:line:column; a fit that does not converge: the
 // report says so with Ceres' message and the exit status is 1.
@@ -7,6 +7,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -15,6 +18,8 @@
 
 #include "omnigen/fit.hpp"
 #include "omnigen/fit_log_io.hpp"
+#include "options.hpp"
+#include "plot.hpp"
 
 #include "borisov2015_mecanum.hpp"
 #include "hex6.hpp"
@@ -27,10 +32,15 @@ namespace {
 
 const char* kFitUsage =
     "usage: omnisim fit --model M --log F.csv [--log F2.csv ...] [--map F.yaml] --free p1,p2,...\n"
-    "                   [--validate F.csv] [--set k=v,...] [--segment SECONDS] [--max-iterations N] [--progress] [--json]\n"
+    "                   [--validate F.csv] [--set k=v,...] [--segment SECONDS] [--max-iterations N]\n"
+    "                   [--robust | --huber K] [--plot F.png|F.svg] [--progress | --quiet] [--json]\n"
     "  Fits the free parameters (masses, inertias, friction, motor constants) to logged runs: equation error on\n"
     "  the regressor for a start, then output error with Ceres (multiple shooting). --map renames columns and\n"
-    "  converts units (see docs/fit.md); --validate reports the prediction error on a held-out log.\n";
+    "  converts units (see docs/fit.md); --validate reports the prediction error on a held-out log.\n"
+    "  --robust rejects outliers (Huber loss beyond 3 noise sigmas, --huber K for another threshold; equation-\n"
+    "  error rows beyond 4 RMS dropped). --plot draws logged versus predicted signals for every log.\n"
+    "  Progress: a line per iteration on stderr once the fit runs longer than 2 s (--progress: from the start,\n"
+    "  --quiet: never).\n";
 
 std::vector<omnigen::FitModel> fit_models() {
   return {OMNIGEN_FIT_MODEL(zeidis2019), OMNIGEN_FIT_MODEL(kiwi3), OMNIGEN_FIT_MODEL(omni4_x), OMNIGEN_FIT_MODEL(hex6),
@@ -66,14 +76,44 @@ std::string num(double v) {
   return b;
 }
 
+// Writes each trace as t, then logged and predicted per signal, into a scratch folder and draws them.
+void plot_traces(const std::vector<omnigen::FitTrace>& traces, size_t n_training, const std::string& out, const std::string& title) {
+  std::string dir_template = (std::filesystem::temp_directory_path() / "omnisim-fit-plot-XXXXXX").string();
+  const char* dir = mkdtemp(dir_template.data());
+  if (!dir) throw std::runtime_error("cannot create a scratch folder for --plot");
+  std::vector<omnisim::FitPlotLog> logs;
+  for (size_t L = 0; L < traces.size(); ++L) {
+    const omnigen::FitTrace& tr = traces[L];
+    omnisim::FitPlotLog pl;
+    pl.label = std::string(L < n_training ? "fit " : "validation ").append(std::filesystem::path(tr.file).filename().string());
+    pl.csv = std::string(dir).append("/log").append(std::to_string(L)).append(".csv");
+    pl.signals = tr.signals;
+    std::ofstream f(pl.csv);
+    f.precision(10);
+    for (size_t j = 0; j < tr.t.size(); ++j) {
+      f << tr.t[j];
+      for (size_t g = 0; g < tr.signals.size(); ++g) f << "," << tr.logged[g][j] << "," << tr.predicted[g][j];
+      f << "\n";
+    }
+    logs.push_back(pl);
+  }
+  try {
+    omnisim::plot_fit(logs, out, title);
+  } catch (...) {
+    std::filesystem::remove_all(dir);
+    throw;
+  }
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 
 int cmd_fit(const std::vector<std::string>& argv) {
   try {
-    std::string model, map_file, validate;
+    std::string model, map_file, validate, plot;
     std::vector<std::string> logs, free, sets;
-    bool json = false, progress = false;
-    double segment = 2.0;
+    bool json = false, progress = false, quiet = false;
+    double segment = 2.0, huber = 0;
     int max_iterations = 100;
     for (size_t i = 0; i < argv.size(); ++i) {
       const std::string& a = argv[i];
@@ -91,12 +131,29 @@ int cmd_fit(const std::vector<std::string>& argv) {
       else if (a == "--max-iterations") max_iterations = std::stoi(value());
       else if (a == "--json") json = true;
       else if (a == "--progress") progress = true;
+      else if (a == "--quiet") quiet = true;
+      else if (a == "--robust") huber = 3;
+      else if (a == "--huber") {
+        const std::string v = value();
+        char* end = nullptr;
+        huber = std::strtod(v.c_str(), &end);
+        if (v.empty() || *end != '\0' || !(huber > 0) || !std::isfinite(huber))
+          throw Usage("--huber expects a positive threshold in noise sigmas, got '" + v + "'");
+      } else if (a == "--plot") plot = value();
       else if (a == "--help" || a == "-h") return std::cout << kFitUsage, 0;
       else throw Usage("unknown option '" + a + "'");
     }
     if (model.empty()) throw Usage("fit expects --model M");
     if (logs.empty()) throw Usage("fit expects at least one --log F.csv");
     if (free.empty()) throw Usage("fit expects --free p1,p2,... (the parameters to estimate)");
+    if (progress && quiet) throw Usage("--progress and --quiet exclude each other");
+    if (!plot.empty()) {
+      try {
+        omnisim::check_plot_path(plot);
+      } catch (const omnisim::BadInput& e) {
+        throw Usage(e.what());
+      }
+    }
     const std::vector<omnigen::FitModel> models = fit_models();
     const omnigen::FitModel* m = nullptr;
     std::string names;
@@ -129,10 +186,13 @@ int cmd_fit(const std::vector<std::string>& argv) {
     omnigen::OutputErrorOptions opt;
     opt.segment_seconds = segment;
     opt.progress = progress;
+    opt.progress_after = quiet ? -1 : 2.0;
     opt.max_iterations = max_iterations;
+    opt.huber = huber;
     const omnigen::FitReport r = omnigen::fit_parameters(*m, data, free, reference, opt);
     std::map<std::string, double> prediction;
-    if (!held.empty()) prediction = omnigen::prediction_rms(*m, held[0], r.params, opt);
+    omnigen::Prediction validation;
+    if (!held.empty()) prediction = (validation = omnigen::predict_log(*m, held[0], r.params, opt)).rms;
 
     std::ostringstream o;
     if (json) {
@@ -153,6 +213,7 @@ int cmd_fit(const std::vector<std::string>& argv) {
       size_t k = 0;
       for (const auto& [n, v] : r.residual_rms) o << (k++ ? ", " : "") << json_string(n) << ": " << num(v);
       o << "}";
+      if (huber > 0) o << ", \"outliers\": {\"huber\": " << num(huber) << ", \"residuals\": " << r.outliers << ", \"equation_rows\": " << r.equation_outliers << "}";
       if (!held.empty()) {
         o << ", \"validation\": {\"file\": " << json_string(validate) << ", \"residual_rms\": {";
         k = 0;
@@ -173,6 +234,9 @@ int cmd_fit(const std::vector<std::string>& argv) {
         o << " (only the combinations above; the rest held at their reference values)\n";
       }
       for (const auto& [a, b] : r.correlated) o << "correlation |" << a << ", " << b << "| > 0.95\n";
+      if (huber > 0)
+        o << "outliers: " << r.outliers << " residuals beyond " << num(huber) << " sigma (down-weighted), " << r.equation_outliers
+          << " equation-error rows dropped\n";
       o << "residual RMS:";
       for (const auto& [n, v] : r.residual_rms) o << " " << n << " " << num(v);
       o << "\n";
@@ -182,7 +246,12 @@ int cmd_fit(const std::vector<std::string>& argv) {
         o << "\n";
       }
     }
-    std::cout << o.str();
+    std::cout << o.str() << std::flush;
+    if (!plot.empty()) {
+      std::vector<omnigen::FitTrace> traces = r.traces;
+      if (!held.empty()) traces.push_back(validation.trace);
+      plot_traces(traces, logs.size(), plot, std::string("omnisim fit: ").append(m->name).append(" (logged vs predicted)"));
+    }
     if (!r.converged) {
       std::cerr << "omnisim fit: error: the fit did not converge: " << r.message << "\n";
       return 1;

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <algorithm>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "options.hpp"
@@ -42,6 +43,36 @@ void panel(std::ostream& gp, const std::string& data, const std::vector<std::str
   gp << "\n";
 }
 
+// Writes a gnuplot script (terminal from the extension, a rows x cols multiplot, then `body`), runs gnuplot
+// without a shell in between the user's path and the command (all paths quoted), renames the figure into place.
+void render(const std::string& out, int rows, int cols, const std::string& title, const std::function<void(std::ostream&)>& body) {
+  const std::string tmp = out + ".tmp." + std::to_string(getpid()) + (ends_with(out, ".svg") ? ".svg" : ".png");
+  const std::string script = tmp + ".gp";
+  {
+    std::ofstream gp(script);
+    gp << "set datafile separator \",\"\n";
+    if (ends_with(out, ".svg")) gp << "set terminal svg size " << 480 * cols << "," << 380 * rows << " dynamic font \"sans,11\"\n";
+    else gp << "set terminal pngcairo size " << 480 * cols << "," << 380 * rows << " font \"sans,10\"\n";
+    gp << "set termoption noenhanced\n";
+    gp << "set output \"" << esc(tmp) << "\"\nset grid\n";
+    gp << "set multiplot layout " << rows << "," << cols << " title \"" << esc(title) << "\"\n";
+    body(gp);
+    gp << "unset multiplot\n";
+  }
+  const std::string command = "gnuplot " + shell_quote(script) + " > " + shell_quote(script + ".log") + " 2>&1";
+  const int status = std::system(command.c_str());
+  std::error_code ec;
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !std::filesystem::exists(tmp)) {
+    std::ifstream log(script + ".log");
+    std::stringstream msg;
+    msg << log.rdbuf();
+    std::filesystem::remove(tmp, ec), std::filesystem::remove(script, ec), std::filesystem::remove(script + ".log", ec);
+    throw std::runtime_error("gnuplot failed (is gnuplot installed? scripts/setup installs gnuplot-nox): " + msg.str());
+  }
+  std::filesystem::rename(tmp, out);
+  std::filesystem::remove(script, ec), std::filesystem::remove(script + ".log", ec);
+}
+
 }  // namespace
 
 void check_plot_path(const std::string& out) {
@@ -73,16 +104,8 @@ void plot_csv(const std::string& csv, const std::vector<std::string>& columns, c
   group("axle torques", "tau_");
   group("reactions (constraint torques, Eq. 2.2)", "lambda_");
   const int n = (cx && cy ? 1 : 0) + static_cast<int>(panels.size()), cols = n <= 2 ? n : (n <= 4 ? 2 : 3), rows = (n + cols - 1) / cols;
-  const std::string tmp = out + ".tmp." + std::to_string(getpid()) + (ends_with(out, ".svg") ? ".svg" : ".png");
-  const std::string script = tmp + ".gp";
-  {
-    std::ofstream gp(script);
-    gp << "set datafile separator \",\"\n";
-    if (ends_with(out, ".svg")) gp << "set terminal svg size " << 480 * cols << "," << 380 * rows << " dynamic font \"sans,11\"\n";
-    else gp << "set terminal pngcairo size " << 480 * cols << "," << 380 * rows << " font \"sans,10\"\n";
-    gp << "set termoption noenhanced\n";
-    gp << "set output \"" << esc(tmp) << "\"\nset grid\nset key top left\n";
-    gp << "set multiplot layout " << rows << "," << cols << " title \"" << esc(title) << "\"\n";
+  render(out, rows, cols, title, [&](std::ostream& gp) {
+    gp << "set key top left\n";
     if (cx && cy) {
       // Equal axes unless the path is much longer one way than the other (a line would shrink to nothing).
       gp << "stats \"" << esc(csv) << "\" using " << cx << ":" << cy << " nooutput\n"
@@ -97,20 +120,29 @@ void plot_csv(const std::string& csv, const std::vector<std::string>& columns, c
       const std::string unit = name == "coordinates" ? "[m]" : name == "heading" ? "[rad]" : name == "wheel rates" ? "[rad/s]" : "[N m]";
       panel(gp, csv, columns, name, unit, which);
     }
-    gp << "unset multiplot\n";
-  }
-  const std::string command = "gnuplot " + shell_quote(script) + " > " + shell_quote(script + ".log") + " 2>&1";
-  const int status = std::system(command.c_str());
-  std::error_code ec;
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !std::filesystem::exists(tmp)) {
-    std::ifstream log(script + ".log");
-    std::stringstream msg;
-    msg << log.rdbuf();
-    std::filesystem::remove(tmp, ec), std::filesystem::remove(script, ec), std::filesystem::remove(script + ".log", ec);
-    throw std::runtime_error("gnuplot failed (is gnuplot installed? scripts/setup installs gnuplot-nox): " + msg.str());
-  }
-  std::filesystem::rename(tmp, out);
-  std::filesystem::remove(script, ec), std::filesystem::remove(script + ".log", ec);
+  });
+}
+
+void plot_fit(const std::vector<FitPlotLog>& logs, const std::string& out, const std::string& title) {
+  check_plot_path(out);
+  size_t cols = 1;
+  for (const auto& l : logs) cols = std::max(cols, l.signals.size());
+  cols = std::min<size_t>(cols, 4);
+  size_t rows = 0;
+  for (const auto& l : logs) rows += (l.signals.size() + cols - 1) / cols;
+  render(out, static_cast<int>(rows), static_cast<int>(cols), title, [&](std::ostream& gp) {
+    gp << "set key top left\n";
+    for (const auto& l : logs)
+      for (size_t g = 0; g < l.signals.size(); ++g) {
+        const std::string& name = l.signals[g];
+        const std::string unit = name.rfind("rate_", 0) == 0 || name == "omega" ? "[rad/s]" : name == "x" || name == "y" ? "[m]"
+                                 : name == "v1" || name == "v2"                  ? "[m/s]"
+                                                                                 : "[rad]";
+        gp << "set title \"" << esc(l.label + ": " + name) << "\"\nset xlabel \"t [s]\"\nset ylabel \"" << esc(name + " " + unit)
+           << "\"\nplot \"" << esc(l.csv) << "\" using 1:" << 2 + 2 * g << " with lines lw 1.2 lc rgb \"#888888\" title \"logged\", \""
+           << esc(l.csv) << "\" using 1:" << 3 + 2 * g << " with lines lw 1.2 lc rgb \"#c0392b\" title \"predicted\"\n";
+      }
+  });
 }
 
 }  // namespace omnisim

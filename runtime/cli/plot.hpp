@@ -12,6 +12,14 @@ namespace omnisim {
 void plot_csv(const std::string& csv, const std::vector<std::string>& columns, const std::string& out,
               const std::string& title);
 
+// omnisim fit --plot: per log, a panel per signal with the logged and the predicted values over time. `csv`
+// holds the columns t, then logged and predicted for each signal in turn.
+struct FitPlotLog {
+  std::string label, csv;
+  std::vector<std::string> signals;
+};
+void plot_fit(const std::vector<FitPlotLog>& logs, const std::string& out, const std::string& title);
+
 // Checks --plot's extension before any work is done.
 void check_plot_path(const std::string& out);
 

@@ -39,6 +39,30 @@ struct BaseParameter {
   double value = 0, std_error = 0;
 };
 
+// Logged and predicted signals of one log at the samples the output error compares (for --plot). Segments
+// restart from their own fitted initial state, so the prediction may jump where one segment ends.
+struct FitTrace {
+  std::string file;
+  std::vector<std::string> signals;
+  std::vector<double> t;
+  std::vector<std::vector<double>> logged, predicted;  // [signal][sample]
+};
+
+// The heading of a trace made continuous (a logged yaw often wraps at +-pi or 2 pi; the residual is taken
+// modulo 2 pi): logged unwrapped, predicted = logged + the residual.
+inline void unwrap_heading(FitTrace& tr) {
+  for (size_t g = 0; g < tr.signals.size(); ++g) {
+    if (tr.signals[g] != "phi") continue;
+    auto& lg = tr.logged[g];
+    auto& pr = tr.predicted[g];
+    for (size_t j = 0; j < lg.size(); ++j) {
+      const double e = std::remainder(pr[j] - lg[j], 2 * M_PI);
+      if (j > 0) lg[j] = lg[j - 1] + std::remainder(lg[j] - lg[j - 1], 2 * M_PI);
+      pr[j] = lg[j] + e;
+    }
+  }
+}
+
 struct FitReport {
   std::vector<std::string> free;          // as requested
   std::vector<double> estimate, std_error;  // per free parameter (std_error 0 for one held at its reference)
@@ -50,6 +74,9 @@ struct FitReport {
   bool converged = false;
   std::string message;
   int iterations = 0;
+  int outliers = 0;               // robust fit: output-error residuals beyond the Huber threshold (down-weighted)
+  int equation_outliers = 0;      // robust fit: equation-error rows dropped (beyond 4 robust sigmas)
+  std::vector<FitTrace> traces;   // per log
 };
 
 // ------------------------------------------------------------------------------------------------------------
@@ -59,6 +86,7 @@ struct BodyKinematics {
   std::vector<std::array<double, 3>> z, zdot;
   std::string source;  // "wheel angles", "wheel rates", "pose"
   int half = 3;        // smoothing half-width (samples): the first and last `half` samples have biased derivatives
+  int despiked = 0;    // samples replaced as spikes
 };
 
 // Wheel-rate map B (nw x 3) at parameters p: rates = B z.
@@ -81,7 +109,8 @@ inline bool has_all(const FitLog& log, const std::string& prefix, const std::vec
   return true;
 }
 
-inline BodyKinematics body_kinematics(const FitModel& m, const std::vector<double>& p, const FitLog& log) {
+// `remove_spikes`: the logged signals are despiked (fit_signals.hpp) before they are differentiated.
+inline BodyKinematics body_kinematics(const FitModel& m, const std::vector<double>& p, const FitLog& log, bool remove_spikes = false) {
   const size_t n = log.size();
   BodyKinematics k;
   k.z.assign(n, {0, 0, 0});
@@ -91,8 +120,17 @@ inline BodyKinematics body_kinematics(const FitModel& m, const std::vector<doubl
     k.source = angles ? "wheel angles" : "wheel rates";
     const Eigen::MatrixXd B = wheel_rate_map(m, p);
     const Eigen::MatrixXd Bp = (B.transpose() * B).ldlt().solve(B.transpose());  // z = B^+ rates
+    std::vector<std::vector<double>> clean;
     std::vector<const std::vector<double>*> signals;
     for (const auto& w : m.wheel_names) signals.push_back(&log.at((angles ? "angle_" : "rate_") + w));
+    if (remove_spikes) {
+      const int h0 = choose_half_width(log.t, signals);
+      for (auto& sp : signals) {
+        clean.push_back(*sp);
+        k.despiked += despike(log.t, clean.back(), h0);
+      }
+      for (size_t i = 0; i < signals.size(); ++i) signals[i] = &clean[i];
+    }
     const int half = k.half = choose_half_width(log.t, signals);
     for (int i = 0; i < m.nw; ++i) {
       const Smoothed s = smooth_derivatives(log.t, *signals[static_cast<size_t>(i)], half);
@@ -137,6 +175,8 @@ struct EquationErrorResult {
   std::vector<double> params;       // reference parameters with the pivots estimated
   std::array<double, 3> rms{};      // residual RMS of the three equations
   int rows = 0;
+  int rejected = 0;                 // rows dropped as outliers
+  int despiked = 0;                 // logged samples replaced as spikes before differentiation
 };
 
 inline std::string format_number(double v) {
@@ -147,8 +187,10 @@ inline std::string format_number(double v) {
 }
 
 // `free`: parameter indices (into p) to estimate; those not in theta are left at `reference`.
+// `reject_outliers`: rows whose first-pass residual exceeds 4 robust sigmas of their equation are dropped in
+// the second pass (a glitch in a logged signal spoils its smoothing window; the rest of the log stays).
 inline EquationErrorResult equation_error(const FitModel& m, const std::vector<FitLog>& logs, const std::vector<int>& free,
-                                          const std::vector<double>& reference) {
+                                          const std::vector<double>& reference, bool reject_outliers = false) {
   EquationErrorResult r;
   r.params = reference;
   for (int j = 0; j < m.ntheta; ++j)
@@ -160,7 +202,8 @@ inline EquationErrorResult equation_error(const FitModel& m, const std::vector<F
   std::vector<BodyKinematics> kin;
   int rows = 0;
   for (const auto& log : logs) {
-    kin.push_back(body_kinematics(m, reference, log));
+    kin.push_back(body_kinematics(m, reference, log, reject_outliers));
+    r.despiked += kin.back().despiked;
     rows += 3 * std::max(0, static_cast<int>(log.size()) - 2 * kin.back().half);
   }
   if (rows < 3 * nf) throw std::invalid_argument("too few samples for the equation-error fit");
@@ -203,9 +246,10 @@ inline EquationErrorResult equation_error(const FitModel& m, const std::vector<F
   Eigen::VectorXd beta;
   Eigen::MatrixXd Rp;  // R restricted to the pivot columns
   double s2 = 0;
+  std::vector<char> dropped(static_cast<size_t>(rows), 0);
   for (int pass = 0; pass < 2; ++pass) {
     Eigen::VectorXd wr(rows);
-    for (int i = 0; i < rows; ++i) wr(i) = w(i % 3);
+    for (int i = 0; i < rows; ++i) wr(i) = dropped[static_cast<size_t>(i)] ? 0.0 : w(i % 3);
     Aw = wr.asDiagonal() * Ab;
     const Eigen::VectorXd norms = Aw.colwise().norm();
     Eigen::HouseholderQR<Eigen::Ref<Eigen::MatrixXd>> qr(Aw);  // in place: Aw now holds the factorisation
@@ -229,14 +273,27 @@ inline EquationErrorResult equation_error(const FitModel& m, const std::vector<F
     for (long k = 0; k < np; ++k) coef(r.pivots[static_cast<size_t>(k)]) = beta(k);
     for (int j : r.dependent) coef(j) = reference_of(j);
     const Eigen::VectorXd e = Ab * coef;
-    Eigen::Vector3d ss = Eigen::Vector3d::Zero();
-    for (int i = 0; i < rows; ++i) ss(i % 3) += e(i) * e(i);
+    Eigen::Vector3d ss = Eigen::Vector3d::Zero(), kept = Eigen::Vector3d::Zero();
+    for (int i = 0; i < rows; ++i)
+      if (!dropped[static_cast<size_t>(i)]) ss(i % 3) += e(i) * e(i), kept(i % 3) += 1;
     const double sw = ss.dot(w.cwiseAbs2());
     for (int a = 0; a < 3; ++a) {
-      r.rms[static_cast<size_t>(a)] = std::sqrt(ss(a) / (rows / 3));
+      r.rms[static_cast<size_t>(a)] = std::sqrt(ss(a) / std::max(1.0, kept(a)));
       if (pass == 0) w(a) = 1 / std::max(1e-300, r.rms[static_cast<size_t>(a)]);
     }
-    s2 = sw / std::max(1, rows - static_cast<int>(np));
+    s2 = sw / std::max(1.0, kept.sum() - static_cast<double>(np));
+    if (pass == 0 && reject_outliers) {
+      // Beyond 4 robust sigmas (median absolute deviation x 1.4826 per equation: spikes do not inflate it).
+      std::array<double, 3> scale{};
+      for (int a = 0; a < 3; ++a) {
+        std::vector<double> dev;
+        for (int i = a; i < rows; i += 3) dev.push_back(std::abs(e(i)));
+        std::nth_element(dev.begin(), dev.begin() + static_cast<long>(dev.size() / 2), dev.end());
+        scale[static_cast<size_t>(a)] = 1.4826 * dev[dev.size() / 2];
+      }
+      for (int i = 0; i < rows; ++i)
+        if (std::abs(e(i)) > 4 * scale[static_cast<size_t>(i % 3)]) dropped[static_cast<size_t>(i)] = 1, ++r.rejected;
+    }
   }
   // Standard errors: sigma^2 (Ap^T Ap)^-1 = sigma^2 (Rp^T Rp)^-1 on the weighted problem.
   const Eigen::MatrixXd cov = s2 * (Rp.transpose() * Rp).inverse();
@@ -271,7 +328,12 @@ struct OutputErrorOptions {
   double max_step = 0.001;        // s: RK4 step bound (the Coulomb tanh is stiff near zero rate); a fast log is subsampled to it
   int max_iterations = 100;
   int threads = 0;                // segments evaluated in parallel; 0 = one per hardware thread
-  bool progress = false;          // Ceres' per-iteration lines on stderr
+  bool progress = false;          // a line per Ceres iteration on stderr
+  double progress_after = -1;     // s: ... or only once the fit has run this long (-1: never unless `progress`)
+  // Outlier rejection: residuals (in units of their signal's noise) beyond `huber` count linearly (Huber loss)
+  // instead of quadratically (the scale re-estimated robustly from a first, plain fit's residuals), and
+  // equation-error rows beyond 4 robust sigmas are dropped. 0 = plain least squares.
+  double huber = 0;
 };
 
 // The measured signals of a log the simulation is compared with.
@@ -401,6 +463,8 @@ class SegmentCost : public ceres::CostFunction {
   }
 
   double max_step_ = 0.004;
+  const std::vector<int>& samples() const { return samples_; }
+  void set_sigma(size_t signal, double sigma) { sig_[signal].sigma = sigma; }
 
  private:
   const FitModel& m_;
@@ -411,6 +475,18 @@ class SegmentCost : public ceres::CostFunction {
   Eigen::MatrixXd B_;
   int n_;
   std::vector<const double*> inputs_;
+};
+
+// A line per iteration on stderr (stdout carries the report), once the fit has run `after` seconds.
+struct FitProgress : ceres::IterationCallback {
+  explicit FitProgress(double after_) : after(after_) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+    if (after >= 0 && s.cumulative_time_in_seconds >= after)
+      std::fprintf(stderr, "fit: iteration %d: cost %.6e (change %.2e), |gradient| %.2e, |step| %.2e, %.1f s\n", s.iteration,
+                   s.cost, s.cost_change, s.gradient_max_norm, s.step_norm, s.cumulative_time_in_seconds);
+    return ceres::SOLVER_CONTINUE;
+  }
+  double after;
 };
 
 // The free parameters' estimates with standard errors, from the logs; `reference` = values of everything not
@@ -434,7 +510,8 @@ inline FitReport fit_parameters(const FitModel& m, const std::vector<FitLog>& lo
       throw std::invalid_argument("parameter '" + m.param_names[static_cast<size_t>(k)] + "' is geometry (it changes the wheel-rate map); only inertial, friction and actuator parameters can be fitted");
   }
   // 1. Equation error: start values and the identifiable structure.
-  const EquationErrorResult ee = equation_error(m, logs, free_idx, reference);
+  const EquationErrorResult ee = equation_error(m, logs, free_idx, reference, opt.huber > 0);
+  rep.equation_outliers = ee.rejected;
   std::vector<double> p = ee.params;
   std::vector<int> fitted;  // free parameters Ceres estimates (dependent theta columns held)
   std::vector<std::string> held;
@@ -479,7 +556,11 @@ inline FitReport fit_parameters(const FitModel& m, const std::vector<FitLog>& lo
     }
     sigs.push_back(sg);
   }
-  ceres::Problem problem;
+  // The loss is switched between the two solves of a robust fit; the problem does not own it.
+  ceres::Problem::Options po;
+  po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem problem(po);
+  ceres::LossFunctionWrapper loss(nullptr, ceres::TAKE_OWNERSHIP);  // nullptr: plain least squares
   if (nf == 0) throw std::invalid_argument("no free parameter the data can determine");
   problem.AddParameterBlock(theta.data(), nf);
   for (int k = 0; k < nf; ++k) problem.SetParameterLowerBound(theta.data(), k, 0.0);
@@ -515,14 +596,15 @@ inline FitReport fit_parameters(const FitModel& m, const std::vector<FitLog>& lo
       sg.cost->max_step_ = opt.max_step;
       segs.push_back(sg);
       Seg& back = segs.back();
-      problem.AddResidualBlock(back.cost, nullptr, theta.data(), back.x0.data());
+      problem.AddResidualBlock(back.cost, &loss, theta.data(), back.x0.data());
       if (!constant.empty()) problem.SetManifold(back.x0.data(), new ceres::SubsetManifold(6 + m.nw, constant));
     }
   }
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_SCHUR;
   so.max_num_iterations = opt.max_iterations;
-  so.minimizer_progress_to_stdout = opt.progress;
+  FitProgress progress(opt.progress ? 0.0 : opt.progress_after);
+  if (progress.after >= 0) so.callbacks.push_back(&progress);
   // Relative tolerances far below the statistical uncertainty (standard errors are ~1e-3 relative and more).
   so.function_tolerance = 1e-10;
   so.parameter_tolerance = 1e-10;
@@ -531,6 +613,31 @@ inline FitReport fit_parameters(const FitModel& m, const std::vector<FitLog>& lo
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);
   rep.iterations = static_cast<int>(summary.iterations.size());
+  if (opt.huber > 0) {
+    // Robust fit: the residual scale of each signal from the plain fit's residuals (median absolute deviation x
+    // 1.4826, = sigma for Gaussian residuals; spikes do not inflate it), then Huber's loss beyond `huber` such
+    // scales, from the plain estimate.
+    for (size_t L = 0; L < logs.size(); ++L)
+      for (size_t g = 0; g < sigs[L].size(); ++g) {
+        std::vector<double> dev;
+        for (auto& sg : segs) {
+          if (sg.log != &logs[L]) continue;
+          std::vector<double> res(static_cast<size_t>(sg.cost->num_residuals()));
+          const double* blocks[2] = {theta.data(), sg.x0.data()};
+          sg.cost->Evaluate(blocks, res.data(), nullptr);
+          for (size_t r = g; r < res.size(); r += sigs[L].size()) dev.push_back(std::abs(res[r]) * sigs[L][g].sigma);
+        }
+        if (dev.empty()) continue;
+        std::nth_element(dev.begin(), dev.begin() + static_cast<long>(dev.size() / 2), dev.end());
+        const double scale = std::max(1.4826 * dev[dev.size() / 2], 1e-3 * sigs[L][g].sigma);
+        sigs[L][g].sigma = scale;
+        for (auto& sg : segs)
+          if (sg.log == &logs[L]) sg.cost->set_sigma(g, scale);
+      }
+    loss.Reset(new ceres::HuberLoss(opt.huber), ceres::TAKE_OWNERSHIP);
+    ceres::Solve(so, &problem, &summary);
+    rep.iterations += static_cast<int>(summary.iterations.size());
+  }
   rep.converged = summary.termination_type == ceres::CONVERGENCE;
   rep.message = summary.message;
   for (int k = 0; k < nf; ++k) p[static_cast<size_t>(fitted[static_cast<size_t>(k)])] = theta[static_cast<size_t>(k)];
@@ -546,6 +653,13 @@ inline FitReport fit_parameters(const FitModel& m, const std::vector<FitLog>& lo
   double chi2 = 0, lag0 = 0, lag1 = 0;
   int nres = 0, nstate = 0;
   Eigen::MatrixXd H = Eigen::MatrixXd::Zero(nf, nf);
+  rep.traces.resize(logs.size());
+  for (size_t L = 0; L < logs.size(); ++L) {
+    rep.traces[L].file = logs[L].file;
+    for (const auto& ms : sigs[L]) rep.traces[L].signals.push_back(ms.name);
+    rep.traces[L].logged.resize(sigs[L].size());
+    rep.traces[L].predicted.resize(sigs[L].size());
+  }
   for (auto& sg : segs) {
     const int nr = sg.cost->num_residuals(), nx0 = 6 + m.nw;
     std::vector<double> res(static_cast<size_t>(nr));
@@ -553,13 +667,31 @@ inline FitReport fit_parameters(const FitModel& m, const std::vector<FitLog>& lo
     const double* blocks[2] = {theta.data(), sg.x0.data()};
     double* jacs[2] = {Jt.data(), Jx.data()};
     sg.cost->Evaluate(blocks, res.data(), jacs);
-    const auto& sl = sigs[static_cast<size_t>(sg.log - logs.data())];
+    const size_t L = static_cast<size_t>(sg.log - logs.data());
+    const auto& sl = sigs[L];
     const size_t ns = sl.size();
+    FitTrace& tr = rep.traces[L];
+    for (size_t q = 0; q < sg.cost->samples().size(); ++q) {
+      const int j = sg.cost->samples()[q];
+      tr.t.push_back(sg.log->t[static_cast<size_t>(j)]);
+      for (size_t g = 0; g < ns; ++g) {
+        const double logged = (*sl[g].values)[static_cast<size_t>(j)];
+        tr.logged[g].push_back(logged);
+        tr.predicted[g].push_back(logged + res[q * ns + g] * sl[g].sigma);
+      }
+    }
+    // Huber: a residual beyond the threshold enters with weight sqrt(rho'(r^2)) = sqrt(huber / |r|), in the
+    // information as in the residual level (what the solver minimised).
     for (size_t r = 0; r < res.size(); ++r) {
+      const double wgt = opt.huber > 0 && std::abs(res[r]) > opt.huber ? std::sqrt(opt.huber / std::abs(res[r])) : 1.0;
+      if (wgt < 1) ++rep.outliers;
       const Measured& ms = sl[r % ns];
       auto& a = acc[ms.name];
       a.first += std::pow(res[r] * ms.sigma, 2);
       a.second += 1;
+      res[r] *= wgt;
+      Jt.row(static_cast<long>(r)) *= wgt;
+      Jx.row(static_cast<long>(r)) *= wgt;
       chi2 += res[r] * res[r];
       lag0 += res[r] * res[r];
       if (r + ns < res.size()) lag1 += res[r] * res[r + ns];
@@ -581,6 +713,7 @@ inline FitReport fit_parameters(const FitModel& m, const std::vector<FitLog>& lo
     H += Jt.transpose() * Jt - V.transpose() * inv.asDiagonal() * V;
   }
   for (const auto& [name, a] : acc) rep.residual_rms[name] = std::sqrt(a.first / std::max(1, a.second));
+  for (auto& tr : rep.traces) unwrap_heading(tr);
   // Residuals of a simulation are not white (input noise is integrated; quantisation is correlated from sample
   // to sample): the covariance is inflated by (1 + rho) / (1 - rho), rho the lag-one autocorrelation of the
   // residuals (the effective number of independent samples of an AR(1) sequence), taken over all signals.
@@ -622,10 +755,14 @@ inline FitReport fit_parameters(const FitModel& m, const std::vector<FitLog>& lo
   return rep;
 }
 
-// Prediction error on a held-out log: the model at `params` simulated over segments, only each segment's
-// initial state fitted (it is not logged); RMS per signal.
-inline std::map<std::string, double> prediction_rms(const FitModel& m, const FitLog& log, const std::vector<double>& params,
-                                                    const OutputErrorOptions& opt) {
+// Prediction on a held-out log: the model at `params` simulated over segments, only each segment's initial
+// state fitted (it is not logged); RMS per signal and the trace for plotting.
+struct Prediction {
+  std::map<std::string, double> rms;
+  FitTrace trace;
+};
+
+inline Prediction predict_log(const FitModel& m, const FitLog& log, const std::vector<double>& params, const OutputErrorOptions& opt) {
   std::vector<Measured> sg = measured_signals(m, log);
   const Eigen::MatrixXd B = wheel_rate_map(m, params);
   const BodyKinematics kin = body_kinematics(m, params, log);
@@ -665,8 +802,14 @@ inline std::map<std::string, double> prediction_rms(const FitModel& m, const Fit
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_SCHUR;
   so.max_num_iterations = 50;
+  so.num_threads = opt.threads > 0 ? opt.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);
+  Prediction out;
+  out.trace.file = log.file;
+  for (const auto& ms : sg) out.trace.signals.push_back(ms.name);
+  out.trace.logged.resize(sg.size());
+  out.trace.predicted.resize(sg.size());
   std::map<std::string, std::pair<double, int>> acc;
   for (size_t q = 0; q < costs.size(); ++q) {
     std::vector<double> res(static_cast<size_t>(costs[q]->num_residuals()));
@@ -677,10 +820,23 @@ inline std::map<std::string, double> prediction_rms(const FitModel& m, const Fit
       a.first += std::pow(res[r] * sg[r % sg.size()].sigma, 2);
       a.second += 1;
     }
+    for (size_t k = 0; k < costs[q]->samples().size(); ++k) {
+      const size_t j = static_cast<size_t>(costs[q]->samples()[k]);
+      out.trace.t.push_back(log.t[j]);
+      for (size_t g = 0; g < sg.size(); ++g) {
+        out.trace.logged[g].push_back((*sg[g].values)[j]);
+        out.trace.predicted[g].push_back((*sg[g].values)[j] + res[k * sg.size() + g] * sg[g].sigma);
+      }
+    }
   }
-  std::map<std::string, double> out;
-  for (const auto& [n, a] : acc) out[n] = std::sqrt(a.first / std::max(1, a.second));
+  for (const auto& [n, a] : acc) out.rms[n] = std::sqrt(a.first / std::max(1, a.second));
+  unwrap_heading(out.trace);
   return out;
+}
+
+inline std::map<std::string, double> prediction_rms(const FitModel& m, const FitLog& log, const std::vector<double>& params,
+                                                    const OutputErrorOptions& opt) {
+  return predict_log(m, log, params, opt).rms;
 }
 
 }  // namespace omnigen

@@ -130,4 +130,26 @@ inline int choose_half_width(const std::vector<double>& t, const std::vector<con
   return best;
 }
 
+// Spikes (a glitch of an encoder, a dropped reading) removed: samples farther than `k` robust sigmas (median
+// absolute deviation x 1.4826 of the deviations) from a local cubic fit of half-width `half` are replaced by
+// that fit, in two rounds (a spike pulls its own fit and its neighbours' too; the second round, on the
+// repaired signal, catches what the first scale hid). A test on neighbour interpolation (y_j against
+// (y_j-1 + y_j+1) / 2) was tried and rejected: on quantised angles its MAD is often 0. Returns the number of
+// samples replaced.
+inline int despike(const std::vector<double>& t, std::vector<double>& y, int half, double k = 5) {
+  int replaced = 0;
+  for (int round = 0; round < 2; ++round) {
+    const Smoothed s = smooth_derivatives(t, y, half);
+    std::vector<double> dev(y.size());
+    for (size_t j = 0; j < y.size(); ++j) dev[j] = std::abs(y[j] - s.value[j]);
+    std::vector<double> sorted = dev;
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
+    const double scale = 1.4826 * sorted[sorted.size() / 2];
+    if (!(scale > 0)) break;
+    for (size_t j = 0; j < y.size(); ++j)
+      if (dev[j] > k * scale) y[j] = s.value[j], ++replaced;
+  }
+  return replaced;
+}
+
 }  // namespace omnigen

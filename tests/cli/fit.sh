@@ -37,6 +37,21 @@ expect 2 "cannot open" -- "$omnisim" fit --model kiwi3 --log "$tmp/none.csv" --f
 awk -F, -v OFS=, 'NR == 1 { $1 = "time_ms"; $4 = "heading_deg"; print; next } { $1 = $1 * 1000; $4 = $4 * 180 / 3.141592653589793; print }' "$tmp/log.csv" > "$tmp/renamed.csv"
 printf 'time: {column: time_ms, unit: ms}\ncolumns:\n  phi: {column: heading_deg, unit: deg}\n' > "$tmp/map.yaml"
 expect 0 '"converged": true' -- "$omnisim" fit --model kiwi3 --log "$tmp/renamed.csv" --map "$tmp/map.yaml" --free m0,J0 --json
+# --plot: a PNG of logged vs predicted, written atomically (no temporary left beside it); a bad extension or folder
+# is refused before any work.
+expect 0 '"converged": true' -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --free m0,J0 --json --plot "$tmp/fit.png"
+[ "$(head -c 4 "$tmp/fit.png" | od -An -tx1 | tr -d ' ')" = "89504e47" ] || { echo "FAIL: --plot wrote no PNG"; fail=1; }
+ls "$tmp" | grep -q 'fit.png.tmp' && { echo "FAIL: --plot left a temporary"; fail=1; }
+expect 2 "--plot expects a file name ending in .png or .svg" -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --free m0 --plot "$tmp/fit.pdf"
+expect 2 "--plot: the folder .* does not exist" -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --free m0 --plot "$tmp/no/such/fit.png"
+# --robust: the report counts the outliers; --huber needs a positive number.
+expect 0 '"outliers": {"huber": 3, "residuals": ' -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --free m0,J0 --json --robust
+expect 2 "--huber expects a positive threshold in noise sigmas, got '-1'" -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --free m0 --huber -1
+# --progress: a line per iteration on stderr; stdout stays one JSON document.
+"$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --free m0,J0 --json --progress > "$tmp/p.out" 2> "$tmp/p.err" || fail=1
+grep -q '^fit: iteration 0: cost ' "$tmp/p.err" || { echo "FAIL: --progress printed no iteration line on stderr"; cat "$tmp/p.err"; fail=1; }
+[ "$(wc -l < "$tmp/p.out")" = 1 ] && head -c 1 "$tmp/p.out" | grep -q '{' || { echo "FAIL: --progress polluted stdout"; cat "$tmp/p.out"; fail=1; }
+expect 2 "--progress and --quiet exclude each other" -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --free m0 --progress --quiet
 # Not converged: Ceres' own message, exit status 1.
 expect 1 "did not converge: Maximum number of iterations reached" -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --set m0=20 --free m0,J0 --max-iterations 1
 exit $fail

@@ -103,3 +103,34 @@ TEST_CASE("a friction log: the model without friction misfits, with friction it 
   CHECK(std::abs(with.estimate[3] / 0.004 - 1) < 0.02);
   CHECK(std::abs(with.estimate[4] / 0.02 - 1) < 0.02);
 }
+
+TEST_CASE("glitches in the logged angles: the robust fit despikes, down-weights and keeps the truth inside 3 sigma") {
+  const FitModel m = OMNIGEN_FIT_MODEL(kiwi3);
+  std::vector<double> truth = m.default_params;
+  truth[0] *= 1.2, truth[1] *= 0.85, truth[3] *= 1.25;  // m0, J0, Ja
+  FitLog log = simulate_log(m, truth, {20, 200, 0.3, 4096, 0.01, 3});
+  int spikes = 0;  // a 0.3 rad glitch (~200 encoder counts) on ~1 % of the samples of every wheel
+  for (const char* w : {"angle_w1", "angle_w2", "angle_w3"}) {
+    auto& a = log.columns.at(w);
+    for (size_t j = 50; j < a.size(); j += 97) a[j] += 0.3, ++spikes;
+  }
+  // Differentiated twice, a glitch ruins the equation-error start (m0 ~0.7 for 2.88); despiked, the start is
+  // as good as from the clean log (~13 % low at 200 Hz on this fast motion; the output error refines it).
+  const omnigen::EquationErrorResult plain = omnigen::equation_error(m, {log}, {0, 1, 3}, m.default_params, false);
+  const omnigen::EquationErrorResult robust = omnigen::equation_error(m, {log}, {0, 1, 3}, m.default_params, true);
+  CHECK(plain.params[0] < 0.5 * truth[0]);
+  CHECK(std::abs(robust.params[0] / truth[0] - 1) < 0.15);
+  CHECK(robust.despiked >= spikes);
+  omnigen::OutputErrorOptions opt;
+  opt.huber = 3;
+  const std::vector<std::string> free = {"m0", "J0", "Ja"};
+  const omnigen::FitReport r = omnigen::fit_parameters(m, {log}, free, m.default_params, opt);
+  CHECK(r.converged);
+  CHECK(r.outliers >= spikes);
+  for (size_t k = 0; k < free.size(); ++k) {
+    const double t = truth[static_cast<size_t>(m.param(free[k]))];
+    INFO(free[k], " estimate ", r.estimate[k], " +- ", r.std_error[k], " truth ", t);
+    CHECK(std::abs(r.estimate[k] / t - 1) < 0.02);
+    CHECK(std::abs(r.estimate[k] - t) < 3 * r.std_error[k]);
+  }
+}
