@@ -250,7 +250,8 @@ void ModelBuilder::add_dynamics_routines(const std::vector<ex>& rhs, const std::
       for (int j = 0; j < np; ++j) {
         const ex s = chain(e, parts, j);
         if (s.is_zero()) continue;
-        const std::string local = "d_" + c.name.substr(2) + "__" + param_names[static_cast<size_t>(j)];
+        // d_<constant>_by_<parameter>: a double underscore would be a reserved identifier in C++.
+        const std::string local = "d_" + c.name.substr(2) + "_by_" + param_names[static_cast<size_t>(j)];
         r_jp.locals.emplace_back(local, s);
         nd.d[static_cast<size_t>(j)] = sym(local);
       }

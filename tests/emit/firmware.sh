@@ -12,12 +12,13 @@ flags=(-std=c++17 -fno-exceptions -fno-rtti -O2 -Wall -Wextra -Wpedantic -Werror
 allowed='^(sinf|cosf|tanf|sqrtf|atan2f|expf|logf|powf|sincosf|sin|cos|tan|sqrt|atan2|exp|log|pow|sincos|memcpy|memset|memmove)$'
 passed=0; failed=0
 for cxx in g++ clang++; do
+  extra=(); [ "$cxx" = clang++ ] && extra=(-Wreserved-identifier)  # a double underscore or _Upper name is reserved
   command -v "$cxx" > /dev/null || { echo "FAIL: $cxx not found (scripts/setup installs it)"; failed=$((failed + 1)); continue; }
   for hdr in "$@"; do
     model=$(basename "$hdr" .hpp)
     sed "s/@MODEL@/$model/g" "$src/tests/emit/header_standalone.cpp.in" > "$tmp/$model.cpp"
     obj="$tmp/$model.$cxx.o"
-    if ! "$cxx" "${flags[@]}" -I "$(dirname "$hdr")" -c "$tmp/$model.cpp" -o "$obj" 2> "$tmp/err"; then
+    if ! "$cxx" "${flags[@]}" "${extra[@]}" -I "$(dirname "$hdr")" -c "$tmp/$model.cpp" -o "$obj" 2> "$tmp/err"; then
       echo "FAIL: $cxx $model: does not compile as firmware:"; head -30 "$tmp/err"; failed=$((failed + 1)); continue
     fi
     bad=$(nm -u "$obj" | awk '{ print $NF }' | grep -Ev "$allowed" || true)
