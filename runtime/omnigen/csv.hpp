@@ -4,6 +4,11 @@
 // read_csv() collects every column into a CsvTable. Every error is a CsvError that names file:line:column, the
 // column's name, and what was expected. Accepted quietly: a UTF-8 byte-order mark, CRLF line ends, blank lines,
 // spaces around fields, and lines starting with '#' (comments).
+//
+// CsvFormat describes other loggers' files: the delimiter (',' by default; ';', tab, '|'), and several header
+// rows (e.g. description / unit / name, the Festo Robotino logs) of which one holds the column names; the
+// others are skipped (an all-numeric one is an error: the file has fewer header rows than said). A names row
+// that ends with the delimiter ("t;x;") marks a trailing delimiter on every line: one is dropped from each row.
 #pragma once
 
 #include <cctype>
@@ -49,12 +54,12 @@ inline std::string_view trim(std::string_view s) {
 }
 
 // Fields of one line and the 1-based column where each starts.
-inline void split(std::string_view line, std::vector<std::string_view>& fields, std::vector<long>& columns) {
+inline void split(std::string_view line, std::vector<std::string_view>& fields, std::vector<long>& columns, char delimiter = ',') {
   fields.clear();
   columns.clear();
   std::size_t start = 0;
   for (;;) {
-    const std::size_t comma = line.find(',', start);
+    const std::size_t comma = line.find(delimiter, start);
     const std::string_view raw = line.substr(start, comma == std::string_view::npos ? line.size() - start : comma - start);
     std::size_t lead = 0;
     while (lead < raw.size() && (raw[lead] == ' ' || raw[lead] == '\t')) ++lead;
@@ -80,36 +85,104 @@ inline std::string shown(std::string_view s) {
 
 }  // namespace detail
 
+// How a file lays out its header and fields. The default is the plain form: ',' and one row of names.
+struct CsvFormat {
+  char delimiter = ',';
+  int header_rows = 1;  // rows before the data (comment and blank lines not counted)
+  int names_row = 1;    // the one of them (1-based) that holds the column names
+
+  // The delimiters a format may use; the others would clash with numbers, comments or the trimmed spaces.
+  static bool valid_delimiter(char c) { return c == ',' || c == ';' || c == '\t' || c == '|'; }
+  // "comma-separated", "semicolon-separated", ... for messages.
+  std::string separated() const {
+    switch (delimiter) {
+      case ',': return "comma-separated";
+      case ';': return "semicolon-separated";
+      case '\t': return "tab-separated";
+      default: return std::string("'").append(1, delimiter).append("'-separated");
+    }
+  }
+};
+
 class CsvReader {
  public:
-  explicit CsvReader(std::string path) : path_(std::move(path)), in_(path_, std::ios::binary) {
+  explicit CsvReader(std::string path, CsvFormat format = {})
+      : path_(std::move(path)), format_(format), in_(path_, std::ios::binary) {
+    if (!CsvFormat::valid_delimiter(format_.delimiter))
+      throw std::invalid_argument(std::string("CsvFormat: delimiter '").append(1, format_.delimiter).append("' (expected ',', ';', tab or '|')"));
+    if (format_.header_rows < 1 || format_.names_row < 1 || format_.names_row > format_.header_rows)
+      throw std::invalid_argument("CsvFormat: expected 1 <= names_row <= header_rows, got names_row " + std::to_string(format_.names_row) +
+                                  ", header_rows " + std::to_string(format_.header_rows));
     if (!in_) throw CsvError(path_, 0, 0, "cannot open the file for reading");
-    std::string text;
-    if (!next_line(text))
-      throw CsvError(path_, 1, 1, "the file is empty; expected a header row of column names (e.g. t,tau_fl,...)");
-    header_line_ = line_;
-    // Old Mac line ends (CR alone) would make the whole file one header line.
-    if (const std::size_t cr = text.find('\r'); cr != std::string::npos)
-      throw CsvError(path_, line_, static_cast<long>(cr + 1),
-                     "line ends are a bare carriage return (CR); expected LF or CRLF line ends");
-    detail::split(text, fields_, columns_);
+    const bool plain = format_.header_rows == 1;
+    std::string text, names_text;
+    for (int row = 1; row <= format_.header_rows; ++row) {
+      if (!next_line(text)) {
+        if (row == 1)
+          throw CsvError(path_, 1, 1, "the file is empty; expected a header row of column names (e.g. t,tau_fl,...)");
+        throw CsvError(path_, line_ + 1, 0,
+                       "the file ends after " + std::to_string(row - 1) + " of its " + std::to_string(format_.header_rows) +
+                           " header rows; expected " + (row <= format_.names_row ? "the row of column names (row " : "header row ") +
+                           std::to_string(row <= format_.names_row ? format_.names_row : row) + ") and data rows");
+      }
+      // Old Mac line ends (CR alone) would make the whole file one header line.
+      if (const std::size_t cr = text.find('\r'); cr != std::string::npos)
+        throw CsvError(path_, line_, static_cast<long>(cr + 1),
+                       "line ends are a bare carriage return (CR); expected LF or CRLF line ends");
+      if (row == format_.names_row) {
+        header_line_ = line_;
+        names_text = text;
+        continue;
+      }
+      // A description or unit row. All numbers: the file has fewer header rows than the format says.
+      detail::split(text, fields_, columns_, format_.delimiter);
+      bool numbers = true;
+      for (const auto& f : fields_) {
+        double ignored;
+        numbers = numbers && (f.empty() || detail::parse_double(f, ignored));
+      }
+      if (numbers)
+        throw CsvError(path_, line_, 1,
+                       "header row " + std::to_string(row) + " of " + std::to_string(format_.header_rows) + " is '" +
+                           detail::shown(detail::trim(text)) + "': expected a description or unit row, got numbers (does the file have " +
+                           std::to_string(format_.header_rows) + " header rows?)");
+    }
+    detail::split(names_text, fields_, columns_, format_.delimiter);
+    // "t;x;": a trailing delimiter on the names row means one on every row, not an empty last column.
+    if (fields_.size() > 1 && fields_.back().empty()) {
+      trailing_ = true;
+      fields_.pop_back();
+      columns_.pop_back();
+    }
     header_columns_ = columns_;
+    // One name holding another delimiter: the file is separated differently from what the format says.
+    if (fields_.size() == 1)
+      for (const char c : {',', ';', '\t', '|'})
+        if (c != format_.delimiter && fields_[0].find(c) != std::string_view::npos) {
+          const std::string d = c == '\t' ? std::string("a tab") : std::string("'").append(1, c).append("'");
+          throw CsvError(path_, header_line_, columns_[0] + static_cast<long>(fields_[0].find(c)),
+                         "the names row is one column holding " + d + ": expected " + format_.separated() + " names (for a " +
+                             CsvFormat{c, 1, 1}.separated() + " file, set the delimiter to " + d + ")");
+        }
     std::set<std::string> seen;
     for (std::size_t k = 0; k < fields_.size(); ++k) {
       const std::string name(fields_[k]);
       double ignored;
-      if (name.empty()) throw CsvError(path_, line_, columns_[k], "empty column name in the header row");
+      if (name.empty()) throw CsvError(path_, header_line_, columns_[k], "empty column name in the header row");
       if (detail::parse_double(name, ignored))
-        throw CsvError(path_, line_, columns_[k],
-                       "the first row is '" + detail::shown(detail::trim(text)) +
-                           "': expected a header row of column names (e.g. t,tau_fl,...), got a number");
+        throw CsvError(path_, header_line_, columns_[k],
+                       (plain ? std::string("the first row is '") : "header row " + std::to_string(format_.names_row) + " is '") +
+                           detail::shown(detail::trim(names_text)) +
+                           (plain ? "': expected a header row of column names (e.g. t,tau_fl,...), got a number"
+                                  : "': expected the row of column names, got a number"));
       if (!seen.insert(name).second)
-        throw CsvError(path_, line_, columns_[k], "column '" + detail::shown(name) + "' appears twice in the header");
+        throw CsvError(path_, header_line_, columns_[k], "column '" + detail::shown(name) + "' appears twice in the header");
       names_.push_back(name);
     }
   }
 
   const std::string& path() const { return path_; }
+  const CsvFormat& format() const { return format_; }
   const std::vector<std::string>& names() const { return names_; }
   long line() const { return line_; }                     // line of the row last read
   long header_line() const { return header_line_; }
@@ -120,11 +193,13 @@ class CsvReader {
   bool next(std::vector<double>& row) {
     std::string text;
     if (!next_line(text)) return false;
-    detail::split(text, fields_, columns_);
+    detail::split(text, fields_, columns_, format_.delimiter);
+    if (trailing_ && fields_.size() > 1 && fields_.back().empty()) fields_.pop_back(), columns_.pop_back();
     if (fields_.size() != names_.size())
       throw CsvError(path_, line_, 0,
-                     "expected " + std::to_string(names_.size()) + " comma-separated fields (as in the header), got " +
-                         std::to_string(fields_.size()));
+                     "expected " + std::to_string(names_.size()) + " " + format_.separated() + " fields (as in the header" +
+                         (trailing_ ? std::string(", and a trailing '").append(1, format_.delimiter).append("'") : std::string()) +
+                         "), got " + std::to_string(fields_.size()));
     row.resize(names_.size());
     for (std::size_t k = 0; k < fields_.size(); ++k) {
       bool range = false;
@@ -154,8 +229,10 @@ class CsvReader {
   }
 
   std::string path_;
+  CsvFormat format_;
   std::ifstream in_;
   long line_ = 0, header_line_ = 0;
+  bool trailing_ = false;
   std::vector<std::string> names_;
   std::vector<std::string_view> fields_;
   std::vector<long> columns_;
@@ -169,7 +246,8 @@ struct CsvTable {
   std::vector<std::vector<double>> columns;  // columns[k][row]
   std::vector<long> lines;                   // lines[row]
   std::vector<long> name_columns;            // where names[k] starts in the header row
-  long header_line = 1;                      // the header row's line (after comments and blank lines)
+  long header_line = 1;                      // the names row's line (after comments, blank lines, other header rows)
+  CsvFormat format;
 
   std::size_t rows() const { return lines.size(); }
   bool has(const std::string& name) const { return index(name) >= 0; }
@@ -189,10 +267,11 @@ struct CsvTable {
   }
 };
 
-inline CsvTable read_csv(const std::string& path) {
-  CsvReader reader(path);
+inline CsvTable read_csv(const std::string& path, const CsvFormat& format = {}) {
+  CsvReader reader(path, format);
   CsvTable table;
   table.path = path;
+  table.format = format;
   table.names = reader.names();
   table.header_line = reader.header_line();
   for (std::size_t k = 0; k < table.names.size(); ++k) table.name_columns.push_back(reader.header_column(k));
@@ -203,6 +282,21 @@ inline CsvTable read_csv(const std::string& path) {
     table.lines.push_back(reader.line());
   }
   return table;
+}
+
+// Where field k of data row `row` of `table` starts (1-based column), for an error found after reading: the
+// table keeps only the line of each row, so that line is read again. 0 if the file changed meanwhile.
+inline long field_column(const CsvTable& table, std::size_t row, std::size_t k) {
+  if (row >= table.lines.size() || k >= table.names.size()) return 0;
+  std::ifstream in(table.path, std::ios::binary);
+  std::string text;
+  for (long line = 1; line <= table.lines[row]; ++line)
+    if (!std::getline(in, text)) return 0;
+  if (table.lines[row] == 1 && text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
+  std::vector<std::string_view> fields;
+  std::vector<long> columns;
+  detail::split(text, fields, columns, table.format.delimiter);
+  return k < columns.size() ? columns[k] : 0;
 }
 
 // Checks that column `name` of `table` exists, has at least `min_rows` rows and strictly increases.
