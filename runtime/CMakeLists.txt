@@ -31,7 +31,7 @@ find_package(Ceres REQUIRED)
 target_sources(omnisim PRIVATE cli/fit.cpp)
 target_link_libraries(omnisim PRIVATE Ceres::ceres yaml-cpp)
 # The real robots of docs/fit.md, compiled in for fit (their specs live with their mapping files in docs/fit/).
-foreach(spec maverick_kiwi3)
+foreach(spec maverick_kiwi3 robotino)
   add_custom_command(OUTPUT ${OMNISIM_MODEL_DIR}/${spec}.hpp
     COMMAND omnigen derive ${PROJECT_SOURCE_DIR}/docs/fit/${spec}.yaml -o ${OMNISIM_MODEL_DIR} > /dev/null
     DEPENDS omnigen ${PROJECT_SOURCE_DIR}/docs/fit/${spec}.yaml VERBATIM)

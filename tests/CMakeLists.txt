@@ -167,18 +167,24 @@ foreach(name kiwi3_friction kiwi3_pwm)
     DEPENDS omnigen ${CMAKE_CURRENT_SOURCE_DIR}/data/${name}.yaml VERBATIM)
   list(APPEND FIT_MODEL_HEADERS ${TEST_MODEL_DIR}/${name}.hpp)
 endforeach()
+# The Robotino spec of docs/fit (current-driven motors), for the log-mapping tests.
+add_custom_command(OUTPUT ${TEST_MODEL_DIR}/robotino.hpp
+  COMMAND omnigen derive ${PROJECT_SOURCE_DIR}/docs/fit/robotino.yaml -o ${TEST_MODEL_DIR}
+  DEPENDS omnigen ${PROJECT_SOURCE_DIR}/docs/fit/robotino.yaml VERBATIM)
+list(APPEND FIT_MODEL_HEADERS ${TEST_MODEL_DIR}/robotino.hpp)
 add_custom_target(fit_test_models DEPENDS ${FIT_MODEL_HEADERS})
 target_sources(omnigen_tests PRIVATE generator/test_spec_drive.cpp formalism/test_regressor_zeidis.cpp)
 add_test(NAME test_spec_drive COMMAND omnigen_tests -sf=*test_spec_drive.cpp)
 add_test(NAME test_regressor_zeidis COMMAND omnigen_tests -sf=*test_regressor_zeidis.cpp)
-add_executable(omnigen_fit_tests main.cpp fit/test_regressor_models.cpp fit/test_fit_synthetic.cpp)
+add_executable(omnigen_fit_tests main.cpp fit/test_regressor_models.cpp fit/test_fit_synthetic.cpp fit/test_fit_log_io.cpp)
 add_dependencies(omnigen_fit_tests fit_test_models)
 target_include_directories(omnigen_fit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/generated ${TEST_MODEL_DIR})
-target_link_libraries(omnigen_fit_tests PRIVATE omnigen_runtime Ceres::ceres doctest::doctest)
+target_link_libraries(omnigen_fit_tests PRIVATE omnigen_runtime Ceres::ceres yaml-cpp doctest::doctest)
 target_compile_definitions(omnigen_fit_tests PRIVATE OMNIGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   OMNIGEN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 add_test(NAME test_regressor_models COMMAND omnigen_fit_tests -sf=*test_regressor_models.cpp)
 add_test(NAME test_fit_synthetic COMMAND omnigen_fit_tests -sf=*test_fit_synthetic.cpp)
+add_test(NAME test_fit_log_io COMMAND omnigen_fit_tests -sf=*test_fit_log_io.cpp)
 add_test(NAME cli_fit COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fit.sh $<TARGET_FILE:omnisim> ${PROJECT_SOURCE_DIR})
 # Identification benchmark (tests/bench/run_fit), built on demand.
 add_executable(bench_fit EXCLUDE_FROM_ALL bench/bench_fit.cpp)

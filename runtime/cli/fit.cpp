@@ -21,6 +21,7 @@
 #include "kiwi3.hpp"
 #include "maverick_kiwi3.hpp"
 #include "omni4_x.hpp"
+#include "robotino.hpp"
 #include "zeidis2019.hpp"
 
 namespace {
@@ -34,7 +35,8 @@ const char* kFitUsage =
 
 std::vector<omnigen::FitModel> fit_models() {
   return {OMNIGEN_FIT_MODEL(zeidis2019), OMNIGEN_FIT_MODEL(kiwi3), OMNIGEN_FIT_MODEL(omni4_x), OMNIGEN_FIT_MODEL(hex6),
-          OMNIGEN_FIT_MODEL(borisov2015_mecanum), OMNIGEN_FIT_MODEL(maverick_kiwi3)};
+          OMNIGEN_FIT_MODEL(borisov2015_mecanum), OMNIGEN_FIT_MODEL(maverick_kiwi3),
+          OMNIGEN_FIT_MODEL(robotino)};
 }
 
 struct Usage : std::runtime_error {

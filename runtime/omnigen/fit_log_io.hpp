@@ -2,10 +2,17 @@
 // mapping file that renames columns and converts units into DESIGN names and SI units:
 //
 //     time: {column: t_ms, unit: ms}          # default: column t, seconds
-//     columns:                                # DESIGN name: {column, unit, scale, offset}
+//     columns:                                # DESIGN name: {column, unit, scale, offset, sign_from}
 //       angle_w1: {column: m1pos, scale: 0.0031831}   # value = scale * unit_factor * raw + offset
-//       current_w1: {column: m1cur, unit: A}
+//       current_w1: {column: m1cur, unit: A, sign_from: m1setvel}
 //       phi: {column: ang, unit: deg}
+//     delimiter: ";"                          # default ","; also "|" or a tab ("\t")
+//     header_rows: 3                          # rows above the data (default 1): e.g. description / unit / name
+//     names_row: 3                            # which of them holds the column names (default: the last)
+//     max_gap: {value: 0.1, unit: s}          # reject a log whose time step exceeds this (default: no limit)
+//
+// sign_from: the column holds magnitudes (>= 0; a negative value is an error), the value takes the sign of the
+// raw value of another column: sign(ref) * (scale * unit_factor * raw + offset), sign(0) = 0.
 //
 // Units (each target name has a dimension; a unit of another dimension is an error): time s, ms, us; angle
 // rad, deg, rev; length m, cm, mm; angular rate rad/s, deg/s, rpm; speed m/s, mm/s; torque N m, mN m;
@@ -29,10 +36,15 @@ struct LogMapping {
   struct Column {
     std::string column, unit;
     double scale = 1, offset = 0;
+    std::string sign_from;  // empty: the column is signed itself
   };
   std::string file;
-  Column time{"t", "s", 1, 0};
+  Column time{"t", "s", 1, 0, ""};
   std::map<std::string, Column> columns;  // target DESIGN name -> source
+  CsvFormat format;
+  double max_gap = 0;       // s; 0: no limit
+  std::string max_gap_at;   // "map.yaml:7:10" of the max_gap key, for the log error
+  std::string max_gap_text; // as written, e.g. "100 ms"
 };
 
 namespace fitio {
@@ -99,8 +111,9 @@ inline LogMapping read_mapping(const std::string& path, const FitModel& m) {
     if (!n.IsMap()) throw LogError(fitio::where(path, n) + "field '" + field + "': expected a column name or {column, unit, scale, offset}");
     for (auto it = n.begin(); it != n.end(); ++it) {
       const std::string k = it->first.Scalar();
-      if (k != "column" && k != "unit" && k != "scale" && k != "offset")
-        throw LogError(fitio::where(path, it->first) + "field '" + field + "." + k + "': unknown key (valid keys: column, unit, scale, offset)");
+      if (k != "column" && k != "unit" && k != "scale" && k != "offset" && (k != "sign_from" || target == "t"))
+        throw LogError(fitio::where(path, it->first) + "field '" + field + "." + k + "': unknown key (valid keys: column, unit, scale, offset" +
+                       (target == "t" ? ")" : ", sign_from)"));
     }
     if (!n["column"]) throw LogError(fitio::where(path, n) + "field '" + field + "': missing required field 'column'");
     c.column = n["column"].Scalar();
@@ -126,52 +139,150 @@ inline LogMapping read_mapping(const std::string& path, const FitModel& m) {
           throw LogError(fitio::where(path, n[k]) + "field '" + field + "." + k + "': expected a number, got '" + n[k].Scalar() + "'");
         }
       }
+    if (const YAML::Node sf = n["sign_from"]) {
+      if (!sf.IsScalar() || sf.Scalar().empty())
+        throw LogError(fitio::where(path, sf) + "field '" + field + ".sign_from': expected the name of the column whose sign '" + target +
+                       "' takes (e.g. a set speed), got " + (sf.IsScalar() ? std::string("an empty name") : std::string("a ").append(sf.IsMap() ? "mapping" : "list")));
+      c.sign_from = sf.Scalar();
+    }
   };
+  // A whole number in [lo, hi] (header_rows, names_row).
+  auto whole = [&](const YAML::Node& n, const std::string& field, int lo, int hi, const std::string& range) {
+    double v = 0;
+    bool ok = n.IsScalar();
+    if (ok) {
+      try {
+        v = n.as<double>();
+      } catch (const YAML::Exception&) {
+        ok = false;
+      }
+    }
+    if (!ok || !(v >= lo && v <= hi) || v != std::floor(v))
+      throw LogError(fitio::where(path, n) + "field '" + field + "': expected a whole number " + range + ", got '" +
+                     (n.IsScalar() ? n.Scalar() : std::string(n.IsMap() ? "a mapping" : "a list")) + "'");
+    return static_cast<int>(v);
+  };
+  YAML::Node names_row;
+  bool has_names_row = false;
   for (auto it = root.begin(); it != root.end(); ++it) {
     const std::string k = it->first.Scalar();
-    if (k == "time") read_column(it->second, "t", map.time);
+    const YAML::Node& v = it->second;
+    if (k == "time") read_column(v, "t", map.time);
     else if (k == "columns") {
-      if (!it->second.IsMap()) throw LogError(fitio::where(path, it->second) + "field 'columns': expected a mapping DESIGN name: {column, ...}");
-      for (auto c = it->second.begin(); c != it->second.end(); ++c) {
+      if (!v.IsMap()) throw LogError(fitio::where(path, v) + "field 'columns': expected a mapping DESIGN name: {column, ...}");
+      for (auto c = v.begin(); c != v.end(); ++c) {
         const std::string target = c->first.Scalar();
         if (fitio::dimension_of(m, target).empty() || target == "t")
           throw LogError(fitio::where(path, c->first) + "field 'columns." + target + "': unknown signal name (expected an input " +
                          (m.input_names.empty() ? std::string("") : m.input_names[0]) + ", angle_<wheel>, rate_<wheel>, x, y, phi, v1, v2 or omega)");
-        LogMapping::Column col{"", "", 1, 0};
-        col.unit = "";
+        LogMapping::Column col{"", "", 1, 0, ""};
         read_column(c->second, target, col);
         map.columns[target] = col;
       }
+    } else if (k == "delimiter") {
+      const std::string d = v.IsScalar() ? v.Scalar() : std::string();
+      if (d.size() != 1 || !CsvFormat::valid_delimiter(d[0]))
+        throw LogError(fitio::where(path, v) + "field 'delimiter': expected one of \",\", \";\", \"|\" or a tab (\"\\t\"), got '" +
+                       (v.IsScalar() ? detail::shown(d) : std::string(v.IsMap() ? "a mapping" : "a list")) + "'");
+      map.format.delimiter = d[0];
+    } else if (k == "header_rows") {
+      map.format.header_rows = whole(v, "header_rows", 1, 1000, "from 1 to 1000 (the rows above the data)");
+    } else if (k == "names_row") {
+      names_row.reset(v);
+      has_names_row = true;
+    } else if (k == "max_gap") {
+      // {value, unit} or a number of seconds. (Node::reset: assigning a Node would overwrite the one it refers to.)
+      YAML::Node value, unit;
+      value.reset(v);
+      if (v.IsMap()) {
+        for (auto q = v.begin(); q != v.end(); ++q)
+          if (q->first.Scalar() != "value" && q->first.Scalar() != "unit")
+            throw LogError(fitio::where(path, q->first) + "field 'max_gap." + q->first.Scalar() + "': unknown key (valid keys: value, unit)");
+        if (!v["value"]) throw LogError(fitio::where(path, v) + "field 'max_gap': missing required field 'value'");
+        value.reset(v["value"]);
+        if (v["unit"]) unit.reset(v["unit"]);
+      }
+      double g = 0;
+      bool ok = value.IsScalar();
+      if (ok) {
+        try {
+          g = value.as<double>();
+        } catch (const YAML::Exception&) {
+          ok = false;
+        }
+      }
+      if (!ok || !(g > 0) || !std::isfinite(g))
+        throw LogError(fitio::where(path, value) + "field 'max_gap" + (v.IsMap() ? ".value" : "") +
+                       "': expected a positive time step (a number, or {value: 0.1, unit: s}), got '" +
+                       (value.IsScalar() ? value.Scalar() : std::string(value.IsMap() ? "a mapping" : "a list")) + "'");
+      std::string u = "s";
+      if (v.IsMap() && v["unit"]) {
+        u = unit.IsScalar() ? unit.Scalar() : std::string();
+        if (!fitio::units().at("time").count(u))
+          throw LogError(fitio::where(path, unit) + "field 'max_gap.unit': expected a unit of time (ms, s, us), got '" +
+                         (unit.IsScalar() ? u : std::string(unit.IsMap() ? "a mapping" : "a list")) + "'");
+      }
+      map.max_gap = g * fitio::units().at("time").at(u);
+      map.max_gap_text = value.Scalar() + " " + u;
+      map.max_gap_at = fitio::where(path, it->first);
+      map.max_gap_at.resize(map.max_gap_at.size() - std::string(": error: ").size());
     } else if (k != "description") {
-      throw LogError(fitio::where(path, it->first) + "field '" + k + "': unknown key (valid keys: time, columns, description)");
+      throw LogError(fitio::where(path, it->first) + "field '" + k +
+                     "': unknown key (valid keys: time, columns, delimiter, header_rows, names_row, max_gap, description)");
     }
   }
+  // names_row after header_rows, whatever their order in the file; default: the last header row.
+  map.format.names_row = map.format.header_rows;
+  if (has_names_row)
+    map.format.names_row = whole(names_row, "names_row", 1, map.format.header_rows,
+                                 "from 1 to header_rows (" + std::to_string(map.format.header_rows) + ")");
   return map;
 }
 
-// Reads one log for model m (through `map` if given): checks times (strictly increasing, enough samples), that
-// every input of the model is there and at least one signal to compare with.
+// Reads one log for model m (through `map` if given): checks times (strictly increasing, no gap above the
+// mapping's max_gap, enough samples), that every input of the model is there and at least one signal to compare
+// with.
 inline FitLog read_fit_log(const std::string& path, const FitModel& m, const LogMapping* map) {
-  const CsvTable table = read_csv(path);
+  const CsvTable table = read_csv(path, map ? map->format : CsvFormat{});
   FitLog log;
   log.file = path;
+  auto missing = [&](const std::string& name, const std::string& why) {
+    std::string have;
+    for (const auto& n : table.names) have += (have.empty() ? "" : ", ") + n;
+    return CsvError(path, table.header_line, 0, "missing column '" + name + "'" + why + " (the header has: " + have + ")");
+  };
   auto column = [&](const LogMapping::Column& c, const std::string& target) {
-    if (!table.has(c.column)) {
-      std::string have;
-      for (const auto& n : table.names) have += (have.empty() ? "" : ", ") + n;
-      throw CsvError(path, 1, 0, "missing column '" + c.column + "'" + (c.column == target ? "" : " (mapped to '" + target + "')") +
-                                     " (the header has: " + have + ")");
-    }
+    if (!table.has(c.column)) throw missing(c.column, c.column == target ? "" : " (mapped to '" + target + "')");
     std::vector<double> v = table.column(c.column);
     double f = 1;
     if (!c.unit.empty()) f = fitio::units().at(fitio::dimension_of(m, target)).at(c.unit);
     for (auto& x : v) x = c.scale * f * x + c.offset;
+    if (!c.sign_from.empty()) {
+      if (!table.has(c.sign_from)) throw missing(c.sign_from, " (sign_from of '" + target + "')");
+      const std::vector<double>& raw = table.column(c.column);
+      const std::vector<double>& ref = table.column(c.sign_from);
+      for (size_t r = 0; r < v.size(); ++r) {
+        if (raw[r] < 0)
+          throw CsvError(path, table.lines[r], field_column(table, r, static_cast<size_t>(table.index(c.column))),
+                         "column '" + c.column + "': expected a magnitude >= 0 (the mapping gives '" + target + "' the sign of column '" +
+                             c.sign_from + "'), got " + detail::number_text(raw[r]));
+        v[r] *= ref[r] > 0 ? 1.0 : ref[r] < 0 ? -1.0 : 0.0;
+      }
+    }
     return v;
   };
-  const LogMapping::Column tcol = map ? map->time : LogMapping::Column{"t", "s", 1, 0};
+  const LogMapping::Column tcol = map ? map->time : LogMapping::Column{"t", "s", 1, 0, ""};
   if (!table.has(tcol.column)) column(tcol, "t");
   require_increasing(table, tcol.column, 2);
   log.t = column(tcol, "t");
+  if (map && map->max_gap > 0)
+    for (size_t r = 1; r < log.t.size(); ++r)
+      if (log.t[r] - log.t[r - 1] > map->max_gap)
+        throw CsvError(path, table.lines[r], field_column(table, r, static_cast<size_t>(table.index(tcol.column))),
+                       "column '" + tcol.column + "': time step of " + detail::number_text(log.t[r] - log.t[r - 1]) + " s since line " +
+                           std::to_string(table.lines[r - 1]) + " (t = " + detail::number_text(log.t[r - 1]) + " s, now " +
+                           detail::number_text(log.t[r]) + " s); expected a gap of at most " + map->max_gap_text +
+                           " (max_gap, " + map->max_gap_at + ")");
   const size_t need = static_cast<size_t>(2 * smoothing_half_width(log.t) + 1) * 3;
   if (log.t.size() < need)
     throw CsvError(path, table.lines.back(), 0, "too few samples: " + std::to_string(log.t.size()) + " rows; the fit needs at least " +
@@ -184,10 +295,11 @@ inline FitLog read_fit_log(const std::string& path, const FitModel& m, const Log
     const bool input = k < m.input_names.size();
     if (map && map->columns.count(tname)) log.columns[tname] = column(map->columns.at(tname), tname);
     else if (table.has(tname)) log.columns[tname] = table.column(tname);
-    else if (input) column({tname, "", 1, 0}, tname);  // throws: every input is needed
+    else if (input) column({tname, "", 1, 0, ""}, tname);  // throws: every input is needed
   }
   if (!(has_all(log, "angle_", m.wheel_names) || has_all(log, "rate_", m.wheel_names) || (log.has("x") && log.has("y") && log.has("phi"))))
-    throw CsvError(path, 1, 0, "no motion signals: expected all wheel angles (angle_<wheel>), all wheel rates (rate_<wheel>) or the pose (x, y, phi)");
+    throw CsvError(path, table.header_line, 0,
+                   "no motion signals: expected all wheel angles (angle_<wheel>), all wheel rates (rate_<wheel>) or the pose (x, y, phi)");
   return log;
 }
 

@@ -1,6 +1,7 @@
 #!/bin/bash
 # omnisim fit: a fit of a log simulated by omnisim itself (kiwi3 with m0 and J0 changed), the JSON keys of
-# DESIGN.md section 5, and every bad-log error (exit status 2, file:line:column) and a non-converged fit (exit 1).
+# DESIGN.md section 5, every bad-log error (exit status 2, file:line:column), the same log in a ';'-separated
+# layout with three header rows, and a non-converged fit (exit 1).
 set -u
 omnisim="$1"; root="$2"
 source "$(dirname "$0")/expect.sh"
@@ -37,6 +38,23 @@ expect 2 "cannot open" -- "$omnisim" fit --model kiwi3 --log "$tmp/none.csv" --f
 awk -F, -v OFS=, 'NR == 1 { $1 = "time_ms"; $4 = "heading_deg"; print; next } { $1 = $1 * 1000; $4 = $4 * 180 / 3.141592653589793; print }' "$tmp/log.csv" > "$tmp/renamed.csv"
 printf 'time: {column: time_ms, unit: ms}\ncolumns:\n  phi: {column: heading_deg, unit: deg}\n' > "$tmp/map.yaml"
 expect 0 '"converged": true' -- "$omnisim" fit --model kiwi3 --log "$tmp/renamed.csv" --map "$tmp/map.yaml" --free m0,J0 --json
+# Another logger's layout (the Festo Robotino's): ';' with a trailing ';', description and unit rows above the names.
+{ echo "omnisim log;"; echo "s;m;m;rad;"; sed 's/,/;/g; s/$/;/' "$tmp/log.csv"; } > "$tmp/semi.csv"
+printf 'delimiter: ";"\nheader_rows: 3\nnames_row: 3\n' > "$tmp/semi.yaml"
+expect 0 '"converged": true' -- "$omnisim" fit --model kiwi3 --log "$tmp/semi.csv" --map "$tmp/semi.yaml" --free m0,J0 --json
+grep -o '"m0": [0-9.e+-]*' "$tmp/out" | head -1 | awk '{ if ($2 < 2.9997 || $2 > 3.0003) { print "FAIL: ;-separated log: m0 = " $2; exit 1 } }' || fail=1
+printf 'header_rows: 3\n' > "$tmp/nodelim.yaml"
+expect 2 "semi.csv:3:2: error: the names row is one column holding ';': expected comma-separated names" -- "$omnisim" fit --model kiwi3 --log "$tmp/semi.csv" --map "$tmp/nodelim.yaml" --free m0
+printf 'header_rows: 0\n' > "$tmp/badrows.yaml"
+expect 2 "badrows.yaml:1:14: error: field 'header_rows': expected a whole number from 1 to 1000" -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --map "$tmp/badrows.yaml" --free m0
+# A gap longer than the mapping allows: 0.5 s added to every time from line 13 on; named at the row after it.
+awk -F, -v OFS=, 'NR >= 13 { $1 = $1 + 0.5 } { print }' "$tmp/log.csv" > "$tmp/gap.csv"
+printf 'max_gap: {value: 50, unit: ms}\n' > "$tmp/gap.yaml"
+expect 2 "gap.csv:13:1: error: column 't': time step of 0.51 s since line 12 (t = 0.1 s, now 0.61 s); expected a gap of at most 50 ms (max_gap, .*gap.yaml:1:1)" -- "$omnisim" fit --model kiwi3 --log "$tmp/gap.csv" --map "$tmp/gap.yaml" --free m0
+# An unsigned column given the sign of another (sign_from) holds a negative value (tau_w2 = -0.02 is field 15).
+col=$(sed -n 2p "$tmp/log.csv" | awk -F, '{ n = 1; for (k = 1; k < 15; ++k) n += length($k) + 1; print n }')
+printf 'columns:\n  tau_w2: {column: tau_w2, sign_from: tau_w1}\n' > "$tmp/sign.yaml"
+expect 2 "log.csv:2:$col: error: column 'tau_w2': expected a magnitude >= 0 (the mapping gives 'tau_w2' the sign of column 'tau_w1'), got -0.02" -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --map "$tmp/sign.yaml" --free m0
 # Not converged: Ceres' own message, exit status 1.
 expect 1 "did not converge: Maximum number of iterations reached" -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --set m0=20 --free m0,J0 --max-iterations 1
 exit $fail

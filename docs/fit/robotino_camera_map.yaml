@@ -1,0 +1,19 @@
+# The Robotino logs (see robotino_map.yaml) with the overhead camera's pose as the motion signal instead of the
+# encoders. Pixel sizes from config/camera_params.json (1.8405 mm in x, 1.8372 mm in y). The image's y axis points
+# down, so y = -1.8372 mm x ypos gives a right-handed frame; the heading is then ang + 90 deg: with these signs
+# R(phi)^T (dx, dy) of consecutive samples equals the logger's own robot-local deltas (columns dx, dy; median
+# difference 0.006 mm), and the direction of travel in the robot frame is within 10 deg of the commanded one in
+# all 180 gray_surface runs (median 3.5 deg).
+description: Festo Robotino v2, ../shared/data/real/robotino_tpu (gray_surface runs), camera pose
+delimiter: ";"
+header_rows: 3
+names_row: 3
+max_gap: {value: 0.1, unit: s}
+time: {column: t, unit: ms}
+columns:
+  x: {column: xpos, unit: mm, scale: 1.8404619693756104}
+  y: {column: ypos, unit: mm, scale: -1.8371639251708984}
+  phi: {column: ang, unit: deg, offset: 1.5707963267948966}
+  current_w1: {column: m1cur, unit: A, sign_from: m1setvel}
+  current_w2: {column: m2cur, unit: A, sign_from: m2setvel}
+  current_w3: {column: m3cur, unit: A, sign_from: m3setvel}

@@ -1,0 +1,231 @@
+// Logs for omnisim fit through a YAML mapping (runtime/omnigen/fit_log_io.hpp): the keys for other loggers'
+// files (delimiter, header_rows, names_row, sign_from, max_gap) on small hand-written logs whose converted values
+// are worked out here from the raw numbers, every mapping error and every log error with its exact
+// file:line:column message, and one row of a real Robotino log read through docs/fit/robotino_map.yaml.
+// Ceres (through fit.hpp) brings glog, whose CHECK macros would shadow doctest's: include it first, undefine them.
+#include "omnigen/fit_log_io.hpp"
+#undef CHECK
+#undef CHECK_EQ
+#undef CHECK_NE
+#undef CHECK_LT
+#undef CHECK_GT
+#undef CHECK_LE
+#undef CHECK_GE
+#include <doctest/doctest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "robotino.hpp"
+
+namespace {
+
+const std::string kDir = "/tmp/omnigen_test_logio_" + std::to_string(::getpid()) + "_";
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const std::string path = kDir + name;
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+const omnigen::FitModel& robotino() {
+  static const omnigen::FitModel m = OMNIGEN_FIT_MODEL(robotino);
+  return m;
+}
+
+// The error read_mapping gives for `yaml` (written to kDir + name), "" if none.
+std::string map_error(const std::string& name, const std::string& yaml) {
+  const std::string path = write_temp(name, yaml);
+  std::string what;
+  try {
+    omnigen::read_mapping(path, robotino());
+  } catch (const omnigen::LogError& e) {
+    what = e.what();
+  }
+  std::remove(path.c_str());
+  return what;
+}
+
+// The error read_fit_log gives for the log `csv` through the mapping `yaml`, "" if none.
+std::string log_error(const std::string& name, const std::string& csv, const std::string& yaml) {
+  const std::string log = write_temp(name + ".csv", csv), map = write_temp(name + ".yaml", yaml);
+  std::string what;
+  try {
+    const omnigen::LogMapping mapping = omnigen::read_mapping(map, robotino());
+    omnigen::read_fit_log(log, robotino(), &mapping);
+  } catch (const omnigen::CsvError& e) {
+    what = e.what();
+  } catch (const omnigen::LogError& e) {
+    what = e.what();
+  }
+  std::remove(log.c_str());
+  std::remove(map.c_str());
+  return what;
+}
+
+// A Robotino-style log of `rows` rows every 30 ms: ';', a trailing ';', description / unit / name rows.
+// m1cur is 0.5 A with a set speed alternating in sign, m2cur 0.25 A with set speed 0 on even rows, m3cur 1 A
+// with set speed +20; m1pos = 10 k, m2pos = -5 k, m3pos = 3 k ticks; ypos = 100 + k pix, ang = 350 + k deg.
+std::string robotino_log(int rows, int gap_after = -1, double gap_ms = 0) {
+  std::string s = "Time;Motor 1 set speed;Motor 2 set speed;Motor 3 set speed;Motor 1 position;Motor 2 position;"
+                  "Motor 3 position;Motor 1 current;Motor 2 current;Motor 3 current;Y;Angle;\n"
+                  "ms;rad/s;rad/s;rad/s;ticks;ticks;ticks;A;A;A;pix;deg;\n"
+                  "t;m1setvel;m2setvel;m3setvel;m1pos;m2pos;m3pos;m1cur;m2cur;m3cur;ypos;ang;\n";
+  double t = 0;
+  for (int k = 0; k < rows; ++k) {
+    char line[256];
+    std::snprintf(line, sizeof line, "%g;%g;%g;20;%d;%d;%d;0.5;0.25;1;%d;%d;\n", t, k % 2 ? -34.641 : 34.641, k % 2 ? 10.0 : 0.0,
+                  10 * k, -5 * k, 3 * k, 100 + k, 350 + k);
+    s += line;
+    t += k == gap_after ? gap_ms : 30;
+  }
+  return s;
+}
+
+const std::string kMapping =
+    "delimiter: \";\"\n"
+    "header_rows: 3\n"
+    "names_row: 3\n"
+    "max_gap: {value: 100, unit: ms}\n"
+    "time: {column: t, unit: ms}\n"
+    "columns:\n"
+    "  angle_w1: {column: m1pos, scale: 1.99045e-4}\n"
+    "  angle_w2: {column: m2pos, scale: 1.99045e-4}\n"
+    "  angle_w3: {column: m3pos, scale: 1.99045e-4}\n"
+    "  current_w1: {column: m1cur, unit: A, sign_from: m1setvel}\n"
+    "  current_w2: {column: m2cur, unit: mA, scale: 1000, sign_from: m2setvel}\n"
+    "  current_w3: {column: m3cur, sign_from: m3setvel}\n"
+    "  y: {column: ypos, unit: mm, scale: -1.8371639}\n"
+    "  phi: {column: ang, unit: deg, offset: 1.5707963267948966}\n";
+
+}  // namespace
+
+TEST_CASE("fit log io: a ';'-separated log with three header rows, signs from the set speeds, pixels and degrees") {
+  const std::string log = write_temp("ok.csv", robotino_log(24)), map = write_temp("ok.yaml", kMapping);
+  const omnigen::LogMapping mapping = omnigen::read_mapping(map, robotino());
+  CHECK(mapping.format.delimiter == ';');
+  CHECK(mapping.format.header_rows == 3);
+  CHECK(mapping.format.names_row == 3);
+  CHECK(mapping.max_gap == doctest::Approx(0.1));
+  const omnigen::FitLog f = omnigen::read_fit_log(log, robotino(), &mapping);
+  std::remove(log.c_str());
+  std::remove(map.c_str());
+  REQUIRE(f.size() == 24);
+  for (size_t k = 0; k < 24; ++k) {
+    INFO("row " << k);
+    CHECK(f.t[k] == doctest::Approx(0.03 * static_cast<double>(k)));
+    CHECK(f.at("angle_w1")[k] == doctest::Approx(10.0 * static_cast<double>(k) * 1.99045e-4));
+    CHECK(f.at("angle_w2")[k] == doctest::Approx(-5.0 * static_cast<double>(k) * 1.99045e-4));
+    // 0.5 A with the sign of +-34.641; 0.25 (mA x scale 1000 = A) with that of 10 or 0: 0 where the set speed is 0.
+    CHECK(f.at("current_w1")[k] == (k % 2 ? -0.5 : 0.5));
+    CHECK(f.at("current_w2")[k] == doctest::Approx(k % 2 ? 0.25 : 0.0));
+    CHECK(f.at("current_w3")[k] == 1.0);
+    CHECK(f.at("y")[k] == doctest::Approx(-(100.0 + static_cast<double>(k)) * 1.8371639e-3));
+    CHECK(f.at("phi")[k] == doctest::Approx((350.0 + static_cast<double>(k)) * M_PI / 180 + M_PI / 2));
+  }
+  // names_row defaults to the last header row; max_gap may be a bare number of seconds.
+  const std::string m2 = write_temp("defaults.yaml", "delimiter: \";\"\nheader_rows: 2\nmax_gap: 0.25\n");
+  const omnigen::LogMapping d = omnigen::read_mapping(m2, robotino());
+  std::remove(m2.c_str());
+  CHECK(d.format.names_row == 2);
+  CHECK(d.max_gap == 0.25);
+}
+
+TEST_CASE("fit log io: each bad mapping key names file:line:column, the field and what was expected") {
+  const std::string f = kDir;
+  CHECK(map_error("d1.yaml", "delimiter: ab\n") ==
+        f + "d1.yaml:1:12: error: field 'delimiter': expected one of \",\", \";\", \"|\" or a tab (\"\\t\"), got 'ab'");
+  CHECK(map_error("d2.yaml", "delimiter: \"#\"\n") ==
+        f + "d2.yaml:1:12: error: field 'delimiter': expected one of \",\", \";\", \"|\" or a tab (\"\\t\"), got '#'");
+  CHECK(map_error("d3.yaml", "delimiter: [\";\"]\n") ==
+        f + "d3.yaml:1:12: error: field 'delimiter': expected one of \",\", \";\", \"|\" or a tab (\"\\t\"), got 'a list'");
+  CHECK(map_error("h1.yaml", "header_rows: 0\n") ==
+        f + "h1.yaml:1:14: error: field 'header_rows': expected a whole number from 1 to 1000 (the rows above the data), got '0'");
+  CHECK(map_error("h2.yaml", "header_rows: 2.5\n") ==
+        f + "h2.yaml:1:14: error: field 'header_rows': expected a whole number from 1 to 1000 (the rows above the data), got '2.5'");
+  CHECK(map_error("h3.yaml", "header_rows: three\n") ==
+        f + "h3.yaml:1:14: error: field 'header_rows': expected a whole number from 1 to 1000 (the rows above the data), got 'three'");
+  // names_row is checked against header_rows whatever the order of the keys.
+  CHECK(map_error("n1.yaml", "names_row: 4\nheader_rows: 3\n") ==
+        f + "n1.yaml:1:12: error: field 'names_row': expected a whole number from 1 to header_rows (3), got '4'");
+  CHECK(map_error("n2.yaml", "names_row: 2\n") == f + "n2.yaml:1:12: error: field 'names_row': expected a whole number from 1 to header_rows (1), got '2'");
+  CHECK(map_error("g1.yaml", "max_gap: -0.1\n") ==
+        f + "g1.yaml:1:10: error: field 'max_gap': expected a positive time step (a number, or {value: 0.1, unit: s}), got '-0.1'");
+  CHECK(map_error("g2.yaml", "max_gap: {value: soon, unit: s}\n") ==
+        f + "g2.yaml:1:18: error: field 'max_gap.value': expected a positive time step (a number, or {value: 0.1, unit: s}), got 'soon'");
+  CHECK(map_error("g3.yaml", "max_gap: {value: 0.1, unit: m}\n") ==
+        f + "g3.yaml:1:29: error: field 'max_gap.unit': expected a unit of time (ms, s, us), got 'm'");
+  CHECK(map_error("g4.yaml", "max_gap: {valeu: 0.1}\n") == f + "g4.yaml:1:11: error: field 'max_gap.valeu': unknown key (valid keys: value, unit)");
+  CHECK(map_error("g5.yaml", "max_gap: {unit: s}\n") == f + "g5.yaml:1:10: error: field 'max_gap': missing required field 'value'");
+  CHECK(map_error("g6.yaml", "max_gap: 0\n") ==
+        f + "g6.yaml:1:10: error: field 'max_gap': expected a positive time step (a number, or {value: 0.1, unit: s}), got '0'");
+  CHECK(map_error("s1.yaml", "columns:\n  current_w1: {column: m1cur, sign_from: [m1setvel]}\n") ==
+        f + "s1.yaml:2:42: error: field 'columns.current_w1.sign_from': expected the name of the column whose sign 'current_w1' takes (e.g. a set speed), got a list");
+  CHECK(map_error("s2.yaml", "columns:\n  current_w1: {column: m1cur, sign_from: \"\"}\n") ==
+        f + "s2.yaml:2:42: error: field 'columns.current_w1.sign_from': expected the name of the column whose sign 'current_w1' takes (e.g. a set speed), got an empty name");
+  // The time has no sign.
+  CHECK(map_error("s3.yaml", "time: {column: t, sign_from: x}\n") ==
+        f + "s3.yaml:1:19: error: field 'time.sign_from': unknown key (valid keys: column, unit, scale, offset)");
+  CHECK(map_error("k1.yaml", "delimeter: \";\"\n") ==
+        f + "k1.yaml:1:1: error: field 'delimeter': unknown key (valid keys: time, columns, delimiter, header_rows, names_row, max_gap, description)");
+}
+
+TEST_CASE("fit log io: a gap longer than the mapping allows, a negative magnitude, a missing sign column") {
+  const std::string f = kDir;
+  // 30 ms steps, then 250 ms from row 9 (t = 270 ms, line 13) to row 10 (t = 520 ms, line 14).
+  CHECK(log_error("gap", robotino_log(30, 9, 250), kMapping) ==
+        f + "gap.csv:14:1: error: column 't': time step of 0.25 s since line 13 (t = 0.27 s, now 0.52 s); expected a gap of at most 100 ms (max_gap, " +
+            f + "gap.yaml:4:1)");
+  // A step within the allowed gap is accepted.
+  CHECK(log_error("gap_ok", robotino_log(30, 9, 99), kMapping).empty());
+  // A signed value in a column that sign_from treats as a magnitude: line 7 (row 3), m1cur starts at column 27.
+  std::string neg = robotino_log(24);
+  const std::string row3 = "90;-34.641;10;20;30;-15;9;0.5;";
+  REQUIRE(neg.find(row3) != std::string::npos);
+  neg.replace(neg.find(row3), row3.size(), "90;-34.641;10;20;30;-15;9;-0.5;");
+  CHECK(log_error("negative", neg, kMapping) ==
+        f + "negative.csv:7:27: error: column 'm1cur': expected a magnitude >= 0 (the mapping gives 'current_w1' the sign of column 'm1setvel'), got -0.5");
+  std::string nosign = kMapping;
+  nosign.replace(nosign.find("sign_from: m1setvel"), 19, "sign_from: m1set");
+  CHECK(log_error("nosign", robotino_log(24), nosign) ==
+        f + "nosign.csv:3: error: missing column 'm1set' (sign_from of 'current_w1') (the header has: t, m1setvel, m2setvel, m3setvel, m1pos, m2pos, m3pos, m1cur, m2cur, m3cur, ypos, ang)");
+  // A mapped column that is not there is named with the names row's line (3), not line 1.
+  std::string nocol = kMapping;
+  nocol.replace(nocol.find("column: m3pos"), 13, "column: m3ps");
+  CHECK(log_error("nocol", robotino_log(24), nocol) ==
+        f + "nocol.csv:3: error: missing column 'm3ps' (mapped to 'angle_w3') (the header has: t, m1setvel, m2setvel, m3setvel, m1pos, m2pos, m3pos, m1cur, m2cur, m3cur, ypos, ang)");
+  // The mapping says three header rows, the file has one.
+  std::string one = robotino_log(24);
+  one.erase(0, one.find("t;m1setvel"));
+  CHECK(log_error("one_header", one, kMapping) ==
+        f + "one_header.csv:2:1: error: header row 2 of 3 is '0;34.641;0;20;0;0;0;0.5;0.25;1;100;350;': expected a description or unit row, got numbers (does the file have 3 header rows?)");
+  // The file is ';'-separated, the mapping does not say so: one column named with all the names.
+  const std::string plain = "time: {column: t, unit: ms}\nheader_rows: 3\n";
+  CHECK(log_error("no_delimiter", robotino_log(24), plain) ==
+        f + "no_delimiter.csv:3:2: error: the names row is one column holding ';': expected comma-separated names (for a semicolon-separated file, set the delimiter to ';')");
+}
+
+TEST_CASE("fit log io: a real Robotino log through docs/fit/robotino_map.yaml") {
+  const std::string file = std::string(OMNIGEN_SHARED_DIR) + "/data/real/robotino_tpu/datasets/for_research_movement_direction/one_surface_type/gray_surface/exp00.csv";
+  if (!std::filesystem::exists(file)) {
+    MESSAGE("skipped: " << file << " is not there");
+    return;
+  }
+  const omnigen::LogMapping mapping = omnigen::read_mapping(std::string(OMNIGEN_SOURCE_DIR) + "/docs/fit/robotino_map.yaml", robotino());
+  const omnigen::FitLog f = omnigen::read_fit_log(file, robotino(), &mapping);
+  // Line 8 of the file (row 4):
+  // 120.041;0.1;0;0;-34.641;0;34.641;-305;0;303;-28.2743;0;25.4469;1.05128;0;1.07692;...
+  REQUIRE(f.size() == 577);
+  CHECK(f.t[4] == doctest::Approx(0.120041));
+  CHECK(f.at("angle_w1")[4] == doctest::Approx(-305.0 / (314 * 16)).epsilon(1e-5));
+  CHECK(f.at("angle_w2")[4] == 0.0);
+  CHECK(f.at("angle_w3")[4] == doctest::Approx(303.0 / (314 * 16)).epsilon(1e-5));
+  CHECK(f.at("current_w1")[4] == -1.05128);  // set speed -34.641
+  CHECK(f.at("current_w2")[4] == 0.0);       // set speed 0
+  CHECK(f.at("current_w3")[4] == 1.07692);
+}
