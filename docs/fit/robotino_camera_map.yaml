@@ -14,6 +14,6 @@ columns:
   x: {column: xpos, unit: mm, scale: 1.8404619693756104}
   y: {column: ypos, unit: mm, scale: -1.8371639251708984}
   phi: {column: ang, unit: deg, offset: 1.5707963267948966}
-  current_w1: {column: m1cur, unit: A, sign_from: m1setvel}
-  current_w2: {column: m2cur, unit: A, sign_from: m2setvel}
-  current_w3: {column: m3cur, unit: A, sign_from: m3setvel}
+  current_w1: {column: m1cur, unit: A, sign_from: {column: m1setvel, dead_band: 0.01}}
+  current_w2: {column: m2cur, unit: A, sign_from: {column: m2setvel, dead_band: 0.01}}
+  current_w3: {column: m3cur, unit: A, sign_from: {column: m3setvel, dead_band: 0.01}}

@@ -4,7 +4,7 @@
 //     time: {column: t_ms, unit: ms}          # default: column t, seconds
 //     columns:                                # DESIGN name: {column, unit, scale, offset, sign_from}
 //       angle_w1: {column: m1pos, scale: 0.0031831}   # value = scale * unit_factor * raw + offset
-//       current_w1: {column: m1cur, unit: A, sign_from: m1setvel}
+//       current_w1: {column: m1cur, unit: A, sign_from: m1setvel}   # or sign_from: {column: m1setvel, dead_band: 0.01}
 //       phi: {column: ang, unit: deg}
 //     delimiter: ";"                          # default ","; also "|" or a tab ("\t")
 //     header_rows: 3                          # rows above the data (default 1): e.g. description / unit / name
@@ -12,7 +12,9 @@
 //     max_gap: {value: 0.1, unit: s}          # reject a log whose time step exceeds this (default: no limit)
 //
 // sign_from: the column holds magnitudes (>= 0; a negative value is an error), the value takes the sign of the
-// raw value of another column: sign(ref) * (scale * unit_factor * raw + offset), sign(0) = 0.
+// raw value of another column: sign(ref) * (scale * unit_factor * raw + offset), sign(0) = 0. The long form
+// {column: m1setvel, dead_band: 0.01} counts |ref| <= dead_band (raw units of ref) as 0: set points that are
+// rounding residue (-6e-6 rad/s for a wheel meant to stand still) do not decide a sign.
 //
 // Units (each target name has a dimension; a unit of another dimension is an error): time s, ms, us; angle
 // rad, deg, rev; length m, cm, mm; angular rate rad/s, deg/s, rpm; speed m/s, mm/s; torque N m, mN m;
@@ -37,9 +39,10 @@ struct LogMapping {
     std::string column, unit;
     double scale = 1, offset = 0;
     std::string sign_from;  // empty: the column is signed itself
+    double dead_band = 0;   // |sign_from value| <= dead_band gives 0
   };
   std::string file;
-  Column time{"t", "s", 1, 0, ""};
+  Column time{"t", "s", 1, 0, "", 0};
   std::map<std::string, Column> columns;  // target DESIGN name -> source
   CsvFormat format;
   double max_gap = 0;       // s; 0: no limit
@@ -140,10 +143,34 @@ inline LogMapping read_mapping(const std::string& path, const FitModel& m) {
         }
       }
     if (const YAML::Node sf = n["sign_from"]) {
-      if (!sf.IsScalar() || sf.Scalar().empty())
-        throw LogError(fitio::where(path, sf) + "field '" + field + ".sign_from': expected the name of the column whose sign '" + target +
-                       "' takes (e.g. a set speed), got " + (sf.IsScalar() ? std::string("an empty name") : std::string("a ").append(sf.IsMap() ? "mapping" : "list")));
-      c.sign_from = sf.Scalar();
+      const std::string sfield = field + ".sign_from";
+      YAML::Node name;
+      name.reset(sf);
+      if (sf.IsMap()) {
+        for (auto it = sf.begin(); it != sf.end(); ++it)
+          if (it->first.Scalar() != "column" && it->first.Scalar() != "dead_band")
+            throw LogError(fitio::where(path, it->first) + "field '" + sfield + "." + it->first.Scalar() + "': unknown key (valid keys: column, dead_band)");
+        if (!sf["column"]) throw LogError(fitio::where(path, sf) + "field '" + sfield + "': missing required field 'column'");
+        name.reset(sf["column"]);
+        if (const YAML::Node db = sf["dead_band"]) {
+          bool ok = db.IsScalar();
+          if (ok) {
+            try {
+              c.dead_band = db.as<double>();
+            } catch (const YAML::Exception&) {
+              ok = false;
+            }
+          }
+          if (!ok || !(c.dead_band >= 0) || !std::isfinite(c.dead_band))
+            throw LogError(fitio::where(path, db) + "field '" + sfield + ".dead_band': expected a number >= 0 (in the units of the sign column), got '" +
+                           (db.IsScalar() ? db.Scalar() : std::string(db.IsMap() ? "a mapping" : "a list")) + "'");
+        }
+      }
+      if (!name.IsScalar() || name.Scalar().empty())
+        throw LogError(fitio::where(path, name) + "field '" + sfield + (sf.IsMap() ? ".column" : "") + "': expected the name of the column whose sign '" +
+                       target + "' takes (e.g. a set speed), got " +
+                       (name.IsScalar() ? std::string("an empty name") : std::string("a ").append(name.IsMap() ? "mapping" : "list")));
+      c.sign_from = name.Scalar();
     }
   };
   // A whole number in [lo, hi] (header_rows, names_row).
@@ -175,7 +202,7 @@ inline LogMapping read_mapping(const std::string& path, const FitModel& m) {
         if (fitio::dimension_of(m, target).empty() || target == "t")
           throw LogError(fitio::where(path, c->first) + "field 'columns." + target + "': unknown signal name (expected an input " +
                          (m.input_names.empty() ? std::string("") : m.input_names[0]) + ", angle_<wheel>, rate_<wheel>, x, y, phi, v1, v2 or omega)");
-        LogMapping::Column col{"", "", 1, 0, ""};
+        LogMapping::Column col{"", "", 1, 0, "", 0};
         read_column(c->second, target, col);
         map.columns[target] = col;
       }
@@ -266,12 +293,12 @@ inline FitLog read_fit_log(const std::string& path, const FitModel& m, const Log
           throw CsvError(path, table.lines[r], field_column(table, r, static_cast<size_t>(table.index(c.column))),
                          "column '" + c.column + "': expected a magnitude >= 0 (the mapping gives '" + target + "' the sign of column '" +
                              c.sign_from + "'), got " + detail::number_text(raw[r]));
-        v[r] *= ref[r] > 0 ? 1.0 : ref[r] < 0 ? -1.0 : 0.0;
+        v[r] *= ref[r] > c.dead_band ? 1.0 : ref[r] < -c.dead_band ? -1.0 : 0.0;
       }
     }
     return v;
   };
-  const LogMapping::Column tcol = map ? map->time : LogMapping::Column{"t", "s", 1, 0, ""};
+  const LogMapping::Column tcol = map ? map->time : LogMapping::Column{"t", "s", 1, 0, "", 0};
   if (!table.has(tcol.column)) column(tcol, "t");
   require_increasing(table, tcol.column, 2);
   log.t = column(tcol, "t");
@@ -295,7 +322,7 @@ inline FitLog read_fit_log(const std::string& path, const FitModel& m, const Log
     const bool input = k < m.input_names.size();
     if (map && map->columns.count(tname)) log.columns[tname] = column(map->columns.at(tname), tname);
     else if (table.has(tname)) log.columns[tname] = table.column(tname);
-    else if (input) column({tname, "", 1, 0, ""}, tname);  // throws: every input is needed
+    else if (input) column({tname, "", 1, 0, "", 0}, tname);  // throws: every input is needed
   }
   if (!(has_all(log, "angle_", m.wheel_names) || has_all(log, "rate_", m.wheel_names) || (log.has("x") && log.has("y") && log.has("phi"))))
     throw CsvError(path, table.header_line, 0,

@@ -70,7 +70,8 @@ std::string log_error(const std::string& name, const std::string& csv, const std
 
 // A Robotino-style log of `rows` rows every 30 ms: ';', a trailing ';', description / unit / name rows.
 // m1cur is 0.5 A with a set speed alternating in sign, m2cur 0.25 A with set speed 0 on even rows, m3cur 1 A
-// with set speed +20; m1pos = 10 k, m2pos = -5 k, m3pos = 3 k ticks; ypos = 100 + k pix, ang = 350 + k deg.
+// with set speed +20 (-6e-6 on row 5: rounding residue); m1pos = 10 k, m2pos = -5 k, m3pos = 3 k ticks;
+// ypos = 100 + k pix, ang = 350 + k deg.
 std::string robotino_log(int rows, int gap_after = -1, double gap_ms = 0) {
   std::string s = "Time;Motor 1 set speed;Motor 2 set speed;Motor 3 set speed;Motor 1 position;Motor 2 position;"
                   "Motor 3 position;Motor 1 current;Motor 2 current;Motor 3 current;Y;Angle;\n"
@@ -79,8 +80,8 @@ std::string robotino_log(int rows, int gap_after = -1, double gap_ms = 0) {
   double t = 0;
   for (int k = 0; k < rows; ++k) {
     char line[256];
-    std::snprintf(line, sizeof line, "%g;%g;%g;20;%d;%d;%d;0.5;0.25;1;%d;%d;\n", t, k % 2 ? -34.641 : 34.641, k % 2 ? 10.0 : 0.0,
-                  10 * k, -5 * k, 3 * k, 100 + k, 350 + k);
+    std::snprintf(line, sizeof line, "%g;%g;%g;%g;%d;%d;%d;0.5;0.25;1;%d;%d;\n", t, k % 2 ? -34.641 : 34.641, k % 2 ? 10.0 : 0.0,
+                  k == 5 ? -6e-6 : 20.0, 10 * k, -5 * k, 3 * k, 100 + k, 350 + k);
     s += line;
     t += k == gap_after ? gap_ms : 30;
   }
@@ -99,7 +100,7 @@ const std::string kMapping =
     "  angle_w3: {column: m3pos, scale: 1.99045e-4}\n"
     "  current_w1: {column: m1cur, unit: A, sign_from: m1setvel}\n"
     "  current_w2: {column: m2cur, unit: mA, scale: 1000, sign_from: m2setvel}\n"
-    "  current_w3: {column: m3cur, sign_from: m3setvel}\n"
+    "  current_w3: {column: m3cur, sign_from: {column: m3setvel, dead_band: 0.01}}\n"
     "  y: {column: ypos, unit: mm, scale: -1.8371639}\n"
     "  phi: {column: ang, unit: deg, offset: 1.5707963267948966}\n";
 
@@ -124,10 +125,20 @@ TEST_CASE("fit log io: a ';'-separated log with three header rows, signs from th
     // 0.5 A with the sign of +-34.641; 0.25 (mA x scale 1000 = A) with that of 10 or 0: 0 where the set speed is 0.
     CHECK(f.at("current_w1")[k] == (k % 2 ? -0.5 : 0.5));
     CHECK(f.at("current_w2")[k] == doctest::Approx(k % 2 ? 0.25 : 0.0));
-    CHECK(f.at("current_w3")[k] == 1.0);
+    CHECK(f.at("current_w3")[k] == (k == 5 ? 0.0 : 1.0));  // -6e-6 is within the dead band
     CHECK(f.at("y")[k] == doctest::Approx(-(100.0 + static_cast<double>(k)) * 1.8371639e-3));
     CHECK(f.at("phi")[k] == doctest::Approx((350.0 + static_cast<double>(k)) * M_PI / 180 + M_PI / 2));
   }
+  // Without the dead band, -6e-6 is negative.
+  std::string plain_sign = kMapping;
+  plain_sign.replace(plain_sign.find("{column: m3setvel, dead_band: 0.01}"), 35, "m3setvel");
+  const std::string log2 = write_temp("ok2.csv", robotino_log(24)), map2 = write_temp("ok2.yaml", plain_sign);
+  const omnigen::LogMapping mapping2 = omnigen::read_mapping(map2, robotino());
+  const omnigen::FitLog f2 = omnigen::read_fit_log(log2, robotino(), &mapping2);
+  std::remove(log2.c_str());
+  std::remove(map2.c_str());
+  CHECK(f2.at("current_w3")[5] == -1.0);
+  CHECK(f2.at("current_w3")[4] == 1.0);
   // names_row defaults to the last header row; max_gap may be a bare number of seconds.
   const std::string m2 = write_temp("defaults.yaml", "delimiter: \";\"\nheader_rows: 2\nmax_gap: 0.25\n");
   const omnigen::LogMapping d = omnigen::read_mapping(m2, robotino());
@@ -168,6 +179,14 @@ TEST_CASE("fit log io: each bad mapping key names file:line:column, the field an
         f + "s1.yaml:2:42: error: field 'columns.current_w1.sign_from': expected the name of the column whose sign 'current_w1' takes (e.g. a set speed), got a list");
   CHECK(map_error("s2.yaml", "columns:\n  current_w1: {column: m1cur, sign_from: \"\"}\n") ==
         f + "s2.yaml:2:42: error: field 'columns.current_w1.sign_from': expected the name of the column whose sign 'current_w1' takes (e.g. a set speed), got an empty name");
+  CHECK(map_error("s4.yaml", "columns:\n  current_w1: {column: m1cur, sign_from: {column: m1setvel, dead_band: -1}}\n") ==
+        f + "s4.yaml:2:72: error: field 'columns.current_w1.sign_from.dead_band': expected a number >= 0 (in the units of the sign column), got '-1'");
+  CHECK(map_error("s5.yaml", "columns:\n  current_w1: {column: m1cur, sign_from: {column: m1setvel, deadband: 1}}\n") ==
+        f + "s5.yaml:2:61: error: field 'columns.current_w1.sign_from.deadband': unknown key (valid keys: column, dead_band)");
+  CHECK(map_error("s6.yaml", "columns:\n  current_w1: {column: m1cur, sign_from: {dead_band: 1}}\n") ==
+        f + "s6.yaml:2:42: error: field 'columns.current_w1.sign_from': missing required field 'column'");
+  CHECK(map_error("s7.yaml", "columns:\n  current_w1: {column: m1cur, sign_from: {column: [a]}}\n") ==
+        f + "s7.yaml:2:51: error: field 'columns.current_w1.sign_from.column': expected the name of the column whose sign 'current_w1' takes (e.g. a set speed), got a list");
   // The time has no sign.
   CHECK(map_error("s3.yaml", "time: {column: t, sign_from: x}\n") ==
         f + "s3.yaml:1:19: error: field 'time.sign_from': unknown key (valid keys: column, unit, scale, offset)");
@@ -228,4 +247,10 @@ TEST_CASE("fit log io: a real Robotino log through docs/fit/robotino_map.yaml") 
   CHECK(f.at("current_w1")[4] == -1.05128);  // set speed -34.641
   CHECK(f.at("current_w2")[4] == 0.0);       // set speed 0
   CHECK(f.at("current_w3")[4] == 1.07692);
+  // exp168 line 6: a wheel meant to stand still has the set speed -6.07537e-06: within the dead band, no sign.
+  // 58.842;-0.15;0.259808;0;103.923;-103.923;-6.07537e-06;-2;0;-15;0;0;0;0.025641;0.025641;0.025641;...
+  const omnigen::FitLog g = omnigen::read_fit_log(file.substr(0, file.size() - 9) + "exp168.csv", robotino(), &mapping);
+  CHECK(g.at("current_w1")[2] == 0.025641);
+  CHECK(g.at("current_w2")[2] == -0.025641);
+  CHECK(g.at("current_w3")[2] == 0.0);
 }
