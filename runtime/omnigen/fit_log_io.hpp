@@ -193,7 +193,7 @@ inline LogMapping read_mapping(const std::string& path, const FitModel& m) {
   bool has_names_row = false;
   for (auto it = root.begin(); it != root.end(); ++it) {
     const std::string k = it->first.Scalar();
-    const YAML::Node& v = it->second;
+    const YAML::Node v = it->second;  // a copy: it-> returns a proxy, a reference would dangle
     if (k == "time") read_column(v, "t", map.time);
     else if (k == "columns") {
       if (!v.IsMap()) throw LogError(fitio::where(path, v) + "field 'columns': expected a mapping DESIGN name: {column, ...}");
