@@ -267,20 +267,34 @@ struct CsvTable {
   }
 };
 
-inline CsvTable read_csv(const std::string& path, const CsvFormat& format = {}) {
-  CsvReader reader(path, format);
+// An empty table with the reader's header (names, where they are): to be filled by append_rows.
+inline CsvTable table_header(const CsvReader& reader) {
   CsvTable table;
-  table.path = path;
-  table.format = format;
+  table.path = reader.path();
+  table.format = reader.format();
   table.names = reader.names();
   table.header_line = reader.header_line();
   for (std::size_t k = 0; k < table.names.size(); ++k) table.name_columns.push_back(reader.header_column(k));
   table.columns.resize(table.names.size());
+  return table;
+}
+
+// Appends up to `max_rows` rows from the reader; false once the file is exhausted (streaming in chunks: a long
+// input series is simulated chunk by chunk, never held whole).
+inline bool append_rows(CsvReader& reader, CsvTable& table, std::size_t max_rows = static_cast<std::size_t>(-1)) {
   std::vector<double> row;
-  while (reader.next(row)) {
+  for (std::size_t n = 0; n < max_rows; ++n) {
+    if (!reader.next(row)) return false;
     for (std::size_t k = 0; k < row.size(); ++k) table.columns[k].push_back(row[k]);
     table.lines.push_back(reader.line());
   }
+  return true;
+}
+
+inline CsvTable read_csv(const std::string& path, const CsvFormat& format = {}) {
+  CsvReader reader(path, format);
+  CsvTable table = table_header(reader);
+  append_rows(reader, table);
   return table;
 }
 

@@ -84,6 +84,25 @@ expect 2 "expected a tolerance" -- "$omnisim" simulate --model zeidis2019 --t-en
 expect 2 "rk4 takes fixed steps" -- "$omnisim" simulate --model zeidis2019 --t-end 1 --dt 0.5 --method rk4 --rtol 1e-6
 expect 0 "" -- "$omnisim" simulate --model zeidis2019 --input-csv "$tmp/step.csv" --hold linear --t-end 1 --dt 0.5 -o "$tmp/lin.csv"
 cmp -s "$tmp/lin.csv" "$tmp/step_out.csv" && { echo "FAIL: linear hold equals zoh"; fail=1; }
+# The series is streamed in chunks of rows (65536; OMNISIM_INPUT_CHUNK_ROWS here): chunks of 2 and 3 rows give
+# the same run as the whole series at once, for every method and both holds (every method restarts at each
+# sample, so the join is exact: byte-identical output), including samples starting after 0 and ending
+# before t_end (held values outside) and sample times off the output grid.
+awk 'BEGIN { print "t,tau_fl,tau_rr"; for (k = 0; k < 23; ++k) printf "%.3f,%.3f,%.3f\n", 0.05 + 0.137 * k, 0.2 * sin(k), 0.1 * cos(2 * k) }' > "$tmp/many.csv"
+for method in dopri5 rk4 ros2; do
+  for hold in zoh linear; do
+    expect 0 "" -- "$omnisim" simulate --model zeidis2019 --input-csv "$tmp/many.csv" --method $method --hold $hold --t-end 3.5 --dt 0.1 -o "$tmp/whole.csv"
+    for rows in 2 3; do
+      OMNISIM_INPUT_CHUNK_ROWS=$rows "$omnisim" simulate --model zeidis2019 --input-csv "$tmp/many.csv" --method $method --hold $hold --t-end 3.5 --dt 0.1 -o "$tmp/chunked.csv" || fail=1
+      cmp -s "$tmp/chunked.csv" "$tmp/whole.csv" || { echo "FAIL: chunked ($rows rows, $method, $hold) differs from the whole run"; diff "$tmp/chunked.csv" "$tmp/whole.csv" | head -4; fail=1; }
+    done
+  done
+done
+# An error in a later chunk (line 20 of 24) still leaves no output file.
+sed '20s/,[^,]*$/,oops/' "$tmp/many.csv" > "$tmp/late.csv"
+OMNISIM_INPUT_CHUNK_ROWS=4 expect 2 "late.csv:20:.*expected a number, got 'oops'" -- "$omnisim" simulate --model zeidis2019 --input-csv "$tmp/late.csv" --t-end 3.5 --dt 0.1 -o "$tmp/late_out.csv"
+[ -e "$tmp/late_out.csv" ] && { echo "FAIL: a late CSV error left an output file"; fail=1; }
+ls "$tmp" | grep -q 'late_out.csv.' && { echo "FAIL: a late CSV error left a temporary"; fail=1; }
 printf 't,tau_fl\n0,0.1\n0.5,abc\n' > "$tmp/text.csv"
 expect 2 "text.csv:3:5: error: column 'tau_fl': expected a number, got 'abc'" -- "$omnisim" simulate --model zeidis2019 --input-csv "$tmp/text.csv" --t-end 1 --dt 0.5 -o "$tmp/no1.csv"
 printf 't,tau_fl\n0,0.1\n0.5,0.2\n0.5,0.3\n' > "$tmp/dup.csv"
