@@ -195,8 +195,8 @@ class CsvReader {
     if (!next_line(text)) return false;
     detail::split(text, fields_, columns_, format_.delimiter);
     if (trailing_ && fields_.size() > 1 && fields_.back().empty()) fields_.pop_back(), columns_.pop_back();
-    if (fields_.size() != names_.size())
-      throw CsvError(path_, line_, 0,
+    if (fields_.size() != names_.size())  // at the first extra field, or at the end of a short line
+      throw CsvError(path_, line_, fields_.size() > names_.size() ? columns_[names_.size()] : static_cast<long>(text.size()) + 1,
                      "expected " + std::to_string(names_.size()) + " " + format_.separated() + " fields (as in the header" +
                          (trailing_ ? std::string(", and a trailing '").append(1, format_.delimiter).append("'") : std::string()) +
                          "), got " + std::to_string(fields_.size()));
@@ -319,13 +319,14 @@ inline void require_increasing(const CsvTable& table, const std::string& name, s
   if (t.size() < min_rows)
     throw CsvError(table.path, table.lines.empty() ? 1 : table.lines.back(), 0,
                    "expected at least " + std::to_string(min_rows) + " data rows, got " + std::to_string(t.size()));
+  const auto k = static_cast<std::size_t>(table.index(name));
   for (std::size_t r = 1; r < t.size(); ++r) {
     if (t[r] == t[r - 1])
-      throw CsvError(table.path, table.lines[r], 0,
+      throw CsvError(table.path, table.lines[r], field_column(table, r, k),
                      "column '" + name + "': duplicate time " + detail::number_text(t[r]) + " (also on line " +
                          std::to_string(table.lines[r - 1]) + "); expected strictly increasing times");
     if (t[r] < t[r - 1])
-      throw CsvError(table.path, table.lines[r], 0,
+      throw CsvError(table.path, table.lines[r], field_column(table, r, k),
                      "column '" + name + "': time " + detail::number_text(t[r]) + " is before the previous row's " +
                          detail::number_text(t[r - 1]) + "; expected strictly increasing times");
   }

@@ -22,9 +22,9 @@ expect 2 "nan.csv:5:.*expected a finite number" -- "$omnisim" fit --model kiwi3 
 sed '7s/^\([^,]*\),[^,]*,/\1,inf,/' "$tmp/log.csv" > "$tmp/inf.csv"
 expect 2 "inf.csv:7:.*expected a finite number" -- "$omnisim" fit --model kiwi3 --log "$tmp/inf.csv" --free m0
 awk -F, -v OFS=, 'NR == 10 { $1 = "0.05" } { print }' "$tmp/log.csv" > "$tmp/back.csv"
-expect 2 "back.csv:10: error: column 't': time 0.05 is before" -- "$omnisim" fit --model kiwi3 --log "$tmp/back.csv" --free m0
+expect 2 "back.csv:10:1: error: column 't': time 0.05 is before" -- "$omnisim" fit --model kiwi3 --log "$tmp/back.csv" --free m0
 awk -F, -v OFS=, 'NR == 10 { $1 = "0.07" } { print }' "$tmp/log.csv" > "$tmp/dup.csv"
-expect 2 "dup.csv:10: error: column 't': duplicate time 0.07" -- "$omnisim" fit --model kiwi3 --log "$tmp/dup.csv" --free m0
+expect 2 "dup.csv:10:1: error: column 't': duplicate time 0.07" -- "$omnisim" fit --model kiwi3 --log "$tmp/dup.csv" --free m0
 head -20 "$tmp/log.csv" > "$tmp/short.csv"
 expect 2 "too few samples: 19 rows" -- "$omnisim" fit --model kiwi3 --log "$tmp/short.csv" --free m0
 printf 'columns:\n  phi: {column: phi, unit: mm}\n' > "$tmp/badunit.yaml"

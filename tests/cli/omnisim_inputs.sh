@@ -106,7 +106,7 @@ ls "$tmp" | grep -q 'late_out.csv.' && { echo "FAIL: a late CSV error left a tem
 printf 't,tau_fl\n0,0.1\n0.5,abc\n' > "$tmp/text.csv"
 expect 2 "text.csv:3:5: error: column 'tau_fl': expected a number, got 'abc'" -- "$omnisim" simulate --model zeidis2019 --input-csv "$tmp/text.csv" --t-end 1 --dt 0.5 -o "$tmp/no1.csv"
 printf 't,tau_fl\n0,0.1\n0.5,0.2\n0.5,0.3\n' > "$tmp/dup.csv"
-expect 2 "dup.csv:4: error: column 't': duplicate time 0.5" -- "$omnisim" simulate --model zeidis2019 --input-csv "$tmp/dup.csv" --t-end 1 --dt 0.5 -o "$tmp/no2.csv"
+expect 2 "dup.csv:4:1: error: column 't': duplicate time 0.5" -- "$omnisim" simulate --model zeidis2019 --input-csv "$tmp/dup.csv" --t-end 1 --dt 0.5 -o "$tmp/no2.csv"
 printf 't,tau_fl\n0,0.1\n0.5,0.2\n0.4,0.3\n' > "$tmp/back.csv"
 expect 2 "expected strictly increasing times" -- "$omnisim" simulate --model zeidis2019 --input-csv "$tmp/back.csv" --t-end 1 --dt 0.5 -o "$tmp/no3.csv"
 printf 't,tau_xx\n0,0.1\n0.5,0.2\n' > "$tmp/unk.csv"

@@ -50,12 +50,13 @@ TEST_CASE("csv: each malformed file names the place and what was expected") {
   CHECK(error_of("text", "t,x\n0,1\n1,abc\n") == f + "text.csv:3:3: error: column 'x': expected a number, got 'abc'");
   CHECK(error_of("nan", "t,x\n0,nan\n") == f + "nan.csv:2:3: error: column 'x': expected a finite number, got 'nan'");
   CHECK(error_of("inf", "t,x\n0,1\n1, -inf\n") == f + "inf.csv:3:4: error: column 'x': expected a finite number, got '-inf'");
-  CHECK(error_of("fields", "t,x\n0,1,2\n") == f + "fields.csv:2: error: expected 2 comma-separated fields (as in the header), got 3");
+  CHECK(error_of("fields", "t,x\n0,1,2\n") == f + "fields.csv:2:5: error: expected 2 comma-separated fields (as in the header), got 3");
+  CHECK(error_of("short", "t,x\n0\n1,2\n") == f + "short.csv:2:2: error: expected 2 comma-separated fields (as in the header), got 1");
   CHECK(error_of("onerow", "t,x\n0,1\n") == f + "onerow.csv:2: error: expected at least 2 data rows, got 1");
   CHECK(error_of("back", "t,x\n0,1\n1,1\n0.5,1\n") ==
-        f + "back.csv:4: error: column 't': time 0.5 is before the previous row's 1; expected strictly increasing times");
+        f + "back.csv:4:1: error: column 't': time 0.5 is before the previous row's 1; expected strictly increasing times");
   CHECK(error_of("same", "t,x\n0,1\n1,1\n1,1\n") ==
-        f + "same.csv:4: error: column 't': duplicate time 1 (also on line 3); expected strictly increasing times");
+        f + "same.csv:4:1: error: column 't': duplicate time 1 (also on line 3); expected strictly increasing times");
   CHECK(error_of("missing", "time,x\n0,1\n1,1\n") == f + "missing.csv:1: error: missing column 't' (the header has: time, x)");
   CHECK(error_of("late", "# log\n\ntime,x\n0,1\n1,1\n") == f + "late.csv:3: error: missing column 't' (the header has: time, x)");
   CHECK(error_of("sign", "t,x\n0,+-1\n") == f + "sign.csv:2:3: error: column 'x': expected a number, got '+-1'");
@@ -144,11 +145,11 @@ TEST_CASE("csv format: each malformed file names the place and what was expected
   CHECK(format_error_of("twice", "a;b;\nms;deg;\nt;t;\n", kRobotino) == f + "twice.csv:3:3: error: column 't' appears twice in the header");
   // Field counts name the delimiter and the trailing one; a number field is found by its ';'-column.
   CHECK(format_error_of("fields", "Time;Angle;\nms;deg;\nt;ang;\n0;1;\n1;2;3;\n", kRobotino) ==
-        f + "fields.csv:5: error: expected 2 semicolon-separated fields (as in the header, and a trailing ';'), got 3");
+        f + "fields.csv:5:5: error: expected 2 semicolon-separated fields (as in the header, and a trailing ';'), got 3");
   CHECK(format_error_of("comma_in_semicolon", "Time;Angle;\nms;deg;\nt;ang;\n0;1,5;\n", kRobotino) ==
         f + "comma_in_semicolon.csv:4:3: error: column 'ang': expected a number, got '1,5'");
   CHECK(format_error_of("tab_fields", "t\tx\n0\t1\t2\n", {'\t', 1, 1}) ==
-        f + "tab_fields.csv:2: error: expected 2 tab-separated fields (as in the header), got 3");
+        f + "tab_fields.csv:2:5: error: expected 2 tab-separated fields (as in the header), got 3");
   // Without a trailing delimiter on the names row, an empty last field is still an empty number.
   CHECK(format_error_of("empty_last", "t,x\n0,\n", {}) == f + "empty_last.csv:2:3: error: column 'x': expected a number, got ''");
   // A format that cannot be: a programming error, not a file error.

@@ -81,16 +81,16 @@ TEST_CASE("csv catalogue: each bad log names file:line:column and the expected f
   // Text, a decimal comma, an empty field, out of range, NaN, inf in a number field.
   CHECK(error_of("text", "t,tau_fl\n0,1\n0.5,high\n") == f + "text.csv:3:5: error: column 'tau_fl': expected a number, got 'high'");
   CHECK(error_of("decimal_comma", "t,tau_fl\n0,1\n0,5,2\n") ==
-        f + "decimal_comma.csv:3: error: expected 2 comma-separated fields (as in the header), got 3");
+        f + "decimal_comma.csv:3:5: error: expected 2 comma-separated fields (as in the header), got 3");
   CHECK(error_of("empty_field", "t,tau_fl\n0,\n1,1\n") == f + "empty_field.csv:2:3: error: column 'tau_fl': expected a number, got ''");
   CHECK(error_of("overflow", "t,tau_fl\n0,1e999\n1,1\n") == f + "overflow.csv:2:3: error: column 'tau_fl': expected a number within the range of a double, got '1e999'");
   CHECK(error_of("nan", "t,tau_fl\n0,NaN\n1,1\n") == f + "nan.csv:2:3: error: column 'tau_fl': expected a finite number, got 'NaN'");
   CHECK(error_of("inf", "t,tau_fl\n0,1\ninf,1\n") == f + "inf.csv:3:1: error: column 't': expected a finite number, got 'inf'");
   // Times not increasing, duplicate times.
   CHECK(error_of("backwards", "t,tau_fl\n0,1\n1,1\n0.5,1\n") ==
-        f + "backwards.csv:4: error: column 't': time 0.5 is before the previous row's 1; expected strictly increasing times");
+        f + "backwards.csv:4:1: error: column 't': time 0.5 is before the previous row's 1; expected strictly increasing times");
   CHECK(error_of("duplicate", "t,tau_fl\n0,1\n0.1,1\n0.1,2\n") ==
-        f + "duplicate.csv:4: error: column 't': duplicate time 0.1 (also on line 3); expected strictly increasing times");
+        f + "duplicate.csv:4:1: error: column 't': duplicate time 0.1 (also on line 3); expected strictly increasing times");
   // Bare CR line ends (classic Mac) would otherwise read as one long header.
   CHECK(error_of("cr_only", "t,tau_fl\r0,1\r1,1\r") ==
         f + "cr_only.csv:1:9: error: line ends are a bare carriage return (CR); expected LF or CRLF line ends");
