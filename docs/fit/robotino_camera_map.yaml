@@ -8,11 +8,12 @@ description: Festo Robotino v2, ../shared/data/real/robotino_tpu (gray_surface r
 delimiter: ";"
 header_rows: 3
 names_row: 3
+units_row: 2                    # the logger's unit row: every `unit` below must match it
 max_gap: {value: 0.1, unit: s}
 time: {column: t, unit: ms}
 columns:
-  x: {column: xpos, unit: mm, scale: 1.8404619693756104}
-  y: {column: ypos, unit: mm, scale: -1.8371639251708984}
+  x: {column: xpos, scale: 1.8404619693756104e-3}    # pixels (the units row says pix) to m
+  y: {column: ypos, scale: -1.8371639251708984e-3}   # pixels to m; the image y axis points down
   phi: {column: ang, unit: deg, offset: 1.5707963267948966}
   current_w1: {column: m1cur, unit: A, sign_from: {column: m1setvel, dead_band: 0.01}}
   current_w2: {column: m2cur, unit: A, sign_from: {column: m2setvel, dead_band: 0.01}}

@@ -12,6 +12,7 @@ description: Festo Robotino v2, ../shared/data/real/robotino_tpu (gray_surface r
 delimiter: ";"
 header_rows: 3
 names_row: 3
+units_row: 2                    # the logger's unit row: every `unit` below must match it
 max_gap: {value: 0.1, unit: s}
 time: {column: t, unit: ms}
 columns:

@@ -7,6 +7,7 @@ description: Festo Robotino v2, dc_motor_model_identification runs (motor speeds
 delimiter: ";"
 header_rows: 3
 names_row: 3
+units_row: 2                    # the logger's unit row: every `unit` below must match it
 max_gap: {value: 0.1, unit: s}
 time: {column: t, unit: ms}
 columns:

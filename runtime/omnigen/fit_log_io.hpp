@@ -10,6 +10,7 @@
 //     header_rows: 3                          # rows above the data (default 1): e.g. description / unit / name
 //     names_row: 3                            # which of them holds the column names (default: the last)
 //     max_gap: {value: 0.1, unit: s}          # reject a log whose time step exceeds this (default: no limit)
+//     units_row: 2                            # a header row of units: each mapped `unit` must match it
 //
 // sign_from: the column holds magnitudes (>= 0; a negative value is an error), the value takes the sign of the
 // raw value of another column: sign(ref) * (scale * unit_factor * raw + offset), sign(0) = 0. The long form
@@ -23,7 +24,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -40,14 +43,16 @@ struct LogMapping {
     double scale = 1, offset = 0;
     std::string sign_from;  // empty: the column is signed itself
     double dead_band = 0;   // |sign_from value| <= dead_band gives 0
+    std::string unit_at;    // "map.yaml:5:20" of the unit, for a log whose units row disagrees
   };
   std::string file;
-  Column time{"t", "s", 1, 0, "", 0};
+  Column time{"t", "s", 1, 0, "", 0, ""};
   std::map<std::string, Column> columns;  // target DESIGN name -> source
   CsvFormat format;
   double max_gap = 0;       // s; 0: no limit
   std::string max_gap_at;   // "map.yaml:7:10" of the max_gap key, for the log error
   std::string max_gap_text; // as written, e.g. "100 ms"
+  int units_row = 0;        // the header row holding units (0: none)
 };
 
 namespace fitio {
@@ -122,6 +127,8 @@ inline LogMapping read_mapping(const std::string& path, const FitModel& m) {
     c.column = n["column"].Scalar();
     if (n["unit"]) {
       c.unit = n["unit"].Scalar();
+      c.unit_at = fitio::where(path, n["unit"]);
+      c.unit_at.resize(c.unit_at.size() - std::string(": error: ").size());
       const std::string dim = fitio::dimension_of(m, target);
       const auto& table = fitio::units().at(dim);
       if (!table.count(c.unit)) {
@@ -189,8 +196,8 @@ inline LogMapping read_mapping(const std::string& path, const FitModel& m) {
                      (n.IsScalar() ? n.Scalar() : std::string(n.IsMap() ? "a mapping" : "a list")) + "'");
     return static_cast<int>(v);
   };
-  YAML::Node names_row;
-  bool has_names_row = false;
+  YAML::Node names_row, units_row;
+  bool has_names_row = false, has_units_row = false;
   for (auto it = root.begin(); it != root.end(); ++it) {
     const std::string k = it->first.Scalar();
     const YAML::Node v = it->second;  // a copy: it-> returns a proxy, a reference would dangle
@@ -202,7 +209,7 @@ inline LogMapping read_mapping(const std::string& path, const FitModel& m) {
         if (fitio::dimension_of(m, target).empty() || target == "t")
           throw LogError(fitio::where(path, c->first) + "field 'columns." + target + "': unknown signal name (expected an input " +
                          (m.input_names.empty() ? std::string("") : m.input_names[0]) + ", angle_<wheel>, rate_<wheel>, x, y, phi, v1, v2 or omega)");
-        LogMapping::Column col{"", "", 1, 0, "", 0};
+        LogMapping::Column col{"", "", 1, 0, "", 0, ""};
         read_column(c->second, target, col);
         map.columns[target] = col;
       }
@@ -217,6 +224,9 @@ inline LogMapping read_mapping(const std::string& path, const FitModel& m) {
     } else if (k == "names_row") {
       names_row.reset(v);
       has_names_row = true;
+    } else if (k == "units_row") {
+      units_row.reset(v);
+      has_units_row = true;
     } else if (k == "max_gap") {
       // {value, unit} or a number of seconds. (Node::reset: assigning a Node would overwrite the one it refers to.)
       YAML::Node value, unit;
@@ -255,7 +265,7 @@ inline LogMapping read_mapping(const std::string& path, const FitModel& m) {
       map.max_gap_at.resize(map.max_gap_at.size() - std::string(": error: ").size());
     } else if (k != "description") {
       throw LogError(fitio::where(path, it->first) + "field '" + k +
-                     "': unknown key (valid keys: time, columns, delimiter, header_rows, names_row, max_gap, description)");
+                     "': unknown key (valid keys: time, columns, delimiter, header_rows, names_row, units_row, max_gap, description)");
     }
   }
   // names_row after header_rows, whatever their order in the file; default: the last header row.
@@ -263,14 +273,69 @@ inline LogMapping read_mapping(const std::string& path, const FitModel& m) {
   if (has_names_row)
     map.format.names_row = whole(names_row, "names_row", 1, map.format.header_rows,
                                  "from 1 to header_rows (" + std::to_string(map.format.header_rows) + ")");
+  if (has_units_row) {
+    map.units_row = whole(units_row, "units_row", 1, map.format.header_rows,
+                          "from 1 to header_rows (" + std::to_string(map.format.header_rows) + ")");
+    if (map.units_row == map.format.names_row)
+      throw LogError(fitio::where(path, units_row) + "field 'units_row': the units row cannot be the names row (" +
+                     std::to_string(map.format.names_row) + ")");
+  }
   return map;
 }
 
 // Reads one log for model m (through `map` if given): checks times (strictly increasing, no gap above the
 // mapping's max_gap, enough samples), that every input of the model is there and at least one signal to compare
 // with.
+namespace fitio {
+
+// The cells of header row `row` (1-based, blank and comment lines not counted) and where each starts; its line.
+inline long header_row(const std::string& path, const CsvFormat& format, int row, std::vector<std::string>& cells, std::vector<long>& columns) {
+  std::ifstream in(path, std::ios::binary);
+  std::string text;
+  long line = 0;
+  for (int seen = 0; std::getline(in, text);) {
+    ++line;
+    if (line == 1 && text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
+    if (!text.empty() && text.back() == '\r') text.pop_back();
+    const std::string_view t = detail::trim(text);
+    if (t.empty() || t.front() == '#') continue;
+    if (++seen < row) continue;
+    std::vector<std::string_view> fields;
+    detail::split(text, fields, columns, format.delimiter);
+    cells.assign(fields.begin(), fields.end());
+    return line;
+  }
+  return 0;
+}
+
+}  // namespace fitio
+
+// The log's units row against the mapping: every mapped column with a `unit` must be in that unit there (an
+// empty cell says nothing). Spaces are ignored ("N m" = "Nm").
+inline void check_units(const std::string& path, const CsvTable& table, const LogMapping& map) {
+  std::vector<std::string> cells;
+  std::vector<long> columns;
+  const long line = fitio::header_row(path, map.format, map.units_row, cells, columns);
+  auto bare = [](std::string u) {
+    u.erase(std::remove(u.begin(), u.end(), ' '), u.end());
+    return u;
+  };
+  auto check = [&](const LogMapping::Column& c, const std::string& target) {
+    const int k = table.index(c.column);
+    if (c.unit.empty() || k < 0 || static_cast<size_t>(k) >= cells.size()) return;
+    const std::string cell(detail::trim(cells[static_cast<size_t>(k)]));
+    if (cell.empty() || bare(cell) == bare(c.unit)) return;
+    throw CsvError(path, line, columns[static_cast<size_t>(k)],
+                   "column '" + c.column + "' is in '" + cell + "' (units row " + std::to_string(map.units_row) + "), but the mapping reads it as '" +
+                       c.unit + "' for '" + target + "' (" + c.unit_at + "); expected the mapping's unit to match the log");
+  };
+  check(map.time, "t");
+  for (const auto& [target, c] : map.columns) check(c, target);
+}
+
 inline FitLog read_fit_log(const std::string& path, const FitModel& m, const LogMapping* map) {
   const CsvTable table = read_csv(path, map ? map->format : CsvFormat{});
+  if (map && map->units_row > 0) check_units(path, table, *map);
   FitLog log;
   log.file = path;
   auto missing = [&](const std::string& name, const std::string& why) {
@@ -298,7 +363,7 @@ inline FitLog read_fit_log(const std::string& path, const FitModel& m, const Log
     }
     return v;
   };
-  const LogMapping::Column tcol = map ? map->time : LogMapping::Column{"t", "s", 1, 0, "", 0};
+  const LogMapping::Column tcol = map ? map->time : LogMapping::Column{"t", "s", 1, 0, "", 0, ""};
   if (!table.has(tcol.column)) column(tcol, "t");
   require_increasing(table, tcol.column, 2);
   log.t = column(tcol, "t");
@@ -322,7 +387,7 @@ inline FitLog read_fit_log(const std::string& path, const FitModel& m, const Log
     const bool input = k < m.input_names.size();
     if (map && map->columns.count(tname)) log.columns[tname] = column(map->columns.at(tname), tname);
     else if (table.has(tname)) log.columns[tname] = table.column(tname);
-    else if (input) column({tname, "", 1, 0, "", 0}, tname);  // throws: every input is needed
+    else if (input) column({tname, "", 1, 0, "", 0, ""}, tname);  // throws: every input is needed
   }
   if (!(has_all(log, "angle_", m.wheel_names) || has_all(log, "rate_", m.wheel_names) || (log.has("x") && log.has("y") && log.has("phi"))))
     throw CsvError(path, table.header_line, 0,

@@ -191,7 +191,7 @@ TEST_CASE("fit log io: each bad mapping key names file:line:column, the field an
   CHECK(map_error("s3.yaml", "time: {column: t, sign_from: x}\n") ==
         f + "s3.yaml:1:19: error: field 'time.sign_from': unknown key (valid keys: column, unit, scale, offset)");
   CHECK(map_error("k1.yaml", "delimeter: \";\"\n") ==
-        f + "k1.yaml:1:1: error: field 'delimeter': unknown key (valid keys: time, columns, delimiter, header_rows, names_row, max_gap, description)");
+        f + "k1.yaml:1:1: error: field 'delimeter': unknown key (valid keys: time, columns, delimiter, header_rows, names_row, units_row, max_gap, description)");
 }
 
 TEST_CASE("fit log io: a gap longer than the mapping allows, a negative magnitude, a missing sign column") {
@@ -253,4 +253,28 @@ TEST_CASE("fit log io: a real Robotino log through docs/fit/robotino_map.yaml") 
   CHECK(g.at("current_w1")[2] == 0.025641);
   CHECK(g.at("current_w2")[2] == -0.025641);
   CHECK(g.at("current_w3")[2] == 0.0);
+}
+
+TEST_CASE("fit log io: units_row: the mapping's units must match the log's units row") {
+  const std::string f = kDir;
+  const std::string with_units = kMapping + "units_row: 2\n";
+  // kMapping reads t in ms, the currents in A (m1cur) and mA (m2cur, whose units row says A), y in mm (the
+  // units row says pix), phi in deg: the first mismatch in the row is reported where the log states its unit.
+  const std::string mismatch = log_error("units", robotino_log(24), with_units);
+  CHECK(mismatch.find(f + "units.csv:2:") == 0);
+  CHECK(mismatch.find("column 'm2cur' is in 'A' (units row 2), but the mapping reads it as 'mA' for 'current_w2' (" + f + "units.yaml:") !=
+        std::string::npos);
+  // Agreeing units (and a column without a `unit`, or an empty cell in the units row) pass.
+  std::string agree = with_units;
+  agree.replace(agree.find("unit: mA, scale: 1000, "), std::string("unit: mA, scale: 1000, ").size(), "unit: A, ");
+  agree.replace(agree.find("unit: mm, scale: -1.8371639"), std::string("unit: mm, scale: -1.8371639").size(), "scale: -1.8371639e-3");
+  CHECK(log_error("units_ok", robotino_log(24), agree).empty());
+  std::string log = robotino_log(24);
+  log.replace(log.find("ms;rad/s"), 2, "s");  // the log says t is in s, the mapping in ms
+  CHECK(log_error("units_t", log, agree).find("column 't' is in 's' (units row 2), but the mapping reads it as 'ms' for 't'") != std::string::npos);
+  // The key itself.
+  CHECK(map_error("units_row_range.yaml", "delimiter: \";\"\nheader_rows: 3\nunits_row: 4\n") ==
+        f + "units_row_range.yaml:3:12: error: field 'units_row': expected a whole number from 1 to header_rows (3), got '4'");
+  CHECK(map_error("units_row_names.yaml", "header_rows: 3\nnames_row: 3\nunits_row: 3\n") ==
+        f + "units_row_names.yaml:3:12: error: field 'units_row': the units row cannot be the names row (3)");
 }
