@@ -20,7 +20,7 @@ namespace {
 
 #define REGRESSOR_MODEL(NS)                                                                                      \
   struct NS##_r {                                                                                                \
-    static constexpr int nx = omnigen::models::NS::nx, nu = omnigen::models::NS::nu, np = omnigen::models::NS::np, \
+    static constexpr int nx = omnigen::models::NS::nx, nu = omnigen::models::NS::nu,                             \
                          nc = omnigen::models::NS::nc, nt = omnigen::models::NS::ntheta, nb = omnigen::models::NS::nbase; \
     static constexpr const auto& defaults = omnigen::models::NS::default_params;                                 \
     static constexpr const auto& theta_index = omnigen::models::NS::theta_index;                                 \
