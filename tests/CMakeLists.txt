@@ -178,10 +178,25 @@ target_link_libraries(omnigen_fit_tests PRIVATE omnigen_runtime Ceres::ceres doc
 target_compile_definitions(omnigen_fit_tests PRIVATE OMNIGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   OMNIGEN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 add_test(NAME test_regressor_models COMMAND omnigen_fit_tests -sf=*test_regressor_models.cpp)
-add_test(NAME test_fit_synthetic COMMAND omnigen_fit_tests -sf=*test_fit_synthetic.cpp)
+# The friction case (two output-error fits) is the longest test under the sanitizers: a process of its own, so
+# ctest -j 2 runs it beside the rest.
+add_test(NAME test_fit_synthetic COMMAND omnigen_fit_tests -sf=*test_fit_synthetic.cpp "-tce=a friction log*")
+add_test(NAME test_fit_synthetic_friction COMMAND omnigen_fit_tests -sf=*test_fit_synthetic.cpp "-tc=a friction log*")
 add_test(NAME cli_fit COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fit.sh $<TARGET_FILE:omnisim> ${PROJECT_SOURCE_DIR})
 # Identification benchmark (tests/bench/run_fit), built on demand.
 add_executable(bench_fit EXCLUDE_FROM_ALL bench/bench_fit.cpp)
 target_include_directories(bench_fit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/generated)
 target_link_libraries(bench_fit PRIVATE omnigen_runtime Ceres::ceres)
 target_compile_options(bench_fit PRIVATE -O3)
+
+# ctest -j starts tests in descending COST (until it has timings of its own, which a fresh checkout never has):
+# the long ones first, so the short ones fill the other core instead of the longest starting last. The figures
+# are seconds measured under scripts/test-hardening's sanitizers on 2 loaded cores.
+set_tests_properties(test_fit_synthetic_friction PROPERTIES COST 370)
+set_tests_properties(test_zeidis_figures PROPERTIES COST 250)
+set_tests_properties(test_fit_synthetic PROPERTIES COST 125)
+set_tests_properties(test_borisov_free_motion PROPERTIES COST 90)
+set_tests_properties(cli_omnisim PROPERTIES COST 35)
+set_tests_properties(test_integrators PROPERTIES COST 33)
+set_tests_properties(cli_omnisim_inputs PROPERTIES COST 31)
+set_tests_properties(cli_fit PROPERTIES COST 25)
