@@ -41,8 +41,18 @@ std::string expression_limits(const std::string& s) {
       const std::string name = s.substr(i, j - i);
       size_t k = j;
       while (k < s.size() && s[k] == ' ') ++k;
-      if (k < s.size() && s[k] == '(' && std::find(kFunctions.begin(), kFunctions.end(), name) == kFunctions.end())
-        return "unknown function '" + name + "' (expected one of sqrt, sin, cos, tan, asin, acos, atan)";
+      if (k < s.size() && s[k] == '(') {
+        if (std::find(kFunctions.begin(), kFunctions.end(), name) == kFunctions.end())
+          return "unknown function '" + name + "' (expected one of sqrt, sin, cos, tan, asin, acos, atan)";
+        // GiNaC 1.8's parser dereferences null on a known function with no argument (sqrt(), sin( )).
+        size_t m = k + 1;
+        while (m < s.size() && s[m] == ' ') ++m;
+        if (m < s.size() && s[m] == ')') {
+          std::string msg = "function '";
+          msg.append(name).append("' without an argument (expected one: ").append(name).append("(x))");
+          return msg;
+        }
+      }
       i = j;
     } else if (digit(c) || (c == '.' && i + 1 < s.size() && digit(s[i + 1]))) {
       size_t digits = 0, j = i;
@@ -441,28 +451,33 @@ bool is_reserved_name(const std::string& name) {
 
 GiNaC::ex parse_spec_expression(const std::string& text, const std::vector<std::string>& known, const SourcePos& pos,
                                 const std::string& field) {
-  if (text.find_first_not_of(" \t") == std::string::npos)
+  // GiNaC's lexer skips every isspace() character; the checks below look for ' ' only, so the others become ' '
+  // first (else "zeta\t(1e6)" passed the function check and hung). Messages quote this form: one line each.
+  std::string spaced = text;
+  for (char& ch : spaced)
+    if (std::isspace(static_cast<unsigned char>(ch))) ch = ' ';
+  if (spaced.find_first_not_of(' ') == std::string::npos)
     throw InputError(pos, field, "expected a number or an expression of parameters, got an empty value");
-  if (const std::string limit = expression_limits(text); !limit.empty())
-    throw InputError(pos, field, limit + " in expression '" + text.substr(0, 80) + (text.size() > 80 ? "...'" : "'"));
+  if (const std::string limit = expression_limits(spaced); !limit.empty())
+    throw InputError(pos, field, limit + " in expression '" + spaced.substr(0, 80) + (spaced.size() > 80 ? "...'" : "'"));
   GiNaC::symtab table;
   for (const auto& name : known) table[name] = sym(name);
   table["pi"] = GiNaC::Pi;
   table["Pi"] = GiNaC::Pi;
   GiNaC::parser reader(table, true);
   try {
-    return reader(exact_literals(text));
+    return reader(exact_literals(spaced));
   } catch (const std::exception& e) {
     // GiNaC reports an unknown name (strict mode) as '... symbol "name" not found': say which parameter.
     const std::string what = e.what();
     const auto q = what.find('"');
     if (what.find("not found") != std::string::npos && q != std::string::npos) {
       const std::string name = what.substr(q + 1, what.find('"', q + 1) - q - 1);
-      std::string msg = "undefined parameter '" + name + "' in expression '" + text + "'";
+      std::string msg = "undefined parameter '" + name + "' in expression '" + spaced + "'";
       msg += known.empty() ? " (parameter values must be numbers)" : " (defined parameters: " + join(known, ", ") + ")";
       throw InputError(pos, field, msg);
     }
-    throw InputError(pos, field, "expected a number or an expression of parameters, could not parse '" + text + "'");
+    throw InputError(pos, field, "expected a number or an expression of parameters, could not parse '" + spaced + "'");
   }
 }
 
