@@ -617,19 +617,22 @@ inline FitReport fit_parameters(const FitModel& m, const std::vector<FitLog>& lo
     // Robust fit: the residual scale of each signal from the plain fit's residuals (median absolute deviation x
     // 1.4826, = sigma for Gaussian residuals; spikes do not inflate it), then Huber's loss beyond `huber` such
     // scales, from the plain estimate.
+    // Each segment evaluated once; its residuals sorted into dev[log][signal] (raw units).
+    std::vector<std::vector<std::vector<double>>> dev(logs.size());
+    for (size_t L = 0; L < logs.size(); ++L) dev[L].resize(sigs[L].size());
+    for (auto& sg : segs) {
+      const size_t L = static_cast<size_t>(sg.log - logs.data()), ns = sigs[L].size();
+      std::vector<double> res(static_cast<size_t>(sg.cost->num_residuals()));
+      const double* blocks[2] = {theta.data(), sg.x0.data()};
+      sg.cost->Evaluate(blocks, res.data(), nullptr);
+      for (size_t r = 0; r < res.size(); ++r) dev[L][r % ns].push_back(std::abs(res[r]) * sigs[L][r % ns].sigma);
+    }
     for (size_t L = 0; L < logs.size(); ++L)
       for (size_t g = 0; g < sigs[L].size(); ++g) {
-        std::vector<double> dev;
-        for (auto& sg : segs) {
-          if (sg.log != &logs[L]) continue;
-          std::vector<double> res(static_cast<size_t>(sg.cost->num_residuals()));
-          const double* blocks[2] = {theta.data(), sg.x0.data()};
-          sg.cost->Evaluate(blocks, res.data(), nullptr);
-          for (size_t r = g; r < res.size(); r += sigs[L].size()) dev.push_back(std::abs(res[r]) * sigs[L][g].sigma);
-        }
-        if (dev.empty()) continue;
-        std::nth_element(dev.begin(), dev.begin() + static_cast<long>(dev.size() / 2), dev.end());
-        const double scale = std::max(1.4826 * dev[dev.size() / 2], 1e-3 * sigs[L][g].sigma);
+        std::vector<double>& d = dev[L][g];
+        if (d.empty()) continue;
+        std::nth_element(d.begin(), d.begin() + static_cast<long>(d.size() / 2), d.end());
+        const double scale = std::max(1.4826 * d[d.size() / 2], 1e-3 * sigs[L][g].sigma);
         sigs[L][g].sigma = scale;
         for (auto& sg : segs)
           if (sg.log == &logs[L]) sg.cost->set_sigma(g, scale);
@@ -832,11 +835,6 @@ inline Prediction predict_log(const FitModel& m, const FitLog& log, const std::v
   for (const auto& [n, a] : acc) out.rms[n] = std::sqrt(a.first / std::max(1, a.second));
   unwrap_heading(out.trace);
   return out;
-}
-
-inline std::map<std::string, double> prediction_rms(const FitModel& m, const FitLog& log, const std::vector<double>& params,
-                                                    const OutputErrorOptions& opt) {
-  return predict_log(m, log, params, opt).rms;
 }
 
 }  // namespace omnigen
