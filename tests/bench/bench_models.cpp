@@ -1,6 +1,7 @@
 // Timing + cross-check harness for one generated omnigen model and, when PEER_N is defined, the SymPy peer's
-// generated C for the same wheel count (/work/shared/peers/sympy/gen/omni_{rhs,jac}_n<N>_{xpow,plain}.c).
-// Built and run by tests/bench/run; every benchmarked function lives in its own object file.
+// generated C for the same wheel count (sympy_{rhs,jac}_n<N>_{xpow,plain}.c, written by
+// tests/bench/peers/sympy/generate_c.py). Built and run by tests/bench/run; every benchmarked function lives in
+// its own object file. The peer uses our state order and torque sign, so its outputs compare one to one.
 //
 //   bench_<model> [max_evals] [reps] [seconds_per_rep]
 //
@@ -26,24 +27,27 @@ void bench_noop(const double*, const double*, const double*, double*);
 void bench_floor(const double*, const double*, const double*, double*);
 
 #ifdef PEER_N
-// The peer's names carry the wheel count: omni_rhs_n4_xpow etc. (the middle macro makes PEER_N expand
+// The peer's names carry the wheel count: sympy_rhs_n4_xpow etc. (the middle macro makes PEER_N expand
 // before it is pasted).
-#define PEER_NAME_PASTE(kind, n, variant) omni_##kind##_n##n##_##variant
+#define PEER_NAME_PASTE(kind, n, variant) sympy_##kind##_n##n##_##variant
 #define PEER_NAME_EXPAND(kind, n, variant) PEER_NAME_PASTE(kind, n, variant)
 #define PEER_NAME(kind, variant) PEER_NAME_EXPAND(kind, PEER_N, variant)
+#define PEER_PARAMS_PASTE(n) sympy_params_n##n
+#define PEER_PARAMS_EXPAND(n) PEER_PARAMS_PASTE(n)
+#define PEER_PARAMS PEER_PARAMS_EXPAND(PEER_N)
 void PEER_NAME(rhs, xpow)(const double*, const double*, const double*, double*);
 void PEER_NAME(rhs, plain)(const double*, const double*, const double*, double*);
 void PEER_NAME(jac, xpow)(const double*, const double*, const double*, double*);
 void PEER_NAME(jac, plain)(const double*, const double*, const double*, double*);
-extern const double omni_params[];  // params_n<N>.c: the peer's layout(N), 4 + 10 N values
+extern const double PEER_PARAMS[];  // sympy_params_n<N>.c: `omnigen ring --wheels N`, 4 + 10 N values
 #endif
 }
 
 namespace {
 
-constexpr int kSets = 1024;  // input sets cycled through, as in the peer's bench.c (power of two: k & mask)
+constexpr int kSets = 1024;  // input sets cycled through (power of two: k & mask)
 
-// Same generator, seed and draw order as the peer's bench.c (xorshift64*), so both sides see identical inputs.
+// xorshift64*: a fixed, portable sequence, so every run and both sides see identical inputs.
 struct XorShift64Star {
   unsigned long long state = 0x9E3779B97F4A7C15ull;
   double uniform(double lo, double hi) {
@@ -60,12 +64,8 @@ double now_s() {
   return std::chrono::duration<double>(clock::now().time_since_epoch()).count();
 }
 
-// The peer's state is (v1, v2, omega, x, y, phi); ours is (x, y, phi, v1, v2, omega).
-// ours_to_peer[i] = index in the peer's ordering of our state / rhs component i.
-constexpr int ours_to_peer[6] = {3, 4, 5, 0, 1, 2};
-
-// The timed loop: the same shape as the peer's run() (cycle through the input sets, consume two outputs so
-// the calls are not dead), with the function behind a pointer into another TU.
+// The timed loop: cycle through the input sets, consume two outputs so the calls are not dead; the function
+// is behind a pointer into another TU.
 double ns_per_call(Fn f, const double* X, const double* U, int nu, const double* P, int nout, long evals,
                    double& sink) {
   std::vector<double> out(nout, 0.0);
@@ -138,18 +138,12 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  // Inputs in the peer's layout (state U(-2,2) then torques U(-3,3), per set), then mapped to ours.
+  // Inputs, per set: the state U(-2,2), then the torques U(-3,3). The peer takes them as they are.
   XorShift64Star rng;
-  std::vector<double> S(6 * kSets), M(static_cast<size_t>(nu) * kSets);
+  std::vector<double> X(6 * kSets), U(static_cast<size_t>(nu) * kSets);
   for (int j = 0; j < kSets; ++j) {
-    for (int i = 0; i < 6; ++i) S[6 * j + i] = rng.uniform(-2.0, 2.0);
-    for (int i = 0; i < nu; ++i) M[nu * j + i] = rng.uniform(-3.0, 3.0);
-  }
-  // Our wheel spin sign is opposite to the peer's (its spin axis A_i.x = -J tau_i): tau_i = -M_i.
-  std::vector<double> X(S.size()), U(M.size());
-  for (int j = 0; j < kSets; ++j) {
-    for (int i = 0; i < 6; ++i) X[6 * j + i] = S[6 * j + ours_to_peer[i]];
-    for (int i = 0; i < nu; ++i) U[nu * j + i] = -M[nu * j + i];
+    for (int i = 0; i < 6; ++i) X[6 * j + i] = rng.uniform(-2.0, 2.0);
+    for (int i = 0; i < nu; ++i) U[nu * j + i] = rng.uniform(-3.0, 3.0);
   }
 
   std::vector<double> p(defaults, defaults + np), c(nc);
@@ -180,25 +174,18 @@ int main(int argc, char** argv) {
   {
     Diff rx, rp, jx, jp;
     for (int j = 0; j < kSets; ++j) {
-      const double *s = &S[6 * j], *m = &M[nu * j], *x = &X[6 * j], *u = &U[nu * j];
-      double ours[6], ours_J[36], peer[36], mapped[36];
+      const double *x = &X[6 * j], *u = &U[nu * j];
+      double ours[6], ours_J[36], peer[36];
       og_rhs(x, u, c.data(), ours);
       og_jac_x(x, u, c.data(), ours_J);
-      PEER_NAME(rhs, xpow)(s, m, omni_params, peer);
-      for (int i = 0; i < 6; ++i) mapped[i] = peer[ours_to_peer[i]];
-      rx.add(ours, mapped, 6);
-      PEER_NAME(rhs, plain)(s, m, omni_params, peer);
-      for (int i = 0; i < 6; ++i) mapped[i] = peer[ours_to_peer[i]];
-      rp.add(ours, mapped, 6);
-      // The peer's Jacobian is row-major d rhs_a / d s_b in its ordering: permute rows and columns.
-      PEER_NAME(jac, xpow)(s, m, omni_params, peer);
-      for (int a = 0; a < 6; ++a)
-        for (int b = 0; b < 6; ++b) mapped[6 * a + b] = peer[6 * ours_to_peer[a] + ours_to_peer[b]];
-      jx.add(ours_J, mapped, 36);
-      PEER_NAME(jac, plain)(s, m, omni_params, peer);
-      for (int a = 0; a < 6; ++a)
-        for (int b = 0; b < 6; ++b) mapped[6 * a + b] = peer[6 * ours_to_peer[a] + ours_to_peer[b]];
-      jp.add(ours_J, mapped, 36);
+      PEER_NAME(rhs, xpow)(x, u, PEER_PARAMS, peer);
+      rx.add(ours, peer, 6);
+      PEER_NAME(rhs, plain)(x, u, PEER_PARAMS, peer);
+      rp.add(ours, peer, 6);
+      PEER_NAME(jac, xpow)(x, u, PEER_PARAMS, peer);
+      jx.add(ours_J, peer, 36);
+      PEER_NAME(jac, plain)(x, u, PEER_PARAMS, peer);
+      jp.add(ours_J, peer, 36);
     }
     print_check("rhs_vs_peer_xpow", rx);
     print_check("rhs_vs_peer_plain", rp);
@@ -215,10 +202,10 @@ int main(int argc, char** argv) {
   fns.push_back({"ours_rhs", og_rhs, X.data(), U.data(), c.data(), 6, 0, {}});
   fns.push_back({"ours_jac_x", og_jac_x, X.data(), U.data(), c.data(), 36, 0, {}});
 #ifdef PEER_N
-  fns.push_back({"peer_rhs_xpow", PEER_NAME(rhs, xpow), S.data(), M.data(), omni_params, 6, 0, {}});
-  fns.push_back({"peer_rhs_plain", PEER_NAME(rhs, plain), S.data(), M.data(), omni_params, 6, 0, {}});
-  fns.push_back({"peer_jac_xpow", PEER_NAME(jac, xpow), S.data(), M.data(), omni_params, 36, 0, {}});
-  fns.push_back({"peer_jac_plain", PEER_NAME(jac, plain), S.data(), M.data(), omni_params, 36, 0, {}});
+  fns.push_back({"peer_rhs_xpow", PEER_NAME(rhs, xpow), X.data(), U.data(), PEER_PARAMS, 6, 0, {}});
+  fns.push_back({"peer_rhs_plain", PEER_NAME(rhs, plain), X.data(), U.data(), PEER_PARAMS, 6, 0, {}});
+  fns.push_back({"peer_jac_xpow", PEER_NAME(jac, xpow), X.data(), U.data(), PEER_PARAMS, 36, 0, {}});
+  fns.push_back({"peer_jac_plain", PEER_NAME(jac, plain), X.data(), U.data(), PEER_PARAMS, 36, 0, {}});
 #endif
 
   double sink = 0.0;

@@ -4,13 +4,15 @@
 The same 10 s zeidis2019 run as sim_driver.cpp (Zeidis Fig. 4: torques (102), from rest), driven by
 scipy.integrate.solve_ivp (RK45 = Dormand-Prince 5(4), the method of our DOPRI5, and DOP853) at
 rtol = atol = 1e-10 with t_eval every 1 ms, on the SymPy peer's lambdified right-hand side
-(../shared/peers/sympy/kane_omni.py: KanesMethod, 4 wheels, lambdify(cse=True)); then steps per second of a
+(tests/bench/peers/sympy/kane_model.py: KanesMethod, 4 wheels, lambdify(cse=True)); then steps per second of a
 plain Python RK4 loop on the same function.
 
-Mapping zeidis2019 -> the peer's parameters (its docstring): m0, I0 about O (= the centre of mass here), Rx = Ry = 0;
-per wheel r_i, tau_i = our drive direction, alpha_i = our roller axis a_i, h_i = radius, m_i, I_i, It_i. The peer's
-wheel spins about -n_i (A_i.x = -J tau_i), so its torque M_i = -our tau_i. State order (v1, v2, omega, x, y, phi).
+zeidis2019 in the peer's parameters (kane_model.py): m0, I0 (about the centre of mass), cx = cy = 0; per wheel
+the centre r_i, drive direction t_i = (1, 0), roller axis a_i = (cos gamma_i, sin gamma_i), radius, mass, axial and
+diametral inertia. The peer has our state order (x, y, phi, v1, v2, omega) and torque sign.
 Prints "key value" lines.
+
+    sim_scipy.py [repetitions]
 """
 import math
 import os
@@ -21,14 +23,13 @@ import numpy as np
 import sympy as sp
 from scipy.integrate import solve_ivp
 
-peer = sys.argv[1]
-reps = int(sys.argv[2]) if len(sys.argv) > 2 else 3
-sys.path.insert(0, peer)
-import kane_omni  # noqa: E402
+reps = int(sys.argv[1]) if len(sys.argv) > 1 else 3
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), 'peers', 'sympy'))
+import kane_model  # noqa: E402
 
 t0 = time.perf_counter()
-model = kane_omni.build(4, log=lambda *a: None)
-f = sp.lambdify([model['state'], model['torques'], model['params']], list(model['rhs']), 'numpy', cse=True)
+model = kane_model.derive(4)
+f = sp.lambdify([model['state'], model['inputs'], model['params']], list(model['rhs']), 'numpy', cse=True)
 print('sympy_derive_lambdify_s %.3f' % (time.perf_counter() - t0))
 
 # zeidis2019 (Eq. 101): wheels fl, fr, rl, rr at (+-rho, +-l), drive +x, roller angles -45, +45, +45, -45 deg.
@@ -37,12 +38,11 @@ P = [m0, J0, 0.0, 0.0]
 for (x, y, gamma) in [(rho, l, -45), (rho, -l, 45), (-rho, l, 45), (-rho, -l, -45)]:
     g = math.radians(gamma)
     P += [x, y, 1.0, 0.0, math.cos(g), math.sin(g), R, m1, J1, J2]
-tau = [0.05, 0.25, -0.05, 0.2]  # Eq. (102), our sign
-M = [-t for t in tau]
+tau = [0.05, 0.25, -0.05, 0.2]  # Eq. (102)
 
 
 def fun(t, s):
-    return f(s, M, P)
+    return f(s, tau, P)
 
 
 print('sympy_rhs_at_rest ' + ' '.join('%.17g' % v for v in fun(0, [0.0] * 6)))
@@ -61,7 +61,7 @@ for method in ('RK45', 'DOP853'):
     print('scipy_%s_wall_median_s %.6g' % (method, walls[len(walls) // 2]))
     print('scipy_%s_nfev %d' % (method, sol.nfev))
     print('scipy_%s_outputs %d' % (method, sol.t.size))
-    v1, v2, om, x, y, phi = sol.y[:, -1]
+    x, y, phi, v1, v2, om = sol.y[:, -1]
     print('scipy_%s_final %.17g %.17g %.17g %.17g %.17g %.17g' % (method, x, y, phi, v1, v2, om))
 
 # Plain Python RK4 on the lambdified rhs (numpy arrays), h = 1e-5.
