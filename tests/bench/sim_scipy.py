@@ -24,6 +24,7 @@ import sympy as sp
 from scipy.integrate import solve_ivp
 
 reps = int(sys.argv[1]) if len(sys.argv) > 1 else 3
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), 'peers', 'sympy'))
 import kane_model  # noqa: E402
 

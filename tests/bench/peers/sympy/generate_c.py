@@ -31,6 +31,7 @@ import sympy as sp  # noqa: E402
 from sympy.codegen.rewriting import create_expand_pow_optimization  # noqa: E402
 from sympy.printing.c import C99CodePrinter  # noqa: E402
 
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import kane_model  # noqa: E402
 
