@@ -20,6 +20,7 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 # The generator version goes into every generated header: bump it when output changes.
 set(OMNIGEN_VERSION ${PROJECT_VERSION})
 
+add_subdirectory(common)
 add_subdirectory(generator)
 add_subdirectory(runtime)
 

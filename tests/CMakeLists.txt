@@ -206,3 +206,9 @@ set_tests_properties(cli_omnisim PROPERTIES COST 35)
 set_tests_properties(test_integrators PROPERTIES COST 33)
 set_tests_properties(cli_omnisim_inputs PROPERTIES COST 31)
 set_tests_properties(cli_fit PROPERTIES COST 25)
+
+# ---- specs and logs are data, never code (issue 19, docs/security.md) ----
+target_link_libraries(omnigen_tests PRIVATE omnigen_common)
+target_sources(omnigen_tests PRIVATE common/test_process.cpp common/test_safe_text.cpp)
+add_test(NAME test_process COMMAND omnigen_tests -sf=*test_process.cpp)
+add_test(NAME test_safe_text COMMAND omnigen_tests -sf=*test_safe_text.cpp)

@@ -1,0 +1,4 @@
+# Small pieces both programs use: starting a program without a shell (process), and text from outside on its way
+# to a terminal or a generated file (safe_text). docs/security.md.
+add_library(omnigen_common STATIC process.cpp safe_text.cpp)
+target_include_directories(omnigen_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
