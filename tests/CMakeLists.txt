@@ -209,6 +209,10 @@ set_tests_properties(cli_fit PROPERTIES COST 25)
 
 # ---- specs and logs are data, never code (issue 19, docs/security.md) ----
 target_link_libraries(omnigen_tests PRIVATE omnigen_common)
-target_sources(omnigen_tests PRIVATE common/test_process.cpp common/test_safe_text.cpp)
+target_sources(omnigen_tests PRIVATE common/test_process.cpp common/test_safe_text.cpp emit/test_spec_text_property.cpp)
+target_compile_definitions(omnigen_tests PRIVATE OMNIGEN_TEST_CXX="${CMAKE_CXX_COMPILER}")
 add_test(NAME test_process COMMAND omnigen_tests -sf=*test_process.cpp)
 add_test(NAME test_safe_text COMMAND omnigen_tests -sf=*test_safe_text.cpp)
+# Derives and compiles (-fsyntax-only) every accepted spec of the fuzz corpus: about 20 headers.
+add_test(NAME test_spec_text_property COMMAND omnigen_tests -sf=*test_spec_text_property.cpp)
+set_tests_properties(test_spec_text_property PROPERTIES TIMEOUT 600 COST 40)

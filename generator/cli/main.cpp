@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -25,6 +26,7 @@
 #include "formalism/chaplygin.hpp"
 #include "formalism/plane.hpp"
 #include "formalism/sphere.hpp"
+#include "safe_text.hpp"
 #include "spec/spec.hpp"
 
 namespace {
@@ -92,13 +94,22 @@ int cmd_show(const std::vector<std::string>& argv) {
   const Args a = parse_args(argv, {}, {"--latex", "--allow-uncontrollable"});
   if (a.positional.size() != 1) throw UsageError("show expects one SPEC");
   const Spec spec = parse_spec_file(a.positional[0], {a.has("--allow-uncontrollable")});
-  for (const auto& w : spec.warnings) std::cerr << "warning: " << w << "\n";
+  for (const auto& w : spec.warnings) std::cerr << "warning: " << safe_text::for_terminal(w) << "\n";
   if (spec.surface == "sphere") {  // I-hat, J-hat and the integrals (no LaTeX form yet)
     std::cout << sphere_certificate_text(make_sphere_certificate(spec, derive_sphere(spec)));
     return 0;
   }
   show_plane(std::cout, spec, derive_plane(spec), a.has("--latex"));
   return 0;
+}
+
+// --name NAME: it becomes code (a namespace) and a spec's `name:`, so an identifier or a usage error.
+std::string identifier_option(const Args& a, const std::string& option) {
+  const std::string& v = a.options.at(option);
+  bool ok = !v.empty() && !std::isdigit(static_cast<unsigned char>(v[0]));
+  for (char c : v) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
+  if (!ok) throw UsageError(option + " expects an identifier (letters, digits, _; not starting with a digit), got '" + v + "'");
+  return v;
 }
 
 std::vector<std::string> split_list(const std::string& s) {
@@ -132,8 +143,8 @@ int cmd_derive(const std::vector<std::string>& argv) {
     t0 = t1;
   };
   Spec spec = parse_spec_file(a.positional[0], {a.has("--allow-uncontrollable")});
-  for (const auto& w : spec.warnings) std::cerr << "warning: " << w << "\n";
-  if (a.options.count("--name")) spec.name = a.options.at("--name");
+  for (const auto& w : spec.warnings) std::cerr << "warning: " << safe_text::for_terminal(w) << "\n";
+  if (a.options.count("--name")) spec.name = identifier_option(a, "--name");  // namespace, guard, file name
   lap("parse");
   if (spec.surface == "sphere" && formalism != "quasi")
     throw UsageError("--formalism " + formalism + ": a vehicle on a sphere has the quasi-velocity formalism only (SO(3), Borisov Eq. 5.2)");
@@ -181,7 +192,7 @@ int cmd_check(const std::vector<std::string>& argv) {
   // Uncontrollable layouts are reported, not refused.
   const Spec spec = parse_spec_file(a.positional[0], {true});
   if (spec.surface == "sphere") {
-    for (const auto& w : spec.warnings) std::cerr << "warning: " << w << "\n";
+    for (const auto& w : spec.warnings) std::cerr << "warning: " << safe_text::for_terminal(w) << "\n";
     const SphereCertificate c = make_sphere_certificate(spec, derive_sphere(spec));
     std::cout << (a.has("--json") ? sphere_certificate_json(c) : sphere_certificate_text(c));
     return 0;
@@ -206,7 +217,7 @@ int cmd_ring(const std::vector<std::string>& argv) {
     n = 0;
   }
   if (n < 3 || n > 1024) throw UsageError("--wheels expects a whole number from 3 to 1024");
-  const std::string name = a.options.count("--name") ? a.options.at("--name") : "ring" + std::to_string(n);
+  const std::string name = a.options.count("--name") ? identifier_option(a, "--name") : "ring" + std::to_string(n);
   const std::string text = ring_spec(n, name);
   if (a.options.count("-o")) write_atomically(a.options.at("-o"), text);
   else std::cout << text;
@@ -241,14 +252,14 @@ int dispatch(const std::vector<std::string>& args) {
 int main(int argc, char** argv) {
   try {
     return dispatch(std::vector<std::string>(argv + 1, argv + argc));
-  } catch (const UsageError& e) {
-    std::cerr << "omnigen: " << e.what() << "\n\n" << kUsage;
+  } catch (const UsageError& e) {  // messages quote file names and spec text: escaped for the terminal
+    std::cerr << "omnigen: " << safe_text::for_terminal(e.what()) << "\n\n" << kUsage;
     return 2;
   } catch (const omnigen::InputError& e) {
-    std::cerr << e.what() << "\n";
+    std::cerr << safe_text::for_terminal(e.what()) << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "omnigen: internal error: " << e.what() << "\n";
+    std::cerr << "omnigen: internal error: " << safe_text::for_terminal(e.what()) << "\n";
     return 1;
   }
 }

@@ -6,6 +6,8 @@
 #include <set>
 #include <sstream>
 
+#include "safe_text.hpp"
+
 namespace omnigen::spec_detail {
 
 using GiNaC::ex;
@@ -81,6 +83,14 @@ void FieldReader::check_keys(const YAML::Node& map, const std::string& where, co
 
 std::string FieldReader::string_field(const YAML::Node& n, const std::string& field) const {
   if (!n.IsScalar()) fail(n, field, "expected a string");
+  // Texts of a spec end up in generated headers (descriptions and units in comments, names as code): one line of
+  // printable UTF-8, else the user's error (docs/security.md).
+  if (const auto bad = safe_text::find_forbidden(n.Scalar())) {
+    size_t index = 1;  // 1-based, in characters: the text before it is valid UTF-8
+    for (size_t k = 0; k < bad->offset; ++k) index += (static_cast<unsigned char>(n.Scalar()[k]) & 0xC0) != 0x80 ? 1 : 0;
+    fail(n, field, "character " + std::to_string(index) + " of the text is " + bad->what +
+                       "; expected one line of printable text (no control, bidirectional-control or non-UTF-8 characters)");
+  }
   return n.Scalar();
 }
 
