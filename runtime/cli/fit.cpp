@@ -20,6 +20,7 @@
 #include "omnigen/fit_log_io.hpp"
 #include "options.hpp"
 #include "plot.hpp"
+#include "safe_text.hpp"
 
 #include "borisov2015_mecanum.hpp"
 #include "hex6.hpp"
@@ -71,6 +72,8 @@ std::string json_string(const std::string& s) {
   }
   return o + "\"";
 }
+
+using omnigen::safe_text::for_terminal;
 
 std::string num(double v) {
   char b[32];
@@ -248,31 +251,31 @@ int cmd_fit(const std::vector<std::string>& argv) {
         o << "\n";
       }
     }
-    std::cout << o.str() << std::flush;
+    std::cout << (json ? o.str() : for_terminal(o.str())) << std::flush;
     if (!plot.empty()) {
       std::vector<omnigen::FitTrace> traces = r.traces;
       if (!held.empty()) traces.push_back(validation.trace);
       plot_traces(traces, logs.size(), plot, std::string("omnisim fit: ").append(m->name).append(" (logged vs predicted)"));
     }
     if (!r.converged) {
-      std::cerr << "omnisim fit: error: the fit did not converge: " << r.message << "\n";
+      std::cerr << "omnisim fit: error: the fit did not converge: " << for_terminal(r.message) << "\n";
       return 1;
     }
     return 0;
   } catch (const Usage& e) {
-    std::cerr << "omnisim fit: error: " << e.what() << "\n" << kFitUsage;
+    std::cerr << "omnisim fit: error: " << for_terminal(e.what()) << "\n" << kFitUsage;
     return 2;
   } catch (const omnigen::CsvError& e) {
-    std::cerr << e.what() << "\n";
+    std::cerr << for_terminal(e.what()) << "\n";
     return 2;
   } catch (const omnigen::LogError& e) {
-    std::cerr << e.what() << "\n";
+    std::cerr << for_terminal(e.what()) << "\n";
     return 2;
   } catch (const std::invalid_argument& e) {
-    std::cerr << "omnisim fit: error: " << e.what() << "\n";
+    std::cerr << "omnisim fit: error: " << for_terminal(e.what()) << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "omnisim fit: internal error: " << e.what() << "\n";
+    std::cerr << "omnisim fit: internal error: " << for_terminal(e.what()) << "\n";
     return 1;
   }
 }

@@ -22,6 +22,7 @@
 #include "options.hpp"
 #include "fit.hpp"
 #include "output.hpp"
+#include "safe_text.hpp"
 
 namespace {
 
@@ -401,17 +402,17 @@ int main(int argc, char** argv) {
     if (args[0] == "plan") return help ? (std::cout << kPlanUsage << kModelHelp, 0) : cmd_plan(rest);
     if (args[0] == "fit") return cmd_fit(rest);
     throw BadInput("unknown command '" + args[0] + "' (omnisim --help lists them)");
-  } catch (const BadInput& e) {
-    std::cerr << "omnisim: " << e.what() << "\n";
+  } catch (const BadInput& e) {  // messages quote file names, log headers and options: escaped for the terminal
+    std::cerr << "omnisim: " << safe_text::for_terminal(e.what()) << "\n";
     return 2;
   } catch (const CsvError& e) {
-    std::cerr << "omnisim: " << e.what() << "\n";
+    std::cerr << "omnisim: " << safe_text::for_terminal(e.what()) << "\n";
     return 2;
   } catch (const IntegrationError& e) {
-    std::cerr << "omnisim: " << e.what() << "\n";
+    std::cerr << "omnisim: " << safe_text::for_terminal(e.what()) << "\n";
     return 1;
   } catch (const std::exception& e) {
-    std::cerr << "omnisim: internal error: " << e.what() << "\n";
+    std::cerr << "omnisim: internal error: " << safe_text::for_terminal(e.what()) << "\n";
     return 1;
   }
 }

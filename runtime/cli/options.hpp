@@ -81,13 +81,6 @@ inline void assign(const std::string& list, const std::vector<std::string>& name
   }
 }
 
-// A word for /bin/sh: single-quoted, with embedded single quotes closed, escaped and reopened.
-inline std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char ch : s) q.append(ch == '\'' ? "'\\''" : std::string(1, ch));
-  return q.append("'");
-}
-
 inline std::string fmt(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.17g", v);

@@ -5,10 +5,12 @@
 
 #include <unistd.h>
 
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -36,7 +38,13 @@ class CsvOutput {
 
   std::ostream& out() { return tmp_.empty() ? std::cout : static_cast<std::ostream&>(file_); }
 
+  // Column names are identifiers (the model's names, validated by the spec reader, with fixed prefixes): no
+  // delimiter, quote, newline or spreadsheet formula (=, +, -, @) can reach the file (docs/security.md).
   void header(const std::vector<std::string>& columns) {
+    for (const auto& c : columns)
+      if (c.empty() || c.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos ||
+          std::isdigit(static_cast<unsigned char>(c[0])))
+        throw std::logic_error("CSV column name '" + c + "' is not an identifier");
     columns_ = columns;
     for (size_t k = 0; k < columns.size(); ++k) out() << (k ? "," : "") << columns[k];
     out() << "\n";

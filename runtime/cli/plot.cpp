@@ -1,9 +1,7 @@
 #include "plot.hpp"
 
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <algorithm>
 #include <fstream>
@@ -11,6 +9,8 @@
 #include <sstream>
 
 #include "options.hpp"
+#include "process.hpp"
+#include "safe_text.hpp"
 
 namespace omnisim {
 
@@ -27,50 +27,94 @@ int col(const std::vector<std::string>& columns, const std::string& name) {
   return 0;
 }
 
-std::string esc(const std::string& s) {
-  std::string q;
-  for (char ch : s) q.append(ch == '"' || ch == '\\' ? std::string("\\") + ch : std::string(1, ch));
-  return q;
+// Every text from outside (file names, signal and model names, titles) reaches gnuplot as a single-quoted
+// string literal, which gnuplot takes as it is: no backquote command substitution, no @macro expansion, no
+// backslash escapes (a double-quoted string has all three). A quote is doubled (gnuplot's own escape); controls
+// and bytes that are not UTF-8 become visible \xHH (a newline would end the command and start another).
+std::string quoted(const std::string& s) {
+  std::string q = "'";
+  for (char ch : omnigen::safe_text::for_terminal(omnigen::safe_text::valid_utf8(s)))
+    if (ch == '\'') q += "''";
+    else if (ch == '\n' || ch == '\t') q += ch == '\n' ? "\\x0a" : "\\x09";
+    else q += ch;
+  return q + "'";
 }
+
+// gnuplot sees no file name of the user's: it reads and writes in a private folder of its own (mkdtemp under the
+// temporary folder), data files through symbolic links named data<N>.csv, the figure as figure.<ext>, which is
+// then copied beside the output and renamed into place. So a name that a single-quoted string cannot hold (a
+// newline) still works, and no name can start with '<' (gnuplot reads a data file named "<cmd" from a shell
+// command) or '|' (it writes an output named "|cmd" into one); "-", "+", "$name" and "" are special as well.
+class GnuplotFolder {
+ public:
+  GnuplotFolder() {
+    std::string t = (std::filesystem::absolute(std::filesystem::temp_directory_path()) / "omnisim-plot-XXXXXX").string();
+    if (!mkdtemp(t.data())) throw std::runtime_error("cannot create a scratch folder for the plot");
+    dir_ = t;
+  }
+  GnuplotFolder(const GnuplotFolder&) = delete;
+  GnuplotFolder& operator=(const GnuplotFolder&) = delete;
+  ~GnuplotFolder() {
+    std::error_code ec;
+    std::filesystem::remove_all(dir_, ec);
+  }
+  const std::filesystem::path& dir() const { return dir_; }
+  // The gnuplot string naming the existing file `path`.
+  std::string data(const std::string& path) {
+    const auto link = dir_ / ("data" + std::to_string(links_++) + ".csv");
+    std::filesystem::create_symlink(std::filesystem::absolute(path), link);
+    return quoted(link.string());
+  }
+
+ private:
+  std::filesystem::path dir_;
+  int links_ = 0;
+};
 
 // One panel: every column whose name starts with `prefix` (or equals one of `names`) against t.
 void panel(std::ostream& gp, const std::string& data, const std::vector<std::string>& columns, const std::string& title,
            const std::string& ylabel, const std::vector<int>& which) {
-  gp << "set title \"" << esc(title) << "\"\nset xlabel \"t [s]\"\nset ylabel \"" << esc(ylabel) << "\"\nplot ";
+  gp << "set title " << quoted(title) << "\nset xlabel \"t [s]\"\nset ylabel " << quoted(ylabel) << "\nplot ";
   for (size_t i = 0; i < which.size(); ++i)
-    gp << (i ? ", " : "") << "\"" << esc(data) << "\" using 1:" << which[i] << " with lines lw 1.5 title \""
-       << esc(columns[static_cast<size_t>(which[i] - 1)]) << "\"";
+    gp << (i ? ", " : "") << data << " using 1:" << which[i] << " with lines lw 1.5 title "
+       << quoted(columns[static_cast<size_t>(which[i] - 1)]);
   gp << "\n";
 }
 
-// Writes a gnuplot script (terminal from the extension, a rows x cols multiplot, then `body`), runs gnuplot
-// without a shell in between the user's path and the command (all paths quoted), renames the figure into place.
-void render(const std::string& out, int rows, int cols, const std::string& title, const std::function<void(std::ostream&)>& body) {
-  const std::string tmp = out + ".tmp." + std::to_string(getpid()) + (ends_with(out, ".svg") ? ".svg" : ".png");
-  const std::string script = tmp + ".gp";
+// Writes a gnuplot script (terminal from the extension, a rows x cols multiplot, then `body`) into a private
+// folder, runs gnuplot without a shell (an argument vector), and puts the figure in place by a rename.
+void render(const std::string& out, int rows, int cols, const std::string& title,
+            const std::function<void(std::ostream&, GnuplotFolder&)>& body) {
+  GnuplotFolder folder;
+  const std::string ext = ends_with(out, ".svg") ? ".svg" : ".png";
+  const std::string figure = (folder.dir() / ("figure" + ext)).string(), script = (folder.dir() / "plot.gp").string(),
+                    log = (folder.dir() / "gnuplot.log").string();
   {
     std::ofstream gp(script);
     gp << "set datafile separator \",\"\n";
-    if (ends_with(out, ".svg")) gp << "set terminal svg size " << 480 * cols << "," << 380 * rows << " dynamic font \"sans,11\"\n";
+    if (ext == ".svg") gp << "set terminal svg size " << 480 * cols << "," << 380 * rows << " dynamic font \"sans,11\"\n";
     else gp << "set terminal pngcairo size " << 480 * cols << "," << 380 * rows << " font \"sans,10\"\n";
     gp << "set termoption noenhanced\n";
-    gp << "set output \"" << esc(tmp) << "\"\nset grid\n";
-    gp << "set multiplot layout " << rows << "," << cols << " title \"" << esc(title) << "\"\n";
-    body(gp);
+    gp << "set output " << quoted(figure) << "\nset grid\n";
+    gp << "set multiplot layout " << rows << "," << cols << " title " << quoted(title) << "\n";
+    body(gp, folder);
     gp << "unset multiplot\n";
   }
-  const std::string command = "gnuplot " + shell_quote(script) + " > " + shell_quote(script + ".log") + " 2>&1";
-  const int status = std::system(command.c_str());
-  std::error_code ec;
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !std::filesystem::exists(tmp)) {
-    std::ifstream log(script + ".log");
+  const int status = omnigen::process::run({"gnuplot", script}, log);
+  if (status != 0 || !std::filesystem::exists(figure)) {
+    std::ifstream in(log);
     std::stringstream msg;
-    msg << log.rdbuf();
-    std::filesystem::remove(tmp, ec), std::filesystem::remove(script, ec), std::filesystem::remove(script + ".log", ec);
+    msg << in.rdbuf();
     throw std::runtime_error("gnuplot failed (is gnuplot installed? scripts/setup installs gnuplot-nox): " + msg.str());
   }
-  std::filesystem::rename(tmp, out);
-  std::filesystem::remove(script, ec), std::filesystem::remove(script + ".log", ec);
+  const std::string tmp = out + ".tmp." + std::to_string(getpid()) + ext;  // beside the output: the rename is atomic
+  std::error_code ec;
+  std::filesystem::copy_file(figure, tmp, std::filesystem::copy_options::overwrite_existing, ec);
+  if (!ec) std::filesystem::rename(tmp, out, ec);
+  if (ec) {
+    std::filesystem::remove(tmp);
+    throw BadInput("--plot: cannot write '" + out + "': " + ec.message());
+  }
 }
 
 }  // namespace
@@ -104,21 +148,22 @@ void plot_csv(const std::string& csv, const std::vector<std::string>& columns, c
   group("axle torques", "tau_");
   group("reactions (constraint torques, Eq. 2.2)", "lambda_");
   const int n = (cx && cy ? 1 : 0) + static_cast<int>(panels.size()), cols = n <= 2 ? n : (n <= 4 ? 2 : 3), rows = (n + cols - 1) / cols;
-  render(out, rows, cols, title, [&](std::ostream& gp) {
+  render(out, rows, cols, title, [&](std::ostream& gp, GnuplotFolder& folder) {
+    const std::string data = folder.data(csv);
     gp << "set key top left\n";
     if (cx && cy) {
       // Equal axes unless the path is much longer one way than the other (a line would shrink to nothing).
-      gp << "stats \"" << esc(csv) << "\" using " << cx << ":" << cy << " nooutput\n"
+      gp << "stats " << data << " using " << cx << ":" << cy << " nooutput\n"
          << "if (STATS_max_y - STATS_min_y > 0.25 * (STATS_max_x - STATS_min_x) && "
          << "STATS_max_x - STATS_min_x > 0.25 * (STATS_max_y - STATS_min_y)) set size ratio -1\n"
          << "set title \"path of the reference point\"\nset xlabel \"x [m]\"\nset ylabel \"y [m]\"\n"
-         << "plot \"" << esc(csv) << "\" using " << cx << ":" << cy << " with lines lw 1.5 title \"path\"";
-      if (rx && ry) gp << ", \"" << esc(csv) << "\" using " << rx << ":" << ry << " with lines dt 2 lw 1.5 title \"reference\"";
+         << "plot " << data << " using " << cx << ":" << cy << " with lines lw 1.5 title \"path\"";
+      if (rx && ry) gp << ", " << data << " using " << rx << ":" << ry << " with lines dt 2 lw 1.5 title \"reference\"";
       gp << "\nset size noratio\n";
     }
     for (const auto& [name, which] : panels) {
       const std::string unit = name == "coordinates" ? "[m]" : name == "heading" ? "[rad]" : name == "wheel rates" ? "[rad/s]" : "[N m]";
-      panel(gp, csv, columns, name, unit, which);
+      panel(gp, data, columns, name, unit, which);
     }
   });
 }
@@ -130,18 +175,20 @@ void plot_fit(const std::vector<FitPlotLog>& logs, const std::string& out, const
   cols = std::min<size_t>(cols, 4);
   size_t rows = 0;
   for (const auto& l : logs) rows += (l.signals.size() + cols - 1) / cols;
-  render(out, static_cast<int>(rows), static_cast<int>(cols), title, [&](std::ostream& gp) {
+  render(out, static_cast<int>(rows), static_cast<int>(cols), title, [&](std::ostream& gp, GnuplotFolder& folder) {
     gp << "set key top left\n";
-    for (const auto& l : logs)
+    for (const auto& l : logs) {
+      const std::string data = folder.data(l.csv);
       for (size_t g = 0; g < l.signals.size(); ++g) {
         const std::string& name = l.signals[g];
         const std::string unit = name.rfind("rate_", 0) == 0 || name == "omega" ? "[rad/s]" : name == "x" || name == "y" ? "[m]"
                                  : name == "v1" || name == "v2"                  ? "[m/s]"
                                                                                  : "[rad]";
-        gp << "set title \"" << esc(l.label + ": " + name) << "\"\nset xlabel \"t [s]\"\nset ylabel \"" << esc(name + " " + unit)
-           << "\"\nplot \"" << esc(l.csv) << "\" using 1:" << 2 + 2 * g << " with lines lw 1.2 lc rgb \"#888888\" title \"logged\", \""
-           << esc(l.csv) << "\" using 1:" << 3 + 2 * g << " with lines lw 1.2 lc rgb \"#c0392b\" title \"predicted\"\n";
+        gp << "set title " << quoted(l.label + ": " + name) << "\nset xlabel \"t [s]\"\nset ylabel " << quoted(name + " " + unit)
+           << "\nplot " << data << " using 1:" << 2 + 2 * g << " with lines lw 1.2 lc rgb \"#888888\" title \"logged\", "
+           << data << " using 1:" << 3 + 2 * g << " with lines lw 1.2 lc rgb \"#c0392b\" title \"predicted\"\n";
       }
+    }
   });
 }
 

@@ -19,6 +19,8 @@
 
 #include "models.hpp"
 #include "omnigen/plugin.hpp"
+#include "process.hpp"
+#include "safe_text.hpp"
 
 namespace fs = std::filesystem;
 
@@ -75,11 +77,8 @@ fs::path cache_root() {
   return fs::temp_directory_path() / "omnigen-cache";
 }
 
-// Runs a shell command with stdout and stderr into `log`; returns the exit status.
-int run(const std::string& command, const fs::path& log) {
-  const int status = std::system((command + " > " + shell_quote(log.string()) + " 2>&1").c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-}
+// Runs a program (an argument vector, no shell) with stdout and stderr into `log`; returns the exit status.
+int run(const std::vector<std::string>& argv, const fs::path& log) { return omnigen::process::run(argv, log.string()); }
 
 // The loaded table of the library at `so`, or null (with the reason in `why`) if it does not load or was built
 // for another key. Every build has its own file name: a library, once loaded, may stay loaded (GNU unique symbols)
@@ -110,9 +109,7 @@ std::string tail(const fs::path& log, size_t max_chars) {
 void build_entry(const fs::path& spec, const std::string& formalism, const std::string& key, const std::string& spec_hash,
                  const fs::path& dir, const std::string& so_name) {
   const fs::path log = dir / "derive.log";
-  const int derive = run(shell_quote(omnigen_binary().string()) + " derive " + shell_quote(spec.string()) + " -o " +
-                             shell_quote((dir / "header").string()) + " --formalism " + formalism,
-                         log);
+  const int derive = run({omnigen_binary().string(), "derive", spec.string(), "-o", (dir / "header").string(), "--formalism", formalism}, log);
   if (derive != 0) {
     std::string msg = read_file(log);
     while (!msg.empty() && msg.back() == '\n') msg.pop_back();
@@ -136,11 +133,18 @@ void build_entry(const fs::path& spec, const std::string& formalism, const std::
                                     << "OMNIGEN_PLUGIN(" << ns << ", " << (formalism == "quasi" ? 1 : 0) << ", \"" << key
                                     << "\")\n";
   const char* cxx = std::getenv("CXX");
-  const std::string compile = std::string(cxx && *cxx ? cxx : "c++") + " -std=c++17 -O2 -fPIC -shared -I" +
-                              shell_quote((dir / "header").string()) + " -I" + shell_quote(runtime_include_dir().string()) + " " +
-                              shell_quote((dir / "plugin.cpp").string()) + " -o " + shell_quote((dir / so_name).string());
+  std::vector<std::string> compile;  // $CXX split into words (process.hpp's rule), e.g. "ccache g++"
+  try {
+    compile = omnigen::process::command_words(cxx && *cxx ? cxx : "c++");
+  } catch (const std::invalid_argument& e) {
+    throw BadInput(std::string("CXX: ") + e.what());
+  }
+  if (compile.empty()) compile = {"c++"};
+  compile.insert(compile.end(), {"-std=c++17", "-O2", "-fPIC", "-shared", "-I" + (dir / "header").string(), "-I" + runtime_include_dir().string(),
+                                 (dir / "plugin.cpp").string(), "-o", (dir / so_name).string()});
   if (run(compile, dir / "compile.log") != 0)
-    throw std::runtime_error("compiling the generated model failed (" + compile + "):\n" + tail(dir / "compile.log", 2000));
+    throw std::runtime_error("compiling the generated model failed (" + omnigen::process::shown(compile) + "):\n" +
+                             tail(dir / "compile.log", 2000));
   std::ofstream(dir / "stamp") << key << "\n" << so_name;
 }
 
@@ -160,7 +164,7 @@ const omnigen::AnyModel& load_spec_model(const std::string& spec_path, const std
                                       std::to_string(gen_time));
   if (auto it = loaded.find(key); it != loaded.end()) return *it->second;
 
-  const fs::path root = cache_root(), entry = root / key;
+  const fs::path root = fs::absolute(cache_root()), entry = root / key;  // absolute: no path reaches a program as an option
   const omnigen_plugin* table = nullptr;
   std::string why;
   // The stamp names the key and the library file; anything that does not match, load and report the key is rebuilt.
@@ -178,13 +182,14 @@ const omnigen::AnyModel& load_spec_model(const std::string& spec_path, const std
   if (fs::exists(entry)) {
     table = open_entry();
     if (!table) {
-      std::cerr << "omnisim: cache entry " << entry.string() << " is stale or corrupt (" << why << "); rebuilding it\n";
+      std::cerr << "omnisim: cache entry " << omnigen::safe_text::for_terminal(entry.string()) << " is stale or corrupt (" << why << "); rebuilding it\n";
       fs::remove_all(entry, ec);
       if (ec) throw std::runtime_error("cannot remove the cache entry " + entry.string() + ": " + ec.message());
     }
   }
   if (!table) {
-    std::cerr << "omnisim: compiling the model of " << spec_path << " (" << formalism << "; cached in " << entry.string()
+    std::cerr << "omnisim: compiling the model of " << omnigen::safe_text::for_terminal(spec_path) << " (" << formalism << "; cached in "
+              << omnigen::safe_text::for_terminal(entry.string())
               << ")\n";
     fs::create_directories(root, ec);
     if (ec) throw std::runtime_error("cannot create the cache folder " + root.string() + ": " + ec.message());
