@@ -14,6 +14,7 @@ pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac cln)
 find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)  # the JSON the programs print (docs/security.md)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 

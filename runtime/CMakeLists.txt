@@ -22,7 +22,7 @@ endforeach()
 add_executable(omnisim cli/omnisim.cpp cli/bundled_models.cpp cli/models.cpp cli/spec_models.cpp cli/plot.cpp
   ${OMNISIM_MODEL_HEADERS})
 target_include_directories(omnisim PRIVATE ${PROJECT_SOURCE_DIR}/generated ${OMNISIM_MODEL_DIR})
-target_link_libraries(omnisim PRIVATE omnigen_runtime omnigen_common ${CMAKE_DL_LIBS})
+target_link_libraries(omnisim PRIVATE omnigen_runtime omnigen_common nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 target_compile_definitions(omnisim PRIVATE OMNIGEN_VERSION="${OMNIGEN_VERSION}"
   OMNISIM_RUNTIME_INCLUDE="${CMAKE_CURRENT_SOURCE_DIR}")
 

@@ -216,3 +216,5 @@ add_test(NAME test_safe_text COMMAND omnigen_tests -sf=*test_safe_text.cpp)
 # Derives and compiles (-fsyntax-only) every accepted spec of the fuzz corpus: about 20 headers.
 add_test(NAME test_spec_text_property COMMAND omnigen_tests -sf=*test_spec_text_property.cpp)
 set_tests_properties(test_spec_text_property PROPERTIES TIMEOUT 600 COST 40)
+add_test(NAME cli_security COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/security.sh $<TARGET_FILE:omnigen> $<TARGET_FILE:omnisim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_security PROPERTIES COST 30)

@@ -1,7 +1,10 @@
 #include "analysis/certificate.hpp"
 
 #include <Eigen/Dense>
+#include <nlohmann/json.hpp>
+
 #include <cmath>
+#include <cstdlib>
 #include <set>
 #include <sstream>
 
@@ -38,14 +41,8 @@ std::string num(double v) {
   return s.str();
 }
 
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
+// A number as the text gives it (10 significant digits, no -0): the JSON holds the double nearest to that text.
+double rounded(double v) { return std::strtod(num(v).c_str(), nullptr); }
 
 // Lie closure of the constraint distribution on q = (x, y, phi, angle_1..angle_n): its fields depend on phi only.
 std::pair<int, int> distribution_ranks(const PlaneEquations& eq, const GiNaC::exmap& values) {
@@ -317,39 +314,47 @@ std::string certificate_text(const Certificate& c) {
 }
 
 std::string certificate_json(const Certificate& c) {
-  std::ostringstream o;
-  auto list = [&](const std::vector<std::string>& v, bool formula) {
-    o << "[";
-    for (size_t i = 0; i < v.size(); ++i) o << (i ? ", " : "") << (formula ? "{\"formula\": " + json_string(v[i]) + "}" : json_string(v[i]));
-    o << "]";
+  using Json = nlohmann::ordered_json;  // escapes every string; bytes that are not UTF-8 become U+FFFD
+  auto formulas = [](const std::vector<std::string>& v) {
+    Json a = Json::array();
+    for (const auto& f : v) a.push_back({{"formula", f}});
+    return a;
   };
   const FreeMotion& f = c.free;
-  o << "{\n  \"model\": " << json_string(c.name) << ",\n  \"wheels\": " << c.wheels << ",\n";
-  o << "  \"configuration_dim\": " << c.configuration_dim << ",\n  \"constraint_rank\": " << c.constraint_rank << ",\n";
-  o << "  \"constraints\": ";
-  list(c.constraint_rows, true);
-  o << ",\n  \"distribution_rank\": " << c.distribution_rank << ",\n  \"closure_rank\": " << c.closure_rank << ",\n";
-  o << "  \"reachable_dim\": " << c.reachable_dim << ",\n  \"independent\": ";
-  list(c.independent, false);
-  o << ",\n  \"integrable\": ";
-  list(c.integrable, true);
-  o << ",\n  \"nonholonomic\": " << c.nonholonomic.size() << ",\n  \"nonholonomic_constraints\": ";
-  list(c.nonholonomic, true);
-  o << ",\n  \"brackets\": ";
-  list(c.brackets, true);
-  o << ",\n  \"controllable\": " << (c.controllable ? "true" : "false") << ",\n  \"rank_G\": " << c.control.rank_G << ",\n";
   std::vector<std::string> pairs;
   for (const auto& [a, b] : c.control.acting_as_one) pairs.push_back(a + "+" + b);
-  o << "  \"acting_as_one\": ";
-  list(pairs, false);
-  o << ",\n  \"control_fields_rank\": " << c.control_fields_rank << ",\n";
-  o << "  \"free_motion\": {\"case\": " << f.kase << ", \"a1\": " << num(f.a1) << ", \"a2\": " << num(f.a2) << ", \"b\": " << num(f.b)
-    << ", \"omega0\": " << num(f.omega0)
-    << ", \"xi\": [" << num(f.xi1) << ", " << num(f.xi2) << "], \"gamma\": [" << num(f.gamma1) << ", " << num(f.gamma2)
-    << "], \"axis_angle\": " << num(f.axis_angle) << ", \"origin\": [" << num(f.origin_x) << ", " << num(f.origin_y)
-    << "], \"linear_integral\": [" << num(f.linear[0]) << ", " << num(f.linear[1]) << ", " << num(f.linear[2])
-    << "], \"energy_formula\": " << json_string(c.energy_formula) << ", \"sigma1\": " << json_string(f.sigma1) << ", \"sigma2\": " << json_string(f.sigma2) << "}\n}\n";
-  return o.str();
+  Json j;
+  j["model"] = c.name;
+  j["wheels"] = c.wheels;
+  j["configuration_dim"] = c.configuration_dim;
+  j["constraint_rank"] = c.constraint_rank;
+  j["constraints"] = formulas(c.constraint_rows);
+  j["distribution_rank"] = c.distribution_rank;
+  j["closure_rank"] = c.closure_rank;
+  j["reachable_dim"] = c.reachable_dim;
+  j["independent"] = c.independent;
+  j["integrable"] = formulas(c.integrable);
+  j["nonholonomic"] = c.nonholonomic.size();
+  j["nonholonomic_constraints"] = formulas(c.nonholonomic);
+  j["brackets"] = formulas(c.brackets);
+  j["controllable"] = c.controllable;
+  j["rank_G"] = c.control.rank_G;
+  j["acting_as_one"] = pairs;
+  j["control_fields_rank"] = c.control_fields_rank;
+  j["free_motion"] = {{"case", f.kase},
+                      {"a1", rounded(f.a1)},
+                      {"a2", rounded(f.a2)},
+                      {"b", rounded(f.b)},
+                      {"omega0", rounded(f.omega0)},
+                      {"xi", {rounded(f.xi1), rounded(f.xi2)}},
+                      {"gamma", {rounded(f.gamma1), rounded(f.gamma2)}},
+                      {"axis_angle", rounded(f.axis_angle)},
+                      {"origin", {rounded(f.origin_x), rounded(f.origin_y)}},
+                      {"linear_integral", {rounded(f.linear[0]), rounded(f.linear[1]), rounded(f.linear[2])}},
+                      {"energy_formula", c.energy_formula},
+                      {"sigma1", f.sigma1},
+                      {"sigma2", f.sigma2}};
+  return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace omnigen

@@ -1,7 +1,10 @@
 #include "analysis/sphere_certificate.hpp"
 
 #include <Eigen/Dense>
+#include <nlohmann/json.hpp>
+
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <sstream>
 
@@ -168,25 +171,41 @@ std::string sphere_certificate_text(const SphereCertificate& c) {
 }
 
 std::string sphere_certificate_json(const SphereCertificate& c) {
-  std::ostringstream o;
-  o << "{\"model\": \"" << c.name << "\", \"surface\": \"sphere\", \"side\": \"" << c.side << "\", \"wheels\": " << c.wheels.size()
-    << ", \"g\": " << num(c.g) << ", \"s\": [";
-  for (size_t i = 0; i < c.s.size(); ++i) o << (i ? ", " : "") << num(c.s[i]);
-  o << "], \"s_geometric\": [";
-  for (size_t i = 0; i < c.s.size(); ++i) o << (i ? ", " : "") << num(c.s_geometric[i]);
-  o << "], \"Ihat\": " << mat(c.Ihat) << ", \"Jhat\": " << mat(c.Jhat) << ", \"Jhat_symmetric\": " << (c.jhat_symmetric ? "true" : "false")
-    << ", \"commutator\": " << mat(c.commutator) << ", \"commutator_rel\": " << num(c.commutator_rel)
-    << ", \"commute\": " << (c.commute ? "true" : "false") << ", \"standard_measure\": " << (c.standard_measure ? "true" : "false")
-    << ", \"F1_integral\": " << (c.F1_integral ? "true" : "false") << ", \"dF1_rel\": " << num(c.dF1_rel);
-  if (c.diagonal) {
-    o << ", \"eq54\": {\"axes\": \"" << c.axes << "\", \"basis\": " << mat(c.basis) << ", \"a\": " << vec3(c.a) << ", \"b\": " << vec3(c.b)
-      << ", \"k2\": " << (std::isnan(c.k2) ? std::string("null") : num(c.k2)) << ", \"smallest_odd_k\": "
-      << (c.smallest_odd_k ? std::to_string(c.smallest_odd_k) : std::string("null")) << "}";
-  } else {
-    o << ", \"eq54\": null";
-  }
-  o << "}\n";
-  return o.str();
+  using Json = nlohmann::ordered_json;  // escapes every string; bytes that are not UTF-8 become U+FFFD
+  auto number = [](double v) { return std::isnan(v) ? Json(nullptr) : Json(std::strtod(num(v).c_str(), nullptr)); };
+  auto numbers = [&](const auto& v) {
+    Json a = Json::array();
+    for (double x : v) a.push_back(number(x));
+    return a;
+  };
+  auto matrix = [&](const Mat3& m) {
+    Json a = Json::array();
+    for (const auto& row : m) a.push_back(numbers(row));
+    return a;
+  };
+  Json j;
+  j["model"] = c.name;
+  j["surface"] = "sphere";
+  j["side"] = c.side;
+  j["wheels"] = c.wheels.size();
+  j["g"] = number(c.g);
+  j["s"] = numbers(c.s);
+  j["s_geometric"] = numbers(c.s_geometric);
+  j["Ihat"] = matrix(c.Ihat);
+  j["Jhat"] = matrix(c.Jhat);
+  j["Jhat_symmetric"] = c.jhat_symmetric;
+  j["commutator"] = matrix(c.commutator);
+  j["commutator_rel"] = number(c.commutator_rel);
+  j["commute"] = c.commute;
+  j["standard_measure"] = c.standard_measure;
+  j["F1_integral"] = c.F1_integral;
+  j["dF1_rel"] = number(c.dF1_rel);
+  if (c.diagonal)
+    j["eq54"] = {{"axes", c.axes}, {"basis", matrix(c.basis)}, {"a", numbers(c.a)}, {"b", numbers(c.b)}, {"k2", number(c.k2)},
+                 {"smallest_odd_k", c.smallest_odd_k ? Json(c.smallest_odd_k) : Json(nullptr)}};
+  else
+    j["eq54"] = nullptr;
+  return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace omnigen

@@ -18,6 +18,8 @@
 
 #include "omnigen/fit.hpp"
 #include "omnigen/fit_log_io.hpp"
+#include <nlohmann/json.hpp>
+
 #include "options.hpp"
 #include "plot.hpp"
 #include "safe_text.hpp"
@@ -63,16 +65,6 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return out;
 }
 
-std::string json_string(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\', o += c;
-    else if (c == '\n') o += "\\n";
-    else o += c;
-  }
-  return o + "\"";
-}
-
 using omnigen::safe_text::for_terminal;
 
 std::string num(double v) {
@@ -80,6 +72,9 @@ std::string num(double v) {
   std::snprintf(b, sizeof b, "%.10g", v);
   return b;
 }
+
+// A number as the text report gives it, 10 significant digits: the JSON holds the double nearest to that text.
+double rounded(double v) { return std::strtod(num(v).c_str(), nullptr); }
 
 // Writes each trace as t, then logged and predicted per signal, into a scratch folder and draws them.
 void plot_traces(const std::vector<omnigen::FitTrace>& traces, size_t n_training, const std::string& out, const std::string& title) {
@@ -200,33 +195,30 @@ int cmd_fit(const std::vector<std::string>& argv) {
     if (!held.empty()) prediction = (validation = omnigen::predict_log(*m, held[0], r.params, opt)).rms;
 
     std::ostringstream o;
-    if (json) {
-      o << "{\"model\": " << json_string(m->name) << ", \"estimates\": {";
-      for (size_t k = 0; k < free.size(); ++k) o << (k ? ", " : "") << json_string(free[k]) << ": " << num(r.estimate[k]);
-      o << "}, \"std_errors\": {";
-      for (size_t k = 0; k < free.size(); ++k) o << (k ? ", " : "") << json_string(free[k]) << ": " << num(r.std_error[k]);
-      o << "}, \"base_parameters\": [";
-      for (size_t k = 0; k < r.base.size(); ++k)
-        o << (k ? ", " : "") << "{\"formula\": " << json_string(r.base[k].formula) << ", \"value\": " << num(r.base[k].value)
-          << ", \"std_error\": " << num(r.base[k].std_error) << "}";
-      o << "], \"unidentifiable\": [";
-      for (size_t k = 0; k < r.unidentifiable.size(); ++k) o << (k ? ", " : "") << json_string(r.unidentifiable[k]);
-      o << "], \"correlated\": [";
-      for (size_t k = 0; k < r.correlated.size(); ++k)
-        o << (k ? ", " : "") << "[" << json_string(r.correlated[k].first) << ", " << json_string(r.correlated[k].second) << "]";
-      o << "], \"residual_rms\": {";
-      size_t k = 0;
-      for (const auto& [n, v] : r.residual_rms) o << (k++ ? ", " : "") << json_string(n) << ": " << num(v);
-      o << "}";
-      if (huber > 0) o << ", \"outliers\": {\"huber\": " << num(huber) << ", \"residuals\": " << r.outliers << ", \"equation_rows\": " << r.equation_outliers << "}";
+    if (json) {  // nlohmann::json escapes every string; a file name that is not UTF-8 gets U+FFFD (replace)
+      using Json = nlohmann::ordered_json;
+      Json j;
+      j["model"] = m->name;
+      j["estimates"] = Json::object();
+      j["std_errors"] = Json::object();
+      for (size_t k = 0; k < free.size(); ++k) j["estimates"][free[k]] = rounded(r.estimate[k]), j["std_errors"][free[k]] = rounded(r.std_error[k]);
+      j["base_parameters"] = Json::array();
+      for (const auto& b : r.base)
+        j["base_parameters"].push_back({{"formula", b.formula}, {"value", rounded(b.value)}, {"std_error", rounded(b.std_error)}});
+      j["unidentifiable"] = r.unidentifiable;
+      j["correlated"] = Json::array();
+      for (const auto& [a, b] : r.correlated) j["correlated"].push_back(Json::array({a, b}));
+      j["residual_rms"] = Json::object();
+      for (const auto& [n, v] : r.residual_rms) j["residual_rms"][n] = rounded(v);
+      if (huber > 0) j["outliers"] = {{"huber", rounded(huber)}, {"residuals", r.outliers}, {"equation_rows", r.equation_outliers}};
       if (!held.empty()) {
-        o << ", \"validation\": {\"file\": " << json_string(validate) << ", \"residual_rms\": {";
-        k = 0;
-        for (const auto& [n, v] : prediction) o << (k++ ? ", " : "") << json_string(n) << ": " << num(v);
-        o << "}}";
+        j["validation"] = {{"file", validate}, {"residual_rms", Json::object()}};
+        for (const auto& [n, v] : prediction) j["validation"]["residual_rms"][n] = rounded(v);
       }
-      o << ", \"iterations\": " << r.iterations << ", \"converged\": " << (r.converged ? "true" : "false")
-        << ", \"message\": " << json_string(r.message) << "}\n";
+      j["iterations"] = r.iterations;
+      j["converged"] = r.converged;
+      j["message"] = r.message;
+      o << j.dump(-1, ' ', false, Json::error_handler_t::replace) << "\n";
     } else {
       o << "fit of " << m->name << " to " << logs.size() << " log(s): " << (r.converged ? "converged" : "NOT converged")
         << " after " << r.iterations << " iterations (" << r.message << ")\n";

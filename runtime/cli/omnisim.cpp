@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "bundled_models.hpp"
 #include "models.hpp"
 #include "omnigen/atomic_file.hpp"
@@ -106,15 +108,16 @@ int cmd_eval(const std::vector<std::string>& argv) {
   m.wheel_rates(s.x.data(), s.c.data(), r.data());
   if (m.reactions) m.reactions(s.x.data(), s.u.data(), s.c.data(), l.data());
   m.energy(s.x.data(), s.c.data(), e.data());
+  using Json = nlohmann::ordered_json;  // escapes every name; non-UTF-8 bytes become U+FFFD
   auto object = [](const std::vector<std::string>& names, const std::string& prefix, const std::vector<double>& v) {
-    std::string out = "{";
-    for (size_t i = 0; i < v.size(); ++i) out.append(i ? ", " : "").append("\"" + prefix + names[i] + "\": ").append(fmt(v[i]));
-    return out.append("}");
+    Json out = Json::object();
+    for (size_t i = 0; i < v.size(); ++i) out[prefix + names[i]] = v[i];
+    return out;
   };
   if (o.count("--json")) {
-    std::cout << "{\"xdot\": " << object(m.state_names, "", f) << ", \"wheel_rates\": " << object(m.wheel_names, "rate_", r)
-              << ", \"reactions\": " << (m.reactions ? object(m.wheel_names, "lambda_", l) : "null")
-              << ", \"energy\": " << fmt(e[0]) << "}\n";
+    const Json j = {{"xdot", object(m.state_names, "", f)}, {"wheel_rates", object(m.wheel_names, "rate_", r)},
+                    {"reactions", m.reactions ? object(m.wheel_names, "lambda_", l) : Json(nullptr)}, {"energy", e[0]}};
+    std::cout << j.dump(-1, ' ', false, Json::error_handler_t::replace) << "\n";
     return 0;
   }
   for (size_t i = 0; i < f.size(); ++i) std::cout << "d" << m.state_names[i] << "/dt = " << fmt(f[i]) << "\n";

@@ -2,6 +2,7 @@
 // (n constraints on 3 + n coordinates, rank 3 distribution, phi and n - 3 wheel combinations integrable, x and y
 // not: closure rank 5), the zeidis2019 integrals of Zeidis Eq. (16), and an uncontrollable layout reported.
 #include <doctest/doctest.h>
+#include <nlohmann/json.hpp>
 
 #include "analysis/certificate.hpp"
 #include "spec/spec.hpp"
@@ -33,10 +34,15 @@ TEST_CASE("zeidis2019: 2 integrable relations, 2 nonholonomic constraints, closu
   // r_c = 0 and a symmetric layout: Gamma = (4 J1/R^2) E, no offset, case 3.
   CHECK(c.free.kase == 3);
   CHECK(std::abs(c.free.gamma1 - 4 * 6.25e-4 / 0.0025) < 1e-12);
-  const std::string json = certificate_json(c);
-  for (const char* key : {"\"configuration_dim\": 7", "\"distribution_rank\": 3", "\"closure_rank\": 5", "\"nonholonomic\": 2",
-                          "\"controllable\": true", "\"rank_G\": 3", "\"free_motion\": {\"case\": 3"})
-    CHECK(json.find(key) != std::string::npos);
+  const auto json = nlohmann::json::parse(certificate_json(c));
+  CHECK(json["configuration_dim"] == 7);
+  CHECK(json["distribution_rank"] == 3);
+  CHECK(json["closure_rank"] == 5);
+  CHECK(json["nonholonomic"] == 2);
+  CHECK(json["controllable"] == true);
+  CHECK(json["rank_G"] == 3);
+  CHECK(json["free_motion"]["case"] == 3);
+  CHECK(json["integrable"].size() == 2);
 }
 
 TEST_CASE("kiwi3 and hex6: ranks that follow from n") {

@@ -8,12 +8,12 @@ source "$(dirname "$0")/expect.sh"
 # 3 s from rest under constant torques, m0 = 3, J0 = 0.04 (defaults 2.4, 0.03); add the torques as columns.
 "$omnisim" simulate --model kiwi3 --input tau_w1=0.05,tau_w2=-0.02,tau_w3=0.03 --param m0=3,J0=0.04 --t-end 3 --dt 0.01 -o "$tmp/sim.csv" || fail=1
 awk -F, 'NR == 1 { print $0 ",tau_w1,tau_w2,tau_w3"; next } { print $0 ",0.05,-0.02,0.03" }' "$tmp/sim.csv" > "$tmp/log.csv"
-expect 0 '"estimates": {"m0": ' -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --free m0,J0 --json
-for key in '"std_errors": {' '"base_parameters": \[{"formula": ' '"unidentifiable": \[' '"residual_rms": {"omega"' '"converged": true' '"message": '; do
+expect 0 '"estimates":{"m0":' -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --free m0,J0 --json
+for key in '"std_errors":{' '"base_parameters":\[{"formula":' '"unidentifiable":\[' '"residual_rms":{"omega"' '"converged":true' '"message":'; do
   grep -q -- "$key" "$tmp/out" || { echo "FAIL: fit JSON lacks $key"; cat "$tmp/out"; fail=1; }
 done
 # m0 back to 1e-4 relative from a noise-free log.
-grep -o '"m0": [0-9.e+-]*' "$tmp/out" | head -1 | awk '{ if ($2 < 2.9997 || $2 > 3.0003) { print "FAIL: m0 = " $2; exit 1 } }' || fail=1
+grep -o '"m0":[0-9.e+-]*' "$tmp/out" | head -1 | awk -F: '{ if ($2 < 2.9997 || $2 > 3.0003) { print "FAIL: m0 = " $2; exit 1 } }' || fail=1
 # Bad logs.
 cut -d, -f1-13 "$tmp/log.csv" | sed '1s/$/,tau_w2,tau_w3/; 2,$s/$/,0,0/' > "$tmp/nocol.csv"
 expect 2 "missing column 'tau_w1'" -- "$omnisim" fit --model kiwi3 --log "$tmp/nocol.csv" --free m0
@@ -37,16 +37,16 @@ expect 2 "cannot open" -- "$omnisim" fit --model kiwi3 --log "$tmp/none.csv" --f
 # A mapping that renames and converts: t in ms, phi in degrees.
 awk -F, -v OFS=, 'NR == 1 { $1 = "time_ms"; $4 = "heading_deg"; print; next } { $1 = $1 * 1000; $4 = $4 * 180 / 3.141592653589793; print }' "$tmp/log.csv" > "$tmp/renamed.csv"
 printf 'time: {column: time_ms, unit: ms}\ncolumns:\n  phi: {column: heading_deg, unit: deg}\n' > "$tmp/map.yaml"
-expect 0 '"converged": true' -- "$omnisim" fit --model kiwi3 --log "$tmp/renamed.csv" --map "$tmp/map.yaml" --free m0,J0 --json
+expect 0 '"converged":true' -- "$omnisim" fit --model kiwi3 --log "$tmp/renamed.csv" --map "$tmp/map.yaml" --free m0,J0 --json
 # --plot: a PNG of logged vs predicted, written atomically (no temporary left beside it); a bad extension or folder
 # is refused before any work.
-expect 0 '"converged": true' -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --free m0,J0 --json --plot "$tmp/fit.png"
+expect 0 '"converged":true' -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --free m0,J0 --json --plot "$tmp/fit.png"
 [ "$(head -c 4 "$tmp/fit.png" | od -An -tx1 | tr -d ' ')" = "89504e47" ] || { echo "FAIL: --plot wrote no PNG"; fail=1; }
 ls "$tmp" | grep -q 'fit.png.tmp' && { echo "FAIL: --plot left a temporary"; fail=1; }
 expect 2 "--plot expects a file name ending in .png or .svg" -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --free m0 --plot "$tmp/fit.pdf"
 expect 2 "--plot: the folder .* does not exist" -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --free m0 --plot "$tmp/no/such/fit.png"
 # --robust: the report counts the outliers; --huber needs a positive number.
-expect 0 '"outliers": {"huber": 3, "residuals": ' -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --free m0,J0 --json --robust
+expect 0 '"outliers":{"huber":3.0,"residuals":' -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --free m0,J0 --json --robust
 expect 2 "--huber expects a positive threshold in noise sigmas, got '-1'" -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --free m0 --huber -1
 # --progress: a line per iteration on stderr; stdout stays one JSON document.
 "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --free m0,J0 --json --progress > "$tmp/p.out" 2> "$tmp/p.err" || fail=1
@@ -56,8 +56,8 @@ expect 2 "--progress and --quiet exclude each other" -- "$omnisim" fit --model k
 # Another logger's layout (the Festo Robotino's): ';' with a trailing ';', description and unit rows above the names.
 { echo "omnisim log;"; echo "s;m;m;rad;"; sed 's/,/;/g; s/$/;/' "$tmp/log.csv"; } > "$tmp/semi.csv"
 printf 'delimiter: ";"\nheader_rows: 3\nnames_row: 3\n' > "$tmp/semi.yaml"
-expect 0 '"converged": true' -- "$omnisim" fit --model kiwi3 --log "$tmp/semi.csv" --map "$tmp/semi.yaml" --free m0,J0 --json
-grep -o '"m0": [0-9.e+-]*' "$tmp/out" | head -1 | awk '{ if ($2 < 2.9997 || $2 > 3.0003) { print "FAIL: ;-separated log: m0 = " $2; exit 1 } }' || fail=1
+expect 0 '"converged":true' -- "$omnisim" fit --model kiwi3 --log "$tmp/semi.csv" --map "$tmp/semi.yaml" --free m0,J0 --json
+grep -o '"m0":[0-9.e+-]*' "$tmp/out" | head -1 | awk -F: '{ if ($2 < 2.9997 || $2 > 3.0003) { print "FAIL: ;-separated log: m0 = " $2; exit 1 } }' || fail=1
 printf 'header_rows: 3\n' > "$tmp/nodelim.yaml"
 expect 2 "semi.csv:3:2: error: the names row is one column holding ';': expected comma-separated names" -- "$omnisim" fit --model kiwi3 --log "$tmp/semi.csv" --map "$tmp/nodelim.yaml" --free m0
 printf 'header_rows: 0\n' > "$tmp/badrows.yaml"

@@ -10,8 +10,8 @@ for spec in "$root"/specs/*.yaml; do
   grep -q "^$(basename "$spec" .yaml) " "$tmp/list" || { echo "FAIL: $(basename "$spec") is not compiled into omnisim"; fail=1; }
 done
 T102="tau_fl=0.05,tau_fr=0.25,tau_rl=-0.05,tau_rr=0.2"
-expect 0 '"xdot": {"x": ' -- "$omnisim" eval --model zeidis2019 --state v1=0.5 --input "$T102" --json
-for key in '"wheel_rates": {"rate_fl"' '"reactions": {"lambda_fl"' '"energy": '; do
+expect 0 '"xdot":{"x":' -- "$omnisim" eval --model zeidis2019 --state v1=0.5 --input "$T102" --json
+for key in '"wheel_rates":{"rate_fl"' '"reactions":{"lambda_fl"' '"energy":'; do
   grep -q -- "$key" "$tmp/out" || { echo "FAIL: eval JSON lacks $key"; fail=1; }
 done
 expect 2 "unknown model 'nosuch'" -- "$omnisim" eval --model nosuch --state x=0

@@ -45,7 +45,7 @@ done
 for n in x y phi v1 omega; do
   close "$(col "$tmp/quasi.csv" $n)" "$(col "$tmp/chaplygin.csv" $n)" 1e-8 || { echo "FAIL: chaplygin vs quasi $n"; fail=1; }
 done
-expect 0 '"reactions": null' -- "$omnisim" eval --model zeidis2019 --formalism pseudoinverse --state v1=1 --json
+expect 0 '"reactions":null' -- "$omnisim" eval --model zeidis2019 --formalism pseudoinverse --state v1=1 --json
 expect 2 "not both" -- "$omnisim" eval --model zeidis2019 --formalism chaplygin --state v1=1,rate_fl=2
 expect 2 "--formalism expects one of" -- "$omnisim" eval --model zeidis2019 --formalism lagrange --state v1=1
 # Planning in Chaplygin's form gives the quasi-velocity torques (one mechanics; the same minimum-norm choice).
