@@ -2,8 +2,8 @@
 // specs/, tests/data/, examples/ekf/, and tests/data/fuzz/spec/, which holds texts crafted to break out of
 // comments and string literals), each one the reader accepts gives a header that compiles (-fsyntax-only,
 // warning-free) and whose code, with comments and string literals removed, holds none of the spec's free texts
-// of at least 8 characters with a character outside [A-Za-z0-9_] (shorter or identifier-like texts such as "m0"
-// or "kg" legitimately appear as names).
+// of at least 8 characters with a character outside [A-Za-z0-9_], nor any such line of one (shorter or
+// identifier-like texts such as "m0" or "kg" legitimately appear as names).
 #include <doctest/doctest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -114,6 +114,13 @@ TEST_CASE("property: spec text never becomes code in the emitted header") {
     const std::string code = code_only(read(header));
     std::set<std::string> texts;
     free_texts(YAML::LoadFile(spec.string()), texts);
+    // Each line of a text counts on its own too: a text that left its comment line by line is found.
+    for (const std::string whole : std::set<std::string>(texts)) {
+      std::string line;
+      for (char c : whole + "\n")
+        if (c == '\n' || c == '\r') texts.insert(line), line.clear();
+        else line += c;
+    }
     for (const auto& t : texts) {
       if (!checkable(t)) continue;
       ++checked_texts;
@@ -122,6 +129,7 @@ TEST_CASE("property: spec text never becomes code in the emitted header") {
     }
   }
   fs::remove_all(dir);
+  MESSAGE("specs accepted: " << accepted << ", refused: " << rejected << ", free texts checked: " << checked_texts);
   // Not vacuous: the corpus holds accepted specs with long free texts, and crafted ones that are refused.
   CHECK(accepted >= 15);
   CHECK(rejected >= 8);
