@@ -10,6 +10,8 @@ add_library(omnigen_core STATIC
   formalism/plane.cpp
   formalism/chaplygin.cpp
   analysis/controllability.cpp
+  analysis/numeric_rank.cpp
+  analysis/certificate_formulas.cpp
   analysis/certificate.cpp
   emit/expr_dag.cpp
   emit/cse.cpp

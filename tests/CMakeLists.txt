@@ -8,6 +8,7 @@ set(OMNIGEN_TEST_SOURCES
   generator/test_zeidis_constraints.cpp
   formalism/test_chaplygin_zeidis.cpp
   analysis/test_certificate.cpp
+  analysis/test_certificate_numeric.cpp
   runtime/test_csv.cpp
 )
 add_executable(omnigen_tests main.cpp ${OMNIGEN_TEST_SOURCES})

@@ -14,28 +14,19 @@ using GiNaC::matrix;
 
 namespace {
 
-// Rank decisions on numbers computed from the spec: 1e-9 relative to the largest singular value.
-int numeric_rank(const Eigen::MatrixXd& M) {
-  if (M.size() == 0) return 0;
-  const Eigen::VectorXd s = M.jacobiSvd().singularValues();
-  int r = 0;
-  for (int i = 0; i < s.size(); ++i)
-    if (s(i) > 1e-9 * std::max(1.0, s(0))) ++r;
-  return r;
-}
-
-std::string str(const ex& e) {
-  std::ostringstream s;
-  s << e;
-  return s.str();
-}
-
 std::string num(double v) {
   if (v == 0) v = 0;  // no "-0"
   std::ostringstream s;
   s.precision(10);
   s << v;
   return s.str();
+}
+
+double ratio(const RankInfo& r) { return r.sigma_max > 0 ? r.sigma_min / r.sigma_max : 0; }
+
+std::string rank_json(const RankInfo& r) {
+  return "{\"rank\": " + std::to_string(r.rank) + ", \"sigma_max\": " + num(r.sigma_max) + ", \"sigma_min\": " + num(r.sigma_min) +
+         ", \"gap\": " + num(r.gap()) + "}";
 }
 
 std::string json_string(const std::string& s) {
@@ -47,55 +38,67 @@ std::string json_string(const std::string& s) {
   return out + "\"";
 }
 
-// Lie closure of the constraint distribution on q = (x, y, phi, angle_1..angle_n): its fields depend on phi only.
-std::pair<int, int> distribution_ranks(const PlaneEquations& eq, const GiNaC::exmap& values) {
-  const Vehicle& v = eq.vehicle;
-  const size_t n = v.wheels.size(), dim = 3 + n;
-  const ex phi = v.phi;
-  const GiNaC::symbol& ph = GiNaC::ex_to<GiNaC::symbol>(phi);
-  using Field = std::vector<ex>;
+// Lie closure of the constraint distribution on q = (x, y, phi, angle_1..angle_n). A field of the distribution
+// and every bracket has the form X = (R(phi) u, c, w) with constant u (2), c (the phi component) and w (angles):
+// the distribution is X_k = (R e_k, [k = 2], B e_k), and since dR/dphi = R J,
+//     [X, Y] = (dY/dphi) c_X - (dX/dphi) c_Y = (R J (c_X u_Y - c_Y u_X), 0, 0).
+// The rank is evaluated at several headings (irrational multiples of pi apart, none a multiple of pi/4), the
+// largest taken; R(phi) is orthogonal, so a smaller rank at one heading would be rounding, not geometry.
+struct Field {
+  Eigen::Vector2d u;
+  double c;
+  Eigen::VectorXd w;
+};
+
+constexpr double kHeadings[] = {0.7, 2.3, 4.4};
+
+struct ClosureRanks {
+  RankInfo base, closure;
+};
+
+ClosureRanks distribution_ranks(const Eigen::MatrixXd& B) {
+  const Eigen::Index n = B.rows(), dim = 3 + n;
   std::vector<Field> fields;
-  for (unsigned k = 0; k < 3; ++k) {
-    const ex e0 = k == 0, e1 = k == 1;
-    Field X(dim);
-    X[0] = GiNaC::cos(phi) * e0 - GiNaC::sin(phi) * e1;
-    X[1] = GiNaC::sin(phi) * e0 + GiNaC::cos(phi) * e1;
-    X[2] = k == 2 ? 1 : 0;
-    for (size_t i = 0; i < n; ++i) X[3 + i] = GiNaC::evalf(eq.qv.B(static_cast<unsigned>(i), k).subs(values));
-    fields.push_back(X);
-  }
+  for (int k = 0; k < 3; ++k) fields.push_back({Eigen::Vector2d(k == 0, k == 1), k == 2 ? 1.0 : 0.0, B.col(k)});
+  const Eigen::Matrix2d J = (Eigen::Matrix2d() << 0, -1, 1, 0).finished();
   auto bracket = [&](const Field& X, const Field& Y) {
-    Field Z(dim);
-    for (size_t i = 0; i < dim; ++i) Z[i] = GiNaC::expand(Y[i].diff(ph) * X[2] - X[i].diff(ph) * Y[2]);
-    return Z;
+    return Field{J * (X.c * Y.u - Y.c * X.u), 0.0, Eigen::VectorXd::Zero(n)};
   };
   auto rank_at = [&](const std::vector<Field>& fs) {
-    Eigen::MatrixXd M(static_cast<Eigen::Index>(fs.size()), static_cast<Eigen::Index>(dim));
-    const GiNaC::exmap at = {{phi, GiNaC::numeric(7, 10)}};
-    for (size_t r = 0; r < fs.size(); ++r)
-      for (size_t i = 0; i < dim; ++i)
-        M(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(i)) = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(fs[r][i].subs(at))).to_double();
-    return numeric_rank(M);
+    RankInfo best;
+    for (double phi : kHeadings) {
+      const Eigen::Matrix2d R = (Eigen::Matrix2d() << std::cos(phi), -std::sin(phi), std::sin(phi), std::cos(phi)).finished();
+      Eigen::MatrixXd M(static_cast<Eigen::Index>(fs.size()), dim);
+      for (size_t r = 0; r < fs.size(); ++r) {
+        const auto i = static_cast<Eigen::Index>(r);
+        M.row(i).head<2>() = (R * fs[r].u).transpose();
+        M(i, 2) = fs[r].c;
+        M.row(i).tail(n) = fs[r].w.transpose();
+      }
+      const RankInfo info = rank_info(M);
+      if (info.rank > best.rank || best.sigma_max == 0) best = info;
+    }
+    return best;
   };
-  const int base = rank_at(fields);
+  ClosureRanks out;
+  out.base = out.closure = rank_at(fields);
   std::vector<Field> all = fields, last = fields;
-  int rank = base;
   for (int level = 0; level < 3; ++level) {
     std::vector<Field> next;
     for (const auto& X : fields)
       for (const auto& Y : last) next.push_back(bracket(X, Y));
     all.insert(all.end(), next.begin(), next.end());
-    const int r = rank_at(all);
-    if (r == rank) break;
-    rank = r;
+    const RankInfo r = rank_at(all);
+    if (r.rank == out.closure.rank) break;
+    out.closure = r;
     last = next;
   }
-  return {base, rank};
+  return out;
 }
 
 // Rank of the control fields X_i = (G e_i, 0) and their brackets Y_i = [X_0, X_i] with the drift, in the phase
 // space (v1, v2, omega, x, y, phi), at a generic state (Borisov Sec. 4.1).
-int control_rank(const PlaneEquations& eq, const GiNaC::exmap& values) {
+RankInfo control_rank(const PlaneEquations& eq, const GiNaC::exmap& values) {
   const Vehicle& v = eq.vehicle;
   const std::vector<ex> z = {v.v1, v.v2, v.omega, v.x, v.y, v.phi};
   std::vector<ex> X0(6);
@@ -118,30 +121,7 @@ int control_rank(const PlaneEquations& eq, const GiNaC::exmap& values) {
     M.row(static_cast<Eigen::Index>(i)) = Xi;
     M.row(static_cast<Eigen::Index>(n + i)) = Yi;
   }
-  return numeric_rank(M);
-}
-
-// Parameters that enter trigonometric functions (drive or roller angles) are replaced by their values (floats)
-// for the symbolic formulas: with them symbolic, the rational simplification of the Chaplygin maps grows without
-// bound, and formulas in cos(beta_i) are not what a reader wants anyway.
-Spec fold_angle_parameters(const Spec& spec) {
-  std::set<std::string> inside;
-  auto scan = [&](const ex& e) {
-    for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it)
-      if (GiNaC::is_a<GiNaC::function>(*it))
-        for (auto jt = it->preorder_begin(); jt != it->preorder_end(); ++jt)
-          if (GiNaC::is_a<GiNaC::symbol>(*jt)) inside.insert(GiNaC::ex_to<GiNaC::symbol>(*jt).get_name());
-  };
-  for (const auto& w : spec.wheels)
-    for (const ex* e : {&w.drive_x, &w.drive_y, &w.roller_x, &w.roller_y, &w.cos_gamma}) scan(*e);
-  if (inside.empty()) return spec;
-  GiNaC::exmap at;
-  for (const auto& p : spec.parameters)
-    if (inside.count(p.name)) at[sym(p.name)] = p.value;
-  Spec out = spec;
-  for (auto& w : out.wheels)
-    for (ex* e : {&w.drive_x, &w.drive_y, &w.roller_x, &w.roller_y, &w.cos_gamma, &w.sin_gamma}) *e = GiNaC::evalf(e->subs(at));
-  return out;
+  return rank_info(M);
 }
 
 }  // namespace
@@ -224,57 +204,77 @@ FreeMotion analyse_free_motion(const Spec& spec, const PlaneEquations& eq) {
   return f;
 }
 
-Certificate make_certificate(const Spec& spec, const PlaneEquations& eq, const std::vector<std::string>& independent) {
+namespace {
+
+// The weakest body motion (v1, v2, omega) in plain words: a translation, or a rotation about a point.
+std::string motion_words(const Eigen::VectorXd& z) {
+  const double v = std::hypot(z(0), z(1));
+  if (std::abs(z(2)) <= 1e-9 * std::max(v, 1e-300))
+    return "translation along (" + num(z(0) / v) + ", " + num(z(1) / v) + ")";
+  // v + omega J r = 0 at r = J v / omega.
+  return "rotation about the body point (" + num(-z(1) / z(2)) + ", " + num(z(0) / z(2)) + ")";
+}
+
+std::string ratio_words(const RankInfo& r) {
+  return "sigma_min = " + num(r.sigma_min) + " = " + num(r.sigma_min / r.sigma_max) + " sigma_max";
+}
+
+}  // namespace
+
+Certificate make_certificate(const Spec& spec, const PlaneEquations& eq, const std::vector<std::string>& independent,
+                             FormulaMode formulas) {
   const Vehicle& v = eq.vehicle;
   const GiNaC::exmap values = spec.parameter_values();
   Certificate c;
   c.name = spec.name;
   c.wheels = static_cast<int>(v.wheels.size());
   c.configuration_dim = 3 + c.wheels;
-  const std::vector<ex> z = {v.v1, v.v2, v.omega};
-  Eigen::MatrixXd A(c.wheels, c.configuration_dim);
+  Eigen::MatrixXd B(c.wheels, 3), A(c.wheels, c.configuration_dim);
   for (int i = 0; i < c.wheels; ++i) {
-    ex row = 0;
     for (unsigned k = 0; k < 3; ++k) {
-      row += GiNaC::normal(eq.qv.B(static_cast<unsigned>(i), k)) * z[k];
-      A(i, k) = -evaluate(eq.qv.B(static_cast<unsigned>(i), k), values);
+      B(i, k) = evaluate(eq.qv.B(static_cast<unsigned>(i), k), values);
+      A(i, k) = -B(i, k);
     }
     for (int j = 0; j < c.wheels; ++j) A(i, 3 + j) = i == j;
-    c.constraint_rows.push_back("rate_" + v.wheels[static_cast<size_t>(i)].name + " = " + str(row));
   }
-  c.constraint_rank = numeric_rank(A);
+  c.constraint_info = rank_info(A);
+  c.constraint_rank = c.constraint_info.rank;
   std::vector<WheelGeometry> geo;
   for (const auto& w : v.wheels)
     geo.push_back({w.name, evaluate(w.x, values), evaluate(w.y, values), evaluate(w.roller_x, values), evaluate(w.roller_y, values)});
   c.control = analyse_controllability(geo);
   c.controllable = c.control.rank_G == 3;
-  const auto [base, closure] = distribution_ranks(eq, values);
-  c.distribution_rank = base;
-  c.closure_rank = closure;
-  c.reachable_dim = closure;
-  c.control_fields_rank = control_rank(eq, values);
-  if (c.controllable) {
-    const Spec folded = fold_angle_parameters(spec);
-    const PlaneEquations feq = &folded == &spec ? eq : derive_plane(folded);
-    const ChaplyginEquations ch = derive_chaplygin(folded, feq, independent);
-    for (size_t k : ch.independent) c.independent.push_back(v.wheels[k].name);
-    for (size_t i = 0; i < ch.integrable.size(); ++i)
-      c.integrable.push_back(str(ch.integrable[i].first) + " = " + str(ch.integrable[i].second) + " + C" + std::to_string(i + 1));
-    ex xd = 0, yd = 0;
-    for (size_t k = 0; k < ch.qdot.size(); ++k) xd += ch.a[k] * ch.qdot[k], yd += ch.b[k] * ch.qdot[k];
-    c.nonholonomic = {"xdot = " + str(GiNaC::collect_common_factors(xd)), "ydot = " + str(GiNaC::collect_common_factors(yd))};
-    const size_t m = ch.qdot.size();
-    for (size_t i = 0; i < m; ++i)
-      for (size_t j = i + 1; j < m; ++j) {
-        const std::string ij = std::to_string(i + 1) + std::to_string(j + 1);
-        const ex a = GiNaC::collect_common_factors(GiNaC::normal(ch.alpha(static_cast<unsigned>(i), static_cast<unsigned>(j))));
-        const ex b = GiNaC::collect_common_factors(GiNaC::normal(ch.beta(static_cast<unsigned>(i), static_cast<unsigned>(j))));
-        if (!a.is_zero()) c.brackets.push_back("alpha_" + ij + " = " + str(a));
-        if (!b.is_zero()) c.brackets.push_back("beta_" + ij + " = " + str(b));
-      }
-  }
+  const ClosureRanks closure = distribution_ranks(B);
+  c.distribution_info = closure.base;
+  c.closure_info = closure.closure;
+  c.closure_headings = static_cast<int>(std::size(kHeadings));
+  c.distribution_rank = c.distribution_info.rank;
+  c.closure_rank = c.reachable_dim = c.closure_info.rank;
+  c.control_fields_info = control_rank(eq, values);
+  c.control_fields_rank = c.control_fields_info.rank;
+
+  if (c.control.G.nearly_degenerate())
+    c.warnings.push_back("nearly degenerate: rank G = " + std::to_string(c.control.rank_G) + " only by " + ratio_words(c.control.G) +
+                         "; the wheels barely drive the " + motion_words(c.control.G.weakest) +
+                         " (a change of the layout's numbers in the 7th digit can make it uncontrollable)");
+  const std::pair<const char*, const RankInfo*> others[] = {{"the rolling constraints", &c.constraint_info},
+                                                            {"the constraint distribution", &c.distribution_info},
+                                                            {"the Lie closure", &c.closure_info},
+                                                            {"the control fields", &c.control_fields_info}};
+  for (const auto& [what, r] : others)
+    if (r->nearly_degenerate())
+      c.warnings.push_back(std::string("nearly degenerate: the rank ") + std::to_string(r->rank) + " of " + what + " holds only by " + ratio_words(*r));
+
+  c.detail = certificate_formulas(spec, eq, independent, c.controllable, formulas);
+  c.formulas = c.detail.mode;
+  c.formulas_reason = c.detail.reason;
+  c.constraint_rows = c.detail.constraint_rows;
+  for (size_t k : c.detail.independent) c.independent.push_back(v.wheels[k].name);
+  c.integrable = c.detail.integrable;
+  c.nonholonomic = c.detail.nonholonomic;
+  c.brackets = c.detail.brackets;
+  c.energy_formula = c.detail.energy;
   c.free = analyse_free_motion(spec, eq);
-  c.energy_formula = str(GiNaC::collect(GiNaC::expand(eq.qv.energy), GiNaC::lst{v.v1, v.v2, v.omega}));
   return c;
 }
 
@@ -282,10 +282,15 @@ std::string certificate_text(const Certificate& c) {
   std::ostringstream o;
   o << "certificate for " << c.name << " (" << c.wheels << " wheels)\n";
   o << "configuration q = (x, y, phi, angle_1..angle_" << c.wheels << "): dimension " << c.configuration_dim << "\n";
+  o << "formulas: " << c.formulas << " (" << (c.formulas == "symbolic" ? "exact, in the named parameters" : "every parameter and number at its value")
+    << "; " << c.formulas_reason << ")\n";
+  for (const auto& w : c.warnings) o << "warning: " << w << "\n";
   o << "rolling constraints (rank " << c.constraint_rank << "):\n";
   for (const auto& r : c.constraint_rows) o << "  " << r << "\n";
   o << "constraint distribution: rank " << c.distribution_rank << "; Lie closure: rank " << c.closure_rank
-    << " (reachable configurations: a " << c.reachable_dim << "-dimensional manifold)\n";
+    << " (reachable configurations: a " << c.reachable_dim << "-dimensional manifold; largest rank at " << c.closure_headings << " headings)\n";
+  o << "  singular values: rank G sigma_min/sigma_max = " << num(ratio(c.control.G)) << ", Lie closure " << num(ratio(c.closure_info))
+    << ", control fields " << num(ratio(c.control_fields_info)) << "\n";
   if (!c.independent.empty()) {
     o << "independent coordinates:";
     for (const auto& w : c.independent) o << " angle_" << w;
@@ -326,6 +331,13 @@ std::string certificate_json(const Certificate& c) {
   const FreeMotion& f = c.free;
   o << "{\n  \"model\": " << json_string(c.name) << ",\n  \"wheels\": " << c.wheels << ",\n";
   o << "  \"configuration_dim\": " << c.configuration_dim << ",\n  \"constraint_rank\": " << c.constraint_rank << ",\n";
+  o << "  \"formulas\": " << json_string(c.formulas) << ",\n  \"formulas_reason\": " << json_string(c.formulas_reason) << ",\n";
+  o << "  \"ranks\": {\"constraint\": " << rank_json(c.constraint_info) << ", \"distribution\": " << rank_json(c.distribution_info)
+    << ", \"closure\": " << rank_json(c.closure_info) << ", \"G\": " << rank_json(c.control.G)
+    << ", \"control_fields\": " << rank_json(c.control_fields_info) << "},\n";
+  o << "  \"closure_headings\": " << c.closure_headings << ",\n  \"warnings\": ";
+  list(c.warnings, false);
+  o << ",\n";
   o << "  \"constraints\": ";
   list(c.constraint_rows, true);
   o << ",\n  \"distribution_rank\": " << c.distribution_rank << ",\n  \"closure_rank\": " << c.closure_rank << ",\n";

@@ -6,12 +6,14 @@
 //    with their brackets with the drift (Sec. 4.1);
 //  - free motion (Borisov Sec. 3): Gamma's eigenvalues, the special axes and origin O' of Eq. (3.1), xi, the case,
 //    a1, a2, b (Eq. 3.2/3.3), the energy and linear integral, the bifurcation curves.
-// Numbers are at the spec's parameter values; formulas are symbolic.
+// Numbers are at the spec's parameter values; ranks are decided on them (numeric_rank.hpp: rank at 1e-9 sigma_max,
+// "nearly degenerate" below 1e-6); formulas are symbolic or numeric (certificate_formulas.hpp says which and when).
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "analysis/certificate_formulas.hpp"
 #include "analysis/controllability.hpp"
 #include "formalism/chaplygin.hpp"
 
@@ -40,6 +42,11 @@ struct Certificate {
   int distribution_rank = 0;
   int closure_rank = 0;
   int reachable_dim = 0;
+  RankInfo constraint_info, distribution_info, closure_info, control_fields_info;  // rank G: control.G
+  int closure_headings = 0;                  // headings phi the Lie closure was evaluated at (its rank: the largest)
+  std::string formulas;                      // "symbolic" or "numeric"
+  std::string formulas_reason;
+  std::vector<std::string> warnings;         // "nearly degenerate: ..."
   std::vector<std::string> constraint_rows;  // "rate_w = ..."
   std::vector<std::string> independent;      // wheel names
   std::vector<std::string> integrable;       // formulas
@@ -49,10 +56,12 @@ struct Certificate {
   bool controllable = false;
   int control_fields_rank = 0;               // rank of {X_i, [X_0, X_i]} in the 6-dimensional phase space
   FreeMotion free;
-  std::string energy_formula;                // E = T on the constraint, symbolic
+  std::string energy_formula;                // E = T on the constraint
+  CertificateFormulas detail;                // the formulas' numbers (numeric mode): P, W, bracket coefficients
 };
 
-Certificate make_certificate(const Spec& spec, const PlaneEquations& eq, const std::vector<std::string>& independent);
+Certificate make_certificate(const Spec& spec, const PlaneEquations& eq, const std::vector<std::string>& independent,
+                             FormulaMode formulas = FormulaMode::automatic);
 
 std::string certificate_text(const Certificate& c);
 std::string certificate_json(const Certificate& c);

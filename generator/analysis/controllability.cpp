@@ -23,10 +23,9 @@ ControllabilityReport analyse_controllability(const std::vector<WheelGeometry>& 
     G.col(i) = column(wheels[i]);
     scale = std::max(scale, std::hypot(wheels[i].x, wheels[i].y));
   }
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(G);
-  const auto& s = svd.singularValues();
-  for (int k = 0; k < s.size(); ++k)
-    if (s(k) > kTol * scale * std::max(1.0, s(0))) ++r.rank_G;
+  static_assert(kTol == rank_threshold, "one rank rule");
+  r.G = rank_info(G.transpose(), scale);
+  r.rank_G = r.G.rank;
 
   r.all_rollers_parallel = true;
   for (int i = 1; i < n; ++i) {

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "analysis/numeric_rank.hpp"
+
 namespace omnigen {
 
 struct WheelGeometry {
@@ -15,6 +17,7 @@ struct WheelGeometry {
 
 struct ControllabilityReport {
   int rank_G = 0;
+  RankInfo G;  // of G^T: its weakest direction is the body motion (v1, v2, omega) the wheels drive least
   bool all_rollers_parallel = false;
   std::vector<std::pair<std::string, std::string>> acting_as_one;  // alpha_i || alpha_j || r_ij
   std::vector<std::string> satisfying_triple;                       // three wheels with det(4.3) != 0, if any

@@ -41,9 +41,10 @@ const char* kUsage =
     "                         --fold turns the named parameters into numeric constants;\n"
     "                         --name NAME overrides the model (namespace, file) name\n"
     "  show SPEC [--latex]    print the derived equations (S, X0, G, B, reactions, energy; Chaplygin's form)\n"
-    "  check SPEC [--json] [--independent w1,w2,w3]\n"
+    "  check SPEC [--json] [--independent w1,w2,w3] [--formulas auto|symbolic|numeric]\n"
     "                         the certificate: integrable and nonholonomic constraints, brackets, ranks,\n"
-    "                         controllability, free-motion integrals (Borisov Sec. 3)\n"
+    "                         controllability, free-motion integrals (Borisov Sec. 3); --formulas: exact\n"
+    "                         in the parameters or at the values (auto: symbolic where they stay small)\n"
     "  ring --wheels N [-o FILE] [--name NAME]\n"
     "                         write a spec of N omniwheels evenly spaced on a ring (scaling tests)\n"
     "  --version              print the generator version\n"
@@ -176,8 +177,11 @@ int cmd_derive(const std::vector<std::string>& argv) {
 }
 
 int cmd_check(const std::vector<std::string>& argv) {
-  const Args a = parse_args(argv, {"--independent"}, {"--json"});
+  const Args a = parse_args(argv, {"--independent", "--formulas"}, {"--json"});
   if (a.positional.size() != 1) throw UsageError("check expects one SPEC");
+  const std::string formulas = a.options.count("--formulas") ? a.options.at("--formulas") : "auto";
+  if (formulas != "auto" && formulas != "symbolic" && formulas != "numeric")
+    throw UsageError("--formulas expects auto, symbolic or numeric, got '" + formulas + "'");
   // Uncontrollable layouts are reported, not refused.
   const Spec spec = parse_spec_file(a.positional[0], {true});
   if (spec.surface == "sphere") {
@@ -189,7 +193,11 @@ int cmd_check(const std::vector<std::string>& argv) {
   const PlaneEquations eq = derive_plane(spec);
   std::vector<std::string> independent = spec.chaplygin_independent;
   if (a.options.count("--independent")) independent = split_list(a.options.at("--independent"));
-  const Certificate c = make_certificate(spec, eq, independent);
+  const Certificate c = make_certificate(spec, eq, independent,
+                                         formulas == "symbolic" ? FormulaMode::symbolic
+                                         : formulas == "numeric" ? FormulaMode::numeric
+                                                                 : FormulaMode::automatic);
+  for (const auto& w : c.warnings) std::cerr << "warning: " << w << "\n";
   std::cout << (a.has("--json") ? certificate_json(c) : certificate_text(c));
   return 0;
 }
