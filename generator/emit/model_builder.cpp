@@ -230,7 +230,10 @@ void ModelBuilder::add_dynamics_routines(const std::vector<ex>& rhs, const std::
         if (GiNaC::is_a<GiNaC::symbol>(*it)) names.insert(GiNaC::ex_to<GiNaC::symbol>(*it).get_name());
       for (const auto& n : names) {
         auto k = index.find(n);
-        if (k != index.end()) out.emplace_back(k->second, e.diff(done[k->second].symbol));
+        // A constant that depends on no parameter adds nothing to the chain: skip differentiating by it.
+        if (k == index.end()) continue;
+        const auto& d = done[k->second].d;
+        if (std::any_of(d.begin(), d.end(), [](const ex& x) { return !x.is_zero(); })) out.emplace_back(k->second, e.diff(done[k->second].symbol));
       }
       return out;
     };

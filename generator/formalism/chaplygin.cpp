@@ -13,21 +13,6 @@ namespace omnigen {
 using GiNaC::ex;
 using GiNaC::matrix;
 
-namespace {
-
-// Reduces a polynomial in sin(phi), cos(phi) modulo sin^2 + cos^2 = 1 (sin to degree <= 1): the rotation R(phi)
-// drops out of P_s this way (R^T R = E).
-ex trig_simplify(const ex& e, const ex& phi) {
-  const GiNaC::realsymbol S("omnigen_sin"), C("omnigen_cos");
-  const ex p = GiNaC::expand(e.subs(GiNaC::lst{GiNaC::sin(phi), GiNaC::cos(phi)}, GiNaC::lst{S, C}));
-  ex out = 0;
-  for (int k = p.ldegree(S); k <= p.degree(S); ++k)
-    out += p.coeff(S, k) * GiNaC::pow(S, k % 2) * GiNaC::pow(1 - C * C, k / 2);
-  return GiNaC::expand(out).subs(GiNaC::lst{S, C}, GiNaC::lst{GiNaC::sin(phi), GiNaC::cos(phi)});
-}
-
-}  // namespace
-
 ChaplyginEquations chaplygin_equations(const PlaneEquations& eq, const matrix& Mfull, const matrix& P, const matrix& W,
                                        std::vector<size_t> independent, std::vector<ex> q, std::vector<ex> qdot,
                                        std::string kind, bool with_extra) {
@@ -68,33 +53,26 @@ ChaplyginEquations chaplygin_equations(const PlaneEquations& eq, const matrix& M
       ch.beta(i, j) = GiNaC::expand(ch.b[i].diff(ph) * P(2, j) - ch.b[j].diff(ph) * P(2, i));
     }
 
-  // dT/dxdot, dT/dydot of T with the holonomic relations used but xdot, ydot kept (Eq. 23), then on the constraint.
-  const GiNaC::realsymbol xd("omnigen_xdot"), yd("omnigen_ydot");
-  std::vector<ex> vel(3 + n);
-  vel[0] = c * xd + s * yd;  // body components of the world velocity
-  vel[1] = -s * xd + c * yd;
-  ex omega = 0;
-  for (unsigned j = 0; j < m; ++j) omega += P(2, j) * ch.qdot[j];
-  vel[2] = omega;
-  for (unsigned i = 0; i < n; ++i) {
-    ex r = 0;
-    for (unsigned j = 0; j < m; ++j) r += W(i, j) * ch.qdot[j];
-    vel[3 + i] = r;
-  }
-  ex Th = 0;
-  for (unsigned i = 0; i < 3 + n; ++i)
-    for (unsigned j = 0; j < 3 + n; ++j)
-      if (!Mfull(i, j).is_zero()) Th += Mfull(i, j) * vel[i] * vel[j] / 2;
-  ex xdot = 0, ydot = 0;
-  for (unsigned j = 0; j < m; ++j) xdot += ch.a[j] * ch.qdot[j], ydot += ch.b[j] * ch.qdot[j];
-  const GiNaC::exmap on = {{xd, xdot}, {yd, ydot}};
-  const ex px = Th.diff(xd).subs(on), py = Th.diff(yd).subs(on);
-
+  // P_s = sum_k (dT/dxdot alpha_ks + dT/dydot beta_ks) qdot_k (Eq. 23) in closed form: (dT/dxdot, dT/dydot) is
+  // R(phi) p with the body momentum p_a = (M [P; W] qdot)_a, a = v1, v2, and with m0 = P_0k P_2s - P_0s P_2k,
+  // m1 = P_1k P_2s - P_1s P_2k the brackets are alpha_ks = -m1 cos - m0 sin, beta_ks = m0 cos - m1 sin, so the
+  // rotation cancels exactly (R^T R = E):  P_s = sum_k (m0 p_2 - m1 p_1) qdot_k, a quadratic form in qdot with
+  // constant coefficients. (Expanding T with R(phi) and reducing sin^2 + cos^2 = 1 gives the same polynomial,
+  // at a cost that grew to tens of seconds for 8 wheels with every number a parameter.)
+  ex p1 = 0, p2 = 0;
+  for (unsigned j = 0; j < 3 + n; ++j)
+    for (unsigned l = 0; l < m; ++l) {
+      if (!Mfull(0, j).is_zero()) p1 += Mfull(0, j) * PW(j, l) * ch.qdot[l];
+      if (!Mfull(1, j).is_zero()) p2 += Mfull(1, j) * PW(j, l) * ch.qdot[l];
+    }
   for (unsigned s_ = 0; s_ < m; ++s_) {
     ex Ps = 0;
     if (with_extra)
-      for (unsigned k = 0; k < m; ++k) Ps += (px * ch.alpha(k, s_) + py * ch.beta(k, s_)) * ch.qdot[k];
-    ch.extra.push_back(GiNaC::normal(trig_simplify(Ps, phi)));
+      for (unsigned k = 0; k < m; ++k) {
+        const ex m0 = P(0, k) * P(2, s_) - P(0, s_) * P(2, k), m1 = P(1, k) * P(2, s_) - P(1, s_) * P(2, k);
+        Ps += (m0 * p2 - m1 * p1) * ch.qdot[k];
+      }
+    ch.extra.push_back(GiNaC::normal(GiNaC::expand(Ps)));
     ex Q = 0;
     for (unsigned i = 0; i < n; ++i) Q += W(i, s_) * v.wheels[i].torque;
     ch.forces.push_back(Q);

@@ -9,6 +9,8 @@ expect 2 "bad.yaml:2:" -- "$omnigen" derive "$tmp/bad.yaml" -o "$tmp/gen"
 expect 2 "cannot open" -- "$omnigen" show "$tmp/missing.yaml"
 expect 2 "unknown command" -- "$omnigen" frobnicate
 expect 2 "unknown option" -- "$omnigen" show "$root/specs/zeidis2019.yaml" --bogus
+expect 2 "--formulas expects auto, symbolic or numeric" -- "$omnigen" check "$root/specs/zeidis2019.yaml" --formulas exact
+expect 0 "formulas: numeric" -- "$omnigen" check "$root/specs/zeidis2019.yaml" --formulas numeric
 expect 0 "usage" -- "$omnigen" --help
 expect 0 "omnigen" -- "$omnigen" --version
 expect 0 "" -- "$omnigen" derive "$root/specs/zeidis2019.yaml" -o "$tmp/gen"
