@@ -32,6 +32,28 @@ add_custom_target(regenerate
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/regenerate $<TARGET_FILE:omnigen>
   DEPENDS omnigen WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} VERBATIM)
 target_link_libraries(omnigen PRIVATE omnigen_core)
+# Start-up: linked to the shared GiNaC, CLN, yaml-cpp and libstdc++ the program spends ~12 ms of CPU before main
+# (dynamic loading and relocation); statically ~6 ms, most of it the kernel's exec and page faults. The static
+# archives come first on the link line, so --as-needed drops the shared libraries they replace.
+# Off under the sanitizers (their runtimes replace operator new and want the shared libstdc++).
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  set(omnigen_static_default OFF)
+else()
+  set(omnigen_static_default ON)
+endif()
+option(OMNIGEN_STATIC_PROGRAM "link the omnigen program statically (GiNaC, CLN, GMP, yaml-cpp, libstdc++)" ${omnigen_static_default})
+if(OMNIGEN_STATIC_PROGRAM)
+  find_library(OMNIGEN_GINAC_A NAMES libginac.a)
+  find_library(OMNIGEN_CLN_A NAMES libcln.a)
+  find_library(OMNIGEN_GMP_A NAMES libgmp.a)
+  find_library(OMNIGEN_YAML_A NAMES libyaml-cpp.a)
+  if(OMNIGEN_GINAC_A AND OMNIGEN_CLN_A AND OMNIGEN_GMP_A AND OMNIGEN_YAML_A)
+    target_link_libraries(omnigen PRIVATE ${OMNIGEN_GINAC_A} ${OMNIGEN_CLN_A} ${OMNIGEN_GMP_A} ${OMNIGEN_YAML_A})
+    target_link_options(omnigen PRIVATE -static-libstdc++ -static-libgcc -Wl,--as-needed)
+  else()
+    message(STATUS "omnigen: static GiNaC/CLN/GMP/yaml-cpp archives not found; linking the program dynamically")
+  endif()
+endif()
 target_include_directories(omnigen PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
 
 # ---- sphere (issue 7) ----

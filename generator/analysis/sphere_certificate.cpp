@@ -138,8 +138,33 @@ SphereCertificate make_sphere_certificate(const Spec& spec, const SphereEquation
       }
     }
   }
+  // Exact where the numbers stay short (the bundled specs); a layout of measured decimals gives rationals of
+  // hundreds of digits, printed at 10 significant digits instead.
+  const ex E = eq.qv.energy.subs(at);
+  bool long_numbers = false;
+  for (auto it = E.preorder_begin(); it != E.preorder_end() && !long_numbers; ++it)
+    if (GiNaC::is_a<GiNaC::numeric>(*it)) {
+      const GiNaC::numeric& x = GiNaC::ex_to<GiNaC::numeric>(*it);
+      long_numbers = !x.is_rational() || abs(x.numer()) > 1000000 || x.denom() > 1000000;
+    }
   std::ostringstream e;
-  e << eq.qv.energy.subs(at);
+  if (long_numbers) {
+    const ex X = GiNaC::expand(E);
+    bool first = true;
+    for (size_t k = 0; k < (GiNaC::is_a<GiNaC::add>(X) ? X.nops() : 1); ++k) {
+      const ex t = GiNaC::is_a<GiNaC::add>(X) ? X.op(k) : X;
+      ex coeff = 1, rest = 1;
+      for (size_t f = 0; f < (GiNaC::is_a<GiNaC::mul>(t) ? t.nops() : 1); ++f) {
+        const ex u = GiNaC::is_a<GiNaC::mul>(t) ? t.op(f) : t;
+        (GiNaC::is_a<GiNaC::numeric>(u) ? coeff : rest) *= u;
+      }
+      const double v = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(coeff)).to_double();
+      e << (v < 0 ? (first ? "-" : " - ") : (first ? "" : " + ")) << num(std::abs(v)) << "*" << rest;
+      first = false;
+    }
+  } else {
+    e << E;
+  }
   c.energy_formula = e.str();
   return c;
 }

@@ -4,6 +4,7 @@
 // equal, commute, F1 is an integral, and Eq. (5.4) has B = A, so (5.5) holds with k = 1.
 #include <doctest/doctest.h>
 
+#include <array>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -67,4 +68,27 @@ TEST_CASE("sphere check, Fig. 8b with s_i = 1: the printed matrices, I-hat = J-h
   // I-hat = J-hat = K: A = sqrt(det K / det K) K^-1 and B = (K K)^(-1/2) = K^-1, so B = A and (5.5) holds with k = 1.
   for (size_t k = 0; k < 3; ++k) CHECK(c.b[k] == doctest::Approx(c.a[k]).epsilon(1e-12));
   CHECK(c.smallest_odd_k == 1);
+}
+
+TEST_CASE("sphere check with 17-digit decimals: the energy is printed at 10 digits and equals the exact one") {
+  // I11 to 17 digits (a measured value) makes E's coefficients long rationals; printed numerically instead.
+  std::string text = fig8b_text();
+  const std::string exact_J = "I11: {value: 0.06,", measured_J = "I11: {value: 0.060000000000000031,";
+  REQUIRE(text.find(exact_J) != std::string::npos);
+  const SphereCertificate exact = check(text);
+  text.replace(text.find(exact_J), exact_J.size(), measured_J);
+  const SphereCertificate measured = check(text);
+  CHECK(measured.energy_formula.find('/') == std::string::npos);  // no fractions left
+  CHECK(measured.energy_formula.size() < 200);
+  // Both formulas parsed back with GiNaC and compared at a few angular velocities: 10 significant digits.
+  GiNaC::symtab table;
+  for (const char* w : {"omega1", "omega2", "omega3"}) table[w] = GiNaC::symbol(w);
+  GiNaC::parser reader(table);
+  const GiNaC::ex a = reader(exact.energy_formula), b = reader(measured.energy_formula);
+  for (const auto& w : std::vector<std::array<double, 3>>{{1, 0, 0}, {0.3, -1.2, 0.7}, {-2, 0.5, 1.5}}) {
+    const GiNaC::exmap at = {{table["omega1"], w[0]}, {table["omega2"], w[1]}, {table["omega3"], w[2]}};
+    const double ea = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(a.subs(at))).to_double();
+    const double eb = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(b.subs(at))).to_double();
+    CHECK(eb == doctest::Approx(ea).epsilon(1e-9));
+  }
 }
