@@ -207,9 +207,10 @@ FreeMotion analyse_free_motion(const Spec& spec, const PlaneEquations& eq) {
 namespace {
 
 // The weakest body motion (v1, v2, omega) in plain words: a translation, or a rotation about a point.
-std::string motion_words(const Eigen::VectorXd& z) {
+// `size`: the layout's extent; a rotation about a point 1000 sizes away is, for the vehicle, a translation.
+std::string motion_words(const Eigen::VectorXd& z, double size) {
   const double v = std::hypot(z(0), z(1));
-  if (std::abs(z(2)) <= 1e-9 * std::max(v, 1e-300))
+  if (std::abs(z(2)) * 1000 * size <= v)
     return "translation along (" + num(z(0) / v) + ", " + num(z(1) / v) + ")";
   // v + omega J r = 0 at r = J v / omega.
   return "rotation about the body point (" + num(-z(1) / z(2)) + ", " + num(z(0) / z(2)) + ")";
@@ -243,6 +244,8 @@ Certificate make_certificate(const Spec& spec, const PlaneEquations& eq, const s
   for (const auto& w : v.wheels)
     geo.push_back({w.name, evaluate(w.x, values), evaluate(w.y, values), evaluate(w.roller_x, values), evaluate(w.roller_y, values)});
   c.control = analyse_controllability(geo);
+  double size = 1e-3;
+  for (const auto& g : geo) size = std::max(size, std::hypot(g.x, g.y));
   c.controllable = c.control.rank_G == 3;
   const ClosureRanks closure = distribution_ranks(B);
   c.distribution_info = closure.base;
@@ -255,7 +258,7 @@ Certificate make_certificate(const Spec& spec, const PlaneEquations& eq, const s
 
   if (c.control.G.nearly_degenerate())
     c.warnings.push_back("nearly degenerate: rank G = " + std::to_string(c.control.rank_G) + " only by " + ratio_words(c.control.G) +
-                         "; the wheels barely drive the " + motion_words(c.control.G.weakest) +
+                         "; the wheels barely drive the " + motion_words(c.control.G.weakest, size) +
                          " (a change of the layout's numbers in the 7th digit can make it uncontrollable)");
   const std::pair<const char*, const RankInfo*> others[] = {{"the rolling constraints", &c.constraint_info},
                                                             {"the constraint distribution", &c.distribution_info},

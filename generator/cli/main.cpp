@@ -197,7 +197,8 @@ int cmd_check(const std::vector<std::string>& argv) {
                                          formulas == "symbolic" ? FormulaMode::symbolic
                                          : formulas == "numeric" ? FormulaMode::numeric
                                                                  : FormulaMode::automatic);
-  for (const auto& w : c.warnings) std::cerr << "warning: " << w << "\n";
+  if (a.has("--json"))  // the text has them in place
+    for (const auto& w : c.warnings) std::cerr << "warning: " << w << "\n";
   std::cout << (a.has("--json") ? certificate_json(c) : certificate_text(c));
   return 0;
 }
