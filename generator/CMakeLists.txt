@@ -20,7 +20,8 @@ add_library(omnigen_core STATIC
   emit/header.cpp
 )
 target_include_directories(omnigen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(omnigen_core PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt Eigen3::Eigen)
+# omnigen_runtime: the unit table (omnigen/units.hpp) shared by specs and log mappings.
+target_link_libraries(omnigen_core PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt Eigen3::Eigen omnigen_runtime)
 target_compile_definitions(omnigen_core PUBLIC OMNIGEN_VERSION="${OMNIGEN_VERSION}")
 
 add_executable(omnigen cli/main.cpp cli/show.cpp cli/ring.cpp)

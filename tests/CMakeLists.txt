@@ -4,6 +4,7 @@ find_package(doctest REQUIRED)
 
 set(OMNIGEN_TEST_SOURCES
   generator/test_spec_errors.cpp
+  generator/test_spec_units.cpp
   generator/test_quasi_velocity_borisov.cpp
   generator/test_zeidis_constraints.cpp
   formalism/test_chaplygin_zeidis.cpp

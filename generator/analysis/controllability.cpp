@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstdio>
 
 namespace omnigen {
 
@@ -27,6 +28,12 @@ ControllabilityReport analyse_controllability(const std::vector<WheelGeometry>& 
   const auto& s = svd.singularValues();
   for (int k = 0; k < s.size(); ++k)
     if (s(k) > kTol * scale * std::max(1.0, s(0))) ++r.rank_G;
+  // G^T z = 0 <=> z is a left singular vector of a zero singular value (or beyond G's n columns).
+  Eigen::JacobiSVD<Eigen::MatrixXd> full(G, Eigen::ComputeFullU);
+  for (int k = r.rank_G; k < 3; ++k) {
+    const Eigen::Vector3d z = full.matrixU().col(k);
+    r.undrivable.push_back({z(0), z(1), z(2)});
+  }
 
   r.all_rollers_parallel = true;
   for (int i = 1; i < n; ++i) {
@@ -48,9 +55,30 @@ ControllabilityReport analyse_controllability(const std::vector<WheelGeometry>& 
   return r;
 }
 
+std::string describe_body_motion(const std::array<double, 3>& z) {
+  auto num = [](double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.4g", std::abs(v) < 1e-12 ? 0.0 : v);
+    return std::string(b);
+  };
+  const double v = std::hypot(z[0], z[1]);
+  if (std::abs(z[2]) <= kTol * std::max(1.0, v)) {  // a translation
+    if (std::abs(z[1]) <= kTol * v) return "translation along body x (forward)";
+    if (std::abs(z[0]) <= kTol * v) return "sideways translation along body y";
+    return "translation along the body direction (" + num(z[0] / v) + ", " + num(z[1] / v) + ")";
+  }
+  // A rotation about the body point p: the velocity of O is omega e_z x (O - p) = omega (p_y, -p_x).
+  const double px = -z[1] / z[2], py = z[0] / z[2];
+  if (std::hypot(px, py) <= kTol) return "yaw in place (rotation about O)";
+  return "rotation about the body point (" + num(px) + ", " + num(py) + ")";
+}
+
 std::string ControllabilityReport::explanation() const {
   if (rank_G >= 3) return {};
-  std::string s = "the input matrix G (Borisov Eq. 4.5) has rank " + std::to_string(rank_G) +
+  std::string s = "the wheels cannot drive ";
+  for (size_t k = 0; k < undrivable.size(); ++k)
+    s += (k ? k + 1 == undrivable.size() ? " nor " : ", " : "") + describe_body_motion(undrivable[k]);
+  s += " (no wheel torque acts along it: the null space of G^T); the input matrix G (Borisov Eq. 4.5) has rank " + std::to_string(rank_G) +
                   " < 3: no three wheels satisfy Eq. (4.3), det(alpha_i, alpha_j, alpha_k; (J r, alpha)) != 0";
   if (all_rollers_parallel) s += "; all roller axes are parallel";
   for (const auto& [a, b] : acting_as_one) s += "; wheels " + a + " and " + b + " act as one (alpha_i || alpha_j || r_ij)";

@@ -2,6 +2,7 @@
 // column i is (alpha_i, (J r_i, alpha_i)); rank 3 is needed to realise any trajectory.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -18,10 +19,17 @@ struct ControllabilityReport {
   bool all_rollers_parallel = false;
   std::vector<std::pair<std::string, std::string>> acting_as_one;  // alpha_i || alpha_j || r_ij
   std::vector<std::string> satisfying_triple;                       // three wheels with det(4.3) != 0, if any
-  // One sentence for users: which condition of Eq. 4.3 fails (empty when rank_G == 3).
+  // A basis of the null space of G^T: body motions (v1, v2, omega), unit length, that no wheel torque can drive.
+  std::vector<std::array<double, 3>> undrivable;
+  // One sentence for users: which body motion cannot be driven, in plain words, then which condition of Eq. 4.3
+  // fails (empty when rank_G == 3).
   std::string explanation() const;
 };
 
 ControllabilityReport analyse_controllability(const std::vector<WheelGeometry>& wheels);
+
+// A body motion z = (v1, v2, omega) in words: "translation along body y", "rotation about the body point
+// (0.1, 0)", "yaw in place about O", or a translation along a direction given by its components.
+std::string describe_body_motion(const std::array<double, 3>& z);
 
 }  // namespace omnigen

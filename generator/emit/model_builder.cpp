@@ -80,7 +80,9 @@ ModelBuilder::ModelBuilder(const Spec& spec, const std::string& formalism, const
       continue;
     }
     params_.push_back(sym(p.name));
-    m_.params.push_back({p.name, p.unit, p.description});
+    // A converted value says what the spec wrote: "[m] (given as 47.5 mm) wheel radius".
+    const std::string given = p.given.empty() ? "" : "(given as " + p.given + ")";
+    m_.params.push_back({p.name, p.unit, given + (given.empty() || p.description.empty() ? "" : " ") + p.description});
     m_.param_values.push_back(double_literal(GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(p.value)).to_double()));
   }
 }

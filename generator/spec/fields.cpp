@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <algorithm>
+#include <optional>
 #include <cctype>
 #include <set>
 #include <sstream>
@@ -88,7 +89,49 @@ ex FieldReader::expression(const YAML::Node& n, const std::string& field) const 
   if (!n.IsScalar())
     fail(n, field, std::string("expected a number or an expression of parameters, got a ") +
                        (n.IsSequence() ? "list" : n.IsMap() ? "mapping" : "null"));
-  return parse_spec_expression(n.Scalar(), known_, pos_of(n, file_), field);
+  const ex value = parse_spec_expression(n.Scalar(), known_, pos_of(n, file_), field);
+  check_dimension(value, n, field);
+  return value;
+}
+
+namespace {
+// The dimension a spec field expects, from its last key (indices dropped); nullopt for fields without one.
+std::optional<units::Dimension> field_dimension(const std::string& field) {
+  std::string key = field.substr(field.rfind('.') == std::string::npos ? 0 : field.rfind('.') + 1);
+  key = key.substr(0, key.find('['));
+  using namespace units::dims;
+  static const std::map<std::string, units::Dimension> table = {
+      {"mass", mass}, {"inertia", inertia}, {"inertia_axial", inertia}, {"inertia_diametral", inertia},
+      {"position", length}, {"com", length}, {"radius", length}, {"drive_angle", none}, {"roller_angle", none},
+      {"viscous", viscous}, {"coulomb", torque}, {"eps", angular_rate}, {"torque_constant", motor_constant},
+      {"resistance", resistance}, {"supply_voltage", voltage}, {"gear_ratio", none}, {"gravity", acceleration}};
+  const auto it = table.find(key);
+  if (it == table.end()) return std::nullopt;
+  return it->second;
+}
+}  // namespace
+
+void FieldReader::check_dimension(const ex& value, const YAML::Node& n, const std::string& field) const {
+  // A bare angle is radians; an angle beyond one turn was most likely meant in degrees.
+  const std::string key = field.substr(field.rfind('.') == std::string::npos ? 0 : field.rfind('.') + 1);
+  if (key == "drive_angle" || key == "roller_angle") {
+    const double v = number(value, pos_of(n, file_), field);
+    if (std::abs(v) > 2 * M_PI) {
+      const SourcePos at = pos_of(n, file_);
+      std::ostringstream w;
+      w << at.file << ":" << at.line << ":" << at.column << ": field '" << field << "': the angle " << fmt_double(v)
+        << " is in radians (bare angles are radians) and exceeds 2 pi; did you mean " << n.Scalar() << "deg?";
+      warnings_.push_back(w.str());
+    }
+  }
+  if (!GiNaC::is_a<GiNaC::symbol>(value)) return;
+  const auto pu = parameter_units_.find(GiNaC::ex_to<GiNaC::symbol>(value).get_name());
+  const auto expected = field_dimension(field);
+  if (pu == parameter_units_.end() || !expected || pu->second.dimension.same_si(*expected)) return;
+  std::ostringstream m;
+  m << "parameter '" << pu->first << "' is " << units::describe(pu->second.dimension) << " (unit '" << pu->second.unit
+    << "'), expected " << units::describe(*expected) << " (" << units::si_name(*expected) << ")";
+  fail(n, field, m.str());
 }
 
 Quantity FieldReader::quantity(const YAML::Node& n, const std::string& field) const {

@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -39,6 +40,16 @@ class FieldReader {
   void require_sign(const Quantity& q, bool strictly_positive) const;
 
  protected:
+  // A field written as one parameter with a unit must have the field's dimension (a mass given in mm is an
+  // error); parameters inside larger expressions are in SI and not checked.
+  void check_dimension(const GiNaC::ex& value, const YAML::Node& n, const std::string& field) const;
+  struct ParameterUnit {
+    units::Dimension dimension;
+    std::string unit;
+  };
+  std::map<std::string, ParameterUnit> parameter_units_;
+  // Warnings found while reading ("file:line:column: field '...': ..."), handed to Spec::warnings.
+  mutable std::vector<std::string> warnings_;
   std::string file_;
   std::vector<std::string> known_;  // parameter names usable in expressions
   GiNaC::exmap values_;

@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -182,6 +183,7 @@ class Reader : public FieldReader {
     read_surface(root, spec);
     if (spec.surface == "sphere") {  // its own keys, reader and validation (sphere_spec.cpp)
       read_sphere_spec(*this, root, spec, options_, [&] { read_parameters(root, spec); });
+      spec.warnings.insert(spec.warnings.begin(), warnings_.begin(), warnings_.end());
       return spec;
     }
     check_keys(root, "", {"name", "surface", "parameters", "platform", "wheels", "description", "chaplygin"});
@@ -192,6 +194,7 @@ class Reader : public FieldReader {
     read_platform(required(root, "platform", ""), spec);
     read_wheels(required(root, "wheels", ""), spec);
     if (root["chaplygin"]) read_chaplygin(root["chaplygin"], spec);
+    spec.warnings = warnings_;
     validate(spec);
     return spec;
   }
@@ -227,9 +230,10 @@ class Reader : public FieldReader {
       if (!is_identifier(p.name)) fail(it->first, field, "expected an identifier as parameter name (letters, digits, _)");
       if (is_reserved_name(p.name)) fail(it->first, field, "'" + p.name + "' is reserved (a state, input, constant or function name); rename the parameter");
       YAML::Node v = it->second;
+      std::optional<YAML::Node> unit_node;  // (a default YAML::Node converts to true: not a flag)
       if (v.IsMap()) {
         check_keys(v, field, {"value", "unit", "description"});
-        if (v["unit"]) p.unit = string_field(v["unit"], field + ".unit");
+        if (v["unit"]) unit_node = v["unit"];
         if (v["description"]) p.description = string_field(v["description"], field + ".description");
         v = required(v, "value", field);
       }
@@ -238,10 +242,35 @@ class Reader : public FieldReader {
       if (!v.IsScalar()) fail(v, field, "expected a number");
       if (!GiNaC::is_a<GiNaC::numeric>(GiNaC::evalf(p.value)))
         fail(v, field, "expected a number (a parameter's value may not refer to other parameters)");
+      if (unit_node) convert_to_si(*unit_node, field, p);
       spec.parameters.push_back(p);
       known_.push_back(p.name);
       values_[sym(p.name)] = p.value;
     }
+  }
+
+  // A unit must be one of the table's (runtime/omnigen/units.hpp); the value becomes SI, exactly (47.5 mm is
+  // 19/400 m), and the parameter remembers its dimension for the field checks.
+  void convert_to_si(const YAML::Node& unit_node, const std::string& field, Parameter& p) {
+    const std::string text = string_field(unit_node, field + ".unit");
+    std::string why;
+    const auto unit = units::parse(text, &why);
+    if (!unit)
+      fail(unit_node, field + ".unit", "unknown unit '" + text + "': " + why + " (a unit is a product of m, g, s, min, h, A, "
+           "rad, deg, rev, rpm, Hz, N, Nm, J, W, V, Ohm with prefixes n u m c k M, exponents ^-4..^4 and '/', e.g. "
+           "'kg m^2', 'g cm^2', 'N m s', 'mN m', 'N m/A', 'V s/rad', 'm/s^2')");
+    p.has_dimension = true;
+    p.dimension = unit->dim;
+    parameter_units_[p.name] = {unit->dim, text};
+    p.unit = text;
+    if (unit->scale.is_one()) return;
+    std::ostringstream given;
+    given.precision(17);
+    given << GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(p.value)).to_double() << " " << text;
+    p.given = given.str();
+    const units::Scale& s = unit->scale;
+    p.value = p.value * GiNaC::numeric(s.num) / GiNaC::numeric(s.den) * GiNaC::pow(10, s.pow10) * GiNaC::pow(GiNaC::Pi, s.pow_pi);
+    p.unit = units::si_name(unit->dim);
   }
 
   void read_platform(const YAML::Node& n, Spec& spec) const {
@@ -419,6 +448,18 @@ class Reader : public FieldReader {
     for (const auto& w : spec.wheels)
       geo.push_back({w.name, number(w.x.value, w.x.pos, w.x.field), number(w.y.value, w.y.pos, w.y.field),
                      number(w.roller_x, w.pos, "roller axis"), number(w.roller_y, w.pos, "roller axis")});
+    // Two wheels at one place (on the plane: one contact point) would be one wheel with two constraints.
+    double size = 0;
+    for (const auto& g : geo) size = std::max(size, std::hypot(g.x, g.y));
+    for (size_t j = 0; j < geo.size(); ++j)
+      for (size_t i = 0; i < j; ++i)
+        if (std::hypot(geo[j].x - geo[i].x, geo[j].y - geo[i].y) <= 1e-9 * std::max(size, 1e-300)) {
+          const WheelSpec& w = spec.wheels[j];
+          const std::string field = w.x.field.substr(0, w.x.field.rfind('['));
+          throw InputError(w.x.pos, field, "wheel '" + w.name + "' is at the same position as wheel '" + geo[i].name +
+                                               "' (line " + std::to_string(spec.wheels[i].x.pos.line) +
+                                               "): two wheels cannot touch the ground at one point; expected distinct positions");
+        }
     const ControllabilityReport rep = analyse_controllability(geo);
     if (rep.rank_G < 3) {
       const std::string msg = "layout is not controllable: " + rep.explanation();

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "spec/error.hpp"
+#include "omnigen/units.hpp"
 
 namespace omnigen {
 
@@ -21,10 +22,13 @@ struct Quantity {
 
 struct Parameter {
   std::string name;
-  GiNaC::ex value;  // exact number (e.g. 31/10, sqrt(2)/2)
-  std::string unit;
+  GiNaC::ex value;  // exact number in SI (e.g. 31/10, sqrt(2)/2): a value given in another unit is converted
+  std::string unit;  // the unit of `value`: as written when it is SI already ("kg m^2"), else the SI spelling ("m")
+  std::string given;  // "47.5 mm" when the spec's value was converted, else empty
   std::string description;
   SourcePos pos;
+  bool has_dimension = false;  // a unit was given: `dimension` is its dimension (checked where used as a field)
+  units::Dimension dimension;
 };
 
 struct PlatformSpec {

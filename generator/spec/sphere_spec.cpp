@@ -1,6 +1,7 @@
 #include "spec/sphere_spec.hpp"
 
 #include <Eigen/Dense>
+#include <array>
 #include <cmath>
 #include <set>
 
@@ -126,6 +127,7 @@ class SphereReader {
     if (!n.IsSequence()) r_.fail(n, "wheels", "expected a list of wheels");
     sp.wheels_pos = r_.pos(n);
     std::set<std::string> names;
+    std::vector<std::pair<std::string, std::array<double, 3>>> contacts;
     const double R = num(sp.radius);
     const int sigma = sp.inside ? 1 : -1;
     for (size_t i = 0; i < n.size(); ++i) {
@@ -158,6 +160,14 @@ class SphereReader {
         r_.fail(w["position"], where + ".position",
                 "the wheel centre must be at distance R " + std::string(sp.inside ? "- h" : "+ h") + " = " + fmt_double(want) +
                     " from the sphere's centre (side: " + (sp.inside ? "inside" : "outside") + "), got |position| = " + fmt_double(dist));
+      // Each wheel touches the sphere at R r / |r|: two wheels on one radial line would share the contact point.
+      for (const auto& [other, dir] : contacts) {
+        const double d = std::hypot(std::hypot(rx / dist - dir[0], ry / dist - dir[1]), rz / dist - dir[2]);
+        if (d <= 1e-9)
+          r_.fail(w["position"], where + ".position", "wheel '" + ws.name + "' touches the sphere at the same point as wheel '" +
+                                                         other + "' (the same direction from the centre); expected distinct contact points");
+      }
+      contacts.push_back({ws.name, {rx / dist, ry / dist, rz / dist}});
 
       const YAML::Node an = r_.required(w, "axle", where);
       const Vector3 axle = vector3(an, where + ".axle");

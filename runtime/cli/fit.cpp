@@ -5,6 +5,7 @@
 // report says so with Ceres' message and the exit status is 1.
 #include "fit.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -227,7 +228,12 @@ int cmd_fit(const std::vector<std::string>& argv) {
     } else {
       o << "fit of " << m->name << " to " << logs.size() << " log(s): " << (r.converged ? "converged" : "NOT converged")
         << " after " << r.iterations << " iterations (" << r.message << ")\n";
-      for (size_t q = 0; q < free.size(); ++q) o << "  " << free[q] << " = " << num(r.estimate[q]) << " +- " << num(r.std_error[q]) << "\n";
+      for (size_t q = 0; q < free.size(); ++q) {
+        // A parameter the data cannot separate is not estimated: say so rather than print "+- 0".
+        const bool held_here = std::find(r.unidentifiable.begin(), r.unidentifiable.end(), free[q]) != r.unidentifiable.end();
+        o << "  " << free[q] << " = " << num(r.estimate[q])
+          << (held_here ? std::string(" (held at its reference value: not separately identifiable)") : " +- " + num(r.std_error[q])) << "\n";
+      }
       o << "base parameters (what the data determines):\n";
       for (const auto& b : r.base) o << "  " << b.formula << " = " << num(b.value) << " +- " << num(b.std_error) << "\n";
       if (!r.unidentifiable.empty()) {

@@ -43,6 +43,8 @@ const char* kUsage =
     "  simulate   integrate from an initial state under constant inputs or an input CSV; CSV out, --plot\n"
     "  plan       torques (minimum norm) and reactions along a trajectory (Borisov Sec. 4.2); --track closes the\n"
     "             loop (computed torque + PD) from an initial state off the trajectory\n"
+    "  fit        fit parameters (masses, inertias, friction, motor constants) to logged runs: equation error,\n"
+    "             then output error with Ceres; standard errors, base parameters, --validate on held-out logs\n"
     "  --version, --help\n"
     "\n"
     "Names (DESIGN.md section 2): states x, y, phi, v1, v2, omega (quasi) or x, y, phi, rate_<wheel>... (chaplygin,\n"

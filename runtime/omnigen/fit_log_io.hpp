@@ -17,9 +17,9 @@
 // {column: m1setvel, dead_band: 0.01} counts |ref| <= dead_band (raw units of ref) as 0: set points that are
 // rounding residue (-6e-6 rad/s for a wheel meant to stand still) do not decide a sign.
 //
-// Units (each target name has a dimension; a unit of another dimension is an error): time s, ms, us; angle
-// rad, deg, rev; length m, cm, mm; angular rate rad/s, deg/s, rpm; speed m/s, mm/s; torque N m, mN m;
-// current A, mA; voltage V, mV; duty 1, %.
+// Units (each target name has a dimension; a unit of another dimension is an error): any unit of the table in
+// runtime/omnigen/units.hpp with that dimension, e.g. time s, ms, us, ns; angle rad, deg, rev; length m, mm;
+// angular rate rad/s, deg/s, rpm; speed m/s, mm/s; torque N m, Nm, mN m; current A, mA; voltage V, mV; duty 1, %.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -28,12 +28,14 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "omnigen/csv.hpp"
 #include "omnigen/fit.hpp"
+#include "omnigen/units.hpp"
 
 namespace omnigen {
 
@@ -72,18 +74,31 @@ inline std::string dimension_of(const FitModel& m, const std::string& name) {
   return "";
 }
 
-inline const std::map<std::string, std::map<std::string, double>>& units() {
-  static const std::map<std::string, std::map<std::string, double>> u = {
-      {"time", {{"s", 1}, {"ms", 1e-3}, {"us", 1e-6}}},
-      {"angle", {{"rad", 1}, {"deg", M_PI / 180}, {"rev", 2 * M_PI}}},
-      {"length", {{"m", 1}, {"cm", 1e-2}, {"mm", 1e-3}}},
-      {"angular rate", {{"rad/s", 1}, {"deg/s", M_PI / 180}, {"rpm", 2 * M_PI / 60}}},
-      {"speed", {{"m/s", 1}, {"mm/s", 1e-3}}},
-      {"torque", {{"N m", 1}, {"mN m", 1e-3}}},
-      {"current", {{"A", 1}, {"mA", 1e-3}}},
-      {"voltage", {{"V", 1}, {"mV", 1e-3}}},
-      {"duty", {{"1", 1}, {"%", 1e-2}}}};
-  return u;
+// The dimension of each kind of signal (runtime/omnigen/units.hpp): the mapping's units must have it exactly
+// (rad counts here: an angle is not a duty cycle).
+inline units::Dimension dimension(const std::string& kind) {
+  using namespace units::dims;
+  static const std::map<std::string, units::Dimension> d = {
+      {"time", time}, {"angle", angle}, {"length", length}, {"angular rate", angular_rate}, {"speed", speed},
+      {"torque", torque}, {"current", current}, {"voltage", voltage}, {"duty", none}};
+  return d.at(kind);
+}
+
+// The factor to SI of a mapping's unit for a signal of the given kind; nullopt if the unit is not of that kind.
+inline std::optional<double> unit_factor(const std::string& unit, const std::string& kind) {
+  const auto u = units::parse(unit);
+  if (!u || u->dim != dimension(kind)) return std::nullopt;
+  return u->factor();
+}
+
+// A signal name the model has: an input, angle_/rate_ of one of its wheels, or a pose or body-velocity name.
+inline bool model_has_signal(const FitModel& m, const std::string& name) {
+  for (const char* s : {"x", "y", "phi", "v1", "v2", "omega"})
+    if (name == s) return true;
+  if (std::find(m.input_names.begin(), m.input_names.end(), name) != m.input_names.end()) return true;
+  for (const auto& w : m.wheel_names)
+    if (name == "angle_" + w || name == "rate_" + w) return true;
+  return false;
 }
 
 inline std::string where(const std::string& file, const YAML::Node& n) {
@@ -130,15 +145,11 @@ inline LogMapping read_mapping(const std::string& path, const FitModel& m) {
       c.unit_at = fitio::where(path, n["unit"]);
       c.unit_at.resize(c.unit_at.size() - std::string(": error: ").size());
       const std::string dim = fitio::dimension_of(m, target);
-      const auto& table = fitio::units().at(dim);
-      if (!table.count(c.unit)) {
-        std::string found, valid;
-        for (const auto& [d, us] : fitio::units())
-          if (us.count(c.unit)) found = d;
-        for (const auto& [u, f] : table) valid += (valid.empty() ? "" : ", ") + u;
+      if (!fitio::unit_factor(c.unit, dim)) {
+        const auto parsed = units::parse(c.unit);
         throw LogError(fitio::where(path, n["unit"]) + "field '" + field + ".unit': unit '" + c.unit + "'" +
-                       (found.empty() ? " is unknown" : " is a unit of " + found) + "; '" + target + "' is " +
-                       (dim == "angle" || dim == "angular rate" ? "an " : "a ") + dim + " (expected one of " + valid + ")");
+                       (parsed ? " is " + units::describe(parsed->dim) : std::string(" is unknown")) + "; '" + target + "' is " +
+                       units::describe(fitio::dimension(dim)) + " (e.g. " + units::si_name(fitio::dimension(dim)) + ")");
       }
     }
     for (const char* k : {"scale", "offset"})
@@ -206,9 +217,15 @@ inline LogMapping read_mapping(const std::string& path, const FitModel& m) {
       if (!v.IsMap()) throw LogError(fitio::where(path, v) + "field 'columns': expected a mapping DESIGN name: {column, ...}");
       for (auto c = v.begin(); c != v.end(); ++c) {
         const std::string target = c->first.Scalar();
-        if (fitio::dimension_of(m, target).empty() || target == "t")
-          throw LogError(fitio::where(path, c->first) + "field 'columns." + target + "': unknown signal name (expected an input " +
-                         (m.input_names.empty() ? std::string("") : m.input_names[0]) + ", angle_<wheel>, rate_<wheel>, x, y, phi, v1, v2 or omega)");
+        if (fitio::dimension_of(m, target).empty() || target == "t" || !fitio::model_has_signal(m, target)) {
+          std::string inputs;
+          for (const auto& u : m.input_names) inputs += (inputs.empty() ? "" : ", ") + u;
+          std::string wheels;
+          for (const auto& w : m.wheel_names) wheels += (wheels.empty() ? "" : ", ") + w;
+          throw LogError(fitio::where(path, c->first) + "field 'columns." + target + "': model " + m.name +
+                         " has no signal '" + target + "' (its inputs: " + inputs + "; angle_<wheel> and rate_<wheel> for the wheels " +
+                         wheels + "; x, y, phi, v1, v2, omega)");
+        }
         LogMapping::Column col{"", "", 1, 0, "", 0, ""};
         read_column(c->second, target, col);
         map.columns[target] = col;
@@ -255,11 +272,11 @@ inline LogMapping read_mapping(const std::string& path, const FitModel& m) {
       std::string u = "s";
       if (v.IsMap() && v["unit"]) {
         u = unit.IsScalar() ? unit.Scalar() : std::string();
-        if (!fitio::units().at("time").count(u))
-          throw LogError(fitio::where(path, unit) + "field 'max_gap.unit': expected a unit of time (ms, s, us), got '" +
+        if (!fitio::unit_factor(u, "time"))
+          throw LogError(fitio::where(path, unit) + "field 'max_gap.unit': expected a unit of time (s, ms, us, ns, min), got '" +
                          (unit.IsScalar() ? u : std::string(unit.IsMap() ? "a mapping" : "a list")) + "'");
       }
-      map.max_gap = g * fitio::units().at("time").at(u);
+      map.max_gap = g * *fitio::unit_factor(u, "time");
       map.max_gap_text = value.Scalar() + " " + u;
       map.max_gap_at = fitio::where(path, it->first);
       map.max_gap_at.resize(map.max_gap_at.size() - std::string(": error: ").size());
@@ -347,7 +364,7 @@ inline FitLog read_fit_log(const std::string& path, const FitModel& m, const Log
     if (!table.has(c.column)) throw missing(c.column, c.column == target ? "" : " (mapped to '" + target + "')");
     std::vector<double> v = table.column(c.column);
     double f = 1;
-    if (!c.unit.empty()) f = fitio::units().at(fitio::dimension_of(m, target)).at(c.unit);
+    if (!c.unit.empty()) f = *fitio::unit_factor(c.unit, fitio::dimension_of(m, target));
     for (auto& x : v) x = c.scale * f * x + c.offset;
     if (!c.sign_from.empty()) {
       if (!table.has(c.sign_from)) throw missing(c.sign_from, " (sign_from of '" + target + "')");
@@ -389,9 +406,28 @@ inline FitLog read_fit_log(const std::string& path, const FitModel& m, const Log
     else if (table.has(tname)) log.columns[tname] = table.column(tname);
     else if (input) column({tname, "", 1, 0, "", 0, ""}, tname);  // throws: every input is needed
   }
-  if (!(has_all(log, "angle_", m.wheel_names) || has_all(log, "rate_", m.wheel_names) || (log.has("x") && log.has("y") && log.has("phi"))))
+  if (!(has_all(log, "angle_", m.wheel_names) || has_all(log, "rate_", m.wheel_names) || (log.has("x") && log.has("y") && log.has("phi")))) {
+    // Name what is missing of the most complete group (a log with three of four angles lacks one angle).
+    std::vector<std::vector<std::string>> groups(3);
+    for (const auto& w : m.wheel_names) groups[0].push_back("angle_" + w), groups[1].push_back("rate_" + w);
+    groups[2] = {"x", "y", "phi"};
+    std::string detail;
+    size_t best_have = 0;
+    for (const auto& g : groups) {
+      std::vector<std::string> have, lack;
+      for (const auto& s : g) (log.has(s) ? have : lack).push_back(s);
+      if (have.size() <= best_have) continue;
+      best_have = have.size();
+      auto list = [](const std::vector<std::string>& v) {
+        std::string s;
+        for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+        return s;
+      };
+      detail = ": " + list(lack) + (lack.size() == 1 ? " is" : " are") + " missing; the log has " + list(have);
+    }
     throw CsvError(path, table.header_line, 0,
-                   "no motion signals: expected all wheel angles (angle_<wheel>), all wheel rates (rate_<wheel>) or the pose (x, y, phi)");
+                   "no motion signals: expected all wheel angles (angle_<wheel>), all wheel rates (rate_<wheel>) or the pose (x, y, phi)" + detail);
+  }
   return log;
 }
 

@@ -28,7 +28,7 @@ expect 2 "dup.csv:10:1: error: column 't': duplicate time 0.07" -- "$omnisim" fi
 head -20 "$tmp/log.csv" > "$tmp/short.csv"
 expect 2 "too few samples: 19 rows" -- "$omnisim" fit --model kiwi3 --log "$tmp/short.csv" --free m0
 printf 'columns:\n  phi: {column: phi, unit: mm}\n' > "$tmp/badunit.yaml"
-expect 2 "badunit.yaml:2:.*unit 'mm' is a unit of length; 'phi' is an angle" -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --map "$tmp/badunit.yaml" --free m0
+expect 2 "badunit.yaml:2:.*unit 'mm' is a length; 'phi' is an angle" -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --map "$tmp/badunit.yaml" --free m0
 printf 'columns:\n  heading: {column: phi}\n' > "$tmp/badname.yaml"
 expect 2 "badname.yaml:2:3: error: field 'columns.heading': unknown signal name" -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --map "$tmp/badname.yaml" --free m0
 expect 2 "unknown parameter 'mass'" -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --free mass

@@ -170,7 +170,7 @@ TEST_CASE("fit log io: each bad mapping key names file:line:column, the field an
   CHECK(map_error("g2.yaml", "max_gap: {value: soon, unit: s}\n") ==
         f + "g2.yaml:1:18: error: field 'max_gap.value': expected a positive time step (a number, or {value: 0.1, unit: s}), got 'soon'");
   CHECK(map_error("g3.yaml", "max_gap: {value: 0.1, unit: m}\n") ==
-        f + "g3.yaml:1:29: error: field 'max_gap.unit': expected a unit of time (ms, s, us), got 'm'");
+        f + "g3.yaml:1:29: error: field 'max_gap.unit': expected a unit of time (s, ms, us, ns, min), got 'm'");
   CHECK(map_error("g4.yaml", "max_gap: {valeu: 0.1}\n") == f + "g4.yaml:1:11: error: field 'max_gap.valeu': unknown key (valid keys: value, unit)");
   CHECK(map_error("g5.yaml", "max_gap: {unit: s}\n") == f + "g5.yaml:1:10: error: field 'max_gap': missing required field 'value'");
   CHECK(map_error("g6.yaml", "max_gap: 0\n") ==
@@ -190,12 +190,32 @@ TEST_CASE("fit log io: each bad mapping key names file:line:column, the field an
   // The time has no sign.
   CHECK(map_error("s3.yaml", "time: {column: t, sign_from: x}\n") ==
         f + "s3.yaml:1:19: error: field 'time.sign_from': unknown key (valid keys: column, unit, scale, offset)");
+  // A signal the model does not have: robotino's wheels are w1, w2, w3 and its inputs currents.
+  CHECK(map_error("c1.yaml", "columns:\n  current_w4: m1cur\n") ==
+        f + "c1.yaml:2:3: error: field 'columns.current_w4': model robotino has no signal 'current_w4' (its inputs: current_w1, "
+            "current_w2, current_w3; angle_<wheel> and rate_<wheel> for the wheels w1, w2, w3; x, y, phi, v1, v2, omega)");
+  CHECK(map_error("c2.yaml", "columns:\n  tau_w1: m1cur\n").find("model robotino has no signal 'tau_w1'") != std::string::npos);
+  CHECK(map_error("c3.yaml", "columns:\n  angle_fl: m1pos\n").find("has no signal 'angle_fl'") != std::string::npos);
+  // Units come from the one table (runtime/omnigen/units.hpp): ns for ROS stamps, Nm as usually spelt.
+  CHECK(map_error("u1.yaml", "time: {column: stamp, unit: ns}\n").empty());
+  CHECK(map_error("u2.yaml", "columns:\n  phi: {column: ang, unit: furlong}\n") ==
+        f + "u2.yaml:2:33: error: field 'columns.phi.unit': unit 'furlong' is unknown; 'phi' is an angle (e.g. rad)");
+  CHECK(omnigen::fitio::unit_factor("Nm", "torque") == 1.0);
+  CHECK(omnigen::fitio::unit_factor("mN m", "torque") == doctest::Approx(1e-3).epsilon(1e-15));
+  CHECK(omnigen::fitio::unit_factor("ns", "time") == doctest::Approx(1e-9).epsilon(1e-15));
+  CHECK_FALSE(omnigen::fitio::unit_factor("rad", "duty"));  // an angle is not a duty cycle
   CHECK(map_error("k1.yaml", "delimeter: \";\"\n") ==
         f + "k1.yaml:1:1: error: field 'delimeter': unknown key (valid keys: time, columns, delimiter, header_rows, names_row, units_row, max_gap, description)");
 }
 
 TEST_CASE("fit log io: a gap longer than the mapping allows, a negative magnitude, a missing sign column") {
   const std::string f = kDir;
+  // Two of three wheel angles (and y, phi without x): the message names the one missing angle.
+  std::string two_angles = kMapping;
+  two_angles.erase(two_angles.find("  angle_w3:"), std::string("  angle_w3: {column: m3pos, scale: 1.99045e-4}\n").size());
+  CHECK(log_error("motion", robotino_log(30), two_angles) ==
+        f + "motion.csv:3: error: no motion signals: expected all wheel angles (angle_<wheel>), all wheel rates (rate_<wheel>) "
+            "or the pose (x, y, phi): angle_w3 is missing; the log has angle_w1, angle_w2");
   // 30 ms steps, then 250 ms from row 9 (t = 270 ms, line 13) to row 10 (t = 520 ms, line 14).
   CHECK(log_error("gap", robotino_log(30, 9, 250), kMapping) ==
         f + "gap.csv:14:1: error: column 't': time step of 0.25 s since line 13 (t = 0.27 s, now 0.52 s); expected a gap of at most 100 ms (max_gap, " +
