@@ -12,5 +12,17 @@ expect 2 "unknown option" -- "$omnigen" show "$root/specs/zeidis2019.yaml" --bog
 expect 0 "usage" -- "$omnigen" --help
 expect 0 "omnigen" -- "$omnigen" --version
 expect 0 "" -- "$omnigen" derive "$root/specs/zeidis2019.yaml" -o "$tmp/gen"
+# Units convert, and the header says what was given; a bare angle beyond a turn warns on stderr (exit 0).
+cat > "$tmp/mm.yaml" <<'SPEC'
+name: mm
+parameters: {R: {value: 50, unit: mm, description: wheel radius}, L: 0.2}
+platform: {mass: 4, inertia: 0.1}
+wheels:
+  - {name: a, position: [L, 0], drive_angle: 360, radius: R, inertia_axial: 4e-4}
+  - {name: b, position: [-L/2, L*sqrt(3)/2], drive_angle: 210deg, radius: R, inertia_axial: 4e-4}
+  - {name: c, position: [-L/2, -L*sqrt(3)/2], drive_angle: 330deg, radius: R, inertia_axial: 4e-4}
+SPEC
+expect 0 "did you mean 360deg?" -- "$omnigen" derive "$tmp/mm.yaml" -o "$tmp/gen"
+grep -q 'R = 0.050000000000000003 \[m\] (given as 50 mm)' "$tmp/gen/mm.hpp" || { echo "FAIL: the header does not state R in SI with its given unit"; grep ' R = ' "$tmp/gen/mm.hpp"; fail=1; }
 [ "$fail" = 0 ] && echo "cli exit codes: all passed"
 exit $fail
