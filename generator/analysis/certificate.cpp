@@ -204,13 +204,7 @@ namespace {
 
 // The weakest body motion (v1, v2, omega) in plain words: a translation, or a rotation about a point.
 // `size`: the layout's extent; a rotation about a point 1000 sizes away is, for the vehicle, a translation.
-std::string motion_words(const Eigen::VectorXd& z, double size) {
-  const double v = std::hypot(z(0), z(1));
-  if (std::abs(z(2)) * 1000 * size <= v)
-    return "translation along (" + num(z(0) / v) + ", " + num(z(1) / v) + ")";
-  // v + omega J r = 0 at r = J v / omega.
-  return "rotation about the body point (" + num(-z(1) / z(2)) + ", " + num(z(0) / z(2)) + ")";
-}
+std::string motion_words(const Eigen::VectorXd& z, double size) { return describe_body_motion({z(0), z(1), z(2)}, size); }
 
 std::string ratio_words(const RankInfo& r) {
   return "sigma_min = " + num(r.sigma_min) + " = " + num(r.sigma_min / r.sigma_max) + " sigma_max";
