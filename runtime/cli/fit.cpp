@@ -1,4 +1,4 @@
-// omnisim fit --model M --log F.csv [--log ...] [--map F.yaml] --free p1,p2,... [--validate F.csv] [--json]
+// omnisim fit --model M --log F.csv [--log ...] [--map F.yaml] --free p1,p2,...|none [--validate F.csv ...] [--json]
 //             [--set k=v,...] [--segment S] [--robust | --huber K] [--plot F.png|svg] [--progress | --quiet]
 // Equation-error then output-error identification (runtime/omnigen/fit.hpp); prints the report as text or JSON
 // (DESIGN.md section 5). Bad input: exit status 2 with file:line:column; a fit that does not converge: the
@@ -35,12 +35,14 @@
 namespace {
 
 const char* kFitUsage =
-    "usage: omnisim fit --model M --log F.csv [--log F2.csv ...] [--map F.yaml] --free p1,p2,...\n"
-    "                   [--validate F.csv] [--set k=v,...] [--segment SECONDS] [--max-iterations N]\n"
+    "usage: omnisim fit --model M --log F.csv [--log F2.csv ...] [--map F.yaml] --free p1,p2,...|none\n"
+    "                   [--validate F.csv ...] [--set k=v,...] [--segment SECONDS] [--max-iterations N]\n"
     "                   [--robust | --huber K] [--plot F.png|F.svg] [--progress | --quiet] [--json]\n"
     "  Fits the free parameters (masses, inertias, friction, motor constants) to logged runs: equation error on\n"
     "  the regressor for a start, then output error with Ceres (multiple shooting). --map renames columns and\n"
-    "  converts units (see docs/fit.md); --validate reports the prediction error on a held-out log.\n"
+    "  converts units (see docs/fit.md). --validate (repeatable) simulates each held-out log open loop from its\n"
+    "  first sample under its logged inputs (RMS, NRMSE fit, R^2 per signal; the segment-restart RMS besides).\n"
+    "  --free none fits nothing: the parameters as given (--set) are evaluated on the logs and validated.\n"
     "  --robust rejects outliers (Huber loss beyond 3 noise sigmas, --huber K for another threshold; equation-\n"
     "  error rows beyond 4 RMS dropped). --plot draws logged versus predicted signals for every log.\n"
     "  Progress: a line per iteration on stderr once the fit runs longer than 2 s (--progress: from the start,\n"
@@ -76,6 +78,64 @@ std::string num(double v) {
 // A number as the text report gives it, 10 significant digits: the JSON holds the double nearest to that text.
 double rounded(double v) { return std::strtod(num(v).c_str(), nullptr); }
 
+using Json = nlohmann::ordered_json;
+
+Json fit_json(const std::map<std::string, omnigen::SignalFit>& f, bool full) {
+  Json j = Json::object();
+  for (const auto& [n, v] : f) {
+    j[n] = {{"rms", rounded(v.rms)}};
+    if (full) j[n]["nrmse_fit"] = rounded(v.nrmse_fit), j[n]["r2"] = rounded(v.r2);
+  }
+  return j;
+}
+
+Json missing_json(const omnigen::FitLog& log) {
+  Json j = Json::object();
+  for (const auto& [n, mask] : log.missing) j[n] = log.missing_count(n);
+  return j;
+}
+
+// Per signal, over the samples of several traces together (the pooled figures of the validation logs).
+std::map<std::string, omnigen::SignalFit> pooled_fit(const std::vector<omnigen::FitTrace>& traces, const std::vector<omnigen::FitLog>& logs) {
+  omnigen::FitTrace all;
+  std::map<std::string, size_t> index;
+  omnigen::FitLog none;
+  for (size_t L = 0; L < traces.size(); ++L)
+    for (size_t g = 0; g < traces[L].signals.size(); ++g) {
+      const std::string& n = traces[L].signals[g];
+      if (!index.count(n)) index[n] = index.size(), all.signals.push_back(n), all.logged.emplace_back(), all.predicted.emplace_back();
+      for (size_t j = 0; j < traces[L].t.size(); ++j)
+        if (!logs[L].is_missing(n, static_cast<size_t>(traces[L].rows[j]))) {
+          all.logged[index[n]].push_back(traces[L].logged[g][j]);
+          all.predicted[index[n]].push_back(traces[L].predicted[g][j]);
+        }
+    }
+  std::map<std::string, omnigen::SignalFit> out;
+  for (size_t g = 0; g < all.signals.size(); ++g) {
+    omnigen::FitTrace one;
+    one.signals = {all.signals[g]};
+    one.logged = {all.logged[g]};
+    one.predicted = {all.predicted[g]};
+    one.t.assign(all.logged[g].size(), 0.0);
+    out[all.signals[g]] = omnigen::trace_fit(one, none).at(all.signals[g]);
+  }
+  return out;
+}
+
+std::string text_fit(const std::map<std::string, omnigen::SignalFit>& f) {
+  std::string s;
+  for (const auto& [n, v] : f) s += "  " + n + ": RMS " + num(v.rms) + ", NRMSE fit " + num(v.nrmse_fit) + " %, R^2 " + num(v.r2) + "\n";
+  return s;
+}
+
+std::string dirty_text(const omnigen::FitLog& log) {
+  std::string s;
+  if (log.dropped_rows > 0) s += " " + std::to_string(log.dropped_rows) + " row(s) dropped (time not increasing);";
+  for (const auto& [n, mask] : log.missing)
+    if (log.missing_count(n) > 0) s += " " + std::to_string(log.missing_count(n)) + " sample(s) of " + n + " missing;";
+  return s.empty() ? s : " (" + s.substr(1, s.size() - 2) + ")";
+}
+
 // Writes each trace as t, then logged and predicted per signal, into a scratch folder and draws them.
 void plot_traces(const std::vector<omnigen::FitTrace>& traces, size_t n_training, const std::string& out, const std::string& title) {
   std::string dir_template = (std::filesystem::temp_directory_path() / "omnisim-fit-plot-XXXXXX").string();
@@ -110,8 +170,8 @@ void plot_traces(const std::vector<omnigen::FitTrace>& traces, size_t n_training
 
 int cmd_fit(const std::vector<std::string>& argv) {
   try {
-    std::string model, map_file, validate, plot;
-    std::vector<std::string> logs, free, sets;
+    std::string model, map_file, plot;
+    std::vector<std::string> logs, free, sets, validate;
     bool json = false, progress = false, quiet = false;
     double segment = 2.0, huber = 0;
     int max_iterations = 100;
@@ -125,7 +185,7 @@ int cmd_fit(const std::vector<std::string>& argv) {
       else if (a == "--log") logs.push_back(value());
       else if (a == "--map") map_file = value();
       else if (a == "--free") free = split(value(), ',');
-      else if (a == "--validate") validate = value();
+      else if (a == "--validate") validate.push_back(value());
       else if (a == "--set") sets = split(value(), ',');
       else if (a == "--segment") segment = std::stod(value());
       else if (a == "--max-iterations") max_iterations = std::stoi(value());
@@ -145,7 +205,9 @@ int cmd_fit(const std::vector<std::string>& argv) {
     }
     if (model.empty()) throw Usage("fit expects --model M");
     if (logs.empty()) throw Usage("fit expects at least one --log F.csv");
-    if (free.empty()) throw Usage("fit expects --free p1,p2,... (the parameters to estimate)");
+    if (free.empty()) throw Usage("fit expects --free p1,p2,... (the parameters to estimate) or --free none");
+    const bool no_fit = free.size() == 1 && free[0] == "none";
+    if (no_fit) free.clear();
     if (progress && quiet) throw Usage("--progress and --quiet exclude each other");
     if (!plot.empty()) {
       try {
@@ -181,7 +243,7 @@ int cmd_fit(const std::vector<std::string>& argv) {
     std::vector<omnigen::FitLog> data;
     for (const auto& f : logs) data.push_back(omnigen::read_fit_log(f, *m, mapped ? &mapping : nullptr));
     std::vector<omnigen::FitLog> held;
-    if (!validate.empty()) held.push_back(omnigen::read_fit_log(validate, *m, mapped ? &mapping : nullptr));
+    for (const auto& f : validate) held.push_back(omnigen::read_fit_log(f, *m, mapped ? &mapping : nullptr));
 
     omnigen::OutputErrorOptions opt;
     opt.segment_seconds = segment;
@@ -189,14 +251,33 @@ int cmd_fit(const std::vector<std::string>& argv) {
     opt.progress_after = quiet ? -1 : 2.0;
     opt.max_iterations = max_iterations;
     opt.huber = huber;
-    const omnigen::FitReport r = omnigen::fit_parameters(*m, data, free, reference, opt);
-    std::map<std::string, double> prediction;
-    omnigen::Prediction validation;
-    if (!held.empty()) prediction = (validation = omnigen::predict_log(*m, held[0], r.params, opt)).rms;
+    omnigen::FitReport r;
+    if (no_fit) {
+      // Nothing fitted: the given parameters, each fitted log's segment-restart residuals as the fit would see them.
+      r.params = reference;
+      r.converged = true;
+      r.message = "nothing fitted (--free none)";
+      std::map<std::string, std::pair<double, int>> acc;
+      for (const auto& log : data) {
+        const omnigen::Prediction p = omnigen::predict_log(*m, log, reference, opt);
+        r.traces.push_back(p.trace);
+        for (const auto& [n, f] : omnigen::trace_fit(p.trace, log)) acc[n].first += f.rms * f.rms * f.samples, acc[n].second += f.samples;
+      }
+      for (const auto& [n, a] : acc) r.residual_rms[n] = std::sqrt(a.first / std::max(1, a.second));
+    } else {
+      r = omnigen::fit_parameters(*m, data, free, reference, opt);
+    }
+    std::vector<omnigen::OpenLoop> open;
+    std::vector<omnigen::Prediction> restart;
+    std::vector<omnigen::FitTrace> open_traces;
+    for (const auto& log : held) {
+      open.push_back(omnigen::open_loop(*m, log, r.params, opt));
+      open_traces.push_back(open.back().trace);
+      restart.push_back(omnigen::predict_log(*m, log, r.params, opt));
+    }
 
     std::ostringstream o;
     if (json) {  // nlohmann::json escapes every string; a file name that is not UTF-8 gets U+FFFD (replace)
-      using Json = nlohmann::ordered_json;
       Json j;
       j["model"] = m->name;
       j["estimates"] = Json::object();
@@ -211,9 +292,16 @@ int cmd_fit(const std::vector<std::string>& argv) {
       j["residual_rms"] = Json::object();
       for (const auto& [n, v] : r.residual_rms) j["residual_rms"][n] = rounded(v);
       if (huber > 0) j["outliers"] = {{"huber", rounded(huber)}, {"residuals", r.outliers}, {"equation_rows", r.equation_outliers}};
-      if (!held.empty()) {
-        j["validation"] = {{"file", validate}, {"residual_rms", Json::object()}};
-        for (const auto& [n, v] : prediction) j["validation"]["residual_rms"][n] = rounded(v);
+      j["fit"] = Json::array();
+      for (size_t L = 0; L < data.size(); ++L)
+        j["fit"].push_back({{"file", logs[L]}, {"signals", fit_json(omnigen::trace_fit(r.traces[L], data[L]), true)},
+                            {"dropped_rows", data[L].dropped_rows}, {"missing_samples", missing_json(data[L])}});
+      j["validation"] = Json::array();
+      for (size_t L = 0; L < held.size(); ++L) {
+        Json v = {{"file", validate[L]}, {"signals", fit_json(open[L].signals, true)}, {"diverged", open[L].diverged},
+                  {"dropped_rows", held[L].dropped_rows}, {"missing_samples", missing_json(held[L])}, {"segment_restart", Json::object()}};
+        for (const auto& [n, x] : restart[L].rms) v["segment_restart"][n] = {{"rms", rounded(x)}};
+        j["validation"].push_back(v);
       }
       j["iterations"] = r.iterations;
       j["converged"] = r.converged;
@@ -223,7 +311,7 @@ int cmd_fit(const std::vector<std::string>& argv) {
       o << "fit of " << m->name << " to " << logs.size() << " log(s): " << (r.converged ? "converged" : "NOT converged")
         << " after " << r.iterations << " iterations (" << r.message << ")\n";
       for (size_t q = 0; q < free.size(); ++q) o << "  " << free[q] << " = " << num(r.estimate[q]) << " +- " << num(r.std_error[q]) << "\n";
-      o << "base parameters (what the data determines):\n";
+      if (!r.base.empty()) o << "base parameters (what the data determines):\n";
       for (const auto& b : r.base) o << "  " << b.formula << " = " << num(b.value) << " +- " << num(b.std_error) << "\n";
       if (!r.unidentifiable.empty()) {
         o << "not separately identifiable:";
@@ -234,19 +322,25 @@ int cmd_fit(const std::vector<std::string>& argv) {
       if (huber > 0)
         o << "outliers: " << r.outliers << " residuals beyond " << num(huber) << " sigma (down-weighted), " << r.equation_outliers
           << " equation-error rows dropped\n";
-      o << "residual RMS:";
+      o << "residual RMS (the fit's own, segment restart: each " << num(segment) << " s segment from a fitted state):";
       for (const auto& [n, v] : r.residual_rms) o << " " << n << " " << num(v);
       o << "\n";
-      if (!held.empty()) {
-        o << "prediction RMS on " << validate << ":";
-        for (const auto& [n, v] : prediction) o << " " << n << " " << num(v);
+      for (size_t L = 0; L < data.size(); ++L) {
+        o << "fit log " << logs[L] << dirty_text(data[L]) << ", segment restart:\n" << text_fit(omnigen::trace_fit(r.traces[L], data[L]));
+      }
+      for (size_t L = 0; L < held.size(); ++L) {
+        o << "validation " << validate[L] << dirty_text(held[L]) << ", open loop from the first sample" << (open[L].diverged ? " (DIVERGED)" : "")
+          << ":\n" << text_fit(open[L].signals);
+        o << "  segment restart RMS (not a prediction):";
+        for (const auto& [n, v] : restart[L].rms) o << " " << n << " " << num(v);
         o << "\n";
       }
+      if (held.size() > 1) o << "validation, open loop, pooled over " << held.size() << " logs:\n" << text_fit(pooled_fit(open_traces, held));
     }
     std::cout << (json ? o.str() : for_terminal(o.str())) << std::flush;
     if (!plot.empty()) {
       std::vector<omnigen::FitTrace> traces = r.traces;
-      if (!held.empty()) traces.push_back(validation.trace);
+      traces.insert(traces.end(), open_traces.begin(), open_traces.end());
       plot_traces(traces, logs.size(), plot, std::string("omnisim fit: ").append(m->name).append(" (logged vs predicted)"));
     }
     if (!r.converged) {

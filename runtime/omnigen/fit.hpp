@@ -45,22 +45,56 @@ struct FitTrace {
   std::string file;
   std::vector<std::string> signals;
   std::vector<double> t;
+  std::vector<int> rows;                               // the log row of each sample
   std::vector<std::vector<double>> logged, predicted;  // [signal][sample]
 };
 
 // The heading of a trace made continuous (a logged yaw often wraps at +-pi or 2 pi; the residual is taken
-// modulo 2 pi): logged unwrapped, predicted = logged + the residual.
-inline void unwrap_heading(FitTrace& tr) {
+// modulo 2 pi): logged unwrapped, predicted = logged + the residual. Samples `log` marks missing do not take
+// part (each valid sample is unwrapped against the last valid one).
+inline void unwrap_heading(FitTrace& tr, const FitLog* log = nullptr) {
   for (size_t g = 0; g < tr.signals.size(); ++g) {
     if (tr.signals[g] != "phi") continue;
     auto& lg = tr.logged[g];
     auto& pr = tr.predicted[g];
+    long last = -1;
     for (size_t j = 0; j < lg.size(); ++j) {
+      if (log && j < tr.rows.size() && log->is_missing("phi", static_cast<size_t>(tr.rows[j]))) continue;
       const double e = std::remainder(pr[j] - lg[j], 2 * M_PI);
-      if (j > 0) lg[j] = lg[j - 1] + std::remainder(lg[j] - lg[j - 1], 2 * M_PI);
+      if (last >= 0) lg[j] = lg[static_cast<size_t>(last)] + std::remainder(lg[j] - lg[static_cast<size_t>(last)], 2 * M_PI);
       pr[j] = lg[j] + e;
+      last = static_cast<long>(j);
     }
   }
+}
+
+// How well a predicted signal follows the logged one, over the samples that have a reading: RMS of the error,
+// the NRMSE fit 100 (1 - |y - yhat| / |y - mean y|) of system-identification tools (100: perfect; 0: no better
+// than the mean; negative: worse) and R^2 = 1 - |y - yhat|^2 / |y - mean y|^2.
+struct SignalFit {
+  double rms = 0, nrmse_fit = 0, r2 = 0;
+  int samples = 0;
+};
+
+inline std::map<std::string, SignalFit> trace_fit(const FitTrace& tr, const FitLog& log) {
+  std::map<std::string, SignalFit> out;
+  for (size_t g = 0; g < tr.signals.size(); ++g) {
+    double sum = 0, see = 0, syy = 0;
+    int n = 0;
+    auto valid = [&](size_t j) { return j >= tr.rows.size() || !log.is_missing(tr.signals[g], static_cast<size_t>(tr.rows[j])); };
+    for (size_t j = 0; j < tr.t.size(); ++j)
+      if (valid(j)) sum += tr.logged[g][j], ++n;
+    const double mean = sum / std::max(1, n);
+    for (size_t j = 0; j < tr.t.size(); ++j)
+      if (valid(j)) see += std::pow(tr.logged[g][j] - tr.predicted[g][j], 2), syy += std::pow(tr.logged[g][j] - mean, 2);
+    SignalFit f;
+    f.samples = n;
+    f.rms = std::sqrt(see / std::max(1, n));
+    f.nrmse_fit = syy > 0 ? 100 * (1 - std::sqrt(see / syy)) : std::nan("");
+    f.r2 = syy > 0 ? 1 - see / syy : std::nan("");
+    out[tr.signals[g]] = f;
+  }
+  return out;
 }
 
 struct FitReport {
@@ -107,6 +141,23 @@ inline bool has_all(const FitLog& log, const std::string& prefix, const std::vec
   for (const auto& w : wheels)
     if (!log.has(prefix + w)) return false;
   return true;
+}
+
+// Samples within `half` rows of a missing one (their smoothing window reaches it); all 0 without a mask.
+inline std::vector<char> near_missing(const std::vector<char>* missing, size_t n, int half) {
+  std::vector<char> near(n, 0);
+  if (!missing) return near;
+  for (size_t j = 0; j < n; ++j)
+    if ((*missing)[j])
+      for (size_t q = j >= static_cast<size_t>(half) ? j - static_cast<size_t>(half) : 0; q < std::min(n, j + static_cast<size_t>(half) + 1); ++q) near[q] = 1;
+  return near;
+}
+
+// The first sample at or after `from` with a reading of `name` (or `from` if there is none).
+inline size_t first_reading(const FitLog& log, const std::string& name, size_t from, size_t to) {
+  for (size_t j = from; j <= to && j < log.size(); ++j)
+    if (!log.is_missing(name, j)) return j;
+  return from;
 }
 
 // `remove_spikes`: the logged signals are despiked (fit_signals.hpp) before they are differentiated.
@@ -199,12 +250,25 @@ inline EquationErrorResult equation_error(const FitModel& m, const std::vector<F
   if (nf == 0) return r;
   // Stack A theta_free = b over the interior samples (the window's edge samples have biased derivatives), in
   // one matrix [A | b] with a row per equation and sample.
+  // Samples whose smoothing window reaches a missing reading of a signal the kinematics come from are left out.
   std::vector<BodyKinematics> kin;
+  std::vector<std::vector<char>> skip;
   int rows = 0;
   for (const auto& log : logs) {
     kin.push_back(body_kinematics(m, reference, log, reject_outliers));
     r.despiked += kin.back().despiked;
-    rows += 3 * std::max(0, static_cast<int>(log.size()) - 2 * kin.back().half);
+    const BodyKinematics& k = kin.back();
+    std::vector<std::string> source;
+    if (k.source == "pose") source = {"x", "y", "phi"};
+    else
+      for (const auto& w : m.wheel_names) source.push_back((k.source == "wheel angles" ? "angle_" : "rate_") + w);
+    skip.emplace_back(log.size(), 0);
+    for (const auto& name : source)
+      if (log.missing.count(name)) {
+        const std::vector<char> near = near_missing(&log.missing.at(name), log.size(), k.half);
+        for (size_t j = 0; j < log.size(); ++j) skip.back()[j] |= near[j];
+      }
+    for (int j = k.half; j + k.half < static_cast<int>(log.size()); ++j) rows += skip.back()[static_cast<size_t>(j)] ? 0 : 3;
   }
   if (rows < 3 * nf) throw std::invalid_argument("too few samples for the equation-error fit");
   Eigen::MatrixXd Ab(rows, nf + 1);
@@ -214,8 +278,9 @@ inline EquationErrorResult equation_error(const FitModel& m, const std::vector<F
     const BodyKinematics& k = kin[L];
     std::vector<const double*> inputs;
     for (const auto& name : m.input_names) inputs.push_back(logs[L].at(name).data());
-    for (int j = k.half; j + k.half < static_cast<int>(logs[L].size()); ++j, row += 3) {
+    for (int j = k.half; j + k.half < static_cast<int>(logs[L].size()); ++j) {
       const size_t js = static_cast<size_t>(j);
+      if (skip[L][js]) continue;
       for (int a = 0; a < 3; ++a) x[static_cast<size_t>(3 + a)] = k.z[js][static_cast<size_t>(a)];
       for (int i = 0; i < m.nu; ++i) u[static_cast<size_t>(i)] = inputs[static_cast<size_t>(i)][js];
       m.regressor(x.data(), k.zdot[js].data(), u.data(), reference.data(), Y.data(), bu.data());
@@ -228,6 +293,7 @@ inline EquationErrorResult equation_error(const FitModel& m, const std::vector<F
         }
         Ab(row + a, nf) = rhs;
       }
+      row += 3;
     }
   }
   r.rows = rows;
@@ -343,6 +409,8 @@ struct Measured {
   int index;
   const std::vector<double>* values;
   double sigma = 1;
+  const std::vector<char>* missing = nullptr;  // samples without a reading (FitLog::missing), or none
+  bool missing_at(size_t j) const { return missing && (*missing)[j] != 0; }
 };
 
 inline std::vector<Measured> measured_signals(const FitModel& m, const FitLog& log) {
@@ -356,6 +424,8 @@ inline std::vector<Measured> measured_signals(const FitModel& m, const FitLog& l
   for (int s = 0; s < 6; ++s)
     if (log.has(m.state_names[static_cast<size_t>(s)]))
       out.push_back({m.state_names[static_cast<size_t>(s)], 0, s, &log.at(m.state_names[static_cast<size_t>(s)])});
+  for (auto& ms : out)
+    if (log.missing.count(ms.name)) ms.missing = &log.missing.at(ms.name);
   return out;
 }
 
@@ -446,11 +516,12 @@ class SegmentCost : public ceres::CostFunction {
         const double h = ms.kind == 2 ? B_.row(ms.index).dot(X.segment<3>(3)) : X(idx);
         double e = h - (*ms.values)[j];
         if (ms.kind == 0 && ms.index == 2) e = std::remainder(e, 2 * M_PI);  // heading
+        const bool none = ms.missing_at(j);  // no reading: the residual and its derivatives are 0
         const int row = static_cast<int>(s) * nsig + g;
-        residuals[row] = e / ms.sigma;
+        residuals[row] = none ? 0.0 : e / ms.sigma;
         if (!jac) continue;
         for (int k = 0; k < n + nf; ++k) {
-          const double d = (ms.kind == 2 ? B_.row(ms.index).dot(S.col(k).segment<3>(3)) : S(idx, k)) / ms.sigma;
+          const double d = none ? 0.0 : (ms.kind == 2 ? B_.row(ms.index).dot(S.col(k).segment<3>(3)) : S(idx, k)) / ms.sigma;
           if (k >= n) {
             if (jacobians[0]) jacobians[0][row * nf + (k - n)] = d;
           } else if (jacobians[1]) {
@@ -547,12 +618,17 @@ inline FitReport fit_parameters(const FitModel& m, const std::vector<FitLog>& lo
     // Per-signal scale: the deviation from a local cubic fit (noise), floored at 1e-9 of the signal's range.
     for (auto& s : sg) {
       const Smoothed sm = smooth_derivatives(log.t, *s.values, choose_half_width(log.t, {s.values}));
+      // Missing samples, and the smoothing windows that reach them, do not count.
+      const std::vector<char> near = near_missing(s.missing, log.size(), smoothing_half_width(log.t));
       double ss = 0, lo = 1e300, hi = -1e300;
+      int used = 0;
       for (size_t j = 0; j < log.size(); ++j) {
-        ss += std::pow((*s.values)[j] - sm.value[j], 2);
+        if (near[j]) continue;
+        ss += std::pow((*s.values)[j] - sm.value[j], 2), ++used;
         lo = std::min(lo, (*s.values)[j]), hi = std::max(hi, (*s.values)[j]);
       }
-      s.sigma = std::max(std::sqrt(ss / static_cast<double>(log.size())), 1e-9 * std::max(1e-9, hi - lo));
+      if (used == 0) throw std::invalid_argument("log " + log.file + ": signal '" + s.name + "' has no reading (every sample is marked missing)");
+      s.sigma = std::max(std::sqrt(ss / static_cast<double>(used)), 1e-9 * std::max(1e-9, hi - lo));
     }
     sigs.push_back(sg);
   }
@@ -582,7 +658,8 @@ inline FitReport fit_parameters(const FitModel& m, const std::vector<FitLog>& lo
       for (int a = 0; a < 3; ++a) sg.x0[static_cast<size_t>(3 + a)] = kin.z[static_cast<size_t>(first)][static_cast<size_t>(a)];
       std::vector<int> constant;
       for (int s = 0; s < 3; ++s) {
-        if (log.has(m.state_names[static_cast<size_t>(s)])) sg.x0[static_cast<size_t>(s)] = log.at(m.state_names[static_cast<size_t>(s)])[static_cast<size_t>(first)];
+        const std::string& sn = m.state_names[static_cast<size_t>(s)];
+        if (log.has(sn)) sg.x0[static_cast<size_t>(s)] = log.at(sn)[first_reading(log, sn, static_cast<size_t>(first), static_cast<size_t>(last))];
         else constant.push_back(s);
       }
       for (int i = 0; i < m.nw; ++i) {
@@ -625,7 +702,8 @@ inline FitReport fit_parameters(const FitModel& m, const std::vector<FitLog>& lo
       std::vector<double> res(static_cast<size_t>(sg.cost->num_residuals()));
       const double* blocks[2] = {theta.data(), sg.x0.data()};
       sg.cost->Evaluate(blocks, res.data(), nullptr);
-      for (size_t r = 0; r < res.size(); ++r) dev[L][r % ns].push_back(std::abs(res[r]) * sigs[L][r % ns].sigma);
+      for (size_t r = 0; r < res.size(); ++r)
+        if (!sigs[L][r % ns].missing_at(static_cast<size_t>(sg.cost->samples()[r / ns]))) dev[L][r % ns].push_back(std::abs(res[r]) * sigs[L][r % ns].sigma);
     }
     for (size_t L = 0; L < logs.size(); ++L)
       for (size_t g = 0; g < sigs[L].size(); ++g) {
@@ -677,6 +755,7 @@ inline FitReport fit_parameters(const FitModel& m, const std::vector<FitLog>& lo
     for (size_t q = 0; q < sg.cost->samples().size(); ++q) {
       const int j = sg.cost->samples()[q];
       tr.t.push_back(sg.log->t[static_cast<size_t>(j)]);
+      tr.rows.push_back(j);
       for (size_t g = 0; g < ns; ++g) {
         const double logged = (*sl[g].values)[static_cast<size_t>(j)];
         tr.logged[g].push_back(logged);
@@ -689,6 +768,10 @@ inline FitReport fit_parameters(const FitModel& m, const std::vector<FitLog>& lo
       const double wgt = opt.huber > 0 && std::abs(res[r]) > opt.huber ? std::sqrt(opt.huber / std::abs(res[r])) : 1.0;
       if (wgt < 1) ++rep.outliers;
       const Measured& ms = sl[r % ns];
+      if (ms.missing_at(static_cast<size_t>(sg.cost->samples()[r / ns]))) {
+        --nres;  // no reading: not a residual
+        continue;
+      }
       auto& a = acc[ms.name];
       a.first += std::pow(res[r] * ms.sigma, 2);
       a.second += 1;
@@ -716,7 +799,7 @@ inline FitReport fit_parameters(const FitModel& m, const std::vector<FitLog>& lo
     H += Jt.transpose() * Jt - V.transpose() * inv.asDiagonal() * V;
   }
   for (const auto& [name, a] : acc) rep.residual_rms[name] = std::sqrt(a.first / std::max(1, a.second));
-  for (auto& tr : rep.traces) unwrap_heading(tr);
+  for (size_t L = 0; L < logs.size(); ++L) unwrap_heading(rep.traces[L], &logs[L]);
   // Residuals of a simulation are not white (input noise is integrated; quantisation is correlated from sample
   // to sample): the covariance is inflated by (1 + rho) / (1 - rho), rho the lag-one autocorrelation of the
   // residuals (the effective number of independent samples of an AR(1) sequence), taken over all signals.
@@ -787,7 +870,8 @@ inline Prediction predict_log(const FitModel& m, const FitLog& log, const std::v
     std::vector<int> constant;
     for (int a = 0; a < 3; ++a) x0[static_cast<size_t>(3 + a)] = kin.z[static_cast<size_t>(first)][static_cast<size_t>(a)];
     for (int s = 0; s < 3; ++s) {
-      if (log.has(m.state_names[static_cast<size_t>(s)])) x0[static_cast<size_t>(s)] = log.at(m.state_names[static_cast<size_t>(s)])[static_cast<size_t>(first)];
+      const std::string& sn = m.state_names[static_cast<size_t>(s)];
+      if (log.has(sn)) x0[static_cast<size_t>(s)] = log.at(sn)[first_reading(log, sn, static_cast<size_t>(first), static_cast<size_t>(last))];
       else constant.push_back(s);
     }
     for (int i = 0; i < m.nw; ++i) {
@@ -819,6 +903,7 @@ inline Prediction predict_log(const FitModel& m, const FitLog& log, const std::v
     const double* blocks[2] = {dummy.data(), x0s[q].data()};
     costs[q]->Evaluate(blocks, res.data(), nullptr);
     for (size_t r = 0; r < res.size(); ++r) {
+      if (sg[r % sg.size()].missing_at(static_cast<size_t>(costs[q]->samples()[r / sg.size()]))) continue;
       auto& a = acc[sg[r % sg.size()].name];
       a.first += std::pow(res[r] * sg[r % sg.size()].sigma, 2);
       a.second += 1;
@@ -826,6 +911,7 @@ inline Prediction predict_log(const FitModel& m, const FitLog& log, const std::v
     for (size_t k = 0; k < costs[q]->samples().size(); ++k) {
       const size_t j = static_cast<size_t>(costs[q]->samples()[k]);
       out.trace.t.push_back(log.t[j]);
+      out.trace.rows.push_back(static_cast<int>(j));
       for (size_t g = 0; g < sg.size(); ++g) {
         out.trace.logged[g].push_back((*sg[g].values)[j]);
         out.trace.predicted[g].push_back((*sg[g].values)[j] + res[k * sg.size() + g] * sg[g].sigma);
@@ -833,7 +919,63 @@ inline Prediction predict_log(const FitModel& m, const FitLog& log, const std::v
     }
   }
   for (const auto& [n, a] : acc) out.rms[n] = std::sqrt(a.first / std::max(1, a.second));
-  unwrap_heading(out.trace);
+  unwrap_heading(out.trace, &log);
+  return out;
+}
+
+// Open-loop prediction of a log nothing was fitted to: the model at `params` simulated once over the whole run
+// from the log's first sample (pose and wheel angles as logged, at their first reading; unlogged ones 0, the
+// body velocities from the smoothed log at t0) under the logged inputs. No state is fitted. `diverged`: the
+// simulation left the finite numbers (its figures are then NaN).
+struct OpenLoop {
+  std::map<std::string, SignalFit> signals;
+  FitTrace trace;
+  bool diverged = false;
+};
+
+inline OpenLoop open_loop(const FitModel& m, const FitLog& log, const std::vector<double>& params, const OutputErrorOptions& opt) {
+  const std::vector<Measured> sg = measured_signals(m, log);  // sigma 1: residuals in signal units
+  if (sg.empty()) throw std::invalid_argument("log " + log.file + " has no signal to compare with (wheel angles or rates, pose, body velocities)");
+  const Eigen::MatrixXd B = wheel_rate_map(m, params);
+  const BodyKinematics kin = body_kinematics(m, params, log);
+  std::vector<double> x0(static_cast<size_t>(6 + m.nw), 0.0);
+  for (int s = 0; s < 3; ++s) {
+    const std::string& sn = m.state_names[static_cast<size_t>(s)];
+    if (log.has(sn)) x0[static_cast<size_t>(s)] = log.at(sn)[first_reading(log, sn, 0, log.size() - 1)];
+  }
+  for (int a = 0; a < 3; ++a) x0[static_cast<size_t>(3 + a)] = kin.z[0][static_cast<size_t>(a)];
+  for (int i = 0; i < m.nw; ++i) {
+    const std::string a = "angle_" + m.wheel_names[static_cast<size_t>(i)];
+    if (log.has(a)) x0[static_cast<size_t>(6 + i)] = log.at(a)[first_reading(log, a, 0, log.size() - 1)];
+  }
+  const double dt = (log.t.back() - log.t.front()) / static_cast<double>(log.size() - 1);
+  const int stride = std::max(1, static_cast<int>(std::lround(opt.max_step / dt)));
+  std::vector<int> samples;
+  for (int j = 0; j < static_cast<int>(log.size()); j += stride) samples.push_back(j);
+  SegmentCost cost(m, log, sg, samples, {}, params, B);
+  cost.max_step_ = opt.max_step;
+  std::vector<double> res(static_cast<size_t>(cost.num_residuals()));
+  const double none = 0;
+  const double* blocks[2] = {&none, x0.data()};
+  OpenLoop out;
+  out.diverged = !cost.Evaluate(blocks, res.data(), nullptr);
+  if (out.diverged) std::fill(res.begin(), res.end(), std::nan(""));
+  FitTrace& tr = out.trace;
+  tr.file = log.file;
+  for (const auto& ms : sg) tr.signals.push_back(ms.name);
+  tr.logged.resize(sg.size());
+  tr.predicted.resize(sg.size());
+  for (size_t k = 0; k < samples.size(); ++k) {
+    const size_t j = static_cast<size_t>(samples[k]);
+    tr.t.push_back(log.t[j]);
+    tr.rows.push_back(samples[k]);
+    for (size_t g = 0; g < sg.size(); ++g) {
+      tr.logged[g].push_back((*sg[g].values)[j]);
+      tr.predicted[g].push_back((*sg[g].values)[j] + res[k * sg.size() + g]);
+    }
+  }
+  unwrap_heading(tr, &log);
+  out.signals = trace_fit(tr, log);
   return out;
 }
 

@@ -11,6 +11,14 @@
 //     names_row: 3                            # which of them holds the column names (default: the last)
 //     max_gap: {value: 0.1, unit: s}          # reject a log whose time step exceeds this (default: no limit)
 //     units_row: 2                            # a header row of units: each mapped `unit` must match it
+//     non_increasing_times: drop              # error (default) | drop: rows whose time is not above the last
+//                                             #   kept one are dropped (counted in FitLog::dropped_rows)
+//     missing: [{columns: [ax, ay, alpha], when: 0}]   # signals read from these columns have no reading where
+//                                             #   all of them are exactly `when` (raw values)
+//
+// missing_when (a column key, e.g. phi: {column: alpha, missing_when: 0}): a raw value exactly equal to it is no
+// reading; that sample of the signal is marked missing (FitLog::missing), not used as a value. Inputs and the
+// time cannot be missing (the simulation needs every input at every step).
 //
 // sign_from: the column holds magnitudes (>= 0; a negative value is an error), the value takes the sign of the
 // raw value of another column: sign(ref) * (scale * unit_factor * raw + offset), sign(0) = 0. The long form
@@ -44,6 +52,13 @@ struct LogMapping {
     std::string sign_from;  // empty: the column is signed itself
     double dead_band = 0;   // |sign_from value| <= dead_band gives 0
     std::string unit_at;    // "map.yaml:5:20" of the unit, for a log whose units row disagrees
+    bool has_missing_when = false;
+    double missing_when = 0;  // raw value that means "no reading"
+  };
+  // Signals read from any of `columns` (as column or sign_from) are missing where all of them equal `when`.
+  struct MissingRule {
+    std::vector<std::string> columns;
+    double when = 0;
   };
   std::string file;
   Column time{"t", "s", 1, 0, "", 0, ""};
@@ -53,6 +68,8 @@ struct LogMapping {
   std::string max_gap_at;   // "map.yaml:7:10" of the max_gap key, for the log error
   std::string max_gap_text; // as written, e.g. "100 ms"
   int units_row = 0;        // the header row holding units (0: none)
+  bool drop_non_increasing = false;  // non_increasing_times: drop
+  std::vector<MissingRule> missing;
 };
 
 namespace fitio {
@@ -119,9 +136,26 @@ inline LogMapping read_mapping(const std::string& path, const FitModel& m) {
     if (!n.IsMap()) throw LogError(fitio::where(path, n) + "field '" + field + "': expected a column name or {column, unit, scale, offset}");
     for (auto it = n.begin(); it != n.end(); ++it) {
       const std::string k = it->first.Scalar();
-      if (k != "column" && k != "unit" && k != "scale" && k != "offset" && (k != "sign_from" || target == "t"))
+      if (k != "column" && k != "unit" && k != "scale" && k != "offset" && ((k != "sign_from" && k != "missing_when") || target == "t"))
         throw LogError(fitio::where(path, it->first) + "field '" + field + "." + k + "': unknown key (valid keys: column, unit, scale, offset" +
-                       (target == "t" ? ")" : ", sign_from)"));
+                       (target == "t" ? ")" : ", sign_from, missing_when)"));
+    }
+    if (const YAML::Node mw = n["missing_when"]) {
+      if (std::find(m.input_names.begin(), m.input_names.end(), target) != m.input_names.end())
+        throw LogError(fitio::where(path, mw) + "field '" + field + ".missing_when': '" + target +
+                       "' is an input, and the simulation needs every input at every step; expected missing_when only on measured signals");
+      bool ok = mw.IsScalar();
+      if (ok) {
+        try {
+          c.missing_when = mw.as<double>();
+        } catch (const YAML::Exception&) {
+          ok = false;
+        }
+      }
+      if (!ok || !std::isfinite(c.missing_when))
+        throw LogError(fitio::where(path, mw) + "field '" + field + ".missing_when': expected the raw value that means no reading (a number, e.g. 0), got '" +
+                       (mw.IsScalar() ? mw.Scalar() : std::string(mw.IsMap() ? "a mapping" : "a list")) + "'");
+      c.has_missing_when = true;
     }
     if (!n["column"]) throw LogError(fitio::where(path, n) + "field '" + field + "': missing required field 'column'");
     c.column = n["column"].Scalar();
@@ -198,6 +232,7 @@ inline LogMapping read_mapping(const std::string& path, const FitModel& m) {
   };
   YAML::Node names_row, units_row;
   bool has_names_row = false, has_units_row = false;
+  std::vector<YAML::Node> rule_at;  // each missing rule, for the error below
   for (auto it = root.begin(); it != root.end(); ++it) {
     const std::string k = it->first.Scalar();
     const YAML::Node v = it->second;  // a copy: it-> returns a proxy, a reference would dangle
@@ -263,10 +298,70 @@ inline LogMapping read_mapping(const std::string& path, const FitModel& m) {
       map.max_gap_text = value.Scalar() + " " + u;
       map.max_gap_at = fitio::where(path, it->first);
       map.max_gap_at.resize(map.max_gap_at.size() - std::string(": error: ").size());
+    } else if (k == "non_increasing_times") {
+      const std::string w = v.IsScalar() ? v.Scalar() : std::string();
+      if (w != "error" && w != "drop")
+        throw LogError(fitio::where(path, v) + "field 'non_increasing_times': expected 'error' (refuse the log) or 'drop' (drop each row whose time is not above the last kept one), got '" +
+                       (v.IsScalar() ? w : std::string(v.IsMap() ? "a mapping" : "a list")) + "'");
+      map.drop_non_increasing = w == "drop";
+    } else if (k == "missing") {
+      if (!v.IsSequence())
+        throw LogError(fitio::where(path, v) + "field 'missing': expected a list of rules {columns: [c1, c2, ...], when: 0}");
+      for (size_t q = 0; q < v.size(); ++q) {
+        const YAML::Node r = v[q];
+        const std::string field = "missing[" + std::to_string(q) + "]";
+        if (!r.IsMap()) throw LogError(fitio::where(path, r) + "field '" + field + "': expected {columns: [c1, c2, ...], when: 0}");
+        for (auto e = r.begin(); e != r.end(); ++e)
+          if (e->first.Scalar() != "columns" && e->first.Scalar() != "when")
+            throw LogError(fitio::where(path, e->first) + "field '" + field + "." + e->first.Scalar() + "': unknown key (valid keys: columns, when)");
+        for (const char* key : {"columns", "when"})
+          if (!r[key]) throw LogError(fitio::where(path, r) + "field '" + field + "': missing required field '" + key + "'");
+        LogMapping::MissingRule rule;
+        const YAML::Node cs = r["columns"];
+        if (!cs.IsSequence() || cs.size() == 0)
+          throw LogError(fitio::where(path, cs) + "field '" + field + ".columns': expected a non-empty list of log column names");
+        for (const auto& c : cs) {
+          if (!c.IsScalar() || c.Scalar().empty())
+            throw LogError(fitio::where(path, c) + "field '" + field + ".columns': expected a log column name, got " +
+                           (c.IsScalar() ? std::string("an empty name") : std::string("a ").append(c.IsMap() ? "mapping" : "list")));
+          rule.columns.push_back(c.Scalar());
+        }
+        const YAML::Node wn = r["when"];
+        bool ok = wn.IsScalar();
+        if (ok) {
+          try {
+            rule.when = wn.as<double>();
+          } catch (const YAML::Exception&) {
+            ok = false;
+          }
+        }
+        if (!ok || !std::isfinite(rule.when))
+          throw LogError(fitio::where(path, wn) + "field '" + field + ".when': expected the raw value that means no reading (a number, e.g. 0), got '" +
+                         (wn.IsScalar() ? wn.Scalar() : std::string(wn.IsMap() ? "a mapping" : "a list")) + "'");
+        rule_at.push_back(r);
+        map.missing.push_back(rule);
+      }
     } else if (k != "description") {
       throw LogError(fitio::where(path, it->first) + "field '" + k +
-                     "': unknown key (valid keys: time, columns, delimiter, header_rows, names_row, units_row, max_gap, description)");
+                     "': unknown key (valid keys: time, columns, delimiter, header_rows, names_row, units_row, max_gap, non_increasing_times, missing, description)");
     }
+  }
+  // A missing rule must concern a measured signal: one of its columns mapped (as column or sign_from) to a
+  // signal that is not an input (whatever the order of `missing` and `columns` in the file).
+  for (size_t q = 0; q < map.missing.size(); ++q) {
+    bool used = false;
+    for (const auto& [target, c] : map.columns) {
+      const auto& cs = map.missing[q].columns;
+      const bool reads = std::find(cs.begin(), cs.end(), c.column) != cs.end() || std::find(cs.begin(), cs.end(), c.sign_from) != cs.end();
+      if (!reads) continue;
+      if (std::find(m.input_names.begin(), m.input_names.end(), target) != m.input_names.end())
+        throw LogError(fitio::where(path, rule_at[q]) + "field 'missing[" + std::to_string(q) + "]': column '" + c.column + "' is read for the input '" + target +
+                       "', and the simulation needs every input at every step; expected columns of measured signals only");
+      used = true;
+    }
+    if (!used)
+      throw LogError(fitio::where(path, rule_at[q]) + "field 'missing[" + std::to_string(q) +
+                     "]': none of its columns is mapped to a signal under 'columns'; expected at least one (the rule would mark nothing)");
   }
   // names_row after header_rows, whatever their order in the file; default: the last header row.
   map.format.names_row = map.format.header_rows;
@@ -333,8 +428,28 @@ inline void check_units(const std::string& path, const CsvTable& table, const Lo
   for (const auto& [target, c] : map.columns) check(c, target);
 }
 
+// non_increasing_times: drop. Keeps each row whose time (raw column `name`) is above the last kept row's, drops
+// the others from every column; returns how many were dropped.
+inline int drop_non_increasing_rows(CsvTable& table, const std::string& name) {
+  const std::vector<double> t = table.column(name);
+  std::vector<size_t> keep;
+  for (size_t r = 0; r < t.size(); ++r)
+    if (keep.empty() || t[r] > t[keep.back()]) keep.push_back(r);
+  const int dropped = static_cast<int>(t.size() - keep.size());
+  if (dropped == 0) return 0;
+  for (auto& col : table.columns) {
+    std::vector<double> kept;
+    for (size_t r : keep) kept.push_back(col[r]);
+    col = std::move(kept);
+  }
+  std::vector<long> lines;
+  for (size_t r : keep) lines.push_back(table.lines[r]);
+  table.lines = std::move(lines);
+  return dropped;
+}
+
 inline FitLog read_fit_log(const std::string& path, const FitModel& m, const LogMapping* map) {
-  const CsvTable table = read_csv(path, map ? map->format : CsvFormat{});
+  CsvTable table = read_csv(path, map ? map->format : CsvFormat{});
   if (map && map->units_row > 0) check_units(path, table, *map);
   FitLog log;
   log.file = path;
@@ -365,6 +480,7 @@ inline FitLog read_fit_log(const std::string& path, const FitModel& m, const Log
   };
   const LogMapping::Column tcol = map ? map->time : LogMapping::Column{"t", "s", 1, 0, "", 0, ""};
   if (!table.has(tcol.column)) column(tcol, "t");
+  if (map && map->drop_non_increasing) log.dropped_rows = drop_non_increasing_rows(table, tcol.column);
   require_increasing(table, tcol.column, 2);
   log.t = column(tcol, "t");
   if (map && map->max_gap > 0)
@@ -388,6 +504,35 @@ inline FitLog read_fit_log(const std::string& path, const FitModel& m, const Log
     if (map && map->columns.count(tname)) log.columns[tname] = column(map->columns.at(tname), tname);
     else if (table.has(tname)) log.columns[tname] = table.column(tname);
     else if (input) column({tname, "", 1, 0, "", 0, ""}, tname);  // throws: every input is needed
+  }
+  // Missing readings: the column's missing_when, then each rule over several columns.
+  if (map) {
+    for (const auto& [target, c] : map->columns) {
+      if (!c.has_missing_when || !log.has(target)) continue;
+      const std::vector<double>& raw = table.column(c.column);
+      std::vector<char>& miss = log.missing[target];
+      miss.resize(raw.size(), 0);
+      for (size_t r = 0; r < raw.size(); ++r) miss[r] |= raw[r] == c.missing_when;
+    }
+    for (const auto& rule : map->missing) {
+      std::vector<const std::vector<double>*> raw;
+      for (const auto& name : rule.columns) {
+        if (!table.has(name)) throw missing(name, " (a column of a 'missing' rule)");
+        raw.push_back(&table.column(name));
+      }
+      for (const auto& [target, c] : map->columns) {
+        const auto& cs = rule.columns;
+        if (!log.has(target) || (std::find(cs.begin(), cs.end(), c.column) == cs.end() && std::find(cs.begin(), cs.end(), c.sign_from) == cs.end()))
+          continue;
+        std::vector<char>& miss = log.missing[target];
+        miss.resize(log.t.size(), 0);
+        for (size_t r = 0; r < log.t.size(); ++r) {
+          bool all = true;
+          for (const auto* col : raw) all = all && (*col)[r] == rule.when;
+          miss[r] |= all;
+        }
+      }
+    }
   }
   if (!(has_all(log, "angle_", m.wheel_names) || has_all(log, "rate_", m.wheel_names) || (log.has("x") && log.has("y") && log.has("phi"))))
     throw CsvError(path, table.header_line, 0,

@@ -17,7 +17,19 @@ struct FitLog {
   std::string file;
   std::vector<double> t;                               // s, strictly increasing
   std::map<std::string, std::vector<double>> columns;  // DESIGN names (tau_fl, angle_fl, x, phi, omega, ...)
+  // Samples without a reading (the mapping's missing_when rules): missing[name][row] != 0. The fit and the
+  // validation skip them for that signal only. A signal without an entry has no missing sample.
+  std::map<std::string, std::vector<char>> missing;
+  int dropped_rows = 0;  // rows dropped for a time not above the last kept one (non_increasing_times: drop)
   bool has(const std::string& n) const { return columns.count(n) != 0; }
+  bool is_missing(const std::string& n, size_t row) const {
+    const auto it = missing.find(n);
+    return it != missing.end() && it->second[row] != 0;
+  }
+  int missing_count(const std::string& n) const {
+    const auto it = missing.find(n);
+    return it == missing.end() ? 0 : static_cast<int>(std::count(it->second.begin(), it->second.end(), 1));
+  }
   const std::vector<double>& at(const std::string& n) const { return columns.at(n); }
   size_t size() const { return t.size(); }
 };
