@@ -176,7 +176,8 @@ add_custom_target(fit_test_models DEPENDS ${FIT_MODEL_HEADERS})
 target_sources(omnigen_tests PRIVATE generator/test_spec_drive.cpp formalism/test_regressor_zeidis.cpp)
 add_test(NAME test_spec_drive COMMAND omnigen_tests -sf=*test_spec_drive.cpp)
 add_test(NAME test_regressor_zeidis COMMAND omnigen_tests -sf=*test_regressor_zeidis.cpp)
-add_executable(omnigen_fit_tests main.cpp fit/test_regressor_models.cpp fit/test_fit_synthetic.cpp fit/test_fit_log_io.cpp)
+add_executable(omnigen_fit_tests main.cpp fit/test_regressor_models.cpp fit/test_fit_synthetic.cpp fit/test_fit_log_io.cpp
+  fit/test_fit_open_loop.cpp)
 add_dependencies(omnigen_fit_tests fit_test_models)
 target_include_directories(omnigen_fit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/generated ${TEST_MODEL_DIR})
 target_link_libraries(omnigen_fit_tests PRIVATE omnigen_runtime Ceres::ceres yaml-cpp doctest::doctest)
@@ -188,6 +189,7 @@ add_test(NAME test_regressor_models COMMAND omnigen_fit_tests -sf=*test_regresso
 add_test(NAME test_fit_synthetic COMMAND omnigen_fit_tests -sf=*test_fit_synthetic.cpp "-tce=a friction log*")
 add_test(NAME test_fit_synthetic_friction COMMAND omnigen_fit_tests -sf=*test_fit_synthetic.cpp "-tc=a friction log*")
 add_test(NAME test_fit_log_io COMMAND omnigen_fit_tests -sf=*test_fit_log_io.cpp)
+add_test(NAME test_fit_open_loop COMMAND omnigen_fit_tests -sf=*test_fit_open_loop.cpp)
 add_test(NAME cli_fit COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fit.sh $<TARGET_FILE:omnisim> ${PROJECT_SOURCE_DIR})
 # Identification benchmark (tests/bench/run_fit), built on demand.
 add_executable(bench_fit EXCLUDE_FROM_ALL bench/bench_fit.cpp)

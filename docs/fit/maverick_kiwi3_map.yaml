@@ -1,6 +1,6 @@
 # Column mapping for the MaverickST logs (sensor_data/exp*.txt, rotation_tests, motor_tests): wheel speeds w1..w3
 # [rad/s], PWM u1..u3 [%], IMU yaw alpha [rad].
-description: MaverickST kiwi robot, ../shared/data/real/maverickst_kiwi3
+description: MaverickST kiwi robot, data/real/maverickst_kiwi3
 time: {column: t, unit: s}
 columns:
   rate_w1: {column: w1, unit: rad/s}
@@ -12,3 +12,7 @@ columns:
   # The IMU yaw turns clockwise-positive in the wheel/command convention (z up, drive directions counter-clockwise):
   # exp1 at t > 10 s commands wb_sp = -1.2 rad/s, all three PWM are about -20 %, and alpha rises by ~2 rad/s.
   phi: {column: alpha, unit: rad, scale: -1}
+# exp5-exp8 have 1-4 rows whose time does not increase, and from the first of them on the IMU columns read
+# exactly 0 (no reading, not a heading of 0): those rows are dropped, those yaw samples marked missing.
+non_increasing_times: drop
+missing: [{columns: [ax, ay, alpha], when: 0}]

@@ -70,6 +70,28 @@ expect 2 "gap.csv:13:1: error: column 't': time step of 0.51 s since line 12 (t 
 col=$(sed -n 2p "$tmp/log.csv" | awk -F, '{ n = 1; for (k = 1; k < 15; ++k) n += length($k) + 1; print n }')
 printf 'columns:\n  tau_w2: {column: tau_w2, sign_from: tau_w1}\n' > "$tmp/sign.yaml"
 expect 2 "log.csv:2:$col: error: column 'tau_w2': expected a magnitude >= 0 (the mapping gives 'tau_w2' the sign of column 'tau_w1'), got -0.02" -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --map "$tmp/sign.yaml" --free m0
+# --free none: nothing fitted; the true parameters predict the log open loop from its first sample (R^2 ~ 1:
+# the same model and integrator, the start velocities from the smoothed log), the defaults (m0 2.4, J0 0.03
+# against 3, 0.04) clearly less. --validate is repeatable; each log is one entry of "validation".
+expect 0 '"validation":\[{"file":' -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --free none --set m0=3,J0=0.04 --validate "$tmp/log.csv" --validate "$tmp/log.csv" --json
+python3 -c 'import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["estimates"] == {} and len(d["validation"]) == 2, d
+for v in d["validation"]:
+    for n, s in v["signals"].items():
+        assert s["r2"] > 0.9999 and s["nrmse_fit"] > 99, (n, s)
+    assert "segment_restart" in v and v["dropped_rows"] == 0 and v["missing_samples"] == {}
+assert d["fit"][0]["signals"]["phi"]["rms"] < 1e-3, d["fit"]' "$tmp/out" || { echo "FAIL: --free none with the true parameters"; cat "$tmp/out"; fail=1; }
+expect 0 '"validation":\[{"file":' -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --free none --validate "$tmp/log.csv" --json
+python3 -c 'import json, sys
+d = json.load(open(sys.argv[1]))
+assert min(s["r2"] for s in d["validation"][0]["signals"].values()) < 0.99, d["validation"]' "$tmp/out" || { echo "FAIL: --free none with wrong parameters predicts too well"; cat "$tmp/out"; fail=1; }
+expect 0 'open loop from the first sample' -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --free none --validate "$tmp/log.csv"
+# non_increasing_times: drop: the duplicated time of line 10 is dropped and counted.
+printf 'non_increasing_times: drop\n' > "$tmp/drop.yaml"
+expect 0 '"dropped_rows":1' -- "$omnisim" fit --model kiwi3 --log "$tmp/dup.csv" --map "$tmp/drop.yaml" --free m0,J0 --json
+printf 'non_increasing_times: skip\n' > "$tmp/baddrop.yaml"
+expect 2 "baddrop.yaml:1:23: error: field 'non_increasing_times': expected 'error'" -- "$omnisim" fit --model kiwi3 --log "$tmp/dup.csv" --map "$tmp/baddrop.yaml" --free m0
 # Not converged: Ceres' own message, exit status 1.
 expect 1 "did not converge: Maximum number of iterations reached" -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --set m0=20 --free m0,J0 --max-iterations 1
 exit $fail

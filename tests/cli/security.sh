@@ -86,7 +86,7 @@ CXX='"c++' expect 2 "CXX: unclosed \"" -- "$omnisim" eval --model "$root/specs/k
 bad=$'v\xff\x01"\\.csv'
 cp log.csv "$bad"
 expect 0 "" -- "$omnisim" fit --model kiwi3 --log log.csv --validate "$bad" --free m0 --json
-python3 -c 'import json, sys; d = json.loads(open(sys.argv[1], "rb").read().decode("utf-8")); assert d["validation"]["file"] == "v\ufffd\u0001\"\\.csv", d["validation"]["file"]' out \
+python3 -c 'import json, sys; d = json.loads(open(sys.argv[1], "rb").read().decode("utf-8")); assert d["validation"][0]["file"] == "v\ufffd\u0001\"\\.csv", d["validation"][0]["file"]' out \
   && echo "ok: JSON with a non-UTF-8 file name" || { echo "FAIL: invalid JSON"; cat out; fail=1; }
 
 # 4. Terminals: a crafted name in an error message cannot clear the screen or set the window title.

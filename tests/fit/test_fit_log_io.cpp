@@ -104,6 +104,22 @@ const std::string kMapping =
     "  y: {column: ypos, unit: mm, scale: -1.8371639}\n"
     "  phi: {column: ang, unit: deg, offset: 1.5707963267948966}\n";
 
+// `csv` (three header rows, ';') with field `field` (0-based) of data row `row` replaced by `value`.
+std::string with_field(const std::string& csv, int row, int field, const std::string& value) {
+  std::vector<std::string> lines;
+  for (size_t a = 0, b; a < csv.size(); a = b + 1) {
+    b = csv.find('\n', a);
+    lines.push_back(csv.substr(a, b - a));
+  }
+  std::string& line = lines[static_cast<size_t>(3 + row)];
+  size_t start = 0;
+  for (int k = 0; k < field; ++k) start = line.find(';', start) + 1;
+  line.replace(start, line.find(';', start) - start, value);
+  std::string out;
+  for (const auto& l : lines) out += l + "\n";
+  return out;
+}
+
 }  // namespace
 
 TEST_CASE("fit log io: a ';'-separated log with three header rows, signs from the set speeds, pixels and degrees") {
@@ -191,7 +207,7 @@ TEST_CASE("fit log io: each bad mapping key names file:line:column, the field an
   CHECK(map_error("s3.yaml", "time: {column: t, sign_from: x}\n") ==
         f + "s3.yaml:1:19: error: field 'time.sign_from': unknown key (valid keys: column, unit, scale, offset)");
   CHECK(map_error("k1.yaml", "delimeter: \";\"\n") ==
-        f + "k1.yaml:1:1: error: field 'delimeter': unknown key (valid keys: time, columns, delimiter, header_rows, names_row, units_row, max_gap, description)");
+        f + "k1.yaml:1:1: error: field 'delimeter': unknown key (valid keys: time, columns, delimiter, header_rows, names_row, units_row, max_gap, non_increasing_times, missing, description)");
 }
 
 TEST_CASE("fit log io: a gap longer than the mapping allows, a negative magnitude, a missing sign column") {
@@ -277,4 +293,105 @@ TEST_CASE("fit log io: units_row: the mapping's units must match the log's units
         f + "units_row_range.yaml:3:12: error: field 'units_row': expected a whole number from 1 to header_rows (3), got '4'");
   CHECK(map_error("units_row_names.yaml", "header_rows: 3\nnames_row: 3\nunits_row: 3\n") ==
         f + "units_row_names.yaml:3:12: error: field 'units_row': the units row cannot be the names row (3)");
+}
+
+TEST_CASE("fit log io: non_increasing_times: error (default) refuses the log, drop drops and counts the rows") {
+  const std::string f = kDir;
+  // 30 rows every 30 ms; row 10 repeats row 9's time (270 ms), row 11 goes back to 260 ms: both are not above
+  // the last kept time (270 ms), so both are dropped; row 12 (360 ms) is kept.
+  std::string dup = with_field(with_field(robotino_log(30), 10, 0, "270"), 11, 0, "260");
+  CHECK(log_error("dup", dup, kMapping) == f + "dup.csv:14:1: error: column 't': duplicate time 270 (also on line 13); expected strictly increasing times");
+  CHECK(log_error("dup_error", dup, kMapping + "non_increasing_times: error\n") ==
+        f + "dup_error.csv:14:1: error: column 't': duplicate time 270 (also on line 13); expected strictly increasing times");
+  const std::string log = write_temp("drop.csv", dup), map = write_temp("drop.yaml", kMapping + "non_increasing_times: drop\n");
+  const omnigen::LogMapping mapping = omnigen::read_mapping(map, robotino());
+  const omnigen::FitLog d = omnigen::read_fit_log(log, robotino(), &mapping);
+  std::remove(log.c_str());
+  std::remove(map.c_str());
+  CHECK(d.dropped_rows == 2);
+  REQUIRE(d.size() == 28);
+  for (size_t k = 0; k < 28; ++k) {
+    const double row = static_cast<double>(k < 10 ? k : k + 2);  // the raw row each kept sample comes from
+    INFO("sample " << k);
+    CHECK(d.t[k] == doctest::Approx(0.03 * row));
+    CHECK(d.at("angle_w1")[k] == doctest::Approx(10.0 * row * 1.99045e-4));
+  }
+  // Dropping can leave a gap the mapping does not allow: 270 ms to 360 ms is 90 ms (< 100 ms here), fine; a
+  // clean log has nothing dropped.
+  const std::string clean = write_temp("clean.csv", robotino_log(30));
+  CHECK(omnigen::read_fit_log(clean, robotino(), &mapping).dropped_rows == 0);
+  std::remove(clean.c_str());
+}
+
+TEST_CASE("fit log io: missing_when on a column and a rule over several columns mark samples missing, not zero") {
+  // ang (field 11) reads 0 on rows 4 and 5; ypos (field 10) and ang both read 0 on row 7.
+  std::string csv = with_field(with_field(robotino_log(30), 4, 11, "0"), 5, 11, "0");
+  csv = with_field(with_field(csv, 7, 10, "0"), 7, 11, "0");
+  std::string per_column = kMapping;
+  per_column.replace(per_column.find("offset: 1.5707963267948966}"), 27, "offset: 1.5707963267948966, missing_when: 0}");
+  {
+    const std::string log = write_temp("mw.csv", csv), map = write_temp("mw.yaml", per_column);
+    const omnigen::LogMapping mapping = omnigen::read_mapping(map, robotino());
+    const omnigen::FitLog d = omnigen::read_fit_log(log, robotino(), &mapping);
+    std::remove(log.c_str());
+    std::remove(map.c_str());
+    CHECK(d.missing_count("phi") == 3);  // rows 4, 5, 7
+    for (size_t k = 0; k < d.size(); ++k) CHECK(d.is_missing("phi", k) == (k == 4 || k == 5 || k == 7));
+    CHECK(d.missing_count("y") == 0);  // y's own zero on row 7 is a reading (no rule for y)
+    CHECK(!d.missing.count("angle_w1"));
+    CHECK(d.at("y")[7] == 0.0);
+  }
+  {
+    // The rule: where ypos and ang are both 0 (row 7 only), y and phi (read from them) have no reading.
+    const std::string log = write_temp("rule.csv", csv), map = write_temp("rule.yaml", kMapping + "missing: [{columns: [ypos, ang], when: 0}]\n");
+    const omnigen::LogMapping mapping = omnigen::read_mapping(map, robotino());
+    const omnigen::FitLog d = omnigen::read_fit_log(log, robotino(), &mapping);
+    std::remove(log.c_str());
+    std::remove(map.c_str());
+    CHECK(d.missing_count("phi") == 1);
+    CHECK(d.missing_count("y") == 1);
+    CHECK(d.is_missing("phi", 7));
+    CHECK(d.is_missing("y", 7));
+    CHECK(!d.is_missing("phi", 4));
+  }
+  {
+    // With rows dropped first, the masks follow the kept rows: rows 10, 11 dropped, raw row 20 is sample 18.
+    std::string dirty = with_field(with_field(robotino_log(30), 10, 0, "270"), 11, 0, "260");
+    dirty = with_field(with_field(dirty, 20, 10, "0"), 20, 11, "0");
+    const std::string log = write_temp("both.csv", dirty),
+                      map = write_temp("both.yaml", kMapping + "non_increasing_times: drop\nmissing: [{columns: [ypos, ang], when: 0}]\n");
+    const omnigen::LogMapping mapping = omnigen::read_mapping(map, robotino());
+    const omnigen::FitLog d = omnigen::read_fit_log(log, robotino(), &mapping);
+    std::remove(log.c_str());
+    std::remove(map.c_str());
+    CHECK(d.dropped_rows == 2);
+    CHECK(d.missing_count("phi") == 1);
+    CHECK(d.is_missing("phi", 18));
+  }
+  // A rule's column that is not in the log.
+  CHECK(log_error("rule_nocol", csv, kMapping + "missing: [{columns: [ang, ax], when: 0}]\n") ==
+        kDir + "rule_nocol.csv:3: error: missing column 'ax' (a column of a 'missing' rule) (the header has: t, m1setvel, m2setvel, m3setvel, m1pos, m2pos, m3pos, m1cur, m2cur, m3cur, ypos, ang)");
+}
+
+TEST_CASE("fit log io: each bad non_increasing_times, missing_when and missing rule names file:line:column") {
+  const std::string f = kDir;
+  CHECK(map_error("nit.yaml", "non_increasing_times: keep\n") ==
+        f + "nit.yaml:1:23: error: field 'non_increasing_times': expected 'error' (refuse the log) or 'drop' (drop each row whose time is not above the last kept one), got 'keep'");
+  CHECK(map_error("mw1.yaml", "columns:\n  phi: {column: ang, missing_when: none}\n") ==
+        f + "mw1.yaml:2:36: error: field 'columns.phi.missing_when': expected the raw value that means no reading (a number, e.g. 0), got 'none'");
+  CHECK(map_error("mw2.yaml", "columns:\n  current_w1: {column: m1cur, missing_when: 0}\n") ==
+        f + "mw2.yaml:2:45: error: field 'columns.current_w1.missing_when': 'current_w1' is an input, and the simulation needs every input at every step; expected missing_when only on measured signals");
+  CHECK(map_error("mw3.yaml", "time: {column: t, missing_when: 0}\n") ==
+        f + "mw3.yaml:1:19: error: field 'time.missing_when': unknown key (valid keys: column, unit, scale, offset)");
+  CHECK(map_error("r1.yaml", "missing: {columns: [a]}\n") == f + "r1.yaml:1:10: error: field 'missing': expected a list of rules {columns: [c1, c2, ...], when: 0}");
+  CHECK(map_error("r2.yaml", "missing:\n  - {columns: [ang], whenn: 0}\n") == f + "r2.yaml:2:22: error: field 'missing[0].whenn': unknown key (valid keys: columns, when)");
+  CHECK(map_error("r3.yaml", "missing:\n  - {columns: [ang]}\n") == f + "r3.yaml:2:5: error: field 'missing[0]': missing required field 'when'");
+  CHECK(map_error("r4.yaml", "missing:\n  - {columns: [], when: 0}\n") == f + "r4.yaml:2:15: error: field 'missing[0].columns': expected a non-empty list of log column names");
+  CHECK(map_error("r5.yaml", "missing:\n  - {columns: [ang], when: zero}\n") ==
+        f + "r5.yaml:2:28: error: field 'missing[0].when': expected the raw value that means no reading (a number, e.g. 0), got 'zero'");
+  CHECK(map_error("r6.yaml", "missing:\n  - [ang]\n") == f + "r6.yaml:2:5: error: field 'missing[0]': expected {columns: [c1, c2, ...], when: 0}");
+  CHECK(map_error("r7.yaml", "columns:\n  phi: {column: ang}\nmissing:\n  - {columns: [ax, ay], when: 0}\n") ==
+        f + "r7.yaml:4:5: error: field 'missing[0]': none of its columns is mapped to a signal under 'columns'; expected at least one (the rule would mark nothing)");
+  CHECK(map_error("r8.yaml", "columns:\n  current_w1: {column: m1cur}\nmissing:\n  - {columns: [m1cur], when: 0}\n") ==
+        f + "r8.yaml:4:5: error: field 'missing[0]': column 'm1cur' is read for the input 'current_w1', and the simulation needs every input at every step; expected columns of measured signals only");
 }
