@@ -64,8 +64,9 @@ TEST_CASE("open-loop validation on a log simulated from known parameters: truth 
   CHECK(!good.diverged);
   REQUIRE(good.signals.size() == 3);  // the three wheel angles
   // The simulation is the same model and integrator family (RK4, 5 substeps against the log's 8); what differs is
-  // the start, the velocities taken from the smoothed log at t0 (a one-sided cubic fit: ~1e-4 rad/s here) and
-  // integrated over 10 s. The angles swing by radians, so R^2 is 1 to ~1e-5.
+  // the start: the velocities from the smoothed log at t0 (a one-sided cubic fit). kiwi3 has no friction, so
+  // that small error is never damped and drifts linearly: RMS 0.06-0.13 rad after 10 s, against wheel angles
+  // whose spread is ~260 rad: R^2 is 1 to ~1e-7, NRMSE fit ~99.95.
   for (const auto& [name, f] : good.signals) {
     INFO(name << ": R^2 " << f.r2 << ", NRMSE fit " << f.nrmse_fit << ", RMS " << f.rms);
     CHECK(f.r2 > 1 - 1e-5);
