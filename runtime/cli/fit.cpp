@@ -136,8 +136,10 @@ std::string dirty_text(const omnigen::FitLog& log) {
   return s.empty() ? s : " (" + s.substr(1, s.size() - 2) + ")";
 }
 
-// Writes each trace as t, then logged and predicted per signal, into a scratch folder and draws them.
-void plot_traces(const std::vector<omnigen::FitTrace>& traces, size_t n_training, const std::string& out, const std::string& title) {
+// Writes each trace as t, then logged and predicted per signal, into a scratch folder and draws them. A sample
+// without a reading (logs[L] marks it missing) is written as NaN: gnuplot leaves a gap there.
+void plot_traces(const std::vector<omnigen::FitTrace>& traces, const std::vector<const omnigen::FitLog*>& logs_of, size_t n_training,
+                 const std::string& out, const std::string& title) {
   std::string dir_template = (std::filesystem::temp_directory_path() / "omnisim-fit-plot-XXXXXX").string();
   const char* dir = mkdtemp(dir_template.data());
   if (!dir) throw std::runtime_error("cannot create a scratch folder for --plot");
@@ -152,7 +154,10 @@ void plot_traces(const std::vector<omnigen::FitTrace>& traces, size_t n_training
     f.precision(10);
     for (size_t j = 0; j < tr.t.size(); ++j) {
       f << tr.t[j];
-      for (size_t g = 0; g < tr.signals.size(); ++g) f << "," << tr.logged[g][j] << "," << tr.predicted[g][j];
+      for (size_t g = 0; g < tr.signals.size(); ++g) {
+        if (logs_of[L]->is_missing(tr.signals[g], static_cast<size_t>(tr.rows[j]))) f << ",NaN,NaN";
+        else f << "," << tr.logged[g][j] << "," << tr.predicted[g][j];
+      }
       f << "\n";
     }
     logs.push_back(pl);
@@ -341,7 +346,10 @@ int cmd_fit(const std::vector<std::string>& argv) {
     if (!plot.empty()) {
       std::vector<omnigen::FitTrace> traces = r.traces;
       traces.insert(traces.end(), open_traces.begin(), open_traces.end());
-      plot_traces(traces, logs.size(), plot, std::string("omnisim fit: ").append(m->name).append(" (logged vs predicted)"));
+      std::vector<const omnigen::FitLog*> logs_of;
+      for (const auto& d : data) logs_of.push_back(&d);
+      for (const auto& h : held) logs_of.push_back(&h);
+      plot_traces(traces, logs_of, logs.size(), plot, std::string("omnisim fit: ").append(m->name).append(" (logged vs predicted)"));
     }
     if (!r.converged) {
       std::cerr << "omnisim fit: error: the fit did not converge: " << for_terminal(r.message) << "\n";
