@@ -15,7 +15,7 @@ target_link_libraries(omnigen_tests PRIVATE omnigen_core omnigen_runtime doctest
 target_include_directories(omnigen_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(omnigen_tests PRIVATE
   OMNIGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  OMNIGEN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+  OMNIGEN_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/reference"
   OMNIGEN_BINARY="$<TARGET_FILE:omnigen>")
 add_dependencies(omnigen_tests omnigen)
 
@@ -74,7 +74,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(omnigen_model_tests PRIVATE -Wno-maybe-uninitialized)
 endif()
 target_compile_definitions(omnigen_model_tests PRIVATE OMNIGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  OMNIGEN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  OMNIGEN_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/reference")
 add_test(NAME test_generated_models COMMAND omnigen_model_tests -sfe=*test_integrators.cpp,*test_rosenbrock.cpp,*test_plan.cpp,*test_spline_track.cpp,*test_sphere_model.cpp)
 add_test(NAME test_integrators COMMAND omnigen_model_tests -sf=*test_integrators.cpp,*test_rosenbrock.cpp)
 add_test(NAME test_plan COMMAND omnigen_model_tests -sf=*test_plan.cpp,*test_spline_track.cpp)
@@ -117,7 +117,7 @@ add_dependencies(omnigen_paper_tests test_models paper_test_models)
 target_include_directories(omnigen_paper_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/generated ${TEST_MODEL_DIR})
 target_link_libraries(omnigen_paper_tests PRIVATE omnigen_core omnigen_runtime doctest::doctest)
 target_compile_definitions(omnigen_paper_tests PRIVATE OMNIGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  OMNIGEN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  OMNIGEN_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/reference")
 add_test(NAME test_zeidis_figures COMMAND omnigen_paper_tests -sf=*test_zeidis_figures.cpp)
 add_test(NAME test_borisov_free_motion COMMAND omnigen_paper_tests -sf=*test_borisov_free_motion.cpp)
 
@@ -181,7 +181,7 @@ add_dependencies(omnigen_fit_tests fit_test_models)
 target_include_directories(omnigen_fit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/generated ${TEST_MODEL_DIR})
 target_link_libraries(omnigen_fit_tests PRIVATE omnigen_runtime Ceres::ceres yaml-cpp doctest::doctest)
 target_compile_definitions(omnigen_fit_tests PRIVATE OMNIGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  OMNIGEN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  OMNIGEN_REAL_DATA_DIR="${PROJECT_SOURCE_DIR}/data/real")
 add_test(NAME test_regressor_models COMMAND omnigen_fit_tests -sf=*test_regressor_models.cpp)
 # The friction case (two output-error fits) is the longest test under the sanitizers: a process of its own, so
 # ctest -j 2 runs it beside the rest.

@@ -1,5 +1,5 @@
-// omnigen check for the sphere: the Fig. 8b example of Borisov Sec. 5 against ../shared/reference/data/sphere_fig8b.json
-// (FINDINGS.md items 6-7): with the paper's own s_i = (R - h)/R the matrices do not commute and F1 is no integral;
+// omnigen check for the sphere: the Fig. 8b example of Borisov Sec. 5 against tests/data/reference/sphere_fig8b.json
+// (docs/findings.md section 3, items 6-7): with the paper's own s_i = (R - h)/R the matrices do not commute and F1 is no integral;
 // with s_i = 1 (the override) they are the printed I-hat and J-hat (but for the misprinted (3,3) entry of J-hat),
 // equal, commute, F1 is an integral, and Eq. (5.4) has B = A, so (5.5) holds with k = 1.
 #include <doctest/doctest.h>

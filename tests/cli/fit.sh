@@ -1,6 +1,6 @@
 #!/bin/bash
 # omnisim fit: a fit of a log simulated by omnisim itself (kiwi3 with m0 and J0 changed), the JSON keys of
-# DESIGN.md section 5, every bad-log error (exit status 2, file:line:column), the same log in a ';'-separated
+# docs/conventions.md section 7, every bad-log error (exit status 2, file:line:column), the same log in a ';'-separated
 # layout with three header rows, and a non-converged fit (exit 1).
 set -u
 omnisim="$1"; root="$2"

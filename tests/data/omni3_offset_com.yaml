@@ -1,5 +1,5 @@
 # Three omniwheels with an offset centre of mass (Borisov Sec. 3, case 1): the vehicle "omni3_offset_com" of
-# ../shared/reference/data/omni3_free.json, for the free-motion tests (tests/papers/test_borisov_free_motion.cpp).
+# tests/data/reference/omni3_free.json, for the free-motion tests (tests/papers/test_borisov_free_motion.cpp).
 # Its axles n_i are radial (n_i = r_i / |r_i| for wheels 2 and 3); drive = axle x e_z. Given as r_i here: the
 # decimals of the normalised vectors make exact rationals whose huge integers the emitter prints as integer
 # literals (reported).

@@ -2,7 +2,7 @@
 //  - rhs, wheel rates, reactions, energies against the independent Newton-Euler model, with gravity switched on
 //    through the parameters; jac_x against central differences;
 //  - integrals along DOPRI5 runs: F0 = gamma^2 and E over 100 s without gravity, E + U with gravity, F1 drifting by
-//    the 0.32 % of ../shared/reference/data/sphere_fig8b.json with the paper's s_i (I-hat and J-hat do not
+//    the 0.32 % of tests/data/reference/sphere_fig8b.json with the paper's s_i (I-hat and J-hat do not
 //    commute) and conserved when they commute (isotropic I).
 #include <doctest/doctest.h>
 

@@ -1,5 +1,5 @@
 // Chaplygin's equations and the pseudo-inverse model of zeidis2019 against Zeidis & Zimmermann (2019),
-// symbolically, with the misprints of ../shared/reference/FINDINGS.md section 2 corrected:
+// symbolically, with the misprints of docs/findings.md section 2 corrected:
 //   exact model: integrals (16), bracket coefficients (20) with the prefactor R^2/(2 sqrt2 (rho+l)), T* (61),
 //   P_s (62), Q (63), the equations (64) and their solution (65)-(66), and (67);
 //   pseudo-inverse model: (36)/(46)/(58), (48), bracket coefficients (50) with beta_14, beta_23 = R^2/(4 sqrt2 (rho+l)),
@@ -77,7 +77,7 @@ TEST_CASE("Chaplygin, zeidis2019, independent fl, fr, rl: Zeidis Eq. (16), (20),
   CHECK(sym_equal(ch.a[2], -R / 2 * sin(psi)));
   CHECK(sym_equal(ch.b[1], R / 2 * sin(psi)));
   CHECK(sym_equal(ch.b[2], R / 2 * cos(psi)));
-  // (20), corrected prefactor k = R^2 / (2 sqrt2 (rho + l)) (FINDINGS.md section 2).
+  // (20), corrected prefactor k = R^2 / (2 sqrt2 (rho + l)) (docs/findings.md section 2).
   const ex k = R * R / (2 * s2 * rl);
   auto same = [&](const ex& a, const ex& b) { return sym_equal(GiNaC::expand(a), GiNaC::expand(GiNaC::expand(b).subs(GiNaC::lst{}, GiNaC::lst{}))); };
   const ex sm = (sin(psi) - cos(psi)) / s2, sp = (sin(psi) + cos(psi)) / s2;  // sin(psi -+ pi/4)

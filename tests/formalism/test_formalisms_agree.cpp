@@ -2,7 +2,7 @@
 //  - Chaplygin and quasi-velocity headers: same accelerations at random states (1e-12) and the same trajectories
 //    over 10 s (1e-9), random layouts n = 3..8;
 //  - zeidis2019 exact model (both formalisms) from rest under torques (102) against the first-principles
-//    reference snapshots of ../shared/reference/data/zz_fig4_exact_102.json (1e-8);
+//    reference snapshots of tests/data/reference/zz_fig4_exact_102.json (1e-8);
 //  - the pseudo-inverse Lagrange-II model: the centre of mass stays on the circle of Zeidis Eq. (98), snapshots
 //    of zz_fig5_approx_102.json;
 //  - pseudo-inverse with nonholonomic terms equals the exact model when M1 + M2 = M3 + M4 (Eq. 68), and not otherwise.
@@ -127,7 +127,7 @@ TEST_CASE("Chaplygin and quasi-velocity headers agree: accelerations and 10 s tr
 }
 
 TEST_CASE("zeidis2019 exact model from rest under torques (102) matches the first-principles reference") {
-  // ../shared/reference/data/zz_fig4_exact_102.json, snapshots_tight_tolerance (DOP853, rtol 1e-12).
+  // tests/data/reference/zz_fig4_exact_102.json, snapshots_tight_tolerance (DOP853, rtol 1e-12).
   struct Snap { double t, x, y, psi; };
   const Snap ref[] = {{1, 0.22617725672576994, 0.361243098586712, 7.248244314155018},
                       {2, -0.00718204375143122, 0.23034653308929715, 28.992977256620076}};
@@ -204,6 +204,6 @@ TEST_CASE("pseudo-inverse with nonholonomic terms equals the exact model iff M1 
   const Runner pl = OMNIGEN_RUNNER(zeidis2019_pinv, WITH_BODY(zeidis2019_pinv));
   const auto e = run(pl, kTorques102);
   CHECK(std::hypot(c[0] - e[0], c[1] - e[1]) > 1e-2);
-  // psi is the same in all three for any torques (FINDINGS.md: (45) = (67)).
+  // psi is the same in all three for any torques (docs/findings.md: (45) = (67)).
   CHECK(std::abs(c[2] - e[2]) <= 1e-9 * std::abs(c[2]));
 }

@@ -1,6 +1,6 @@
 // The derived quasi-velocity equations equal Borisov, Kilin, Mamaev (2015) Eq. (2.3) and (2.2), symbolically,
 // for general layouts (every position, angle, radius, mass and inertia a free parameter, centre of mass offset).
-// Mapping (DESIGN.md section 2, FINDINGS.md section 1): alpha_i = -a_i, s_i = cos gamma_i, h_i = r_i, M_i = tau_i.
+// Mapping (docs/findings.md section 1): alpha_i = -a_i, s_i = cos gamma_i, h_i = r_i, M_i = tau_i.
 #include <doctest/doctest.h>
 
 #include <cmath>

@@ -71,7 +71,7 @@ TEST_CASE("a sphere spec parses: unit axles, tangent rollers, Borisov's s_i from
     }
     CHECK(n2 == doctest::Approx(1).epsilon(1e-15));
     CHECK(std::abs(nr) < 1e-15);
-    // FINDINGS.md item 6: s_i = (n_i x r_i, alpha_i)/R = (R - h)/R = 1/2 for this layout.
+    // docs/findings.md section 3, item 6: s_i = (n_i x r_i, alpha_i)/R = (R - h)/R = 1/2 for this layout.
     CHECK(value(s, sphere_geometric_s(s.sphere, w)) == doctest::Approx(0.5).epsilon(1e-14));
   }
   // The drive direction tau = n x u with u = -r/|r| (the local up inside): wheel 1 drives along -e2, so its

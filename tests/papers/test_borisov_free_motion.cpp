@@ -1,6 +1,6 @@
 // Borisov, Kilin & Mamaev 2015, Sec. 3: free motions (mu_i = 0) of vehicles with an offset centre of mass, on the
-// generated headers, against the paper's formulas as corrected in ../shared/reference/FINDINGS.md (section 3,
-// items 2-4) and the reference ../shared/reference/data/omni3_free.json.
+// generated headers, against the paper's formulas as corrected in docs/findings.md (section 3,
+// items 2-4) and the reference tests/data/reference/omni3_free.json.
 //
 // The test builds its own Sec. 3 frame from the definitions of Eq. (2.3) (Gamma, R, I-hat from the wheel data,
 // not from the generator): the origin O' and axes with J r_c + R = 0 and Gamma diagonal (3.1), xi, the case, a1, a2,

@@ -1,6 +1,6 @@
 // Zeidis & Zimmermann 2019, Figs. 5-7, from rest over 0-10 s, against the paper's closed forms (with the misprints
-// of ../shared/reference/FINDINGS.md section 2 corrected) and the first-principles reference of
-// ../shared/reference/data/ (zz_fig5_approx_102.*, zz_fig6_fig7.json, zz_fig6_translational_103.csv,
+// of docs/findings.md section 2 corrected) and the first-principles reference of
+// tests/data/reference/ (zz_fig5_approx_102.*, zz_fig6_fig7.json, zz_fig6_translational_103.csv,
 // zz_fig7_rotation_104.csv; DOP853 at rtol 1e-12, every 10 ms):
 //  - Fig. 6, torques (103), M1 + M3 = M2 + M4 (79): translation without rotation along the straight line (100),
 //    x_c and y_c the double integrals of (82); wheel rates (85) in the exact model, (80) in the pseudo-inverse one;
@@ -39,7 +39,7 @@ struct Zeidis {
   double C = ms * R * R / 8 - JC * R * R / (16 * (rho + l) * (rho + l));
 };
 
-std::string ref(const char* file) { return std::string(OMNIGEN_SHARED_DIR) + "/reference/data/" + file; }
+std::string ref(const char* file) { return std::string(OMNIGEN_REFERENCE_DIR) + "/" + file; }
 
 std::vector<double> rows_up_to(const std::vector<double>& t, double t_end) {
   std::vector<double> out;

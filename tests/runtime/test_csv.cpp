@@ -92,7 +92,7 @@ const omnigen::CsvFormat kRobotino{';', 3, 3};  // ';', description / unit / nam
 }  // namespace
 
 TEST_CASE("csv format: ';', three header rows, the names in the third, a trailing ';' on every line") {
-  // As the Festo Robotino logger writes them (../shared/data/real/robotino_tpu).
+  // As the Festo Robotino logger writes them (data/real/robotino_tpu).
   const std::string path = write_temp("robotino", "Time;1st motor current;Angle;\nms;A;deg;\nt;m1cur;ang;\n"
                                                   "0.0061;0;359;\n28.0666; 0.025641 ;-2.5e1;\n\n58.8858;1.05128;0;\n");
   const omnigen::CsvTable t = omnigen::read_csv(path, kRobotino);

@@ -1,7 +1,7 @@
 // Integrators against closed forms: RK4's convergence order on the harmonic oscillator; DOPRI5's accuracy, its
 // dense output and its error scaling with the tolerance; failures (finite-time blow-up) end in an error, not a hang;
 // and the zeidis2019 exact model under the torques of Zeidis Eq. (102) against the first-principles reference
-// (../shared/reference/data/zz_fig4_exact_102.json, snapshots at t = 1, 2, 5, 10 s, 1e-8).
+// (tests/data/reference/zz_fig4_exact_102.json, snapshots at t = 1, 2, 5, 10 s, 1e-8).
 #include <doctest/doctest.h>
 
 #include <cmath>

@@ -1,6 +1,6 @@
 // Control along Borisov's trajectories (Sec. 4.2, Example 1: Eq. 4.6 with psi0 = 2 pi, l0 = 1 m; Example 2: Eq. 4.7
 // with R = 0.1, l0 = 1) on borisov2015_mecanum: the minimum-norm torques and the reactions against the reference
-// (../shared/reference/data/bkm_example{1,2}_eq4{6,7}.csv, t = 0:0.005:1), the paper's condition
+// (tests/data/reference/bkm_example{1,2}_eq4{6,7}.csv, t = 0:0.005:1), the paper's condition
 // mu1 + mu2 - mu3 - mu4 = 0, and a simulation with the planned torques that follows the trajectory to 1e-8.
 #include <doctest/doctest.h>
 
@@ -27,14 +27,14 @@ void check_example(const PoseTrajectory& traj, const std::string& csv) {
   std::vector<double> c(static_cast<size_t>(m.nc) + 1);
   m.prepare(m.default_params.data(), c.data());
   const auto rows = plan(m, c, traj, 1.0, 0.005);
-  const auto ref = reference_rows(OMNIGEN_SHARED_DIR "/reference/data/" + csv);
+  const auto ref = reference_rows(OMNIGEN_REFERENCE_DIR "/" + csv);
   REQUIRE(rows.size() == ref.size());
   double peak = 0;
   for (const auto& r : ref)
     for (int i = 14; i < 18; ++i) peak = std::max(peak, std::abs(r[static_cast<size_t>(i)]));
   for (size_t k = 0; k < rows.size(); ++k) {
     INFO("t = ", rows[k].t);
-    // Columns: 0 t, 1-3 pose, 14-17 M1..M4, 18-21 lambda1..4. The reference wheels have axle +e1 (FINDINGS.md
+    // Columns: 0 t, 1-3 pose, 14-17 M1..M4, 18-21 lambda1..4. The reference wheels have axle +e1 (docs/findings.md
     // section 1, realisation A); ours, drive_angle 90deg, have axle -e1, so each spin angle, torque and
     // reaction changes sign.
     for (int i = 0; i < 3; ++i) CHECK(std::abs(rows[k].pose.p[i] - ref[k][static_cast<size_t>(1 + i)]) <= 1e-12);

@@ -5,7 +5,7 @@
 // per wheel along its roller axis and solves the index-1 saddle-point system with Lagrange multipliers.
 // Agreement with the generator is therefore evidence, not a tautology.
 //
-// Conventions are those of DESIGN.md section 2: body frame x forward / y left, phi CCW from world x,
+// Conventions are those of docs/conventions.md: body frame x forward / y left, phi CCW from world x,
 // n_i = e_z x tau_i (the axle), psi_i right-handed about n_i, so psi_i' > 0 moves the wheel centre along
 // +tau_i; the axle torque tau_i acts on psi_i; lambda_i is the torque the constraint exerts on psi_i, so
 // I_axial * psi_i'' = tau_i + lambda_i.
