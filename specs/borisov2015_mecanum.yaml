@@ -2,7 +2,7 @@
 # The paper gives only the totals m = 3581 g and I = 78346.51 g cm^2 (about O, r_c = 0), so they sit on the
 # platform and the wheels are massless with zero diametral inertia. Wheels w1..w4 at (a, b), (-a, b), (-a, -b),
 # (a, -b), drive_angle 90deg, rollers +-45deg: this gives the paper's alpha_i up to sign and s_i = 1/sqrt(2).
-# (FINDINGS.md item 8: these data are physically inconsistent - a wheel with this axial inertia must weigh at least
+# (docs/findings.md section 3, item 8: these data are physically inconsistent - a wheel with this axial inertia must weigh at least
 # 63 g - but they are the paper's numbers, and only m, I and I_i enter Eq. 2.3.)
 name: borisov2015_mecanum
 surface: plane

@@ -1,7 +1,7 @@
 # Borisov, Kilin, Mamaev 2015, Sec. 5, Example (Fig. 8b): three omniwheels inside a fixed sphere, 2h = R,
-# no gravity. The numbers are those of ../shared/reference/data/sphere_fig8b.json: I is the inertia tensor of the
+# no gravity. The numbers are those of tests/data/reference/sphere_fig8b.json: I is the inertia tensor of the
 # whole vehicle about the sphere's centre (wheels included), wheels massless apart from their axial inertia J.
-# Borisov's s_i follows from the geometry, s_i = (n_i x r_i, alpha_i)/R = (R - h)/R = 1/2 here (FINDINGS.md item 6;
+# Borisov's s_i follows from the geometry, s_i = (n_i x r_i, alpha_i)/R = (R - h)/R = 1/2 here (docs/findings.md section 3, item 6;
 # the printed I-hat and J-hat are what Eq. 5.2 gives with s_i = 1 instead).
 # The geometry is written as numbers (R = 0.2, h = 0.1, a = 0.06, b = 0.05, R - h = 0.1); inertias, mass and
 # gravity are parameters.

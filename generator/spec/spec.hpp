@@ -1,5 +1,5 @@
 // The wheel-layout spec: what a user writes in YAML, parsed and validated, every number an exact GiNaC expression
-// of the spec's named parameters. Key names are a contract (DESIGN.md section 2).
+// of the spec's named parameters. Key names are a contract (docs/conventions.md section 5).
 #pragma once
 
 #include <ginac/ginac.h>

@@ -1,7 +1,7 @@
 // omnisim fit --model M --log F.csv [--log ...] [--map F.yaml] --free p1,p2,... [--validate F.csv] [--json]
 //             [--set k=v,...] [--segment S] [--robust | --huber K] [--plot F.png|svg] [--progress | --quiet]
 // Equation-error then output-error identification (runtime/omnigen/fit.hpp); prints the report as text or JSON
-// (DESIGN.md section 5). Bad input: exit status 2 with file:line:column; a fit that does not converge: the
+// (docs/conventions.md section 7). Bad input: exit status 2 with file:line:column; a fit that does not converge: the
 // report says so with Ceres' message and the exit status is 1.
 #include "fit.hpp"
 

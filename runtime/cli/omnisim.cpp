@@ -45,7 +45,7 @@ const char* kUsage =
     "             loop (computed torque + PD) from an initial state off the trajectory\n"
     "  --version, --help\n"
     "\n"
-    "Names (DESIGN.md section 2): states x, y, phi, v1, v2, omega (quasi) or x, y, phi, rate_<wheel>... (chaplygin,\n"
+    "Names (docs/conventions.md): states x, y, phi, v1, v2, omega (quasi) or x, y, phi, rate_<wheel>... (chaplygin,\n"
     "pseudoinverse); every formalism also takes v1, v2, omega in --state/--init. Inputs tau_<wheel>.\n";
 
 const char* kEvalUsage =

@@ -1,4 +1,4 @@
-// Reading CSV files with a header row of names (DESIGN.md section 2): logs, input series, pose trajectories.
+// Reading CSV files with a header row of names (docs/conventions.md section 2): logs, input series, pose trajectories.
 //
 // CsvReader streams a file row by row (the text is never held whole, so a 1 GB log costs one line of memory);
 // read_csv() collects every column into a CsvTable. Every error is a CsvError that names file:line:column, the
