@@ -1,4 +1,4 @@
-# The MaverickST kiwi robot (../shared/data/real/maverickst_kiwi3/SOURCE.md): three omniwheels at 150, 270 and
+# The MaverickST kiwi robot (data/real/maverickst_kiwi3/SOURCE.md): three omniwheels at 150, 270 and
 # 30 deg, 0.08 m from the centre, radius 0.025 m, drive directions tangent (counter-clockwise), total mass
 # 3.178 kg (on the platform), PWM into DC motors from a 6S LiPo (22.2 V); torque constant = back-EMF constant
 # at the wheel (gear included). Starting values: the authors' (Ra ~1.5 Ohm, K ~0.5 V s/rad, Iz ~0.02 kg m^2).

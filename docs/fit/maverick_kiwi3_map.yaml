@@ -1,6 +1,6 @@
 # Column mapping for the MaverickST logs (sensor_data/exp*.txt, rotation_tests, motor_tests): wheel speeds w1..w3
 # [rad/s], PWM u1..u3 [%], IMU yaw alpha [rad].
-description: MaverickST kiwi robot, ../shared/data/real/maverickst_kiwi3
+description: MaverickST kiwi robot, data/real/maverickst_kiwi3
 time: {column: t, unit: s}
 columns:
   rate_w1: {column: w1, unit: rad/s}

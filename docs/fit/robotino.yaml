@@ -1,4 +1,4 @@
-# Festo Robotino v2 (../shared/data/real/robotino_tpu/SOURCE.md, upstream scripts/utils/get_robot_parameters.m):
+# Festo Robotino v2 (data/real/robotino_tpu/SOURCE.md, upstream scripts/utils/get_robot_parameters.m):
 # three omniwheels at delta_i = 60, 180, 300 deg, R = 0.125 m from the centre, radius r = 0.040 m, drive direction
 # tangent (counter-clockwise, delta_i + 90 deg), so that rate_i = (-sin(delta_i) vx + cos(delta_i) vy + R omega) / r
 # as upstream. Motors: current-controlled view, axle torque = gear * kt * i with kt = 0.0514 N m/A at the motor

@@ -4,7 +4,7 @@
 # R(phi)^T (dx, dy) of consecutive samples equals the logger's own robot-local deltas (columns dx, dy; median
 # difference 0.006 mm), and the direction of travel in the robot frame is within 10 deg of the commanded one in
 # all 180 gray_surface runs (median 3.5 deg).
-description: Festo Robotino v2, ../shared/data/real/robotino_tpu (gray_surface runs), camera pose
+description: Festo Robotino v2, data/real/robotino_tpu (gray_surface runs), camera pose
 delimiter: ";"
 header_rows: 3
 names_row: 3

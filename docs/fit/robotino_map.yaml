@@ -1,4 +1,4 @@
-# Column mapping for the Festo Robotino v2 logs (../shared/data/real/robotino_tpu, SOURCE.md): ';'-separated
+# Column mapping for the Festo Robotino v2 logs (data/real/robotino_tpu, SOURCE.md): ';'-separated
 # with a trailing ';', three header rows (description / unit / short name), time in ms, ~31 ms sampling.
 # Encoder ticks: ~314 per motor radian (the logged ticks against the integral of the logged motor speed,
 # 313-316 over the gray_surface runs), gear 16: 1 / (314 * 16) = 1.99045e-4 rad of wheel per tick.
@@ -8,7 +8,7 @@
 # residue such as -6.1e-6 rad/s (exp168), whose sign would turn its holding current into a drive torque; the
 # smallest real set speed in these runs is 3.5 rad/s.
 # The overhead camera's pose (xpos, ypos, ang) disagrees with the encoders (wheel slip): docs/fit/robotino_camera_map.yaml.
-description: Festo Robotino v2, ../shared/data/real/robotino_tpu (gray_surface runs)
+description: Festo Robotino v2, data/real/robotino_tpu (gray_surface runs)
 delimiter: ";"
 header_rows: 3
 names_row: 3

@@ -1,4 +1,4 @@
-# The Robotino dc_motor_model_identification logs (../shared/data/real/robotino_tpu/datasets/
+# The Robotino dc_motor_model_identification logs (data/real/robotino_tpu/datasets/
 # dc_motor_model_identification): equal set speeds on the three motors, steps of +-25..175 rad/s. Their position
 # columns are all zero, so the motion signal is the logged motor speed (rad/s at the motor, quantum 2.83 rad/s;
 # / 16 at the wheel). Currents: unsigned, signed by the set speed as in robotino_map.yaml (0 while the set speed

@@ -230,11 +230,9 @@ TEST_CASE("fit log io: a gap longer than the mapping allows, a negative magnitud
 }
 
 TEST_CASE("fit log io: a real Robotino log through docs/fit/robotino_map.yaml") {
-  const std::string file = std::string(OMNIGEN_SHARED_DIR) + "/data/real/robotino_tpu/datasets/for_research_movement_direction/one_surface_type/gray_surface/exp00.csv";
-  if (!std::filesystem::exists(file)) {
-    MESSAGE("skipped: " << file << " is not there");
-    return;
-  }
+  // The log is in the repository (data/real/robotino_tpu/SOURCE.md): a missing file is a failure, not a skip.
+  const std::string file = std::string(OMNIGEN_REAL_DATA_DIR) + "/robotino_tpu/datasets/for_research_movement_direction/one_surface_type/gray_surface/exp00.csv";
+  REQUIRE_MESSAGE(std::filesystem::exists(file), file << " is missing");
   const omnigen::LogMapping mapping = omnigen::read_mapping(std::string(OMNIGEN_SOURCE_DIR) + "/docs/fit/robotino_map.yaml", robotino());
   const omnigen::FitLog f = omnigen::read_fit_log(file, robotino(), &mapping);
   // Line 8 of the file (row 4):
