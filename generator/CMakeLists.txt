@@ -18,9 +18,18 @@ add_library(omnigen_core STATIC
   emit/plane_model.cpp
   emit/chaplygin_model.cpp
   emit/header.cpp
+  generate.cpp
+  cache/model_cache.cpp
 )
-target_include_directories(omnigen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(omnigen_core PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt Eigen3::Eigen)
+target_include_directories(omnigen_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+# The model table's C definition, one source (runtime/omnigen/model_table.h), as a string for the header printer.
+set(OMNIGEN_MODEL_TABLE_H ${PROJECT_SOURCE_DIR}/runtime/omnigen/model_table.h)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${OMNIGEN_MODEL_TABLE_H})
+file(READ ${OMNIGEN_MODEL_TABLE_H} OMNIGEN_MODEL_TABLE_TEXT)
+configure_file(emit/model_table_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/emit/model_table_text.cpp @ONLY)
+target_sources(omnigen_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/emit/model_table_text.cpp)
+# omnigen_runtime: the model table and AnyModel the model cache hands out; dl: the cache loads compiled models.
+target_link_libraries(omnigen_core PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt Eigen3::Eigen omnigen_runtime ${CMAKE_DL_LIBS})
 target_compile_definitions(omnigen_core PUBLIC OMNIGEN_VERSION="${OMNIGEN_VERSION}")
 
 add_executable(omnigen cli/main.cpp cli/show.cpp cli/ring.cpp)

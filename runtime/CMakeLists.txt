@@ -19,21 +19,16 @@ foreach(spec ${OMNISIM_SPECS})
   endforeach()
 endforeach()
 
-add_executable(omnisim cli/omnisim.cpp cli/bundled_models.cpp cli/models.cpp cli/spec_models.cpp cli/plot.cpp
-  ${OMNISIM_MODEL_HEADERS})
+# Spec paths (--model path/to/spec.yaml) go through the model cache of the generator library (omnigen_core).
+add_executable(omnisim cli/omnisim.cpp cli/bundled_models.cpp cli/models.cpp cli/plot.cpp ${OMNISIM_MODEL_HEADERS})
 target_include_directories(omnisim PRIVATE ${PROJECT_SOURCE_DIR}/generated ${OMNISIM_MODEL_DIR})
-target_link_libraries(omnisim PRIVATE omnigen_runtime ${CMAKE_DL_LIBS})
-target_compile_definitions(omnisim PRIVATE OMNIGEN_VERSION="${OMNIGEN_VERSION}"
-  OMNISIM_RUNTIME_INCLUDE="${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(omnisim PRIVATE omnigen_runtime omnigen_core)
 
 # ---- fit: omnisim fit (Ceres, yaml-cpp for the log mapping files) ----
 find_package(Ceres REQUIRED)
+# Identification (omnigen/fit.hpp, fit_log_io.hpp): the runtime with Ceres and yaml-cpp (the log mappings).
+add_library(omnigen_fit INTERFACE)
+target_link_libraries(omnigen_fit INTERFACE omnigen_runtime Ceres::ceres yaml-cpp)
 target_sources(omnisim PRIVATE cli/fit.cpp)
-target_link_libraries(omnisim PRIVATE Ceres::ceres yaml-cpp)
-# The real robots of docs/fit.md, compiled in for fit (their specs live with their mapping files in docs/fit/).
-foreach(spec maverick_kiwi3 robotino)
-  add_custom_command(OUTPUT ${OMNISIM_MODEL_DIR}/${spec}.hpp
-    COMMAND omnigen derive ${PROJECT_SOURCE_DIR}/docs/fit/${spec}.yaml -o ${OMNISIM_MODEL_DIR} > /dev/null
-    DEPENDS omnigen ${PROJECT_SOURCE_DIR}/docs/fit/${spec}.yaml VERBATIM)
-  target_sources(omnisim PRIVATE ${OMNISIM_MODEL_DIR}/${spec}.hpp)
-endforeach()
+target_link_libraries(omnisim PRIVATE omnigen_fit)
+# The real robots of docs/fit.md are fitted by spec path (omnisim fit --model docs/fit/robotino.yaml).

@@ -158,6 +158,16 @@ add_custom_command(OUTPUT ${TEST_MODEL_DIR}/sphere_quat.hpp
 add_custom_target(sphere_test_models DEPENDS ${TEST_MODEL_DIR}/sphere_quat.hpp)
 add_dependencies(omnigen_model_tests sphere_test_models)
 
+# ---- the model table (issue 14): every header's table against its namespace ----
+add_executable(omnigen_table_tests main.cpp emit/test_model_table.cpp)
+add_dependencies(omnigen_table_tests test_models sphere_test_models)
+target_include_directories(omnigen_table_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/generated ${TEST_MODEL_DIR})
+target_link_libraries(omnigen_table_tests PRIVATE omnigen_runtime doctest::doctest)
+target_compile_definitions(omnigen_table_tests PRIVATE OMNIGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  OMNIGEN_TEST_MODEL_DIR="${TEST_MODEL_DIR}" OMNIGEN_VERSION="${OMNIGEN_VERSION}")
+target_compile_options(omnigen_table_tests PRIVATE -O1)
+add_test(NAME test_model_table COMMAND omnigen_table_tests)
+
 
 # ---- fit: friction/actuator specs, regressor, identification ----
 set(FIT_MODEL_HEADERS)
@@ -189,6 +199,7 @@ add_test(NAME test_fit_synthetic COMMAND omnigen_fit_tests -sf=*test_fit_synthet
 add_test(NAME test_fit_synthetic_friction COMMAND omnigen_fit_tests -sf=*test_fit_synthetic.cpp "-tc=a friction log*")
 add_test(NAME test_fit_log_io COMMAND omnigen_fit_tests -sf=*test_fit_log_io.cpp)
 add_test(NAME cli_fit COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fit.sh $<TARGET_FILE:omnisim> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_fit_spec_path COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fit_spec_path.sh $<TARGET_FILE:omnisim>)
 # Identification benchmark (tests/bench/run_fit), built on demand.
 add_executable(bench_fit EXCLUDE_FROM_ALL bench/bench_fit.cpp)
 target_include_directories(bench_fit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/generated)

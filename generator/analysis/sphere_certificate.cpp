@@ -56,9 +56,9 @@ std::string vec3(const std::array<double, 3>& v) {
 SphereCertificate make_sphere_certificate(const Spec& spec, const SphereEquations& eq) {
   SphereCertificate c;
   c.name = spec.name;
-  c.side = spec.sphere.inside ? "inside" : "outside";
+  c.side = spec.sphere().inside ? "inside" : "outside";
   const GiNaC::exmap at = spec.parameter_values();
-  c.g = value(spec.sphere.gravity.value, at);
+  c.g = value(spec.sphere().gravity.value, at);
   for (const auto& w : eq.vehicle.wheels) {
     c.wheels.push_back(w.geo.name);
     c.s.push_back(value(w.s, at));

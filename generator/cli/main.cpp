@@ -18,13 +18,9 @@
 #include "omnigen/atomic_file.hpp"
 #include "cli/ring.hpp"
 #include "cli/show.hpp"
-#include "emit/header.hpp"
-#include "emit/chaplygin_model.hpp"
-#include "emit/plane_model.hpp"
-#include "emit/sphere_model.hpp"
-#include "formalism/chaplygin.hpp"
 #include "formalism/plane.hpp"
 #include "formalism/sphere.hpp"
+#include "generate.hpp"
 #include "spec/spec.hpp"
 
 namespace {
@@ -93,7 +89,7 @@ int cmd_show(const std::vector<std::string>& argv) {
   if (a.positional.size() != 1) throw UsageError("show expects one SPEC");
   const Spec spec = parse_spec_file(a.positional[0], {a.has("--allow-uncontrollable")});
   for (const auto& w : spec.warnings) std::cerr << "warning: " << w << "\n";
-  if (spec.surface == "sphere") {  // I-hat, J-hat and the integrals (no LaTeX form yet)
+  if (spec.on_sphere()) {  // I-hat, J-hat and the integrals (no LaTeX form yet)
     std::cout << sphere_certificate_text(make_sphere_certificate(spec, derive_sphere(spec)));
     return 0;
   }
@@ -120,57 +116,40 @@ int cmd_derive(const std::vector<std::string>& argv) {
   const Args a = parse_args(argv, {"-o", "--formalism", "--fold", "--name", "--independent"}, {"--allow-uncontrollable"});
   if (a.positional.size() != 1) throw UsageError("derive expects one SPEC");
   if (!a.options.count("-o")) throw UsageError("derive expects -o DIR");
-  const std::string formalism = a.options.count("--formalism") ? a.options.at("--formalism") : "quasi";
-  if (formalism != "quasi" && formalism != "chaplygin" && formalism != "pseudoinverse" && formalism != "pseudoinverse_nh")
-    throw UsageError("--formalism expects quasi, chaplygin, pseudoinverse or pseudoinverse_nh, got '" + formalism + "'");
-  // OMNIGEN_TIMING=1 prints the time of each stage to stderr.
-  const bool timing = std::getenv("OMNIGEN_TIMING") != nullptr;
-  auto t0 = std::chrono::steady_clock::now();
-  auto lap = [&](const char* stage) {
-    const auto t1 = std::chrono::steady_clock::now();
-    if (timing) std::cerr << "omnigen: " << stage << " " << std::chrono::duration<double, std::milli>(t1 - t0).count() << " ms\n";
-    t0 = t1;
-  };
-  Spec spec = parse_spec_file(a.positional[0], {a.has("--allow-uncontrollable")});
+  GenerateOptions opt;
+  if (a.options.count("--formalism")) {
+    const auto f = parse_formalism(a.options.at("--formalism"));
+    if (!f) throw UsageError("--formalism expects quasi, chaplygin, pseudoinverse or pseudoinverse_nh, got '" + a.options.at("--formalism") + "'");
+    opt.formalism = *f;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const Spec spec = parse_spec_file(a.positional[0], {a.has("--allow-uncontrollable")});
+  if (std::getenv("OMNIGEN_TIMING"))
+    std::cerr << "omnigen: parse " << std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() << " ms\n";
   for (const auto& w : spec.warnings) std::cerr << "warning: " << w << "\n";
-  if (a.options.count("--name")) spec.name = a.options.at("--name");
-  lap("parse");
-  if (spec.surface == "sphere" && formalism != "quasi")
-    throw UsageError("--formalism " + formalism + ": a vehicle on a sphere has the quasi-velocity formalism only (SO(3), Borisov Eq. 5.2)");
-  const PlaneEquations eq = spec.surface == "sphere" ? PlaneEquations{} : derive_plane(spec);
-  lap("derive");
-  emit::EmitOptions opt;
+  if (a.options.count("--name")) opt.name = a.options.at("--name");
+  if (spec.on_sphere() && opt.formalism != Formalism::quasi)
+    throw UsageError("--formalism " + a.options.at("--formalism") + ": a vehicle on a sphere has the quasi-velocity formalism only (SO(3), Borisov Eq. 5.2)");
   if (a.options.count("--fold")) opt.fold = split_list(a.options.at("--fold"));
+  if (a.options.count("--independent")) opt.independent = split_list(a.options.at("--independent"));
   // The banner names the command with the spec path as given, never a timestamp or an absolute temp path.
   opt.command = "omnigen derive " + a.positional[0] + " -o " + a.options.at("-o") +
-                (formalism == "quasi" ? "" : " --formalism " + formalism) +
+                (opt.formalism == Formalism::quasi ? "" : std::string(" --formalism ") + formalism_name(opt.formalism)) +
                 (a.options.count("--independent") ? " --independent " + a.options.at("--independent") : "") +
                 (opt.fold.empty() ? "" : " --fold " + a.options.at("--fold")) +
-                (a.options.count("--name") ? " --name " + spec.name : "");
-  std::vector<std::string> independent = spec.chaplygin_independent;
-  if (a.options.count("--independent")) independent = split_list(a.options.at("--independent"));
-  emit::Model model;
-  if (spec.surface == "sphere") {
-    model = emit::build_sphere_model(spec, derive_sphere(spec), opt);
-  } else if (formalism == "quasi") {
-    model = emit::build_plane_model(spec, eq, opt);
-  } else {
-    if (formalism == "chaplygin") {
-      std::cerr << "omnigen: independent coordinates:";
-      for (size_t k : resolve_independent(spec, eq, independent)) std::cerr << " angle_" << eq.vehicle.wheels[k].name;
-      std::cerr << (independent.empty() ? " (automatic: best-conditioned constraint rows)\n" : "\n");
-    }
-    model = emit::build_chaplygin_model(spec, eq, formalism, independent, opt);
+                (a.options.count("--name") ? " --name " + opt.name : "");
+  const Generated g = generate(spec, opt);
+  if (opt.formalism == Formalism::chaplygin) {
+    std::cerr << "omnigen: independent coordinates:";
+    for (const auto& w : g.independent) std::cerr << " angle_" << w;
+    std::cerr << (opt.independent.empty() && spec.chaplygin_independent.empty() ? " (automatic: best-conditioned constraint rows)\n" : "\n");
   }
-  lap("routines");
-  const std::string text = emit::print_header(model);
-  lap("cse+print");
   const std::filesystem::path dir = a.options.at("-o");
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError({dir.string(), 0, 0}, "-o", "cannot create the output directory: " + ec.message());
-  const std::filesystem::path out = dir / (spec.name + ".hpp");
-  write_atomically(out, text);
+  const std::filesystem::path out = dir / (g.name + ".hpp");
+  write_atomically(out, g.header);
   std::cout << out.string() << "\n";
   return 0;
 }
@@ -180,7 +159,7 @@ int cmd_check(const std::vector<std::string>& argv) {
   if (a.positional.size() != 1) throw UsageError("check expects one SPEC");
   // Uncontrollable layouts are reported, not refused.
   const Spec spec = parse_spec_file(a.positional[0], {true});
-  if (spec.surface == "sphere") {
+  if (spec.on_sphere()) {
     for (const auto& w : spec.warnings) std::cerr << "warning: " << w << "\n";
     const SphereCertificate c = make_sphere_certificate(spec, derive_sphere(spec));
     std::cout << (a.has("--json") ? sphere_certificate_json(c) : sphere_certificate_text(c));

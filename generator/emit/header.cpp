@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "emit/cpp_printer.hpp"
+#include "emit/model_table_text.hpp"
 
 namespace omnigen::emit {
 
@@ -29,6 +30,85 @@ std::string signature(const Routine& r) {
     s += std::string(i ? ", " : "") + (r.arguments[i].output ? "T* " : "const T* ") + r.arguments[i].name + "[" +
          r.arguments[i].size + "]";
   return s + ")";
+}
+
+// The routine named `name`, or null.
+const Routine* find_routine(const Model& m, const std::string& name) {
+  if (name == "prepare") return &m.prepare;
+  for (const auto& r : m.routines)
+    if (r.name == name) return &r;
+  return nullptr;
+}
+
+// The size of argument `arg` of routine `name` when it is a number ("3"), else 0.
+int numeric_size(const Model& m, const std::string& name, const std::string& arg) {
+  const Routine* r = find_routine(m, name);
+  if (!r) return 0;
+  for (const auto& a : r->arguments)
+    if (a.name == arg && !a.size.empty() && a.size.find_first_not_of("0123456789") == std::string::npos)
+      return std::stoi(a.size);
+  return 0;
+}
+
+std::string units_list(const std::vector<Named>& v) {
+  std::vector<std::string> u;
+  for (const auto& x : v) u.push_back(x.unit);
+  return quoted_list(u);
+}
+
+// The routines of the model table, in the order of its function pointers (runtime/omnigen/model_table.h).
+const std::vector<std::string> kTableRoutines = {
+    "prepare",  "rhs",       "jac_x",     "rhs_jac_x",        "jac_u",            "jac_p",     "wheel_rates",    "body_velocity",
+    "reactions", "energy",   "potential_energy", "integrals", "inverse_dynamics", "regressor", "base_parameters"};
+
+// After the namespace: the table's C definition, the model as a type (`model`, for code templated on the model and
+// the scalar) and the table itself. Everything in it follows from the Model, so it is as deterministic as the rest.
+void print_table(std::ostream& h, const Model& m) {
+  const std::string ns = "::omnigen::models::" + m.name + "::";
+  const bool regressor = find_routine(m, "regressor") != nullptr;  // then the namespace has ntheta, theta_names, ...
+  h << "\n" << kModelTableDefinition;
+  h << "\nnamespace omnigen::models::" << m.name << " {\n\n";
+  h << "inline constexpr std::array<const char*, nx> state_units = {" << units_list(m.states) << "};\n";
+  h << "inline constexpr std::array<const char*, nu> input_units = {" << units_list(m.inputs) << "};\n";
+  h << "inline constexpr std::array<const char*, np> param_units = {" << units_list(m.params) << "};\n\n";
+  h << "// The model as a type, for code templated on the model and the scalar type (omnigen::Prepared<model>, the\n"
+       "// runtime's GeneratedModel concept, ceres::Jet): the sizes, names and routines above as static members.\n";
+  h << "struct model {\n";
+  std::vector<std::string> sizes = {"nx", "nu", "np", "nc", "nw"};
+  if (regressor) sizes.insert(sizes.end(), {"ntheta", "nbase"});
+  for (const auto& n : sizes) h << "  static constexpr int " << n << " = " << ns << n << ";\n";
+  h << "  static constexpr const char* model_name = " << ns << "model_name;\n";
+  h << "  static constexpr const char* formalism = " << ns << "formalism;\n";
+  std::vector<std::string> arrays = {"state_names", "input_names", "param_names", "wheel_names", "default_params",
+                                     "state_units", "input_units", "param_units"};
+  if (regressor)
+    for (const char* a : {"theta_names", "theta_index", "base_columns", "base_formulas"}) arrays.push_back(a);
+  for (const auto& a : arrays) h << "  static constexpr const auto& " << a << " = " << ns << a << ";\n";
+  std::vector<const Routine*> all = {&m.prepare};
+  for (const auto& r : m.routines) all.push_back(&r);
+  for (const Routine* r : all) {
+    std::string params, args;
+    for (size_t i = 0; i < r->arguments.size(); ++i) {
+      params += std::string(i ? ", " : "") + (r->arguments[i].output ? "T* " : "const T* ") + r->arguments[i].name;
+      args += std::string(i ? ", " : "") + r->arguments[i].name;
+    }
+    h << "  template <class T> static void " << r->name << "(" << params << ") { " << ns << r->name << "(" << args
+      << "); }\n";
+  }
+  h << "};\n\n";
+  h << "// This model's table (see omnigen_model_table_v1 above).\n";
+  h << "inline constexpr omnigen_model_table_v1 table = {\n";
+  h << "    OMNIGEN_MODEL_TABLE_VERSION, model_name, formalism, \"" << m.surface << "\", generator_version, spec_hash,\n";
+  h << "    nx, nu, np, nc, nw, " << std::max(numeric_size(m, "inverse_dynamics", "zdot"), numeric_size(m, "regressor", "zdot"))
+    << ", " << (regressor ? "ntheta, nbase" : "0, 0") << ", " << numeric_size(m, "integrals", "F") << ",\n";
+  h << "    state_names.data(), state_units.data(), input_names.data(), input_units.data(), param_names.data(),\n"
+       "    param_units.data(), default_params.data(), wheel_names.data(),\n";
+  h << (regressor ? "    theta_names.data(), theta_index.data(), base_columns.data(), base_formulas.data(),\n"
+                  : "    nullptr, nullptr, nullptr, nullptr,\n");
+  for (size_t i = 0; i < kTableRoutines.size(); ++i)
+    h << (i % 4 ? " " : "    ") << (find_routine(m, kTableRoutines[i]) ? "&" + kTableRoutines[i] + "<double>" : "nullptr")
+      << (i + 1 < kTableRoutines.size() ? (i % 4 == 3 ? ",\n" : ",") : "};\n\n");
+  h << "}  // namespace omnigen::models::" << m.name << "\n";
 }
 
 }  // namespace
@@ -96,7 +176,9 @@ std::string print_header(const Model& m) {
       std::cerr << "omnigen:   " << r->name << " "
                 << std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() << " ms\n";
   }
-  h << "}  // namespace omnigen::models::" << m.name << "\n\n#endif  // " << guard << "\n";
+  h << "}  // namespace omnigen::models::" << m.name << "\n";
+  print_table(h, m);
+  h << "\n#endif  // " << guard << "\n";
   return h.str();
 }
 

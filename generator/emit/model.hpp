@@ -25,6 +25,7 @@ struct PreparedConstant {
 struct Model {
   std::string name;
   std::string formalism;     // "quasi"
+  std::string surface = "plane";  // or "sphere"
   std::string spec_file;
   std::string spec_hash;     // FNV-1a 64 of the spec text
   std::string command;       // the command that regenerates it

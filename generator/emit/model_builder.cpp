@@ -62,6 +62,7 @@ std::set<std::string> constant_closure(const std::vector<ex>& roots, const std::
 ModelBuilder::ModelBuilder(const Spec& spec, const std::string& formalism, const EmitOptions& options) {
   m_.name = spec.name;
   m_.formalism = formalism;
+  m_.surface = spec.on_sphere() ? "sphere" : "plane";
   m_.spec_file = spec.file;
   m_.spec_hash = content_hash(spec.text);
   m_.command = options.command;

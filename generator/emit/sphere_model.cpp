@@ -32,7 +32,7 @@ Model build_sphere_model(const Spec& spec, const SphereEquations& eq, const Emit
     states.push_back({std::string("gamma") + std::to_string(k), "1", std::string("unit upward vertical in body axes, component ") + std::to_string(k)});
   std::vector<ex> state = eq.state();
   const std::vector<ex> q = {sym("q0"), sym("q1"), sym("q2"), sym("q3")};
-  if (spec.sphere.quaternion) {
+  if (spec.sphere().quaternion) {
     for (int k = 0; k < 4; ++k) {
       state.push_back(q[static_cast<size_t>(k)]);
       std::string name = "q", doc = "unit quaternion of the orientation (body to world), ";
@@ -73,7 +73,7 @@ Model build_sphere_model(const Spec& spec, const SphereEquations& eq, const Emit
   std::vector<ex> rhs;
   for (unsigned a = 0; a < 3; ++a) rhs.push_back(wdot(a, 0));
   for (const auto& e : eq.poisson) rhs.push_back(e);
-  if (spec.sphere.quaternion) {
+  if (spec.sphere().quaternion) {
     // qdot = q (x) (0, omega) / 2 with omega in body axes; then gamma = R(q)^T e_z along the motion.
     rhs.push_back(-(q[1] * w[0] + q[2] * w[1] + q[3] * w[2]) / 2);
     rhs.push_back((q[0] * w[0] + q[2] * w[2] - q[3] * w[1]) / 2);
@@ -81,7 +81,7 @@ Model build_sphere_model(const Spec& spec, const SphereEquations& eq, const Emit
     rhs.push_back((q[0] * w[2] + q[1] * w[1] - q[2] * w[0]) / 2);
   }
   b.add_dynamics_routines(rhs, std::string("State derivative: I-hat omegadot = J-hat omega x omega - g m r0 x gamma + G tau (Borisov Eq. 5.2), "
-                               "gammadot = gamma x omega") + (spec.sphere.quaternion ? ", qdot = q (x) (0, omega) / 2." : "."));
+                               "gammadot = gamma x omega") + (spec.sphere().quaternion ? ", qdot = q (x) (0, omega) / 2." : "."));
 
   Model& m = b.model();
   const Argument ax = b.arg_x(), au = b.arg_u(), ac = b.arg_c();

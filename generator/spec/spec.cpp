@@ -180,7 +180,7 @@ class Reader : public FieldReader {
     spec.text = text;
     if (!root.IsMap()) throw InputError(pos_of(root, file_), "", "expected a mapping with keys name, surface, parameters, platform, wheels");
     read_surface(root, spec);
-    if (spec.surface == "sphere") {  // its own keys, reader and validation (sphere_spec.cpp)
+    if (spec.on_sphere()) {  // its own keys, reader and validation (sphere_spec.cpp)
       read_sphere_spec(*this, root, spec, options_, [&] { read_parameters(root, spec); });
       return spec;
     }
@@ -200,11 +200,11 @@ class Reader : public FieldReader {
   SpecOptions options_;
 
   void read_surface(const YAML::Node& root, Spec& spec) const {
-    spec.surface = "plane";
+    spec.surface = PlaneSurface{};
     if (!root["surface"]) return;
     const YAML::Node s = root["surface"];
     if (s.IsMap() && s["sphere"]) {
-      spec.surface = "sphere";
+      spec.surface = SphereSpec{};
       return;
     }
     if (!s.IsScalar()) fail(s, "surface", "expected 'plane' or {sphere: {radius: R, side: inside|outside}}");

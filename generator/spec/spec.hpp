@@ -6,6 +6,7 @@
 
 #include <array>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "spec/error.hpp"
@@ -98,6 +99,11 @@ struct SphereSpec {
   SourcePos wheels_pos;
 };
 
+// The surface the vehicle rolls on: the plane (the Spec's platform and wheels) or a sphere (everything in the
+// SphereSpec; the Spec's platform and wheels are then empty).
+struct PlaneSurface {};
+using Surface = std::variant<PlaneSurface, SphereSpec>;
+
 struct SpecOptions {
   bool allow_uncontrollable = false;  // rank G < 3 becomes a warning instead of an error
 };
@@ -106,14 +112,17 @@ struct Spec {
   std::string name;
   std::string file;    // as given by the user (used in messages and headers)
   std::string text;    // the file's content (hashed into generated headers)
-  std::string surface; // "plane" or "sphere"
-  SphereSpec sphere;   // surface == "sphere" (then platform and wheels are empty)
+  Surface surface;
   std::vector<Parameter> parameters;
   PlatformSpec platform;
   std::vector<WheelSpec> wheels;
   SourcePos wheels_pos;  // where the wheels list starts
   std::vector<std::string> chaplygin_independent;  // chaplygin: {independent: [...]}; empty = automatic
   std::vector<std::string> warnings;
+
+  bool on_sphere() const { return std::holds_alternative<SphereSpec>(surface); }
+  const SphereSpec& sphere() const { return std::get<SphereSpec>(surface); }
+  SphereSpec& sphere() { return std::get<SphereSpec>(surface); }
 
   // Parameter name -> its exact value, for numeric evaluation of any spec expression.
   GiNaC::exmap parameter_values() const;

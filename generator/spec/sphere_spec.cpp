@@ -30,9 +30,9 @@ class SphereReader {
     if (!spec_detail::is_identifier(spec.name))
       r_.fail(root["name"], "name", "expected an identifier (letters, digits, _), got '" + spec.name + "'");
     read_parameters();
-    read_surface(root["surface"], spec.sphere);
-    read_body(root, spec.sphere);
-    read_wheels(r_.required(root, "wheels", ""), spec.sphere);
+    read_surface(root["surface"], spec.sphere());
+    read_body(root, spec.sphere());
+    read_wheels(r_.required(root, "wheels", ""), spec.sphere());
     validate(spec);
   }
 
@@ -204,7 +204,7 @@ class SphereReader {
   }
 
   void validate(Spec& spec) const {
-    SphereSpec& sp = spec.sphere;
+    SphereSpec& sp = spec.sphere();
     r_.require_sign(sp.mass, false);
     num(sp.gravity);
     for (const auto& w : sp.wheels) {

@@ -103,7 +103,7 @@ SphereVehicle build_sphere_vehicle(const SphereGeometry& geo) {
 }
 
 SphereGeometry sphere_geometry(const Spec& spec) {
-  const SphereSpec& sp = spec.sphere;
+  const SphereSpec& sp = spec.sphere();
   SphereGeometry g;
   g.name = spec.name;
   g.inside = sp.inside;

@@ -20,15 +20,16 @@
 namespace omnigen {
 
 // One spec's three formalisms, in the order omnisim list shows them.
-#define OMNISIM_BUNDLED(S) \
-  OMNIGEN_ANY_QUASI_MODEL(S), OMNIGEN_ANY_CHAPLYGIN_MODEL(S##_chaplygin, #S), OMNIGEN_ANY_CHAPLYGIN_MODEL(S##_pseudoinverse, #S)
+#define OMNISIM_BUNDLED(S)                                                                          \
+  any_model(models::S::table), any_model(models::S##_chaplygin::table, #S), \
+      any_model(models::S##_pseudoinverse::table, #S)
 
 const std::vector<AnyModel>& bundled_models() {
   static const std::vector<AnyModel> models = {OMNISIM_BUNDLED(borisov2015_mecanum), OMNISIM_BUNDLED(hex6),
                                                OMNISIM_BUNDLED(kiwi3), OMNISIM_BUNDLED(omni4_x),
                                                OMNISIM_BUNDLED(zeidis2019),
                                                // the vehicle on a sphere (issue 7): quasi-velocities only
-                                               OMNIGEN_ANY_QUASI_MODEL(sphere_fig8b)};
+                                               any_model(models::sphere_fig8b::table)};
   return models;
 }
 

@@ -18,16 +18,9 @@
 
 #include "omnigen/fit.hpp"
 #include "omnigen/fit_log_io.hpp"
+#include "models.hpp"
 #include "options.hpp"
 #include "plot.hpp"
-
-#include "borisov2015_mecanum.hpp"
-#include "hex6.hpp"
-#include "kiwi3.hpp"
-#include "maverick_kiwi3.hpp"
-#include "omni4_x.hpp"
-#include "robotino.hpp"
-#include "zeidis2019.hpp"
 
 namespace {
 
@@ -42,12 +35,6 @@ const char* kFitUsage =
     "  error rows beyond 4 RMS dropped). --plot draws logged versus predicted signals for every log.\n"
     "  Progress: a line per iteration on stderr once the fit runs longer than 2 s (--progress: from the start,\n"
     "  --quiet: never).\n";
-
-std::vector<omnigen::FitModel> fit_models() {
-  return {OMNIGEN_FIT_MODEL(zeidis2019), OMNIGEN_FIT_MODEL(kiwi3), OMNIGEN_FIT_MODEL(omni4_x), OMNIGEN_FIT_MODEL(hex6),
-          OMNIGEN_FIT_MODEL(borisov2015_mecanum), OMNIGEN_FIT_MODEL(maverick_kiwi3),
-          OMNIGEN_FIT_MODEL(robotino)};
-}
 
 struct Usage : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -72,11 +59,14 @@ std::string json_string(const std::string& s) {
   return o + "\"";
 }
 
-std::string num(double v) {
+std::string num(double v, int digits = 10) {
   char b[32];
-  std::snprintf(b, sizeof b, "%.10g", v);
+  std::snprintf(b, sizeof b, "%.*g", digits, v);
   return b;
 }
+
+// JSON is read by programs: every number with 17 significant digits (it reads back as the same double).
+std::string jnum(double v) { return num(v, 17); }
 
 // Writes each trace as t, then logged and predicted per signal, into a scratch folder and draws them.
 void plot_traces(const std::vector<omnigen::FitTrace>& traces, size_t n_training, const std::string& out, const std::string& title) {
@@ -156,14 +146,11 @@ int cmd_fit(const std::vector<std::string>& argv) {
         throw Usage(e.what());
       }
     }
-    const std::vector<omnigen::FitModel> models = fit_models();
-    const omnigen::FitModel* m = nullptr;
-    std::string names;
-    for (const auto& x : models) {
-      names += (names.empty() ? "" : ", ") + x.name;
-      if (x.name == model) m = &x;
-    }
-    if (!m) throw Usage("unknown model '" + model + "' for fit (compiled-in quasi models: " + names + ")");
+    // A compiled-in model or a spec path (derived, compiled and cached), in quasi-velocities: the regressor and
+    // the equations fit.hpp identifies with are those of Borisov Eq. 2.3.
+    const omnigen::AnyModel* m = &omnisim::model_named(model, "quasi");
+    if (!m->regressor || !m->jac_p || m->surface != "plane")
+      throw Usage("model '" + model + "' has no inertial-parameter regressor: fit takes a vehicle on the plane");
     std::vector<double> reference = m->default_params;
     for (const auto& kv : sets) {
       const auto eq = kv.find('=');
@@ -199,13 +186,13 @@ int cmd_fit(const std::vector<std::string>& argv) {
     std::ostringstream o;
     if (json) {
       o << "{\"model\": " << json_string(m->name) << ", \"estimates\": {";
-      for (size_t k = 0; k < free.size(); ++k) o << (k ? ", " : "") << json_string(free[k]) << ": " << num(r.estimate[k]);
+      for (size_t k = 0; k < free.size(); ++k) o << (k ? ", " : "") << json_string(free[k]) << ": " << jnum(r.estimate[k]);
       o << "}, \"std_errors\": {";
-      for (size_t k = 0; k < free.size(); ++k) o << (k ? ", " : "") << json_string(free[k]) << ": " << num(r.std_error[k]);
+      for (size_t k = 0; k < free.size(); ++k) o << (k ? ", " : "") << json_string(free[k]) << ": " << jnum(r.std_error[k]);
       o << "}, \"base_parameters\": [";
       for (size_t k = 0; k < r.base.size(); ++k)
-        o << (k ? ", " : "") << "{\"formula\": " << json_string(r.base[k].formula) << ", \"value\": " << num(r.base[k].value)
-          << ", \"std_error\": " << num(r.base[k].std_error) << "}";
+        o << (k ? ", " : "") << "{\"formula\": " << json_string(r.base[k].formula) << ", \"value\": " << jnum(r.base[k].value)
+          << ", \"std_error\": " << jnum(r.base[k].std_error) << "}";
       o << "], \"unidentifiable\": [";
       for (size_t k = 0; k < r.unidentifiable.size(); ++k) o << (k ? ", " : "") << json_string(r.unidentifiable[k]);
       o << "], \"correlated\": [";
@@ -213,13 +200,13 @@ int cmd_fit(const std::vector<std::string>& argv) {
         o << (k ? ", " : "") << "[" << json_string(r.correlated[k].first) << ", " << json_string(r.correlated[k].second) << "]";
       o << "], \"residual_rms\": {";
       size_t k = 0;
-      for (const auto& [n, v] : r.residual_rms) o << (k++ ? ", " : "") << json_string(n) << ": " << num(v);
+      for (const auto& [n, v] : r.residual_rms) o << (k++ ? ", " : "") << json_string(n) << ": " << jnum(v);
       o << "}";
-      if (huber > 0) o << ", \"outliers\": {\"huber\": " << num(huber) << ", \"residuals\": " << r.outliers << ", \"equation_rows\": " << r.equation_outliers << "}";
+      if (huber > 0) o << ", \"outliers\": {\"huber\": " << jnum(huber) << ", \"residuals\": " << r.outliers << ", \"equation_rows\": " << r.equation_outliers << "}";
       if (!held.empty()) {
         o << ", \"validation\": {\"file\": " << json_string(validate) << ", \"residual_rms\": {";
         k = 0;
-        for (const auto& [n, v] : prediction) o << (k++ ? ", " : "") << json_string(n) << ": " << num(v);
+        for (const auto& [n, v] : prediction) o << (k++ ? ", " : "") << json_string(n) << ": " << jnum(v);
         o << "}}";
       }
       o << ", \"iterations\": " << r.iterations << ", \"converged\": " << (r.converged ? "true" : "false")
@@ -261,6 +248,9 @@ int cmd_fit(const std::vector<std::string>& argv) {
     return 0;
   } catch (const Usage& e) {
     std::cerr << "omnisim fit: error: " << e.what() << "\n" << kFitUsage;
+    return 2;
+  } catch (const omnisim::BadInput& e) {
+    std::cerr << "omnisim fit: " << e.what() << "\n";
     return 2;
   } catch (const omnigen::CsvError& e) {
     std::cerr << e.what() << "\n";

@@ -1,6 +1,7 @@
 #include "models.hpp"
 
 #include "bundled_models.hpp"
+#include "cache/model_cache.hpp"
 #include "omnigen/body.hpp"
 
 namespace omnisim {
@@ -18,13 +19,16 @@ const std::vector<std::string> kFormalisms = {"quasi", "chaplygin", "pseudoinver
 
 }  // namespace
 
-const AnyModel& find_model(const Options& o) {
-  if (!o.count("--model")) throw BadInput("missing --model M (a compiled-in model, see omnisim list, or a spec path)");
-  const std::string name = o.at("--model");
-  const std::string formalism = o.count("--formalism") ? o.at("--formalism") : "quasi";
+const AnyModel& model_named(const std::string& name, const std::string& formalism) {
   if (std::find(kFormalisms.begin(), kFormalisms.end(), formalism) == kFormalisms.end())
     throw BadInput("--formalism expects one of: " + join(kFormalisms) + "; got '" + formalism + "'");
-  if (is_path(name)) return load_spec_model(name, formalism);
+  if (is_path(name)) {
+    try {
+      return omnigen::load_spec_model(name, *omnigen::parse_formalism(formalism));
+    } catch (const omnigen::InputError& e) {
+      throw BadInput(e.what());
+    }
+  }
   std::vector<std::string> names;
   for (const auto& m : omnigen::bundled_models()) {
     if (m.spec == name && m.formalism == formalism) return m;
@@ -32,6 +36,11 @@ const AnyModel& find_model(const Options& o) {
   }
   throw BadInput("unknown model '" + name + "' (compiled-in models: " + join(names) +
                  "; or give the path of a spec, e.g. specs/kiwi3.yaml)");
+}
+
+const AnyModel& find_model(const Options& o) {
+  if (!o.count("--model")) throw BadInput("missing --model M (a compiled-in model, see omnisim list, or a spec path)");
+  return model_named(o.at("--model"), o.count("--formalism") ? o.at("--formalism") : "quasi");
 }
 
 std::vector<double> state_from(const AnyModel& m, const std::vector<double>& c, const std::string& list,

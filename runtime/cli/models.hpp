@@ -1,5 +1,5 @@
 // Finding the model an omnisim command names: a compiled-in model (by spec name and formalism) or a spec path,
-// generated, compiled into a shared library and cached (spec_models.cpp); and building its state from names.
+// derived, compiled into a shared library and cached (omnigen::load_spec_model, generator/cache/); and building its state from names.
 #pragma once
 
 #include <string>
@@ -14,8 +14,8 @@ namespace omnisim {
 // containing a '/').
 const omnigen::AnyModel& find_model(const Options& o);
 
-// The model given by a spec path (spec_models.cpp).
-const omnigen::AnyModel& load_spec_model(const std::string& spec_path, const std::string& formalism);
+// The model `name` (as --model takes it) in `formalism`; a spec path is loaded through omnigen::load_spec_model.
+const omnigen::AnyModel& model_named(const std::string& name, const std::string& formalism);
 
 // The state from name=value pairs: the model's own state names, or for any formalism the pose and body
 // velocities (x, y, phi, v1, v2, omega), converted with the model's body_velocity map. Unnamed entries are 0.

@@ -1,72 +1,92 @@
-// A generated plane model behind a runtime interface (names, sizes, and the routines as std::function), so a
-// program can pick a model by name. The generated templates stay the fast path for users who know their model.
+// A generated model picked at run time (by name, by spec path, from a shared library), read from the table every
+// generated header ends with (omnigen/model_table.h): sizes, names, units and the double-precision routines as
+// plain function pointers, null where the header has no such routine. It is the one type-erased adaptor: omnisim,
+// planning, simulation and identification all take an AnyModel. Code that knows its model at compile time uses
+// the header's own type instead (omnigen::models::<name>::model, with Prepared<M> in model.hpp), which also runs
+// on other scalar types (float, ceres::Jet).
 #pragma once
 
-#include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "omnigen/model_table.h"
+
 namespace omnigen {
 
+using ModelTable = omnigen_model_table_v1;
+
 struct AnyModel {
+  const ModelTable* table = nullptr;  // where it was read from (static storage of the header or a loaded library)
   std::string name;
   std::string spec;       // the spec's name (several formalisms share one)
   std::string formalism;  // quasi, chaplygin, pseudoinverse, pseudoinverse_nh
-  int nx = 0, nu = 0, np = 0, nc = 0, nw = 0;
-  std::vector<std::string> state_names, input_names, param_names, wheel_names;
+  std::string surface;    // plane, sphere
+  int nx = 0, nu = 0, np = 0, nc = 0, nw = 0, nz = 0, ntheta = 0, nbase = 0, nintegrals = 0;
+  std::vector<std::string> state_names, state_units, input_names, input_units, param_names, param_units, wheel_names;
   std::vector<double> default_params;
-  std::function<void(const double* p, double* c)> prepare;
-  std::function<void(const double* x, const double* u, const double* c, double* xdot)> rhs;
-  std::function<void(const double* x, const double* u, const double* c, double* J)> jac_x;
-  std::function<void(const double* x, const double* c, double* rates)> wheel_rates;
-  std::function<void(const double* x, const double* u, const double* c, double* lambda)> reactions;  // may be empty
-  std::function<void(const double* x, const double* c, double* E)> energy;
-  std::function<void(const double* x, const double* zdot, const double* c, double* u)> inverse_dynamics;  // may be empty
-  std::function<void(const double* x, const double* c, double* z)> body_velocity;  // (v1, v2, omega); empty for quasi
+  std::vector<std::string> theta_names, base_formulas;  // regressor (empty without one)
+  std::vector<int> theta_index, base_columns;
+  decltype(ModelTable::prepare) prepare = nullptr;
+  decltype(ModelTable::rhs) rhs = nullptr;
+  decltype(ModelTable::jac_x) jac_x = nullptr;
+  decltype(ModelTable::rhs_jac_x) rhs_jac_x = nullptr;
+  decltype(ModelTable::jac_u) jac_u = nullptr;
+  decltype(ModelTable::jac_p) jac_p = nullptr;
+  decltype(ModelTable::wheel_rates) wheel_rates = nullptr;
+  decltype(ModelTable::body_velocity) body_velocity = nullptr;  // (v1, v2, omega); null for quasi
+  decltype(ModelTable::reactions) reactions = nullptr;
+  decltype(ModelTable::energy) energy = nullptr;
+  decltype(ModelTable::potential_energy) potential_energy = nullptr;
+  decltype(ModelTable::integrals) integrals = nullptr;
+  decltype(ModelTable::inverse_dynamics) inverse_dynamics = nullptr;
+  decltype(ModelTable::regressor) regressor = nullptr;
+  decltype(ModelTable::base_parameters) base_parameters = nullptr;
 
   bool is_quasi() const { return formalism == "quasi"; }
+  // Index of parameter n, or -1.
+  int param(const std::string& n) const {
+    for (int k = 0; k < np; ++k)
+      if (param_names[static_cast<size_t>(k)] == n) return k;
+    return -1;
+  }
 };
 
+// The AnyModel of table t (e.g. omnigen::models::kiwi3::table); spec names the spec it was derived from (default:
+// the model's name). Throws std::invalid_argument for a table of another layout version.
+inline AnyModel any_model(const ModelTable& t, const std::string& spec = "") {
+  if (t.version != OMNIGEN_MODEL_TABLE_VERSION)
+    throw std::invalid_argument("model table of layout version " + std::to_string(t.version) + ", expected " +
+                                std::to_string(OMNIGEN_MODEL_TABLE_VERSION));
+  auto strings = [](const char* const* v, int n) {
+    return v ? std::vector<std::string>(v, v + n) : std::vector<std::string>(static_cast<size_t>(n));
+  };
+  AnyModel a;
+  a.table = &t;
+  a.name = t.name;
+  a.spec = spec.empty() ? a.name : spec;
+  a.formalism = t.formalism;
+  a.surface = t.surface;
+  a.nx = t.nx, a.nu = t.nu, a.np = t.np, a.nc = t.nc, a.nw = t.nw, a.nz = t.nz;
+  a.ntheta = t.ntheta, a.nbase = t.nbase, a.nintegrals = t.nintegrals;
+  a.state_names = strings(t.state_names, t.nx), a.state_units = strings(t.state_units, t.nx);
+  a.input_names = strings(t.input_names, t.nu), a.input_units = strings(t.input_units, t.nu);
+  a.param_names = strings(t.param_names, t.np), a.param_units = strings(t.param_units, t.np);
+  a.wheel_names = strings(t.wheel_names, t.nw);
+  if (t.np) a.default_params.assign(t.default_params, t.default_params + t.np);
+  if (t.ntheta) {
+    a.theta_names = strings(t.theta_names, t.ntheta);
+    a.theta_index.assign(t.theta_index, t.theta_index + t.ntheta);
+  }
+  if (t.nbase) {
+    a.base_formulas = strings(t.base_formulas, t.nbase);
+    a.base_columns.assign(t.base_columns, t.base_columns + t.nbase);
+  }
+  a.prepare = t.prepare, a.rhs = t.rhs, a.jac_x = t.jac_x, a.rhs_jac_x = t.rhs_jac_x, a.jac_u = t.jac_u;
+  a.jac_p = t.jac_p, a.wheel_rates = t.wheel_rates, a.body_velocity = t.body_velocity, a.reactions = t.reactions;
+  a.energy = t.energy, a.potential_energy = t.potential_energy, a.integrals = t.integrals;
+  a.inverse_dynamics = t.inverse_dynamics, a.regressor = t.regressor, a.base_parameters = t.base_parameters;
+  return a;
+}
+
 }  // namespace omnigen
-
-// The members every generated header has, from namespace alias m into AnyModel a (used by the macros below).
-#define OMNIGEN_ANY_MODEL_COMMON_(m, a)                                                                 \
-  a.name = m::model_name;                                                                               \
-  a.formalism = m::formalism;                                                                           \
-  a.nx = m::nx, a.nu = m::nu, a.np = m::np, a.nc = m::nc, a.nw = m::nw;                                 \
-  a.state_names.assign(m::state_names.begin(), m::state_names.end());                                   \
-  a.input_names.assign(m::input_names.begin(), m::input_names.end());                                   \
-  a.param_names.assign(m::param_names.begin(), m::param_names.end());                                   \
-  a.wheel_names.assign(m::wheel_names.begin(), m::wheel_names.end());                                   \
-  a.default_params.assign(m::default_params.begin(), m::default_params.end());                          \
-  a.prepare = [](const double* p, double* c) { m::prepare(p, c); };                                     \
-  a.rhs = [](const double* x, const double* u, const double* c, double* f) { m::rhs(x, u, c, f); };     \
-  a.jac_x = [](const double* x, const double* u, const double* c, double* J) { m::jac_x(x, u, c, J); }; \
-  a.wheel_rates = [](const double* x, const double* c, double* r) { m::wheel_rates(x, c, r); };         \
-  a.energy = [](const double* x, const double* c, double* e) { m::energy(x, c, e); }
-
-// AnyModel of the quasi-velocity header omnigen::models::NS.
-#define OMNIGEN_ANY_QUASI_MODEL(NS)                                                                               \
-  [] {                                                                                                            \
-    namespace m = omnigen::models::NS;                                                                            \
-    omnigen::AnyModel a;                                                                                          \
-    OMNIGEN_ANY_MODEL_COMMON_(m, a);                                                                              \
-    a.spec = m::model_name;                                                                                       \
-    a.reactions = [](const double* x, const double* u, const double* c, double* l) { m::reactions(x, u, c, l); }; \
-    a.inverse_dynamics = [](const double* x, const double* z, const double* c, double* u) {                       \
-      m::inverse_dynamics(x, z, c, u);                                                                            \
-    };                                                                                                            \
-    return a;                                                                                                     \
-  }()
-
-// AnyModel of a Chaplygin or pseudo-inverse header omnigen::models::NS derived from the spec named SPEC: states
-// (x, y, phi, wheel rates...), body velocities through body_velocity; no reactions or inverse dynamics.
-#define OMNIGEN_ANY_CHAPLYGIN_MODEL(NS, SPEC)                                                         \
-  [] {                                                                                                \
-    namespace m = omnigen::models::NS;                                                                \
-    omnigen::AnyModel a;                                                                              \
-    OMNIGEN_ANY_MODEL_COMMON_(m, a);                                                                  \
-    a.spec = SPEC;                                                                                    \
-    a.body_velocity = [](const double* x, const double* c, double* z) { m::body_velocity(x, c, z); }; \
-    return a;                                                                                         \
-  }()

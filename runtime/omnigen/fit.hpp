@@ -29,7 +29,7 @@
 #include <thread>
 #include <vector>
 
-#include "omnigen/fit_model.hpp"
+#include "omnigen/any_model.hpp"
 #include "omnigen/fit_signals.hpp"
 
 namespace omnigen {
@@ -90,7 +90,7 @@ struct BodyKinematics {
 };
 
 // Wheel-rate map B (nw x 3) at parameters p: rates = B z.
-inline Eigen::MatrixXd wheel_rate_map(const FitModel& m, const std::vector<double>& p) {
+inline Eigen::MatrixXd wheel_rate_map(const AnyModel& m, const std::vector<double>& p) {
   std::vector<double> c(static_cast<size_t>(m.nc) + 1), x(static_cast<size_t>(m.nx), 0.0), r(static_cast<size_t>(m.nw));
   m.prepare(p.data(), c.data());
   Eigen::MatrixXd B(m.nw, 3);
@@ -110,7 +110,7 @@ inline bool has_all(const FitLog& log, const std::string& prefix, const std::vec
 }
 
 // `remove_spikes`: the logged signals are despiked (fit_signals.hpp) before they are differentiated.
-inline BodyKinematics body_kinematics(const FitModel& m, const std::vector<double>& p, const FitLog& log, bool remove_spikes = false) {
+inline BodyKinematics body_kinematics(const AnyModel& m, const std::vector<double>& p, const FitLog& log, bool remove_spikes = false) {
   const size_t n = log.size();
   BodyKinematics k;
   k.z.assign(n, {0, 0, 0});
@@ -189,7 +189,7 @@ inline std::string format_number(double v) {
 // `free`: parameter indices (into p) to estimate; those not in theta are left at `reference`.
 // `reject_outliers`: rows whose first-pass residual exceeds 4 robust sigmas of their equation are dropped in
 // the second pass (a glitch in a logged signal spoils its smoothing window; the rest of the log stays).
-inline EquationErrorResult equation_error(const FitModel& m, const std::vector<FitLog>& logs, const std::vector<int>& free,
+inline EquationErrorResult equation_error(const AnyModel& m, const std::vector<FitLog>& logs, const std::vector<int>& free,
                                           const std::vector<double>& reference, bool reject_outliers = false) {
   EquationErrorResult r;
   r.params = reference;
@@ -345,7 +345,7 @@ struct Measured {
   double sigma = 1;
 };
 
-inline std::vector<Measured> measured_signals(const FitModel& m, const FitLog& log) {
+inline std::vector<Measured> measured_signals(const AnyModel& m, const FitLog& log) {
   std::vector<Measured> out;
   for (int i = 0; i < m.nw; ++i)
     if (log.has("angle_" + m.wheel_names[static_cast<size_t>(i)]))
@@ -363,7 +363,7 @@ inline std::vector<Measured> measured_signals(const FitModel& m, const FitLog& l
 // parameters and the segment's initial augmented state X0 = (x, y, phi, v1, v2, omega, angle_1..angle_nw).
 class SegmentCost : public ceres::CostFunction {
  public:
-  SegmentCost(const FitModel& m, const FitLog& log, std::vector<Measured> signals, std::vector<int> samples,
+  SegmentCost(const AnyModel& m, const FitLog& log, std::vector<Measured> signals, std::vector<int> samples,
               std::vector<int> fitted, std::vector<double> params, Eigen::MatrixXd B)
       : m_(m), log_(log), sig_(std::move(signals)), samples_(std::move(samples)), fitted_(std::move(fitted)),
         params_(std::move(params)), B_(std::move(B)), n_(6 + m.nw) {
@@ -467,7 +467,7 @@ class SegmentCost : public ceres::CostFunction {
   void set_sigma(size_t signal, double sigma) { sig_[signal].sigma = sigma; }
 
  private:
-  const FitModel& m_;
+  const AnyModel& m_;
   const FitLog& log_;
   std::vector<Measured> sig_;
   std::vector<int> samples_, fitted_;
@@ -491,7 +491,7 @@ struct FitProgress : ceres::IterationCallback {
 
 // The free parameters' estimates with standard errors, from the logs; `reference` = values of everything not
 // estimated (and the starting point of the equation-error fit).
-inline FitReport fit_parameters(const FitModel& m, const std::vector<FitLog>& logs, const std::vector<std::string>& free,
+inline FitReport fit_parameters(const AnyModel& m, const std::vector<FitLog>& logs, const std::vector<std::string>& free,
                                 const std::vector<double>& reference, const OutputErrorOptions& opt = {}) {
   FitReport rep;
   rep.free = free;
@@ -765,7 +765,7 @@ struct Prediction {
   FitTrace trace;
 };
 
-inline Prediction predict_log(const FitModel& m, const FitLog& log, const std::vector<double>& params, const OutputErrorOptions& opt) {
+inline Prediction predict_log(const AnyModel& m, const FitLog& log, const std::vector<double>& params, const OutputErrorOptions& opt) {
   std::vector<Measured> sg = measured_signals(m, log);
   const Eigen::MatrixXd B = wheel_rate_map(m, params);
   const BodyKinematics kin = body_kinematics(m, params, log);

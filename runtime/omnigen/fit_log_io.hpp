@@ -57,7 +57,7 @@ struct LogMapping {
 
 namespace fitio {
 
-inline std::string dimension_of(const FitModel& m, const std::string& name) {
+inline std::string dimension_of(const AnyModel& m, const std::string& name) {
   auto starts = [&](const char* p) { return name.rfind(p, 0) == 0; };
   if (name == "t") return "time";
   if (name == "x" || name == "y") return "length";
@@ -98,7 +98,7 @@ struct LogError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-inline LogMapping read_mapping(const std::string& path, const FitModel& m) {
+inline LogMapping read_mapping(const std::string& path, const AnyModel& m) {
   LogMapping map;
   map.file = path;
   YAML::Node root;
@@ -333,7 +333,7 @@ inline void check_units(const std::string& path, const CsvTable& table, const Lo
   for (const auto& [target, c] : map.columns) check(c, target);
 }
 
-inline FitLog read_fit_log(const std::string& path, const FitModel& m, const LogMapping* map) {
+inline FitLog read_fit_log(const std::string& path, const AnyModel& m, const LogMapping* map) {
   const CsvTable table = read_csv(path, map ? map->format : CsvFormat{});
   if (map && map->units_row > 0) check_units(path, table, *map);
   FitLog log;

@@ -40,9 +40,9 @@ void check_integrals(const char* spec_path, int expected_case, Rhs rhs) {
 }
 
 
-OMNIGEN_MODEL_TYPE(random3);
-OMNIGEN_MODEL_TYPE(omni4_x);
-OMNIGEN_MODEL_TYPE(kiwi3);
+using random3_model = omnigen::models::random3::model;
+using omni4_x_model = omnigen::models::omni4_x::model;
+using kiwi3_model = omnigen::models::kiwi3::model;
 
 }  // namespace
 

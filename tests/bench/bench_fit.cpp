@@ -9,7 +9,7 @@
 #include "support/synthetic_log.hpp"
 
 int main() {
-  const omnigen::FitModel m = OMNIGEN_FIT_MODEL(kiwi3);
+  const omnigen::AnyModel m = omnigen::any_model(omnigen::models::kiwi3::table);
   std::vector<double> truth = m.default_params;
   truth[0] *= 1.2, truth[1] *= 0.85, truth[3] *= 1.25;
   // Torque amplitude 0.3 N m: an aggressive run (the platform spins up to 62 rad/s, 10 m/s).

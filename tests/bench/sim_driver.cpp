@@ -14,7 +14,7 @@
 #include "zeidis2019.hpp"
 
 namespace {
-OMNIGEN_MODEL_TYPE(zeidis2019);
+using zeidis2019_model = omnigen::models::zeidis2019::model;
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }

@@ -24,22 +24,22 @@
 #include "random8.hpp"
 #include "spec/spec.hpp"
 #include "support/fullcoord.hpp"
-#include "support/model_ops.hpp"
 #include "symbolic/symbols.hpp"
 #include "zeidis2019.hpp"
 #include "zeidis2019_folded.hpp"
 
-OMNIGEN_MODEL_OPS(zeidis2019, OMNIGEN_SOURCE_DIR "/specs/zeidis2019.yaml");
-OMNIGEN_MODEL_OPS(borisov2015_mecanum, OMNIGEN_SOURCE_DIR "/specs/borisov2015_mecanum.yaml");
-OMNIGEN_MODEL_OPS(kiwi3, OMNIGEN_SOURCE_DIR "/specs/kiwi3.yaml");
-OMNIGEN_MODEL_OPS(omni4_x, OMNIGEN_SOURCE_DIR "/specs/omni4_x.yaml");
-OMNIGEN_MODEL_OPS(hex6, OMNIGEN_SOURCE_DIR "/specs/hex6.yaml");
-OMNIGEN_MODEL_OPS(random3, OMNIGEN_SOURCE_DIR "/tests/data/random3.yaml");
-OMNIGEN_MODEL_OPS(random4, OMNIGEN_SOURCE_DIR "/tests/data/random4.yaml");
-OMNIGEN_MODEL_OPS(random5, OMNIGEN_SOURCE_DIR "/tests/data/random5.yaml");
-OMNIGEN_MODEL_OPS(random6, OMNIGEN_SOURCE_DIR "/tests/data/random6.yaml");
-OMNIGEN_MODEL_OPS(random7, OMNIGEN_SOURCE_DIR "/tests/data/random7.yaml");
-OMNIGEN_MODEL_OPS(random8, OMNIGEN_SOURCE_DIR "/tests/data/random8.yaml");
+// Each model's own type (emitted by its header) with the spec it was derived from.
+struct zeidis2019_ops : omnigen::models::zeidis2019::model { static constexpr const char* spec = OMNIGEN_SOURCE_DIR "/specs/zeidis2019.yaml"; };
+struct borisov2015_mecanum_ops : omnigen::models::borisov2015_mecanum::model { static constexpr const char* spec = OMNIGEN_SOURCE_DIR "/specs/borisov2015_mecanum.yaml"; };
+struct kiwi3_ops : omnigen::models::kiwi3::model { static constexpr const char* spec = OMNIGEN_SOURCE_DIR "/specs/kiwi3.yaml"; };
+struct omni4_x_ops : omnigen::models::omni4_x::model { static constexpr const char* spec = OMNIGEN_SOURCE_DIR "/specs/omni4_x.yaml"; };
+struct hex6_ops : omnigen::models::hex6::model { static constexpr const char* spec = OMNIGEN_SOURCE_DIR "/specs/hex6.yaml"; };
+struct random3_ops : omnigen::models::random3::model { static constexpr const char* spec = OMNIGEN_SOURCE_DIR "/tests/data/random3.yaml"; };
+struct random4_ops : omnigen::models::random4::model { static constexpr const char* spec = OMNIGEN_SOURCE_DIR "/tests/data/random4.yaml"; };
+struct random5_ops : omnigen::models::random5::model { static constexpr const char* spec = OMNIGEN_SOURCE_DIR "/tests/data/random5.yaml"; };
+struct random6_ops : omnigen::models::random6::model { static constexpr const char* spec = OMNIGEN_SOURCE_DIR "/tests/data/random6.yaml"; };
+struct random7_ops : omnigen::models::random7::model { static constexpr const char* spec = OMNIGEN_SOURCE_DIR "/tests/data/random7.yaml"; };
+struct random8_ops : omnigen::models::random8::model { static constexpr const char* spec = OMNIGEN_SOURCE_DIR "/tests/data/random8.yaml"; };
 
 namespace {
 

@@ -33,8 +33,8 @@ std::string write_temp(const std::string& name, const std::string& text) {
   return path;
 }
 
-const omnigen::FitModel& robotino() {
-  static const omnigen::FitModel m = OMNIGEN_FIT_MODEL(robotino);
+const omnigen::AnyModel& robotino() {
+  static const omnigen::AnyModel m = omnigen::any_model(omnigen::models::robotino::table);
   return m;
 }
 

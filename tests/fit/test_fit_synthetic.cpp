@@ -24,7 +24,7 @@
 #include "zeidis2019.hpp"
 
 using omnigen::FitLog;
-using omnigen::FitModel;
+using omnigen::AnyModel;
 using omnigen::test::LogOptions;
 using omnigen::test::simulate_log;
 
@@ -41,7 +41,7 @@ bool contains(const std::vector<std::string>& v, const std::string& s) { return 
 }  // namespace
 
 TEST_CASE("zeidis2019, noise-free: base parameters to 1e-6; m0 and m1 not separately identifiable") {
-  const FitModel m = OMNIGEN_FIT_MODEL(zeidis2019);
+  const AnyModel m = omnigen::any_model(omnigen::models::zeidis2019::table);
   std::vector<double> truth = m.default_params;
   truth[0] *= 1.15, truth[1] *= 0.8, truth[2] *= 1.2, truth[3] *= 0.9, truth[4] *= 1.3;  // m0 J0 m1 J1 J2
   const FitLog log = simulate_log(m, truth, {10, 200, 0.3, 0, 0, 1});
@@ -61,7 +61,7 @@ TEST_CASE("zeidis2019, noise-free: base parameters to 1e-6; m0 and m1 not separa
 }
 
 TEST_CASE("kiwi3, noise-free and with encoder quantisation and 1 % input noise") {
-  const FitModel m = OMNIGEN_FIT_MODEL(kiwi3);
+  const AnyModel m = omnigen::any_model(omnigen::models::kiwi3::table);
   std::vector<double> truth = m.default_params;
   truth[0] *= 1.2, truth[1] *= 0.85, truth[3] *= 1.25;  // m0, J0, Ja
   const std::vector<std::string> free = {"m0", "J0", "Ja"};
@@ -84,8 +84,8 @@ TEST_CASE("kiwi3, noise-free and with encoder quantisation and 1 % input noise")
 }
 
 TEST_CASE("a friction log: the model without friction misfits, with friction it fits") {
-  const FitModel mf = OMNIGEN_FIT_MODEL(kiwi3_friction);
-  const FitModel m0 = OMNIGEN_FIT_MODEL(kiwi3);
+  const AnyModel mf = omnigen::any_model(omnigen::models::kiwi3_friction::table);
+  const AnyModel m0 = omnigen::any_model(omnigen::models::kiwi3::table);
   std::vector<double> truth = mf.default_params;
   truth[static_cast<size_t>(mf.param("b"))] = 0.004, truth[static_cast<size_t>(mf.param("cf"))] = 0.02;
   const FitLog log = simulate_log(mf, truth, {20, 200, 0.3, 4096, 0, 4});
@@ -105,7 +105,7 @@ TEST_CASE("a friction log: the model without friction misfits, with friction it 
 }
 
 TEST_CASE("glitches in the logged angles: the robust fit despikes, down-weights and keeps the truth inside 3 sigma") {
-  const FitModel m = OMNIGEN_FIT_MODEL(kiwi3);
+  const AnyModel m = omnigen::any_model(omnigen::models::kiwi3::table);
   std::vector<double> truth = m.default_params;
   truth[0] *= 1.2, truth[1] *= 0.85, truth[3] *= 1.25;  // m0, J0, Ja
   FitLog log = simulate_log(m, truth, {20, 200, 0.3, 4096, 0.01, 3});

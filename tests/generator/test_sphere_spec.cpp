@@ -57,13 +57,13 @@ double value(const Spec& s, const GiNaC::ex& e) { return evaluate(e, s.parameter
 
 TEST_CASE("a sphere spec parses: unit axles, tangent rollers, Borisov's s_i from the geometry") {
   const Spec s = parse_spec_string(kSphere, "good.yaml");
-  REQUIRE(s.surface == "sphere");
+  REQUIRE(s.on_sphere());
   CHECK(s.wheels.empty());
-  REQUIRE(s.sphere.wheels.size() == 3);
-  CHECK(s.sphere.inside);
-  CHECK(s.sphere.totals);
-  CHECK(value(s, s.sphere.gravity.value) == 0);
-  for (const auto& w : s.sphere.wheels) {
+  REQUIRE(s.sphere().wheels.size() == 3);
+  CHECK(s.sphere().inside);
+  CHECK(s.sphere().totals);
+  CHECK(value(s, s.sphere().gravity.value) == 0);
+  for (const auto& w : s.sphere().wheels) {
     double n2 = 0, nr = 0;
     for (int k = 0; k < 3; ++k) {
       n2 += value(s, w.axle[k]) * value(s, w.axle[k]);
@@ -72,22 +72,22 @@ TEST_CASE("a sphere spec parses: unit axles, tangent rollers, Borisov's s_i from
     CHECK(n2 == doctest::Approx(1).epsilon(1e-15));
     CHECK(std::abs(nr) < 1e-15);
     // FINDINGS.md item 6: s_i = (n_i x r_i, alpha_i)/R = (R - h)/R = 1/2 for this layout.
-    CHECK(value(s, sphere_geometric_s(s.sphere, w)) == doctest::Approx(0.5).epsilon(1e-14));
+    CHECK(value(s, sphere_geometric_s(s.sphere(), w)) == doctest::Approx(0.5).epsilon(1e-14));
   }
   // The drive direction tau = n x u with u = -r/|r| (the local up inside): wheel 1 drives along -e2, so its
   // roller axis e2 is gamma = 180deg from it: cos gamma = -1.
-  CHECK(value(s, s.sphere.wheels[0].cos_gamma) == doctest::Approx(-1).epsilon(1e-14));
+  CHECK(value(s, s.sphere().wheels[0].cos_gamma) == doctest::Approx(-1).epsilon(1e-14));
   // The default gravity is 9.81.
   const Spec s2 = parse_spec_string(replace_line(kSphere, 2, "surface: {sphere: {radius: R, side: inside}}"), "g.yaml");
-  CHECK(value(s2, s2.sphere.gravity.value) == doctest::Approx(9.81));
+  CHECK(value(s2, s2.sphere().gravity.value) == doctest::Approx(9.81));
 }
 
 TEST_CASE("a sphere wheel given by roller_angle: alpha = cos(gamma) tau + sin(gamma) n, s_i = -(R -+ h) cos(gamma) / R") {
   const Spec s = parse_spec_string(
       replace_line(kSphere, 6, "  - {name: w1, position: [a, 0, sqrt((R-h)^2 - a^2)], axle: [-sqrt((R-h)^2 - a^2), 0, a], roller_angle: 30deg, radius: h, inertia_axial: J}"),
       "angle.yaml");
-  const auto& w = s.sphere.wheels[0];
-  CHECK(value(s, sphere_geometric_s(s.sphere, w)) == doctest::Approx(-0.5 * std::cos(M_PI / 6)).epsilon(1e-14));
+  const auto& w = s.sphere().wheels[0];
+  CHECK(value(s, sphere_geometric_s(s.sphere(), w)) == doctest::Approx(-0.5 * std::cos(M_PI / 6)).epsilon(1e-14));
   double ar = 0;
   for (int k = 0; k < 3; ++k) ar += value(s, w.roller[k]) * value(s, w.position[k].value);
   CHECK(std::abs(ar) < 1e-15);
@@ -101,12 +101,12 @@ TEST_CASE("a platform with its own inertia and centre of mass, outside the spher
       7, "  - {name: w2, position: [-a, 0, sqrt((R+h)^2 - a^2)], axle: [-sqrt((R+h)^2 - a^2), 0, -a], roller_axis: [0, 1, 0], radius: h, inertia_axial: J}"),
       8, "  - {name: w3, position: [0, b, sqrt((R+h)^2 - b^2)], axle: [0, sqrt((R+h)^2 - b^2), -b], roller_axis: [1, 0, 0], radius: h, inertia_axial: J}");
   const Spec s = parse_spec_string(t, "outside.yaml");
-  CHECK_FALSE(s.sphere.inside);
-  CHECK_FALSE(s.sphere.totals);
-  CHECK(value(s, s.sphere.inertia[1][1].value) == doctest::Approx(0.2));
-  CHECK(value(s, s.sphere.inertia[0][1].value) == 0);
+  CHECK_FALSE(s.sphere().inside);
+  CHECK_FALSE(s.sphere().totals);
+  CHECK(value(s, s.sphere().inertia[1][1].value) == doctest::Approx(0.2));
+  CHECK(value(s, s.sphere().inertia[0][1].value) == 0);
   // Outside, s_i = -(n_i x r_i, alpha_i)/R = -(R + h)/R.
-  CHECK(value(s, sphere_geometric_s(s.sphere, s.sphere.wheels[0])) == doctest::Approx(-1.5).epsilon(1e-14));
+  CHECK(value(s, sphere_geometric_s(s.sphere(), s.sphere().wheels[0])) == doctest::Approx(-1.5).epsilon(1e-14));
 }
 
 TEST_CASE("sphere spec error catalogue") {
@@ -182,5 +182,5 @@ TEST_CASE("an s override that differs from the geometry is a warning") {
       "s1.yaml");
   REQUIRE(s.warnings.size() == 1);
   CHECK(s.warnings[0].find("not physical") != std::string::npos);
-  CHECK(s.sphere.wheels[0].s_given);
+  CHECK(s.sphere().wheels[0].s_given);
 }

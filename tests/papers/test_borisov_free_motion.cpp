@@ -37,8 +37,8 @@ using M2 = Eigen::Matrix2d;
 
 namespace {
 
-OMNIGEN_MODEL_TYPE(omni3_offset_com);
-OMNIGEN_MODEL_TYPE(omni4_x);
+using omni3_offset_com_model = omnigen::models::omni3_offset_com::model;
+using omni4_x_model = omnigen::models::omni4_x::model;
 
 const M2 Jm = (M2() << 0, -1, 1, 0).finished();
 M2 rot(double a) { return (M2() << std::cos(a), -std::sin(a), std::sin(a), std::cos(a)).finished(); }

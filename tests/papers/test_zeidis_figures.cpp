@@ -26,8 +26,8 @@ using namespace omnigen;
 
 namespace {
 
-OMNIGEN_MODEL_TYPE(zeidis2019);
-OMNIGEN_MODEL_TYPE(zeidis2019_pinv);
+using zeidis2019_model = omnigen::models::zeidis2019::model;
+using zeidis2019_pinv_model = omnigen::models::zeidis2019_pinv::model;
 
 // Eq. (101), and the constants built from it: m_s, J_C after Eq. (29), A, B, C of Eq. (39).
 struct Zeidis {

@@ -20,7 +20,7 @@ const Rhs oscillator = [](double, const Vec& x, Vec& f) {
 };
 Vec start() { return Vec::Unit(2, 0); }  // (1, 0)
 
-OMNIGEN_MODEL_TYPE(zeidis2019);
+using zeidis2019_model = omnigen::models::zeidis2019::model;
 }  // namespace
 
 TEST_CASE("RK4 converges with order 4") {

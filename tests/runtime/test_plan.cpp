@@ -23,7 +23,7 @@ std::vector<std::vector<double>> reference_rows(const std::string& path) {
 }
 
 void check_example(const PoseTrajectory& traj, const std::string& csv) {
-  const AnyModel m = OMNIGEN_ANY_QUASI_MODEL(borisov2015_mecanum);
+  const AnyModel m = omnigen::any_model(omnigen::models::borisov2015_mecanum::table);
   std::vector<double> c(static_cast<size_t>(m.nc) + 1);
   m.prepare(m.default_params.data(), c.data());
   const auto rows = plan(m, c, traj, 1.0, 0.005);
@@ -72,7 +72,7 @@ TEST_CASE("Borisov Example 1 (Eq. 4.6): minimum-norm torques and reactions") { c
 TEST_CASE("Borisov Example 2 (Eq. 4.7): minimum-norm torques and reactions") { check_example(sine(0.1, 1.0), "bkm_example2_eq47.csv"); }
 
 TEST_CASE("weighted torques: equal weights give the generated minimum norm; others satisfy the optimality conditions") {
-  const AnyModel m = OMNIGEN_ANY_QUASI_MODEL(borisov2015_mecanum);
+  const AnyModel m = omnigen::any_model(omnigen::models::borisov2015_mecanum::table);
   std::vector<double> c(static_cast<size_t>(m.nc) + 1);
   m.prepare(m.default_params.data(), c.data());
   const PoseTrajectory traj = sine(0.1, 1.0);
@@ -124,9 +124,9 @@ TEST_CASE("weighted torques: equal weights give the generated minimum norm; othe
 #include "zeidis2019_pinv.hpp"
 
 TEST_CASE("planning for Chaplygin and pseudo-inverse models: torques that make each model follow Eq. 4.7") {
-  const AnyModel quasi = OMNIGEN_ANY_QUASI_MODEL(zeidis2019);
-  const AnyModel chap = OMNIGEN_ANY_CHAPLYGIN_MODEL(zeidis2019_chaplygin, "zeidis2019");
-  const AnyModel pinv = OMNIGEN_ANY_CHAPLYGIN_MODEL(zeidis2019_pinv, "zeidis2019");
+  const AnyModel quasi = omnigen::any_model(omnigen::models::zeidis2019::table);
+  const AnyModel chap = omnigen::any_model(omnigen::models::zeidis2019_chaplygin::table, "zeidis2019");
+  const AnyModel pinv = omnigen::any_model(omnigen::models::zeidis2019_pinv::table, "zeidis2019");
   auto prepared = [](const AnyModel& m) {
     std::vector<double> c(static_cast<size_t>(m.nc) + 1);
     m.prepare(m.default_params.data(), c.data());

@@ -13,7 +13,7 @@
 using namespace omnigen;
 
 namespace {
-OMNIGEN_MODEL_TYPE(zeidis2019);
+using zeidis2019_model = omnigen::models::zeidis2019::model;
 }
 
 TEST_CASE("ROS2 converges with order 2") {

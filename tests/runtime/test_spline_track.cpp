@@ -136,7 +136,7 @@ TEST_CASE("smoothing spline: alpha > 0 filters noise that interpolation keeps") 
 }
 
 TEST_CASE("planning from sampled poses (Eq. 4.7 every 2 ms) gives the torques of the closed form") {
-  const AnyModel m = OMNIGEN_ANY_QUASI_MODEL(zeidis2019);
+  const AnyModel m = omnigen::any_model(omnigen::models::zeidis2019::table);
   std::vector<double> c(static_cast<size_t>(m.nc) + 1);
   m.prepare(m.default_params.data(), c.data());
   const PoseTrajectory exact = sine(0.1, 1.0);
@@ -190,7 +190,7 @@ TEST_CASE("input series: zero-order hold and linear interpolation, held outside 
 }
 
 TEST_CASE("closed-loop tracking from off the trajectory: the pose error obeys e'' + kd e' + kp e = 0") {
-  const AnyModel m = OMNIGEN_ANY_QUASI_MODEL(zeidis2019);
+  const AnyModel m = omnigen::any_model(omnigen::models::zeidis2019::table);
   std::vector<double> c(static_cast<size_t>(m.nc) + 1);
   m.prepare(m.default_params.data(), c.data());
   const PoseTrajectory ref = sine(0.1, 1.0);

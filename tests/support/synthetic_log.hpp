@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "omnigen/fit_model.hpp"
+#include "omnigen/any_model.hpp"
 #include "omnigen/fit_signals.hpp"
 
 namespace omnigen::test {
@@ -23,7 +23,7 @@ struct LogOptions {
 
 // Simulates the model from rest with smooth multi-sine torques (linear between samples, as the fit assumes) by
 // RK4 with 8 substeps per sample; logs t, the inputs and the wheel angles.
-inline omnigen::FitLog simulate_log(const omnigen::FitModel& m, const std::vector<double>& p, const LogOptions& o) {
+inline omnigen::FitLog simulate_log(const omnigen::AnyModel& m, const std::vector<double>& p, const LogOptions& o) {
   std::vector<double> c(static_cast<size_t>(m.nc) + 1);
   m.prepare(p.data(), c.data());
   const int n = static_cast<int>(o.seconds * o.rate_hz) + 1, nx = m.nx, nw = m.nw, nu = m.nu;
