@@ -818,4 +818,117 @@ void base_parameters(const T* p, T* beta) {
 
 }  // namespace omnigen::models::omni4_x
 
+/* The model table, layout version 1: one generated model for type-erased, double-precision use (omnigen::AnyModel,
+   a model compiled into a shared library, a C caller). Every generated header ends with this definition (the same
+   text, behind the same guard) and one table, omnigen::models::<name>::table. Sizes and names are those of the
+   header's namespace; arrays are row-major as documented at the top of the header; a routine the header does not
+   have is a null pointer. Bump the version (and the guard) whenever the layout changes. */
+#ifndef OMNIGEN_MODEL_TABLE_V1
+#define OMNIGEN_MODEL_TABLE_V1
+#define OMNIGEN_MODEL_TABLE_VERSION 1
+#ifdef __cplusplus
+extern "C" {
+#endif
+typedef struct omnigen_model_table_v1 {
+  int version;                   /* OMNIGEN_MODEL_TABLE_VERSION */
+  const char* name;              /* the model (namespace) name */
+  const char* formalism;         /* quasi, chaplygin, pseudoinverse, pseudoinverse_nh */
+  const char* surface;           /* plane, sphere */
+  const char* generator_version; /* omnigen version that wrote the header */
+  const char* spec_hash;         /* FNV-1a 64 of the spec text, 16 hex digits */
+  int nx, nu, np, nc, nw;        /* states, inputs, parameters, prepared constants, wheels */
+  int nz;                        /* body accelerations zdot read by inverse_dynamics and regressor (0: neither) */
+  int ntheta, nbase;             /* regressor: parameters it is linear in, base parameters (0: no regressor) */
+  int nintegrals;                /* outputs of integrals (0: no integrals) */
+  const char* const* state_names;
+  const char* const* state_units;
+  const char* const* input_names;
+  const char* const* input_units;
+  const char* const* param_names;
+  const char* const* param_units; /* "" where the spec gives none */
+  const double* default_params;
+  const char* const* wheel_names;
+  const char* const* theta_names; /* ntheta; null without a regressor, as the next three */
+  const int* theta_index;
+  const int* base_columns;
+  const char* const* base_formulas;
+  void (*prepare)(const double* p, double* c);
+  void (*rhs)(const double* x, const double* u, const double* c, double* xdot);
+  void (*jac_x)(const double* x, const double* u, const double* c, double* J);
+  void (*rhs_jac_x)(const double* x, const double* u, const double* c, double* xdot, double* J);
+  void (*jac_u)(const double* x, const double* u, const double* c, double* J);
+  void (*jac_p)(const double* x, const double* u, const double* p, const double* c, double* J);
+  void (*wheel_rates)(const double* x, const double* c, double* rates);
+  void (*body_velocity)(const double* x, const double* c, double* z);
+  void (*reactions)(const double* x, const double* u, const double* c, double* lambda);
+  void (*energy)(const double* x, const double* c, double* E);
+  void (*potential_energy)(const double* x, const double* c, double* U);
+  void (*integrals)(const double* x, const double* c, double* F);
+  void (*inverse_dynamics)(const double* x, const double* zdot, const double* c, double* u);
+  void (*regressor)(const double* x, const double* zdot, const double* u, const double* p, double* Y, double* bu);
+  void (*base_parameters)(const double* p, double* beta);
+} omnigen_model_table_v1;
+#ifdef __cplusplus
+}
+#endif
+#endif /* OMNIGEN_MODEL_TABLE_V1 */
+
+namespace omnigen::models::omni4_x {
+
+inline constexpr std::array<const char*, nx> state_units = {"m", "m", "rad", "m/s", "m/s", "rad/s"};
+inline constexpr std::array<const char*, nu> input_units = {"N m", "N m", "N m", "N m"};
+inline constexpr std::array<const char*, np> param_units = {"kg", "kg m^2", "kg", "kg m^2", "kg m^2", "m", "m", "m"};
+
+// The model as a type, for code templated on the model and the scalar type (omnigen::Prepared<model>, the
+// runtime's GeneratedModel concept, ceres::Jet): the sizes, names and routines above as static members.
+struct model {
+  static constexpr int nx = ::omnigen::models::omni4_x::nx;
+  static constexpr int nu = ::omnigen::models::omni4_x::nu;
+  static constexpr int np = ::omnigen::models::omni4_x::np;
+  static constexpr int nc = ::omnigen::models::omni4_x::nc;
+  static constexpr int nw = ::omnigen::models::omni4_x::nw;
+  static constexpr int ntheta = ::omnigen::models::omni4_x::ntheta;
+  static constexpr int nbase = ::omnigen::models::omni4_x::nbase;
+  static constexpr const char* model_name = ::omnigen::models::omni4_x::model_name;
+  static constexpr const char* formalism = ::omnigen::models::omni4_x::formalism;
+  static constexpr const auto& state_names = ::omnigen::models::omni4_x::state_names;
+  static constexpr const auto& input_names = ::omnigen::models::omni4_x::input_names;
+  static constexpr const auto& param_names = ::omnigen::models::omni4_x::param_names;
+  static constexpr const auto& wheel_names = ::omnigen::models::omni4_x::wheel_names;
+  static constexpr const auto& default_params = ::omnigen::models::omni4_x::default_params;
+  static constexpr const auto& state_units = ::omnigen::models::omni4_x::state_units;
+  static constexpr const auto& input_units = ::omnigen::models::omni4_x::input_units;
+  static constexpr const auto& param_units = ::omnigen::models::omni4_x::param_units;
+  static constexpr const auto& theta_names = ::omnigen::models::omni4_x::theta_names;
+  static constexpr const auto& theta_index = ::omnigen::models::omni4_x::theta_index;
+  static constexpr const auto& base_columns = ::omnigen::models::omni4_x::base_columns;
+  static constexpr const auto& base_formulas = ::omnigen::models::omni4_x::base_formulas;
+  template <class T> static void prepare(const T* p, T* c) { ::omnigen::models::omni4_x::prepare(p, c); }
+  template <class T> static void rhs(const T* x, const T* u, const T* c, T* xdot) { ::omnigen::models::omni4_x::rhs(x, u, c, xdot); }
+  template <class T> static void jac_x(const T* x, const T* u, const T* c, T* J) { ::omnigen::models::omni4_x::jac_x(x, u, c, J); }
+  template <class T> static void rhs_jac_x(const T* x, const T* u, const T* c, T* xdot, T* J) { ::omnigen::models::omni4_x::rhs_jac_x(x, u, c, xdot, J); }
+  template <class T> static void jac_u(const T* x, const T* u, const T* c, T* J) { ::omnigen::models::omni4_x::jac_u(x, u, c, J); }
+  template <class T> static void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) { ::omnigen::models::omni4_x::jac_p(x, u, p, c, J); }
+  template <class T> static void wheel_rates(const T* x, const T* c, T* rates) { ::omnigen::models::omni4_x::wheel_rates(x, c, rates); }
+  template <class T> static void reactions(const T* x, const T* u, const T* c, T* lambda) { ::omnigen::models::omni4_x::reactions(x, u, c, lambda); }
+  template <class T> static void energy(const T* x, const T* c, T* E) { ::omnigen::models::omni4_x::energy(x, c, E); }
+  template <class T> static void inverse_dynamics(const T* x, const T* zdot, const T* c, T* u) { ::omnigen::models::omni4_x::inverse_dynamics(x, zdot, c, u); }
+  template <class T> static void regressor(const T* x, const T* zdot, const T* u, const T* p, T* Y, T* bu) { ::omnigen::models::omni4_x::regressor(x, zdot, u, p, Y, bu); }
+  template <class T> static void base_parameters(const T* p, T* beta) { ::omnigen::models::omni4_x::base_parameters(p, beta); }
+};
+
+// This model's table (see omnigen_model_table_v1 above).
+inline constexpr omnigen_model_table_v1 table = {
+    OMNIGEN_MODEL_TABLE_VERSION, model_name, formalism, "plane", generator_version, spec_hash,
+    nx, nu, np, nc, nw, 3, ntheta, nbase, 0,
+    state_names.data(), state_units.data(), input_names.data(), input_units.data(), param_names.data(),
+    param_units.data(), default_params.data(), wheel_names.data(),
+    theta_names.data(), theta_index.data(), base_columns.data(), base_formulas.data(),
+    &prepare<double>, &rhs<double>, &jac_x<double>, &rhs_jac_x<double>,
+    &jac_u<double>, &jac_p<double>, &wheel_rates<double>, nullptr,
+    &reactions<double>, &energy<double>, nullptr, nullptr,
+    &inverse_dynamics<double>, &regressor<double>, &base_parameters<double>};
+
+}  // namespace omnigen::models::omni4_x
+
 #endif  // OMNIGEN_MODEL_omni4_x

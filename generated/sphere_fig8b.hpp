@@ -657,4 +657,111 @@ void inverse_dynamics(const T* x, const T* zdot, const T* c, T* u) {
 
 }  // namespace omnigen::models::sphere_fig8b
 
+/* The model table, layout version 1: one generated model for type-erased, double-precision use (omnigen::AnyModel,
+   a model compiled into a shared library, a C caller). Every generated header ends with this definition (the same
+   text, behind the same guard) and one table, omnigen::models::<name>::table. Sizes and names are those of the
+   header's namespace; arrays are row-major as documented at the top of the header; a routine the header does not
+   have is a null pointer. Bump the version (and the guard) whenever the layout changes. */
+#ifndef OMNIGEN_MODEL_TABLE_V1
+#define OMNIGEN_MODEL_TABLE_V1
+#define OMNIGEN_MODEL_TABLE_VERSION 1
+#ifdef __cplusplus
+extern "C" {
+#endif
+typedef struct omnigen_model_table_v1 {
+  int version;                   /* OMNIGEN_MODEL_TABLE_VERSION */
+  const char* name;              /* the model (namespace) name */
+  const char* formalism;         /* quasi, chaplygin, pseudoinverse, pseudoinverse_nh */
+  const char* surface;           /* plane, sphere */
+  const char* generator_version; /* omnigen version that wrote the header */
+  const char* spec_hash;         /* FNV-1a 64 of the spec text, 16 hex digits */
+  int nx, nu, np, nc, nw;        /* states, inputs, parameters, prepared constants, wheels */
+  int nz;                        /* body accelerations zdot read by inverse_dynamics and regressor (0: neither) */
+  int ntheta, nbase;             /* regressor: parameters it is linear in, base parameters (0: no regressor) */
+  int nintegrals;                /* outputs of integrals (0: no integrals) */
+  const char* const* state_names;
+  const char* const* state_units;
+  const char* const* input_names;
+  const char* const* input_units;
+  const char* const* param_names;
+  const char* const* param_units; /* "" where the spec gives none */
+  const double* default_params;
+  const char* const* wheel_names;
+  const char* const* theta_names; /* ntheta; null without a regressor, as the next three */
+  const int* theta_index;
+  const int* base_columns;
+  const char* const* base_formulas;
+  void (*prepare)(const double* p, double* c);
+  void (*rhs)(const double* x, const double* u, const double* c, double* xdot);
+  void (*jac_x)(const double* x, const double* u, const double* c, double* J);
+  void (*rhs_jac_x)(const double* x, const double* u, const double* c, double* xdot, double* J);
+  void (*jac_u)(const double* x, const double* u, const double* c, double* J);
+  void (*jac_p)(const double* x, const double* u, const double* p, const double* c, double* J);
+  void (*wheel_rates)(const double* x, const double* c, double* rates);
+  void (*body_velocity)(const double* x, const double* c, double* z);
+  void (*reactions)(const double* x, const double* u, const double* c, double* lambda);
+  void (*energy)(const double* x, const double* c, double* E);
+  void (*potential_energy)(const double* x, const double* c, double* U);
+  void (*integrals)(const double* x, const double* c, double* F);
+  void (*inverse_dynamics)(const double* x, const double* zdot, const double* c, double* u);
+  void (*regressor)(const double* x, const double* zdot, const double* u, const double* p, double* Y, double* bu);
+  void (*base_parameters)(const double* p, double* beta);
+} omnigen_model_table_v1;
+#ifdef __cplusplus
+}
+#endif
+#endif /* OMNIGEN_MODEL_TABLE_V1 */
+
+namespace omnigen::models::sphere_fig8b {
+
+inline constexpr std::array<const char*, nx> state_units = {"rad/s", "rad/s", "rad/s", "1", "1", "1"};
+inline constexpr std::array<const char*, nu> input_units = {"N m", "N m", "N m"};
+inline constexpr std::array<const char*, np> param_units = {"kg m^2", "kg m^2", "kg m^2", "kg m^2", "kg m^2", "kg", "m", "m/s^2"};
+
+// The model as a type, for code templated on the model and the scalar type (omnigen::Prepared<model>, the
+// runtime's GeneratedModel concept, ceres::Jet): the sizes, names and routines above as static members.
+struct model {
+  static constexpr int nx = ::omnigen::models::sphere_fig8b::nx;
+  static constexpr int nu = ::omnigen::models::sphere_fig8b::nu;
+  static constexpr int np = ::omnigen::models::sphere_fig8b::np;
+  static constexpr int nc = ::omnigen::models::sphere_fig8b::nc;
+  static constexpr int nw = ::omnigen::models::sphere_fig8b::nw;
+  static constexpr const char* model_name = ::omnigen::models::sphere_fig8b::model_name;
+  static constexpr const char* formalism = ::omnigen::models::sphere_fig8b::formalism;
+  static constexpr const auto& state_names = ::omnigen::models::sphere_fig8b::state_names;
+  static constexpr const auto& input_names = ::omnigen::models::sphere_fig8b::input_names;
+  static constexpr const auto& param_names = ::omnigen::models::sphere_fig8b::param_names;
+  static constexpr const auto& wheel_names = ::omnigen::models::sphere_fig8b::wheel_names;
+  static constexpr const auto& default_params = ::omnigen::models::sphere_fig8b::default_params;
+  static constexpr const auto& state_units = ::omnigen::models::sphere_fig8b::state_units;
+  static constexpr const auto& input_units = ::omnigen::models::sphere_fig8b::input_units;
+  static constexpr const auto& param_units = ::omnigen::models::sphere_fig8b::param_units;
+  template <class T> static void prepare(const T* p, T* c) { ::omnigen::models::sphere_fig8b::prepare(p, c); }
+  template <class T> static void rhs(const T* x, const T* u, const T* c, T* xdot) { ::omnigen::models::sphere_fig8b::rhs(x, u, c, xdot); }
+  template <class T> static void jac_x(const T* x, const T* u, const T* c, T* J) { ::omnigen::models::sphere_fig8b::jac_x(x, u, c, J); }
+  template <class T> static void rhs_jac_x(const T* x, const T* u, const T* c, T* xdot, T* J) { ::omnigen::models::sphere_fig8b::rhs_jac_x(x, u, c, xdot, J); }
+  template <class T> static void jac_u(const T* x, const T* u, const T* c, T* J) { ::omnigen::models::sphere_fig8b::jac_u(x, u, c, J); }
+  template <class T> static void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) { ::omnigen::models::sphere_fig8b::jac_p(x, u, p, c, J); }
+  template <class T> static void wheel_rates(const T* x, const T* c, T* rates) { ::omnigen::models::sphere_fig8b::wheel_rates(x, c, rates); }
+  template <class T> static void reactions(const T* x, const T* u, const T* c, T* lambda) { ::omnigen::models::sphere_fig8b::reactions(x, u, c, lambda); }
+  template <class T> static void energy(const T* x, const T* c, T* E) { ::omnigen::models::sphere_fig8b::energy(x, c, E); }
+  template <class T> static void potential_energy(const T* x, const T* c, T* U) { ::omnigen::models::sphere_fig8b::potential_energy(x, c, U); }
+  template <class T> static void integrals(const T* x, const T* c, T* F) { ::omnigen::models::sphere_fig8b::integrals(x, c, F); }
+  template <class T> static void inverse_dynamics(const T* x, const T* zdot, const T* c, T* u) { ::omnigen::models::sphere_fig8b::inverse_dynamics(x, zdot, c, u); }
+};
+
+// This model's table (see omnigen_model_table_v1 above).
+inline constexpr omnigen_model_table_v1 table = {
+    OMNIGEN_MODEL_TABLE_VERSION, model_name, formalism, "sphere", generator_version, spec_hash,
+    nx, nu, np, nc, nw, 3, 0, 0, 3,
+    state_names.data(), state_units.data(), input_names.data(), input_units.data(), param_names.data(),
+    param_units.data(), default_params.data(), wheel_names.data(),
+    nullptr, nullptr, nullptr, nullptr,
+    &prepare<double>, &rhs<double>, &jac_x<double>, &rhs_jac_x<double>,
+    &jac_u<double>, &jac_p<double>, &wheel_rates<double>, nullptr,
+    &reactions<double>, &energy<double>, &potential_energy<double>, &integrals<double>,
+    &inverse_dynamics<double>, nullptr, nullptr};
+
+}  // namespace omnigen::models::sphere_fig8b
+
 #endif  // OMNIGEN_MODEL_sphere_fig8b
