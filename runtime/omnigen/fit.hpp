@@ -478,6 +478,46 @@ class SegmentCost : public ceres::CostFunction {
 };
 
 // A line per iteration on stderr (stdout carries the report), once the fit has run `after` seconds.
+// The multiple-shooting segments of one log, the same for fitting and for prediction: every
+// opt.segment_seconds a segment of every stride-th sample (stride: the RK4 step bound opt.max_step), the last one
+// dropped when it has fewer than two steps. Its initial augmented state (pose, body velocities, wheel angles; the
+// layout of the model's states, npose = nx - nz pose coordinates) starts from the log: the pose and angles where
+// logged, else held fixed (x, y do not act on the dynamics; unmeasured coordinates are unobservable), the body
+// velocities from the log's kinematics.
+struct LogSegment {
+  std::vector<int> samples;   // sample indices
+  std::vector<double> x0;     // initial augmented state (nx + nw)
+  std::vector<int> constant;  // components of x0 held fixed
+};
+
+inline std::vector<LogSegment> log_segments(const AnyModel& m, const FitLog& log, const BodyKinematics& kin,
+                                            const OutputErrorOptions& opt) {
+  const int n = static_cast<int>(log.size()), npose = m.nx - m.nz;
+  const double dt = (log.t.back() - log.t.front()) / static_cast<double>(n - 1);
+  const int stride = std::max(1, static_cast<int>(std::lround(opt.max_step / dt)));
+  const int per_seg = std::max(2, static_cast<int>(std::lround(opt.segment_seconds / dt)));
+  std::vector<LogSegment> out;
+  for (int first = 0; first + 2 * stride < n; first += per_seg) {
+    const int last = std::min(n - 1, first + per_seg);
+    LogSegment sg;
+    for (int j = first; j <= last; j += stride) sg.samples.push_back(j);
+    sg.x0.assign(static_cast<size_t>(m.nx + m.nw), 0.0);
+    for (int a = 0; a < m.nz; ++a) sg.x0[static_cast<size_t>(npose + a)] = kin.z[static_cast<size_t>(first)][static_cast<size_t>(a)];
+    for (int s = 0; s < npose; ++s) {
+      const std::string& name = m.state_names[static_cast<size_t>(s)];
+      if (log.has(name)) sg.x0[static_cast<size_t>(s)] = log.at(name)[static_cast<size_t>(first)];
+      else sg.constant.push_back(s);
+    }
+    for (int i = 0; i < m.nw; ++i) {
+      const std::string a = "angle_" + m.wheel_names[static_cast<size_t>(i)];
+      if (log.has(a)) sg.x0[static_cast<size_t>(m.nx + i)] = log.at(a)[static_cast<size_t>(first)];
+      else sg.constant.push_back(m.nx + i);
+    }
+    out.push_back(std::move(sg));
+  }
+  return out;
+}
+
 struct FitProgress : ceres::IterationCallback {
   explicit FitProgress(double after_) : after(after_) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
@@ -567,37 +607,18 @@ inline FitReport fit_parameters(const AnyModel& m, const std::vector<FitLog>& lo
   segs.reserve(1000);
   for (size_t L = 0; L < logs.size(); ++L) {
     const FitLog& log = logs[L];
-    const BodyKinematics kin = body_kinematics(m, reference, log);
-    const double dt = (log.t.back() - log.t.front()) / static_cast<double>(log.size() - 1);
-    const int stride = std::max(1, static_cast<int>(std::lround(opt.max_step / dt)));
-    const int per_seg = std::max(2, static_cast<int>(std::lround(opt.segment_seconds / dt)));
-    for (int first = 0; first + 1 < static_cast<int>(log.size()); first += per_seg) {
-      const int last = std::min(static_cast<int>(log.size()) - 1, first + per_seg);
-      if (last - first < 2 * stride) break;
-      std::vector<int> samples;
-      for (int j = first; j <= last; j += stride) samples.push_back(j);
+    for (LogSegment& ls : log_segments(m, log, body_kinematics(m, reference, log), opt)) {
       Seg sg;
       sg.log = &log;
-      sg.x0.assign(static_cast<size_t>(6 + m.nw), 0.0);
-      for (int a = 0; a < 3; ++a) sg.x0[static_cast<size_t>(3 + a)] = kin.z[static_cast<size_t>(first)][static_cast<size_t>(a)];
-      std::vector<int> constant;
-      for (int s = 0; s < 3; ++s) {
-        if (log.has(m.state_names[static_cast<size_t>(s)])) sg.x0[static_cast<size_t>(s)] = log.at(m.state_names[static_cast<size_t>(s)])[static_cast<size_t>(first)];
-        else constant.push_back(s);
-      }
-      for (int i = 0; i < m.nw; ++i) {
-        const std::string a = "angle_" + m.wheel_names[static_cast<size_t>(i)];
-        if (log.has(a)) sg.x0[static_cast<size_t>(6 + i)] = log.at(a)[static_cast<size_t>(first)];
-        else constant.push_back(6 + i);
-      }
-      // x, y do not act on the dynamics; unmeasured pose and angles stay fixed (unobservable).
-      sg.constant = constant;
-      sg.cost = new SegmentCost(m, log, sigs[L], samples, fitted, p, B);
+      sg.x0 = std::move(ls.x0);
+      sg.constant = ls.constant;
+      sg.cost = new SegmentCost(m, log, sigs[L], ls.samples, fitted, p, B);
       sg.cost->max_step_ = opt.max_step;
       segs.push_back(sg);
       Seg& back = segs.back();
       problem.AddResidualBlock(back.cost, &loss, theta.data(), back.x0.data());
-      if (!constant.empty()) problem.SetManifold(back.x0.data(), new ceres::SubsetManifold(6 + m.nw, constant));
+      if (!ls.constant.empty())
+        problem.SetManifold(back.x0.data(), new ceres::SubsetManifold(static_cast<int>(back.x0.size()), ls.constant));
     }
   }
   ceres::Solver::Options so;
@@ -775,32 +796,16 @@ inline Prediction predict_log(const AnyModel& m, const FitLog& log, const std::v
   problem.SetParameterBlockConstant(dummy.data());
   std::vector<std::vector<double>> x0s;
   std::vector<SegmentCost*> costs;
-  const double dt = (log.t.back() - log.t.front()) / static_cast<double>(log.size() - 1);
-  const int stride = std::max(1, static_cast<int>(std::lround(opt.max_step / dt)));
-  const int per_seg = std::max(2, static_cast<int>(std::lround(opt.segment_seconds / dt)));
-  x0s.reserve(log.size());
-  for (int first = 0; first + 2 * stride < static_cast<int>(log.size()); first += per_seg) {
-    const int last = std::min(static_cast<int>(log.size()) - 1, first + per_seg);
-    std::vector<int> samples;
-    for (int j = first; j <= last; j += stride) samples.push_back(j);
-    std::vector<double> x0(static_cast<size_t>(6 + m.nw), 0.0);
-    std::vector<int> constant;
-    for (int a = 0; a < 3; ++a) x0[static_cast<size_t>(3 + a)] = kin.z[static_cast<size_t>(first)][static_cast<size_t>(a)];
-    for (int s = 0; s < 3; ++s) {
-      if (log.has(m.state_names[static_cast<size_t>(s)])) x0[static_cast<size_t>(s)] = log.at(m.state_names[static_cast<size_t>(s)])[static_cast<size_t>(first)];
-      else constant.push_back(s);
-    }
-    for (int i = 0; i < m.nw; ++i) {
-      const std::string a = "angle_" + m.wheel_names[static_cast<size_t>(i)];
-      if (log.has(a)) x0[static_cast<size_t>(6 + i)] = log.at(a)[static_cast<size_t>(first)];
-      else constant.push_back(6 + i);
-    }
-    x0s.push_back(x0);
-    SegmentCost* c = new SegmentCost(m, log, sg, samples, {0}, params, B);
+  std::vector<LogSegment> segments = log_segments(m, log, kin, opt);
+  x0s.reserve(segments.size());
+  for (LogSegment& ls : segments) {
+    x0s.push_back(std::move(ls.x0));
+    SegmentCost* c = new SegmentCost(m, log, sg, ls.samples, {0}, params, B);
     c->max_step_ = opt.max_step;
     costs.push_back(c);
     problem.AddResidualBlock(c, nullptr, dummy.data(), x0s.back().data());
-    if (!constant.empty()) problem.SetManifold(x0s.back().data(), new ceres::SubsetManifold(6 + m.nw, constant));
+    if (!ls.constant.empty())
+      problem.SetManifold(x0s.back().data(), new ceres::SubsetManifold(static_cast<int>(x0s.back().size()), ls.constant));
   }
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_SCHUR;
