@@ -1,4 +1,4 @@
-// omnisim fit --model M --log F.csv [--log ...] [--map F.yaml] --free p1,p2,... [--validate F.csv] [--json]
+// omnisim fit --model M|SPEC.yaml --log F.csv [--log ...] [--map F.yaml] --free p1,p2,... [--validate F.csv] [--json]
 //             [--set k=v,...] [--segment S] [--robust | --huber K] [--plot F.png|svg] [--progress | --quiet]
 // Equation-error then output-error identification (runtime/omnigen/fit.hpp); prints the report as text or JSON
 // (DESIGN.md section 5). Bad input: exit status 2 with file:line:column; a fit that does not converge: the
@@ -28,6 +28,7 @@ const char* kFitUsage =
     "usage: omnisim fit --model M --log F.csv [--log F2.csv ...] [--map F.yaml] --free p1,p2,...\n"
     "                   [--validate F.csv] [--set k=v,...] [--segment SECONDS] [--max-iterations N]\n"
     "                   [--robust | --huber K] [--plot F.png|F.svg] [--progress | --quiet] [--json]\n"
+    "  M: a compiled-in model (omnisim list) or the path of a spec (derived, compiled and cached on first use).\n"
     "  Fits the free parameters (masses, inertias, friction, motor constants) to logged runs: equation error on\n"
     "  the regressor for a start, then output error with Ceres (multiple shooting). --map renames columns and\n"
     "  converts units (see docs/fit.md); --validate reports the prediction error on a held-out log.\n"
