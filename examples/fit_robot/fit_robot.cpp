@@ -18,17 +18,18 @@ namespace {
 omnigen::FitLog simulate(const omnigen::AnyModel& m, const std::vector<double>& p, double seconds) {
   std::vector<double> c(static_cast<size_t>(m.nc) + 1), x(static_cast<size_t>(m.nx + m.nw), 0.0);
   m.prepare(p.data(), c.data());
+  const double dt = 0.01, h = dt / 10;
   auto torque = [&](int i, double t) { return 0.2 * std::sin(2 * M_PI * (0.3 + 0.15 * i) * t + i) + 0.1 * std::cos(1.3 * t); };
   auto deriv = [&](const std::vector<double>& s, double t) {
     std::vector<double> d(s.size()), u(static_cast<size_t>(m.nu));
-    for (int i = 0; i < m.nu; ++i) u[static_cast<size_t>(i)] = torque(i, t);
+    const double k = std::floor(t / dt + 1e-9), a = t / dt - k;  // linear between the logged samples
+    for (int i = 0; i < m.nu; ++i) u[static_cast<size_t>(i)] = (1 - a) * torque(i, k * dt) + a * torque(i, (k + 1) * dt);
     m.rhs(s.data(), u.data(), c.data(), d.data());
     m.wheel_rates(s.data(), c.data(), d.data() + m.nx);
     return d;
   };
   omnigen::FitLog log;
   log.file = "simulated.csv";
-  const double dt = 0.01, h = dt / 10;
   for (int k = 0; k * dt <= seconds + 1e-9; ++k) {
     const double t = k * dt;
     log.t.push_back(t);
