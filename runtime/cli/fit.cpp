@@ -1,4 +1,4 @@
-// omnisim fit --model M --log F.csv [--log ...] [--map F.yaml] --free p1,p2,...|none [--validate F.csv ...] [--json]
+// omnisim fit --model M|SPEC.yaml --log F.csv [--log ...] [--map F.yaml] --free p1,p2,...|none [--validate F.csv ...] [--json]
 //             [--set k=v,...] [--segment S] [--robust | --huber K] [--plot F.png|svg] [--progress | --quiet]
 // Equation-error then output-error identification (runtime/omnigen/fit.hpp); prints the report as text or JSON
 // (docs/conventions.md section 7). Bad input: exit status 2 with file:line:column; a fit that does not converge: the
@@ -21,17 +21,11 @@
 #include "omnigen/fit_log_io.hpp"
 #include <nlohmann/json.hpp>
 
+#include "models.hpp"
 #include "options.hpp"
 #include "plot.hpp"
 #include "safe_text.hpp"
 
-#include "borisov2015_mecanum.hpp"
-#include "hex6.hpp"
-#include "kiwi3.hpp"
-#include "maverick_kiwi3.hpp"
-#include "omni4_x.hpp"
-#include "robotino.hpp"
-#include "zeidis2019.hpp"
 
 namespace {
 
@@ -39,6 +33,7 @@ const char* kFitUsage =
     "usage: omnisim fit --model M --log F.csv [--log F2.csv ...] [--map F.yaml] --free p1,p2,...|none\n"
     "                   [--validate F.csv ...] [--set k=v,...] [--segment SECONDS] [--max-iterations N]\n"
     "                   [--robust | --huber K] [--plot F.png|F.svg] [--progress | --quiet] [--json]\n"
+    "  M: a compiled-in model (omnisim list) or the path of a spec (derived, compiled and cached on first use).\n"
     "  Fits the free parameters (masses, inertias, friction, motor constants) to logged runs: equation error on\n"
     "  the regressor for a start, then output error with Ceres (multiple shooting). --map renames columns and\n"
     "  converts units (see docs/fit.md). --validate (repeatable) simulates each held-out log open loop from its\n"
@@ -49,11 +44,6 @@ const char* kFitUsage =
     "  Progress: a line per iteration on stderr once the fit runs longer than 2 s (--progress: from the start,\n"
     "  --quiet: never).\n";
 
-std::vector<omnigen::FitModel> fit_models() {
-  return {OMNIGEN_FIT_MODEL(zeidis2019), OMNIGEN_FIT_MODEL(kiwi3), OMNIGEN_FIT_MODEL(omni4_x), OMNIGEN_FIT_MODEL(hex6),
-          OMNIGEN_FIT_MODEL(borisov2015_mecanum), OMNIGEN_FIT_MODEL(maverick_kiwi3),
-          OMNIGEN_FIT_MODEL(robotino)};
-}
 
 struct Usage : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -76,8 +66,8 @@ std::string num(double v) {
   return b;
 }
 
-// A number as the text report gives it, 10 significant digits: the JSON holds the double nearest to that text.
-double rounded(double v) { return std::strtod(num(v).c_str(), nullptr); }
+// JSON is read by programs: the double itself (nlohmann writes the shortest text that reads back as it).
+double rounded(double v) { return v; }
 
 using Json = nlohmann::ordered_json;
 
@@ -222,14 +212,11 @@ int cmd_fit(const std::vector<std::string>& argv) {
         throw Usage(e.what());
       }
     }
-    const std::vector<omnigen::FitModel> models = fit_models();
-    const omnigen::FitModel* m = nullptr;
-    std::string names;
-    for (const auto& x : models) {
-      names += (names.empty() ? "" : ", ") + x.name;
-      if (x.name == model) m = &x;
-    }
-    if (!m) throw Usage("unknown model '" + model + "' for fit (compiled-in quasi models: " + names + ")");
+    // A compiled-in model or a spec path (derived, compiled and cached), in quasi-velocities: the regressor and
+    // the equations fit.hpp identifies with are those of Borisov Eq. 2.3.
+    const omnigen::AnyModel* m = &omnisim::model_named(model, "quasi");
+    if (!m->regressor || !m->jac_p || m->surface != "plane")
+      throw Usage("model '" + model + "' has no inertial-parameter regressor: fit takes a vehicle on the plane");
     std::vector<double> reference = m->default_params;
     for (const auto& kv : sets) {
       const auto eq = kv.find('=');
@@ -364,6 +351,9 @@ int cmd_fit(const std::vector<std::string>& argv) {
     return 0;
   } catch (const Usage& e) {
     std::cerr << "omnisim fit: error: " << for_terminal(e.what()) << "\n" << kFitUsage;
+    return 2;
+  } catch (const omnisim::BadInput& e) {  // a bad spec path: omnigen's file:line:column message
+    std::cerr << "omnisim fit: " << for_terminal(e.what()) << "\n";
     return 2;
   } catch (const omnigen::CsvError& e) {
     std::cerr << for_terminal(e.what()) << "\n";

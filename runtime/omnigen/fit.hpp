@@ -29,7 +29,7 @@
 #include <thread>
 #include <vector>
 
-#include "omnigen/fit_model.hpp"
+#include "omnigen/any_model.hpp"
 #include "omnigen/fit_signals.hpp"
 
 namespace omnigen {
@@ -124,7 +124,7 @@ struct BodyKinematics {
 };
 
 // Wheel-rate map B (nw x 3) at parameters p: rates = B z.
-inline Eigen::MatrixXd wheel_rate_map(const FitModel& m, const std::vector<double>& p) {
+inline Eigen::MatrixXd wheel_rate_map(const AnyModel& m, const std::vector<double>& p) {
   std::vector<double> c(static_cast<size_t>(m.nc) + 1), x(static_cast<size_t>(m.nx), 0.0), r(static_cast<size_t>(m.nw));
   m.prepare(p.data(), c.data());
   Eigen::MatrixXd B(m.nw, 3);
@@ -161,7 +161,7 @@ inline size_t first_reading(const FitLog& log, const std::string& name, size_t f
 }
 
 // `remove_spikes`: the logged signals are despiked (fit_signals.hpp) before they are differentiated.
-inline BodyKinematics body_kinematics(const FitModel& m, const std::vector<double>& p, const FitLog& log, bool remove_spikes = false) {
+inline BodyKinematics body_kinematics(const AnyModel& m, const std::vector<double>& p, const FitLog& log, bool remove_spikes = false) {
   const size_t n = log.size();
   BodyKinematics k;
   k.z.assign(n, {0, 0, 0});
@@ -240,7 +240,7 @@ inline std::string format_number(double v) {
 // `free`: parameter indices (into p) to estimate; those not in theta are left at `reference`.
 // `reject_outliers`: rows whose first-pass residual exceeds 4 robust sigmas of their equation are dropped in
 // the second pass (a glitch in a logged signal spoils its smoothing window; the rest of the log stays).
-inline EquationErrorResult equation_error(const FitModel& m, const std::vector<FitLog>& logs, const std::vector<int>& free,
+inline EquationErrorResult equation_error(const AnyModel& m, const std::vector<FitLog>& logs, const std::vector<int>& free,
                                           const std::vector<double>& reference, bool reject_outliers = false) {
   EquationErrorResult r;
   r.params = reference;
@@ -413,7 +413,7 @@ struct Measured {
   bool missing_at(size_t j) const { return missing && (*missing)[j] != 0; }
 };
 
-inline std::vector<Measured> measured_signals(const FitModel& m, const FitLog& log) {
+inline std::vector<Measured> measured_signals(const AnyModel& m, const FitLog& log) {
   std::vector<Measured> out;
   for (int i = 0; i < m.nw; ++i)
     if (log.has("angle_" + m.wheel_names[static_cast<size_t>(i)]))
@@ -433,7 +433,7 @@ inline std::vector<Measured> measured_signals(const FitModel& m, const FitLog& l
 // parameters and the segment's initial augmented state X0 = (x, y, phi, v1, v2, omega, angle_1..angle_nw).
 class SegmentCost : public ceres::CostFunction {
  public:
-  SegmentCost(const FitModel& m, const FitLog& log, std::vector<Measured> signals, std::vector<int> samples,
+  SegmentCost(const AnyModel& m, const FitLog& log, std::vector<Measured> signals, std::vector<int> samples,
               std::vector<int> fitted, std::vector<double> params, Eigen::MatrixXd B)
       : m_(m), log_(log), sig_(std::move(signals)), samples_(std::move(samples)), fitted_(std::move(fitted)),
         params_(std::move(params)), B_(std::move(B)), n_(6 + m.nw) {
@@ -538,7 +538,7 @@ class SegmentCost : public ceres::CostFunction {
   void set_sigma(size_t signal, double sigma) { sig_[signal].sigma = sigma; }
 
  private:
-  const FitModel& m_;
+  const AnyModel& m_;
   const FitLog& log_;
   std::vector<Measured> sig_;
   std::vector<int> samples_, fitted_;
@@ -549,6 +549,47 @@ class SegmentCost : public ceres::CostFunction {
 };
 
 // A line per iteration on stderr (stdout carries the report), once the fit has run `after` seconds.
+// The multiple-shooting segments of one log, the same for fitting and for prediction: every
+// opt.segment_seconds a segment of every stride-th sample (stride: the RK4 step bound opt.max_step), the last one
+// dropped when it has fewer than two steps. Its initial augmented state (pose, body velocities, wheel angles; the
+// layout of the model's states, npose = nx - nz pose coordinates) starts from the log: the pose and angles where
+// logged, else held fixed (x, y do not act on the dynamics; unmeasured coordinates are unobservable), the body
+// velocities from the log's kinematics.
+struct LogSegment {
+  std::vector<int> samples;   // sample indices
+  std::vector<double> x0;     // initial augmented state (nx + nw)
+  std::vector<int> constant;  // components of x0 held fixed
+};
+
+inline std::vector<LogSegment> log_segments(const AnyModel& m, const FitLog& log, const BodyKinematics& kin,
+                                            const OutputErrorOptions& opt) {
+  const int n = static_cast<int>(log.size()), npose = m.nx - m.nz;
+  const double dt = (log.t.back() - log.t.front()) / static_cast<double>(n - 1);
+  const int stride = std::max(1, static_cast<int>(std::lround(opt.max_step / dt)));
+  const int per_seg = std::max(2, static_cast<int>(std::lround(opt.segment_seconds / dt)));
+  std::vector<LogSegment> out;
+  for (int first = 0; first + 2 * stride < n; first += per_seg) {
+    const int last = std::min(n - 1, first + per_seg);
+    LogSegment sg;
+    for (int j = first; j <= last; j += stride) sg.samples.push_back(j);
+    sg.x0.assign(static_cast<size_t>(m.nx + m.nw), 0.0);
+    for (int a = 0; a < m.nz; ++a) sg.x0[static_cast<size_t>(npose + a)] = kin.z[static_cast<size_t>(first)][static_cast<size_t>(a)];
+    for (int s = 0; s < npose; ++s) {
+      const std::string& name = m.state_names[static_cast<size_t>(s)];
+      // The segment's first sample with a reading (a missing reading is no start value).
+      if (log.has(name)) sg.x0[static_cast<size_t>(s)] = log.at(name)[first_reading(log, name, static_cast<size_t>(first), static_cast<size_t>(last))];
+      else sg.constant.push_back(s);
+    }
+    for (int i = 0; i < m.nw; ++i) {
+      const std::string a = "angle_" + m.wheel_names[static_cast<size_t>(i)];
+      if (log.has(a)) sg.x0[static_cast<size_t>(m.nx + i)] = log.at(a)[static_cast<size_t>(first)];
+      else sg.constant.push_back(m.nx + i);
+    }
+    out.push_back(std::move(sg));
+  }
+  return out;
+}
+
 struct FitProgress : ceres::IterationCallback {
   explicit FitProgress(double after_) : after(after_) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
@@ -562,7 +603,7 @@ struct FitProgress : ceres::IterationCallback {
 
 // The free parameters' estimates with standard errors, from the logs; `reference` = values of everything not
 // estimated (and the starting point of the equation-error fit).
-inline FitReport fit_parameters(const FitModel& m, const std::vector<FitLog>& logs, const std::vector<std::string>& free,
+inline FitReport fit_parameters(const AnyModel& m, const std::vector<FitLog>& logs, const std::vector<std::string>& free,
                                 const std::vector<double>& reference, const OutputErrorOptions& opt = {}) {
   FitReport rep;
   rep.free = free;
@@ -643,38 +684,18 @@ inline FitReport fit_parameters(const FitModel& m, const std::vector<FitLog>& lo
   segs.reserve(1000);
   for (size_t L = 0; L < logs.size(); ++L) {
     const FitLog& log = logs[L];
-    const BodyKinematics kin = body_kinematics(m, reference, log);
-    const double dt = (log.t.back() - log.t.front()) / static_cast<double>(log.size() - 1);
-    const int stride = std::max(1, static_cast<int>(std::lround(opt.max_step / dt)));
-    const int per_seg = std::max(2, static_cast<int>(std::lround(opt.segment_seconds / dt)));
-    for (int first = 0; first + 1 < static_cast<int>(log.size()); first += per_seg) {
-      const int last = std::min(static_cast<int>(log.size()) - 1, first + per_seg);
-      if (last - first < 2 * stride) break;
-      std::vector<int> samples;
-      for (int j = first; j <= last; j += stride) samples.push_back(j);
+    for (LogSegment& ls : log_segments(m, log, body_kinematics(m, reference, log), opt)) {
       Seg sg;
       sg.log = &log;
-      sg.x0.assign(static_cast<size_t>(6 + m.nw), 0.0);
-      for (int a = 0; a < 3; ++a) sg.x0[static_cast<size_t>(3 + a)] = kin.z[static_cast<size_t>(first)][static_cast<size_t>(a)];
-      std::vector<int> constant;
-      for (int s = 0; s < 3; ++s) {
-        const std::string& sn = m.state_names[static_cast<size_t>(s)];
-        if (log.has(sn)) sg.x0[static_cast<size_t>(s)] = log.at(sn)[first_reading(log, sn, static_cast<size_t>(first), static_cast<size_t>(last))];
-        else constant.push_back(s);
-      }
-      for (int i = 0; i < m.nw; ++i) {
-        const std::string a = "angle_" + m.wheel_names[static_cast<size_t>(i)];
-        if (log.has(a)) sg.x0[static_cast<size_t>(6 + i)] = log.at(a)[static_cast<size_t>(first)];
-        else constant.push_back(6 + i);
-      }
-      // x, y do not act on the dynamics; unmeasured pose and angles stay fixed (unobservable).
-      sg.constant = constant;
-      sg.cost = new SegmentCost(m, log, sigs[L], samples, fitted, p, B);
+      sg.x0 = std::move(ls.x0);
+      sg.constant = ls.constant;
+      sg.cost = new SegmentCost(m, log, sigs[L], ls.samples, fitted, p, B);
       sg.cost->max_step_ = opt.max_step;
       segs.push_back(sg);
       Seg& back = segs.back();
       problem.AddResidualBlock(back.cost, &loss, theta.data(), back.x0.data());
-      if (!constant.empty()) problem.SetManifold(back.x0.data(), new ceres::SubsetManifold(6 + m.nw, constant));
+      if (!ls.constant.empty())
+        problem.SetManifold(back.x0.data(), new ceres::SubsetManifold(static_cast<int>(back.x0.size()), ls.constant));
     }
   }
   ceres::Solver::Options so;
@@ -848,7 +869,7 @@ struct Prediction {
   FitTrace trace;
 };
 
-inline Prediction predict_log(const FitModel& m, const FitLog& log, const std::vector<double>& params, const OutputErrorOptions& opt) {
+inline Prediction predict_log(const AnyModel& m, const FitLog& log, const std::vector<double>& params, const OutputErrorOptions& opt) {
   std::vector<Measured> sg = measured_signals(m, log);
   const Eigen::MatrixXd B = wheel_rate_map(m, params);
   const BodyKinematics kin = body_kinematics(m, params, log);
@@ -858,33 +879,16 @@ inline Prediction predict_log(const FitModel& m, const FitLog& log, const std::v
   problem.SetParameterBlockConstant(dummy.data());
   std::vector<std::vector<double>> x0s;
   std::vector<SegmentCost*> costs;
-  const double dt = (log.t.back() - log.t.front()) / static_cast<double>(log.size() - 1);
-  const int stride = std::max(1, static_cast<int>(std::lround(opt.max_step / dt)));
-  const int per_seg = std::max(2, static_cast<int>(std::lround(opt.segment_seconds / dt)));
-  x0s.reserve(log.size());
-  for (int first = 0; first + 2 * stride < static_cast<int>(log.size()); first += per_seg) {
-    const int last = std::min(static_cast<int>(log.size()) - 1, first + per_seg);
-    std::vector<int> samples;
-    for (int j = first; j <= last; j += stride) samples.push_back(j);
-    std::vector<double> x0(static_cast<size_t>(6 + m.nw), 0.0);
-    std::vector<int> constant;
-    for (int a = 0; a < 3; ++a) x0[static_cast<size_t>(3 + a)] = kin.z[static_cast<size_t>(first)][static_cast<size_t>(a)];
-    for (int s = 0; s < 3; ++s) {
-      const std::string& sn = m.state_names[static_cast<size_t>(s)];
-      if (log.has(sn)) x0[static_cast<size_t>(s)] = log.at(sn)[first_reading(log, sn, static_cast<size_t>(first), static_cast<size_t>(last))];
-      else constant.push_back(s);
-    }
-    for (int i = 0; i < m.nw; ++i) {
-      const std::string a = "angle_" + m.wheel_names[static_cast<size_t>(i)];
-      if (log.has(a)) x0[static_cast<size_t>(6 + i)] = log.at(a)[static_cast<size_t>(first)];
-      else constant.push_back(6 + i);
-    }
-    x0s.push_back(x0);
-    SegmentCost* c = new SegmentCost(m, log, sg, samples, {0}, params, B);
+  std::vector<LogSegment> segments = log_segments(m, log, kin, opt);
+  x0s.reserve(segments.size());
+  for (LogSegment& ls : segments) {
+    x0s.push_back(std::move(ls.x0));
+    SegmentCost* c = new SegmentCost(m, log, sg, ls.samples, {0}, params, B);
     c->max_step_ = opt.max_step;
     costs.push_back(c);
     problem.AddResidualBlock(c, nullptr, dummy.data(), x0s.back().data());
-    if (!constant.empty()) problem.SetManifold(x0s.back().data(), new ceres::SubsetManifold(6 + m.nw, constant));
+    if (!ls.constant.empty())
+      problem.SetManifold(x0s.back().data(), new ceres::SubsetManifold(static_cast<int>(x0s.back().size()), ls.constant));
   }
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_SCHUR;
@@ -933,20 +937,21 @@ struct OpenLoop {
   bool diverged = false;
 };
 
-inline OpenLoop open_loop(const FitModel& m, const FitLog& log, const std::vector<double>& params, const OutputErrorOptions& opt) {
+inline OpenLoop open_loop(const AnyModel& m, const FitLog& log, const std::vector<double>& params, const OutputErrorOptions& opt) {
   const std::vector<Measured> sg = measured_signals(m, log);  // sigma 1: residuals in signal units
   if (sg.empty()) throw std::invalid_argument("log " + log.file + " has no signal to compare with (wheel angles or rates, pose, body velocities)");
   const Eigen::MatrixXd B = wheel_rate_map(m, params);
   const BodyKinematics kin = body_kinematics(m, params, log);
-  std::vector<double> x0(static_cast<size_t>(6 + m.nw), 0.0);
-  for (int s = 0; s < 3; ++s) {
+  const int npose = m.nx - m.nz;  // the model's state layout: the pose, then the body velocities
+  std::vector<double> x0(static_cast<size_t>(m.nx + m.nw), 0.0);
+  for (int s = 0; s < npose; ++s) {
     const std::string& sn = m.state_names[static_cast<size_t>(s)];
     if (log.has(sn)) x0[static_cast<size_t>(s)] = log.at(sn)[first_reading(log, sn, 0, log.size() - 1)];
   }
-  for (int a = 0; a < 3; ++a) x0[static_cast<size_t>(3 + a)] = kin.z[0][static_cast<size_t>(a)];
+  for (int a = 0; a < m.nz; ++a) x0[static_cast<size_t>(npose + a)] = kin.z[0][static_cast<size_t>(a)];
   for (int i = 0; i < m.nw; ++i) {
     const std::string a = "angle_" + m.wheel_names[static_cast<size_t>(i)];
-    if (log.has(a)) x0[static_cast<size_t>(6 + i)] = log.at(a)[first_reading(log, a, 0, log.size() - 1)];
+    if (log.has(a)) x0[static_cast<size_t>(m.nx + i)] = log.at(a)[first_reading(log, a, 0, log.size() - 1)];
   }
   const double dt = (log.t.back() - log.t.front()) / static_cast<double>(log.size() - 1);
   const int stride = std::max(1, static_cast<int>(std::lround(opt.max_step / dt)));

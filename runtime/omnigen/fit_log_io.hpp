@@ -76,7 +76,7 @@ struct LogMapping {
 
 namespace fitio {
 
-inline std::string dimension_of(const FitModel& m, const std::string& name) {
+inline std::string dimension_of(const AnyModel& m, const std::string& name) {
   auto starts = [&](const char* p) { return name.rfind(p, 0) == 0; };
   if (name == "t") return "time";
   if (name == "x" || name == "y") return "length";
@@ -109,7 +109,7 @@ inline std::optional<double> unit_factor(const std::string& unit, const std::str
 }
 
 // A signal name the model has: an input, angle_/rate_ of one of its wheels, or a pose or body-velocity name.
-inline bool model_has_signal(const FitModel& m, const std::string& name) {
+inline bool model_has_signal(const AnyModel& m, const std::string& name) {
   for (const char* s : {"x", "y", "phi", "v1", "v2", "omega"})
     if (name == s) return true;
   if (std::find(m.input_names.begin(), m.input_names.end(), name) != m.input_names.end()) return true;
@@ -130,7 +130,7 @@ struct LogError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-inline LogMapping read_mapping(const std::string& path, const FitModel& m) {
+inline LogMapping read_mapping(const std::string& path, const AnyModel& m) {
   LogMapping map;
   map.file = path;
   YAML::Node root;
@@ -465,7 +465,7 @@ inline int drop_non_increasing_rows(CsvTable& table, const std::string& name) {
   return dropped;
 }
 
-inline FitLog read_fit_log(const std::string& path, const FitModel& m, const LogMapping* map) {
+inline FitLog read_fit_log(const std::string& path, const AnyModel& m, const LogMapping* map) {
   CsvTable table = read_csv(path, map ? map->format : CsvFormat{});
   if (map && map->units_row > 0) check_units(path, table, *map);
   FitLog log;

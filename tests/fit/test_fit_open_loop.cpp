@@ -22,7 +22,7 @@
 #include "support/synthetic_log.hpp"
 
 using omnigen::FitLog;
-using omnigen::FitModel;
+using omnigen::AnyModel;
 using omnigen::test::simulate_log;
 
 namespace {
@@ -56,7 +56,7 @@ TEST_CASE("trace_fit: RMS, NRMSE fit and R^2 worked out by hand, missing samples
 }
 
 TEST_CASE("open-loop validation on a log simulated from known parameters: truth ~ perfect, wrong parameters clearly less") {
-  const FitModel m = OMNIGEN_FIT_MODEL(kiwi3);
+  const AnyModel m = omnigen::any_model(omnigen::models::kiwi3::table);
   const std::vector<double> truth = m.default_params;
   const FitLog log = simulate_log(m, truth, {10, 200, 0.3, 0, 0, 7});
   const omnigen::OutputErrorOptions opt;
@@ -92,7 +92,7 @@ TEST_CASE("open-loop validation on a log simulated from known parameters: truth 
 }
 
 TEST_CASE("missing samples are skipped by the fit for that signal only: the noise-free truth comes back") {
-  const FitModel m = OMNIGEN_FIT_MODEL(kiwi3);
+  const AnyModel m = omnigen::any_model(omnigen::models::kiwi3::table);
   std::vector<double> truth = m.default_params;
   truth[0] *= 1.2, truth[1] *= 0.85, truth[3] *= 1.25;  // m0, J0, Ja
   const std::vector<std::string> free = {"m0", "J0", "Ja"};
