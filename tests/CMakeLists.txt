@@ -145,6 +145,13 @@ set_tests_properties(test_fuzz_regressions PROPERTIES TIMEOUT 60)
 target_sources(omnigen_tests PRIVATE generator/test_sphere_spec.cpp)
 add_test(NAME test_sphere_spec COMMAND omnigen_tests -sf=*test_sphere_spec.cpp)
 add_test(NAME generated_deterministic_sphere COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-deterministic $<TARGET_FILE:omnigen> ${PROJECT_SOURCE_DIR}/specs/sphere_fig8b.yaml)
+# Symbolic geometry and random layouts with every number a parameter (issue 18), plane and sphere, 10 processes each.
+set(D ${CMAKE_CURRENT_SOURCE_DIR}/data)
+add_test(NAME generated_deterministic_symbolic COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/emit/deterministic.sh $<TARGET_FILE:omnigen>
+  ${D}/sphere_symbolic.yaml ${D}/sphere_random3.yaml ${D}/sphere_random4.yaml
+  ${D}/random3.yaml ${D}/random4.yaml ${D}/random5.yaml ${D}/random6.yaml ${D}/random7.yaml ${D}/random8.yaml
+  "${D}/random4.yaml:--formalism chaplygin" "${D}/random6.yaml:--formalism chaplygin"
+  "${D}/random4.yaml:--formalism pseudoinverse" "${D}/random5.yaml:--formalism pseudoinverse_nh")
 target_sources(omnigen_tests PRIVATE formalism/test_sphere_derivation.cpp)
 add_test(NAME test_sphere_derivation COMMAND omnigen_tests -sf=*test_sphere_derivation.cpp)
 target_sources(omnigen_model_tests PRIVATE emit/test_sphere_model.cpp)
@@ -155,7 +162,13 @@ add_test(NAME cli_sphere COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sphere.sh $<TAR
 add_custom_command(OUTPUT ${TEST_MODEL_DIR}/sphere_quat.hpp
   COMMAND omnigen derive ${CMAKE_CURRENT_SOURCE_DIR}/data/sphere_quat.yaml -o ${TEST_MODEL_DIR}
   DEPENDS omnigen ${CMAKE_CURRENT_SOURCE_DIR}/data/sphere_quat.yaml VERBATIM)
-add_custom_target(sphere_test_models DEPENDS ${TEST_MODEL_DIR}/sphere_quat.hpp)
+foreach(name sphere_random3 sphere_random4 sphere_symbolic)
+  add_custom_command(OUTPUT ${TEST_MODEL_DIR}/${name}.hpp
+    COMMAND omnigen derive ${CMAKE_CURRENT_SOURCE_DIR}/data/${name}.yaml -o ${TEST_MODEL_DIR}
+    DEPENDS omnigen ${CMAKE_CURRENT_SOURCE_DIR}/data/${name}.yaml VERBATIM)
+endforeach()
+add_custom_target(sphere_test_models DEPENDS ${TEST_MODEL_DIR}/sphere_quat.hpp ${TEST_MODEL_DIR}/sphere_random3.hpp
+  ${TEST_MODEL_DIR}/sphere_random4.hpp ${TEST_MODEL_DIR}/sphere_symbolic.hpp)
 add_dependencies(omnigen_model_tests sphere_test_models)
 
 

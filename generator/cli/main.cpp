@@ -151,7 +151,7 @@ int cmd_derive(const std::vector<std::string>& argv) {
   if (a.options.count("--independent")) independent = split_list(a.options.at("--independent"));
   emit::Model model;
   if (spec.surface == "sphere") {
-    model = emit::build_sphere_model(spec, derive_sphere(spec), opt);
+    model = emit::build_sphere_model(spec, opt);
   } else if (formalism == "quasi") {
     model = emit::build_plane_model(spec, eq, opt);
   } else {

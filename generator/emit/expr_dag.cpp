@@ -65,16 +65,92 @@ static void canonical_sort(std::vector<int>& ids, const Dag& dag) {
   });
 }
 
+// GiNaC merges equal bases and like terms itself, but "equal" is up to its own sign choice for integer powers of
+// sums: when it writes Q^-1 as -(-Q)^-1, Q^-1 and Q^(-3/2) stay apart, and so do the terms they were to combine
+// with. sum_power gives both the same base again; merging here makes the result independent of GiNaC's choice.
 int Dag::add(std::vector<int> terms) {
-  if (terms.size() == 1) return terms[0];
-  canonical_sort(terms, *this);
-  return intern(Node{Op::Add, "", 0, std::move(terms), 0});
+  std::map<int, GiNaC::numeric> coeff;  // rest of a term (-1: none, a plain number) -> its coefficient
+  std::vector<int> order;
+  for (int t : terms) {
+    GiNaC::numeric k = 1;
+    int rest = t;
+    const Node& n = node(t);
+    if (n.op == Op::Number) {
+      k = n.value;
+      rest = -1;
+    } else if (n.op == Op::Mul) {
+      std::vector<int> others;
+      for (int f : n.children)
+        if (node(f).op == Op::Number) k *= node(f).value;
+        else others.push_back(f);
+      if (!k.is_equal(1)) rest = others.size() == 1 ? others[0] : intern(Node{Op::Mul, "", 0, others, 0});
+    }
+    auto it = coeff.find(rest);
+    if (it == coeff.end()) {
+      coeff.emplace(rest, k);
+      order.push_back(rest);
+    } else {
+      it->second += k;
+    }
+  }
+  std::vector<int> merged;
+  for (int rest : order) {
+    const GiNaC::numeric k = coeff[rest];
+    if (k.is_zero()) continue;
+    if (rest < 0) merged.push_back(number(k));
+    else if (k.is_equal(1)) merged.push_back(rest);
+    else if (node(rest).op == Op::Mul) {
+      std::vector<int> f = node(rest).children;
+      f.push_back(number(k));
+      canonical_sort(f, *this);
+      merged.push_back(intern(Node{Op::Mul, "", 0, std::move(f), 0}));
+    } else {
+      std::vector<int> f = {rest, number(k)};
+      canonical_sort(f, *this);
+      merged.push_back(intern(Node{Op::Mul, "", 0, std::move(f), 0}));
+    }
+  }
+  if (merged.empty()) return number(0);
+  if (merged.size() == 1) return merged[0];
+  canonical_sort(merged, *this);
+  return intern(Node{Op::Add, "", 0, std::move(merged), 0});
 }
 
 int Dag::mul(std::vector<int> factors) {
-  if (factors.size() == 1) return factors[0];
-  canonical_sort(factors, *this);
-  return intern(Node{Op::Mul, "", 0, std::move(factors), 0});
+  GiNaC::numeric k = 1;
+  std::map<int, GiNaC::numeric> exponent;  // base -> summed exponent
+  std::vector<int> order;
+  for (int f : factors) {
+    const Node& n = node(f);
+    if (n.op == Op::Number) {
+      k *= n.value;
+      continue;
+    }
+    const int base = n.op == Op::Pow ? n.children[0] : f;
+    const GiNaC::numeric e = n.op == Op::Pow ? n.value : GiNaC::numeric(1);
+    auto it = exponent.find(base);
+    if (it == exponent.end()) {
+      exponent.emplace(base, e);
+      order.push_back(base);
+    } else {
+      it->second += e;
+    }
+  }
+  std::vector<int> merged;
+  for (int base : order) {
+    const GiNaC::numeric e = exponent[base];
+    if (e.is_zero()) continue;
+    if (node(base).op == Op::Number && e.is_integer()) {
+      k *= GiNaC::pow(node(base).value, e);
+      continue;
+    }
+    merged.push_back(power(base, e));
+  }
+  if (k.is_zero()) return number(0);
+  if (!k.is_equal(1) || merged.empty()) merged.push_back(number(k));
+  if (merged.size() == 1) return merged[0];
+  canonical_sort(merged, *this);
+  return intern(Node{Op::Mul, "", 0, std::move(merged), 0});
 }
 
 int Dag::power(int base, const GiNaC::numeric& exponent) {

@@ -222,7 +222,16 @@ void ModelBuilder::add_dynamics_routines(const std::vector<ex>& rhs, const std::
     };
     std::vector<Needed> done;
     std::map<std::string, size_t> index;
-    auto partials = [&](const ex& e) {
+    // A partial de/dc that is more than a number times a symbol becomes a named local (part_<e>_wrt_<c>): it
+    // multiplies dc/dp_j for every parameter, and written out it would be copied into each of them (a 3-wheel sphere
+    // with every number a parameter gave a 12 MB jac_p).
+    auto simple = [](const ex& d) {
+      if (GiNaC::is_a<GiNaC::numeric>(d) || GiNaC::is_a<GiNaC::symbol>(d)) return true;
+      return GiNaC::is_a<GiNaC::mul>(d) && d.nops() == 2 &&
+             ((GiNaC::is_a<GiNaC::numeric>(d.op(0)) && GiNaC::is_a<GiNaC::symbol>(d.op(1))) ||
+              (GiNaC::is_a<GiNaC::numeric>(d.op(1)) && GiNaC::is_a<GiNaC::symbol>(d.op(0))));
+    };
+    auto partials = [&](const ex& e, const std::string& owner) {
       // (index into done, de/dc) for each constant e uses directly
       std::vector<std::pair<size_t, ex>> out;
       std::set<std::string> names;
@@ -230,7 +239,17 @@ void ModelBuilder::add_dynamics_routines(const std::vector<ex>& rhs, const std::
         if (GiNaC::is_a<GiNaC::symbol>(*it)) names.insert(GiNaC::ex_to<GiNaC::symbol>(*it).get_name());
       for (const auto& n : names) {
         auto k = index.find(n);
-        if (k != index.end()) out.emplace_back(k->second, e.diff(done[k->second].symbol));
+        if (k == index.end()) continue;
+        bool used = false;
+        for (const ex& d : done[k->second].d) used = used || !d.is_zero();
+        if (!used) continue;
+        ex d = GiNaC::expand(e.diff(done[k->second].symbol));
+        if (!simple(d) && !owner.empty()) {
+          const std::string local = "part_" + owner + "_wrt_" + n.substr(2);
+          r_jp.locals.emplace_back(local, d);
+          d = sym(local);
+        }
+        out.emplace_back(k->second, d);
       }
       return out;
     };
@@ -245,7 +264,7 @@ void ModelBuilder::add_dynamics_routines(const std::vector<ex>& rhs, const std::
     for (const auto& c : m.constants) {
       if (!need.count(c.name)) continue;
       const ex e = c.value.subs(fold);
-      const auto parts = partials(e);
+      const auto parts = partials(e, c.name.substr(2));
       Needed nd{GiNaC::ex_to<GiNaC::symbol>(sym(c.name)), std::vector<ex>(static_cast<size_t>(np))};
       for (int j = 0; j < np; ++j) {
         const ex s = chain(e, parts, j);
@@ -259,7 +278,7 @@ void ModelBuilder::add_dynamics_routines(const std::vector<ex>& rhs, const std::
       done.push_back(nd);
     }
     for (int i = 0; i < nx; ++i) {
-      const auto parts = partials(rhs[static_cast<size_t>(i)]);
+      const auto parts = partials(rhs[static_cast<size_t>(i)], "");
       for (int j = 0; j < np; ++j) r_jp.outputs.push_back({"J", i * np + j, chain(rhs[static_cast<size_t>(i)], parts, j)});
     }
   }

@@ -21,8 +21,23 @@ ex dot(const matrix& a, const matrix& b) { return a(0, 0) * b(0, 0) + a(1, 0) * 
 
 }  // namespace
 
-Model build_sphere_model(const Spec& spec, const SphereEquations& eq, const EmitOptions& options) {
+Model build_sphere_model(const Spec& spec, const EmitOptions& options) {
   ModelBuilder b(spec, "quasi", options);
+  // Each component of a wheel vector that depends on parameters is a prepared constant c_<r|n|alpha>_<wheel>_<k>:
+  // written out, the square roots and normalisations of a symbolic geometry multiply through I-hat, J-hat and G
+  // and their parameter derivatives (a 3-wheel layout with every number a parameter did not finish in minutes).
+  const auto prepared = [&b](const std::string& what, const Ex3& v) {
+    Ex3 out;
+    for (int k = 0; k < 3; ++k) {
+      const ex e = GiNaC::expand(v[static_cast<size_t>(k)].subs(b.fold()));
+      const bool simple = GiNaC::is_a<GiNaC::numeric>(e) || GiNaC::is_a<GiNaC::symbol>(e);
+      out[static_cast<size_t>(k)] = simple ? e : b.constant(what + "_" + std::to_string(k), e, what + "[" + std::to_string(k) + "] (wheel geometry, body frame; b: rolling constraint rate + (b, omega) = 0)");
+    }
+    return out;
+  };
+  // So are the constraint coefficients b_i (f_i = rate_i + (b_i, omega)): I-hat, J-hat and G are then polynomials
+  // in them, not in the geometry's quotients.
+  const SphereEquations eq = derive_sphere(build_sphere_vehicle(sphere_geometry(spec, prepared), prepared));
   const SphereVehicle& v = eq.vehicle;
   const std::vector<ex> inputs = eq.inputs();
   std::vector<Named> states;

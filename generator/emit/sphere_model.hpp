@@ -6,6 +6,8 @@
 
 namespace omnigen::emit {
 
-Model build_sphere_model(const Spec& spec, const SphereEquations& eq, const EmitOptions& options);
+// Derives the equations itself: the wheel vectors (centres, axles, roller axes) that are not plain numbers or
+// parameters become prepared constants first, so the derivation and jac_p work on their symbols.
+Model build_sphere_model(const Spec& spec, const EmitOptions& options);
 
 }  // namespace omnigen::emit

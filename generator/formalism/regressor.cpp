@@ -249,12 +249,17 @@ Regressor derive_regressor(const Spec& spec, const PlaneEquations& eq, const GiN
     std::string f = canonical_string(reg.theta[static_cast<size_t>(piv[k])]);
     for (const auto& [j, c] : dependents) {
       if (k >= c.size() || c[k].is_zero()) continue;
-      const ex cj = GiNaC::normal(c[k]);
+      // normal() fixes the signs of numerator and denominator by GiNaC's run-dependent term order ((a - b)^-1 (c - d)
+      // in one run, -(b - a)^-1 (c - d) in the next): the denominator's sign is chosen here, by its text.
+      const ex nd = GiNaC::numer_denom(GiNaC::normal(c[k]));
+      ex num = GiNaC::expand(nd.op(0)), den = GiNaC::expand(nd.op(1));
+      if (canonical_string(GiNaC::expand(-den)) < canonical_string(den)) num = GiNaC::expand(-num), den = GiNaC::expand(-den);
+      const ex cj = den == 1 ? num : num / den;
       const std::string name = canonical_string(reg.theta[j]);
       if (cj == 1) f += " + " + name;
       else if (cj == -1) f += " - " + name;
       else {
-        const std::string cs = canonical_string(cj);
+        const std::string cs = den == 1 ? canonical_string(num) : canonical_string(num) + "/" + canonical_string(den);
         f += cs[0] == '-' ? " - " + cs.substr(1) + "*" + name : " + " + cs + "*" + name;
       }
     }

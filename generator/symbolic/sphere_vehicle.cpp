@@ -44,7 +44,7 @@ ex quad(const matrix& M, const Ex3& a) {
 
 }  // namespace
 
-SphereVehicle build_sphere_vehicle(const SphereGeometry& geo) {
+SphereVehicle build_sphere_vehicle(const SphereGeometry& geo, const std::function<Ex3(const std::string&, const Ex3&)>& prepare) {
   SphereVehicle v;
   v.name = geo.name;
   v.inside = geo.inside;
@@ -87,7 +87,9 @@ SphereVehicle build_sphere_vehicle(const SphereGeometry& geo) {
     } else {
       sw.s = sw.s_geometric;
       // No normal(): its choice of signs for the denominators varies from run to run, the header must not.
-      for (unsigned k = 0; k < 3; ++k) f += w[k] * c[k] / c[3];
+      Ex3 b = {c[0] / c[3], c[1] / c[3], c[2] / c[3]};
+      if (prepare) b = prepare("b_" + wg.name, b);
+      for (unsigned k = 0; k < 3; ++k) f += w[k] * b[k];
     }
     v.constraints.push_back(f);
     v.wheels.push_back(sw);
@@ -102,7 +104,7 @@ SphereVehicle build_sphere_vehicle(const SphereGeometry& geo) {
   return v;
 }
 
-SphereGeometry sphere_geometry(const Spec& spec) {
+SphereGeometry sphere_geometry(const Spec& spec, const std::function<Ex3(const std::string&, const Ex3&)>& prepare) {
   const SphereSpec& sp = spec.sphere;
   SphereGeometry g;
   g.name = spec.name;
@@ -115,6 +117,11 @@ SphereGeometry sphere_geometry(const Spec& spec) {
     wg.r = {w.position[0].value, w.position[1].value, w.position[2].value};
     wg.n = {w.axle[0], w.axle[1], w.axle[2]};
     wg.alpha = {w.roller[0], w.roller[1], w.roller[2]};
+    if (prepare) {
+      wg.r = prepare("r_" + w.name, wg.r);
+      wg.n = prepare("n_" + w.name, wg.n);
+      wg.alpha = prepare("alpha_" + w.name, wg.alpha);
+    }
     wg.radius = w.radius.value;
     wg.mass = w.mass.value;
     wg.inertia_axial = w.inertia_axial.value;

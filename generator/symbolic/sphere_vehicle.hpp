@@ -6,6 +6,7 @@
 #include <ginac/ginac.h>
 
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -62,7 +63,10 @@ struct SphereVehicle {
   GiNaC::ex potential;      // g (m r0, gamma)
 };
 
-SphereVehicle build_sphere_vehicle(const SphereGeometry& geo);
-SphereGeometry sphere_geometry(const Spec& spec);
+// prepare, if given, replaces each wheel's constraint coefficients ("b_<wheel>": f_i = rate_i + (b_i, omega)).
+SphereVehicle build_sphere_vehicle(const SphereGeometry& geo, const std::function<Ex3(const std::string& what, const Ex3&)>& prepare = {});
+// prepare, if given, replaces each wheel vector (what: "r_<wheel>", "n_<wheel>", "alpha_<wheel>") before anything is
+// built from it (the emitter makes the components prepared constants).
+SphereGeometry sphere_geometry(const Spec& spec, const std::function<Ex3(const std::string& what, const Ex3&)>& prepare = {});
 
 }  // namespace omnigen

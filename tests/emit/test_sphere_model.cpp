@@ -223,3 +223,164 @@ TEST_CASE("sphere header with the orientation quaternion: |q| = 1 and gamma = R(
   CHECK(dg < 1e-9);
   CHECK(dsame < 1e-9);  // two DOPRI5 runs with rtol 1e-12 and different step sequences (10 vs 6 states)
 }
+
+// ---- random layouts with every number a parameter (tests/data/sphere_random{3,4}.yaml, sphere_symbolic.yaml) ----
+// Their wheel vectors and constraint coefficients are prepared constants of the header; the Newton-Euler model gets
+// the geometry from the parameter values by the spec's own definitions (axle normalised, roller axis
+// cos(gam) drive + sin(gam) axle with drive = axle x up, up = -sigma r / |r|).
+#include "sphere_random3.hpp"
+#include "sphere_random4.hpp"
+#include "sphere_symbolic.hpp"
+
+// A sphere header's namespace as a type (the routines these tests call).
+#define SPHERE_MODEL(NS)                                                                                                 \
+  struct NS##_type {                                                                                                   \
+    static constexpr int nx = omnigen::models::NS::nx, nu = omnigen::models::NS::nu, np = omnigen::models::NS::np,     \
+                         nc = omnigen::models::NS::nc, nw = omnigen::models::NS::nw;                                   \
+    static constexpr const auto& param_names = omnigen::models::NS::param_names;                                       \
+    static constexpr const auto& default_params = omnigen::models::NS::default_params;                                 \
+    static void prepare(const double* p, double* c) { omnigen::models::NS::prepare(p, c); }                            \
+    static void rhs(const double* x, const double* u, const double* c, double* f) { omnigen::models::NS::rhs(x, u, c, f); } \
+    static void wheel_rates(const double* x, const double* c, double* r) { omnigen::models::NS::wheel_rates(x, c, r); } \
+    static void reactions(const double* x, const double* u, const double* c, double* l) {                              \
+      omnigen::models::NS::reactions(x, u, c, l);                                                                      \
+    }                                                                                                                  \
+    static void energy(const double* x, const double* c, double* E) { omnigen::models::NS::energy(x, c, E); }          \
+    static void jac_p(const double* x, const double* u, const double* p, const double* c, double* J) {                 \
+      omnigen::models::NS::jac_p(x, u, p, c, J);                                                                       \
+    }                                                                                                                  \
+  }
+SPHERE_MODEL(sphere_random3);
+SPHERE_MODEL(sphere_random4);
+SPHERE_MODEL(sphere_symbolic);
+namespace {
+
+template <class M>
+double pv(const std::vector<double>& p, const std::string& name) {
+  for (int i = 0; i < M::np; ++i)
+    if (name == M::param_names[static_cast<size_t>(i)]) return p[static_cast<size_t>(i)];
+  FAIL("no parameter " << name);
+  return NAN;
+}
+
+template <class M>
+ne::Vehicle random_layout(const std::vector<double>& p, bool inside) {
+  ne::Vehicle v;
+  v.R = pv<M>(p, "R");
+  v.g = pv<M>(p, "g");
+  v.inside = inside;
+  const double sigma = inside ? 1 : -1, h = pv<M>(p, "h");
+  for (int i = 0; i < M::nw; ++i) {
+    const std::string k = std::to_string(i);
+    ne::Wheel w;
+    w.r = ne::V3(pv<M>(p, "x" + k), pv<M>(p, "y" + k), pv<M>(p, "z" + k));
+    w.n = ne::V3(pv<M>(p, "ax" + k), pv<M>(p, "ay" + k), pv<M>(p, "az" + k)).normalized();
+    const ne::V3 up = -sigma * w.r.normalized(), drive = w.n.cross(up);
+    const double gam = pv<M>(p, "gam" + k);
+    w.alpha = std::cos(gam) * drive + std::sin(gam) * w.n;
+    w.h = h;
+    w.m = pv<M>(p, "mw" + k);
+    w.J = pv<M>(p, "Ia" + k);
+    w.Jt = pv<M>(p, "Id" + k);
+    v.wheels.push_back(w);
+  }
+  v.m0 = pv<M>(p, "m");
+  v.c0 = ne::V3(pv<M>(p, "cx"), pv<M>(p, "cy"), pv<M>(p, "cz"));
+  v.Ic << pv<M>(p, "I11"), pv<M>(p, "I12"), pv<M>(p, "I13"), pv<M>(p, "I12"), pv<M>(p, "I22"), pv<M>(p, "I23"), pv<M>(p, "I13"),
+      pv<M>(p, "I23"), pv<M>(p, "I33");
+  return v;
+}
+
+// The Fig. 8b layout of sphere_symbolic.yaml (vehicle totals, massless wheels with axial inertia J).
+template <class M>
+ne::Vehicle symbolic_layout(const std::vector<double>& p) {
+  ne::Vehicle v;
+  v.R = pv<M>(p, "R");
+  v.g = pv<M>(p, "g");
+  v.inside = true;
+  const double J = pv<M>(p, "J"), h = pv<M>(p, "h");
+  for (int i = 1; i <= 3; ++i) {
+    const std::string k = std::to_string(i);
+    ne::Wheel w;
+    w.r = ne::V3(pv<M>(p, "x" + k), pv<M>(p, "y" + k), pv<M>(p, "z" + k));
+    w.n = i < 3 ? ne::V3(-w.r(2), 0, w.r(0)).normalized() : ne::V3(0, w.r(2), -w.r(1)).normalized();
+    w.alpha = i < 3 ? ne::V3(0, 1, 0) : ne::V3(1, 0, 0);
+    w.h = h;
+    w.m = 0;
+    w.J = J;
+    w.Jt = 0;
+    v.wheels.push_back(w);
+  }
+  ne::M3 I;
+  I << pv<M>(p, "I11"), 0, 0, 0, pv<M>(p, "I22"), pv<M>(p, "I23"), 0, pv<M>(p, "I23"), pv<M>(p, "I33");
+  for (const auto& w : v.wheels) I -= ne::wheel_inertia(w);
+  v.m0 = pv<M>(p, "m");
+  v.c0 = ne::V3(0, 0, pv<M>(p, "r0"));
+  v.Ic = I - ne::point_inertia(v.m0, v.c0);
+  return v;
+}
+
+// rhs, wheel rates, reactions and energy against Newton-Euler; jac_p against central differences of prepare + rhs.
+template <class M, class Layout>
+void check_against_newton_euler(const char* name, Layout layout, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  auto U = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+  const std::vector<double> p(M::default_params.begin(), M::default_params.end());
+  const ne::Vehicle v = layout(p);
+  std::vector<double> c(static_cast<size_t>(M::nc) + 1);
+  M::prepare(p.data(), c.data());
+  double worst = 0, worst_jp = 0;
+  for (int k = 0; k < 10; ++k) {
+    const ne::V3 omega(U(-2, 2), U(-2, 2), U(-2, 2)), gamma = ne::V3(U(-1, 1), U(-1, 1), U(-1, 1)).normalized();
+    std::vector<double> tau(static_cast<size_t>(M::nu));
+    for (auto& t : tau) t = U(-0.1, 0.1);
+    const ne::Result ref = ne::solve(v, omega, gamma, tau);
+    const double x[6] = {omega(0), omega(1), omega(2), gamma(0), gamma(1), gamma(2)};
+    double f[6], E;
+    std::vector<double> rates(static_cast<size_t>(M::nw)), lam(static_cast<size_t>(M::nw));
+    M::rhs(x, tau.data(), c.data(), f);
+    M::wheel_rates(x, c.data(), rates.data());
+    M::reactions(x, tau.data(), c.data(), lam.data());
+    M::energy(x, c.data(), &E);
+    for (int a = 0; a < 3; ++a) worst = std::max(worst, std::abs(f[a] - ref.omegadot(a)) / std::max(1.0, ref.omegadot.norm()));
+    for (size_t i = 0; i < rates.size(); ++i) {
+      worst = std::max(worst, std::abs(rates[i] - ref.rate[i]) / std::max(1.0, std::abs(ref.rate[i])));
+      worst = std::max(worst, std::abs(lam[i] - ref.lambda[i]) / std::max(1.0, std::abs(ref.lambda[i])));
+    }
+    worst = std::max(worst, std::abs(E - ref.kinetic) / ref.kinetic);
+    // jac_p: central differences with a relative step 1e-6 of each parameter (absolute 1e-9 for those at 0).
+    std::vector<double> J(static_cast<size_t>(6 * M::np));
+    M::jac_p(x, tau.data(), p.data(), c.data(), J.data());
+    for (int j = 0; j < M::np; ++j) {
+      const double step = std::max(1e-9, 1e-6 * std::abs(p[static_cast<size_t>(j)]));
+      std::vector<double> pp = p, pm = p, cp(c.size()), cm(c.size());
+      pp[static_cast<size_t>(j)] += step;
+      pm[static_cast<size_t>(j)] -= step;
+      M::prepare(pp.data(), cp.data());
+      M::prepare(pm.data(), cm.data());
+      double fp[6], fm[6];
+      M::rhs(x, tau.data(), cp.data(), fp);
+      M::rhs(x, tau.data(), cm.data(), fm);
+      for (int i = 0; i < 6; ++i) {
+        const double fd = (fp[i] - fm[i]) / (2 * step), an = J[static_cast<size_t>(i * M::np + j)];
+        worst_jp = std::max(worst_jp, std::abs(fd - an) / std::max({1.0, std::abs(an), std::abs(fd)}) );
+      }
+    }
+  }
+  MESSAGE(name << " vs Newton-Euler, 10 states: worst relative difference " << worst << "; jac_p vs central differences " << worst_jp);
+  CHECK(worst < 1e-11);
+  // Central differences of step 1e-6 relative: truncation ~1e-12 relative, rounding ~1e-16 / 1e-6 per term.
+  CHECK(worst_jp < 1e-6);
+}
+
+}  // namespace
+
+TEST_CASE("sphere headers with every number a parameter equal the Newton-Euler model (random layouts, inside and outside)") {
+  check_against_newton_euler<sphere_random3_type>("sphere_random3 (inside)", [](const std::vector<double>& p) {
+    return random_layout<sphere_random3_type>(p, true);
+  }, 3);
+  check_against_newton_euler<sphere_random4_type>("sphere_random4 (outside)", [](const std::vector<double>& p) {
+    return random_layout<sphere_random4_type>(p, false);
+  }, 4);
+  check_against_newton_euler<sphere_symbolic_type>("sphere_symbolic", symbolic_layout<sphere_symbolic_type>, 5);
+}
