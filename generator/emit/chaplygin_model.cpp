@@ -2,6 +2,7 @@
 
 #include "emit/plane_model.hpp"
 #include "symbolic/polynomial.hpp"
+#include "symbolic/symbols.hpp"
 
 namespace omnigen::emit {
 
@@ -63,6 +64,23 @@ Model build_chaplygin_model(const Spec& spec, const PlaneEquations& eq, const st
     doc.append(k).append(" = qdot^T E qdot / 2");
     E.push_back(b.hoist(name, quadratic_form(ch.extra[s], ch.qdot), doc));
   }
+  // Reactions (exact model only): the motion is the quasi-velocity model's, z = P qdot with P constant, so its
+  // constraint torques are lambda = L P qddot - tau (Borisov Eq. 2.2). The pseudo-inverse model, Lagrange's
+  // equations in independent wheel angles, has no constraint multipliers.
+  const bool exact = ch.kind == "chaplygin";
+  matrix LPH(1, 1), LPMinv(1, 1);  // lambda = L P (H tau - Minv P_s) - tau, the products prepared
+  if (exact) {
+    const matrix LP = b.hoist("LP", b.folded(eq.qv.L).mul(P), "reaction map lambda = L P qddot - tau (L of Borisov Eq. 2.2)");
+    LPH = b.hoist("LPH", LP.mul(H), "L P Mstar^-1 W^T (torques to reactions, with -tau)");
+    LPMinv = b.hoist("LPMinv", LP.mul(Minv), "L P Mstar^-1 (nonholonomic terms to reactions)");
+  }
+  // Inverse dynamics: W^T tau = M* qddot + P_s; minimum norm tau = W (W^T W)^-1 (M* qddot + P_s), which for the exact
+  // model is the quasi-velocity model's minimum-norm torque (W^T = P^T G with P invertible: same solution set).
+  matrix Wpinv = W;
+  if (ch.kind == "chaplygin") {
+    const matrix WtWinv = b.inverse("WtWinv", b.hoist("WtW", W.transpose().mul(W), "W^T W"), "W^T W");
+    Wpinv = b.hoist("Wpinv", W.mul(WtWinv), "minimum-norm inverse W (W^T W)^-1 of W^T");
+  }
   b.finish_constants();
 
   const matrix qd = column(ch.qdot);
@@ -89,6 +107,29 @@ Model build_chaplygin_model(const Spec& spec, const PlaneEquations& eq, const st
                                {b.x(), b.c()});
   r_energy.outputs.push_back({"E", 0, qd.transpose().mul(Ms).mul(qd)(0, 0) / 2});
   mo.routines.insert(mo.routines.end(), {r_rates, r_body, r_energy});
+  if (exact) {
+    Routine r_react = b.routine("reactions",
+                                "Constraint torques on the wheel spins, Borisov Eq. 2.2 along this motion: lambda = L P qddot - tau (N m); "
+                                "equal to the quasi-velocity header's at the same state and torques.",
+                                {b.arg_x(), b.arg_u(), b.arg_c(), {"lambda", true, "nw", "order of wheel_names"}}, {b.x(), b.u(), b.c()});
+    const matrix lam = LPH.mul(column(eq.inputs())).sub(LPMinv.mul(extra)).sub(column(eq.inputs()));
+    for (unsigned i = 0; i < lam.rows(); ++i) r_react.outputs.push_back({"lambda", static_cast<int>(i), lam(i, 0)});
+    mo.routines.push_back(r_react);
+  }
+  std::vector<ex> acc;
+  std::vector<std::string> acc_names;
+  for (size_t k = 0; k < m; ++k) acc.push_back(sym(GiNaC::ex_to<GiNaC::symbol>(ch.qdot[k]).get_name() + "dot"));
+  Routine r_inv = b.routine("inverse_dynamics",
+                            std::string("Axle torques that produce the accelerations qddot of the state's wheel rates at state x") +
+                                (exact ? "; for more than three wheels the minimum-norm solution (sum tau_i^2 minimal), the quasi-velocity "
+                                         "header's torques for the same body accelerations (v1dot, v2dot, omegadot) = P qddot."
+                                       : " (exact: one torque per wheel angle)."),
+                            {b.arg_x(), {"zdot", false, std::to_string(m), "desired qddot, order of the state's wheel rates"}, b.arg_c(),
+                             {"u", true, "nu", "axle torques"}},
+                            {b.x(), {"zdot", names_of(acc), "a_"}, b.c()});
+  const matrix tau = Wpinv.mul(Ms.mul(column(acc)).add(extra));
+  for (unsigned i = 0; i < tau.rows(); ++i) r_inv.outputs.push_back({"u", static_cast<int>(i), tau(i, 0)});
+  mo.routines.push_back(r_inv);
   std::string ind_names;
   for (size_t k : ch.independent) ind_names += (ind_names.empty() ? "" : ", ") + v.wheels[k].name;
   mo.summary = ch.kind == "chaplygin"

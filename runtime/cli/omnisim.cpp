@@ -95,6 +95,11 @@ Setup setup(const Options& o, const std::string& state_option) {
   return s;
 }
 
+// Why a model has no reactions: the pseudo-inverse model is Lagrange's equations in independent wheel angles.
+std::string no_reactions(const AnyModel& m) {
+  return "none: the " + m.formalism + " model (Lagrange's equations in independent wheel angles) has no constraint multipliers";
+}
+
 int cmd_eval(const std::vector<std::string>& argv) {
   const auto o = options(argv, {"--json"});
   require_known(o, {"--model", "--formalism", "--state", "--input", "--param", "--json"});
@@ -112,7 +117,7 @@ int cmd_eval(const std::vector<std::string>& argv) {
   };
   if (o.count("--json")) {
     std::cout << "{\"xdot\": " << object(m.state_names, "", f) << ", \"wheel_rates\": " << object(m.wheel_names, "rate_", r)
-              << ", \"reactions\": " << (m.reactions ? object(m.wheel_names, "lambda_", l) : "null")
+              << ", \"reactions\": " << (m.reactions ? object(m.wheel_names, "lambda_", l) : "\"" + no_reactions(m) + "\"")
               << ", \"energy\": " << fmt(e[0]) << "}\n";
     return 0;
   }
@@ -120,6 +125,8 @@ int cmd_eval(const std::vector<std::string>& argv) {
   for (size_t i = 0; i < r.size(); ++i) std::cout << "rate_" << m.wheel_names[i] << " = " << fmt(r[i]) << "\n";
   if (m.reactions)
     for (size_t i = 0; i < l.size(); ++i) std::cout << "lambda_" << m.wheel_names[i] << " = " << fmt(l[i]) << "\n";
+  else
+    std::cout << "reactions: " << no_reactions(m) << "\n";
   std::cout << "energy = " << fmt(e[0]) << "\n";
   return 0;
 }
@@ -193,6 +200,7 @@ int cmd_simulate(const std::vector<std::string>& argv) {
   if (m.reactions)
     for (const auto& w : m.wheel_names) columns.push_back("lambda_" + w);
   CsvOutput sink(o, m.name + " (" + m.formalism + ")");
+  if (!m.reactions) sink.out() << "# reactions: " << no_reactions(m) << "\n";  // a comment: readers skip it
   sink.header(columns);
   std::ostream& csv = sink.out();
   std::vector<double> r(static_cast<size_t>(m.nw)), l(static_cast<size_t>(m.nw));

@@ -133,7 +133,7 @@ void build_entry(const fs::path& spec, const std::string& formalism, const std::
   std::ofstream(dir / "plugin.cpp") << "// omnisim plugin for " << shown << " (" << formalism << ")\n"
                                     << "#include \"" << header.filename().string() << "\"\n"
                                     << "#include \"omnigen/plugin.hpp\"\n"
-                                    << "OMNIGEN_PLUGIN(" << ns << ", " << (formalism == "quasi" ? 1 : 0) << ", \"" << key
+                                    << "OMNIGEN_PLUGIN(" << ns << ", " << (formalism == "quasi" ? 1 : formalism == "chaplygin" ? 2 : 0) << ", \"" << key
                                     << "\")\n";
   const char* cxx = std::getenv("CXX");
   const std::string compile = std::string(cxx && *cxx ? cxx : "c++") + " -std=c++17 -O2 -fPIC -shared -I" +

@@ -60,7 +60,7 @@ struct AnyModel {
   }()
 
 // AnyModel of a Chaplygin or pseudo-inverse header omnigen::models::NS derived from the spec named SPEC: states
-// (x, y, phi, wheel rates...), body velocities through body_velocity; no reactions or inverse dynamics.
+// (x, y, phi, wheel rates...), body velocities through body_velocity; no reactions or inverse dynamics bound.
 #define OMNIGEN_ANY_CHAPLYGIN_MODEL(NS, SPEC)                                                         \
   [] {                                                                                                \
     namespace m = omnigen::models::NS;                                                                \
@@ -69,4 +69,15 @@ struct AnyModel {
     a.spec = SPEC;                                                                                    \
     a.body_velocity = [](const double* x, const double* c, double* z) { m::body_velocity(x, c, z); }; \
     return a;                                                                                         \
+  }()
+
+// The same for a Chaplygin header, with its reactions (Borisov Eq. 2.2 along the motion). Its inverse_dynamics takes
+// wheel accelerations, not AnyModel's zdot, so it is not bound here (plan reads the torque map off rhs).
+#define OMNIGEN_ANY_CHAPLYGIN_MODEL_WITH_REACTIONS(NS, SPEC)                                                       \
+  [] {                                                                                                            \
+    omnigen::AnyModel a = OMNIGEN_ANY_CHAPLYGIN_MODEL(NS, SPEC);                                                  \
+    a.reactions = [](const double* x, const double* u, const double* c, double* l) {                              \
+      omnigen::models::NS::reactions(x, u, c, l);                                                                 \
+    };                                                                                                            \
+    return a;                                                                                                     \
   }()

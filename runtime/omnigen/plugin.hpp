@@ -30,9 +30,12 @@ struct omnigen_plugin {
 }
 
 // Defines the exported table for the header omnigen::models::NS. QUASI is 1 for a quasi-velocity header
-// (reactions, inverse dynamics), 0 for a Chaplygin or pseudo-inverse one (body velocities).
+// (reactions, inverse dynamics), 2 for a Chaplygin one (reactions, body velocities; its inverse_dynamics takes
+// wheel accelerations, not zdot), 0 for a pseudo-inverse one (body velocities).
 #define OMNIGEN_PLUGIN_QUASI_1(m) \
   &m::reactions<double>, &m::inverse_dynamics<double>, nullptr
+#define OMNIGEN_PLUGIN_QUASI_2(m) \
+  &m::reactions<double>, nullptr, &m::body_velocity<double>
 #define OMNIGEN_PLUGIN_QUASI_0(m) \
   nullptr, nullptr, &m::body_velocity<double>
 #define OMNIGEN_PLUGIN_TAIL(m, QUASI) OMNIGEN_PLUGIN_QUASI_##QUASI(m)

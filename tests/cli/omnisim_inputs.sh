@@ -10,7 +10,7 @@ close() {  # close A B TOL: |A - B| <= TOL
   awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= t) }'
 }
 col() {  # col FILE NAME: the last row's value of column NAME
-  awk -F, -v n="$2" 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == n) k = i } END { print $k }' "$1"
+  awk -F, -v n="$2" '/^#/ { next } !k { for (i = 1; i <= NF; ++i) if ($i == n) k = i; next } { last = $k } END { print last }' "$1"
 }
 
 # --- models by spec path --------------------------------------------------------------------------------------
@@ -45,7 +45,17 @@ done
 for n in x y phi v1 omega; do
   close "$(col "$tmp/quasi.csv" $n)" "$(col "$tmp/chaplygin.csv" $n)" 1e-8 || { echo "FAIL: chaplygin vs quasi $n"; fail=1; }
 done
-expect 0 '"reactions": null' -- "$omnisim" eval --model zeidis2019 --formalism pseudoinverse --state v1=1 --json
+expect 0 '"reactions": "none: the pseudoinverse model (Lagrange'"'"'s equations in independent wheel angles) has no constraint multipliers"' -- "$omnisim" eval --model zeidis2019 --formalism pseudoinverse --state v1=1 --json
+expect 0 'reactions: none: the pseudoinverse model' -- "$omnisim" eval --model zeidis2019 --formalism pseudoinverse --state v1=1
+expect 0 "" -- "$omnisim" simulate --model zeidis2019 --formalism pseudoinverse --t-end 0.1 --dt 0.1 -o "$tmp/pinv.csv"
+head -1 "$tmp/pinv.csv" | grep -q '^# reactions: none: the pseudoinverse model' || { echo "FAIL: the pseudo-inverse CSV does not say it has no reactions"; fail=1; }
+# Chaplygin's reactions are the quasi-velocity model's (same mechanics): eval at the same state and torques.
+"$omnisim" eval --model zeidis2019 --state v1=0.3,omega=0.5 --input tau_fl=0.1,tau_rr=-0.05 > "$tmp/eq.txt"
+"$omnisim" eval --model zeidis2019 --formalism chaplygin --state v1=0.3,omega=0.5 --input tau_fl=0.1,tau_rr=-0.05 > "$tmp/ec.txt"
+for w in fl fr rl rr; do
+  a=$(awk -v k="lambda_$w" '$1 == k { print $3 }' "$tmp/eq.txt"); b=$(awk -v k="lambda_$w" '$1 == k { print $3 }' "$tmp/ec.txt")
+  [ -n "$a" ] && [ -n "$b" ] && close "$a" "$b" 1e-10 || { echo "FAIL: chaplygin vs quasi lambda_$w ('$a' vs '$b')"; fail=1; }
+done
 expect 2 "not both" -- "$omnisim" eval --model zeidis2019 --formalism chaplygin --state v1=1,rate_fl=2
 expect 2 "--formalism expects one of" -- "$omnisim" eval --model zeidis2019 --formalism lagrange --state v1=1
 # Planning in Chaplygin's form gives the quasi-velocity torques (one mechanics; the same minimum-norm choice).

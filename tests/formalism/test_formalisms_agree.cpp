@@ -207,3 +207,85 @@ TEST_CASE("pseudo-inverse with nonholonomic terms equals the exact model iff M1 
   // psi is the same in all three for any torques (FINDINGS.md: (45) = (67)).
   CHECK(std::abs(c[2] - e[2]) <= 1e-9 * std::abs(c[2]));
 }
+
+// ---- reactions and inverse dynamics of the Chaplygin header (issue 18) ----
+namespace {
+
+struct Dynamics {
+  std::function<void(const double*, const double*, const double*, double*)> reactions, inverse_dynamics;
+};
+#define OMNIGEN_DYNAMICS(NS)                                                                                                 \
+  Dynamics {                                                                                                                 \
+    [](const double* x, const double* u, const double* c, double* l) { omnigen::models::NS::reactions(x, u, c, l); },        \
+        [](const double* x, const double* a, const double* c, double* u) { omnigen::models::NS::inverse_dynamics(x, a, c, u); } \
+  }
+
+// At random states and torques: the Chaplygin reactions equal the quasi-velocity header's (which the first-principles
+// model checks in test_generated_models); for random body accelerations zdot, the Chaplygin torques for
+// qddot = B_I zdot equal the quasi header's minimum-norm torques, and the Chaplygin rhs returns that qddot.
+void check_dynamics(const Runner& q, const Dynamics& dq, const Runner& ch, const Dynamics& dc, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> U(-1, 1);
+  double worst_l = 0, worst_u = 0, worst_a = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<double> xq = {U(rng), U(rng), 3 * U(rng), U(rng), U(rng), U(rng)}, u(static_cast<size_t>(q.nu));
+    for (auto& t : u) t = 0.2 * U(rng);
+    const std::vector<double> xc = to_chaplygin(q, ch, xq);
+    std::vector<double> lq(static_cast<size_t>(q.nw)), lc(static_cast<size_t>(ch.nw));
+    dq.reactions(xq.data(), u.data(), q.c.data(), lq.data());
+    dc.reactions(xc.data(), u.data(), ch.c.data(), lc.data());
+    double scale = 1;
+    for (double v : lq) scale = std::max(scale, std::abs(v));
+    for (size_t i = 0; i < lq.size(); ++i) worst_l = std::max(worst_l, std::abs(lq[i] - lc[i]) / scale);
+
+    const std::vector<double> zdot = {U(rng), U(rng), 2 * U(rng)};
+    std::vector<double> tq(static_cast<size_t>(q.nu)), tc(static_cast<size_t>(ch.nu));
+    dq.inverse_dynamics(xq.data(), zdot.data(), q.c.data(), tq.data());
+    const std::vector<double> acc_state = to_chaplygin(q, ch, {0, 0, 0, zdot[0], zdot[1], zdot[2]});
+    const std::vector<double> qdd(acc_state.begin() + 3, acc_state.end());
+    dc.inverse_dynamics(xc.data(), qdd.data(), ch.c.data(), tc.data());
+    double tscale = 1;
+    for (double v : tq) tscale = std::max(tscale, std::abs(v));
+    for (size_t i = 0; i < tq.size(); ++i) worst_u = std::max(worst_u, std::abs(tq[i] - tc[i]) / tscale);
+    std::vector<double> f(static_cast<size_t>(ch.nx));
+    ch.rhs(xc.data(), tc.data(), ch.c.data(), f.data());
+    for (size_t k = 0; k < qdd.size(); ++k) worst_a = std::max(worst_a, std::abs(f[3 + k] - qdd[k]) / std::max(1.0, std::abs(qdd[k])));
+  }
+  MESSAGE("n = " << q.nw << ": Chaplygin vs quasi reactions " << worst_l << ", inverse-dynamics torques " << worst_u
+                 << "; rhs(inverse_dynamics) vs qddot " << worst_a);
+  // Both are the same rational functions of the parameters evaluated along different elimination paths: rounding.
+  CHECK(worst_l < 1e-12);
+  CHECK(worst_u < 1e-12);
+  CHECK(worst_a < 1e-12);
+}
+
+}  // namespace
+
+TEST_CASE("Chaplygin header: reactions and inverse dynamics equal the quasi-velocity header's, n = 3..8") {
+  check_dynamics(OMNIGEN_RUNNER(random3, ), OMNIGEN_DYNAMICS(random3), OMNIGEN_RUNNER(random3_chaplygin, ), OMNIGEN_DYNAMICS(random3_chaplygin), 31);
+  check_dynamics(OMNIGEN_RUNNER(random4, ), OMNIGEN_DYNAMICS(random4), OMNIGEN_RUNNER(random4_chaplygin, ), OMNIGEN_DYNAMICS(random4_chaplygin), 41);
+  check_dynamics(OMNIGEN_RUNNER(random5, ), OMNIGEN_DYNAMICS(random5), OMNIGEN_RUNNER(random5_chaplygin, ), OMNIGEN_DYNAMICS(random5_chaplygin), 51);
+  check_dynamics(OMNIGEN_RUNNER(random6, ), OMNIGEN_DYNAMICS(random6), OMNIGEN_RUNNER(random6_chaplygin, ), OMNIGEN_DYNAMICS(random6_chaplygin), 61);
+  check_dynamics(OMNIGEN_RUNNER(random7, ), OMNIGEN_DYNAMICS(random7), OMNIGEN_RUNNER(random7_chaplygin, ), OMNIGEN_DYNAMICS(random7_chaplygin), 71);
+  check_dynamics(OMNIGEN_RUNNER(random8, ), OMNIGEN_DYNAMICS(random8), OMNIGEN_RUNNER(random8_chaplygin, ), OMNIGEN_DYNAMICS(random8_chaplygin), 81);
+  check_dynamics(OMNIGEN_RUNNER(zeidis2019, ), OMNIGEN_DYNAMICS(zeidis2019), OMNIGEN_RUNNER(zeidis2019_chaplygin, ),
+                 OMNIGEN_DYNAMICS(zeidis2019_chaplygin), 19);
+}
+
+TEST_CASE("pseudo-inverse header: inverse_dynamics gives the torques whose rhs is the requested qddot") {
+  namespace pm = omnigen::models::zeidis2019_pinv;
+  std::vector<double> c(pm::nc + 1);
+  pm::prepare(pm::default_params.data(), c.data());
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> U(-1, 1);
+  double worst = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<double> x(pm::nx), a(pm::nx - 3), u(pm::nu), f(pm::nx);
+    for (auto& v : x) v = U(rng);
+    for (auto& v : a) v = U(rng);
+    pm::inverse_dynamics(x.data(), a.data(), c.data(), u.data());
+    pm::rhs(x.data(), u.data(), c.data(), f.data());
+    for (size_t k = 0; k < a.size(); ++k) worst = std::max(worst, std::abs(f[3 + k] - a[k]));
+  }
+  CHECK(worst < 1e-12);
+}
