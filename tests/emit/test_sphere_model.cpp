@@ -228,6 +228,8 @@ TEST_CASE("sphere header with the orientation quaternion: |q| = 1 and gamma = R(
 // Their wheel vectors and constraint coefficients are prepared constants of the header; the Newton-Euler model gets
 // the geometry from the parameter values by the spec's own definitions (axle normalised, roller axis
 // cos(gam) drive + sin(gam) axle with drive = axle x up, up = -sigma r / |r|).
+#include <ceres/jet.h>
+
 #include "sphere_random3.hpp"
 #include "sphere_random4.hpp"
 #include "sphere_symbolic.hpp"
@@ -239,8 +241,8 @@ TEST_CASE("sphere header with the orientation quaternion: |q| = 1 and gamma = R(
                          nc = omnigen::models::NS::nc, nw = omnigen::models::NS::nw;                                   \
     static constexpr const auto& param_names = omnigen::models::NS::param_names;                                       \
     static constexpr const auto& default_params = omnigen::models::NS::default_params;                                 \
-    static void prepare(const double* p, double* c) { omnigen::models::NS::prepare(p, c); }                            \
-    static void rhs(const double* x, const double* u, const double* c, double* f) { omnigen::models::NS::rhs(x, u, c, f); } \
+    template <class T> static void prepare(const T* p, T* c) { omnigen::models::NS::prepare(p, c); }                   \
+    template <class T> static void rhs(const T* x, const T* u, const T* c, T* f) { omnigen::models::NS::rhs(x, u, c, f); } \
     static void wheel_rates(const double* x, const double* c, double* r) { omnigen::models::NS::wheel_rates(x, c, r); } \
     static void reactions(const double* x, const double* u, const double* c, double* l) {                              \
       omnigen::models::NS::reactions(x, u, c, l);                                                                      \
@@ -348,29 +350,28 @@ void check_against_newton_euler(const char* name, Layout layout, unsigned seed) 
       worst = std::max(worst, std::abs(lam[i] - ref.lambda[i]) / std::max(1.0, std::abs(ref.lambda[i])));
     }
     worst = std::max(worst, std::abs(E - ref.kinetic) / ref.kinetic);
-    // jac_p: central differences with a relative step 1e-6 of each parameter (absolute 1e-9 for those at 0).
+    // jac_p against exact forward-mode derivatives: ceres::Jet through prepare + rhs, one parameter at a time.
     std::vector<double> J(static_cast<size_t>(6 * M::np));
     M::jac_p(x, tau.data(), p.data(), c.data(), J.data());
+    using Jet = ceres::Jet<double, 1>;
+    std::vector<Jet> pj(p.size()), cj(c.size()), xj(6), uj(tau.size()), fj(6);
+    for (int i = 0; i < 6; ++i) xj[static_cast<size_t>(i)] = Jet(x[i]);
+    for (size_t i = 0; i < tau.size(); ++i) uj[i] = Jet(tau[i]);
     for (int j = 0; j < M::np; ++j) {
-      const double step = std::max(1e-9, 1e-6 * std::abs(p[static_cast<size_t>(j)]));
-      std::vector<double> pp = p, pm = p, cp(c.size()), cm(c.size());
-      pp[static_cast<size_t>(j)] += step;
-      pm[static_cast<size_t>(j)] -= step;
-      M::prepare(pp.data(), cp.data());
-      M::prepare(pm.data(), cm.data());
-      double fp[6], fm[6];
-      M::rhs(x, tau.data(), cp.data(), fp);
-      M::rhs(x, tau.data(), cm.data(), fm);
+      for (size_t i = 0; i < p.size(); ++i) pj[i] = Jet(p[i]);
+      pj[static_cast<size_t>(j)] = Jet(p[static_cast<size_t>(j)], 0);
+      M::prepare(pj.data(), cj.data());
+      M::rhs(xj.data(), uj.data(), cj.data(), fj.data());
       for (int i = 0; i < 6; ++i) {
-        const double fd = (fp[i] - fm[i]) / (2 * step), an = J[static_cast<size_t>(i * M::np + j)];
-        worst_jp = std::max(worst_jp, std::abs(fd - an) / std::max({1.0, std::abs(an), std::abs(fd)}) );
+        const double exact = fj[static_cast<size_t>(i)].v[0], an = J[static_cast<size_t>(i * M::np + j)];
+        worst_jp = std::max(worst_jp, std::abs(exact - an) / std::max(1.0, std::abs(exact)));
       }
     }
   }
-  MESSAGE(name << " vs Newton-Euler, 10 states: worst relative difference " << worst << "; jac_p vs central differences " << worst_jp);
+  MESSAGE(std::string(name) << " vs Newton-Euler, 10 states: worst relative difference " << worst << "; jac_p vs ceres::Jet " << worst_jp);
   CHECK(worst < 1e-11);
-  // Central differences of step 1e-6 relative: truncation ~1e-12 relative, rounding ~1e-16 / 1e-6 per term.
-  CHECK(worst_jp < 1e-6);
+  // The same derivative by two routes (chain rule through the prepared constants vs forward mode): rounding only.
+  CHECK(worst_jp < 1e-10);
 }
 
 }  // namespace
