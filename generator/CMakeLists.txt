@@ -23,7 +23,7 @@ target_include_directories(omnigen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(omnigen_core PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt Eigen3::Eigen)
 target_compile_definitions(omnigen_core PUBLIC OMNIGEN_VERSION="${OMNIGEN_VERSION}")
 
-add_executable(omnigen cli/main.cpp cli/show.cpp cli/ring.cpp)
+add_executable(omnigen cli/main.cpp cli/show.cpp cli/latex.cpp cli/ring.cpp)
 
 # Rewrites generated/ from specs/ (the freshness test says when this is needed).
 add_custom_target(regenerate

@@ -219,3 +219,5 @@ set_tests_properties(cli_omnisim PROPERTIES COST 35)
 set_tests_properties(test_integrators PROPERTIES COST 33)
 set_tests_properties(cli_omnisim_inputs PROPERTIES COST 31)
 set_tests_properties(cli_fit PROPERTIES COST 25)
+# omnigen show --latex: complete documents for a plane and a sphere spec (issue 18).
+add_test(NAME cli_show_latex COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/latex.sh $<TARGET_FILE:omnigen> ${PROJECT_SOURCE_DIR})

@@ -17,6 +17,7 @@
 #include "analysis/sphere_certificate.hpp"
 #include "omnigen/atomic_file.hpp"
 #include "cli/ring.hpp"
+#include "cli/latex.hpp"
 #include "cli/show.hpp"
 #include "emit/header.hpp"
 #include "emit/chaplygin_model.hpp"
@@ -93,11 +94,16 @@ int cmd_show(const std::vector<std::string>& argv) {
   if (a.positional.size() != 1) throw UsageError("show expects one SPEC");
   const Spec spec = parse_spec_file(a.positional[0], {a.has("--allow-uncontrollable")});
   for (const auto& w : spec.warnings) std::cerr << "warning: " << w << "\n";
-  if (spec.surface == "sphere") {  // I-hat, J-hat and the integrals (no LaTeX form yet)
+  if (a.has("--latex")) {  // a complete LaTeX document (amsmath)
+    if (spec.surface == "sphere") latex_sphere(std::cout, spec, derive_sphere(spec));
+    else latex_plane(std::cout, spec, derive_plane(spec));
+    return 0;
+  }
+  if (spec.surface == "sphere") {  // I-hat, J-hat and the integrals
     std::cout << sphere_certificate_text(make_sphere_certificate(spec, derive_sphere(spec)));
     return 0;
   }
-  show_plane(std::cout, spec, derive_plane(spec), a.has("--latex"));
+  show_plane(std::cout, spec, derive_plane(spec), false);
   return 0;
 }
 
