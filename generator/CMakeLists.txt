@@ -36,7 +36,7 @@ target_link_libraries(omnigen_core PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt Eig
                       nlohmann_json::nlohmann_json omnigen_runtime ${CMAKE_DL_LIBS})
 target_compile_definitions(omnigen_core PUBLIC OMNIGEN_VERSION="${OMNIGEN_VERSION}")
 
-add_executable(omnigen cli/main.cpp cli/show.cpp cli/ring.cpp)
+add_executable(omnigen cli/main.cpp cli/show.cpp cli/latex.cpp cli/ring.cpp)
 
 # Rewrites generated/ from specs/ (the freshness test says when this is needed).
 add_custom_target(regenerate

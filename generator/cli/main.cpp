@@ -18,6 +18,7 @@
 #include "analysis/sphere_certificate.hpp"
 #include "omnigen/atomic_file.hpp"
 #include "cli/ring.hpp"
+#include "cli/latex.hpp"
 #include "cli/show.hpp"
 #include "formalism/plane.hpp"
 #include "formalism/sphere.hpp"
@@ -92,11 +93,16 @@ int cmd_show(const std::vector<std::string>& argv) {
   if (a.positional.size() != 1) throw UsageError("show expects one SPEC");
   const Spec spec = parse_spec_file(a.positional[0], {a.has("--allow-uncontrollable")});
   for (const auto& w : spec.warnings) std::cerr << "warning: " << safe_text::for_terminal(w) << "\n";
-  if (spec.on_sphere()) {  // I-hat, J-hat and the integrals (no LaTeX form yet)
+  if (a.has("--latex")) {  // a complete LaTeX document (amsmath)
+    if (spec.on_sphere()) latex_sphere(std::cout, spec, derive_sphere(spec));
+    else latex_plane(std::cout, spec, derive_plane(spec));
+    return 0;
+  }
+  if (spec.on_sphere()) {  // I-hat, J-hat and the integrals
     std::cout << sphere_certificate_text(make_sphere_certificate(spec, derive_sphere(spec)));
     return 0;
   }
-  show_plane(std::cout, spec, derive_plane(spec), a.has("--latex"));
+  show_plane(std::cout, spec, derive_plane(spec), false);
   return 0;
 }
 
