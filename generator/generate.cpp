@@ -50,11 +50,17 @@ Generated generate(const Spec& given, const GenerateOptions& options) {
   Generated g;
   g.name = spec.name;
   if (sphere) {
-    SphereEquations eq = derive_sphere(spec);
-    lap("derive");
-    g.model = emit::build_sphere_model(spec, eq, opt);
-    if (options.certificate) g.sphere_certificate = make_sphere_certificate(spec, eq);
-    g.equations = std::move(eq);
+    // The sphere's model builder derives with its wheel geometry as prepared constants (a symbolic geometry
+    // written out does not finish); the equations in the spec's own terms only where the certificate needs them.
+    g.model = emit::build_sphere_model(spec, opt);
+    lap("derive and build");
+    if (options.certificate) {
+      SphereEquations eq = derive_sphere(spec);
+      g.sphere_certificate = make_sphere_certificate(spec, eq);
+      g.equations = std::move(eq);
+    } else {
+      g.equations = SphereEquations{};
+    }
   } else {
     PlaneEquations eq = derive_plane(spec);
     lap("derive");

@@ -35,7 +35,7 @@ struct GenerateOptions {
 
 struct Generated {
   std::string name;                                           // the model's (namespace, file stem)
-  std::variant<PlaneEquations, SphereEquations> equations;     // by the spec's surface
+  std::variant<PlaneEquations, SphereEquations> equations;     // by the spec's surface (sphere: with the certificate only)
   std::vector<std::string> independent;                       // Chaplygin: the independent wheels used
   emit::Model model;                                          // what the header holds, before printing
   std::string header;                                         // the header's text (name + ".hpp")
