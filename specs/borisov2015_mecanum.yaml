@@ -4,6 +4,8 @@
 # (a, -b), drive_angle 90deg, rollers +-45deg: this gives the paper's alpha_i up to sign and s_i = 1/sqrt(2).
 # (FINDINGS.md item 8: these data are physically inconsistent - a wheel with this axial inertia must weigh at least
 # 63 g - but they are the paper's numbers, and only m, I and I_i enter Eq. 2.3.)
+# z_c and mu_w are not in the paper: a chosen CoM height and roller-floor friction for the contact check
+# (docs/contact.md); they enter only normal_loads and friction_coefficients, never the equations of motion.
 name: borisov2015_mecanum
 surface: plane
 parameters:
@@ -13,12 +15,15 @@ parameters:
   h: {value: 0.0435, unit: m, description: wheel radius}
   a: {value: 0.2444, unit: m, description: half wheel base}
   b: {value: 0.1522, unit: m, description: half track}
+  z_c: {value: 0.06, unit: m, description: height of the centre of mass above the ground (chosen)}
+  mu_w: {value: 0.5, unit: 1, description: roller-floor friction coefficient (chosen)}
 platform:
   mass: m
   inertia: I_O
   com: [0, 0]
+  com_height: z_c
 wheels:
-  - {name: w1, position: [a, b],   drive_angle: 90deg, roller_angle: 45deg,  radius: h, inertia_axial: Iw}
-  - {name: w2, position: [-a, b],  drive_angle: 90deg, roller_angle: -45deg, radius: h, inertia_axial: Iw}
-  - {name: w3, position: [-a, -b], drive_angle: 90deg, roller_angle: 45deg,  radius: h, inertia_axial: Iw}
-  - {name: w4, position: [a, -b],  drive_angle: 90deg, roller_angle: -45deg, radius: h, inertia_axial: Iw}
+  - {name: w1, position: [a, b],   drive_angle: 90deg, roller_angle: 45deg,  radius: h, inertia_axial: Iw, mu: mu_w}
+  - {name: w2, position: [-a, b],  drive_angle: 90deg, roller_angle: -45deg, radius: h, inertia_axial: Iw, mu: mu_w}
+  - {name: w3, position: [-a, -b], drive_angle: 90deg, roller_angle: 45deg,  radius: h, inertia_axial: Iw, mu: mu_w}
+  - {name: w4, position: [a, -b],  drive_angle: 90deg, roller_angle: -45deg, radius: h, inertia_axial: Iw, mu: mu_w}

@@ -61,6 +61,14 @@ add_custom_command(OUTPUT ${TEST_MODEL_DIR}/zeidis2019_folded.hpp
   COMMAND omnigen derive ${PROJECT_SOURCE_DIR}/specs/zeidis2019.yaml -o ${TEST_MODEL_DIR} --fold all --name zeidis2019_folded
   DEPENDS omnigen ${PROJECT_SOURCE_DIR}/specs/zeidis2019.yaml VERBATIM)
 list(APPEND TEST_MODEL_HEADERS ${TEST_MODEL_DIR}/zeidis2019_folded.hpp)
+# Contact-force test vehicles (tests/emit/test_contact.cpp): heights, gravity and mu given.
+foreach(name contact3 contact4)
+  set(spec ${CMAKE_CURRENT_SOURCE_DIR}/data/${name}.yaml)
+  add_custom_command(OUTPUT ${TEST_MODEL_DIR}/${name}.hpp
+    COMMAND omnigen derive ${spec} -o ${TEST_MODEL_DIR}
+    DEPENDS omnigen ${spec} VERBATIM)
+  list(APPEND TEST_MODEL_HEADERS ${TEST_MODEL_DIR}/${name}.hpp)
+endforeach()
 add_custom_target(test_models DEPENDS ${TEST_MODEL_HEADERS})
 
 add_executable(omnigen_model_tests main.cpp emit/test_generated_models.cpp formalism/test_formalisms_agree.cpp
@@ -76,6 +84,16 @@ endif()
 target_compile_definitions(omnigen_model_tests PRIVATE OMNIGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   OMNIGEN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 add_test(NAME test_generated_models COMMAND omnigen_model_tests -sfe=*test_integrators.cpp,*test_rosenbrock.cpp,*test_plan.cpp,*test_spline_track.cpp,*test_sphere_model.cpp)
+# Contact forces and normal loads against Newton-Euler and the first-principles multipliers (docs/contact.md).
+add_executable(omnigen_contact_tests main.cpp emit/test_contact.cpp)
+add_dependencies(omnigen_contact_tests test_models)
+target_include_directories(omnigen_contact_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/generated ${TEST_MODEL_DIR})
+target_link_libraries(omnigen_contact_tests PRIVATE omnigen_core omnigen_runtime doctest::doctest)
+target_compile_definitions(omnigen_contact_tests PRIVATE OMNIGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(omnigen_contact_tests PRIVATE -Wno-maybe-uninitialized)
+endif()
+add_test(NAME test_contact COMMAND omnigen_contact_tests)
 add_test(NAME test_integrators COMMAND omnigen_model_tests -sf=*test_integrators.cpp,*test_rosenbrock.cpp)
 add_test(NAME test_plan COMMAND omnigen_model_tests -sf=*test_plan.cpp,*test_spline_track.cpp)
 

@@ -1,5 +1,7 @@
 #include "emit/plane_model.hpp"
 
+#include "emit/contact_routines.hpp"
+
 #include "formalism/regressor.hpp"
 #include "symbolic/drive.hpp"
 #include "symbolic/symbols.hpp"
@@ -66,6 +68,7 @@ Model build_plane_model(const Spec& spec, const PlaneEquations& eq, const EmitOp
                           coefficient("eps", laws[i].eps, "Coulomb smoothing rate (rad/s)"), inputs[i],
                           rates(static_cast<unsigned>(i), 0));
   }
+  const ContactConstants contact = hoist_contact_constants(b, spec);
   b.finish_constants();
 
   // zdot = S^-1 K(z, P z) + H tau.
@@ -157,6 +160,8 @@ Model build_plane_model(const Spec& spec, const PlaneEquations& eq, const EmitOp
   for (int k = 0; k < nb; ++k) r_base.outputs.push_back({"beta", k, reg.base[static_cast<size_t>(k)]});
 
   m.routines.insert(m.routines.end(), {r_rates, r_react, r_energy, r_inv, r_reg, r_base});
+  const std::vector<Routine> contact_rs = contact_routines(b, spec, contact, {z, zdot, rates, B.mul(zdot), lam});
+  m.routines.insert(m.routines.end(), contact_rs.begin(), contact_rs.end());
   m.summary =
       "Quasi-velocity equations (Borisov, Kilin, Mamaev 2015, Eq. 2.3) derived from the kinetic energy and the "
       "rolling constraints: S zdot = X0(z) + G tau with z = (v1, v2, omega), plus xdot = v1 cos phi - v2 sin phi, "

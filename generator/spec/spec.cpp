@@ -189,6 +189,7 @@ class Reader : public FieldReader {
     if (!is_identifier(spec.name))
       throw InputError(pos_of(root["name"], file_), "name", "expected an identifier (letters, digits, _), got '" + spec.name + "'");
     read_parameters(root, spec);
+    read_plane_surface(root, spec);
     read_platform(required(root, "platform", ""), spec);
     read_wheels(required(root, "wheels", ""), spec);
     if (root["chaplygin"]) read_chaplygin(root["chaplygin"], spec);
@@ -207,9 +208,24 @@ class Reader : public FieldReader {
       spec.surface = "sphere";
       return;
     }
-    if (!s.IsScalar()) fail(s, "surface", "expected 'plane' or {sphere: {radius: R, side: inside|outside}}");
+    if (s.IsMap() && s["plane"]) return;  // {plane: {gravity: g}}: read after the parameters
+    if (!s.IsScalar()) fail(s, "surface", "expected 'plane', {plane: {gravity: g}} or {sphere: {radius: R, side: inside|outside}}");
     if (s.Scalar() == "sphere") fail(s, "surface", "expected {sphere: {radius: R, side: inside|outside}}: the sphere needs its radius and side");
     if (s.Scalar() != "plane") fail(s, "surface", "expected 'plane' or {sphere: {...}}, got '" + s.Scalar() + "'");
+  }
+
+  // surface: plane (gravity 9.81) or {plane: {gravity: g}}; g enters only the normal loads (docs/contact.md).
+  void read_plane_surface(const YAML::Node& root, Spec& spec) const {
+    spec.gravity = {GiNaC::numeric(981, 100), pos_of(root, file_), "surface.plane.gravity"};
+    const YAML::Node s = root["surface"];
+    if (!s || !s.IsMap()) return;
+    check_keys(s, "surface", {"plane"});
+    const YAML::Node p = s["plane"];
+    if (p.IsNull()) return;
+    if (!p.IsMap()) fail(p, "surface.plane", "expected a mapping with key gravity");
+    check_keys(p, "surface.plane", {"gravity"});
+    if (p["gravity"]) spec.gravity = quantity(p["gravity"], "surface.plane.gravity");
+    require_sign(spec.gravity, true);
   }
 
   void read_parameters(const YAML::Node& root, Spec& spec) {
@@ -245,8 +261,10 @@ class Reader : public FieldReader {
   }
 
   void read_platform(const YAML::Node& n, Spec& spec) const {
-    if (!n.IsMap()) fail(n, "platform", "expected a mapping with keys mass, inertia, com");
-    check_keys(n, "platform", {"mass", "inertia", "com"});
+    if (!n.IsMap()) fail(n, "platform", "expected a mapping with keys mass, inertia, com, com_height");
+    check_keys(n, "platform", {"mass", "inertia", "com", "com_height"});
+    spec.platform.com_height_given = static_cast<bool>(n["com_height"]);
+    spec.platform.com_height = optional_quantity(n, "com_height", "platform", 0);
     spec.platform.mass = quantity(required(n, "mass", "platform"), "platform.mass");
     spec.platform.inertia = quantity(required(n, "inertia", "platform"), "platform.inertia");
     if (n["com"]) {
@@ -268,7 +286,7 @@ class Reader : public FieldReader {
       const std::string where = "wheels[" + std::to_string(i) + "]";
       if (!w.IsMap()) fail(w, where, "expected a mapping with keys name, position, drive_angle, roller_angle, radius, ...");
       check_keys(w, where, {"name", "position", "drive_angle", "axle", "roller_angle", "roller_axis", "radius", "mass",
-                            "inertia_axial", "inertia_diametral", "friction", "actuator"});
+                            "inertia_axial", "inertia_diametral", "friction", "actuator", "mu"});
       WheelSpec ws;
       ws.pos = pos_of(w, file_);
       ws.name = string_field(required(w, "name", where), where + ".name");
@@ -282,6 +300,8 @@ class Reader : public FieldReader {
       ws.mass = optional_quantity(w, "mass", where, 0);
       ws.inertia_axial = quantity(required(w, "inertia_axial", where), where + ".inertia_axial");
       ws.inertia_diametral = optional_quantity(w, "inertia_diametral", where, 0);
+      ws.mu_given = static_cast<bool>(w["mu"]);
+      ws.mu = optional_quantity(w, "mu", where, 0);
       read_friction(w, where, ws);
       read_actuator(w, where, ws);
       spec.wheels.push_back(ws);
@@ -396,6 +416,26 @@ class Reader : public FieldReader {
            "cannot drive and its rolling constraint degenerates; expected |roller_angle| < 90deg");
   }
 
+  // The wheel centres must span the plane (not all on one line): otherwise the platform tips over the line and the
+  // three balance equations of the normal loads (docs/contact.md) have no solution.
+  static void require_standing(const std::vector<WheelGeometry>& geo, const Spec& spec) {
+    double mx = 0, my = 0;
+    for (const auto& g : geo) mx += g.x / static_cast<double>(geo.size()), my += g.y / static_cast<double>(geo.size());
+    double sxx = 0, sxy = 0, syy = 0;
+    for (const auto& g : geo) {
+      sxx += (g.x - mx) * (g.x - mx);
+      sxy += (g.x - mx) * (g.y - my);
+      syy += (g.y - my) * (g.y - my);
+    }
+    // Smallest eigenvalue of the scatter matrix against its trace: 0 exactly when the centres are collinear.
+    const double tr = sxx + syy, det = sxx * syy - sxy * sxy;
+    const double lmin = tr / 2 - std::sqrt(std::max(tr * tr / 4 - det, 0.0));
+    if (!(lmin > 1e-9 * tr))
+      throw InputError(spec.wheels_pos, "wheels",
+                       "the wheel centres lie on one line: the platform cannot stand on them (its normal loads are "
+                       "undetermined); expected wheels that span the plane");
+  }
+
   ex unit_length(const Quantity& a, const Quantity& b, const YAML::Node& node, const std::string& field) const {
     const double na = number(a.value, a.pos, a.field), nb = number(b.value, b.pos, b.field);
     if (std::hypot(na, nb) < 1e-12) fail(node, field, "expected a non-zero vector, got length 0");
@@ -405,7 +445,9 @@ class Reader : public FieldReader {
   void validate(Spec& spec) const {
     require_sign(spec.platform.mass, true);
     require_sign(spec.platform.inertia, false);
+    require_sign(spec.platform.com_height, false);
     for (const auto& w : spec.wheels) {
+      if (w.mu_given) require_sign(w.mu, true);
       require_sign(w.radius, true);
       require_sign(w.mass, false);
       require_sign(w.inertia_axial, false);
@@ -426,6 +468,7 @@ class Reader : public FieldReader {
         throw InputError(spec.wheels_pos, "wheels", msg + " (pass --allow-uncontrollable to derive it anyway)");
       spec.warnings.push_back(msg);
     }
+    require_standing(geo, spec);
   }
 };
 

@@ -31,6 +31,8 @@ struct PlatformSpec {
   Quantity mass;     // > 0
   Quantity inertia;  // yaw inertia about the platform's own centre of mass, >= 0
   Quantity com_x, com_y;
+  bool com_height_given = false;  // platform.com_height: height of the platform's CoM above the ground (docs/contact.md)
+  Quantity com_height;            // >= 0; 0 when not given
 };
 
 // Friction on a wheel's axle (optional): torque -viscous * rate - coulomb * tanh(rate / eps).
@@ -63,6 +65,8 @@ struct WheelSpec {
   Quantity radius, mass, inertia_axial, inertia_diametral;
   FrictionSpec friction;
   ActuatorSpec actuator;
+  bool mu_given = false;  // mu: friction coefficient at the contact (no slip check when not given)
+  Quantity mu;            // > 0
 };
 
 // The vehicle on a sphere (Borisov, Kilin, Mamaev 2015, Sec. 5): body frame with origin at the sphere's centre.
@@ -110,6 +114,7 @@ struct Spec {
   SphereSpec sphere;   // surface == "sphere" (then platform and wheels are empty)
   std::vector<Parameter> parameters;
   PlatformSpec platform;
+  Quantity gravity;      // plane: surface: {plane: {gravity: g}}, default 9.81 (m/s^2), > 0
   std::vector<WheelSpec> wheels;
   SourcePos wheels_pos;  // where the wheels list starts
   std::vector<std::string> chaplygin_independent;  // chaplygin: {independent: [...]}; empty = automatic

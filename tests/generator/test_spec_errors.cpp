@@ -73,6 +73,23 @@ TEST_CASE("a good spec parses to exact expressions") {
   CHECK(test::sym_equal(s.wheels[0].cos_gamma, 1));
 }
 
+TEST_CASE("contact keys: gravity, com_height and mu, with their defaults") {
+  const Spec d = parse_spec_string(kGood, "good.yaml");
+  CHECK(test::sym_equal(d.gravity.value, GiNaC::numeric(981, 100)));  // surface: plane means 9.81
+  CHECK(!d.platform.com_height_given);
+  CHECK(!d.wheels[0].mu_given);
+  std::string t = replace_line(kGood, 2, "surface: {plane: {gravity: 1.62}}");
+  t = replace_line(t, 6, "platform: {mass: 4, inertia: 0.1, com_height: 2*r}");
+  t = replace_line(t, 8, "  - {name: a, position: [L, 0], drive_angle: 90deg, radius: r, mass: 0.3, inertia_axial: 4e-4, mu: 0.7}");
+  const Spec s = parse_spec_string(t, "contact.yaml");
+  CHECK(test::sym_equal(s.gravity.value, GiNaC::numeric(162, 100)));
+  CHECK(s.platform.com_height_given);
+  CHECK(test::sym_equal(s.platform.com_height.value, 2 * sym("r")));
+  CHECK(s.wheels[0].mu_given);
+  CHECK(test::sym_equal(s.wheels[0].mu.value, GiNaC::numeric(7, 10)));
+  CHECK(!s.wheels[1].mu_given);
+}
+
 TEST_CASE("axle and roller-axis vectors are normalised into the angle form") {
   std::string t = replace_line(kGood, 8, "  - {name: a, position: [L, 0], axle: [-2, 0], roller_axis: [-1, 1], radius: r, inertia_axial: 4e-4}");
   const Spec s = parse_spec_string(t, "vec.yaml");
@@ -165,6 +182,43 @@ TEST_CASE("spec error catalogue") {
         "  - {name: b, position: [-L, 0], drive_angle: 0, radius: r, inertia_axial: 4e-4}"), 10,
         "  - {name: c, position: [0, 0], drive_angle: 90deg, radius: r, inertia_axial: 4e-4}");
     expect_error(t, {8, "wheels", "wheels a and b act as one"});
+  }
+  // Contact keys (docs/contact.md): gravity on the plane, the platform's CoM height, a wheel's mu.
+  SUBCASE("plane gravity not positive") {
+    expect_error(replace_line(kGood, 2, "surface: {plane: {gravity: -9.81}}"), {2, "surface.plane.gravity", "expected a positive value"});
+  }
+  SUBCASE("plane gravity not a number") {
+    expect_error(replace_line(kGood, 2, "surface: {plane: {gravity: [9.81]}}"), {2, "surface.plane.gravity", "expected a number"});
+  }
+  SUBCASE("unknown key under surface.plane") {
+    expect_error(replace_line(kGood, 2, "surface: {plane: {gravitiy: 9.81}}"), {2, "surface.plane.gravitiy", "did you mean 'gravity'?"});
+  }
+  SUBCASE("surface.plane is not a mapping") {
+    expect_error(replace_line(kGood, 2, "surface: {plane: 9.81}"), {2, "surface.plane", "expected a mapping with key gravity"});
+  }
+  SUBCASE("unknown key beside plane") {
+    expect_error(replace_line(kGood, 2, "surface: {plane: {gravity: 9.81}, tilt: 3}"), {2, "surface.tilt", "unknown key 'tilt'"});
+  }
+  SUBCASE("negative com_height") {
+    expect_error(replace_line(kGood, 6, "platform: {mass: 4, inertia: 0.1, com_height: -r}"), {6, "platform.com_height", "expected a non-negative value"});
+  }
+  SUBCASE("com_height of an undefined parameter") {
+    expect_error(replace_line(kGood, 6, "platform: {mass: 4, inertia: 0.1, com_height: hc}"), {6, "platform.com_height", "undefined parameter 'hc'"});
+  }
+  SUBCASE("wheel centres on one line (controllable, but cannot stand)") {
+    const std::string t = replace_line(replace_line(replace_line(kGood, 8,
+        "  - {name: a, position: [L, 0], drive_angle: 0, radius: r, inertia_axial: 4e-4}"), 9,
+        "  - {name: b, position: [0, 0], drive_angle: 90deg, radius: r, inertia_axial: 4e-4}"), 10,
+        "  - {name: c, position: [-L, 0], drive_angle: 90deg, roller_angle: 45deg, radius: r, inertia_axial: 4e-4}");
+    expect_error(t, {8, "wheels", "lie on one line"});
+  }
+  SUBCASE("mu not positive") {
+    expect_error(replace_line(kGood, 8, "  - {name: a, position: [L, 0], drive_angle: 90deg, radius: r, inertia_axial: 4e-4, mu: 0}"),
+                 {8, "wheels[0].mu", "expected a positive value, got 0"});
+  }
+  SUBCASE("mu misspelt") {
+    expect_error(replace_line(kGood, 8, "  - {name: a, position: [L, 0], drive_angle: 90deg, radius: r, inertia_axial: 4e-4, muu: 0.5}"),
+                 {8, "wheels[0].muu", "did you mean 'mu'?"});
   }
   // The sphere's own validation cases are in test_sphere_spec.cpp.
   SUBCASE("sphere without radius and side") { expect_error(replace_line(kGood, 2, "surface: sphere"), {2, "surface", "needs its radius and side"}); }

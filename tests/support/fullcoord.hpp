@@ -51,6 +51,9 @@ struct FcResult {
     double xdd, ydd, phidd;
     std::vector<double> psidot, psidd;  // wheel rates implied by the constraints, and their accelerations
     std::vector<double> lambda;         // psi_i entry of A^T Lambda (N m)
+    // Lambda_i, the multiplier of no-slip row i: the row's force on the vehicle is -Lambda_i R(phi) a_i (unit a_i),
+    // applied at wheel i's contact (N).
+    std::vector<double> multipliers;
 };
 
 namespace fc_detail {
@@ -214,10 +217,12 @@ inline FcResult fullcoord_solve(const FcVehicle& v, const FcState& s, const std:
     r.psidot.resize(n);
     r.psidd.resize(n);
     r.lambda.resize(n);
+    r.multipliers.resize(n);
     for (int i = 0; i < n; ++i) {
         r.psidot[i] = qd(3 + i);
         r.psidd[i] = qdd(3 + i);
         r.lambda[i] = gen_force(3 + i);
+        r.multipliers[i] = sol(N + i);
     }
     return r;
 }

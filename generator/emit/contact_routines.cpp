@@ -1,0 +1,128 @@
+#include "emit/contact_routines.hpp"
+
+#include <string>
+
+namespace omnigen::emit {
+
+using GiNaC::ex;
+using GiNaC::matrix;
+
+namespace {
+
+// Folded numeric or parameter expression of a spec quantity.
+ex folded(const ModelBuilder& b, const ex& e) { return GiNaC::expand(e.subs(b.fold())); }
+
+}  // namespace
+
+ContactConstants hoist_contact_constants(ModelBuilder& b, const Spec& spec) {
+  const unsigned n = static_cast<unsigned>(spec.wheels.size());
+  // An ideal roller turns freely about its axis a_i, so the ground force on it lies along a_i (its moment about
+  // the roller axis vanishes). Its moment about the axle is -r_i F . tau_i and equals the constraint torque lambda_i
+  // on the spin, hence F_i = -lambda_i a_i / (r_i cos gamma_i). The same force is sum_k lambda_k df_k/dz.
+  matrix F(n, 2), A(3, n);
+  for (unsigned i = 0; i < n; ++i) {
+    const WheelSpec& w = spec.wheels[i];
+    const ex s = -1 / (w.radius.value * w.cos_gamma);
+    F(i, 0) = folded(b, s * w.roller_x);
+    F(i, 1) = folded(b, s * w.roller_y);
+    A(0, i) = 1;
+    A(1, i) = folded(b, w.x.value);
+    A(2, i) = folded(b, w.y.value);
+  }
+  ContactConstants k;
+  k.force_map = b.hoist("Fmap", F, "ground force per unit reaction, -a_i / (r_i cos gamma_i)");
+  // Loads N_i = alpha + beta x_i + gamma y_i (a rigid platform on equal vertical wheel stiffnesses): the
+  // minimum-norm solution A^T (A A^T)^-1 of the three balance rows A N = (W, Mx, My); exact for three wheels.
+  const matrix AAt = b.hoist("AAt", A.mul(A.transpose()), "contact-position moments A A^T, A = [1; x_i; y_i]");
+  const matrix AAtinv = b.inverse("AAtinv", AAt, "A A^T");
+  k.load_map = b.hoist("Nmap", A.transpose().mul(AAtinv), "normal-load map A^T (A A^T)^-1");
+  matrix body(n + 1, 4), spin(n, 3);
+  body(0, 0) = folded(b, spec.platform.mass.value);
+  body(0, 1) = folded(b, spec.platform.com_x.value);
+  body(0, 2) = folded(b, spec.platform.com_y.value);
+  body(0, 3) = folded(b, spec.platform.com_height.value);
+  for (unsigned i = 0; i < n; ++i) {
+    const WheelSpec& w = spec.wheels[i];
+    body(i + 1, 0) = folded(b, w.mass.value);
+    body(i + 1, 1) = A(1, i);
+    body(i + 1, 2) = A(2, i);
+    body(i + 1, 3) = folded(b, w.radius.value);
+    spin(i, 0) = folded(b, w.inertia_axial.value);
+    spin(i, 1) = folded(b, w.drive_x);
+    spin(i, 2) = folded(b, w.drive_y);
+  }
+  k.bodies = b.hoist("Nbody", body, "mass, x, y, height of the platform and each wheel");
+  k.spin = b.hoist("Nspin", spin, "axial inertia and drive direction of each wheel");
+  const ex g = folded(b, spec.gravity.value);
+  matrix mu(n, 1);
+  for (unsigned i = 0; i < n; ++i) mu(i, 0) = spec.wheels[i].mu_given ? folded(b, spec.wheels[i].mu.value) : ex(0);
+  k.mu = b.hoist("mu", mu, "friction coefficient of each wheel's contact");
+  k.gravity = GiNaC::is_a<GiNaC::numeric>(g) ? g : b.constant("gravity", g, "gravity on the plane (m/s^2)");
+  return k;
+}
+
+std::vector<Routine> contact_routines(ModelBuilder& b, const Spec& spec, const ContactConstants& k, const ContactMotion& m) {
+  const unsigned n = static_cast<unsigned>(spec.wheels.size());
+  const Argument ax = b.arg_x(), au = b.arg_u(), ac = b.arg_c();
+  Routine r_force = b.routine(
+      "contact_forces",
+      "Ground force on each wheel at its contact, body frame, F[2*i] = Fx, F[2*i+1] = Fy (N): along the roller axis "
+      "(ideal rollers), F_i = -lambda_i a_i / (r_i cos gamma_i); sum_i F_i = m a_c.",
+      {ax, au, ac, {"F", true, "2*nw", "(Fx, Fy) per wheel, order of wheel_names"}}, {b.x(), b.u(), b.c()});
+  for (unsigned i = 0; i < n; ++i)
+    for (unsigned j = 0; j < 2; ++j)
+      r_force.outputs.push_back({"F", static_cast<int>(2 * i + j), k.force_map(i, j) * m.lambda(i, 0)});
+
+  // Balance of the whole vehicle about the ground point below O, horizontal components (docs/contact.md):
+  //   sum_i N_i (y_i, -x_i) = sum_k m_k (g y_k - z_k a_ky, -g x_k + z_k a_kx) + sum_i I_i (ratedot_i n_i - rate_i omega tau_i)
+  // over the bodies k (platform CoM at com_height, each wheel's mass at its axle, height r_i) with their body-frame
+  // accelerations a_k; the last sum is the rate of the wheels' spin momentum I_i rate_i n_i about axles turning with
+  // the body (d n_i/dt = -omega tau_i).
+  const ex v1 = m.z[0], v2 = m.z[1], om = m.z[2];
+  const ex a0x = m.zdot(0, 0) - om * v2, a0y = m.zdot(1, 0) + om * v1, omdot = m.zdot(2, 0);
+  const ex g = k.gravity;
+  ex W = 0, Dx = 0, Dy = 0;
+  auto body = [&](const ex& mass, const ex& px, const ex& py, const ex& pz) {
+    const ex ax_k = a0x - omdot * py - om * om * px, ay_k = a0y + omdot * px - om * om * py;
+    W += mass * g;
+    Dx += mass * (g * py - pz * ay_k);
+    Dy += mass * (-g * px + pz * ax_k);
+  };
+  for (unsigned r = 0; r <= n; ++r) body(k.bodies(r, 0), k.bodies(r, 1), k.bodies(r, 2), k.bodies(r, 3));
+  for (unsigned i = 0; i < n; ++i) {
+    const ex I = k.spin(i, 0), tx = k.spin(i, 1), ty = k.spin(i, 2);
+    // n_i = e_z x tau_i = (-tau_y, tau_x)
+    Dx += I * (m.ratedot(i, 0) * (-ty) - m.rates(i, 0) * om * tx);
+    Dy += I * (m.ratedot(i, 0) * tx - m.rates(i, 0) * om * ty);
+  }
+  const ex rhs[3] = {W, -Dy, Dx};  // sum N_i, sum N_i x_i, sum N_i y_i
+  Routine r_load = b.routine(
+      "normal_loads",
+      "Normal load on each wheel N[i] (N, > 0 while in contact): the whole vehicle's balance of weight, the moments "
+      "of the horizontal inertial forces at the bodies' heights and the wheels' spin momentum rate; for more than "
+      "three wheels the loads of a rigid platform on equal vertical wheel stiffnesses (linear in the contact position).",
+      {ax, au, ac, {"N", true, "nw", "order of wheel_names"}}, {b.x(), b.u(), b.c()});
+  for (unsigned i = 0; i < n; ++i) {
+    ex Ni = 0;
+    for (unsigned j = 0; j < 3; ++j) Ni += k.load_map(i, j) * rhs[j];
+    r_load.outputs.push_back({"N", static_cast<int>(i), Ni});
+  }
+
+  Routine r_mu = b.routine("friction_coefficients",
+                           "Friction coefficient mu of each wheel's contact (0 where the spec gives none: see mu_given).",
+                           {ac, {"mu", true, "nw", "order of wheel_names"}}, {b.c()});
+  std::string given;
+  for (unsigned i = 0; i < n; ++i) {
+    const WheelSpec& w = spec.wheels[i];
+    r_mu.outputs.push_back({"mu", static_cast<int>(i), w.mu_given ? k.mu(i, 0) : ex(0)});
+    given += std::string(i ? ", " : "") + (w.mu_given ? "true" : "false");
+  }
+  Model& model = b.model();
+  model.declarations.push_back("// Contact (contact_forces, normal_loads): whether the spec gives platform.com_height (else 0) and each wheel's mu.");
+  model.declarations.push_back(std::string("inline constexpr bool com_height_given = ") +
+                               (spec.platform.com_height_given ? "true" : "false") + ";");
+  model.declarations.push_back("inline constexpr std::array<bool, nw> mu_given = {" + given + "};");
+  return {r_force, r_load, r_mu};
+}
+
+}  // namespace omnigen::emit

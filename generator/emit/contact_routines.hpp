@@ -1,0 +1,37 @@
+// Contact forces and normal loads on the plane (issue 17, docs/contact.md): the ground force at each wheel from the
+// constraint reaction, the normal loads from the balance of the whole vehicle, and the friction coefficients.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <vector>
+
+#include "emit/model_builder.hpp"
+#include "spec/spec.hpp"
+
+namespace omnigen::emit {
+
+// The parameter-only constants, hoisted into prepare(); call before ModelBuilder::finish_constants().
+struct ContactConstants {
+  GiNaC::matrix force_map;  // nw x 2: F_i = force_map[i] * lambda_i (body frame), = -a_i / (r_i cos gamma_i)
+  GiNaC::matrix load_map;   // nw x 3: N = load_map * (W, sum N_i x_i, sum N_i y_i), minimum norm (= A^-1 for 3)
+  GiNaC::matrix bodies;     // (nw + 1) x 4: mass, x, y, height of the platform (row 0) and of each wheel
+  GiNaC::matrix spin;       // nw x 3: axial inertia, drive direction tau_x, tau_y
+  GiNaC::matrix mu;         // nw x 1, 0 where not given
+  GiNaC::ex gravity;
+};
+ContactConstants hoist_contact_constants(ModelBuilder& b, const Spec& spec);
+
+// The motion quantities of the model, in state, input and constant symbols.
+struct ContactMotion {
+  std::vector<GiNaC::ex> z;     // (v1, v2, omega)
+  GiNaC::matrix zdot;           // 3 x 1 body accelerations
+  GiNaC::matrix rates, ratedot; // nw x 1 wheel spin rates and their derivatives
+  GiNaC::matrix lambda;         // nw x 1 constraint torques on the spins
+};
+
+// contact_forces(x, u, c, F), normal_loads(x, u, c, N), friction_coefficients(c, mu), and the declarations
+// com_height_given and mu_given (appended to the model's declarations).
+std::vector<Routine> contact_routines(ModelBuilder& b, const Spec& spec, const ContactConstants& k, const ContactMotion& m);
+
+}  // namespace omnigen::emit
