@@ -8,7 +8,7 @@
 // (double, float, ceres::Jet, ...), allocates nothing, throws nothing and keeps no state. Arrays are plain
 // pointers; matrices are row-major. Outputs may alias inputs (all inputs are read first).
 //
-//   nx = 6 states, nu = 3 inputs, np = 7 parameters, nc = 49 prepared constants, nw = 3 wheels
+//   nx = 6 states, nu = 3 inputs, np = 7 parameters, nc = 72 prepared constants, nw = 3 wheels
 //
 //   state x:
 //     x[0] x [m] position of O, world
@@ -54,6 +54,12 @@
 //         Inverse-dynamics regressor: residual = Y theta - bu = S zdot - X0(z) - G tau_axle(u, rates), zero exactly on the equations of motion; Y[a*ntheta + j] (row-major 3 x ntheta) = d residual_a / d theta_j, theta = p[theta_index[j]] (masses, inertias, friction); bu = the theta-free part (actuator torques through G). Geometry and actuator constants are read from p.
 //     void base_parameters(const T* p[np], T* beta[nbase])
 //         Base parameters beta[k] (formulas in base_formulas): Y theta = Y[:, base_columns] beta for every state, so beta is what the data can determine.
+//     void contact_forces(const T* x[nx], const T* u[nu], const T* c[nc], T* F[2*nw])
+//         Ground force on each wheel at its contact, body frame, F[2*i] = Fx, F[2*i+1] = Fy (N): along the roller axis (ideal rollers), F_i = -lambda_i a_i / (r_i cos gamma_i); sum_i F_i = m a_c.
+//     void normal_loads(const T* x[nx], const T* u[nu], const T* c[nc], T* N[nw])
+//         Normal load on each wheel N[i] (N, > 0 while in contact): the whole vehicle's balance of weight, the moments of the horizontal inertial forces at the bodies' heights and the wheels' spin momentum rate; for more than three wheels the loads of a rigid platform on equal vertical wheel stiffnesses (linear in the contact position).
+//     void friction_coefficients(const T* c[nc], T* mu[nw])
+//         Friction coefficient mu of each wheel's contact (0 where the spec gives none: see mu_given).
 
 #ifndef OMNIGEN_MODEL_kiwi3
 #define OMNIGEN_MODEL_kiwi3
@@ -66,7 +72,7 @@ namespace omnigen::models::kiwi3 {
 inline constexpr int nx = 6;
 inline constexpr int nu = 3;
 inline constexpr int np = 7;
-inline constexpr int nc = 49;
+inline constexpr int nc = 72;
 inline constexpr int nw = 3;
 inline constexpr const char* model_name = "kiwi3";
 inline constexpr const char* formalism = "quasi";
@@ -85,6 +91,9 @@ inline constexpr std::array<const char*, ntheta> theta_names = {"m0", "J0", "mw"
 inline constexpr std::array<int, ntheta> theta_index = {0, 1, 2, 3, 4};
 inline constexpr std::array<int, nbase> base_columns = {0, 1, 3};  // theta column of each base parameter
 inline constexpr std::array<const char*, nbase> base_formulas = {"m0 + 3*mw", "J0 + 3*L^2*mw + 3*Jd", "Ja"};
+// Contact (contact_forces, normal_loads): whether the spec gives platform.com_height (else 0) and each wheel's mu.
+inline constexpr bool com_height_given = false;
+inline constexpr std::array<bool, nw> mu_given = {false, false, false};
 
 // Computes the nc prepared constants c from the np parameters p; call once per parameter set.
 template <class T>
@@ -157,6 +166,23 @@ void prepare(const T* p, T* c) {
   const T c_Gpinv_2_0 = t10 + t13 + c_G_0_2*c_GGtinv_0_0;
   const T c_Gpinv_2_1 = t14 + t11 + c_G_0_2*c_GGtinv_0_1;
   const T c_Gpinv_2_2 = t15 + t12 + c_GGtinv_0_2*c_G_0_2;
+  const T c_Fmap_0_1 = -c_G_1_0;
+  const T c_Fmap_1_1 = T(0.5)*c_G_1_0;
+  const T c_AAt_1_1 = T(1.5)*t1;
+  const T t16 = (c_AAt_1_1*c_AAt_1_1);
+  const T c_AAtinv_det = T(3)*t16;
+  const T t17 = T(1)/c_AAtinv_det;
+  const T c_AAtinv_0_0 = t17*t16;
+  const T c_AAtinv_1_1 = T(3)*t17*c_AAt_1_1;
+  const T c_Nmap_0_1 = c_AAtinv_1_1*p_L;
+  const T c_Nmap_1_1 = -T(0.5)*c_AAtinv_1_1*p_L;
+  const T c_Nmap_1_2 = T(0.5)*t5*c_AAtinv_1_1*p_L;
+  const T c_Nmap_2_2 = -T(0.5)*t5*c_AAtinv_1_1*p_L;
+  const T c_Nbody_2_1 = -T(0.5)*p_L;
+  const T c_Nbody_2_2 = T(0.5)*t5*p_L;
+  const T c_Nbody_3_2 = -T(0.5)*t5*p_L;
+  const T c_Nspin_1_1 = -T(0.5)*t5;
+  const T c_Nspin_2_1 = T(0.5)*t5;
   c[0] = c_S_0_0;
   c[1] = c_S_2_2;
   c[2] = c_Sinv_det;
@@ -206,6 +232,29 @@ void prepare(const T* p, T* c) {
   c[46] = c_Gpinv_2_0;
   c[47] = c_Gpinv_2_1;
   c[48] = c_Gpinv_2_2;
+  c[49] = c_Fmap_0_1;
+  c[50] = c_G_0_2;
+  c[51] = c_Fmap_1_1;
+  c[52] = c_G_0_1;
+  c[53] = c_AAt_1_1;
+  c[54] = c_AAtinv_det;
+  c[55] = c_AAtinv_0_0;
+  c[56] = c_AAtinv_1_1;
+  c[57] = c_AAtinv_0_0;
+  c[58] = c_Nmap_0_1;
+  c[59] = c_Nmap_1_1;
+  c[60] = c_Nmap_1_2;
+  c[61] = c_Nmap_2_2;
+  c[62] = p_m0;
+  c[63] = p_mw;
+  c[64] = p_L;
+  c[65] = p_r;
+  c[66] = c_Nbody_2_1;
+  c[67] = c_Nbody_2_2;
+  c[68] = c_Nbody_3_2;
+  c[69] = p_Ja;
+  c[70] = c_Nspin_1_1;
+  c[71] = c_Nspin_2_1;
 }
 
 // State derivative xdot = f(x, u) (Borisov Eq. 2.3 with the kinematics).
@@ -668,6 +717,137 @@ void base_parameters(const T* p, T* beta) {
   beta[0] = p_m0 + T(3)*p_mw;
   beta[1] = p_J0 + T(3)*p_mw*(p_L*p_L) + T(3)*p_Jd;
   beta[2] = p_Ja;
+}
+
+// Ground force on each wheel at its contact, body frame, F[2*i] = Fx, F[2*i+1] = Fy (N): along the roller axis (ideal rollers), F_i = -lambda_i a_i / (r_i cos gamma_i); sum_i F_i = m a_c.
+template <class T>
+void contact_forces(const T* x, const T* u, const T* c, T* F) {
+  const T x_v1 = x[3];
+  const T x_v2 = x[4];
+  const T x_omega = x[5];
+  const T u_tau_w1 = u[0];
+  const T u_tau_w2 = u[1];
+  const T u_tau_w3 = u[2];
+  const T c_Sinv_0_0 = c[3];
+  const T c_H_0_1 = c[10];
+  const T c_H_0_2 = c[11];
+  const T c_H_1_0 = c[12];
+  const T c_H_1_1 = c[13];
+  const T c_H_2_0 = c[14];
+  const T c_P_0_0 = c[15];
+  const T c_L_0_1 = c[22];
+  const T c_L_0_2 = c[23];
+  const T c_L_1_0 = c[24];
+  const T c_L_1_1 = c[25];
+  const T c_L_2_0 = c[26];
+  const T c_Fmap_0_1 = c[49];
+  const T c_Fmap_1_0 = c[50];
+  const T c_Fmap_1_1 = c[51];
+  const T c_Fmap_2_0 = c[52];
+  const T t0 = c_H_2_0*c_L_0_2*c_Fmap_1_1*u_tau_w1;
+  const T t1 = c_H_2_0*c_L_0_2*c_Fmap_1_1*u_tau_w2;
+  const T t2 = c_H_2_0*c_L_0_2*c_Fmap_1_1*u_tau_w3;
+  const T t3 = c_Fmap_1_1*c_H_1_1*c_L_1_1*u_tau_w2;
+  const T t4 = c_Fmap_1_1*c_H_1_1*c_L_1_1*u_tau_w3;
+  const T t5 = c_Fmap_1_1*c_H_1_0*c_L_1_1*u_tau_w1;
+  const T t6 = -x_v1*x_omega*c_Sinv_0_0*c_Fmap_1_1*c_P_0_0*c_L_1_1;
+  F[0] = T(0);
+  F[1] = c_L_0_1*c_Fmap_0_1*c_H_1_0*u_tau_w1 + c_L_0_1*c_Fmap_0_1*c_H_1_1*u_tau_w3 + c_L_0_1*c_Fmap_0_1*c_H_1_1*u_tau_w2 + c_H_2_0*c_L_0_2*c_Fmap_0_1*u_tau_w3 + c_H_2_0*c_L_0_2*c_Fmap_0_1*u_tau_w2 + c_H_2_0*c_L_0_2*c_Fmap_0_1*u_tau_w1 - x_v1*c_L_0_1*x_omega*c_Sinv_0_0*c_Fmap_0_1*c_P_0_0 - c_Fmap_0_1*u_tau_w1;
+  F[2] = c_H_2_0*c_L_0_2*c_Fmap_1_0*u_tau_w2 + c_H_2_0*c_L_0_2*c_Fmap_1_0*u_tau_w1 + c_H_2_0*c_L_0_2*c_Fmap_1_0*u_tau_w3 - c_Fmap_1_0*u_tau_w2 + c_H_0_2*c_Fmap_1_0*c_L_1_0*u_tau_w3 + c_Fmap_1_0*c_H_1_0*c_L_1_1*u_tau_w1 + c_Fmap_1_0*c_H_1_1*c_L_1_1*u_tau_w3 + c_Fmap_1_0*c_H_1_1*c_L_1_1*u_tau_w2 - x_v1*x_omega*c_Sinv_0_0*c_Fmap_1_0*c_P_0_0*c_L_1_1 + c_H_0_1*c_Fmap_1_0*c_L_1_0*u_tau_w2 + x_v2*x_omega*c_Sinv_0_0*c_Fmap_1_0*c_P_0_0*c_L_1_0;
+  F[3] = t0 + t1 + t2 - c_Fmap_1_1*u_tau_w2 + t3 + t4 + t5 + c_H_0_1*c_Fmap_1_1*c_L_1_0*u_tau_w2 + t6 + x_v2*x_omega*c_Sinv_0_0*c_Fmap_1_1*c_P_0_0*c_L_1_0 + c_H_0_2*c_Fmap_1_1*c_L_1_0*u_tau_w3;
+  F[4] = -u_tau_w3*c_Fmap_2_0 + c_H_2_0*c_L_0_2*u_tau_w2*c_Fmap_2_0 + c_H_2_0*c_L_0_2*u_tau_w3*c_Fmap_2_0 + c_H_2_0*c_L_0_2*u_tau_w1*c_Fmap_2_0 + x_v2*x_omega*c_Sinv_0_0*c_P_0_0*c_L_2_0*c_Fmap_2_0 + c_H_1_1*c_L_1_1*u_tau_w3*c_Fmap_2_0 + c_H_1_1*c_L_1_1*u_tau_w2*c_Fmap_2_0 + c_H_1_0*c_L_1_1*u_tau_w1*c_Fmap_2_0 + c_H_0_1*u_tau_w2*c_L_2_0*c_Fmap_2_0 + c_H_0_2*u_tau_w3*c_L_2_0*c_Fmap_2_0 - x_v1*x_omega*c_Sinv_0_0*c_P_0_0*c_L_1_1*c_Fmap_2_0;
+  F[5] = t0 + t1 + t2 - c_Fmap_1_1*u_tau_w3 + t3 + t4 + t5 + t6 + c_H_0_2*c_Fmap_1_1*u_tau_w3*c_L_2_0 + c_H_0_1*c_Fmap_1_1*u_tau_w2*c_L_2_0 + x_v2*x_omega*c_Sinv_0_0*c_Fmap_1_1*c_P_0_0*c_L_2_0;
+}
+
+// Normal load on each wheel N[i] (N, > 0 while in contact): the whole vehicle's balance of weight, the moments of the horizontal inertial forces at the bodies' heights and the wheels' spin momentum rate; for more than three wheels the loads of a rigid platform on equal vertical wheel stiffnesses (linear in the contact position).
+template <class T>
+void normal_loads(const T* x, const T* u, const T* c, T* N) {
+  const T x_v1 = x[3];
+  const T x_v2 = x[4];
+  const T x_omega = x[5];
+  const T u_tau_w1 = u[0];
+  const T u_tau_w2 = u[1];
+  const T u_tau_w3 = u[2];
+  const T c_Sinv_0_0 = c[3];
+  const T c_H_0_1 = c[10];
+  const T c_H_0_2 = c[11];
+  const T c_H_1_0 = c[12];
+  const T c_H_1_1 = c[13];
+  const T c_H_2_0 = c[14];
+  const T c_P_0_0 = c[15];
+  const T c_B_0_1 = c[17];
+  const T c_B_0_2 = c[18];
+  const T c_B_1_0 = c[19];
+  const T c_B_1_1 = c[20];
+  const T c_B_2_0 = c[21];
+  const T c_Nmap_0_0 = c[57];
+  const T c_Nmap_0_1 = c[58];
+  const T c_Nmap_1_1 = c[59];
+  const T c_Nmap_1_2 = c[60];
+  const T c_Nmap_2_2 = c[61];
+  const T c_Nbody_0_0 = c[62];
+  const T c_Nbody_1_0 = c[63];
+  const T c_Nbody_1_1 = c[64];
+  const T c_Nbody_1_3 = c[65];
+  const T c_Nbody_2_1 = c[66];
+  const T c_Nbody_2_2 = c[67];
+  const T c_Nbody_3_2 = c[68];
+  const T c_Nspin_0_0 = c[69];
+  const T c_Nspin_1_1 = c[70];
+  const T c_Nspin_2_1 = c[71];
+  const T t0 = T(9.8100000000000005)*c_Nmap_0_0*c_Nbody_0_0;
+  const T t1 = (x_omega*x_omega);
+  const T t2 = T(29.43)*c_Nbody_1_0*c_Nmap_0_0;
+  const T t3 = c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*x_v2*x_omega;
+  const T t4 = -T(0.5)*c_Nspin_0_0*c_B_1_0*c_Nmap_1_1*x_v1*x_omega;
+  const T t5 = -c_Nspin_0_0*c_B_1_1*c_Nmap_1_1*c_Nspin_1_1*c_H_1_1*u_tau_w2;
+  const T t6 = -c_Nspin_0_0*c_B_1_1*c_Nmap_1_1*c_Nspin_1_1*c_H_1_1*u_tau_w3;
+  const T t7 = -c_Nspin_0_0*c_B_1_1*c_Nmap_1_1*c_Nspin_1_1*c_H_1_0*u_tau_w1;
+  const T t8 = T(9.8100000000000005)*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_1_1;
+  const T t9 = -c_Nspin_0_0*c_B_2_0*c_Nspin_2_1*c_Nmap_1_1*x_v2*x_omega*c_Sinv_0_0*c_P_0_0;
+  const T t10 = -T(3)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*c_H_0_1*u_tau_w2;
+  const T t11 = -c_Nspin_0_0*c_B_1_0*c_Nmap_1_1*c_H_0_1*c_Nspin_1_1*u_tau_w2;
+  const T t12 = c_Nspin_0_0*c_B_1_1*c_Nspin_2_1*c_Nmap_1_1*x_v1*x_omega*c_Sinv_0_0*c_P_0_0;
+  const T t13 = c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_1_1*t1;
+  const T t14 = T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*t1*c_Nbody_2_1;
+  const T t15 = -c_Nspin_0_0*c_B_1_1*c_Nmap_1_1*x_v2*x_omega;
+  const T t16 = c_Nspin_0_0*c_B_1_1*c_Nmap_1_1*x_v1*x_omega*c_Sinv_0_0*c_Nspin_1_1*c_P_0_0;
+  const T t17 = T(3)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*x_v2*x_omega;
+  const T t18 = -T(3)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*x_v2*x_omega*c_Sinv_0_0*c_P_0_0;
+  const T t19 = -c_Nspin_0_0*c_B_0_2*c_H_2_0*c_Nmap_1_1*c_Nspin_1_1*u_tau_w1;
+  const T t20 = -c_Nspin_0_0*c_B_0_2*c_H_2_0*c_Nmap_1_1*c_Nspin_1_1*u_tau_w2;
+  const T t21 = -c_Nspin_0_0*c_B_0_2*c_H_2_0*c_Nmap_1_1*c_Nspin_1_1*u_tau_w3;
+  const T t22 = -T(3)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*c_H_0_2*u_tau_w3;
+  const T t23 = c_Nbody_1_3*c_Nbody_1_0*c_H_2_0*c_Nmap_1_1*c_Nbody_2_2*u_tau_w3;
+  const T t24 = c_Nbody_1_3*c_Nbody_1_0*c_H_2_0*c_Nmap_1_1*c_Nbody_2_2*u_tau_w2;
+  const T t25 = c_Nbody_1_3*c_Nbody_1_0*c_H_2_0*c_Nmap_1_1*c_Nbody_2_2*u_tau_w1;
+  const T t26 = -c_Nspin_0_0*c_B_1_0*c_Nmap_1_1*c_H_0_2*c_Nspin_1_1*u_tau_w3;
+  const T t27 = -c_Nspin_0_0*c_B_2_0*c_Nspin_2_1*c_Nmap_1_1*c_H_0_2*u_tau_w3;
+  const T t28 = -c_Nspin_0_0*c_B_2_0*c_Nspin_2_1*c_Nmap_1_1*c_H_0_1*u_tau_w2;
+  const T t29 = -c_Nspin_0_0*c_B_1_0*c_Nmap_1_1*x_v2*x_omega*c_Sinv_0_0*c_Nspin_1_1*c_P_0_0;
+  const T t30 = T(19.620000000000001)*c_Nbody_1_0*c_Nmap_1_1*c_Nbody_2_1;
+  const T t31 = -T(0.5)*c_Nspin_0_0*c_B_2_0*c_Nmap_1_1*x_v1*x_omega;
+  const T t32 = -c_Nspin_0_0*c_B_1_1*c_Nspin_2_1*c_Nmap_1_1*c_H_1_0*u_tau_w1;
+  const T t33 = -c_Nspin_0_0*c_B_1_1*c_Nspin_2_1*c_Nmap_1_1*c_H_1_1*u_tau_w2;
+  const T t34 = -c_Nspin_0_0*c_B_1_1*c_Nspin_2_1*c_Nmap_1_1*c_H_1_1*u_tau_w3;
+  const T t35 = -c_Nspin_0_0*c_B_0_2*c_H_2_0*c_Nspin_2_1*c_Nmap_1_1*u_tau_w2;
+  const T t36 = -c_Nspin_0_0*c_B_0_2*c_H_2_0*c_Nspin_2_1*c_Nmap_1_1*u_tau_w3;
+  const T t37 = -c_Nspin_0_0*c_B_0_2*c_H_2_0*c_Nspin_2_1*c_Nmap_1_1*u_tau_w1;
+  const T t38 = c_Nbody_1_3*c_Nbody_1_0*c_H_2_0*c_Nmap_1_1*c_Nbody_3_2*u_tau_w1;
+  const T t39 = c_Nbody_1_3*c_Nbody_1_0*c_H_2_0*c_Nmap_1_1*c_Nbody_3_2*u_tau_w3;
+  const T t40 = c_Nbody_1_3*c_Nbody_1_0*c_H_2_0*c_Nmap_1_1*c_Nbody_3_2*u_tau_w2;
+  N[0] = -c_Nspin_0_0*c_B_1_0*c_Nmap_0_1*x_v2*x_omega*c_Sinv_0_0*c_Nspin_1_1*c_P_0_0 + t0 - c_Nspin_0_0*c_B_2_0*c_Nmap_0_1*c_Nspin_2_1*x_v2*x_omega*c_Sinv_0_0*c_P_0_0 - T(0.5)*c_Nspin_0_0*c_B_1_0*c_Nmap_0_1*x_v1*x_omega - c_Nspin_0_0*c_B_1_1*c_Nmap_0_1*c_Nspin_2_1*c_H_1_0*u_tau_w1 - c_Nspin_0_0*c_B_1_1*c_Nmap_0_1*c_Nspin_2_1*c_H_1_1*u_tau_w2 - c_Nspin_0_0*c_B_1_1*c_Nmap_0_1*c_Nspin_2_1*c_H_1_1*u_tau_w3 + T(9.8100000000000005)*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_1 - c_Nspin_0_0*c_B_2_0*c_Nmap_0_1*c_Nspin_2_1*c_H_0_2*u_tau_w3 - c_Nspin_0_0*c_B_2_0*c_Nmap_0_1*c_Nspin_2_1*c_H_0_1*u_tau_w2 - T(0.5)*c_Nspin_0_0*c_B_2_0*c_Nmap_0_1*x_v1*x_omega + c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_1*t1 - c_Nspin_0_0*c_B_1_0*c_Nmap_0_1*c_H_0_2*c_Nspin_1_1*u_tau_w3 - c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*c_H_2_0*c_Nspin_1_1*u_tau_w2 - c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*c_H_2_0*c_Nspin_1_1*u_tau_w3 - c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*c_H_2_0*c_Nspin_1_1*u_tau_w1 - c_Nspin_0_0*c_B_1_1*c_Nmap_0_1*c_Nspin_1_1*c_H_1_0*u_tau_w1 - c_Nspin_0_0*c_B_1_1*c_Nmap_0_1*c_Nspin_1_1*c_H_1_1*u_tau_w3 - c_Nspin_0_0*c_B_1_1*c_Nmap_0_1*c_Nspin_1_1*c_H_1_1*u_tau_w2 + c_Nspin_0_0*c_B_1_1*c_Nmap_0_1*x_v1*x_omega*c_Sinv_0_0*c_Nspin_1_1*c_P_0_0 + c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_2_0*c_Nbody_3_2*u_tau_w1 + c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_2_0*c_Nbody_3_2*u_tau_w2 + c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_2_0*c_Nbody_3_2*u_tau_w3 - T(3)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_0_2*u_tau_w3 - T(3)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_0_1*u_tau_w2 + T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*t1*c_Nbody_2_1 - c_Nspin_0_0*c_B_1_0*c_Nmap_0_1*c_H_0_1*c_Nspin_1_1*u_tau_w2 - c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*c_H_2_0*c_Nspin_2_1*u_tau_w1 - c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*c_H_2_0*c_Nspin_2_1*u_tau_w2 - c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*c_H_2_0*c_Nspin_2_1*u_tau_w3 - T(3)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*x_v2*x_omega*c_Sinv_0_0*c_P_0_0 + c_Nspin_0_0*c_B_1_1*c_Nmap_0_1*c_Nspin_2_1*x_v1*x_omega*c_Sinv_0_0*c_P_0_0 + T(3)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*x_v2*x_omega + T(19.620000000000001)*c_Nbody_1_0*c_Nmap_0_1*c_Nbody_2_1 + t2 + c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*x_v2*x_omega - c_Nspin_0_0*c_B_1_1*c_Nmap_0_1*x_v2*x_omega + c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_2_0*c_Nbody_2_2*u_tau_w3 + c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_2_0*c_Nbody_2_2*u_tau_w2 + c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_2_0*c_Nbody_2_2*u_tau_w1;
+  N[1] = -c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_H_2_0*c_Nmap_1_2*u_tau_w1 - c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_H_2_0*c_Nmap_1_2*u_tau_w3 - c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_H_2_0*c_Nmap_1_2*u_tau_w2 + t3 + t4 + t5 + t6 + t7 - c_Nspin_0_0*c_B_1_1*c_Nmap_1_2*x_v1*x_omega*c_Sinv_0_0*c_P_0_0 + t8 + t9 + t10 + t0 + t11 + t12 + t13 + T(0.5)*c_Nspin_0_0*c_B_2_0*c_Nmap_1_2*x_v2*x_omega*c_Sinv_0_0*c_P_0_0 - T(3)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_2*c_H_1_1*u_tau_w2 + T(0.5)*c_Nspin_0_0*c_B_1_0*c_Nmap_1_2*c_H_0_2*u_tau_w3 - T(3)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_2*c_H_1_1*u_tau_w3 - T(3)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_2*c_H_1_0*u_tau_w1 - c_Nspin_0_0*c_B_2_0*c_Nspin_2_1*c_Nmap_1_2*x_v1*x_omega + t14 + t15 - c_Nspin_0_0*c_B_0_1*c_Nmap_1_2*c_H_1_1*u_tau_w3 - c_Nspin_0_0*c_B_0_1*c_Nmap_1_2*c_H_1_1*u_tau_w2 - c_Nspin_0_0*c_B_0_1*c_Nmap_1_2*c_H_1_0*u_tau_w1 - T(2)*c_Nbody_1_3*c_Nbody_1_0*c_H_2_0*c_Nmap_1_2*c_Nbody_2_1*u_tau_w3 - T(2)*c_Nbody_1_3*c_Nbody_1_0*c_H_2_0*c_Nmap_1_2*c_Nbody_2_1*u_tau_w2 - T(2)*c_Nbody_1_3*c_Nbody_1_0*c_H_2_0*c_Nmap_1_2*c_Nbody_2_1*u_tau_w1 + T(9.8100000000000005)*c_Nbody_1_0*c_Nmap_1_2*c_Nbody_2_2 + t16 - c_Nspin_0_0*c_B_1_0*c_Nmap_1_2*x_v1*x_omega*c_Nspin_1_1 - c_Nspin_0_0*c_B_1_1*c_Nmap_1_2*x_v2*x_omega*c_Nspin_1_1 + c_Nspin_0_0*c_B_1_1*c_Nmap_1_2*c_H_1_0*u_tau_w1 + c_Nspin_0_0*c_B_1_1*c_Nmap_1_2*c_H_1_1*u_tau_w2 + c_Nspin_0_0*c_B_1_1*c_Nmap_1_2*c_H_1_1*u_tau_w3 + T(0.5)*c_Nspin_0_0*c_B_1_0*c_Nmap_1_2*c_H_0_1*u_tau_w2 - c_Nspin_0_0*c_B_1_1*c_Nspin_2_1*c_Nmap_1_2*x_v2*x_omega + t17 + t18 + T(9.8100000000000005)*c_Nbody_1_0*c_Nmap_1_2*c_Nbody_3_2 + t19 + t20 + t21 + t22 + t23 + t24 + t25 + T(0.5)*c_Nspin_0_0*c_B_2_0*c_Nmap_1_2*c_H_0_2*u_tau_w3 + T(0.5)*c_Nspin_0_0*c_B_2_0*c_Nmap_1_2*c_H_0_1*u_tau_w2 + t26 + c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_2*t1*c_Nbody_2_2 + t27 + t28 + c_Nspin_0_0*c_B_0_1*c_Nmap_1_2*x_v1*x_omega*c_Sinv_0_0*c_P_0_0 + T(3)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_2*x_v1*x_omega*c_Sinv_0_0*c_P_0_0 + t29 + T(0.5)*c_Nspin_0_0*c_B_1_0*c_Nmap_1_2*x_v2*x_omega*c_Sinv_0_0*c_P_0_0 + t30 + t31 + c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_2*t1*c_Nbody_3_2 + t32 + t33 + t34 + t35 + t36 + t37 - c_Nspin_0_0*c_B_0_2*c_Nspin_2_1*c_Nmap_1_2*t1 + t38 + t39 + t40 - c_Nspin_0_0*c_B_0_2*c_Nmap_1_2*t1*c_Nspin_1_1 - T(3)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_2*x_v1*x_omega + t2;
+  N[2] = t3 + t4 + t5 + t6 + t7 + T(0.5)*c_Nspin_0_0*c_Nmap_2_2*c_B_2_0*c_H_0_1*u_tau_w2 + t8 + t9 + c_Nmap_2_2*c_Nbody_1_3*c_Nbody_1_0*t1*c_Nbody_3_2 + t10 + t0 + T(0.5)*c_Nspin_0_0*c_Nmap_2_2*c_B_1_0*c_H_0_2*u_tau_w3 + t11 + t12 + T(0.5)*c_Nspin_0_0*c_Nmap_2_2*c_B_2_0*x_v2*x_omega*c_Sinv_0_0*c_P_0_0 - c_Nspin_0_0*c_B_0_1*c_Nmap_2_2*c_H_1_0*u_tau_w1 - c_Nspin_0_0*c_B_0_1*c_Nmap_2_2*c_H_1_1*u_tau_w2 - c_Nspin_0_0*c_B_0_1*c_Nmap_2_2*c_H_1_1*u_tau_w3 + t13 + T(0.5)*c_Nspin_0_0*c_Nmap_2_2*c_B_1_0*c_H_0_1*u_tau_w2 - T(3)*c_Nmap_2_2*c_Nbody_1_3*c_Nbody_1_0*x_v1*x_omega + T(0.5)*c_Nspin_0_0*c_Nmap_2_2*c_B_2_0*c_H_0_2*u_tau_w3 + t14 + t15 - T(2)*c_Nmap_2_2*c_Nbody_1_3*c_Nbody_1_0*c_H_2_0*c_Nbody_2_1*u_tau_w2 - T(2)*c_Nmap_2_2*c_Nbody_1_3*c_Nbody_1_0*c_H_2_0*c_Nbody_2_1*u_tau_w3 - T(2)*c_Nmap_2_2*c_Nbody_1_3*c_Nbody_1_0*c_H_2_0*c_Nbody_2_1*u_tau_w1 + t16 + T(3)*c_Nmap_2_2*c_Nbody_1_3*c_Nbody_1_0*x_v1*x_omega*c_Sinv_0_0*c_P_0_0 - c_Nspin_0_0*c_Nmap_2_2*c_B_1_0*x_v1*x_omega*c_Nspin_1_1 + t17 - c_Nmap_2_2*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_H_2_0*u_tau_w3 - c_Nmap_2_2*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_H_2_0*u_tau_w2 - c_Nmap_2_2*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_H_2_0*u_tau_w1 + T(0.5)*c_Nspin_0_0*c_Nmap_2_2*c_B_1_0*x_v2*x_omega*c_Sinv_0_0*c_P_0_0 + t18 + t19 + t20 + t21 + t22 + t23 + t24 + t25 + t26 + t27 + t28 + t29 - T(3)*c_Nmap_2_2*c_Nbody_1_3*c_Nbody_1_0*c_H_1_1*u_tau_w2 - T(3)*c_Nmap_2_2*c_Nbody_1_3*c_Nbody_1_0*c_H_1_1*u_tau_w3 - T(3)*c_Nmap_2_2*c_Nbody_1_3*c_Nbody_1_0*c_H_1_0*u_tau_w1 + t30 - c_Nspin_0_0*c_Nmap_2_2*c_B_2_0*c_Nspin_2_1*x_v1*x_omega + t31 + t32 + t33 + t34 + t35 + t36 + t37 + t38 + t39 + t40 + c_Nspin_0_0*c_B_0_1*c_Nmap_2_2*x_v1*x_omega*c_Sinv_0_0*c_P_0_0 - c_Nspin_0_0*c_B_0_2*c_Nmap_2_2*c_Nspin_2_1*t1 + T(9.8100000000000005)*c_Nmap_2_2*c_Nbody_1_0*c_Nbody_2_2 + t2 + c_Nspin_0_0*c_Nmap_2_2*c_B_1_1*c_H_1_1*u_tau_w2 + c_Nspin_0_0*c_Nmap_2_2*c_B_1_1*c_H_1_1*u_tau_w3 + c_Nspin_0_0*c_Nmap_2_2*c_B_1_1*c_H_1_0*u_tau_w1 + T(9.8100000000000005)*c_Nmap_2_2*c_Nbody_1_0*c_Nbody_3_2 + c_Nmap_2_2*c_Nbody_1_3*c_Nbody_1_0*t1*c_Nbody_2_2 - c_Nspin_0_0*c_Nmap_2_2*c_B_1_1*x_v2*x_omega*c_Nspin_1_1 - c_Nspin_0_0*c_Nmap_2_2*c_B_1_1*x_v1*x_omega*c_Sinv_0_0*c_P_0_0 - c_Nspin_0_0*c_B_0_2*c_Nmap_2_2*t1*c_Nspin_1_1 - c_Nspin_0_0*c_Nmap_2_2*c_B_1_1*c_Nspin_2_1*x_v2*x_omega;
+}
+
+// Friction coefficient mu of each wheel's contact (0 where the spec gives none: see mu_given).
+template <class T>
+void friction_coefficients(const T* c, T* mu) {
+  (void)c;
+  mu[0] = T(0);
+  mu[1] = T(0);
+  mu[2] = T(0);
 }
 
 }  // namespace omnigen::models::kiwi3

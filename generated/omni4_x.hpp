@@ -8,7 +8,7 @@
 // (double, float, ceres::Jet, ...), allocates nothing, throws nothing and keeps no state. Arrays are plain
 // pointers; matrices are row-major. Outputs may alias inputs (all inputs are read first).
 //
-//   nx = 6 states, nu = 4 inputs, np = 8 parameters, nc = 42 prepared constants, nw = 4 wheels
+//   nx = 6 states, nu = 4 inputs, np = 8 parameters, nc = 60 prepared constants, nw = 4 wheels
 //
 //   state x:
 //     x[0] x [m] position of O, world
@@ -56,6 +56,12 @@
 //         Inverse-dynamics regressor: residual = Y theta - bu = S zdot - X0(z) - G tau_axle(u, rates), zero exactly on the equations of motion; Y[a*ntheta + j] (row-major 3 x ntheta) = d residual_a / d theta_j, theta = p[theta_index[j]] (masses, inertias, friction); bu = the theta-free part (actuator torques through G). Geometry and actuator constants are read from p.
 //     void base_parameters(const T* p[np], T* beta[nbase])
 //         Base parameters beta[k] (formulas in base_formulas): Y theta = Y[:, base_columns] beta for every state, so beta is what the data can determine.
+//     void contact_forces(const T* x[nx], const T* u[nu], const T* c[nc], T* F[2*nw])
+//         Ground force on each wheel at its contact, body frame, F[2*i] = Fx, F[2*i+1] = Fy (N): along the roller axis (ideal rollers), F_i = -lambda_i a_i / (r_i cos gamma_i); sum_i F_i = m a_c.
+//     void normal_loads(const T* x[nx], const T* u[nu], const T* c[nc], T* N[nw])
+//         Normal load on each wheel N[i] (N, > 0 while in contact): the whole vehicle's balance of weight, the moments of the horizontal inertial forces at the bodies' heights and the wheels' spin momentum rate; for more than three wheels the loads of a rigid platform on equal vertical wheel stiffnesses (linear in the contact position).
+//     void friction_coefficients(const T* c[nc], T* mu[nw])
+//         Friction coefficient mu of each wheel's contact (0 where the spec gives none: see mu_given).
 
 #ifndef OMNIGEN_MODEL_omni4_x
 #define OMNIGEN_MODEL_omni4_x
@@ -68,7 +74,7 @@ namespace omnigen::models::omni4_x {
 inline constexpr int nx = 6;
 inline constexpr int nu = 4;
 inline constexpr int np = 8;
-inline constexpr int nc = 42;
+inline constexpr int nc = 60;
 inline constexpr int nw = 4;
 inline constexpr const char* model_name = "omni4_x";
 inline constexpr const char* formalism = "quasi";
@@ -87,6 +93,9 @@ inline constexpr std::array<const char*, ntheta> theta_names = {"m0", "J0", "mw"
 inline constexpr std::array<int, ntheta> theta_index = {0, 1, 2, 3, 4};
 inline constexpr std::array<int, nbase> base_columns = {0, 1, 2, 3};  // theta column of each base parameter
 inline constexpr std::array<const char*, nbase> base_formulas = {"m0", "J0 + 4*Jd", "mw", "Ja"};
+// Contact (contact_forces, normal_loads): whether the spec gives platform.com_height (else 0) and each wheel's mu.
+inline constexpr bool com_height_given = false;
+inline constexpr std::array<bool, nw> mu_given = {false, false, false, false};
 
 // Computes the nc prepared constants c from the np parameters p; call once per parameter set.
 template <class T>
@@ -161,6 +170,18 @@ void prepare(const T* p, T* c) {
   const T c_Gpinv_1_2 = T(2)*c_GGtinv_0_2*c_G_0_0 + t22;
   const T c_Gpinv_3_0 = t20 + t17 + t19;
   const T c_Gpinv_3_2 = T(2)*c_G_0_2*c_GGtinv_0_2 + t22;
+  const T c_AAt_1_1 = T(2)*t1;
+  const T t23 = (c_AAt_1_1*c_AAt_1_1);
+  const T c_AAtinv_det = T(4)*t23;
+  const T t24 = T(1)/c_AAtinv_det;
+  const T c_AAtinv_0_0 = t24*t23;
+  const T c_AAtinv_1_1 = T(4)*c_AAt_1_1*t24;
+  const T c_Nmap_0_1 = T(0.5)*t8*p_L*c_AAtinv_1_1;
+  const T c_Nmap_1_1 = -T(0.5)*t8*p_L*c_AAtinv_1_1;
+  const T c_Nbody_1_1 = T(0.5)*t8*p_L;
+  const T c_Nbody_2_1 = -T(0.5)*t8*p_L;
+  const T c_Nspin_0_1 = -T(0.5)*t8;
+  const T c_Nspin_0_2 = T(0.5)*t8;
   c[0] = c_S_0_0;
   c[1] = c_S_1_2;
   c[2] = c_S_2_2;
@@ -203,6 +224,24 @@ void prepare(const T* p, T* c) {
   c[39] = c_Gpinv_1_2;
   c[40] = c_Gpinv_3_0;
   c[41] = c_Gpinv_3_2;
+  c[42] = c_G_0_2;
+  c[43] = c_G_0_0;
+  c[44] = c_AAt_1_1;
+  c[45] = c_AAtinv_det;
+  c[46] = c_AAtinv_0_0;
+  c[47] = c_AAtinv_1_1;
+  c[48] = c_AAtinv_0_0;
+  c[49] = c_Nmap_0_1;
+  c[50] = c_Nmap_1_1;
+  c[51] = p_m0;
+  c[52] = p_cx;
+  c[53] = p_mw;
+  c[54] = c_Nbody_1_1;
+  c[55] = p_r;
+  c[56] = c_Nbody_2_1;
+  c[57] = p_Ja;
+  c[58] = c_Nspin_0_1;
+  c[59] = c_Nspin_0_2;
 }
 
 // State derivative xdot = f(x, u) (Borisov Eq. 2.3 with the kinematics).
@@ -814,6 +853,256 @@ void base_parameters(const T* p, T* beta) {
   beta[1] = p_J0 + T(4)*p_Jd;
   beta[2] = p_mw;
   beta[3] = p_Ja;
+}
+
+// Ground force on each wheel at its contact, body frame, F[2*i] = Fx, F[2*i+1] = Fy (N): along the roller axis (ideal rollers), F_i = -lambda_i a_i / (r_i cos gamma_i); sum_i F_i = m a_c.
+template <class T>
+void contact_forces(const T* x, const T* u, const T* c, T* F) {
+  const T x_v1 = x[3];
+  const T x_v2 = x[4];
+  const T x_omega = x[5];
+  const T u_tau_fl = u[0];
+  const T u_tau_rl = u[1];
+  const T u_tau_rr = u[2];
+  const T u_tau_fr = u[3];
+  const T c_Sinv_0_0 = c[4];
+  const T c_Sinv_1_1 = c[5];
+  const T c_Sinv_1_2 = c[6];
+  const T c_Sinv_2_2 = c[7];
+  const T c_H_0_0 = c[11];
+  const T c_H_0_2 = c[12];
+  const T c_H_1_0 = c[13];
+  const T c_H_1_1 = c[14];
+  const T c_H_2_0 = c[15];
+  const T c_H_2_1 = c[16];
+  const T c_P_0_0 = c[17];
+  const T c_P_1_2 = c[18];
+  const T c_L_0_0 = c[23];
+  const T c_L_0_1 = c[24];
+  const T c_L_0_2 = c[25];
+  const T c_Fmap_0_0 = c[42];
+  const T c_Fmap_0_1 = c[43];
+  const T t0 = (x_omega*x_omega);
+  const T t1 = c_P_1_2*c_L_0_0*c_Sinv_0_0*t0*c_Fmap_0_0;
+  const T t2 = c_H_0_0*c_L_0_0*c_Fmap_0_0*u_tau_fl;
+  const T t3 = -c_P_1_2*c_Sinv_2_2*x_v1*c_L_0_2*x_omega*c_Fmap_0_0;
+  const T t4 = x_v2*c_L_0_0*x_omega*c_Sinv_0_0*c_Fmap_0_0*c_P_0_0;
+  const T t5 = c_H_0_0*c_L_0_0*c_Fmap_0_0*u_tau_rl;
+  const T t6 = c_H_2_0*c_L_0_2*c_Fmap_0_0*u_tau_fr;
+  const T t7 = c_H_2_0*c_L_0_2*c_Fmap_0_0*u_tau_fl;
+  const T t8 = c_H_2_1*c_L_0_2*c_Fmap_0_0*u_tau_rr;
+  const T t9 = c_H_2_1*c_L_0_2*c_Fmap_0_0*u_tau_rl;
+  const T t10 = c_H_0_2*c_L_0_0*c_Fmap_0_0*u_tau_rr;
+  const T t11 = c_H_0_2*c_L_0_0*c_Fmap_0_0*u_tau_fr;
+  const T t12 = -x_v1*c_L_0_2*x_omega*c_Fmap_0_0*c_Sinv_1_2*c_P_0_0;
+  const T t13 = c_L_0_1*c_Fmap_0_1*c_H_1_1*u_tau_rl;
+  const T t14 = c_L_0_1*c_Fmap_0_1*c_H_1_1*u_tau_rr;
+  const T t15 = -x_v1*c_L_0_2*x_omega*c_Fmap_0_1*c_Sinv_1_2*c_P_0_0;
+  const T t16 = -c_P_1_2*c_Sinv_2_2*x_v1*c_L_0_2*x_omega*c_Fmap_0_1;
+  const T t17 = c_H_2_0*c_L_0_2*c_Fmap_0_1*u_tau_fr;
+  const T t18 = c_H_2_0*c_L_0_2*c_Fmap_0_1*u_tau_fl;
+  const T t19 = -x_v1*c_L_0_1*x_omega*c_Fmap_0_1*c_Sinv_1_1*c_P_0_0;
+  const T t20 = c_H_2_1*c_L_0_2*c_Fmap_0_1*u_tau_rr;
+  const T t21 = c_H_2_1*c_L_0_2*c_Fmap_0_1*u_tau_rl;
+  const T t22 = -c_P_1_2*x_v1*c_L_0_1*x_omega*c_Fmap_0_1*c_Sinv_1_2;
+  const T t23 = c_L_0_1*c_Fmap_0_1*c_H_1_0*u_tau_fr;
+  const T t24 = c_L_0_1*c_Fmap_0_1*c_H_1_0*u_tau_fl;
+  const T t25 = -c_P_1_2*x_v1*c_L_0_0*x_omega*c_Fmap_0_0*c_Sinv_1_2;
+  const T t26 = c_L_0_0*c_Fmap_0_0*c_H_1_1*u_tau_rr;
+  const T t27 = c_L_0_0*c_Fmap_0_0*c_H_1_1*u_tau_rl;
+  const T t28 = c_L_0_0*c_Fmap_0_0*c_H_1_0*u_tau_fl;
+  const T t29 = c_L_0_0*c_Fmap_0_0*c_H_1_0*u_tau_fr;
+  const T t30 = -x_v1*c_L_0_0*x_omega*c_Fmap_0_0*c_Sinv_1_1*c_P_0_0;
+  const T t31 = t25 + t1 + t2 + t3 + t26 + t27 + t4 + t5 + t6 + t7 + t8 + t9 + t28 + t29 + t10 - c_Fmap_0_0*u_tau_rl + t11 + t30 + t12;
+  const T t32 = c_H_0_0*c_L_0_1*c_Fmap_0_1*u_tau_fl;
+  const T t33 = c_H_0_0*c_L_0_1*c_Fmap_0_1*u_tau_rl;
+  const T t34 = c_P_1_2*c_L_0_1*c_Sinv_0_0*t0*c_Fmap_0_1;
+  const T t35 = x_v2*c_L_0_1*x_omega*c_Sinv_0_0*c_Fmap_0_1*c_P_0_0;
+  const T t36 = c_H_0_2*c_L_0_1*c_Fmap_0_1*u_tau_fr;
+  const T t37 = c_H_0_2*c_L_0_1*c_Fmap_0_1*u_tau_rr;
+  const T t38 = t32 + t13 + t14 + t15 + t33 + t34 + t16 + t35 + t17 + t18 + t19 + t20 + t21 + t22 + t36 - c_Fmap_0_1*u_tau_fr + t23 + t24 + t37;
+  F[0] = t1 + c_L_0_1*c_Fmap_0_0*c_H_1_1*u_tau_rr + c_L_0_1*c_Fmap_0_0*c_H_1_1*u_tau_rl + t2 + t3 + t4 + t5 + t6 + t7 + t8 + t9 - c_P_1_2*x_v1*c_L_0_1*x_omega*c_Fmap_0_0*c_Sinv_1_2 - x_v1*c_L_0_1*x_omega*c_Fmap_0_0*c_Sinv_1_1*c_P_0_0 + t10 - c_Fmap_0_0*u_tau_fl + c_L_0_1*c_Fmap_0_0*c_H_1_0*u_tau_fr + c_L_0_1*c_Fmap_0_0*c_H_1_0*u_tau_fl + t11 + t12;
+  F[1] = t13 + t14 + c_P_1_2*c_L_0_0*c_Sinv_0_0*t0*c_Fmap_0_1 + t15 + c_H_0_0*c_L_0_0*c_Fmap_0_1*u_tau_fl + t16 + x_v2*c_L_0_0*x_omega*c_Sinv_0_0*c_Fmap_0_1*c_P_0_0 + c_H_0_0*c_L_0_0*c_Fmap_0_1*u_tau_rl + t17 + t18 + t19 + t20 + t21 + t22 + c_H_0_2*c_L_0_0*c_Fmap_0_1*u_tau_rr - c_Fmap_0_1*u_tau_fl + t23 + t24 + c_H_0_2*c_L_0_0*c_Fmap_0_1*u_tau_fr;
+  F[2] = t31;
+  F[3] = t31;
+  F[4] = c_L_0_0*c_Fmap_0_1*c_H_1_0*u_tau_fl + c_L_0_0*c_Fmap_0_1*c_H_1_0*u_tau_fr + t32 - c_P_1_2*x_v1*c_L_0_0*x_omega*c_Fmap_0_1*c_Sinv_1_2 + c_L_0_0*c_Fmap_0_1*c_H_1_1*u_tau_rr + c_L_0_0*c_Fmap_0_1*c_H_1_1*u_tau_rl + t15 + t33 + t34 + t16 - x_v1*c_L_0_0*x_omega*c_Fmap_0_1*c_Sinv_1_1*c_P_0_0 + t35 + t17 + t18 + t20 + t21 + t36 - c_Fmap_0_1*u_tau_rr + t37;
+  F[5] = c_H_0_0*c_L_0_1*c_Fmap_0_0*u_tau_fl + t25 + c_H_0_0*c_L_0_1*c_Fmap_0_0*u_tau_rl + c_P_1_2*c_L_0_1*c_Sinv_0_0*t0*c_Fmap_0_0 + t3 + t26 + t27 + x_v2*c_L_0_1*x_omega*c_Sinv_0_0*c_Fmap_0_0*c_P_0_0 + t6 + t7 + t8 + t9 + c_H_0_2*c_L_0_1*c_Fmap_0_0*u_tau_fr + t28 + t29 - c_Fmap_0_0*u_tau_rr + t30 + c_H_0_2*c_L_0_1*c_Fmap_0_0*u_tau_rr + t12;
+  F[6] = t38;
+  F[7] = t38;
+}
+
+// Normal load on each wheel N[i] (N, > 0 while in contact): the whole vehicle's balance of weight, the moments of the horizontal inertial forces at the bodies' heights and the wheels' spin momentum rate; for more than three wheels the loads of a rigid platform on equal vertical wheel stiffnesses (linear in the contact position).
+template <class T>
+void normal_loads(const T* x, const T* u, const T* c, T* N) {
+  const T x_v1 = x[3];
+  const T x_v2 = x[4];
+  const T x_omega = x[5];
+  const T u_tau_fl = u[0];
+  const T u_tau_rl = u[1];
+  const T u_tau_rr = u[2];
+  const T u_tau_fr = u[3];
+  const T c_Sinv_0_0 = c[4];
+  const T c_Sinv_1_1 = c[5];
+  const T c_Sinv_1_2 = c[6];
+  const T c_Sinv_2_2 = c[7];
+  const T c_H_0_0 = c[11];
+  const T c_H_0_2 = c[12];
+  const T c_H_1_0 = c[13];
+  const T c_H_1_1 = c[14];
+  const T c_H_2_0 = c[15];
+  const T c_H_2_1 = c[16];
+  const T c_P_0_0 = c[17];
+  const T c_P_1_2 = c[18];
+  const T c_B_0_0 = c[20];
+  const T c_B_0_1 = c[21];
+  const T c_B_0_2 = c[22];
+  const T c_Nmap_0_0 = c[48];
+  const T c_Nmap_0_1 = c[49];
+  const T c_Nmap_1_1 = c[50];
+  const T c_Nbody_0_0 = c[51];
+  const T c_Nbody_0_1 = c[52];
+  const T c_Nbody_1_0 = c[53];
+  const T c_Nbody_1_1 = c[54];
+  const T c_Nbody_1_3 = c[55];
+  const T c_Nbody_2_1 = c[56];
+  const T c_Nspin_0_0 = c[57];
+  const T c_Nspin_0_1 = c[58];
+  const T c_Nspin_0_2 = c[59];
+  const T t0 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_0_0*u_tau_fl;
+  const T t1 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_0_2*u_tau_fr;
+  const T t2 = T(4)*c_P_1_2*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*x_v1*x_omega*c_Sinv_1_2;
+  const T t3 = (x_omega*x_omega);
+  const T t4 = T(9.8100000000000005)*c_Nmap_0_0*c_Nbody_0_0;
+  const T t5 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_0_0*u_tau_rl;
+  const T t6 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_0_2*u_tau_rr;
+  const T t7 = -c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_0_0*u_tau_fl;
+  const T t8 = -c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_0_2*u_tau_fr;
+  const T t9 = -c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_0_0*u_tau_fl;
+  const T t10 = -c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_0_2*u_tau_fr;
+  const T t11 = -c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_1_1*u_tau_rl;
+  const T t12 = -c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_1_1*u_tau_rr;
+  const T t13 = -c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_0_2*u_tau_rr;
+  const T t14 = -c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_0_0*u_tau_rl;
+  const T t15 = T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*x_v1*x_omega*c_Sinv_1_1*c_P_0_0;
+  const T t16 = -c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_1_0*u_tau_fr;
+  const T t17 = -c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_1_0*u_tau_fl;
+  const T t18 = -T(4)*c_P_1_2*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_Sinv_0_0*t3;
+  const T t19 = c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*x_v1*x_omega*c_Sinv_1_1*c_P_0_0;
+  const T t20 = c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*x_v1*x_omega;
+  const T t21 = -c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*x_v2*x_omega;
+  const T t22 = T(39.240000000000002)*c_Nbody_1_0*c_Nmap_0_0;
+  const T t23 = -c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*x_v2*x_omega;
+  const T t24 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*x_v1*x_omega;
+  const T t25 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*x_v2*x_omega*c_Sinv_0_0*c_P_0_0;
+  const T t26 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_1_1*u_tau_rl;
+  const T t27 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_1_1*u_tau_rr;
+  const T t28 = c_P_1_2*c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*x_v1*x_omega*c_Sinv_1_2;
+  const T t29 = T(9.8100000000000005)*c_Nmap_0_1*c_Nbody_0_1*c_Nbody_0_0;
+  const T t30 = c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*x_v1*x_omega*c_Sinv_1_1*c_P_0_0;
+  const T t31 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_1_0*u_tau_fl;
+  const T t32 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_1_0*u_tau_fr;
+  const T t33 = T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*x_v2*x_omega;
+  const T t34 = -c_P_1_2*c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_Sinv_0_0*t3;
+  const T t35 = c_P_1_2*c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*x_v1*x_omega*c_Sinv_1_2;
+  const T t36 = -c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*x_v2*x_omega*c_Sinv_0_0*c_P_0_0;
+  const T t37 = -c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_1_1*u_tau_rl;
+  const T t38 = -c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_1_1*u_tau_rr;
+  const T t39 = -c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*x_v2*x_omega*c_Sinv_0_0*c_P_0_0;
+  const T t40 = c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*x_v1*x_omega;
+  const T t41 = -c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_0_2*u_tau_rr;
+  const T t42 = -c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_0_0*u_tau_rl;
+  const T t43 = -c_P_1_2*c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_Sinv_0_0*t3;
+  const T t44 = -c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_1_0*u_tau_fl;
+  const T t45 = -c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_1_0*u_tau_fr;
+  const T t46 = T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_1*t3;
+  const T t47 = -c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_H_1_1*u_tau_rl;
+  const T t48 = -c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_H_1_1*u_tau_rr;
+  const T t49 = T(2)*c_P_1_2*c_Nspin_0_2*c_Nspin_0_0*c_B_0_2*c_Sinv_2_2*c_Nmap_1_1*x_v1*x_omega;
+  const T t50 = -T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_2*c_H_2_0*c_Nmap_1_1*u_tau_fr;
+  const T t51 = -T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_2*c_H_2_0*c_Nmap_1_1*u_tau_fl;
+  const T t52 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*c_H_0_2*u_tau_fr;
+  const T t53 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*c_H_0_0*u_tau_fl;
+  const T t54 = -c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_H_1_0*u_tau_fr;
+  const T t55 = -c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_H_1_0*u_tau_fl;
+  const T t56 = T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*t3*c_Nbody_2_1;
+  const T t57 = c_P_1_2*c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*x_v1*x_omega*c_Sinv_1_2;
+  const T t58 = T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*x_v2*x_omega;
+  const T t59 = -T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_2*c_H_2_1*c_Nmap_1_1*u_tau_rr;
+  const T t60 = -T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_2*c_H_2_1*c_Nmap_1_1*u_tau_rl;
+  const T t61 = T(19.620000000000001)*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_1;
+  const T t62 = -T(4)*c_P_1_2*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*c_Sinv_0_0*t3;
+  const T t63 = T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*t3*c_Nbody_2_1;
+  const T t64 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*x_v2*x_omega*c_Sinv_0_0*c_P_0_0;
+  const T t65 = -T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_2*c_H_2_1*c_Nmap_1_1*u_tau_rr;
+  const T t66 = -T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_2*c_H_2_1*c_Nmap_1_1*u_tau_rl;
+  const T t67 = -c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_H_1_0*u_tau_fr;
+  const T t68 = -c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_H_1_0*u_tau_fl;
+  const T t69 = -T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*c_H_2_0*u_tau_fr;
+  const T t70 = -T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*c_H_2_0*u_tau_fl;
+  const T t71 = T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_1_1*t3;
+  const T t72 = T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_2*c_Nmap_1_1*x_v1*x_omega*c_Sinv_1_2*c_P_0_0;
+  const T t73 = -T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_2*c_H_2_0*c_Nmap_1_1*u_tau_fl;
+  const T t74 = -T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_2*c_H_2_0*c_Nmap_1_1*u_tau_fr;
+  const T t75 = T(19.620000000000001)*c_Nbody_1_0*c_Nmap_1_1*c_Nbody_2_1;
+  const T t76 = T(9.8100000000000005)*c_Nmap_1_1*c_Nbody_0_1*c_Nbody_0_0;
+  const T t77 = -c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_H_1_1*u_tau_rl;
+  const T t78 = -c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_H_1_1*u_tau_rr;
+  const T t79 = c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*x_v1*x_omega*c_Sinv_1_1*c_P_0_0;
+  const T t80 = c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*x_v1*x_omega;
+  const T t81 = T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_2*c_Nmap_1_1*x_v1*x_omega*c_Sinv_1_2*c_P_0_0;
+  const T t82 = -T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*c_H_2_1*u_tau_rr;
+  const T t83 = -T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*c_H_2_1*u_tau_rl;
+  const T t84 = T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*x_v1*x_omega*c_Sinv_1_2*c_P_0_0;
+  const T t85 = T(2)*c_P_1_2*c_Nspin_0_1*c_Nspin_0_0*c_B_0_2*c_Sinv_2_2*c_Nmap_1_1*x_v1*x_omega;
+  const T t86 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*c_H_0_0*u_tau_rl;
+  const T t87 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*c_H_0_2*u_tau_rr;
+  const T t88 = -T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*c_H_2_1*u_tau_rr;
+  const T t89 = -T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*c_H_2_1*u_tau_rl;
+  const T t90 = T(19.620000000000001)*c_Nbody_1_0*c_Nmap_0_1*c_Nbody_2_1;
+  const T t91 = T(2)*c_P_1_2*c_Nspin_0_2*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*c_Sinv_2_2*x_v1*x_omega;
+  const T t92 = T(2)*c_P_1_2*c_Nspin_0_1*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*c_Sinv_2_2*x_v1*x_omega;
+  const T t93 = -T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*c_H_2_0*u_tau_fl;
+  const T t94 = -T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*c_H_2_0*u_tau_fr;
+  const T t95 = T(19.620000000000001)*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_1_1;
+  const T t96 = c_P_1_2*c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*x_v1*x_omega*c_Sinv_1_2;
+  const T t97 = c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*x_v1*x_omega;
+  const T t98 = c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*x_v1*x_omega*c_Sinv_1_1*c_P_0_0;
+  const T t99 = T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*x_v1*x_omega*c_Sinv_1_2*c_P_0_0;
+  const T t100 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*c_H_1_0*u_tau_fl;
+  const T t101 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*c_H_1_0*u_tau_fr;
+  const T t102 = -c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_H_0_2*u_tau_fr;
+  const T t103 = -c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_H_0_0*u_tau_fl;
+  const T t104 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*c_H_1_1*u_tau_rl;
+  const T t105 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*c_H_1_1*u_tau_rr;
+  const T t106 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*x_v1*x_omega;
+  const T t107 = T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*x_v1*x_omega*c_Sinv_1_1*c_P_0_0;
+  const T t108 = -c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_H_0_0*u_tau_fl;
+  const T t109 = -c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_H_0_2*u_tau_fr;
+  const T t110 = -c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*x_v2*x_omega*c_Sinv_0_0*c_P_0_0;
+  const T t111 = -c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_H_0_0*u_tau_rl;
+  const T t112 = -c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_H_0_2*u_tau_rr;
+  const T t113 = -c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_H_0_0*u_tau_rl;
+  const T t114 = -c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_H_0_2*u_tau_rr;
+  const T t115 = -c_P_1_2*c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_Sinv_0_0*t3;
+  const T t116 = -c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*x_v2*x_omega;
+  const T t117 = T(4)*c_P_1_2*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*x_v1*x_omega*c_Sinv_1_2;
+  const T t118 = -c_P_1_2*c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_Sinv_0_0*t3;
+  const T t119 = -c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*x_v2*x_omega*c_Sinv_0_0*c_P_0_0;
+  const T t120 = -c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*x_v2*x_omega;
+  N[0] = t0 + t1 + t2 - T(3)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*x_v2*x_omega*c_Sinv_0_0*c_P_0_0 + T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_1*t3 + T(3)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*x_v1*x_omega*c_Sinv_1_1*c_P_0_0 + t4 + t5 + t6 + t7 - c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*x_v1*x_omega + t8 + t9 - T(4)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*c_H_2_0*u_tau_fl - T(4)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*c_H_2_0*u_tau_fr + t10 + t11 + t12 - T(4)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*c_H_2_1*u_tau_rl - T(4)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*c_H_2_1*u_tau_rr + t13 + t14 - T(4)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*c_H_2_1*u_tau_rr - T(4)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*c_H_2_1*u_tau_rl + t15 + t16 + t17 + t18 + t19 - T(3)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_1_1*u_tau_rr - T(3)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_1_1*u_tau_rl + t20 + T(39.240000000000002)*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_1 - T(3)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_1_0*u_tau_fl - T(3)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_1_0*u_tau_fr - c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*x_v1*x_omega - T(3)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_0_0*u_tau_rl + T(3)*c_P_1_2*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*x_v1*x_omega*c_Sinv_1_2 - T(3)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_0_2*u_tau_rr + t21 + T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*t3*c_Nbody_2_1 + t22 + t23 + t24 - T(3)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_0_2*u_tau_rr - T(3)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_0_0*u_tau_rl - T(3)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_1_0*u_tau_fl - T(3)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_1_0*u_tau_fr - T(3)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*x_v2*x_omega*c_Sinv_0_0*c_P_0_0 + t25 + t26 + t27 + c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*x_v2*x_omega + t28 - T(3)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_0_0*u_tau_fl - T(3)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_0_2*u_tau_fr + t29 + T(3)*c_P_1_2*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*x_v1*x_omega*c_Sinv_1_2 - T(3)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_0_2*u_tau_fr + t30 - T(3)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_0_0*u_tau_fl + t31 + t32 + T(4)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*x_v1*x_omega*c_Sinv_1_2*c_P_0_0 + T(3)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*x_v1*x_omega*c_Sinv_1_1*c_P_0_0 + t33 + t34 + T(39.240000000000002)*c_Nbody_1_0*c_Nmap_0_1*c_Nbody_2_1 + t35 + t36 + t37 + t38 - T(4)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*c_H_2_0*u_tau_fr - T(4)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*c_H_2_0*u_tau_fl + T(4)*c_P_1_2*c_Nspin_0_2*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*c_Sinv_2_2*x_v1*x_omega + T(4)*c_P_1_2*c_Nspin_0_1*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*c_Sinv_2_2*x_v1*x_omega + t39 + t40 - T(3)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_1_1*u_tau_rl - T(3)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_1_1*u_tau_rr - T(3)*c_P_1_2*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_Sinv_0_0*t3 + t41 + t42 + t43 + c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*x_v2*x_omega + T(4)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*x_v1*x_omega*c_Sinv_1_2*c_P_0_0 + t44 + t45 - T(3)*c_P_1_2*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_Sinv_0_0*t3;
+  N[1] = -c_P_1_2*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_Sinv_0_0*t3 + t2 + t46 + T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*x_v1*x_omega*c_Sinv_1_1*c_P_0_0 + t4 + t47 + T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_1*x_v1*x_omega*c_Sinv_1_2*c_P_0_0 + t48 + t49 + c_P_1_2*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*x_v1*x_omega*c_Sinv_1_2 + T(2)*c_P_1_2*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_Sinv_2_2*x_v1*x_omega*c_Nbody_2_1 + t7 - c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*x_v2*x_omega + t8 + t9 - c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_H_1_0*u_tau_fr - c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_H_1_0*u_tau_fl - c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_H_1_1*u_tau_rl - c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_H_1_1*u_tau_rr - T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*x_v1*x_omega + t10 + t50 + t51 + t52 + t53 + t13 + t14 + c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*x_v1*x_omega + t15 + T(2)*c_Nbody_1_3*c_Nbody_1_0*c_H_2_0*c_Nmap_1_1*c_Nbody_2_1*u_tau_fr + T(2)*c_Nbody_1_3*c_Nbody_1_0*c_H_2_0*c_Nmap_1_1*c_Nbody_2_1*u_tau_fl + t54 + t55 + T(2)*c_Nbody_1_3*c_Nbody_1_0*c_H_2_1*c_Nmap_1_1*c_Nbody_2_1*u_tau_rr + T(2)*c_Nbody_1_3*c_Nbody_1_0*c_H_2_1*c_Nmap_1_1*c_Nbody_2_1*u_tau_rl + t56 + t57 - T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_H_0_0*u_tau_rl - T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_H_0_2*u_tau_rr + T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_H_2_0*c_Nmap_1_1*u_tau_fl + T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_H_2_0*c_Nmap_1_1*u_tau_fr + t58 + t59 + t60 - T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_1_1*u_tau_rr - T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_1_1*u_tau_rl - T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_2_1*c_Nbody_2_1*u_tau_rr - T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_2_1*c_Nbody_2_1*u_tau_rl - T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*t3 - T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_H_0_0*u_tau_fl - T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_H_0_2*u_tau_fr + T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_H_2_1*c_Nmap_1_1*u_tau_rr + T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_H_2_1*c_Nmap_1_1*u_tau_rl + t61 - c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_H_1_1*u_tau_rr - c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_H_1_1*u_tau_rl + t62 + T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_2*c_Nmap_1_1*t3 - c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*x_v2*x_omega + T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_2*c_Nmap_1_1*t3 + T(2)*c_P_1_2*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*x_v1*x_omega*c_Sinv_1_2 - T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*x_v1*x_omega + t21 + t63 - T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_1_0*u_tau_fl - T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_1_0*u_tau_fr + t64 + t22 + t23 - c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*x_v2*x_omega*c_Sinv_0_0*c_P_0_0 + t24 - T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_1_0*u_tau_fr - T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_1_0*u_tau_fl + t65 + t66 + t67 + t68 + t69 + t70 - c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_0_0*u_tau_fl - T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_2_0*c_Nbody_2_1*u_tau_fl - T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_2_0*c_Nbody_2_1*u_tau_fr - c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_0_2*u_tau_rr - c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_0_0*u_tau_rl + t26 + t27 - T(2)*c_P_1_2*c_Nbody_1_3*c_Nbody_1_0*c_Sinv_2_2*c_Nmap_1_1*x_v1*x_omega*c_Nbody_2_1 + t71 + t72 + T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*x_v1*x_omega*c_Nbody_2_1*c_Sinv_1_2*c_P_0_0 + T(2)*c_P_1_2*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*x_v1*x_omega*c_Sinv_1_2 + t73 + t74 + t75 + c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*x_v1*x_omega*c_Sinv_1_1*c_P_0_0 + t76 - T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_1_1*x_v1*x_omega*c_Sinv_1_2*c_P_0_0 + c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*x_v1*x_omega - T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_H_0_0*u_tau_fl + t77 + t78 + t79 + t80 + t81 + t31 + t32 - T(2)*c_P_1_2*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_Sinv_0_0*t3 + t82 + t83 - T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_H_0_2*u_tau_fr - c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*x_v2*x_omega*c_Sinv_0_0*c_P_0_0 - c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_0_2*u_tau_fr + t84 - T(2)*c_P_1_2*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_Sinv_0_0*t3 + t85 + t86 + T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*x_v1*x_omega*c_Sinv_1_1*c_P_0_0 - T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_1*c_H_2_1*u_tau_rl - T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*x_v2*x_omega*c_Sinv_0_0*c_P_0_0 - T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_1*c_H_2_1*u_tau_rr + t87 + t34 + t88 + t89 + t90 + c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*x_v1*x_omega*c_Sinv_1_1*c_P_0_0 - T(2)*c_P_1_2*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Sinv_2_2*c_Nmap_1_1*x_v1*x_omega - T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*x_v2*x_omega*c_Sinv_0_0*c_P_0_0 + c_P_1_2*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*x_v1*x_omega*c_Sinv_1_2 + t36 - T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_H_0_2*u_tau_rr - T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_H_0_0*u_tau_rl - c_P_1_2*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_Sinv_0_0*t3 + t91 - T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*x_v1*x_omega*c_Nbody_2_1*c_Sinv_1_2*c_P_0_0 + t92 + T(2)*c_P_1_2*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_1*c_Sinv_2_2*x_v1*x_omega + t93 + t94 + t39 + T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*x_v2*x_omega + t95 - c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_0_0*u_tau_rl - c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_0_2*u_tau_rr - T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*t3 + t96 - c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_0_0*u_tau_fl - c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_0_2*u_tau_fr + t97 + t98 + t41 + t42 + t43 - c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_H_1_0*u_tau_fl - c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_H_1_0*u_tau_fr - T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_1*c_H_2_0*u_tau_fr - T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_1*c_H_2_0*u_tau_fl + T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*x_v2*x_omega - T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_1_1*u_tau_rl - T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_1_1*u_tau_rr + t99;
+  N[2] = -T(3)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_H_1_1*u_tau_rl - T(3)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_H_1_1*u_tau_rr + t100 + t101 + t4 + t47 + t48 + T(4)*c_P_1_2*c_Nspin_0_2*c_Nspin_0_0*c_B_0_2*c_Sinv_2_2*c_Nmap_1_1*x_v1*x_omega + t102 + t103 - T(3)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_H_1_0*u_tau_fr - T(3)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_H_1_0*u_tau_fl - T(4)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_2*c_H_2_0*c_Nmap_1_1*u_tau_fl - T(4)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_2*c_H_2_0*c_Nmap_1_1*u_tau_fr + t104 + t105 - T(3)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_H_0_0*u_tau_rl - T(3)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_H_0_2*u_tau_rr + t52 + t53 + c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*x_v2*x_omega - T(4)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_2*c_H_2_1*c_Nmap_1_1*u_tau_rr - T(4)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_2*c_H_2_1*c_Nmap_1_1*u_tau_rl + t54 + t55 - T(3)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_H_0_2*u_tau_fr - T(3)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_H_0_0*u_tau_fl + T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*t3*c_Nbody_2_1 + t57 + t106 + t107 - c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*x_v1*x_omega + t58 + t108 + t109 + t62 + t110 + T(3)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*x_v1*x_omega*c_Sinv_1_1*c_P_0_0 + t111 + t112 + t64 + t22 + t67 + t68 + t113 + t114 + T(3)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*x_v1*x_omega*c_Sinv_1_1*c_P_0_0 + t115 + T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_1_1*t3 - T(3)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*x_v2*x_omega*c_Sinv_0_0*c_P_0_0 + t116 + T(4)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_2*c_Nmap_1_1*x_v1*x_omega*c_Sinv_1_2*c_P_0_0 + T(3)*c_P_1_2*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*x_v1*x_omega*c_Sinv_1_2 + t117 - T(3)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_H_0_2*u_tau_fr + T(39.240000000000002)*c_Nbody_1_0*c_Nmap_1_1*c_Nbody_2_1 + t76 + c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*x_v2*x_omega + t118 - T(3)*c_P_1_2*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_Sinv_0_0*t3 + t77 + t78 - c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*x_v1*x_omega + t79 + T(4)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_2*c_Nmap_1_1*x_v1*x_omega*c_Sinv_1_2*c_P_0_0 + t80 + T(4)*c_P_1_2*c_Nspin_0_1*c_Nspin_0_0*c_B_0_2*c_Sinv_2_2*c_Nmap_1_1*x_v1*x_omega - T(3)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_H_0_0*u_tau_rl + t86 + t87 + t119 - T(3)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_H_0_2*u_tau_rr - T(4)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_2*c_H_2_1*c_Nmap_1_1*u_tau_rr - T(4)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_2*c_H_2_1*c_Nmap_1_1*u_tau_rl - T(3)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_H_0_0*u_tau_fl - T(3)*c_P_1_2*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_Sinv_0_0*t3 + T(39.240000000000002)*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_1_1 - T(3)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_H_1_1*u_tau_rl - T(3)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_H_1_1*u_tau_rr + t120 + t96 + t97 - T(3)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*x_v2*x_omega*c_Sinv_0_0*c_P_0_0 + t98 - T(4)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_2*c_H_2_0*c_Nmap_1_1*u_tau_fr - T(4)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_2*c_H_2_0*c_Nmap_1_1*u_tau_fl + T(3)*c_P_1_2*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*x_v1*x_omega*c_Sinv_1_2 - T(3)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_H_1_0*u_tau_fl - T(3)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_H_1_0*u_tau_fr;
+  N[3] = -T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_H_2_1*c_Nmap_1_1*u_tau_rr - T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_H_2_1*c_Nmap_1_1*u_tau_rl + t0 + t1 - T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*x_v2*x_omega*c_Sinv_0_0*c_P_0_0 - T(2)*c_P_1_2*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_Sinv_0_0*t3 + t100 + t101 + t46 + t4 + t49 + t102 + t103 + t5 + t6 - c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*x_v2*x_omega*c_Sinv_0_0*c_P_0_0 - c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_H_0_0*u_tau_rl - c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_H_0_2*u_tau_rr + c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*x_v1*x_omega*c_Sinv_1_1*c_P_0_0 + t11 + t12 + t104 + t105 + T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_1*c_H_2_1*u_tau_rr + T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_1*c_H_2_1*u_tau_rl + t50 + t51 - T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*x_v1*x_omega + T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_1*c_H_2_0*u_tau_fr + T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_1*c_H_2_0*u_tau_fl - c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_1_1*u_tau_rl - c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_1_1*u_tau_rr - c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_H_0_0*u_tau_fl - c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_H_0_2*u_tau_fr + t16 + t17 + t56 + T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*t3 - T(2)*c_Nbody_1_3*c_Nbody_1_0*c_H_2_0*c_Nmap_1_1*c_Nbody_2_1*u_tau_fl - T(2)*c_Nbody_1_3*c_Nbody_1_0*c_H_2_0*c_Nmap_1_1*c_Nbody_2_1*u_tau_fr + t18 + T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*x_v1*x_omega*c_Nbody_2_1*c_Sinv_1_2*c_P_0_0 - T(2)*c_Nbody_1_3*c_Nbody_1_0*c_H_2_1*c_Nmap_1_1*c_Nbody_2_1*u_tau_rl - T(2)*c_Nbody_1_3*c_Nbody_1_0*c_H_2_1*c_Nmap_1_1*c_Nbody_2_1*u_tau_rr - T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_H_1_0*u_tau_fl - T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_H_1_0*u_tau_fr + t106 + t107 - c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*x_v2*x_omega + T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_2_0*c_Nbody_2_1*u_tau_fl + T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_2_0*c_Nbody_2_1*u_tau_fr + c_P_1_2*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*x_v1*x_omega*c_Sinv_1_2 + t59 + t60 + t19 + T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*t3 + t108 + t109 - T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_0_0*u_tau_rl - T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_0_2*u_tau_rr - T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_2*c_Nmap_1_1*t3 + T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_2_1*c_Nbody_2_1*u_tau_rl + T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_2_1*c_Nbody_2_1*u_tau_rr + t20 - c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_1_0*u_tau_fr - c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_1_0*u_tau_fl + t61 - T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*x_v1*x_omega*c_Nbody_2_1*c_Sinv_1_2*c_P_0_0 - c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_1_1*u_tau_rr - c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_1_1*u_tau_rl + t110 - T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_1*x_v1*x_omega*c_Sinv_1_2*c_P_0_0 + T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*x_v1*x_omega*c_Sinv_1_1*c_P_0_0 + t63 + t111 + t112 + t22 + t65 + t66 - T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*x_v2*x_omega*c_Sinv_0_0*c_P_0_0 + t113 + t69 + t70 + t114 - T(2)*c_P_1_2*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_Sinv_2_2*x_v1*x_omega*c_Nbody_2_1 + t25 + T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*x_v1*x_omega*c_Sinv_1_1*c_P_0_0 + t115 - T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_H_2_0*c_Nmap_1_1*u_tau_fl - T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_H_2_0*c_Nmap_1_1*u_tau_fr - c_P_1_2*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_Sinv_0_0*t3 + t71 + t116 - T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_0_0*u_tau_fl + c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*x_v1*x_omega - T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_0_2*u_tau_fr + t28 + t72 + t29 - c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*x_v2*x_omega*c_Sinv_0_0*c_P_0_0 + T(2)*c_P_1_2*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*x_v1*x_omega*c_Sinv_1_2 + t117 + t73 + t74 + t75 - T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_H_1_1*u_tau_rl - T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*c_H_1_1*u_tau_rr + t30 - T(2)*c_P_1_2*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_1*c_Sinv_2_2*x_v1*x_omega + T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*x_v2*x_omega + t118 + T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_1_1*x_v1*x_omega*c_Sinv_1_2*c_P_0_0 - c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*x_v2*x_omega + t81 + t82 + t83 + T(2)*c_P_1_2*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Sinv_2_2*c_Nmap_1_1*x_v1*x_omega + t84 + t85 - T(2)*c_P_1_2*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_Sinv_0_0*t3 - c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_H_0_2*u_tau_rr + t33 + t119 + T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*x_v2*x_omega - T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_2*c_Nmap_1_1*t3 + c_P_1_2*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*x_v1*x_omega*c_Sinv_1_2 - T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_H_1_0*u_tau_fl - T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_H_1_0*u_tau_fr + t88 + t89 + t90 + c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*x_v1*x_omega*c_Sinv_1_1*c_P_0_0 + t35 - c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_H_0_0*u_tau_fl + t37 + t38 - c_P_1_2*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_Sinv_0_0*t3 - T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*x_v1*x_omega + t91 - T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_0_0*u_tau_rl - c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_1_0*u_tau_fr - c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_1_0*u_tau_fl - T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_0_2*u_tau_rr - c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_H_0_2*u_tau_fr + t92 + t93 + t94 + t95 - T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_0_0*u_tau_fl - T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_0_2*u_tau_fr + t40 + t120 - T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_H_1_1*u_tau_rr - T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_H_1_1*u_tau_rl + c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*x_v1*x_omega + T(2)*c_P_1_2*c_Nbody_1_3*c_Nbody_1_0*c_Sinv_2_2*c_Nmap_1_1*x_v1*x_omega*c_Nbody_2_1 - c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*c_H_0_0*u_tau_rl + T(2)*c_P_1_2*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*x_v1*x_omega*c_Sinv_1_2 + t99 + t44 + t45;
+}
+
+// Friction coefficient mu of each wheel's contact (0 where the spec gives none: see mu_given).
+template <class T>
+void friction_coefficients(const T* c, T* mu) {
+  (void)c;
+  mu[0] = T(0);
+  mu[1] = T(0);
+  mu[2] = T(0);
+  mu[3] = T(0);
 }
 
 }  // namespace omnigen::models::omni4_x

@@ -8,7 +8,7 @@
 // (double, float, ceres::Jet, ...), allocates nothing, throws nothing and keeps no state. Arrays are plain
 // pointers; matrices are row-major. Outputs may alias inputs (all inputs are read first).
 //
-//   nx = 6 states, nu = 4 inputs, np = 8 parameters, nc = 48 prepared constants, nw = 4 wheels
+//   nx = 6 states, nu = 4 inputs, np = 8 parameters, nc = 69 prepared constants, nw = 4 wheels
 //
 //   state x:
 //     x[0] x [m] position of O, world
@@ -56,6 +56,12 @@
 //         Inverse-dynamics regressor: residual = Y theta - bu = S zdot - X0(z) - G tau_axle(u, rates), zero exactly on the equations of motion; Y[a*ntheta + j] (row-major 3 x ntheta) = d residual_a / d theta_j, theta = p[theta_index[j]] (masses, inertias, friction); bu = the theta-free part (actuator torques through G). Geometry and actuator constants are read from p.
 //     void base_parameters(const T* p[np], T* beta[nbase])
 //         Base parameters beta[k] (formulas in base_formulas): Y theta = Y[:, base_columns] beta for every state, so beta is what the data can determine.
+//     void contact_forces(const T* x[nx], const T* u[nu], const T* c[nc], T* F[2*nw])
+//         Ground force on each wheel at its contact, body frame, F[2*i] = Fx, F[2*i+1] = Fy (N): along the roller axis (ideal rollers), F_i = -lambda_i a_i / (r_i cos gamma_i); sum_i F_i = m a_c.
+//     void normal_loads(const T* x[nx], const T* u[nu], const T* c[nc], T* N[nw])
+//         Normal load on each wheel N[i] (N, > 0 while in contact): the whole vehicle's balance of weight, the moments of the horizontal inertial forces at the bodies' heights and the wheels' spin momentum rate; for more than three wheels the loads of a rigid platform on equal vertical wheel stiffnesses (linear in the contact position).
+//     void friction_coefficients(const T* c[nc], T* mu[nw])
+//         Friction coefficient mu of each wheel's contact (0 where the spec gives none: see mu_given).
 
 #ifndef OMNIGEN_MODEL_zeidis2019
 #define OMNIGEN_MODEL_zeidis2019
@@ -68,7 +74,7 @@ namespace omnigen::models::zeidis2019 {
 inline constexpr int nx = 6;
 inline constexpr int nu = 4;
 inline constexpr int np = 8;
-inline constexpr int nc = 48;
+inline constexpr int nc = 69;
 inline constexpr int nw = 4;
 inline constexpr const char* model_name = "zeidis2019";
 inline constexpr const char* formalism = "quasi";
@@ -87,6 +93,9 @@ inline constexpr std::array<const char*, ntheta> theta_names = {"m0", "J0", "m1"
 inline constexpr std::array<int, ntheta> theta_index = {0, 1, 2, 3, 4};
 inline constexpr std::array<int, nbase> base_columns = {0, 1, 3};  // theta column of each base parameter
 inline constexpr std::array<const char*, nbase> base_formulas = {"m0 + 4*m1", "J0 + (4*l^2 + 4*rho^2)*m1 + 4*J2", "J1"};
+// Contact (contact_forces, normal_loads): whether the spec gives platform.com_height (else 0) and each wheel's mu.
+inline constexpr bool com_height_given = false;
+inline constexpr std::array<bool, nw> mu_given = {false, false, false, false};
 
 // Computes the nc prepared constants c from the np parameters p; call once per parameter set.
 template <class T>
@@ -170,6 +179,19 @@ void prepare(const T* p, T* c) {
   const T c_Gpinv_3_0 = t13 + t22 + t15;
   const T c_Gpinv_3_1 = t16 + t18 + t24;
   const T c_Gpinv_3_2 = t19 + t26 + t21;
+  const T c_AAt_1_1 = T(4)*t3;
+  const T c_AAt_2_2 = T(4)*t1;
+  const T c_AAtinv_det = T(4)*c_AAt_2_2*c_AAt_1_1;
+  const T t27 = T(1)/c_AAtinv_det;
+  const T c_AAtinv_0_0 = c_AAt_2_2*c_AAt_1_1*t27;
+  const T c_AAtinv_1_1 = T(4)*c_AAt_2_2*t27;
+  const T c_AAtinv_2_2 = T(4)*c_AAt_1_1*t27;
+  const T c_Nmap_0_1 = c_AAtinv_1_1*p_rho;
+  const T c_Nmap_0_2 = p_l*c_AAtinv_2_2;
+  const T c_Nmap_1_2 = -p_l*c_AAtinv_2_2;
+  const T c_Nmap_2_1 = -c_AAtinv_1_1*p_rho;
+  const T c_Nbody_2_2 = -p_l;
+  const T c_Nbody_3_1 = -p_rho;
   c[0] = c_S_0_0;
   c[1] = c_S_2_2;
   c[2] = c_Sinv_det;
@@ -218,6 +240,27 @@ void prepare(const T* p, T* c) {
   c[45] = c_Gpinv_3_0;
   c[46] = c_Gpinv_3_1;
   c[47] = c_Gpinv_3_2;
+  c[48] = c_G_1_0;
+  c[49] = c_G_0_0;
+  c[50] = c_AAt_1_1;
+  c[51] = c_AAt_2_2;
+  c[52] = c_AAtinv_det;
+  c[53] = c_AAtinv_0_0;
+  c[54] = c_AAtinv_1_1;
+  c[55] = c_AAtinv_2_2;
+  c[56] = c_AAtinv_0_0;
+  c[57] = c_Nmap_0_1;
+  c[58] = c_Nmap_0_2;
+  c[59] = c_Nmap_1_2;
+  c[60] = c_Nmap_2_1;
+  c[61] = p_m0;
+  c[62] = p_m1;
+  c[63] = p_rho;
+  c[64] = p_l;
+  c[65] = p_R;
+  c[66] = c_Nbody_2_2;
+  c[67] = c_Nbody_3_1;
+  c[68] = p_J1;
 }
 
 // State derivative xdot = f(x, u) (Borisov Eq. 2.3 with the kinematics).
@@ -742,6 +785,249 @@ void base_parameters(const T* p, T* beta) {
   beta[0] = p_m0 + T(4)*p_m1;
   beta[1] = T(4)*p_m1*(p_l*p_l) + p_J0 + T(4)*p_m1*(p_rho*p_rho) + T(4)*p_J2;
   beta[2] = p_J1;
+}
+
+// Ground force on each wheel at its contact, body frame, F[2*i] = Fx, F[2*i+1] = Fy (N): along the roller axis (ideal rollers), F_i = -lambda_i a_i / (r_i cos gamma_i); sum_i F_i = m a_c.
+template <class T>
+void contact_forces(const T* x, const T* u, const T* c, T* F) {
+  const T x_v1 = x[3];
+  const T x_v2 = x[4];
+  const T x_omega = x[5];
+  const T u_tau_fl = u[0];
+  const T u_tau_fr = u[1];
+  const T u_tau_rl = u[2];
+  const T u_tau_rr = u[3];
+  const T c_Sinv_0_0 = c[3];
+  const T c_H_0_0 = c[9];
+  const T c_H_1_0 = c[10];
+  const T c_H_2_0 = c[11];
+  const T c_H_2_1 = c[12];
+  const T c_P_0_0 = c[13];
+  const T c_L_0_0 = c[19];
+  const T c_L_0_1 = c[20];
+  const T c_L_0_2 = c[21];
+  const T c_L_1_2 = c[22];
+  const T c_Fmap_0_0 = c[48];
+  const T c_Fmap_0_1 = c[49];
+  const T t0 = c_H_0_0*c_L_0_1*c_Fmap_0_0*u_tau_fr;
+  const T t1 = c_L_0_1*c_Fmap_0_0*c_H_1_0*u_tau_rr;
+  const T t2 = c_H_0_0*c_L_0_1*c_Fmap_0_0*u_tau_rl;
+  const T t3 = c_H_0_0*c_L_0_0*c_Fmap_0_0*u_tau_fr;
+  const T t4 = c_H_0_0*c_L_0_0*c_Fmap_0_0*u_tau_fl;
+  const T t5 = x_v2*c_L_0_0*x_omega*c_Sinv_0_0*c_Fmap_0_0*c_P_0_0;
+  const T t6 = c_H_2_0*c_L_0_2*c_Fmap_0_0*u_tau_rl;
+  const T t7 = c_H_0_0*c_L_0_0*c_Fmap_0_0*u_tau_rl;
+  const T t8 = c_H_0_0*c_L_0_0*c_Fmap_0_0*u_tau_rr;
+  const T t9 = c_H_2_1*c_L_0_2*c_Fmap_0_0*u_tau_fr;
+  const T t10 = c_H_2_0*c_L_0_2*c_Fmap_0_0*u_tau_fl;
+  const T t11 = c_H_2_1*c_L_0_2*c_Fmap_0_0*u_tau_rr;
+  const T t12 = -x_v1*c_L_0_1*x_omega*c_Sinv_0_0*c_Fmap_0_0*c_P_0_0;
+  const T t13 = c_L_0_1*c_Fmap_0_0*c_H_1_0*u_tau_fl;
+  const T t14 = c_H_0_0*c_L_0_1*c_Fmap_0_1*u_tau_fr;
+  const T t15 = c_L_0_1*c_Fmap_0_1*c_H_1_0*u_tau_rr;
+  const T t16 = c_H_0_0*c_L_0_1*c_Fmap_0_1*u_tau_rl;
+  const T t17 = c_H_0_0*c_L_0_0*c_Fmap_0_1*u_tau_fr;
+  const T t18 = c_H_0_0*c_L_0_0*c_Fmap_0_1*u_tau_fl;
+  const T t19 = x_v2*c_L_0_0*x_omega*c_Sinv_0_0*c_Fmap_0_1*c_P_0_0;
+  const T t20 = c_H_0_0*c_L_0_0*c_Fmap_0_1*u_tau_rr;
+  const T t21 = c_H_0_0*c_L_0_0*c_Fmap_0_1*u_tau_rl;
+  const T t22 = -x_v1*c_L_0_1*x_omega*c_Sinv_0_0*c_Fmap_0_1*c_P_0_0;
+  const T t23 = c_L_0_1*c_Fmap_0_1*c_H_1_0*u_tau_fl;
+  const T t24 = c_H_2_0*c_Fmap_0_0*c_L_1_2*u_tau_rl;
+  const T t25 = c_H_2_1*c_Fmap_0_0*c_L_1_2*u_tau_rr;
+  const T t26 = T(2)*c_H_0_0*c_L_0_0*c_Fmap_0_0*u_tau_rl;
+  const T t27 = c_L_0_0*c_Fmap_0_0*c_H_1_0*u_tau_rr;
+  const T t28 = c_L_0_0*c_Fmap_0_0*c_H_1_0*u_tau_fl;
+  const T t29 = c_H_2_1*c_Fmap_0_0*u_tau_fr*c_L_1_2;
+  const T t30 = c_H_2_0*c_Fmap_0_0*u_tau_fl*c_L_1_2;
+  const T t31 = T(2)*c_H_0_0*c_L_0_0*c_Fmap_0_0*u_tau_fr;
+  const T t32 = -x_v1*c_L_0_0*x_omega*c_Sinv_0_0*c_Fmap_0_0*c_P_0_0;
+  const T t33 = t24 + t25 + t26 + t4 + t27 + t5 + t8 + t28 + t29 + t30 + t31 - c_Fmap_0_0*u_tau_fr + t32;
+  const T t34 = t26 + t4 + t27 + t5 + t6 + t8 + t9 + t10 + t11 + t28 + t31 + t32 - c_Fmap_0_0*u_tau_rl;
+  F[0] = t0 + t1 + t2 + t3 + t4 + t5 + t6 + t7 + t8 + t9 + t10 + t11 + t12 - c_Fmap_0_0*u_tau_fl + t13;
+  F[1] = t14 + t15 + t16 + t17 + t18 + t19 + c_H_2_0*c_L_0_2*c_Fmap_0_1*u_tau_rl + t20 + t21 + c_H_2_1*c_L_0_2*c_Fmap_0_1*u_tau_fr + c_H_2_0*c_L_0_2*c_Fmap_0_1*u_tau_fl + c_H_2_1*c_L_0_2*c_Fmap_0_1*u_tau_rr + t22 - c_Fmap_0_1*u_tau_fl + t23;
+  F[2] = t33;
+  F[3] = t33;
+  F[4] = t34;
+  F[5] = t34;
+  F[6] = t0 + t1 + t24 + t25 + t2 + t3 + t4 + t5 + t7 + t8 + t29 + t30 + t12 - c_Fmap_0_0*u_tau_rr + t13;
+  F[7] = t14 + t15 + c_H_2_0*c_Fmap_0_1*u_tau_fl*c_L_1_2 + t16 + t17 + t18 + c_H_2_1*c_Fmap_0_1*u_tau_fr*c_L_1_2 + t19 + t20 + t21 + t22 + c_H_2_1*c_Fmap_0_1*c_L_1_2*u_tau_rr + t23 - c_Fmap_0_1*u_tau_rr + c_H_2_0*c_Fmap_0_1*c_L_1_2*u_tau_rl;
+}
+
+// Normal load on each wheel N[i] (N, > 0 while in contact): the whole vehicle's balance of weight, the moments of the horizontal inertial forces at the bodies' heights and the wheels' spin momentum rate; for more than three wheels the loads of a rigid platform on equal vertical wheel stiffnesses (linear in the contact position).
+template <class T>
+void normal_loads(const T* x, const T* u, const T* c, T* N) {
+  const T x_v1 = x[3];
+  const T x_v2 = x[4];
+  const T x_omega = x[5];
+  const T u_tau_fl = u[0];
+  const T u_tau_fr = u[1];
+  const T u_tau_rl = u[2];
+  const T u_tau_rr = u[3];
+  const T c_Sinv_0_0 = c[3];
+  const T c_H_0_0 = c[9];
+  const T c_H_1_0 = c[10];
+  const T c_H_2_0 = c[11];
+  const T c_H_2_1 = c[12];
+  const T c_P_0_0 = c[13];
+  const T c_B_0_0 = c[15];
+  const T c_B_0_1 = c[16];
+  const T c_B_0_2 = c[17];
+  const T c_B_1_2 = c[18];
+  const T c_Nmap_0_0 = c[56];
+  const T c_Nmap_0_1 = c[57];
+  const T c_Nmap_0_2 = c[58];
+  const T c_Nmap_1_2 = c[59];
+  const T c_Nmap_2_1 = c[60];
+  const T c_Nbody_0_0 = c[61];
+  const T c_Nbody_1_0 = c[62];
+  const T c_Nbody_1_1 = c[63];
+  const T c_Nbody_1_2 = c[64];
+  const T c_Nbody_1_3 = c[65];
+  const T c_Nbody_2_2 = c[66];
+  const T c_Nbody_3_1 = c[67];
+  const T c_Nspin_0_0 = c[68];
+  const T t0 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_0_0*u_tau_fr;
+  const T t1 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_0_0*u_tau_fl;
+  const T t2 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_2*c_H_0_0*u_tau_rl;
+  const T t3 = -T(4)*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_0_0*u_tau_fl;
+  const T t4 = -T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_2*c_H_2_0*c_Nbody_3_1*u_tau_fl;
+  const T t5 = -T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_2*c_H_2_1*c_Nbody_3_1*u_tau_fr;
+  const T t6 = -T(2)*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_1_0*u_tau_rr;
+  const T t7 = (x_omega*x_omega);
+  const T t8 = T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_1*t7;
+  const T t9 = T(9.8100000000000005)*c_Nmap_0_0*c_Nbody_0_0;
+  const T t10 = T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_2*t7*c_Nbody_2_2;
+  const T t11 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_0_0*u_tau_rr;
+  const T t12 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_0_0*u_tau_rl;
+  const T t13 = T(19.620000000000001)*c_Nbody_1_0*c_Nmap_0_2*c_Nbody_2_2;
+  const T t14 = T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_2_0*c_Nbody_2_2*u_tau_rl;
+  const T t15 = T(19.620000000000001)*c_Nbody_1_2*c_Nbody_1_0*c_Nmap_0_2;
+  const T t16 = -T(4)*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_0_0*u_tau_rr;
+  const T t17 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_2*c_H_1_0*u_tau_rr;
+  const T t18 = T(2)*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*x_v1*x_omega*c_Sinv_0_0*c_P_0_0;
+  const T t19 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_2*c_H_0_0*u_tau_fr;
+  const T t20 = -T(2)*c_Nspin_0_0*c_B_0_2*c_Nmap_0_2*t7;
+  const T t21 = -T(2)*c_Nspin_0_0*c_B_0_1*c_Nmap_0_2*x_v2*x_omega;
+  const T t22 = T(19.620000000000001)*c_Nbody_1_0*c_Nmap_0_1*c_Nbody_3_1;
+  const T t23 = -T(2)*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_1_0*u_tau_fl;
+  const T t24 = -T(6)*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_0_0*u_tau_rl;
+  const T t25 = -T(6)*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_0_0*u_tau_fr;
+  const T t26 = -T(2)*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*c_H_2_1*u_tau_fr;
+  const T t27 = -T(2)*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*c_H_2_0*u_tau_fl;
+  const T t28 = -T(2)*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*c_H_1_0*u_tau_rr;
+  const T t29 = T(19.620000000000001)*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_1;
+  const T t30 = T(39.240000000000002)*c_Nbody_1_0*c_Nmap_0_0;
+  const T t31 = -T(2)*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*c_H_2_0*u_tau_rl;
+  const T t32 = -T(2)*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*c_H_2_1*u_tau_rr;
+  const T t33 = T(2)*c_Nbody_1_2*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_2_0*u_tau_fl;
+  const T t34 = T(2)*c_Nbody_1_2*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_2_1*u_tau_fr;
+  const T t35 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*x_v2*x_omega*c_Sinv_0_0*c_P_0_0;
+  const T t36 = -T(2)*c_Nspin_0_0*c_B_0_0*c_Nmap_0_2*x_v2*x_omega;
+  const T t37 = T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_2_1*c_Nbody_2_2*u_tau_fr;
+  const T t38 = -T(2)*c_Nspin_0_0*c_B_1_2*c_Nmap_0_2*t7;
+  const T t39 = T(2)*c_Nbody_1_2*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_2*t7;
+  const T t40 = T(2)*c_Nbody_1_2*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_2_0*u_tau_rl;
+  const T t41 = T(2)*c_Nbody_1_2*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_2_1*u_tau_rr;
+  const T t42 = T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_2*x_v1*x_omega*c_Sinv_0_0*c_P_0_0;
+  const T t43 = -T(2)*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_0_0*u_tau_fr;
+  const T t44 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_2*x_v1*x_omega;
+  const T t45 = T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_2_1*c_Nbody_2_2*u_tau_rr;
+  const T t46 = T(2)*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*x_v1*x_omega*c_Sinv_0_0*c_P_0_0;
+  const T t47 = T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*x_v2*x_omega;
+  const T t48 = -T(4)*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*x_v2*x_omega*c_Sinv_0_0*c_P_0_0;
+  const T t49 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_2*c_H_1_0*u_tau_fl;
+  const T t50 = -T(2)*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_0_0*u_tau_rl;
+  const T t51 = -T(4)*c_Nspin_0_0*c_B_0_0*c_Nmap_0_2*x_v1*x_omega;
+  const T t52 = -T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_2*c_H_2_0*u_tau_rl;
+  const T t53 = -T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_2*c_H_2_1*u_tau_rr;
+  const T t54 = -T(2)*c_Nspin_0_0*c_B_1_2*c_Nmap_0_1*c_H_2_0*u_tau_rl;
+  const T t55 = -T(2)*c_Nspin_0_0*c_B_1_2*c_Nmap_0_1*c_H_2_1*u_tau_rr;
+  const T t56 = T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*t7*c_Nbody_3_1;
+  const T t57 = -T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_2*c_H_2_0*c_Nbody_3_1*u_tau_rl;
+  const T t58 = -T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_2*c_H_2_1*c_Nbody_3_1*u_tau_rr;
+  const T t59 = -T(2)*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*c_H_1_0*u_tau_fl;
+  const T t60 = T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_H_2_0*c_Nbody_2_2*u_tau_fl;
+  const T t61 = -T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_2*c_H_2_0*u_tau_fl;
+  const T t62 = -T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_2*c_H_2_1*u_tau_fr;
+  const T t63 = -T(2)*c_Nspin_0_0*c_B_1_2*c_Nmap_0_1*c_H_2_0*u_tau_fl;
+  const T t64 = -T(2)*c_Nspin_0_0*c_B_1_2*c_Nmap_0_1*c_H_2_1*u_tau_fr;
+  const T t65 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_2*c_H_0_0*u_tau_fr;
+  const T t66 = -T(2)*c_Nspin_0_0*c_B_0_2*c_Nmap_1_2*t7;
+  const T t67 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_2*c_H_1_0*u_tau_rr;
+  const T t68 = -T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_H_2_1*c_Nmap_1_2*u_tau_fr;
+  const T t69 = -T(2)*c_Nbody_1_3*c_Nbody_1_0*c_H_2_1*c_Nmap_1_2*c_Nbody_3_1*u_tau_fr;
+  const T t70 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_2*c_H_0_0*u_tau_rl;
+  const T t71 = -T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_H_2_1*c_Nmap_1_2*u_tau_rr;
+  const T t72 = T(19.620000000000001)*c_Nbody_1_2*c_Nbody_1_0*c_Nmap_1_2;
+  const T t73 = -T(2)*c_Nbody_1_3*c_Nbody_1_0*c_H_2_1*c_Nmap_1_2*c_Nbody_3_1*u_tau_rr;
+  const T t74 = T(2)*c_Nbody_1_2*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_2*t7;
+  const T t75 = -T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_H_2_0*c_Nmap_1_2*u_tau_rl;
+  const T t76 = -T(4)*c_Nspin_0_0*c_B_0_0*c_Nmap_1_2*x_v1*x_omega;
+  const T t77 = -T(2)*c_Nspin_0_0*c_B_0_0*c_Nmap_1_2*x_v2*x_omega;
+  const T t78 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_2*c_H_1_0*u_tau_fl;
+  const T t79 = T(19.620000000000001)*c_Nbody_1_0*c_Nmap_1_2*c_Nbody_2_2;
+  const T t80 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_2*x_v1*x_omega;
+  const T t81 = -T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_H_2_0*c_Nmap_1_2*u_tau_fl;
+  const T t82 = T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_2*x_v1*x_omega*c_Sinv_0_0*c_P_0_0;
+  const T t83 = -T(2)*c_Nspin_0_0*c_B_1_2*c_Nmap_1_2*t7;
+  const T t84 = T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_2*t7*c_Nbody_2_2;
+  const T t85 = -T(2)*c_Nspin_0_0*c_B_0_1*c_Nmap_1_2*x_v2*x_omega;
+  const T t86 = -T(2)*c_Nbody_1_3*c_Nbody_1_0*c_H_2_0*c_Nmap_1_2*c_Nbody_3_1*u_tau_fl;
+  const T t87 = -T(2)*c_Nbody_1_3*c_Nbody_1_0*c_H_2_0*c_Nmap_1_2*c_Nbody_3_1*u_tau_rl;
+  const T t88 = -T(2)*c_Nspin_0_0*c_B_0_1*c_Nmap_2_1*c_H_1_0*u_tau_rr;
+  const T t89 = -T(2)*c_Nspin_0_0*c_B_0_0*c_Nmap_2_1*c_H_1_0*u_tau_fl;
+  const T t90 = -T(4)*c_Nspin_0_0*c_B_0_0*c_Nmap_2_1*c_H_0_0*u_tau_rr;
+  const T t91 = -T(6)*c_Nspin_0_0*c_B_0_0*c_Nmap_2_1*c_H_0_0*u_tau_rl;
+  const T t92 = T(2)*c_Nmap_2_1*c_Nbody_1_3*c_Nbody_1_0*t7*c_Nbody_3_1;
+  const T t93 = -T(4)*c_Nspin_0_0*c_B_0_0*c_Nmap_2_1*c_H_0_0*u_tau_fl;
+  const T t94 = -T(2)*c_Nspin_0_0*c_B_0_2*c_Nmap_2_1*c_H_2_1*u_tau_rr;
+  const T t95 = -T(2)*c_Nspin_0_0*c_B_0_2*c_Nmap_2_1*c_H_2_0*u_tau_rl;
+  const T t96 = T(2)*c_Nmap_2_1*c_Nbody_1_3*c_Nbody_1_0*c_H_2_1*c_Nbody_2_2*u_tau_rr;
+  const T t97 = -T(2)*c_Nspin_0_0*c_B_0_2*c_Nmap_2_1*c_H_2_1*u_tau_fr;
+  const T t98 = -T(2)*c_Nspin_0_0*c_Nmap_2_1*c_B_1_2*c_H_2_0*u_tau_fl;
+  const T t99 = -T(2)*c_Nspin_0_0*c_Nmap_2_1*c_B_1_2*c_H_2_1*u_tau_fr;
+  const T t100 = -T(2)*c_Nspin_0_0*c_B_0_2*c_Nmap_2_1*c_H_2_0*u_tau_fl;
+  const T t101 = T(2)*c_Nmap_2_1*c_Nbody_1_2*c_Nbody_1_3*c_Nbody_1_0*c_H_2_1*u_tau_fr;
+  const T t102 = -T(4)*c_Nmap_2_1*c_Nbody_1_3*c_Nbody_1_0*x_v2*x_omega*c_Sinv_0_0*c_P_0_0;
+  const T t103 = -T(2)*c_Nspin_0_0*c_Nmap_2_1*c_B_1_2*c_H_2_1*u_tau_rr;
+  const T t104 = -T(2)*c_Nspin_0_0*c_Nmap_2_1*c_B_1_2*c_H_2_0*u_tau_rl;
+  const T t105 = -T(2)*c_Nspin_0_0*c_B_0_0*c_Nmap_2_1*c_H_1_0*u_tau_rr;
+  const T t106 = T(2)*c_Nspin_0_0*c_B_0_1*c_Nmap_2_1*x_v1*x_omega*c_Sinv_0_0*c_P_0_0;
+  const T t107 = -T(2)*c_Nspin_0_0*c_B_0_1*c_Nmap_2_1*c_H_0_0*u_tau_fr;
+  const T t108 = T(4)*c_Nmap_2_1*c_Nbody_1_3*c_Nbody_1_0*x_v2*x_omega;
+  const T t109 = -T(4)*c_Nmap_2_1*c_Nbody_1_3*c_Nbody_1_0*c_H_0_0*u_tau_rl;
+  const T t110 = -T(4)*c_Nmap_2_1*c_Nbody_1_3*c_Nbody_1_0*c_H_0_0*u_tau_rr;
+  const T t111 = T(19.620000000000001)*c_Nmap_2_1*c_Nbody_1_0*c_Nbody_1_1;
+  const T t112 = -T(2)*c_Nspin_0_0*c_B_0_1*c_Nmap_2_1*c_H_0_0*u_tau_rl;
+  const T t113 = T(2)*c_Nmap_2_1*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*t7;
+  const T t114 = -T(4)*c_Nmap_2_1*c_Nbody_1_3*c_Nbody_1_0*c_H_0_0*u_tau_fr;
+  const T t115 = -T(4)*c_Nmap_2_1*c_Nbody_1_3*c_Nbody_1_0*c_H_0_0*u_tau_fl;
+  const T t116 = T(2)*c_Nmap_2_1*c_Nbody_1_2*c_Nbody_1_3*c_Nbody_1_0*c_H_2_1*u_tau_rr;
+  const T t117 = T(2)*c_Nmap_2_1*c_Nbody_1_3*c_Nbody_1_0*c_H_2_0*c_Nbody_2_2*u_tau_rl;
+  const T t118 = T(2)*c_Nmap_2_1*c_Nbody_1_3*c_Nbody_1_0*c_H_2_0*c_Nbody_2_2*u_tau_fl;
+  const T t119 = T(2)*c_Nmap_2_1*c_Nbody_1_3*c_Nbody_1_0*c_H_2_1*c_Nbody_2_2*u_tau_fr;
+  const T t120 = -T(6)*c_Nspin_0_0*c_B_0_0*c_Nmap_2_1*c_H_0_0*u_tau_fr;
+  const T t121 = T(2)*c_Nspin_0_0*c_B_0_0*c_Nmap_2_1*x_v1*x_omega*c_Sinv_0_0*c_P_0_0;
+  const T t122 = T(19.620000000000001)*c_Nmap_2_1*c_Nbody_1_0*c_Nbody_3_1;
+  const T t123 = T(2)*c_Nmap_2_1*c_Nbody_1_2*c_Nbody_1_3*c_Nbody_1_0*c_H_2_0*u_tau_fl;
+  const T t124 = -T(2)*c_Nspin_0_0*c_B_0_1*c_Nmap_2_1*c_H_1_0*u_tau_fl;
+  const T t125 = T(2)*c_Nmap_2_1*c_Nbody_1_2*c_Nbody_1_3*c_Nbody_1_0*c_H_2_0*u_tau_rl;
+  const T t126 = -T(4)*c_Nspin_0_0*c_B_0_0*c_Nmap_2_1*x_v2*x_omega*c_Sinv_0_0*c_P_0_0;
+  N[0] = t0 + t1 + t2 + t3 + t4 + t5 + t6 + t8 + t9 + t10 + t11 + t12 + t13 + t14 + t15 + t16 + t17 + t18 + t19 + t20 + t21 + t22 + t23 + t24 + t25 + t26 + t27 + t28 + t29 + t30 + t31 + t32 + t33 + t34 + t35 + t36 + t37 + t38 + t39 + t40 + t41 + t42 + t43 + t44 + t45 + t46 + t47 + t48 + t49 + t50 + t51 + t52 + t53 + t54 + t55 + t56 + t57 + t58 + t59 + t60 + t61 + t62 + t63 + t64;
+  N[1] = t0 + t1 + t65 + t3 + t6 + t8 + t9 + t66 + t11 + t12 + t67 + t14 + t16 + t68 + t69 + t18 + t70 + t71 + t72 + t22 + t23 + t24 + t73 + t25 + t26 + t27 + t74 + t28 + t75 + t29 + t76 + t77 + t78 + t30 + t31 + t32 + t33 + t34 + t79 + t35 + t80 + t81 + t37 + t82 + t83 + t40 + t41 + t43 + t45 + t46 + t47 + t84 + t48 + t50 + t54 + t55 + t85 + t56 + t59 + t86 + t60 + t87 + t63 + t64;
+  N[2] = t2 + t4 + t5 + t88 + t9 + t10 + t89 + t90 + t13 + t91 + t15 + t92 + t17 + t19 + t20 + t93 + t94 + t95 + t96 + t21 + t97 + t98 + t99 + t100 + t101 + t102 + t103 + t104 + t105 + t106 + t30 + t107 + t108 + t109 + t110 + t111 + t36 + t112 + t113 + t38 + t114 + t115 + t39 + t116 + t117 + t42 + t44 + t118 + t119 + t120 + t121 + t122 + t49 + t51 + t123 + t52 + t53 + t57 + t58 + t124 + t125 + t61 + t62 + t126;
+  N[3] = t65 + t88 + t9 + t66 + t67 + t89 + t90 + t91 + t92 + t68 + t69 + t70 + t71 + t93 + t72 + t94 + t95 + t96 + t73 + t74 + t97 + t98 + t99 + t100 + t101 + t75 + t76 + t102 + t103 + t104 + t77 + t78 + t105 + t106 + t30 + t107 + t108 + t109 + t110 + t79 + t111 + t80 + t81 + t112 + t113 + t114 + t115 + t82 + t116 + t83 + t117 + t118 + t119 + t84 + t120 + t121 + t122 + t123 + t85 + t124 + t86 + t125 + t87 + t126;
+}
+
+// Friction coefficient mu of each wheel's contact (0 where the spec gives none: see mu_given).
+template <class T>
+void friction_coefficients(const T* c, T* mu) {
+  (void)c;
+  mu[0] = T(0);
+  mu[1] = T(0);
+  mu[2] = T(0);
+  mu[3] = T(0);
 }
 
 }  // namespace omnigen::models::zeidis2019
