@@ -21,7 +21,7 @@ namespace omnigen {
 
 // One spec's three formalisms, in the order omnisim list shows them.
 #define OMNISIM_BUNDLED(S) \
-  OMNIGEN_ANY_QUASI_MODEL(S), OMNIGEN_ANY_CHAPLYGIN_MODEL(S##_chaplygin, #S), OMNIGEN_ANY_CHAPLYGIN_MODEL(S##_pseudoinverse, #S)
+  OMNIGEN_ANY_PLANE_MODEL(S), OMNIGEN_ANY_CHAPLYGIN_MODEL(S##_chaplygin, #S), OMNIGEN_ANY_CHAPLYGIN_MODEL(S##_pseudoinverse, #S)
 
 const std::vector<AnyModel>& bundled_models() {
   static const std::vector<AnyModel> models = {OMNISIM_BUNDLED(borisov2015_mecanum), OMNISIM_BUNDLED(hex6),

@@ -18,6 +18,7 @@
 #include "omnigen/atomic_file.hpp"
 #include "omnigen/input_series.hpp"
 #include "omnigen/integrate.hpp"
+#include "omnigen/contact.hpp"
 #include "omnigen/plan.hpp"
 #include "omnigen/simulate.hpp"
 #include "omnigen/track.hpp"
@@ -98,6 +99,15 @@ Setup setup(const Options& o, const std::string& state_option) {
   return s;
 }
 
+// What to say instead of contact numbers for a model without contact routines.
+std::string no_contact_note(const AnyModel& m) {
+  if (m.formalism == "pseudoinverse" || m.formalism == "pseudoinverse_nh")
+    return "contact: the " + m.formalism + " model has no constraint forces (no contact forces or normal loads)";
+  if (m.formalism == "chaplygin")
+    return "contact: not computed for the chaplygin formalism; --formalism quasi gives the same motion with its contact forces";
+  return "contact: this model has no contact routines (plane quasi-velocity headers of compiled-in models only)";
+}
+
 int cmd_eval(const std::vector<std::string>& argv) {
   const auto o = options(argv, {"--json"});
   require_known(o, {"--model", "--formalism", "--state", "--input", "--param", "--json"});
@@ -114,10 +124,22 @@ int cmd_eval(const std::vector<std::string>& argv) {
     for (size_t i = 0; i < v.size(); ++i) out[prefix + names[i]] = v[i];
     return out;
   };
+  const bool contact = has_contact(m);
+  ContactSample cs;
+  if (contact) cs = contact_at(m, s.c, s.x.data(), s.u.data());
   if (o.count("--json")) {
-    const Json j = {{"xdot", object(m.state_names, "", f)}, {"wheel_rates", object(m.wheel_names, "rate_", r)},
-                    {"reactions", m.reactions ? object(m.wheel_names, "lambda_", l) : Json(nullptr)}, {"energy", e[0]}};
+    Json j = {{"xdot", object(m.state_names, "", f)}, {"wheel_rates", object(m.wheel_names, "rate_", r)},
+              {"reactions", m.reactions ? object(m.wheel_names, "lambda_", l) : Json(nullptr)}, {"energy", e[0]}};
+    j["normal_loads"] = contact ? object(m.wheel_names, "N_", cs.N) : Json(nullptr);
+    Json forces = contact ? Json::object() : Json(nullptr), util = contact ? Json::object() : Json(nullptr);
+    for (size_t i = 0; contact && i < cs.N.size(); ++i) {
+      forces[m.wheel_names[i]] = {cs.F[2 * i], cs.F[2 * i + 1]};
+      if (m.mu_given[i]) util["util_" + m.wheel_names[i]] = cs.util[i];  // inf (lift-off with force) becomes null
+    }
+    j["contact_forces"] = forces;
+    j["utilisation"] = util;
     std::cout << j.dump(-1, ' ', false, Json::error_handler_t::replace) << "\n";
+    if (!contact) std::cerr << no_contact_note(m) << "\n";
     return 0;
   }
   for (size_t i = 0; i < f.size(); ++i) std::cout << "d" << m.state_names[i] << "/dt = " << fmt(f[i]) << "\n";
@@ -125,6 +147,13 @@ int cmd_eval(const std::vector<std::string>& argv) {
   if (m.reactions)
     for (size_t i = 0; i < l.size(); ++i) std::cout << "lambda_" << m.wheel_names[i] << " = " << fmt(l[i]) << "\n";
   std::cout << "energy = " << fmt(e[0]) << "\n";
+  if (!contact) {
+    std::cout << no_contact_note(m) << "\n";
+    return 0;
+  }
+  const std::vector<std::string> names = contact_columns(m);
+  const std::vector<double> values = contact_values(m, cs);
+  for (size_t i = 0; i < names.size(); ++i) std::cout << names[i] << " = " << fmt(values[i]) << "\n";
   return 0;
 }
 
@@ -196,6 +225,12 @@ int cmd_simulate(const std::vector<std::string>& argv) {
   }
   if (m.reactions)
     for (const auto& w : m.wheel_names) columns.push_back("lambda_" + w);
+  const bool contact = has_contact(m);
+  ContactSummary summary;
+  if (contact) {
+    const std::vector<std::string> cc = contact_columns(m);
+    columns.insert(columns.end(), cc.begin(), cc.end());
+  }
   CsvOutput sink(o, m.name + " (" + m.formalism + ")");
   sink.header(columns);
   std::ostream& csv = sink.out();
@@ -213,6 +248,11 @@ int cmd_simulate(const std::vector<std::string>& argv) {
     if (m.reactions) {
       m.reactions(x, u, s.c.data(), l.data());
       for (double v : l) csv << "," << fmt(v);
+    }
+    if (contact) {
+      const ContactSample cs = contact_at(m, s.c, x, u);
+      summary.add(t, cs);
+      for (double v : contact_values(m, cs)) csv << "," << fmt(v);
     }
     csv << "\n";
   };
@@ -252,6 +292,7 @@ int cmd_simulate(const std::vector<std::string>& argv) {
     }
   }
   sink.finish();
+  std::cerr << (contact ? contact_summary_line(m, summary) : no_contact_note(m)) << "\n";
   return 0;
 }
 
@@ -319,6 +360,9 @@ int cmd_plan(const std::vector<std::string>& argv) {
     throw BadInput("--t-end " + fmt(t_end) + " is after the trajectory's last time " + fmt(last_time));
 
   std::vector<std::string> columns = {"t", "x", "y", "phi"};
+  const bool contact = has_contact(m);
+  const std::vector<std::string> contact_cols = contact ? contact_columns(m) : std::vector<std::string>{};
+  ContactSummary summary;
   CsvOutput sink(o, m.name + (o.count("--track") ? ": tracking " : ": plan along ") + o.at("--trajectory") +
                         (o.count("--init") ? " from " + o.at("--init") : ""));
   std::ostream& csv = sink.out();
@@ -327,6 +371,7 @@ int cmd_plan(const std::vector<std::string>& argv) {
     for (const auto& n : m.input_names) columns.push_back(n);
     if (m.reactions)
       for (const auto& w : m.wheel_names) columns.push_back("lambda_" + w);
+    if (contact) columns.insert(columns.end(), contact_cols.begin(), contact_cols.end());
     sink.header(columns);
     for (const auto& r : plan(m, s.c, traj, t_end, dt, weights)) {
       csv << fmt(r.t);
@@ -335,6 +380,13 @@ int cmd_plan(const std::vector<std::string>& argv) {
       for (double v : r.pose.a) csv << "," << fmt(v);
       for (double v : r.tau) csv << "," << fmt(v);
       for (double v : r.lambda) csv << "," << fmt(v);
+      if (contact) {
+        double q[6], zdot[3];
+        body_motion(r.pose, q, zdot);  // quasi-velocity state = pose and body velocities
+        const ContactSample cs = contact_at(m, s.c, q, r.tau.data());
+        summary.add(r.t, cs);
+        for (double v : contact_values(m, cs)) csv << "," << fmt(v);
+      }
       csv << "\n";
     }
   } else {
@@ -353,6 +405,7 @@ int cmd_plan(const std::vector<std::string>& argv) {
     for (const auto& n : m.input_names) columns.push_back(n);
     if (m.reactions)
       for (const auto& w : m.wheel_names) columns.push_back("lambda_" + w);
+    if (contact) columns.insert(columns.end(), contact_cols.begin(), contact_cols.end());
     sink.header(columns);
     std::vector<double> u(static_cast<size_t>(m.nu)), l(static_cast<size_t>(m.nw));
     for (size_t k = 0; k < xs.size(); ++k) {
@@ -369,10 +422,16 @@ int cmd_plan(const std::vector<std::string>& argv) {
         m.reactions(xs[k].data(), u.data(), s.c.data(), l.data());
         for (double v : l) csv << "," << fmt(v);
       }
+      if (contact) {
+        const ContactSample cs = contact_at(m, s.c, xs[k].data(), u.data());
+        summary.add(ts[k], cs);
+        for (double v : contact_values(m, cs)) csv << "," << fmt(v);
+      }
       csv << "\n";
     }
   }
   sink.finish();
+  std::cerr << (contact ? contact_summary_line(m, summary) : no_contact_note(m)) << "\n";
   return 0;
 }
 

@@ -23,6 +23,12 @@ struct AnyModel {
   std::function<void(const double* x, const double* c, double* E)> energy;
   std::function<void(const double* x, const double* zdot, const double* c, double* u)> inverse_dynamics;  // may be empty
   std::function<void(const double* x, const double* c, double* z)> body_velocity;  // (v1, v2, omega); empty for quasi
+  // Contact (docs/contact.md; quasi-velocity headers of plane vehicles, else empty): F[2*nw] body frame, N[nw], mu[nw].
+  std::function<void(const double* x, const double* u, const double* c, double* F)> contact_forces;
+  std::function<void(const double* x, const double* u, const double* c, double* N)> normal_loads;
+  std::function<void(const double* c, double* mu)> friction_coefficients;
+  std::vector<bool> mu_given;
+  bool com_height_given = false;
 
   bool is_quasi() const { return formalism == "quasi"; }
 };
@@ -57,6 +63,19 @@ struct AnyModel {
       m::inverse_dynamics(x, z, c, u);                                                                            \
     };                                                                                                            \
     return a;                                                                                                     \
+  }()
+
+// AnyModel of the quasi-velocity header of a plane vehicle omnigen::models::NS: with its contact routines.
+#define OMNIGEN_ANY_PLANE_MODEL(NS)                                                                                  \
+  [] {                                                                                                               \
+    namespace m = omnigen::models::NS;                                                                               \
+    omnigen::AnyModel a = OMNIGEN_ANY_QUASI_MODEL(NS);                                                               \
+    a.contact_forces = [](const double* x, const double* u, const double* c, double* F) { m::contact_forces(x, u, c, F); }; \
+    a.normal_loads = [](const double* x, const double* u, const double* c, double* N) { m::normal_loads(x, u, c, N); };     \
+    a.friction_coefficients = [](const double* c, double* mu) { m::friction_coefficients(c, mu); };                \
+    a.mu_given.assign(m::mu_given.begin(), m::mu_given.end());                                                       \
+    a.com_height_given = m::com_height_given;                                                                        \
+    return a;                                                                                                        \
   }()
 
 // AnyModel of a Chaplygin or pseudo-inverse header omnigen::models::NS derived from the spec named SPEC: states
