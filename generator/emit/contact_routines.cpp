@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "symbolic/symbols.hpp"
+
 namespace omnigen::emit {
 
 using GiNaC::ex;
@@ -69,17 +71,30 @@ std::vector<Routine> contact_routines(ModelBuilder& b, const Spec& spec, const C
       "Ground force on each wheel at its contact, body frame, F[2*i] = Fx, F[2*i+1] = Fy (N): along the roller axis "
       "(ideal rollers), F_i = -lambda_i a_i / (r_i cos gamma_i); sum_i F_i = m a_c.",
       {ax, au, ac, {"F", true, "2*nw", "(Fx, Fy) per wheel, order of wheel_names"}}, {b.x(), b.u(), b.c()});
-  for (unsigned i = 0; i < n; ++i)
-    for (unsigned j = 0; j < 2; ++j)
-      r_force.outputs.push_back({"F", static_cast<int>(2 * i + j), k.force_map(i, j) * m.lambda(i, 0)});
+  // Named intermediates keep the printed routines small: the outputs are short combinations of them.
+  auto local = [](Routine& r, const std::string& name, const ex& value) {
+    r.locals.emplace_back(name, value);
+    return sym(name);
+  };
+  for (unsigned i = 0; i < n; ++i) {
+    const ex lam = local(r_force, "lambda_" + spec.wheels[i].name, m.lambda(i, 0));
+    for (unsigned j = 0; j < 2; ++j) r_force.outputs.push_back({"F", static_cast<int>(2 * i + j), k.force_map(i, j) * lam});
+  }
 
   // Balance of the whole vehicle about the ground point below O, horizontal components (docs/contact.md):
   //   sum_i N_i (y_i, -x_i) = sum_k m_k (g y_k - z_k a_ky, -g x_k + z_k a_kx) + sum_i I_i (ratedot_i n_i - rate_i omega tau_i)
   // over the bodies k (platform CoM at com_height, each wheel's mass at its axle, height r_i) with their body-frame
   // accelerations a_k; the last sum is the rate of the wheels' spin momentum I_i rate_i n_i about axles turning with
   // the body (d n_i/dt = -omega tau_i).
+  Routine r_load = b.routine(
+      "normal_loads",
+      "Normal load on each wheel N[i] (N, > 0 while in contact): the whole vehicle's balance of weight, the moments "
+      "of the horizontal inertial forces at the bodies' heights and the wheels' spin momentum rate; for more than "
+      "three wheels the loads of a rigid platform on equal vertical wheel stiffnesses (linear in the contact position).",
+      {ax, au, ac, {"N", true, "nw", "order of wheel_names"}}, {b.x(), b.u(), b.c()});
   const ex v1 = m.z[0], v2 = m.z[1], om = m.z[2];
-  const ex a0x = m.zdot(0, 0) - om * v2, a0y = m.zdot(1, 0) + om * v1, omdot = m.zdot(2, 0);
+  const ex v1dot = local(r_load, "acc_v1", m.zdot(0, 0)), v2dot = local(r_load, "acc_v2", m.zdot(1, 0));
+  const ex a0x = v1dot - om * v2, a0y = v2dot + om * v1, omdot = local(r_load, "acc_omega", m.zdot(2, 0));
   const ex g = k.gravity;
   ex W = 0, Dx = 0, Dy = 0;
   auto body = [&](const ex& mass, const ex& px, const ex& py, const ex& pz) {
@@ -92,16 +107,13 @@ std::vector<Routine> contact_routines(ModelBuilder& b, const Spec& spec, const C
   for (unsigned i = 0; i < n; ++i) {
     const ex I = k.spin(i, 0), tx = k.spin(i, 1), ty = k.spin(i, 2);
     // n_i = e_z x tau_i = (-tau_y, tau_x)
-    Dx += I * (m.ratedot(i, 0) * (-ty) - m.rates(i, 0) * om * tx);
-    Dy += I * (m.ratedot(i, 0) * tx - m.rates(i, 0) * om * ty);
+    const std::string& w = spec.wheels[i].name;
+    const ex rate = local(r_load, "rate_" + w, m.rates(i, 0));
+    const ex ratedot = m.B(i, 0) * v1dot + m.B(i, 1) * v2dot + m.B(i, 2) * omdot;  // B z is the spin rate
+    Dx += I * (ratedot * (-ty) - rate * om * tx);
+    Dy += I * (ratedot * tx - rate * om * ty);
   }
   const ex rhs[3] = {W, -Dy, Dx};  // sum N_i, sum N_i x_i, sum N_i y_i
-  Routine r_load = b.routine(
-      "normal_loads",
-      "Normal load on each wheel N[i] (N, > 0 while in contact): the whole vehicle's balance of weight, the moments "
-      "of the horizontal inertial forces at the bodies' heights and the wheels' spin momentum rate; for more than "
-      "three wheels the loads of a rigid platform on equal vertical wheel stiffnesses (linear in the contact position).",
-      {ax, au, ac, {"N", true, "nw", "order of wheel_names"}}, {b.x(), b.u(), b.c()});
   for (unsigned i = 0; i < n; ++i) {
     ex Ni = 0;
     for (unsigned j = 0; j < 3; ++j) Ni += k.load_map(i, j) * rhs[j];

@@ -26,7 +26,8 @@ ContactConstants hoist_contact_constants(ModelBuilder& b, const Spec& spec);
 struct ContactMotion {
   std::vector<GiNaC::ex> z;     // (v1, v2, omega)
   GiNaC::matrix zdot;           // 3 x 1 body accelerations
-  GiNaC::matrix rates, ratedot; // nw x 1 wheel spin rates and their derivatives
+  GiNaC::matrix B;              // nw x 3, constant: wheel spin rates = B z
+  GiNaC::matrix rates;          // nw x 1 wheel spin rates
   GiNaC::matrix lambda;         // nw x 1 constraint torques on the spins
 };
 

@@ -160,7 +160,7 @@ Model build_plane_model(const Spec& spec, const PlaneEquations& eq, const EmitOp
   for (int k = 0; k < nb; ++k) r_base.outputs.push_back({"beta", k, reg.base[static_cast<size_t>(k)]});
 
   m.routines.insert(m.routines.end(), {r_rates, r_react, r_energy, r_inv, r_reg, r_base});
-  const std::vector<Routine> contact_rs = contact_routines(b, spec, contact, {z, zdot, rates, B.mul(zdot), lam});
+  const std::vector<Routine> contact_rs = contact_routines(b, spec, contact, {z, zdot, B, rates, lam});
   m.routines.insert(m.routines.end(), contact_rs.begin(), contact_rs.end());
   m.summary =
       "Quasi-velocity equations (Borisov, Kilin, Mamaev 2015, Eq. 2.3) derived from the kinetic energy and the "
