@@ -18,7 +18,9 @@ expect 0 "compiling the model of" -- "$omnisim" simulate --model "$root/specs/ki
 expect 0 "" -- "$omnisim" simulate --model "$root/specs/kiwi3.yaml" --input tau_w1=0.1 --t-end 1 --dt 0.5 -o "$tmp/b.csv"
 grep -q "compiling" "$tmp/err" && { echo "FAIL: second run recompiled"; fail=1; }
 "$omnisim" simulate --model kiwi3 --input tau_w1=0.1 --t-end 1 --dt 0.5 -o "$tmp/c.csv"
-cmp -s "$tmp/a.csv" "$tmp/c.csv" || { echo "FAIL: spec-path model differs from the compiled-in one"; fail=1; }
+# The compiled-in model adds the contact columns (docs/contact.md), which the plugin table does not carry yet.
+ncol=$(head -1 "$tmp/a.csv" | awk -F, '{ print NF }')
+cmp -s "$tmp/a.csv" <(cut -d, -f1-"$ncol" "$tmp/c.csv") || { echo "FAIL: spec-path model differs from the compiled-in one"; fail=1; }
 entry=$(ls -d "$tmp"/cache/*/ | head -1)
 for so in "$entry"/model-*.so; do echo "garbage" > "$so"; done
 expect 0 "stale or corrupt (.*); rebuilding" -- "$omnisim" eval --model "$root/specs/kiwi3.yaml" --state v1=1
