@@ -8,7 +8,7 @@
 // (double, float, ceres::Jet, ...), allocates nothing, throws nothing and keeps no state. Arrays are plain
 // pointers; matrices are row-major. Outputs may alias inputs (all inputs are read first).
 //
-//   nx = 6 states, nu = 6 inputs, np = 7 parameters, nc = 66 prepared constants, nw = 6 wheels
+//   nx = 6 states, nu = 6 inputs, np = 7 parameters, nc = 95 prepared constants, nw = 6 wheels
 //
 //   state x:
 //     x[0] x [m] position of O, world
@@ -57,6 +57,12 @@
 //         Inverse-dynamics regressor: residual = Y theta - bu = S zdot - X0(z) - G tau_axle(u, rates), zero exactly on the equations of motion; Y[a*ntheta + j] (row-major 3 x ntheta) = d residual_a / d theta_j, theta = p[theta_index[j]] (masses, inertias, friction); bu = the theta-free part (actuator torques through G). Geometry and actuator constants are read from p.
 //     void base_parameters(const T* p[np], T* beta[nbase])
 //         Base parameters beta[k] (formulas in base_formulas): Y theta = Y[:, base_columns] beta for every state, so beta is what the data can determine.
+//     void contact_forces(const T* x[nx], const T* u[nu], const T* c[nc], T* F[2*nw])
+//         Ground force on each wheel at its contact, body frame, F[2*i] = Fx, F[2*i+1] = Fy (N): along the roller axis (ideal rollers), F_i = -lambda_i a_i / (r_i cos gamma_i); sum_i F_i = m a_c.
+//     void normal_loads(const T* x[nx], const T* u[nu], const T* c[nc], T* N[nw])
+//         Normal load on each wheel N[i] (N, > 0 while in contact): the whole vehicle's balance of weight, the moments of the horizontal inertial forces at the bodies' heights and the wheels' spin momentum rate; for more than three wheels the loads of a rigid platform on equal vertical wheel stiffnesses (linear in the contact position).
+//     void friction_coefficients(const T* c[nc], T* mu[nw])
+//         Friction coefficient mu of each wheel's contact (0 where the spec gives none: see mu_given).
 
 #ifndef OMNIGEN_MODEL_hex6
 #define OMNIGEN_MODEL_hex6
@@ -69,7 +75,7 @@ namespace omnigen::models::hex6 {
 inline constexpr int nx = 6;
 inline constexpr int nu = 6;
 inline constexpr int np = 7;
-inline constexpr int nc = 66;
+inline constexpr int nc = 95;
 inline constexpr int nw = 6;
 inline constexpr const char* model_name = "hex6";
 inline constexpr const char* formalism = "quasi";
@@ -87,7 +93,10 @@ inline constexpr int nbase = 3;
 inline constexpr std::array<const char*, ntheta> theta_names = {"m0", "J0", "mw", "Ja", "Jd"};
 inline constexpr std::array<int, ntheta> theta_index = {0, 1, 2, 3, 4};
 inline constexpr std::array<int, nbase> base_columns = {0, 1, 3};  // theta column of each base parameter
-inline constexpr std::array<const char*, nbase> base_formulas = {"m0 - 6/-1*mw", "J0 - 6*L^2/-1*mw - 6/-1*Jd", "Ja"};
+inline constexpr std::array<const char*, nbase> base_formulas = {"m0 + 6*mw", "J0 + 6*L^2*mw + 6*Jd", "Ja"};
+// Contact (contact_forces, normal_loads): whether the spec gives platform.com_height (else 0) and each wheel's mu.
+inline constexpr bool com_height_given = false;
+inline constexpr std::array<bool, nw> mu_given = {false, false, false, false, false, false};
 
 // Computes the nc prepared constants c from the np parameters p; call once per parameter set.
 template <class T>
@@ -184,6 +193,25 @@ void prepare(const T* p, T* c) {
   const T c_Gpinv_5_0 = t22 + t10 + t13;
   const T c_Gpinv_5_1 = t16 + t11 + t23;
   const T c_Gpinv_5_2 = t12 + t24 + t18;
+  const T c_AAt_1_1 = T(3)*t1;
+  const T t25 = (c_AAt_1_1*c_AAt_1_1);
+  const T c_AAtinv_det = T(6)*t25;
+  const T t26 = T(1)/c_AAtinv_det;
+  const T c_AAtinv_0_0 = t26*t25;
+  const T c_AAtinv_1_1 = T(6)*c_AAt_1_1*t26;
+  const T c_Nmap_0_1 = p_L*c_AAtinv_1_1;
+  const T c_Nmap_1_1 = T(0.5)*p_L*c_AAtinv_1_1;
+  const T c_Nmap_1_2 = T(0.5)*t5*p_L*c_AAtinv_1_1;
+  const T c_Nmap_2_1 = -T(0.5)*p_L*c_AAtinv_1_1;
+  const T c_Nmap_3_1 = -p_L*c_AAtinv_1_1;
+  const T c_Nmap_4_2 = -T(0.5)*t5*p_L*c_AAtinv_1_1;
+  const T c_Nbody_2_1 = T(0.5)*p_L;
+  const T c_Nbody_2_2 = T(0.5)*t5*p_L;
+  const T c_Nbody_3_1 = -T(0.5)*p_L;
+  const T c_Nbody_4_1 = -p_L;
+  const T c_Nbody_5_2 = -T(0.5)*t5*p_L;
+  const T c_Nspin_1_1 = -T(0.5)*t5;
+  const T c_Nspin_4_1 = T(0.5)*t5;
   c[0] = c_S_0_0;
   c[1] = c_S_2_2;
   c[2] = c_Sinv_det;
@@ -250,6 +278,35 @@ void prepare(const T* p, T* c) {
   c[63] = c_Gpinv_5_0;
   c[64] = c_Gpinv_5_1;
   c[65] = c_Gpinv_5_2;
+  c[66] = c_G_1_3;
+  c[67] = c_G_0_4;
+  c[68] = c_G_1_2;
+  c[69] = c_G_1_1;
+  c[70] = c_G_1_0;
+  c[71] = c_G_0_1;
+  c[72] = c_AAt_1_1;
+  c[73] = c_AAtinv_det;
+  c[74] = c_AAtinv_0_0;
+  c[75] = c_AAtinv_1_1;
+  c[76] = c_AAtinv_0_0;
+  c[77] = c_Nmap_0_1;
+  c[78] = c_Nmap_1_1;
+  c[79] = c_Nmap_1_2;
+  c[80] = c_Nmap_2_1;
+  c[81] = c_Nmap_3_1;
+  c[82] = c_Nmap_4_2;
+  c[83] = p_m0;
+  c[84] = p_mw;
+  c[85] = p_L;
+  c[86] = p_r;
+  c[87] = c_Nbody_2_1;
+  c[88] = c_Nbody_2_2;
+  c[89] = c_Nbody_3_1;
+  c[90] = c_Nbody_4_1;
+  c[91] = c_Nbody_5_2;
+  c[92] = p_Ja;
+  c[93] = c_Nspin_1_1;
+  c[94] = c_Nspin_4_1;
 }
 
 // State derivative xdot = f(x, u) (Borisov Eq. 2.3 with the kinematics).
@@ -498,37 +555,33 @@ void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) {
   const T d_S_2_2_by_Ja = T(6)*d_G_1_3_by_r*t1;
   const T d_S_2_2_by_r = -T(12)*p_Ja*t0*t1;
   const T d_S_2_2_by_L = T(12)*p_mw*p_L + T(12)*p_Ja*d_G_1_3_by_r*p_L;
-  const T part_Sinv_det_wrt_S_0_0 = T(2)*c_S_0_0*c_S_2_2;
-  const T part_Sinv_det_wrt_S_2_2 = (c_S_0_0*c_S_0_0);
-  const T d_Sinv_det_by_mw = T(12)*c_S_0_0*c_S_2_2 + d_S_2_2_by_mw*part_Sinv_det_wrt_S_2_2;
-  const T d_Sinv_det_by_Ja = d_S_0_0_by_Ja*part_Sinv_det_wrt_S_0_0 + d_S_2_2_by_Ja*part_Sinv_det_wrt_S_2_2;
-  const T d_Sinv_det_by_Jd = T(6)*part_Sinv_det_wrt_S_2_2;
-  const T d_Sinv_det_by_r = part_Sinv_det_wrt_S_0_0*d_S_0_0_by_r + part_Sinv_det_wrt_S_2_2*d_S_2_2_by_r;
-  const T d_Sinv_det_by_L = part_Sinv_det_wrt_S_2_2*d_S_2_2_by_L;
-  const T t2 = T(1)/c_Sinv_det;
-  const T part_Sinv_0_0_wrt_S_0_0 = t2*c_S_2_2;
-  const T part_Sinv_0_0_wrt_S_2_2 = c_S_0_0*t2;
+  const T d_Sinv_det_by_m0 = T(2)*c_S_0_0*c_S_2_2;
+  const T t2 = (c_S_0_0*c_S_0_0);
+  const T d_Sinv_det_by_J0 = t2;
+  const T d_Sinv_det_by_mw = T(12)*c_S_0_0*c_S_2_2 + d_S_2_2_by_mw*t2;
+  const T d_Sinv_det_by_Ja = T(2)*c_S_0_0*d_S_0_0_by_Ja*c_S_2_2 + d_S_2_2_by_Ja*t2;
+  const T d_Sinv_det_by_Jd = T(6)*t2;
+  const T d_Sinv_det_by_r = T(2)*c_S_0_0*c_S_2_2*d_S_0_0_by_r + t2*d_S_2_2_by_r;
+  const T d_Sinv_det_by_L = t2*d_S_2_2_by_L;
   const T t3 = T(1)/(c_Sinv_det*c_Sinv_det);
-  const T part_Sinv_0_0_wrt_Sinv_det = -c_S_0_0*t3*c_S_2_2;
-  const T d_Sinv_0_0_by_m0 = part_Sinv_0_0_wrt_S_0_0 + part_Sinv_det_wrt_S_0_0*part_Sinv_0_0_wrt_Sinv_det;
-  const T d_Sinv_0_0_by_J0 = part_Sinv_0_0_wrt_S_2_2 + part_Sinv_det_wrt_S_2_2*part_Sinv_0_0_wrt_Sinv_det;
-  const T d_Sinv_0_0_by_mw = d_Sinv_det_by_mw*part_Sinv_0_0_wrt_Sinv_det + T(6)*t2*c_S_2_2 + d_S_2_2_by_mw*part_Sinv_0_0_wrt_S_2_2;
-  const T d_Sinv_0_0_by_Ja = d_Sinv_det_by_Ja*part_Sinv_0_0_wrt_Sinv_det + d_S_0_0_by_Ja*part_Sinv_0_0_wrt_S_0_0 + part_Sinv_0_0_wrt_S_2_2*d_S_2_2_by_Ja;
-  const T d_Sinv_0_0_by_Jd = T(6)*c_S_0_0*t2 + d_Sinv_det_by_Jd*part_Sinv_0_0_wrt_Sinv_det;
-  const T d_Sinv_0_0_by_r = part_Sinv_0_0_wrt_S_2_2*d_S_2_2_by_r + part_Sinv_0_0_wrt_S_0_0*d_S_0_0_by_r + d_Sinv_det_by_r*part_Sinv_0_0_wrt_Sinv_det;
-  const T d_Sinv_0_0_by_L = part_Sinv_0_0_wrt_Sinv_det*d_Sinv_det_by_L + part_Sinv_0_0_wrt_S_2_2*d_S_2_2_by_L;
-  const T part_Sinv_2_2_wrt_S_0_0 = T(2)*c_S_0_0*t2;
-  const T part_Sinv_2_2_wrt_Sinv_det = -t3*part_Sinv_det_wrt_S_2_2;
-  const T d_Sinv_2_2_by_m0 = part_Sinv_2_2_wrt_S_0_0 + part_Sinv_2_2_wrt_Sinv_det*part_Sinv_det_wrt_S_0_0;
-  const T d_Sinv_2_2_by_J0 = part_Sinv_2_2_wrt_Sinv_det*part_Sinv_det_wrt_S_2_2;
-  const T d_Sinv_2_2_by_mw = T(12)*c_S_0_0*t2 + part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_mw;
-  const T d_Sinv_2_2_by_Ja = d_S_0_0_by_Ja*part_Sinv_2_2_wrt_S_0_0 + d_Sinv_det_by_Ja*part_Sinv_2_2_wrt_Sinv_det;
-  const T d_Sinv_2_2_by_Jd = part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_Jd;
-  const T d_Sinv_2_2_by_r = part_Sinv_2_2_wrt_S_0_0*d_S_0_0_by_r + part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_r;
-  const T d_Sinv_2_2_by_L = part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_L;
-  const T t4 = sqrt(T(3));
-  const T d_G_0_1_by_r = T(0.5)*d_G_1_3_by_r*t4;
-  const T d_G_0_4_by_r = -T(0.5)*d_G_1_3_by_r*t4;
+  const T t4 = T(1)/c_Sinv_det;
+  const T d_Sinv_0_0_by_m0 = -d_Sinv_det_by_m0*c_S_0_0*t3*c_S_2_2 + t4*c_S_2_2;
+  const T d_Sinv_0_0_by_J0 = -d_Sinv_det_by_J0*c_S_0_0*t3*c_S_2_2 + c_S_0_0*t4;
+  const T d_Sinv_0_0_by_mw = -c_S_0_0*t3*d_Sinv_det_by_mw*c_S_2_2 + T(6)*t4*c_S_2_2 + d_S_2_2_by_mw*c_S_0_0*t4;
+  const T d_Sinv_0_0_by_Ja = -c_S_0_0*t3*d_Sinv_det_by_Ja*c_S_2_2 + c_S_0_0*d_S_2_2_by_Ja*t4 + d_S_0_0_by_Ja*t4*c_S_2_2;
+  const T d_Sinv_0_0_by_Jd = -d_Sinv_det_by_Jd*c_S_0_0*t3*c_S_2_2 + T(6)*c_S_0_0*t4;
+  const T d_Sinv_0_0_by_r = t4*c_S_2_2*d_S_0_0_by_r + c_S_0_0*t4*d_S_2_2_by_r - c_S_0_0*t3*c_S_2_2*d_Sinv_det_by_r;
+  const T d_Sinv_0_0_by_L = c_S_0_0*t4*d_S_2_2_by_L - c_S_0_0*t3*c_S_2_2*d_Sinv_det_by_L;
+  const T d_Sinv_2_2_by_m0 = -d_Sinv_det_by_m0*t3*t2 + T(2)*c_S_0_0*t4;
+  const T d_Sinv_2_2_by_J0 = -d_Sinv_det_by_J0*t3*t2;
+  const T d_Sinv_2_2_by_mw = -t3*d_Sinv_det_by_mw*t2 + T(12)*c_S_0_0*t4;
+  const T d_Sinv_2_2_by_Ja = -t3*d_Sinv_det_by_Ja*t2 + T(2)*c_S_0_0*d_S_0_0_by_Ja*t4;
+  const T d_Sinv_2_2_by_Jd = -d_Sinv_det_by_Jd*t3*t2;
+  const T d_Sinv_2_2_by_r = -t3*t2*d_Sinv_det_by_r + T(2)*c_S_0_0*t4*d_S_0_0_by_r;
+  const T d_Sinv_2_2_by_L = -t3*t2*d_Sinv_det_by_L;
+  const T t5 = sqrt(T(3));
+  const T d_G_0_1_by_r = T(0.5)*d_G_1_3_by_r*t5;
+  const T d_G_0_4_by_r = -T(0.5)*d_G_1_3_by_r*t5;
   const T d_G_1_0_by_r = -d_G_1_3_by_r;
   const T d_G_1_1_by_r = -T(0.5)*d_G_1_3_by_r;
   const T d_G_1_2_by_r = T(0.5)*d_G_1_3_by_r;
@@ -539,7 +592,7 @@ void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) {
   const T d_H_0_1_by_mw = c_G_0_1*d_Sinv_0_0_by_mw;
   const T d_H_0_1_by_Ja = c_G_0_1*d_Sinv_0_0_by_Ja;
   const T d_H_0_1_by_Jd = c_G_0_1*d_Sinv_0_0_by_Jd;
-  const T d_H_0_1_by_r = c_G_0_1*d_Sinv_0_0_by_r + c_Sinv_0_0*d_G_0_1_by_r;
+  const T d_H_0_1_by_r = c_Sinv_0_0*d_G_0_1_by_r + c_G_0_1*d_Sinv_0_0_by_r;
   const T d_H_0_1_by_L = c_G_0_1*d_Sinv_0_0_by_L;
   const T d_H_0_4_by_m0 = c_G_0_4*d_Sinv_0_0_by_m0;
   const T d_H_0_4_by_J0 = c_G_0_4*d_Sinv_0_0_by_J0;
@@ -567,7 +620,7 @@ void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) {
   const T d_H_1_2_by_mw = c_G_1_2*d_Sinv_0_0_by_mw;
   const T d_H_1_2_by_Ja = c_G_1_2*d_Sinv_0_0_by_Ja;
   const T d_H_1_2_by_Jd = c_G_1_2*d_Sinv_0_0_by_Jd;
-  const T d_H_1_2_by_r = c_G_1_2*d_Sinv_0_0_by_r + d_G_1_2_by_r*c_Sinv_0_0;
+  const T d_H_1_2_by_r = d_G_1_2_by_r*c_Sinv_0_0 + c_G_1_2*d_Sinv_0_0_by_r;
   const T d_H_1_2_by_L = c_G_1_2*d_Sinv_0_0_by_L;
   const T d_H_1_3_by_m0 = c_G_1_3*d_Sinv_0_0_by_m0;
   const T d_H_1_3_by_J0 = c_G_1_3*d_Sinv_0_0_by_J0;
@@ -579,7 +632,7 @@ void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) {
   const T d_H_2_0_by_m0 = d_Sinv_2_2_by_m0*c_G_2_0;
   const T d_H_2_0_by_J0 = d_Sinv_2_2_by_J0*c_G_2_0;
   const T d_H_2_0_by_mw = d_Sinv_2_2_by_mw*c_G_2_0;
-  const T d_H_2_0_by_Ja = d_Sinv_2_2_by_Ja*c_G_2_0;
+  const T d_H_2_0_by_Ja = c_G_2_0*d_Sinv_2_2_by_Ja;
   const T d_H_2_0_by_Jd = d_Sinv_2_2_by_Jd*c_G_2_0;
   const T d_H_2_0_by_r = c_Sinv_2_2*d_G_2_0_by_r + d_Sinv_2_2_by_r*c_G_2_0;
   const T d_H_2_0_by_L = d_Sinv_2_2_by_L*c_G_2_0 + d_G_2_0_by_L*c_Sinv_2_2;
@@ -604,27 +657,27 @@ void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) {
   J[18] = T(0);
   J[19] = T(0);
   J[20] = T(0);
-  J[21] = d_H_0_1_by_m0*u_tau_w3 + d_H_0_1_by_m0*u_tau_w2 + d_H_0_4_by_m0*u_tau_w6 + d_H_0_4_by_m0*u_tau_w5 + x_v2*x_omega*c_Sinv_0_0 + x_v2*x_omega*d_Sinv_0_0_by_m0*c_P_0_0;
-  J[22] = d_Sinv_0_0_by_J0*x_v2*x_omega*c_P_0_0 + d_H_0_4_by_J0*u_tau_w5 + d_H_0_4_by_J0*u_tau_w6 + d_H_0_1_by_J0*u_tau_w2 + d_H_0_1_by_J0*u_tau_w3;
-  J[23] = T(6)*x_v2*x_omega*c_Sinv_0_0 + d_Sinv_0_0_by_mw*x_v2*x_omega*c_P_0_0 + d_H_0_4_by_mw*u_tau_w5 + d_H_0_4_by_mw*u_tau_w6 + d_H_0_1_by_mw*u_tau_w2 + d_H_0_1_by_mw*u_tau_w3;
+  J[21] = x_v2*x_omega*c_Sinv_0_0 + x_v2*d_Sinv_0_0_by_m0*x_omega*c_P_0_0 + d_H_0_1_by_m0*u_tau_w3 + d_H_0_1_by_m0*u_tau_w2 + d_H_0_4_by_m0*u_tau_w6 + d_H_0_4_by_m0*u_tau_w5;
+  J[22] = d_H_0_1_by_J0*u_tau_w3 + d_H_0_1_by_J0*u_tau_w2 + x_v2*x_omega*d_Sinv_0_0_by_J0*c_P_0_0 + d_H_0_4_by_J0*u_tau_w5 + d_H_0_4_by_J0*u_tau_w6;
+  J[23] = T(6)*x_v2*x_omega*c_Sinv_0_0 + d_H_0_4_by_mw*u_tau_w6 + d_H_0_4_by_mw*u_tau_w5 + d_H_0_1_by_mw*u_tau_w2 + d_H_0_1_by_mw*u_tau_w3 + d_Sinv_0_0_by_mw*x_v2*x_omega*c_P_0_0;
   J[24] = d_H_0_4_by_Ja*u_tau_w5 + d_H_0_4_by_Ja*u_tau_w6 + d_H_0_1_by_Ja*u_tau_w3 + d_H_0_1_by_Ja*u_tau_w2 + x_v2*x_omega*d_Sinv_0_0_by_Ja*c_P_0_0;
-  J[25] = d_H_0_1_by_Jd*u_tau_w2 + d_H_0_1_by_Jd*u_tau_w3 + d_H_0_4_by_Jd*u_tau_w5 + d_H_0_4_by_Jd*u_tau_w6 + x_v2*x_omega*d_Sinv_0_0_by_Jd*c_P_0_0;
-  J[26] = d_H_0_4_by_r*u_tau_w6 + d_H_0_4_by_r*u_tau_w5 + d_H_0_1_by_r*u_tau_w3 + d_H_0_1_by_r*u_tau_w2 + x_v2*x_omega*d_Sinv_0_0_by_r*c_P_0_0;
-  J[27] = d_Sinv_0_0_by_L*x_v2*x_omega*c_P_0_0 + d_H_0_4_by_L*u_tau_w5 + d_H_0_4_by_L*u_tau_w6 + d_H_0_1_by_L*u_tau_w2 + d_H_0_1_by_L*u_tau_w3;
-  J[28] = d_H_1_1_by_m0*u_tau_w6 + d_H_1_1_by_m0*u_tau_w2 + d_H_1_0_by_m0*u_tau_w1 - x_v1*x_omega*d_Sinv_0_0_by_m0*c_P_0_0 + d_H_1_3_by_m0*u_tau_w4 + d_H_1_2_by_m0*u_tau_w3 + d_H_1_2_by_m0*u_tau_w5 - x_v1*x_omega*c_Sinv_0_0;
-  J[29] = d_H_1_2_by_J0*u_tau_w5 + d_H_1_2_by_J0*u_tau_w3 - d_Sinv_0_0_by_J0*x_v1*x_omega*c_P_0_0 + d_H_1_0_by_J0*u_tau_w1 + d_H_1_1_by_J0*u_tau_w2 + d_H_1_1_by_J0*u_tau_w6 + d_H_1_3_by_J0*u_tau_w4;
-  J[30] = d_H_1_1_by_mw*u_tau_w6 + d_H_1_1_by_mw*u_tau_w2 + d_H_1_3_by_mw*u_tau_w4 + d_H_1_0_by_mw*u_tau_w1 - d_Sinv_0_0_by_mw*x_v1*x_omega*c_P_0_0 - T(6)*x_v1*x_omega*c_Sinv_0_0 + d_H_1_2_by_mw*u_tau_w3 + d_H_1_2_by_mw*u_tau_w5;
-  J[31] = d_H_1_3_by_Ja*u_tau_w4 + d_H_1_2_by_Ja*u_tau_w5 + d_H_1_2_by_Ja*u_tau_w3 + d_H_1_0_by_Ja*u_tau_w1 + d_H_1_1_by_Ja*u_tau_w6 + d_H_1_1_by_Ja*u_tau_w2 - x_v1*x_omega*d_Sinv_0_0_by_Ja*c_P_0_0;
-  J[32] = d_H_1_3_by_Jd*u_tau_w4 + d_H_1_2_by_Jd*u_tau_w5 + d_H_1_2_by_Jd*u_tau_w3 - x_v1*x_omega*d_Sinv_0_0_by_Jd*c_P_0_0 + d_H_1_0_by_Jd*u_tau_w1 + d_H_1_1_by_Jd*u_tau_w6 + d_H_1_1_by_Jd*u_tau_w2;
-  J[33] = d_H_1_3_by_r*u_tau_w4 + d_H_1_1_by_r*u_tau_w2 + d_H_1_1_by_r*u_tau_w6 + d_H_1_2_by_r*u_tau_w5 + d_H_1_2_by_r*u_tau_w3 + d_H_1_0_by_r*u_tau_w1 - x_v1*x_omega*d_Sinv_0_0_by_r*c_P_0_0;
-  J[34] = d_H_1_3_by_L*u_tau_w4 - d_Sinv_0_0_by_L*x_v1*x_omega*c_P_0_0 + d_H_1_2_by_L*u_tau_w5 + d_H_1_2_by_L*u_tau_w3 + d_H_1_1_by_L*u_tau_w6 + d_H_1_1_by_L*u_tau_w2 + d_H_1_0_by_L*u_tau_w1;
-  J[35] = d_H_2_0_by_m0*u_tau_w1 + d_H_2_0_by_m0*u_tau_w3 + d_H_2_0_by_m0*u_tau_w4 + d_H_2_0_by_m0*u_tau_w5 + d_H_2_0_by_m0*u_tau_w2 + d_H_2_0_by_m0*u_tau_w6;
-  J[36] = d_H_2_0_by_J0*u_tau_w6 + d_H_2_0_by_J0*u_tau_w4 + d_H_2_0_by_J0*u_tau_w3 + d_H_2_0_by_J0*u_tau_w2 + d_H_2_0_by_J0*u_tau_w5 + d_H_2_0_by_J0*u_tau_w1;
-  J[37] = d_H_2_0_by_mw*u_tau_w1 + d_H_2_0_by_mw*u_tau_w5 + d_H_2_0_by_mw*u_tau_w2 + d_H_2_0_by_mw*u_tau_w4 + d_H_2_0_by_mw*u_tau_w3 + d_H_2_0_by_mw*u_tau_w6;
-  J[38] = d_H_2_0_by_Ja*u_tau_w6 + d_H_2_0_by_Ja*u_tau_w3 + d_H_2_0_by_Ja*u_tau_w2 + d_H_2_0_by_Ja*u_tau_w5 + d_H_2_0_by_Ja*u_tau_w4 + d_H_2_0_by_Ja*u_tau_w1;
-  J[39] = d_H_2_0_by_Jd*u_tau_w5 + d_H_2_0_by_Jd*u_tau_w4 + d_H_2_0_by_Jd*u_tau_w3 + d_H_2_0_by_Jd*u_tau_w2 + d_H_2_0_by_Jd*u_tau_w1 + d_H_2_0_by_Jd*u_tau_w6;
-  J[40] = d_H_2_0_by_r*u_tau_w6 + d_H_2_0_by_r*u_tau_w1 + d_H_2_0_by_r*u_tau_w2 + d_H_2_0_by_r*u_tau_w3 + d_H_2_0_by_r*u_tau_w4 + d_H_2_0_by_r*u_tau_w5;
-  J[41] = d_H_2_0_by_L*u_tau_w6 + d_H_2_0_by_L*u_tau_w4 + d_H_2_0_by_L*u_tau_w5 + d_H_2_0_by_L*u_tau_w2 + d_H_2_0_by_L*u_tau_w3 + d_H_2_0_by_L*u_tau_w1;
+  J[25] = d_H_0_4_by_Jd*u_tau_w5 + d_H_0_4_by_Jd*u_tau_w6 + d_H_0_1_by_Jd*u_tau_w3 + d_H_0_1_by_Jd*u_tau_w2 + d_Sinv_0_0_by_Jd*x_v2*x_omega*c_P_0_0;
+  J[26] = d_H_0_1_by_r*u_tau_w3 + d_H_0_1_by_r*u_tau_w2 + d_H_0_4_by_r*u_tau_w5 + d_H_0_4_by_r*u_tau_w6 + x_v2*x_omega*c_P_0_0*d_Sinv_0_0_by_r;
+  J[27] = d_H_0_1_by_L*u_tau_w3 + d_H_0_1_by_L*u_tau_w2 + d_H_0_4_by_L*u_tau_w6 + d_H_0_4_by_L*u_tau_w5 + x_v2*x_omega*c_P_0_0*d_Sinv_0_0_by_L;
+  J[28] = -x_v1*x_omega*c_Sinv_0_0 - x_v1*d_Sinv_0_0_by_m0*x_omega*c_P_0_0 + d_H_1_0_by_m0*u_tau_w1 + d_H_1_1_by_m0*u_tau_w6 + d_H_1_1_by_m0*u_tau_w2 + d_H_1_3_by_m0*u_tau_w4 + d_H_1_2_by_m0*u_tau_w3 + d_H_1_2_by_m0*u_tau_w5;
+  J[29] = -x_v1*x_omega*d_Sinv_0_0_by_J0*c_P_0_0 + d_H_1_3_by_J0*u_tau_w4 + d_H_1_2_by_J0*u_tau_w5 + d_H_1_2_by_J0*u_tau_w3 + d_H_1_0_by_J0*u_tau_w1 + d_H_1_1_by_J0*u_tau_w2 + d_H_1_1_by_J0*u_tau_w6;
+  J[30] = -T(6)*x_v1*x_omega*c_Sinv_0_0 + d_H_1_0_by_mw*u_tau_w1 + d_H_1_3_by_mw*u_tau_w4 + d_H_1_2_by_mw*u_tau_w5 + d_H_1_2_by_mw*u_tau_w3 - d_Sinv_0_0_by_mw*x_v1*x_omega*c_P_0_0 + d_H_1_1_by_mw*u_tau_w2 + d_H_1_1_by_mw*u_tau_w6;
+  J[31] = -x_v1*x_omega*d_Sinv_0_0_by_Ja*c_P_0_0 + d_H_1_3_by_Ja*u_tau_w4 + d_H_1_2_by_Ja*u_tau_w3 + d_H_1_2_by_Ja*u_tau_w5 + d_H_1_0_by_Ja*u_tau_w1 + d_H_1_1_by_Ja*u_tau_w6 + d_H_1_1_by_Ja*u_tau_w2;
+  J[32] = d_H_1_0_by_Jd*u_tau_w1 + d_H_1_1_by_Jd*u_tau_w6 + d_H_1_1_by_Jd*u_tau_w2 - d_Sinv_0_0_by_Jd*x_v1*x_omega*c_P_0_0 + d_H_1_2_by_Jd*u_tau_w3 + d_H_1_2_by_Jd*u_tau_w5 + d_H_1_3_by_Jd*u_tau_w4;
+  J[33] = d_H_1_2_by_r*u_tau_w5 + d_H_1_2_by_r*u_tau_w3 + d_H_1_3_by_r*u_tau_w4 + d_H_1_0_by_r*u_tau_w1 + d_H_1_1_by_r*u_tau_w2 + d_H_1_1_by_r*u_tau_w6 - x_v1*x_omega*c_P_0_0*d_Sinv_0_0_by_r;
+  J[34] = d_H_1_2_by_L*u_tau_w5 + d_H_1_2_by_L*u_tau_w3 - x_v1*x_omega*c_P_0_0*d_Sinv_0_0_by_L + d_H_1_3_by_L*u_tau_w4 + d_H_1_1_by_L*u_tau_w2 + d_H_1_1_by_L*u_tau_w6 + d_H_1_0_by_L*u_tau_w1;
+  J[35] = d_H_2_0_by_m0*u_tau_w6 + d_H_2_0_by_m0*u_tau_w4 + d_H_2_0_by_m0*u_tau_w5 + d_H_2_0_by_m0*u_tau_w2 + d_H_2_0_by_m0*u_tau_w3 + d_H_2_0_by_m0*u_tau_w1;
+  J[36] = d_H_2_0_by_J0*u_tau_w1 + d_H_2_0_by_J0*u_tau_w6 + d_H_2_0_by_J0*u_tau_w4 + d_H_2_0_by_J0*u_tau_w3 + d_H_2_0_by_J0*u_tau_w5 + d_H_2_0_by_J0*u_tau_w2;
+  J[37] = d_H_2_0_by_mw*u_tau_w1 + d_H_2_0_by_mw*u_tau_w4 + d_H_2_0_by_mw*u_tau_w5 + d_H_2_0_by_mw*u_tau_w2 + d_H_2_0_by_mw*u_tau_w3 + d_H_2_0_by_mw*u_tau_w6;
+  J[38] = d_H_2_0_by_Ja*u_tau_w1 + d_H_2_0_by_Ja*u_tau_w2 + d_H_2_0_by_Ja*u_tau_w3 + d_H_2_0_by_Ja*u_tau_w4 + d_H_2_0_by_Ja*u_tau_w5 + d_H_2_0_by_Ja*u_tau_w6;
+  J[39] = d_H_2_0_by_Jd*u_tau_w6 + d_H_2_0_by_Jd*u_tau_w5 + d_H_2_0_by_Jd*u_tau_w2 + d_H_2_0_by_Jd*u_tau_w3 + d_H_2_0_by_Jd*u_tau_w4 + d_H_2_0_by_Jd*u_tau_w1;
+  J[40] = d_H_2_0_by_r*u_tau_w2 + d_H_2_0_by_r*u_tau_w6 + d_H_2_0_by_r*u_tau_w4 + d_H_2_0_by_r*u_tau_w5 + d_H_2_0_by_r*u_tau_w3 + d_H_2_0_by_r*u_tau_w1;
+  J[41] = d_H_2_0_by_L*u_tau_w1 + d_H_2_0_by_L*u_tau_w4 + d_H_2_0_by_L*u_tau_w5 + d_H_2_0_by_L*u_tau_w3 + d_H_2_0_by_L*u_tau_w2 + d_H_2_0_by_L*u_tau_w6;
 }
 
 // Wheel spin rates rate_<wheel> = B z from the rolling constraints.
@@ -824,118 +877,261 @@ void base_parameters(const T* p, T* beta) {
   beta[2] = p_Ja;
 }
 
-}  // namespace omnigen::models::hex6
-
-/* The model table, layout version 1: one generated model for type-erased, double-precision use (omnigen::AnyModel,
-   a model compiled into a shared library, a C caller). Every generated header ends with this definition (the same
-   text, behind the same guard) and one table, omnigen::models::<name>::table. Sizes and names are those of the
-   header's namespace; arrays are row-major as documented at the top of the header; a routine the header does not
-   have is a null pointer. Bump the version (and the guard) whenever the layout changes. */
-#ifndef OMNIGEN_MODEL_TABLE_V1
-#define OMNIGEN_MODEL_TABLE_V1
-#define OMNIGEN_MODEL_TABLE_VERSION 1
-#ifdef __cplusplus
-extern "C" {
-#endif
-typedef struct omnigen_model_table_v1 {
-  int version;                   /* OMNIGEN_MODEL_TABLE_VERSION */
-  const char* name;              /* the model (namespace) name */
-  const char* formalism;         /* quasi, chaplygin, pseudoinverse, pseudoinverse_nh */
-  const char* surface;           /* plane, sphere */
-  const char* generator_version; /* omnigen version that wrote the header */
-  const char* spec_hash;         /* FNV-1a 64 of the spec text, 16 hex digits */
-  int nx, nu, np, nc, nw;        /* states, inputs, parameters, prepared constants, wheels */
-  int nz;                        /* body accelerations zdot read by inverse_dynamics and regressor (0: neither) */
-  int ntheta, nbase;             /* regressor: parameters it is linear in, base parameters (0: no regressor) */
-  int nintegrals;                /* outputs of integrals (0: no integrals) */
-  const char* const* state_names;
-  const char* const* state_units;
-  const char* const* input_names;
-  const char* const* input_units;
-  const char* const* param_names;
-  const char* const* param_units; /* "" where the spec gives none */
-  const double* default_params;
-  const char* const* wheel_names;
-  const char* const* theta_names; /* ntheta; null without a regressor, as the next three */
-  const int* theta_index;
-  const int* base_columns;
-  const char* const* base_formulas;
-  void (*prepare)(const double* p, double* c);
-  void (*rhs)(const double* x, const double* u, const double* c, double* xdot);
-  void (*jac_x)(const double* x, const double* u, const double* c, double* J);
-  void (*rhs_jac_x)(const double* x, const double* u, const double* c, double* xdot, double* J);
-  void (*jac_u)(const double* x, const double* u, const double* c, double* J);
-  void (*jac_p)(const double* x, const double* u, const double* p, const double* c, double* J);
-  void (*wheel_rates)(const double* x, const double* c, double* rates);
-  void (*body_velocity)(const double* x, const double* c, double* z);
-  void (*reactions)(const double* x, const double* u, const double* c, double* lambda);
-  void (*energy)(const double* x, const double* c, double* E);
-  void (*potential_energy)(const double* x, const double* c, double* U);
-  void (*integrals)(const double* x, const double* c, double* F);
-  void (*inverse_dynamics)(const double* x, const double* zdot, const double* c, double* u);
-  void (*regressor)(const double* x, const double* zdot, const double* u, const double* p, double* Y, double* bu);
-  void (*base_parameters)(const double* p, double* beta);
-} omnigen_model_table_v1;
-#ifdef __cplusplus
+// Ground force on each wheel at its contact, body frame, F[2*i] = Fx, F[2*i+1] = Fy (N): along the roller axis (ideal rollers), F_i = -lambda_i a_i / (r_i cos gamma_i); sum_i F_i = m a_c.
+template <class T>
+void contact_forces(const T* x, const T* u, const T* c, T* F) {
+  const T x_v1 = x[3];
+  const T x_v2 = x[4];
+  const T x_omega = x[5];
+  const T u_tau_w1 = u[0];
+  const T u_tau_w2 = u[1];
+  const T u_tau_w3 = u[2];
+  const T u_tau_w4 = u[3];
+  const T u_tau_w5 = u[4];
+  const T u_tau_w6 = u[5];
+  const T c_Sinv_0_0 = c[3];
+  const T c_H_0_1 = c[12];
+  const T c_H_0_4 = c[13];
+  const T c_H_1_0 = c[14];
+  const T c_H_1_1 = c[15];
+  const T c_H_1_2 = c[16];
+  const T c_H_1_3 = c[17];
+  const T c_H_2_0 = c[18];
+  const T c_P_0_0 = c[19];
+  const T c_L_0_1 = c[28];
+  const T c_L_0_2 = c[29];
+  const T c_L_1_0 = c[30];
+  const T c_L_1_1 = c[31];
+  const T c_L_2_1 = c[32];
+  const T c_L_3_1 = c[33];
+  const T c_L_4_0 = c[34];
+  const T c_Fmap_0_1 = c[66];
+  const T c_Fmap_1_0 = c[67];
+  const T c_Fmap_1_1 = c[68];
+  const T c_Fmap_2_1 = c[69];
+  const T c_Fmap_3_1 = c[70];
+  const T c_Fmap_4_0 = c[71];
+  const T t0 = c_H_2_0*c_L_0_2*u_tau_w1;
+  const T t1 = c_H_2_0*c_L_0_2*u_tau_w6;
+  const T t2 = c_H_2_0*c_L_0_2*u_tau_w2;
+  const T t3 = c_H_2_0*c_L_0_2*u_tau_w3;
+  const T t4 = c_H_2_0*c_L_0_2*u_tau_w4;
+  const T t5 = c_H_2_0*c_L_0_2*u_tau_w5;
+  const T lambda_w1 = -x_v1*c_L_0_1*x_omega*c_Sinv_0_0*c_P_0_0 + t0 + t1 + t2 + t3 + t4 + t5 - u_tau_w1 + c_L_0_1*c_H_1_2*u_tau_w5 + c_L_0_1*c_H_1_2*u_tau_w3 + c_L_0_1*c_H_1_3*u_tau_w4 + c_L_0_1*c_H_1_0*u_tau_w1 + c_L_0_1*c_H_1_1*u_tau_w6 + c_L_0_1*c_H_1_1*u_tau_w2;
+  const T t6 = -x_v1*x_omega*c_Sinv_0_0*c_P_0_0*c_L_1_1;
+  const T t7 = c_H_1_1*c_L_1_1*u_tau_w6;
+  const T t8 = c_H_1_1*c_L_1_1*u_tau_w2;
+  const T t9 = x_v2*x_omega*c_Sinv_0_0*c_P_0_0*c_L_1_0;
+  const T t10 = c_H_0_1*c_L_1_0*u_tau_w2;
+  const T t11 = c_H_0_1*c_L_1_0*u_tau_w3;
+  const T t12 = c_H_1_3*c_L_1_1*u_tau_w4;
+  const T t13 = c_H_1_2*c_L_1_1*u_tau_w3;
+  const T t14 = c_H_1_2*c_L_1_1*u_tau_w5;
+  const T t15 = c_H_1_0*c_L_1_1*u_tau_w1;
+  const T t16 = c_H_0_4*c_L_1_0*u_tau_w5;
+  const T t17 = c_H_0_4*c_L_1_0*u_tau_w6;
+  const T lambda_w2 = t6 + t7 + t8 + t9 + t0 + t1 + t2 + t3 + t4 + t5 - u_tau_w2 + t10 + t11 + t12 + t13 + t14 + t15 + t16 + t17;
+  const T t18 = c_H_1_3*u_tau_w4*c_L_2_1;
+  const T t19 = c_H_1_2*u_tau_w5*c_L_2_1;
+  const T t20 = c_H_1_2*u_tau_w3*c_L_2_1;
+  const T t21 = -x_v1*x_omega*c_Sinv_0_0*c_P_0_0*c_L_2_1;
+  const T t22 = c_H_1_0*u_tau_w1*c_L_2_1;
+  const T t23 = c_H_1_1*u_tau_w2*c_L_2_1;
+  const T t24 = c_H_1_1*u_tau_w6*c_L_2_1;
+  const T lambda_w3 = t18 + t19 + t20 + t21 + t22 + t23 + t24 + t9 + t0 + t1 + t2 + t3 + t4 + t5 - u_tau_w3 + t10 + t11 + t16 + t17;
+  const T lambda_w4 = -x_v1*x_omega*c_Sinv_0_0*c_P_0_0*c_L_3_1 + c_H_1_0*c_L_3_1*u_tau_w1 + c_H_1_2*c_L_3_1*u_tau_w5 + c_H_1_2*c_L_3_1*u_tau_w3 + c_H_1_3*c_L_3_1*u_tau_w4 + t0 + t1 + t2 + t3 + t4 + t5 - u_tau_w4 + c_H_1_1*c_L_3_1*u_tau_w2 + c_H_1_1*c_L_3_1*u_tau_w6;
+  const T t25 = c_H_0_1*c_L_4_0*u_tau_w2;
+  const T t26 = c_H_0_1*c_L_4_0*u_tau_w3;
+  const T t27 = x_v2*x_omega*c_Sinv_0_0*c_P_0_0*c_L_4_0;
+  const T t28 = c_H_0_4*c_L_4_0*u_tau_w5;
+  const T t29 = c_H_0_4*c_L_4_0*u_tau_w6;
+  const T lambda_w5 = t18 + t25 + t26 + t19 + t20 + t21 + t22 + t23 + t24 + t27 + t0 + t1 + t2 + t3 + t4 + t5 - u_tau_w5 + t28 + t29;
+  const T lambda_w6 = t6 + t7 + t8 + t25 + t26 + t27 + t0 + t1 + t2 + t3 + t4 + t5 - u_tau_w6 + t28 + t29 + t12 + t13 + t14 + t15;
+  F[0] = T(0);
+  F[1] = lambda_w1*c_Fmap_0_1;
+  F[2] = c_Fmap_1_0*lambda_w2;
+  F[3] = c_Fmap_1_1*lambda_w2;
+  F[4] = c_Fmap_1_0*lambda_w3;
+  F[5] = lambda_w3*c_Fmap_2_1;
+  F[6] = T(0);
+  F[7] = c_Fmap_3_1*lambda_w4;
+  F[8] = lambda_w5*c_Fmap_4_0;
+  F[9] = lambda_w5*c_Fmap_2_1;
+  F[10] = lambda_w6*c_Fmap_4_0;
+  F[11] = lambda_w6*c_Fmap_1_1;
 }
-#endif
-#endif /* OMNIGEN_MODEL_TABLE_V1 */
 
-namespace omnigen::models::hex6 {
+// Normal load on each wheel N[i] (N, > 0 while in contact): the whole vehicle's balance of weight, the moments of the horizontal inertial forces at the bodies' heights and the wheels' spin momentum rate; for more than three wheels the loads of a rigid platform on equal vertical wheel stiffnesses (linear in the contact position).
+template <class T>
+void normal_loads(const T* x, const T* u, const T* c, T* N) {
+  const T x_v1 = x[3];
+  const T x_v2 = x[4];
+  const T x_omega = x[5];
+  const T u_tau_w1 = u[0];
+  const T u_tau_w2 = u[1];
+  const T u_tau_w3 = u[2];
+  const T u_tau_w4 = u[3];
+  const T u_tau_w5 = u[4];
+  const T u_tau_w6 = u[5];
+  const T c_Sinv_0_0 = c[3];
+  const T c_H_0_1 = c[12];
+  const T c_H_0_4 = c[13];
+  const T c_H_1_0 = c[14];
+  const T c_H_1_1 = c[15];
+  const T c_H_1_2 = c[16];
+  const T c_H_1_3 = c[17];
+  const T c_H_2_0 = c[18];
+  const T c_P_0_0 = c[19];
+  const T c_B_0_1 = c[21];
+  const T c_B_0_2 = c[22];
+  const T c_B_1_0 = c[23];
+  const T c_B_1_1 = c[24];
+  const T c_B_2_1 = c[25];
+  const T c_B_3_1 = c[26];
+  const T c_B_4_0 = c[27];
+  const T c_Nmap_0_0 = c[76];
+  const T c_Nmap_0_1 = c[77];
+  const T c_Nmap_1_1 = c[78];
+  const T c_Nmap_1_2 = c[79];
+  const T c_Nmap_2_1 = c[80];
+  const T c_Nmap_3_1 = c[81];
+  const T c_Nmap_4_2 = c[82];
+  const T c_Nbody_0_0 = c[83];
+  const T c_Nbody_1_0 = c[84];
+  const T c_Nbody_1_1 = c[85];
+  const T c_Nbody_1_3 = c[86];
+  const T c_Nbody_2_1 = c[87];
+  const T c_Nbody_2_2 = c[88];
+  const T c_Nbody_3_1 = c[89];
+  const T c_Nbody_4_1 = c[90];
+  const T c_Nbody_5_2 = c[91];
+  const T c_Nspin_0_0 = c[92];
+  const T c_Nspin_1_1 = c[93];
+  const T c_Nspin_4_1 = c[94];
+  const T acc_v1 = x_v2*x_omega*c_Sinv_0_0*c_P_0_0 + c_H_0_1*u_tau_w3 + c_H_0_1*u_tau_w2 + c_H_0_4*u_tau_w5 + c_H_0_4*u_tau_w6;
+  const T acc_v2 = c_H_1_3*u_tau_w4 + c_H_1_2*u_tau_w5 + c_H_1_2*u_tau_w3 + c_H_1_1*u_tau_w6 + c_H_1_1*u_tau_w2 + c_H_1_0*u_tau_w1 - x_v1*x_omega*c_Sinv_0_0*c_P_0_0;
+  const T acc_omega = c_H_2_0*u_tau_w2 + c_H_2_0*u_tau_w3 + c_H_2_0*u_tau_w6 + c_H_2_0*u_tau_w1 + c_H_2_0*u_tau_w4 + c_H_2_0*u_tau_w5;
+  const T t0 = c_B_0_2*x_omega;
+  const T rate_w1 = c_B_0_1*x_v2 + t0;
+  const T t1 = c_B_1_0*x_v1;
+  const T t2 = c_B_1_1*x_v2;
+  const T rate_w2 = t0 + t1 + t2;
+  const T t3 = c_B_2_1*x_v2;
+  const T rate_w3 = t3 + t0 + t1;
+  const T rate_w4 = t0 + c_B_3_1*x_v2;
+  const T t4 = x_v1*c_B_4_0;
+  const T rate_w5 = t3 + t0 + t4;
+  const T rate_w6 = t0 + t4 + t2;
+  const T t5 = T(9.8100000000000005)*c_Nmap_0_0*c_Nbody_0_0;
+  const T t6 = (x_omega*x_omega);
+  const T t7 = T(58.859999999999999)*c_Nbody_1_0*c_Nmap_0_0;
+  const T t8 = -c_Nspin_0_0*rate_w3*c_Nmap_1_2*x_omega*c_Nspin_1_1;
+  const T t9 = T(9.8100000000000005)*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_1_1;
+  const T t10 = T(0.5)*c_Nspin_0_0*c_Nmap_1_1*x_omega*rate_w2;
+  const T t11 = -c_Nspin_0_0*c_Nmap_1_2*x_omega*rate_w5*c_Nspin_4_1;
+  const T t12 = T(19.620000000000001)*c_Nbody_1_0*c_Nmap_1_2*c_Nbody_5_2;
+  const T t13 = c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_1_1*t6;
+  const T t14 = -T(2)*c_Nbody_1_3*c_Nbody_1_0*acc_omega*c_Nmap_1_2*c_Nbody_2_1;
+  const T t15 = c_Nspin_0_0*c_B_3_1*c_Nmap_1_2*acc_v2;
+  const T t16 = c_Nspin_0_0*rate_w1*c_Nmap_1_1*x_omega;
+  const T t17 = -T(2)*c_Nspin_0_0*c_B_0_2*acc_omega*c_Nmap_1_1*c_Nspin_1_1;
+  const T t18 = T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*t6*c_Nbody_2_1;
+  const T t19 = c_Nbody_1_3*c_Nbody_1_0*c_Nbody_4_1*c_Nmap_1_1*t6;
+  const T t20 = T(9.8100000000000005)*c_Nbody_1_0*c_Nbody_4_1*c_Nmap_1_1;
+  const T t21 = c_Nspin_0_0*c_B_2_1*c_Nmap_1_2*acc_v2;
+  const T t22 = -T(0.5)*c_Nspin_0_0*rate_w3*c_Nmap_1_1*x_omega;
+  const T t23 = -c_Nbody_1_3*c_Nbody_1_0*c_Nbody_4_1*acc_omega*c_Nmap_1_2;
+  const T t24 = -c_Nspin_0_0*c_B_2_1*c_Nmap_1_1*c_Nspin_1_1*acc_v2;
+  const T t25 = -c_Nspin_0_0*c_B_2_1*c_Nmap_1_1*acc_v2*c_Nspin_4_1;
+  const T t26 = T(6)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*x_v2*x_omega;
+  const T t27 = -c_Nspin_0_0*c_Nmap_1_2*x_omega*c_Nspin_1_1*rate_w2;
+  const T t28 = T(0.5)*c_Nspin_0_0*c_Nmap_1_1*x_omega*rate_w6;
+  const T t29 = -T(6)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_2*acc_v2;
+  const T t30 = T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_2*t6*c_Nbody_5_2;
+  const T t31 = -T(2)*c_Nspin_0_0*c_B_1_0*c_Nmap_1_1*acc_v1*c_Nspin_1_1;
+  const T t32 = -c_Nspin_0_0*c_Nmap_1_2*x_omega*rate_w6*c_Nspin_4_1;
+  const T t33 = T(19.620000000000001)*c_Nbody_1_0*c_Nmap_1_2*c_Nbody_2_2;
+  const T t34 = T(2)*c_Nbody_1_3*c_Nbody_1_0*acc_omega*c_Nmap_1_1*c_Nbody_2_2;
+  const T t35 = -c_Nspin_0_0*c_B_1_1*c_Nmap_1_1*acc_v2*c_Nspin_4_1;
+  const T t36 = -T(0.5)*c_Nspin_0_0*c_Nmap_1_1*x_omega*rate_w5;
+  const T t37 = T(19.620000000000001)*c_Nbody_1_0*c_Nmap_1_1*c_Nbody_2_1;
+  const T t38 = -c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*acc_omega*c_Nmap_1_2;
+  const T t39 = -T(6)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*acc_v1;
+  const T t40 = -T(2)*c_Nspin_0_0*c_Nmap_1_1*c_B_4_0*acc_v1*c_Nspin_4_1;
+  const T t41 = T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*t6*c_Nbody_3_1;
+  const T t42 = -c_Nspin_0_0*c_B_0_1*c_Nmap_1_2*acc_v2;
+  const T t43 = -T(2)*c_Nspin_0_0*c_B_0_2*acc_omega*c_Nmap_1_1*c_Nspin_4_1;
+  const T t44 = T(2)*c_Nbody_1_3*c_Nbody_1_0*acc_omega*c_Nmap_1_1*c_Nbody_5_2;
+  const T t45 = -T(6)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_2*x_v1*x_omega;
+  const T t46 = -T(2)*c_Nbody_1_3*c_Nbody_1_0*acc_omega*c_Nmap_1_2*c_Nbody_3_1;
+  const T t47 = T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_2*t6*c_Nbody_2_2;
+  const T t48 = -c_Nspin_0_0*c_Nmap_1_1*rate_w4*x_omega;
+  const T t49 = T(19.620000000000001)*c_Nbody_1_0*c_Nmap_1_1*c_Nbody_3_1;
+  const T t50 = -c_Nspin_0_0*c_B_1_1*c_Nmap_1_2*acc_v2;
+  const T t51 = -c_Nspin_0_0*c_B_1_1*c_Nmap_1_1*c_Nspin_1_1*acc_v2;
+  const T t52 = -T(2)*c_Nspin_0_0*c_B_0_2*c_Nmap_2_1*acc_omega*c_Nspin_4_1;
+  const T t53 = -c_Nspin_0_0*c_Nmap_2_1*c_B_2_1*c_Nspin_1_1*acc_v2;
+  const T t54 = T(9.8100000000000005)*c_Nmap_2_1*c_Nbody_1_0*c_Nbody_1_1;
+  const T t55 = c_Nmap_2_1*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_4_1*t6;
+  const T t56 = T(9.8100000000000005)*c_Nmap_2_1*c_Nbody_1_0*c_Nbody_4_1;
+  const T t57 = T(2)*c_Nmap_2_1*c_Nbody_1_3*c_Nbody_1_0*t6*c_Nbody_3_1;
+  const T t58 = T(0.5)*c_Nspin_0_0*c_Nmap_2_1*x_omega*rate_w6;
+  const T t59 = -c_Nspin_0_0*c_Nmap_2_1*c_B_1_1*acc_v2*c_Nspin_4_1;
+  const T t60 = T(0.5)*c_Nspin_0_0*c_Nmap_2_1*x_omega*rate_w2;
+  const T t61 = -T(2)*c_Nspin_0_0*c_Nmap_2_1*c_B_1_0*acc_v1*c_Nspin_1_1;
+  const T t62 = c_Nspin_0_0*c_Nmap_2_1*rate_w1*x_omega;
+  const T t63 = -T(2)*c_Nspin_0_0*c_Nmap_2_1*c_B_4_0*acc_v1*c_Nspin_4_1;
+  const T t64 = -c_Nspin_0_0*c_Nmap_2_1*c_B_1_1*c_Nspin_1_1*acc_v2;
+  const T t65 = -c_Nspin_0_0*c_Nmap_2_1*rate_w4*x_omega;
+  const T t66 = T(2)*c_Nmap_2_1*c_Nbody_1_3*c_Nbody_1_0*t6*c_Nbody_2_1;
+  const T t67 = T(6)*c_Nmap_2_1*c_Nbody_1_3*c_Nbody_1_0*x_v2*x_omega;
+  const T t68 = -T(2)*c_Nspin_0_0*c_B_0_2*c_Nmap_2_1*acc_omega*c_Nspin_1_1;
+  const T t69 = -T(0.5)*c_Nspin_0_0*c_Nmap_2_1*rate_w3*x_omega;
+  const T t70 = -T(6)*c_Nmap_2_1*c_Nbody_1_3*c_Nbody_1_0*acc_v1;
+  const T t71 = T(19.620000000000001)*c_Nmap_2_1*c_Nbody_1_0*c_Nbody_3_1;
+  const T t72 = -T(0.5)*c_Nspin_0_0*c_Nmap_2_1*x_omega*rate_w5;
+  const T t73 = c_Nmap_2_1*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*t6;
+  const T t74 = T(2)*c_Nmap_2_1*c_Nbody_1_3*c_Nbody_1_0*acc_omega*c_Nbody_5_2;
+  const T t75 = T(19.620000000000001)*c_Nmap_2_1*c_Nbody_1_0*c_Nbody_2_1;
+  const T t76 = T(2)*c_Nmap_2_1*c_Nbody_1_3*c_Nbody_1_0*acc_omega*c_Nbody_2_2;
+  const T t77 = -c_Nspin_0_0*c_Nmap_2_1*c_B_2_1*acc_v2*c_Nspin_4_1;
+  const T t78 = -c_Nbody_1_3*c_Nbody_1_0*c_Nbody_4_1*acc_omega*c_Nmap_4_2;
+  const T t79 = -c_Nspin_0_0*rate_w3*x_omega*c_Nspin_1_1*c_Nmap_4_2;
+  const T t80 = T(19.620000000000001)*c_Nbody_1_0*c_Nbody_2_2*c_Nmap_4_2;
+  const T t81 = -c_Nspin_0_0*c_B_0_1*c_Nmap_4_2*acc_v2;
+  const T t82 = T(2)*c_Nbody_1_3*c_Nbody_1_0*t6*c_Nmap_4_2*c_Nbody_5_2;
+  const T t83 = -T(2)*c_Nbody_1_3*c_Nbody_1_0*acc_omega*c_Nmap_4_2*c_Nbody_3_1;
+  const T t84 = c_Nspin_0_0*c_B_3_1*c_Nmap_4_2*acc_v2;
+  const T t85 = T(2)*c_Nbody_1_3*c_Nbody_1_0*t6*c_Nbody_2_2*c_Nmap_4_2;
+  const T t86 = c_Nspin_0_0*c_B_2_1*c_Nmap_4_2*acc_v2;
+  const T t87 = -c_Nspin_0_0*c_B_1_1*c_Nmap_4_2*acc_v2;
+  const T t88 = -c_Nspin_0_0*x_omega*c_Nmap_4_2*rate_w6*c_Nspin_4_1;
+  const T t89 = -c_Nspin_0_0*x_omega*c_Nspin_1_1*c_Nmap_4_2*rate_w2;
+  const T t90 = -c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*acc_omega*c_Nmap_4_2;
+  const T t91 = -c_Nspin_0_0*x_omega*rate_w5*c_Nmap_4_2*c_Nspin_4_1;
+  const T t92 = -T(6)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_4_2*acc_v2;
+  const T t93 = -T(2)*c_Nbody_1_3*c_Nbody_1_0*acc_omega*c_Nbody_2_1*c_Nmap_4_2;
+  const T t94 = T(19.620000000000001)*c_Nbody_1_0*c_Nmap_4_2*c_Nbody_5_2;
+  const T t95 = -T(6)*c_Nbody_1_3*c_Nbody_1_0*x_v1*x_omega*c_Nmap_4_2;
+  N[0] = T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*acc_omega*c_Nbody_5_2 + t5 + T(0.5)*c_Nspin_0_0*c_Nmap_0_1*x_omega*rate_w2 + T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*acc_omega*c_Nbody_2_2 + T(9.8100000000000005)*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_1 - T(2)*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*acc_omega*c_Nspin_1_1 + c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_1*t6 - T(2)*c_Nspin_0_0*c_Nmap_0_1*c_B_4_0*acc_v1*c_Nspin_4_1 - c_Nspin_0_0*c_B_2_1*c_Nmap_0_1*acc_v2*c_Nspin_4_1 + t7 + T(19.620000000000001)*c_Nbody_1_0*c_Nmap_0_1*c_Nbody_3_1 - c_Nspin_0_0*c_Nmap_0_1*rate_w4*x_omega - T(0.5)*c_Nspin_0_0*c_Nmap_0_1*x_omega*rate_w5 - T(2)*c_Nspin_0_0*c_B_1_0*c_Nmap_0_1*acc_v1*c_Nspin_1_1 + T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*t6*c_Nbody_2_1 + T(9.8100000000000005)*c_Nbody_1_0*c_Nbody_4_1*c_Nmap_0_1 - T(0.5)*c_Nspin_0_0*c_Nmap_0_1*rate_w3*x_omega - T(2)*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*acc_omega*c_Nspin_4_1 - c_Nspin_0_0*c_B_2_1*c_Nmap_0_1*c_Nspin_1_1*acc_v2 - c_Nspin_0_0*c_B_1_1*c_Nmap_0_1*c_Nspin_1_1*acc_v2 + T(6)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*x_v2*x_omega + T(0.5)*c_Nspin_0_0*c_Nmap_0_1*x_omega*rate_w6 + T(19.620000000000001)*c_Nbody_1_0*c_Nmap_0_1*c_Nbody_2_1 - T(6)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*acc_v1 + c_Nbody_1_3*c_Nbody_1_0*c_Nbody_4_1*c_Nmap_0_1*t6 + T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*t6*c_Nbody_3_1 + c_Nspin_0_0*c_Nmap_0_1*rate_w1*x_omega - c_Nspin_0_0*c_B_1_1*c_Nmap_0_1*acc_v2*c_Nspin_4_1;
+  N[1] = t8 + t9 + t5 + t10 + t11 + t12 + t13 + t14 + t15 + t16 + t17 + t18 + t19 + t20 + t21 + t22 + t7 + t23 + t24 + t25 + t26 + t27 + t28 + t29 + t30 + t31 + t32 + t33 + t34 + t35 + t36 + t37 + t38 + t39 + t40 + t41 + t42 + t43 + t44 + t45 + t46 + t47 + t48 + t49 + t50 + t51;
+  N[2] = t8 + t5 + t11 + t52 + t53 + t12 + t54 + t55 + t56 + t57 + t58 + t59 + t14 + t60 + t15 + t61 + t21 + t7 + t23 + t62 + t63 + t27 + t29 + t64 + t30 + t65 + t66 + t32 + t67 + t33 + t68 + t69 + t38 + t70 + t42 + t45 + t46 + t47 + t71 + t72 + t73 + t74 + t75 + t50 + t76 + t77;
+  N[3] = -c_Nspin_0_0*c_B_1_1*c_Nmap_3_1*acc_v2*c_Nspin_4_1 + t5 - T(2)*c_Nspin_0_0*c_B_4_0*c_Nmap_3_1*acc_v1*c_Nspin_4_1 - c_Nspin_0_0*c_B_1_1*c_Nmap_3_1*c_Nspin_1_1*acc_v2 + T(9.8100000000000005)*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_3_1 + T(19.620000000000001)*c_Nbody_1_0*c_Nmap_3_1*c_Nbody_2_1 + T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_3_1*t6*c_Nbody_2_1 - T(2)*c_Nspin_0_0*c_B_0_2*acc_omega*c_Nmap_3_1*c_Nspin_4_1 + c_Nbody_1_3*c_Nbody_1_0*c_Nbody_4_1*c_Nmap_3_1*t6 + T(2)*c_Nbody_1_3*c_Nbody_1_0*acc_omega*c_Nmap_3_1*c_Nbody_2_2 + t7 + T(9.8100000000000005)*c_Nbody_1_0*c_Nbody_4_1*c_Nmap_3_1 - c_Nspin_0_0*c_B_2_1*c_Nmap_3_1*c_Nspin_1_1*acc_v2 + T(6)*c_Nbody_1_3*c_Nbody_1_0*x_v2*c_Nmap_3_1*x_omega + T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_3_1*t6*c_Nbody_3_1 - T(6)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_3_1*acc_v1 + T(19.620000000000001)*c_Nbody_1_0*c_Nmap_3_1*c_Nbody_3_1 + c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_3_1*t6 - T(2)*c_Nspin_0_0*c_B_1_0*c_Nmap_3_1*acc_v1*c_Nspin_1_1 - c_Nspin_0_0*rate_w4*c_Nmap_3_1*x_omega + c_Nspin_0_0*rate_w1*c_Nmap_3_1*x_omega - T(2)*c_Nspin_0_0*c_B_0_2*acc_omega*c_Nmap_3_1*c_Nspin_1_1 + T(0.5)*c_Nspin_0_0*c_Nmap_3_1*x_omega*rate_w6 - c_Nspin_0_0*c_B_2_1*c_Nmap_3_1*acc_v2*c_Nspin_4_1 + T(0.5)*c_Nspin_0_0*c_Nmap_3_1*x_omega*rate_w2 - T(0.5)*c_Nspin_0_0*c_Nmap_3_1*x_omega*rate_w5 + T(2)*c_Nbody_1_3*c_Nbody_1_0*acc_omega*c_Nmap_3_1*c_Nbody_5_2 - T(0.5)*c_Nspin_0_0*rate_w3*c_Nmap_3_1*x_omega;
+  N[4] = t78 + t79 + t80 + t5 + t81 + t82 + t83 + t52 + t53 + t84 + t54 + t55 + t56 + t57 + t58 + t59 + t60 + t85 + t61 + t7 + t86 + t62 + t63 + t87 + t88 + t89 + t90 + t64 + t65 + t66 + t91 + t67 + t68 + t69 + t70 + t92 + t93 + t71 + t72 + t73 + t74 + t75 + t94 + t95 + t76 + t77;
+  N[5] = t78 + t79 + t9 + t80 + t5 + t81 + t10 + t82 + t83 + t84 + t13 + t85 + t16 + t17 + t18 + t19 + t20 + t22 + t7 + t24 + t86 + t25 + t87 + t26 + t88 + t89 + t90 + t28 + t31 + t91 + t34 + t35 + t36 + t37 + t39 + t40 + t41 + t92 + t43 + t44 + t93 + t48 + t49 + t94 + t95 + t51;
+}
 
-inline constexpr std::array<const char*, nx> state_units = {"m", "m", "rad", "m/s", "m/s", "rad/s"};
-inline constexpr std::array<const char*, nu> input_units = {"N m", "N m", "N m", "N m", "N m", "N m"};
-inline constexpr std::array<const char*, np> param_units = {"kg", "kg m^2", "kg", "kg m^2", "kg m^2", "m", "m"};
-
-// The model as a type, for code templated on the model and the scalar type (omnigen::Prepared<model>, the
-// runtime's GeneratedModel concept, ceres::Jet): the sizes, names and routines above as static members.
-struct model {
-  static constexpr int nx = ::omnigen::models::hex6::nx;
-  static constexpr int nu = ::omnigen::models::hex6::nu;
-  static constexpr int np = ::omnigen::models::hex6::np;
-  static constexpr int nc = ::omnigen::models::hex6::nc;
-  static constexpr int nw = ::omnigen::models::hex6::nw;
-  static constexpr int ntheta = ::omnigen::models::hex6::ntheta;
-  static constexpr int nbase = ::omnigen::models::hex6::nbase;
-  static constexpr const char* model_name = ::omnigen::models::hex6::model_name;
-  static constexpr const char* formalism = ::omnigen::models::hex6::formalism;
-  static constexpr const auto& state_names = ::omnigen::models::hex6::state_names;
-  static constexpr const auto& input_names = ::omnigen::models::hex6::input_names;
-  static constexpr const auto& param_names = ::omnigen::models::hex6::param_names;
-  static constexpr const auto& wheel_names = ::omnigen::models::hex6::wheel_names;
-  static constexpr const auto& default_params = ::omnigen::models::hex6::default_params;
-  static constexpr const auto& state_units = ::omnigen::models::hex6::state_units;
-  static constexpr const auto& input_units = ::omnigen::models::hex6::input_units;
-  static constexpr const auto& param_units = ::omnigen::models::hex6::param_units;
-  static constexpr const auto& theta_names = ::omnigen::models::hex6::theta_names;
-  static constexpr const auto& theta_index = ::omnigen::models::hex6::theta_index;
-  static constexpr const auto& base_columns = ::omnigen::models::hex6::base_columns;
-  static constexpr const auto& base_formulas = ::omnigen::models::hex6::base_formulas;
-  template <class T> static void prepare(const T* p, T* c) { ::omnigen::models::hex6::prepare(p, c); }
-  template <class T> static void rhs(const T* x, const T* u, const T* c, T* xdot) { ::omnigen::models::hex6::rhs(x, u, c, xdot); }
-  template <class T> static void jac_x(const T* x, const T* u, const T* c, T* J) { ::omnigen::models::hex6::jac_x(x, u, c, J); }
-  template <class T> static void rhs_jac_x(const T* x, const T* u, const T* c, T* xdot, T* J) { ::omnigen::models::hex6::rhs_jac_x(x, u, c, xdot, J); }
-  template <class T> static void jac_u(const T* x, const T* u, const T* c, T* J) { ::omnigen::models::hex6::jac_u(x, u, c, J); }
-  template <class T> static void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) { ::omnigen::models::hex6::jac_p(x, u, p, c, J); }
-  template <class T> static void wheel_rates(const T* x, const T* c, T* rates) { ::omnigen::models::hex6::wheel_rates(x, c, rates); }
-  template <class T> static void reactions(const T* x, const T* u, const T* c, T* lambda) { ::omnigen::models::hex6::reactions(x, u, c, lambda); }
-  template <class T> static void energy(const T* x, const T* c, T* E) { ::omnigen::models::hex6::energy(x, c, E); }
-  template <class T> static void inverse_dynamics(const T* x, const T* zdot, const T* c, T* u) { ::omnigen::models::hex6::inverse_dynamics(x, zdot, c, u); }
-  template <class T> static void regressor(const T* x, const T* zdot, const T* u, const T* p, T* Y, T* bu) { ::omnigen::models::hex6::regressor(x, zdot, u, p, Y, bu); }
-  template <class T> static void base_parameters(const T* p, T* beta) { ::omnigen::models::hex6::base_parameters(p, beta); }
-};
-
-// This model's table (see omnigen_model_table_v1 above).
-inline constexpr omnigen_model_table_v1 table = {
-    OMNIGEN_MODEL_TABLE_VERSION, model_name, formalism, "plane", generator_version, spec_hash,
-    nx, nu, np, nc, nw, 3, ntheta, nbase, 0,
-    state_names.data(), state_units.data(), input_names.data(), input_units.data(), param_names.data(),
-    param_units.data(), default_params.data(), wheel_names.data(),
-    theta_names.data(), theta_index.data(), base_columns.data(), base_formulas.data(),
-    &prepare<double>, &rhs<double>, &jac_x<double>, &rhs_jac_x<double>,
-    &jac_u<double>, &jac_p<double>, &wheel_rates<double>, nullptr,
-    &reactions<double>, &energy<double>, nullptr, nullptr,
-    &inverse_dynamics<double>, &regressor<double>, &base_parameters<double>};
+// Friction coefficient mu of each wheel's contact (0 where the spec gives none: see mu_given).
+template <class T>
+void friction_coefficients(const T* c, T* mu) {
+  (void)c;
+  mu[0] = T(0);
+  mu[1] = T(0);
+  mu[2] = T(0);
+  mu[3] = T(0);
+  mu[4] = T(0);
+  mu[5] = T(0);
+}
 
 }  // namespace omnigen::models::hex6
 

@@ -8,7 +8,7 @@
 // (double, float, ceres::Jet, ...), allocates nothing, throws nothing and keeps no state. Arrays are plain
 // pointers; matrices are row-major. Outputs may alias inputs (all inputs are read first).
 //
-//   nx = 6 states, nu = 3 inputs, np = 7 parameters, nc = 49 prepared constants, nw = 3 wheels
+//   nx = 6 states, nu = 3 inputs, np = 7 parameters, nc = 72 prepared constants, nw = 3 wheels
 //
 //   state x:
 //     x[0] x [m] position of O, world
@@ -54,6 +54,12 @@
 //         Inverse-dynamics regressor: residual = Y theta - bu = S zdot - X0(z) - G tau_axle(u, rates), zero exactly on the equations of motion; Y[a*ntheta + j] (row-major 3 x ntheta) = d residual_a / d theta_j, theta = p[theta_index[j]] (masses, inertias, friction); bu = the theta-free part (actuator torques through G). Geometry and actuator constants are read from p.
 //     void base_parameters(const T* p[np], T* beta[nbase])
 //         Base parameters beta[k] (formulas in base_formulas): Y theta = Y[:, base_columns] beta for every state, so beta is what the data can determine.
+//     void contact_forces(const T* x[nx], const T* u[nu], const T* c[nc], T* F[2*nw])
+//         Ground force on each wheel at its contact, body frame, F[2*i] = Fx, F[2*i+1] = Fy (N): along the roller axis (ideal rollers), F_i = -lambda_i a_i / (r_i cos gamma_i); sum_i F_i = m a_c.
+//     void normal_loads(const T* x[nx], const T* u[nu], const T* c[nc], T* N[nw])
+//         Normal load on each wheel N[i] (N, > 0 while in contact): the whole vehicle's balance of weight, the moments of the horizontal inertial forces at the bodies' heights and the wheels' spin momentum rate; for more than three wheels the loads of a rigid platform on equal vertical wheel stiffnesses (linear in the contact position).
+//     void friction_coefficients(const T* c[nc], T* mu[nw])
+//         Friction coefficient mu of each wheel's contact (0 where the spec gives none: see mu_given).
 
 #ifndef OMNIGEN_MODEL_kiwi3
 #define OMNIGEN_MODEL_kiwi3
@@ -66,7 +72,7 @@ namespace omnigen::models::kiwi3 {
 inline constexpr int nx = 6;
 inline constexpr int nu = 3;
 inline constexpr int np = 7;
-inline constexpr int nc = 49;
+inline constexpr int nc = 72;
 inline constexpr int nw = 3;
 inline constexpr const char* model_name = "kiwi3";
 inline constexpr const char* formalism = "quasi";
@@ -84,7 +90,10 @@ inline constexpr int nbase = 3;
 inline constexpr std::array<const char*, ntheta> theta_names = {"m0", "J0", "mw", "Ja", "Jd"};
 inline constexpr std::array<int, ntheta> theta_index = {0, 1, 2, 3, 4};
 inline constexpr std::array<int, nbase> base_columns = {0, 1, 3};  // theta column of each base parameter
-inline constexpr std::array<const char*, nbase> base_formulas = {"m0 - 3/-1*mw", "J0 - 3*L^2/-1*mw - 3/-1*Jd", "Ja"};
+inline constexpr std::array<const char*, nbase> base_formulas = {"m0 + 3*mw", "J0 + 3*L^2*mw + 3*Jd", "Ja"};
+// Contact (contact_forces, normal_loads): whether the spec gives platform.com_height (else 0) and each wheel's mu.
+inline constexpr bool com_height_given = false;
+inline constexpr std::array<bool, nw> mu_given = {false, false, false};
 
 // Computes the nc prepared constants c from the np parameters p; call once per parameter set.
 template <class T>
@@ -157,6 +166,23 @@ void prepare(const T* p, T* c) {
   const T c_Gpinv_2_0 = t10 + t13 + c_G_0_2*c_GGtinv_0_0;
   const T c_Gpinv_2_1 = t14 + t11 + c_G_0_2*c_GGtinv_0_1;
   const T c_Gpinv_2_2 = t15 + t12 + c_GGtinv_0_2*c_G_0_2;
+  const T c_Fmap_0_1 = -c_G_1_0;
+  const T c_Fmap_1_1 = T(0.5)*c_G_1_0;
+  const T c_AAt_1_1 = T(1.5)*t1;
+  const T t16 = (c_AAt_1_1*c_AAt_1_1);
+  const T c_AAtinv_det = T(3)*t16;
+  const T t17 = T(1)/c_AAtinv_det;
+  const T c_AAtinv_0_0 = t17*t16;
+  const T c_AAtinv_1_1 = T(3)*t17*c_AAt_1_1;
+  const T c_Nmap_0_1 = c_AAtinv_1_1*p_L;
+  const T c_Nmap_1_1 = -T(0.5)*c_AAtinv_1_1*p_L;
+  const T c_Nmap_1_2 = T(0.5)*t5*c_AAtinv_1_1*p_L;
+  const T c_Nmap_2_2 = -T(0.5)*t5*c_AAtinv_1_1*p_L;
+  const T c_Nbody_2_1 = -T(0.5)*p_L;
+  const T c_Nbody_2_2 = T(0.5)*t5*p_L;
+  const T c_Nbody_3_2 = -T(0.5)*t5*p_L;
+  const T c_Nspin_1_1 = -T(0.5)*t5;
+  const T c_Nspin_2_1 = T(0.5)*t5;
   c[0] = c_S_0_0;
   c[1] = c_S_2_2;
   c[2] = c_Sinv_det;
@@ -206,6 +232,29 @@ void prepare(const T* p, T* c) {
   c[46] = c_Gpinv_2_0;
   c[47] = c_Gpinv_2_1;
   c[48] = c_Gpinv_2_2;
+  c[49] = c_Fmap_0_1;
+  c[50] = c_G_0_2;
+  c[51] = c_Fmap_1_1;
+  c[52] = c_G_0_1;
+  c[53] = c_AAt_1_1;
+  c[54] = c_AAtinv_det;
+  c[55] = c_AAtinv_0_0;
+  c[56] = c_AAtinv_1_1;
+  c[57] = c_AAtinv_0_0;
+  c[58] = c_Nmap_0_1;
+  c[59] = c_Nmap_1_1;
+  c[60] = c_Nmap_1_2;
+  c[61] = c_Nmap_2_2;
+  c[62] = p_m0;
+  c[63] = p_mw;
+  c[64] = p_L;
+  c[65] = p_r;
+  c[66] = c_Nbody_2_1;
+  c[67] = c_Nbody_2_2;
+  c[68] = c_Nbody_3_2;
+  c[69] = p_Ja;
+  c[70] = c_Nspin_1_1;
+  c[71] = c_Nspin_2_1;
 }
 
 // State derivative xdot = f(x, u) (Borisov Eq. 2.3 with the kinematics).
@@ -419,37 +468,33 @@ void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) {
   const T d_S_2_2_by_Ja = T(3)*t0*t2;
   const T d_S_2_2_by_r = -T(6)*p_Ja*t1*t2;
   const T d_S_2_2_by_L = T(6)*p_mw*p_L + T(6)*p_Ja*t0*p_L;
-  const T part_Sinv_det_wrt_S_0_0 = T(2)*c_S_0_0*c_S_2_2;
-  const T part_Sinv_det_wrt_S_2_2 = (c_S_0_0*c_S_0_0);
-  const T d_Sinv_det_by_mw = T(6)*c_S_0_0*c_S_2_2 + d_S_2_2_by_mw*part_Sinv_det_wrt_S_2_2;
-  const T d_Sinv_det_by_Ja = part_Sinv_det_wrt_S_0_0*d_S_0_0_by_Ja + d_S_2_2_by_Ja*part_Sinv_det_wrt_S_2_2;
-  const T d_Sinv_det_by_Jd = T(3)*part_Sinv_det_wrt_S_2_2;
-  const T d_Sinv_det_by_r = part_Sinv_det_wrt_S_2_2*d_S_2_2_by_r + part_Sinv_det_wrt_S_0_0*d_S_0_0_by_r;
-  const T d_Sinv_det_by_L = d_S_2_2_by_L*part_Sinv_det_wrt_S_2_2;
-  const T t3 = T(1)/c_Sinv_det;
-  const T part_Sinv_0_0_wrt_S_0_0 = t3*c_S_2_2;
-  const T part_Sinv_0_0_wrt_S_2_2 = c_S_0_0*t3;
+  const T d_Sinv_det_by_m0 = T(2)*c_S_0_0*c_S_2_2;
+  const T t3 = (c_S_0_0*c_S_0_0);
+  const T d_Sinv_det_by_J0 = t3;
+  const T d_Sinv_det_by_mw = T(6)*c_S_0_0*c_S_2_2 + d_S_2_2_by_mw*t3;
+  const T d_Sinv_det_by_Ja = T(2)*c_S_0_0*c_S_2_2*d_S_0_0_by_Ja + d_S_2_2_by_Ja*t3;
+  const T d_Sinv_det_by_Jd = T(3)*t3;
+  const T d_Sinv_det_by_r = t3*d_S_2_2_by_r + T(2)*c_S_0_0*c_S_2_2*d_S_0_0_by_r;
+  const T d_Sinv_det_by_L = d_S_2_2_by_L*t3;
   const T t4 = T(1)/(c_Sinv_det*c_Sinv_det);
-  const T part_Sinv_0_0_wrt_Sinv_det = -c_S_0_0*t4*c_S_2_2;
-  const T d_Sinv_0_0_by_m0 = part_Sinv_0_0_wrt_S_0_0 + part_Sinv_det_wrt_S_0_0*part_Sinv_0_0_wrt_Sinv_det;
-  const T d_Sinv_0_0_by_J0 = part_Sinv_0_0_wrt_S_2_2 + part_Sinv_det_wrt_S_2_2*part_Sinv_0_0_wrt_Sinv_det;
-  const T d_Sinv_0_0_by_mw = T(3)*t3*c_S_2_2 + d_S_2_2_by_mw*part_Sinv_0_0_wrt_S_2_2 + d_Sinv_det_by_mw*part_Sinv_0_0_wrt_Sinv_det;
-  const T d_Sinv_0_0_by_Ja = d_Sinv_det_by_Ja*part_Sinv_0_0_wrt_Sinv_det + part_Sinv_0_0_wrt_S_0_0*d_S_0_0_by_Ja + part_Sinv_0_0_wrt_S_2_2*d_S_2_2_by_Ja;
-  const T d_Sinv_0_0_by_Jd = T(3)*c_S_0_0*t3 + d_Sinv_det_by_Jd*part_Sinv_0_0_wrt_Sinv_det;
-  const T d_Sinv_0_0_by_r = part_Sinv_0_0_wrt_S_2_2*d_S_2_2_by_r + d_Sinv_det_by_r*part_Sinv_0_0_wrt_Sinv_det + part_Sinv_0_0_wrt_S_0_0*d_S_0_0_by_r;
-  const T d_Sinv_0_0_by_L = d_Sinv_det_by_L*part_Sinv_0_0_wrt_Sinv_det + d_S_2_2_by_L*part_Sinv_0_0_wrt_S_2_2;
-  const T part_Sinv_2_2_wrt_S_0_0 = T(2)*c_S_0_0*t3;
-  const T part_Sinv_2_2_wrt_Sinv_det = -t4*part_Sinv_det_wrt_S_2_2;
-  const T d_Sinv_2_2_by_m0 = part_Sinv_2_2_wrt_S_0_0 + part_Sinv_2_2_wrt_Sinv_det*part_Sinv_det_wrt_S_0_0;
-  const T d_Sinv_2_2_by_J0 = part_Sinv_2_2_wrt_Sinv_det*part_Sinv_det_wrt_S_2_2;
-  const T d_Sinv_2_2_by_mw = T(6)*c_S_0_0*t3 + part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_mw;
-  const T d_Sinv_2_2_by_Ja = part_Sinv_2_2_wrt_S_0_0*d_S_0_0_by_Ja + part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_Ja;
-  const T d_Sinv_2_2_by_Jd = part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_Jd;
-  const T d_Sinv_2_2_by_r = part_Sinv_2_2_wrt_S_0_0*d_S_0_0_by_r + part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_r;
-  const T d_Sinv_2_2_by_L = part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_L;
-  const T t5 = sqrt(T(3));
-  const T d_G_0_1_by_r = T(0.5)*t0*t5;
-  const T d_G_0_2_by_r = -T(0.5)*t0*t5;
+  const T t5 = T(1)/c_Sinv_det;
+  const T d_Sinv_0_0_by_m0 = -d_Sinv_det_by_m0*c_S_0_0*t4*c_S_2_2 + t5*c_S_2_2;
+  const T d_Sinv_0_0_by_J0 = -d_Sinv_det_by_J0*c_S_0_0*t4*c_S_2_2 + c_S_0_0*t5;
+  const T d_Sinv_0_0_by_mw = T(3)*t5*c_S_2_2 + d_S_2_2_by_mw*c_S_0_0*t5 - c_S_0_0*t4*d_Sinv_det_by_mw*c_S_2_2;
+  const T d_Sinv_0_0_by_Ja = t5*c_S_2_2*d_S_0_0_by_Ja - c_S_0_0*d_Sinv_det_by_Ja*t4*c_S_2_2 + c_S_0_0*d_S_2_2_by_Ja*t5;
+  const T d_Sinv_0_0_by_Jd = -d_Sinv_det_by_Jd*c_S_0_0*t4*c_S_2_2 + T(3)*c_S_0_0*t5;
+  const T d_Sinv_0_0_by_r = t5*c_S_2_2*d_S_0_0_by_r - c_S_0_0*t4*c_S_2_2*d_Sinv_det_by_r + c_S_0_0*t5*d_S_2_2_by_r;
+  const T d_Sinv_0_0_by_L = -c_S_0_0*d_Sinv_det_by_L*t4*c_S_2_2 + d_S_2_2_by_L*c_S_0_0*t5;
+  const T d_Sinv_2_2_by_m0 = -d_Sinv_det_by_m0*t4*t3 + T(2)*c_S_0_0*t5;
+  const T d_Sinv_2_2_by_J0 = -d_Sinv_det_by_J0*t4*t3;
+  const T d_Sinv_2_2_by_mw = -t4*d_Sinv_det_by_mw*t3 + T(6)*c_S_0_0*t5;
+  const T d_Sinv_2_2_by_Ja = -d_Sinv_det_by_Ja*t4*t3 + T(2)*c_S_0_0*t5*d_S_0_0_by_Ja;
+  const T d_Sinv_2_2_by_Jd = -d_Sinv_det_by_Jd*t4*t3;
+  const T d_Sinv_2_2_by_r = -t4*t3*d_Sinv_det_by_r + T(2)*c_S_0_0*t5*d_S_0_0_by_r;
+  const T d_Sinv_2_2_by_L = -d_Sinv_det_by_L*t4*t3;
+  const T t6 = sqrt(T(3));
+  const T d_G_0_1_by_r = T(0.5)*t0*t6;
+  const T d_G_0_2_by_r = -T(0.5)*t0*t6;
   const T d_G_1_0_by_r = -t0;
   const T d_G_1_1_by_r = T(0.5)*t0;
   const T d_G_2_0_by_r = -t0*p_L;
@@ -457,38 +502,38 @@ void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) {
   const T d_H_0_1_by_m0 = c_G_0_1*d_Sinv_0_0_by_m0;
   const T d_H_0_1_by_J0 = c_G_0_1*d_Sinv_0_0_by_J0;
   const T d_H_0_1_by_mw = c_G_0_1*d_Sinv_0_0_by_mw;
-  const T d_H_0_1_by_Ja = c_G_0_1*d_Sinv_0_0_by_Ja;
+  const T d_H_0_1_by_Ja = d_Sinv_0_0_by_Ja*c_G_0_1;
   const T d_H_0_1_by_Jd = c_G_0_1*d_Sinv_0_0_by_Jd;
   const T d_H_0_1_by_r = c_G_0_1*d_Sinv_0_0_by_r + c_Sinv_0_0*d_G_0_1_by_r;
-  const T d_H_0_1_by_L = c_G_0_1*d_Sinv_0_0_by_L;
+  const T d_H_0_1_by_L = d_Sinv_0_0_by_L*c_G_0_1;
   const T d_H_0_2_by_m0 = c_G_0_2*d_Sinv_0_0_by_m0;
   const T d_H_0_2_by_J0 = c_G_0_2*d_Sinv_0_0_by_J0;
   const T d_H_0_2_by_mw = c_G_0_2*d_Sinv_0_0_by_mw;
-  const T d_H_0_2_by_Ja = c_G_0_2*d_Sinv_0_0_by_Ja;
+  const T d_H_0_2_by_Ja = d_Sinv_0_0_by_Ja*c_G_0_2;
   const T d_H_0_2_by_Jd = c_G_0_2*d_Sinv_0_0_by_Jd;
   const T d_H_0_2_by_r = d_G_0_2_by_r*c_Sinv_0_0 + c_G_0_2*d_Sinv_0_0_by_r;
-  const T d_H_0_2_by_L = c_G_0_2*d_Sinv_0_0_by_L;
+  const T d_H_0_2_by_L = d_Sinv_0_0_by_L*c_G_0_2;
   const T d_H_1_0_by_m0 = c_G_1_0*d_Sinv_0_0_by_m0;
   const T d_H_1_0_by_J0 = c_G_1_0*d_Sinv_0_0_by_J0;
   const T d_H_1_0_by_mw = c_G_1_0*d_Sinv_0_0_by_mw;
   const T d_H_1_0_by_Ja = d_Sinv_0_0_by_Ja*c_G_1_0;
   const T d_H_1_0_by_Jd = c_G_1_0*d_Sinv_0_0_by_Jd;
   const T d_H_1_0_by_r = c_G_1_0*d_Sinv_0_0_by_r + c_Sinv_0_0*d_G_1_0_by_r;
-  const T d_H_1_0_by_L = c_G_1_0*d_Sinv_0_0_by_L;
+  const T d_H_1_0_by_L = d_Sinv_0_0_by_L*c_G_1_0;
   const T d_H_1_1_by_m0 = c_G_1_1*d_Sinv_0_0_by_m0;
   const T d_H_1_1_by_J0 = c_G_1_1*d_Sinv_0_0_by_J0;
   const T d_H_1_1_by_mw = c_G_1_1*d_Sinv_0_0_by_mw;
   const T d_H_1_1_by_Ja = d_Sinv_0_0_by_Ja*c_G_1_1;
   const T d_H_1_1_by_Jd = c_G_1_1*d_Sinv_0_0_by_Jd;
   const T d_H_1_1_by_r = d_G_1_1_by_r*c_Sinv_0_0 + c_G_1_1*d_Sinv_0_0_by_r;
-  const T d_H_1_1_by_L = c_G_1_1*d_Sinv_0_0_by_L;
+  const T d_H_1_1_by_L = d_Sinv_0_0_by_L*c_G_1_1;
   const T d_H_2_0_by_m0 = d_Sinv_2_2_by_m0*c_G_2_0;
   const T d_H_2_0_by_J0 = d_Sinv_2_2_by_J0*c_G_2_0;
   const T d_H_2_0_by_mw = d_Sinv_2_2_by_mw*c_G_2_0;
   const T d_H_2_0_by_Ja = d_Sinv_2_2_by_Ja*c_G_2_0;
   const T d_H_2_0_by_Jd = d_Sinv_2_2_by_Jd*c_G_2_0;
   const T d_H_2_0_by_r = c_Sinv_2_2*d_G_2_0_by_r + d_Sinv_2_2_by_r*c_G_2_0;
-  const T d_H_2_0_by_L = d_G_2_0_by_L*c_Sinv_2_2 + d_Sinv_2_2_by_L*c_G_2_0;
+  const T d_H_2_0_by_L = d_Sinv_2_2_by_L*c_G_2_0 + d_G_2_0_by_L*c_Sinv_2_2;
   J[0] = T(0);
   J[1] = T(0);
   J[2] = T(0);
@@ -510,26 +555,26 @@ void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) {
   J[18] = T(0);
   J[19] = T(0);
   J[20] = T(0);
-  J[21] = d_H_0_1_by_m0*u_tau_w2 + x_v2*x_omega*c_Sinv_0_0 + d_H_0_2_by_m0*u_tau_w3 + x_v2*x_omega*d_Sinv_0_0_by_m0*c_P_0_0;
-  J[22] = d_Sinv_0_0_by_J0*x_v2*x_omega*c_P_0_0 + d_H_0_2_by_J0*u_tau_w3 + d_H_0_1_by_J0*u_tau_w2;
-  J[23] = T(3)*x_v2*x_omega*c_Sinv_0_0 + d_H_0_2_by_mw*u_tau_w3 + x_v2*x_omega*d_Sinv_0_0_by_mw*c_P_0_0 + d_H_0_1_by_mw*u_tau_w2;
-  J[24] = d_H_0_2_by_Ja*u_tau_w3 + d_Sinv_0_0_by_Ja*x_v2*x_omega*c_P_0_0 + d_H_0_1_by_Ja*u_tau_w2;
-  J[25] = d_H_0_2_by_Jd*u_tau_w3 + x_v2*x_omega*d_Sinv_0_0_by_Jd*c_P_0_0 + d_H_0_1_by_Jd*u_tau_w2;
-  J[26] = d_Sinv_0_0_by_r*x_v2*x_omega*c_P_0_0 + d_H_0_1_by_r*u_tau_w2 + d_H_0_2_by_r*u_tau_w3;
-  J[27] = d_Sinv_0_0_by_L*x_v2*x_omega*c_P_0_0 + d_H_0_2_by_L*u_tau_w3 + d_H_0_1_by_L*u_tau_w2;
-  J[28] = d_H_1_1_by_m0*u_tau_w3 + d_H_1_1_by_m0*u_tau_w2 + d_H_1_0_by_m0*u_tau_w1 - x_v1*x_omega*d_Sinv_0_0_by_m0*c_P_0_0 - x_v1*x_omega*c_Sinv_0_0;
-  J[29] = -d_Sinv_0_0_by_J0*x_v1*x_omega*c_P_0_0 + d_H_1_0_by_J0*u_tau_w1 + d_H_1_1_by_J0*u_tau_w2 + d_H_1_1_by_J0*u_tau_w3;
-  J[30] = -x_v1*x_omega*d_Sinv_0_0_by_mw*c_P_0_0 - T(3)*x_v1*x_omega*c_Sinv_0_0 + d_H_1_0_by_mw*u_tau_w1 + d_H_1_1_by_mw*u_tau_w2 + d_H_1_1_by_mw*u_tau_w3;
+  J[21] = x_v2*x_omega*c_Sinv_0_0 + x_v2*d_Sinv_0_0_by_m0*x_omega*c_P_0_0 + d_H_0_2_by_m0*u_tau_w3 + d_H_0_1_by_m0*u_tau_w2;
+  J[22] = d_H_0_1_by_J0*u_tau_w2 + d_H_0_2_by_J0*u_tau_w3 + x_v2*x_omega*d_Sinv_0_0_by_J0*c_P_0_0;
+  J[23] = T(3)*x_v2*x_omega*c_Sinv_0_0 + d_H_0_1_by_mw*u_tau_w2 + d_H_0_2_by_mw*u_tau_w3 + d_Sinv_0_0_by_mw*x_v2*x_omega*c_P_0_0;
+  J[24] = d_H_0_2_by_Ja*u_tau_w3 + d_H_0_1_by_Ja*u_tau_w2 + d_Sinv_0_0_by_Ja*x_v2*x_omega*c_P_0_0;
+  J[25] = d_H_0_2_by_Jd*u_tau_w3 + d_H_0_1_by_Jd*u_tau_w2 + x_v2*x_omega*c_P_0_0*d_Sinv_0_0_by_Jd;
+  J[26] = d_H_0_1_by_r*u_tau_w2 + u_tau_w3*d_H_0_2_by_r + d_Sinv_0_0_by_r*x_v2*x_omega*c_P_0_0;
+  J[27] = d_H_0_2_by_L*u_tau_w3 + d_H_0_1_by_L*u_tau_w2 + d_Sinv_0_0_by_L*x_v2*x_omega*c_P_0_0;
+  J[28] = -x_v1*x_omega*c_Sinv_0_0 - x_v1*d_Sinv_0_0_by_m0*x_omega*c_P_0_0 + d_H_1_0_by_m0*u_tau_w1 + d_H_1_1_by_m0*u_tau_w2 + d_H_1_1_by_m0*u_tau_w3;
+  J[29] = -x_v1*x_omega*d_Sinv_0_0_by_J0*c_P_0_0 + d_H_1_0_by_J0*u_tau_w1 + d_H_1_1_by_J0*u_tau_w3 + d_H_1_1_by_J0*u_tau_w2;
+  J[30] = -T(3)*x_v1*x_omega*c_Sinv_0_0 - d_Sinv_0_0_by_mw*x_v1*x_omega*c_P_0_0 + d_H_1_1_by_mw*u_tau_w3 + d_H_1_1_by_mw*u_tau_w2 + d_H_1_0_by_mw*u_tau_w1;
   J[31] = d_H_1_0_by_Ja*u_tau_w1 + d_H_1_1_by_Ja*u_tau_w2 + d_H_1_1_by_Ja*u_tau_w3 - d_Sinv_0_0_by_Ja*x_v1*x_omega*c_P_0_0;
-  J[32] = -x_v1*x_omega*d_Sinv_0_0_by_Jd*c_P_0_0 + d_H_1_0_by_Jd*u_tau_w1 + d_H_1_1_by_Jd*u_tau_w2 + d_H_1_1_by_Jd*u_tau_w3;
-  J[33] = d_H_1_0_by_r*u_tau_w1 - d_Sinv_0_0_by_r*x_v1*x_omega*c_P_0_0 + d_H_1_1_by_r*u_tau_w3 + d_H_1_1_by_r*u_tau_w2;
-  J[34] = u_tau_w3*d_H_1_1_by_L + u_tau_w2*d_H_1_1_by_L + u_tau_w1*d_H_1_0_by_L - d_Sinv_0_0_by_L*x_v1*x_omega*c_P_0_0;
-  J[35] = d_H_2_0_by_m0*u_tau_w1 + d_H_2_0_by_m0*u_tau_w3 + d_H_2_0_by_m0*u_tau_w2;
-  J[36] = d_H_2_0_by_J0*u_tau_w3 + d_H_2_0_by_J0*u_tau_w2 + d_H_2_0_by_J0*u_tau_w1;
-  J[37] = d_H_2_0_by_mw*u_tau_w1 + d_H_2_0_by_mw*u_tau_w3 + d_H_2_0_by_mw*u_tau_w2;
-  J[38] = d_H_2_0_by_Ja*u_tau_w1 + d_H_2_0_by_Ja*u_tau_w2 + d_H_2_0_by_Ja*u_tau_w3;
-  J[39] = d_H_2_0_by_Jd*u_tau_w1 + d_H_2_0_by_Jd*u_tau_w2 + d_H_2_0_by_Jd*u_tau_w3;
-  J[40] = d_H_2_0_by_r*u_tau_w2 + d_H_2_0_by_r*u_tau_w3 + d_H_2_0_by_r*u_tau_w1;
+  J[32] = d_H_1_1_by_Jd*u_tau_w3 + d_H_1_1_by_Jd*u_tau_w2 + d_H_1_0_by_Jd*u_tau_w1 - x_v1*x_omega*c_P_0_0*d_Sinv_0_0_by_Jd;
+  J[33] = d_H_1_0_by_r*u_tau_w1 + d_H_1_1_by_r*u_tau_w3 + d_H_1_1_by_r*u_tau_w2 - d_Sinv_0_0_by_r*x_v1*x_omega*c_P_0_0;
+  J[34] = -d_Sinv_0_0_by_L*x_v1*x_omega*c_P_0_0 + d_H_1_0_by_L*u_tau_w1 + d_H_1_1_by_L*u_tau_w2 + d_H_1_1_by_L*u_tau_w3;
+  J[35] = d_H_2_0_by_m0*u_tau_w2 + d_H_2_0_by_m0*u_tau_w3 + d_H_2_0_by_m0*u_tau_w1;
+  J[36] = d_H_2_0_by_J0*u_tau_w1 + d_H_2_0_by_J0*u_tau_w3 + d_H_2_0_by_J0*u_tau_w2;
+  J[37] = d_H_2_0_by_mw*u_tau_w1 + d_H_2_0_by_mw*u_tau_w2 + d_H_2_0_by_mw*u_tau_w3;
+  J[38] = d_H_2_0_by_Ja*u_tau_w2 + d_H_2_0_by_Ja*u_tau_w3 + d_H_2_0_by_Ja*u_tau_w1;
+  J[39] = d_H_2_0_by_Jd*u_tau_w3 + d_H_2_0_by_Jd*u_tau_w2 + d_H_2_0_by_Jd*u_tau_w1;
+  J[40] = d_H_2_0_by_r*u_tau_w1 + d_H_2_0_by_r*u_tau_w3 + d_H_2_0_by_r*u_tau_w2;
   J[41] = d_H_2_0_by_L*u_tau_w2 + d_H_2_0_by_L*u_tau_w3 + d_H_2_0_by_L*u_tau_w1;
 }
 
@@ -674,118 +719,126 @@ void base_parameters(const T* p, T* beta) {
   beta[2] = p_Ja;
 }
 
-}  // namespace omnigen::models::kiwi3
-
-/* The model table, layout version 1: one generated model for type-erased, double-precision use (omnigen::AnyModel,
-   a model compiled into a shared library, a C caller). Every generated header ends with this definition (the same
-   text, behind the same guard) and one table, omnigen::models::<name>::table. Sizes and names are those of the
-   header's namespace; arrays are row-major as documented at the top of the header; a routine the header does not
-   have is a null pointer. Bump the version (and the guard) whenever the layout changes. */
-#ifndef OMNIGEN_MODEL_TABLE_V1
-#define OMNIGEN_MODEL_TABLE_V1
-#define OMNIGEN_MODEL_TABLE_VERSION 1
-#ifdef __cplusplus
-extern "C" {
-#endif
-typedef struct omnigen_model_table_v1 {
-  int version;                   /* OMNIGEN_MODEL_TABLE_VERSION */
-  const char* name;              /* the model (namespace) name */
-  const char* formalism;         /* quasi, chaplygin, pseudoinverse, pseudoinverse_nh */
-  const char* surface;           /* plane, sphere */
-  const char* generator_version; /* omnigen version that wrote the header */
-  const char* spec_hash;         /* FNV-1a 64 of the spec text, 16 hex digits */
-  int nx, nu, np, nc, nw;        /* states, inputs, parameters, prepared constants, wheels */
-  int nz;                        /* body accelerations zdot read by inverse_dynamics and regressor (0: neither) */
-  int ntheta, nbase;             /* regressor: parameters it is linear in, base parameters (0: no regressor) */
-  int nintegrals;                /* outputs of integrals (0: no integrals) */
-  const char* const* state_names;
-  const char* const* state_units;
-  const char* const* input_names;
-  const char* const* input_units;
-  const char* const* param_names;
-  const char* const* param_units; /* "" where the spec gives none */
-  const double* default_params;
-  const char* const* wheel_names;
-  const char* const* theta_names; /* ntheta; null without a regressor, as the next three */
-  const int* theta_index;
-  const int* base_columns;
-  const char* const* base_formulas;
-  void (*prepare)(const double* p, double* c);
-  void (*rhs)(const double* x, const double* u, const double* c, double* xdot);
-  void (*jac_x)(const double* x, const double* u, const double* c, double* J);
-  void (*rhs_jac_x)(const double* x, const double* u, const double* c, double* xdot, double* J);
-  void (*jac_u)(const double* x, const double* u, const double* c, double* J);
-  void (*jac_p)(const double* x, const double* u, const double* p, const double* c, double* J);
-  void (*wheel_rates)(const double* x, const double* c, double* rates);
-  void (*body_velocity)(const double* x, const double* c, double* z);
-  void (*reactions)(const double* x, const double* u, const double* c, double* lambda);
-  void (*energy)(const double* x, const double* c, double* E);
-  void (*potential_energy)(const double* x, const double* c, double* U);
-  void (*integrals)(const double* x, const double* c, double* F);
-  void (*inverse_dynamics)(const double* x, const double* zdot, const double* c, double* u);
-  void (*regressor)(const double* x, const double* zdot, const double* u, const double* p, double* Y, double* bu);
-  void (*base_parameters)(const double* p, double* beta);
-} omnigen_model_table_v1;
-#ifdef __cplusplus
+// Ground force on each wheel at its contact, body frame, F[2*i] = Fx, F[2*i+1] = Fy (N): along the roller axis (ideal rollers), F_i = -lambda_i a_i / (r_i cos gamma_i); sum_i F_i = m a_c.
+template <class T>
+void contact_forces(const T* x, const T* u, const T* c, T* F) {
+  const T x_v1 = x[3];
+  const T x_v2 = x[4];
+  const T x_omega = x[5];
+  const T u_tau_w1 = u[0];
+  const T u_tau_w2 = u[1];
+  const T u_tau_w3 = u[2];
+  const T c_Sinv_0_0 = c[3];
+  const T c_H_0_1 = c[10];
+  const T c_H_0_2 = c[11];
+  const T c_H_1_0 = c[12];
+  const T c_H_1_1 = c[13];
+  const T c_H_2_0 = c[14];
+  const T c_P_0_0 = c[15];
+  const T c_L_0_1 = c[22];
+  const T c_L_0_2 = c[23];
+  const T c_L_1_0 = c[24];
+  const T c_L_1_1 = c[25];
+  const T c_L_2_0 = c[26];
+  const T c_Fmap_0_1 = c[49];
+  const T c_Fmap_1_0 = c[50];
+  const T c_Fmap_1_1 = c[51];
+  const T c_Fmap_2_0 = c[52];
+  const T t0 = c_H_2_0*c_L_0_2*u_tau_w1;
+  const T t1 = c_H_2_0*c_L_0_2*u_tau_w2;
+  const T t2 = c_H_2_0*c_L_0_2*u_tau_w3;
+  const T lambda_w1 = -x_v1*c_L_0_1*x_omega*c_Sinv_0_0*c_P_0_0 + t0 + t1 + t2 - u_tau_w1 + c_L_0_1*c_H_1_0*u_tau_w1 + c_L_0_1*c_H_1_1*u_tau_w2 + c_L_0_1*c_H_1_1*u_tau_w3;
+  const T t3 = -x_v1*x_omega*c_Sinv_0_0*c_P_0_0*c_L_1_1;
+  const T t4 = c_H_1_1*c_L_1_1*u_tau_w2;
+  const T t5 = c_H_1_1*c_L_1_1*u_tau_w3;
+  const T t6 = c_H_1_0*c_L_1_1*u_tau_w1;
+  const T lambda_w2 = t3 + t4 + t5 + x_v2*x_omega*c_Sinv_0_0*c_P_0_0*c_L_1_0 + t0 + t1 + t2 - u_tau_w2 + c_H_0_2*c_L_1_0*u_tau_w3 + c_H_0_1*c_L_1_0*u_tau_w2 + t6;
+  const T lambda_w3 = t3 + t4 + t5 + c_H_0_2*u_tau_w3*c_L_2_0 + c_H_0_1*u_tau_w2*c_L_2_0 + x_v2*x_omega*c_Sinv_0_0*c_P_0_0*c_L_2_0 + t0 + t1 + t2 - u_tau_w3 + t6;
+  F[0] = T(0);
+  F[1] = c_Fmap_0_1*lambda_w1;
+  F[2] = c_Fmap_1_0*lambda_w2;
+  F[3] = c_Fmap_1_1*lambda_w2;
+  F[4] = lambda_w3*c_Fmap_2_0;
+  F[5] = lambda_w3*c_Fmap_1_1;
 }
-#endif
-#endif /* OMNIGEN_MODEL_TABLE_V1 */
 
-namespace omnigen::models::kiwi3 {
+// Normal load on each wheel N[i] (N, > 0 while in contact): the whole vehicle's balance of weight, the moments of the horizontal inertial forces at the bodies' heights and the wheels' spin momentum rate; for more than three wheels the loads of a rigid platform on equal vertical wheel stiffnesses (linear in the contact position).
+template <class T>
+void normal_loads(const T* x, const T* u, const T* c, T* N) {
+  const T x_v1 = x[3];
+  const T x_v2 = x[4];
+  const T x_omega = x[5];
+  const T u_tau_w1 = u[0];
+  const T u_tau_w2 = u[1];
+  const T u_tau_w3 = u[2];
+  const T c_Sinv_0_0 = c[3];
+  const T c_H_0_1 = c[10];
+  const T c_H_0_2 = c[11];
+  const T c_H_1_0 = c[12];
+  const T c_H_1_1 = c[13];
+  const T c_H_2_0 = c[14];
+  const T c_P_0_0 = c[15];
+  const T c_B_0_1 = c[17];
+  const T c_B_0_2 = c[18];
+  const T c_B_1_0 = c[19];
+  const T c_B_1_1 = c[20];
+  const T c_B_2_0 = c[21];
+  const T c_Nmap_0_0 = c[57];
+  const T c_Nmap_0_1 = c[58];
+  const T c_Nmap_1_1 = c[59];
+  const T c_Nmap_1_2 = c[60];
+  const T c_Nmap_2_2 = c[61];
+  const T c_Nbody_0_0 = c[62];
+  const T c_Nbody_1_0 = c[63];
+  const T c_Nbody_1_1 = c[64];
+  const T c_Nbody_1_3 = c[65];
+  const T c_Nbody_2_1 = c[66];
+  const T c_Nbody_2_2 = c[67];
+  const T c_Nbody_3_2 = c[68];
+  const T c_Nspin_0_0 = c[69];
+  const T c_Nspin_1_1 = c[70];
+  const T c_Nspin_2_1 = c[71];
+  const T acc_v1 = x_v2*x_omega*c_Sinv_0_0*c_P_0_0 + c_H_0_1*u_tau_w2 + c_H_0_2*u_tau_w3;
+  const T acc_v2 = c_H_1_1*u_tau_w3 + c_H_1_1*u_tau_w2 + c_H_1_0*u_tau_w1 - x_v1*x_omega*c_Sinv_0_0*c_P_0_0;
+  const T acc_omega = c_H_2_0*u_tau_w2 + c_H_2_0*u_tau_w3 + c_H_2_0*u_tau_w1;
+  const T t0 = c_B_0_2*x_omega;
+  const T rate_w1 = c_B_0_1*x_v2 + t0;
+  const T t1 = c_B_1_1*x_v2;
+  const T rate_w2 = t0 + c_B_1_0*x_v1 + t1;
+  const T rate_w3 = c_B_2_0*x_v1 + t0 + t1;
+  const T t2 = T(9.8100000000000005)*c_Nmap_0_0*c_Nbody_0_0;
+  const T t3 = (x_omega*x_omega);
+  const T t4 = T(29.43)*c_Nbody_1_0*c_Nmap_0_0;
+  const T t5 = T(9.8100000000000005)*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_1_1;
+  const T t6 = -c_Nspin_0_0*c_B_1_0*c_Nmap_1_1*c_Nspin_1_1*acc_v1;
+  const T t7 = c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_1_1*t3;
+  const T t8 = c_Nspin_0_0*rate_w1*c_Nmap_1_1*x_omega;
+  const T t9 = -c_Nspin_0_0*c_B_0_2*c_Nmap_1_1*c_Nspin_1_1*acc_omega;
+  const T t10 = T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*t3*c_Nbody_2_1;
+  const T t11 = T(3)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*x_v2*x_omega;
+  const T t12 = -T(3)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*acc_v1;
+  const T t13 = c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*c_Nbody_2_2*acc_omega;
+  const T t14 = T(19.620000000000001)*c_Nbody_1_0*c_Nmap_1_1*c_Nbody_2_1;
+  const T t15 = -c_Nspin_0_0*acc_v2*c_B_1_1*c_Nmap_1_1*c_Nspin_1_1;
+  const T t16 = -c_Nspin_0_0*c_B_0_2*c_Nspin_2_1*c_Nmap_1_1*acc_omega;
+  const T t17 = -c_Nspin_0_0*c_B_2_0*c_Nspin_2_1*c_Nmap_1_1*acc_v1;
+  const T t18 = -c_Nspin_0_0*acc_v2*c_B_1_1*c_Nspin_2_1*c_Nmap_1_1;
+  const T t19 = -T(0.5)*c_Nspin_0_0*c_Nmap_1_1*x_omega*rate_w2;
+  const T t20 = -T(0.5)*c_Nspin_0_0*c_Nmap_1_1*x_omega*rate_w3;
+  const T t21 = c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*acc_omega*c_Nbody_3_2;
+  N[0] = t2 - c_Nspin_0_0*acc_v2*c_B_1_1*c_Nmap_0_1*c_Nspin_1_1 + T(9.8100000000000005)*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_1 - T(3)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*acc_v1 + c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_1*t3 + c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*acc_omega*c_Nbody_3_2 + T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*t3*c_Nbody_2_1 - c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*c_Nspin_1_1*acc_omega - c_Nspin_0_0*c_B_2_0*c_Nmap_0_1*c_Nspin_2_1*acc_v1 + c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_Nbody_2_2*acc_omega - T(0.5)*c_Nspin_0_0*c_Nmap_0_1*x_omega*rate_w3 - T(0.5)*c_Nspin_0_0*c_Nmap_0_1*x_omega*rate_w2 + T(3)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*x_v2*x_omega + T(19.620000000000001)*c_Nbody_1_0*c_Nmap_0_1*c_Nbody_2_1 + t4 - c_Nspin_0_0*acc_v2*c_B_1_1*c_Nmap_0_1*c_Nspin_2_1 + c_Nspin_0_0*c_Nmap_0_1*rate_w1*x_omega - c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*c_Nspin_2_1*acc_omega - c_Nspin_0_0*c_B_1_0*c_Nmap_0_1*c_Nspin_1_1*acc_v1;
+  N[1] = t5 + t2 + t6 + t7 + T(0.5)*c_Nspin_0_0*c_B_2_0*c_Nmap_1_2*acc_v1 - c_Nspin_0_0*c_Nspin_2_1*c_Nmap_1_2*x_omega*rate_w3 + t8 + t9 + t10 + T(0.5)*c_Nspin_0_0*c_B_1_0*c_Nmap_1_2*acc_v1 + T(9.8100000000000005)*c_Nbody_1_0*c_Nmap_1_2*c_Nbody_2_2 + t11 + t12 + T(9.8100000000000005)*c_Nbody_1_0*c_Nmap_1_2*c_Nbody_3_2 - c_Nspin_0_0*c_Nmap_1_2*x_omega*c_Nspin_1_1*rate_w2 + t13 + c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_2*t3*c_Nbody_2_2 + c_Nspin_0_0*acc_v2*c_B_1_1*c_Nmap_1_2 + t14 + c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_2*t3*c_Nbody_3_2 - T(3)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_2*x_v1*x_omega + t15 + t16 + t17 + t18 + t19 + t4 + t20 - T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_2*c_Nbody_2_1*acc_omega - c_Nspin_0_0*c_B_0_1*acc_v2*c_Nmap_1_2 - T(3)*c_Nbody_1_3*c_Nbody_1_0*acc_v2*c_Nmap_1_2 + t21 - c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_1_2*acc_omega;
+  N[2] = t5 + c_Nmap_2_2*c_Nbody_1_3*c_Nbody_1_0*t3*c_Nbody_3_2 + t2 + c_Nspin_0_0*c_Nmap_2_2*acc_v2*c_B_1_1 + t6 - c_Nspin_0_0*c_B_0_1*c_Nmap_2_2*acc_v2 + t7 + T(0.5)*c_Nspin_0_0*c_Nmap_2_2*c_B_2_0*acc_v1 - c_Nspin_0_0*c_Nmap_2_2*c_Nspin_2_1*x_omega*rate_w3 + t8 - T(3)*c_Nmap_2_2*c_Nbody_1_3*c_Nbody_1_0*x_v1*x_omega + t9 + t10 + T(0.5)*c_Nspin_0_0*c_Nmap_2_2*c_B_1_0*acc_v1 + t11 + t12 - T(2)*c_Nmap_2_2*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_2_1*acc_omega + t13 - T(3)*c_Nmap_2_2*c_Nbody_1_3*c_Nbody_1_0*acc_v2 + t14 + t15 + t16 + t17 + t18 + T(9.8100000000000005)*c_Nmap_2_2*c_Nbody_1_0*c_Nbody_2_2 + t19 + t4 + t20 + T(9.8100000000000005)*c_Nmap_2_2*c_Nbody_1_0*c_Nbody_3_2 + c_Nmap_2_2*c_Nbody_1_3*c_Nbody_1_0*t3*c_Nbody_2_2 - c_Nmap_2_2*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*acc_omega + t21 - c_Nspin_0_0*c_Nmap_2_2*x_omega*c_Nspin_1_1*rate_w2;
+}
 
-inline constexpr std::array<const char*, nx> state_units = {"m", "m", "rad", "m/s", "m/s", "rad/s"};
-inline constexpr std::array<const char*, nu> input_units = {"N m", "N m", "N m"};
-inline constexpr std::array<const char*, np> param_units = {"kg", "kg m^2", "kg", "kg m^2", "kg m^2", "m", "m"};
-
-// The model as a type, for code templated on the model and the scalar type (omnigen::Prepared<model>, the
-// runtime's GeneratedModel concept, ceres::Jet): the sizes, names and routines above as static members.
-struct model {
-  static constexpr int nx = ::omnigen::models::kiwi3::nx;
-  static constexpr int nu = ::omnigen::models::kiwi3::nu;
-  static constexpr int np = ::omnigen::models::kiwi3::np;
-  static constexpr int nc = ::omnigen::models::kiwi3::nc;
-  static constexpr int nw = ::omnigen::models::kiwi3::nw;
-  static constexpr int ntheta = ::omnigen::models::kiwi3::ntheta;
-  static constexpr int nbase = ::omnigen::models::kiwi3::nbase;
-  static constexpr const char* model_name = ::omnigen::models::kiwi3::model_name;
-  static constexpr const char* formalism = ::omnigen::models::kiwi3::formalism;
-  static constexpr const auto& state_names = ::omnigen::models::kiwi3::state_names;
-  static constexpr const auto& input_names = ::omnigen::models::kiwi3::input_names;
-  static constexpr const auto& param_names = ::omnigen::models::kiwi3::param_names;
-  static constexpr const auto& wheel_names = ::omnigen::models::kiwi3::wheel_names;
-  static constexpr const auto& default_params = ::omnigen::models::kiwi3::default_params;
-  static constexpr const auto& state_units = ::omnigen::models::kiwi3::state_units;
-  static constexpr const auto& input_units = ::omnigen::models::kiwi3::input_units;
-  static constexpr const auto& param_units = ::omnigen::models::kiwi3::param_units;
-  static constexpr const auto& theta_names = ::omnigen::models::kiwi3::theta_names;
-  static constexpr const auto& theta_index = ::omnigen::models::kiwi3::theta_index;
-  static constexpr const auto& base_columns = ::omnigen::models::kiwi3::base_columns;
-  static constexpr const auto& base_formulas = ::omnigen::models::kiwi3::base_formulas;
-  template <class T> static void prepare(const T* p, T* c) { ::omnigen::models::kiwi3::prepare(p, c); }
-  template <class T> static void rhs(const T* x, const T* u, const T* c, T* xdot) { ::omnigen::models::kiwi3::rhs(x, u, c, xdot); }
-  template <class T> static void jac_x(const T* x, const T* u, const T* c, T* J) { ::omnigen::models::kiwi3::jac_x(x, u, c, J); }
-  template <class T> static void rhs_jac_x(const T* x, const T* u, const T* c, T* xdot, T* J) { ::omnigen::models::kiwi3::rhs_jac_x(x, u, c, xdot, J); }
-  template <class T> static void jac_u(const T* x, const T* u, const T* c, T* J) { ::omnigen::models::kiwi3::jac_u(x, u, c, J); }
-  template <class T> static void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) { ::omnigen::models::kiwi3::jac_p(x, u, p, c, J); }
-  template <class T> static void wheel_rates(const T* x, const T* c, T* rates) { ::omnigen::models::kiwi3::wheel_rates(x, c, rates); }
-  template <class T> static void reactions(const T* x, const T* u, const T* c, T* lambda) { ::omnigen::models::kiwi3::reactions(x, u, c, lambda); }
-  template <class T> static void energy(const T* x, const T* c, T* E) { ::omnigen::models::kiwi3::energy(x, c, E); }
-  template <class T> static void inverse_dynamics(const T* x, const T* zdot, const T* c, T* u) { ::omnigen::models::kiwi3::inverse_dynamics(x, zdot, c, u); }
-  template <class T> static void regressor(const T* x, const T* zdot, const T* u, const T* p, T* Y, T* bu) { ::omnigen::models::kiwi3::regressor(x, zdot, u, p, Y, bu); }
-  template <class T> static void base_parameters(const T* p, T* beta) { ::omnigen::models::kiwi3::base_parameters(p, beta); }
-};
-
-// This model's table (see omnigen_model_table_v1 above).
-inline constexpr omnigen_model_table_v1 table = {
-    OMNIGEN_MODEL_TABLE_VERSION, model_name, formalism, "plane", generator_version, spec_hash,
-    nx, nu, np, nc, nw, 3, ntheta, nbase, 0,
-    state_names.data(), state_units.data(), input_names.data(), input_units.data(), param_names.data(),
-    param_units.data(), default_params.data(), wheel_names.data(),
-    theta_names.data(), theta_index.data(), base_columns.data(), base_formulas.data(),
-    &prepare<double>, &rhs<double>, &jac_x<double>, &rhs_jac_x<double>,
-    &jac_u<double>, &jac_p<double>, &wheel_rates<double>, nullptr,
-    &reactions<double>, &energy<double>, nullptr, nullptr,
-    &inverse_dynamics<double>, &regressor<double>, &base_parameters<double>};
+// Friction coefficient mu of each wheel's contact (0 where the spec gives none: see mu_given).
+template <class T>
+void friction_coefficients(const T* c, T* mu) {
+  (void)c;
+  mu[0] = T(0);
+  mu[1] = T(0);
+  mu[2] = T(0);
+}
 
 }  // namespace omnigen::models::kiwi3
 

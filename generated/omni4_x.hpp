@@ -8,7 +8,7 @@
 // (double, float, ceres::Jet, ...), allocates nothing, throws nothing and keeps no state. Arrays are plain
 // pointers; matrices are row-major. Outputs may alias inputs (all inputs are read first).
 //
-//   nx = 6 states, nu = 4 inputs, np = 8 parameters, nc = 42 prepared constants, nw = 4 wheels
+//   nx = 6 states, nu = 4 inputs, np = 8 parameters, nc = 60 prepared constants, nw = 4 wheels
 //
 //   state x:
 //     x[0] x [m] position of O, world
@@ -56,6 +56,12 @@
 //         Inverse-dynamics regressor: residual = Y theta - bu = S zdot - X0(z) - G tau_axle(u, rates), zero exactly on the equations of motion; Y[a*ntheta + j] (row-major 3 x ntheta) = d residual_a / d theta_j, theta = p[theta_index[j]] (masses, inertias, friction); bu = the theta-free part (actuator torques through G). Geometry and actuator constants are read from p.
 //     void base_parameters(const T* p[np], T* beta[nbase])
 //         Base parameters beta[k] (formulas in base_formulas): Y theta = Y[:, base_columns] beta for every state, so beta is what the data can determine.
+//     void contact_forces(const T* x[nx], const T* u[nu], const T* c[nc], T* F[2*nw])
+//         Ground force on each wheel at its contact, body frame, F[2*i] = Fx, F[2*i+1] = Fy (N): along the roller axis (ideal rollers), F_i = -lambda_i a_i / (r_i cos gamma_i); sum_i F_i = m a_c.
+//     void normal_loads(const T* x[nx], const T* u[nu], const T* c[nc], T* N[nw])
+//         Normal load on each wheel N[i] (N, > 0 while in contact): the whole vehicle's balance of weight, the moments of the horizontal inertial forces at the bodies' heights and the wheels' spin momentum rate; for more than three wheels the loads of a rigid platform on equal vertical wheel stiffnesses (linear in the contact position).
+//     void friction_coefficients(const T* c[nc], T* mu[nw])
+//         Friction coefficient mu of each wheel's contact (0 where the spec gives none: see mu_given).
 
 #ifndef OMNIGEN_MODEL_omni4_x
 #define OMNIGEN_MODEL_omni4_x
@@ -68,7 +74,7 @@ namespace omnigen::models::omni4_x {
 inline constexpr int nx = 6;
 inline constexpr int nu = 4;
 inline constexpr int np = 8;
-inline constexpr int nc = 42;
+inline constexpr int nc = 60;
 inline constexpr int nw = 4;
 inline constexpr const char* model_name = "omni4_x";
 inline constexpr const char* formalism = "quasi";
@@ -86,7 +92,10 @@ inline constexpr int nbase = 4;
 inline constexpr std::array<const char*, ntheta> theta_names = {"m0", "J0", "mw", "Ja", "Jd"};
 inline constexpr std::array<int, ntheta> theta_index = {0, 1, 2, 3, 4};
 inline constexpr std::array<int, nbase> base_columns = {0, 1, 2, 3};  // theta column of each base parameter
-inline constexpr std::array<const char*, nbase> base_formulas = {"m0", "J0 - 4/-1*Jd", "mw", "Ja"};
+inline constexpr std::array<const char*, nbase> base_formulas = {"m0", "J0 + 4*Jd", "mw", "Ja"};
+// Contact (contact_forces, normal_loads): whether the spec gives platform.com_height (else 0) and each wheel's mu.
+inline constexpr bool com_height_given = false;
+inline constexpr std::array<bool, nw> mu_given = {false, false, false, false};
 
 // Computes the nc prepared constants c from the np parameters p; call once per parameter set.
 template <class T>
@@ -161,6 +170,18 @@ void prepare(const T* p, T* c) {
   const T c_Gpinv_1_2 = T(2)*c_GGtinv_0_2*c_G_0_0 + t22;
   const T c_Gpinv_3_0 = t20 + t17 + t19;
   const T c_Gpinv_3_2 = T(2)*c_G_0_2*c_GGtinv_0_2 + t22;
+  const T c_AAt_1_1 = T(2)*t1;
+  const T t23 = (c_AAt_1_1*c_AAt_1_1);
+  const T c_AAtinv_det = T(4)*t23;
+  const T t24 = T(1)/c_AAtinv_det;
+  const T c_AAtinv_0_0 = t24*t23;
+  const T c_AAtinv_1_1 = T(4)*c_AAt_1_1*t24;
+  const T c_Nmap_0_1 = T(0.5)*t8*p_L*c_AAtinv_1_1;
+  const T c_Nmap_1_1 = -T(0.5)*t8*p_L*c_AAtinv_1_1;
+  const T c_Nbody_1_1 = T(0.5)*t8*p_L;
+  const T c_Nbody_2_1 = -T(0.5)*t8*p_L;
+  const T c_Nspin_0_1 = -T(0.5)*t8;
+  const T c_Nspin_0_2 = T(0.5)*t8;
   c[0] = c_S_0_0;
   c[1] = c_S_1_2;
   c[2] = c_S_2_2;
@@ -203,6 +224,24 @@ void prepare(const T* p, T* c) {
   c[39] = c_Gpinv_1_2;
   c[40] = c_Gpinv_3_0;
   c[41] = c_Gpinv_3_2;
+  c[42] = c_G_0_2;
+  c[43] = c_G_0_0;
+  c[44] = c_AAt_1_1;
+  c[45] = c_AAtinv_det;
+  c[46] = c_AAtinv_0_0;
+  c[47] = c_AAtinv_1_1;
+  c[48] = c_AAtinv_0_0;
+  c[49] = c_Nmap_0_1;
+  c[50] = c_Nmap_1_1;
+  c[51] = p_m0;
+  c[52] = p_cx;
+  c[53] = p_mw;
+  c[54] = c_Nbody_1_1;
+  c[55] = p_r;
+  c[56] = c_Nbody_2_1;
+  c[57] = p_Ja;
+  c[58] = c_Nspin_0_1;
+  c[59] = c_Nspin_0_2;
 }
 
 // State derivative xdot = f(x, u) (Borisov Eq. 2.3 with the kinematics).
@@ -447,144 +486,143 @@ void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) {
   const T d_S_2_2_by_L = T(8)*p_mw*p_L + T(8)*p_Ja*t0*p_L;
   const T d_S_2_2_by_cx = T(2)*p_m0*p_cx;
   const T t3 = (c_S_1_2*c_S_1_2);
-  const T part_Sinv_det_wrt_S_0_0 = -t3 + T(2)*c_S_0_0*c_S_2_2;
-  const T part_Sinv_det_wrt_S_1_2 = -T(2)*c_S_0_0*c_S_1_2;
-  const T part_Sinv_det_wrt_S_2_2 = (c_S_0_0*c_S_0_0);
-  const T d_Sinv_det_by_m0 = part_Sinv_det_wrt_S_0_0 + part_Sinv_det_wrt_S_2_2*d_S_2_2_by_m0 + p_cx*part_Sinv_det_wrt_S_1_2;
-  const T d_Sinv_det_by_mw = T(4)*part_Sinv_det_wrt_S_0_0 + d_S_2_2_by_mw*part_Sinv_det_wrt_S_2_2;
-  const T d_Sinv_det_by_Ja = d_S_0_0_by_Ja*part_Sinv_det_wrt_S_0_0 + d_S_2_2_by_Ja*part_Sinv_det_wrt_S_2_2;
-  const T d_Sinv_det_by_Jd = T(4)*part_Sinv_det_wrt_S_2_2;
-  const T d_Sinv_det_by_r = part_Sinv_det_wrt_S_2_2*d_S_2_2_by_r + part_Sinv_det_wrt_S_0_0*d_S_0_0_by_r;
-  const T d_Sinv_det_by_L = d_S_2_2_by_L*part_Sinv_det_wrt_S_2_2;
-  const T d_Sinv_det_by_cx = part_Sinv_det_wrt_S_2_2*d_S_2_2_by_cx + p_m0*part_Sinv_det_wrt_S_1_2;
-  const T t4 = T(1)/c_Sinv_det;
-  const T part_Sinv_0_0_wrt_S_0_0 = t4*c_S_2_2;
-  const T part_Sinv_0_0_wrt_S_1_2 = -T(2)*t4*c_S_1_2;
-  const T part_Sinv_0_0_wrt_S_2_2 = c_S_0_0*t4;
+  const T t4 = (c_S_0_0*c_S_0_0);
+  const T d_Sinv_det_by_m0 = T(2)*c_S_0_0*c_S_2_2 - t3 + t4*d_S_2_2_by_m0 - T(2)*p_cx*c_S_0_0*c_S_1_2;
+  const T d_Sinv_det_by_J0 = t4;
+  const T d_Sinv_det_by_mw = T(8)*c_S_0_0*c_S_2_2 - T(4)*t3 + d_S_2_2_by_mw*t4;
+  const T d_Sinv_det_by_Ja = -t3*d_S_0_0_by_Ja + T(2)*c_S_0_0*d_S_0_0_by_Ja*c_S_2_2 + d_S_2_2_by_Ja*t4;
+  const T d_Sinv_det_by_Jd = T(4)*t4;
+  const T d_Sinv_det_by_r = t4*d_S_2_2_by_r - t3*d_S_0_0_by_r + T(2)*c_S_0_0*c_S_2_2*d_S_0_0_by_r;
+  const T d_Sinv_det_by_L = d_S_2_2_by_L*t4;
+  const T d_Sinv_det_by_cx = t4*d_S_2_2_by_cx - T(2)*p_m0*c_S_0_0*c_S_1_2;
   const T t5 = T(1)/(c_Sinv_det*c_Sinv_det);
-  const T part_Sinv_1_1_wrt_Sinv_det = -c_S_0_0*t5*c_S_2_2;
-  const T part_Sinv_0_0_wrt_Sinv_det = t3*t5 + part_Sinv_1_1_wrt_Sinv_det;
-  const T t6 = part_Sinv_0_0_wrt_S_2_2*d_S_2_2_by_m0;
-  const T d_Sinv_0_0_by_m0 = part_Sinv_0_0_wrt_S_1_2*p_cx + t6 + part_Sinv_0_0_wrt_S_0_0 + part_Sinv_0_0_wrt_Sinv_det*d_Sinv_det_by_m0;
-  const T d_Sinv_0_0_by_J0 = part_Sinv_0_0_wrt_S_2_2 + part_Sinv_0_0_wrt_Sinv_det*part_Sinv_det_wrt_S_2_2;
-  const T t7 = T(4)*t4*c_S_2_2;
-  const T t8 = d_S_2_2_by_mw*part_Sinv_0_0_wrt_S_2_2;
-  const T d_Sinv_0_0_by_mw = t7 + t8 + part_Sinv_0_0_wrt_Sinv_det*d_Sinv_det_by_mw;
-  const T t9 = d_S_0_0_by_Ja*part_Sinv_0_0_wrt_S_0_0;
-  const T t10 = part_Sinv_0_0_wrt_S_2_2*d_S_2_2_by_Ja;
-  const T d_Sinv_0_0_by_Ja = t9 + t10 + part_Sinv_0_0_wrt_Sinv_det*d_Sinv_det_by_Ja;
-  const T t11 = T(4)*c_S_0_0*t4;
-  const T d_Sinv_0_0_by_Jd = t11 + d_Sinv_det_by_Jd*part_Sinv_0_0_wrt_Sinv_det;
-  const T t12 = part_Sinv_0_0_wrt_S_2_2*d_S_2_2_by_r;
-  const T t13 = part_Sinv_0_0_wrt_S_0_0*d_S_0_0_by_r;
-  const T d_Sinv_0_0_by_r = t12 + t13 + part_Sinv_0_0_wrt_Sinv_det*d_Sinv_det_by_r;
-  const T t14 = d_S_2_2_by_L*part_Sinv_0_0_wrt_S_2_2;
-  const T d_Sinv_0_0_by_L = d_Sinv_det_by_L*part_Sinv_0_0_wrt_Sinv_det + t14;
-  const T t15 = part_Sinv_0_0_wrt_S_2_2*d_S_2_2_by_cx;
-  const T d_Sinv_0_0_by_cx = part_Sinv_0_0_wrt_S_1_2*p_m0 + t15 + part_Sinv_0_0_wrt_Sinv_det*d_Sinv_det_by_cx;
-  const T d_Sinv_1_1_by_m0 = t6 + d_Sinv_det_by_m0*part_Sinv_1_1_wrt_Sinv_det + part_Sinv_0_0_wrt_S_0_0;
-  const T d_Sinv_1_1_by_J0 = part_Sinv_0_0_wrt_S_2_2 + part_Sinv_det_wrt_S_2_2*part_Sinv_1_1_wrt_Sinv_det;
-  const T d_Sinv_1_1_by_mw = part_Sinv_1_1_wrt_Sinv_det*d_Sinv_det_by_mw + t7 + t8;
-  const T d_Sinv_1_1_by_Ja = t9 + d_Sinv_det_by_Ja*part_Sinv_1_1_wrt_Sinv_det + t10;
-  const T d_Sinv_1_1_by_Jd = t11 + d_Sinv_det_by_Jd*part_Sinv_1_1_wrt_Sinv_det;
-  const T d_Sinv_1_1_by_r = t12 + d_Sinv_det_by_r*part_Sinv_1_1_wrt_Sinv_det + t13;
-  const T d_Sinv_1_1_by_L = d_Sinv_det_by_L*part_Sinv_1_1_wrt_Sinv_det + t14;
-  const T d_Sinv_1_1_by_cx = t15 + d_Sinv_det_by_cx*part_Sinv_1_1_wrt_Sinv_det;
-  const T part_Sinv_1_2_wrt_S_0_0 = -t4*c_S_1_2;
-  const T part_Sinv_1_2_wrt_S_1_2 = -c_S_0_0*t4;
-  const T part_Sinv_1_2_wrt_Sinv_det = c_S_0_0*t5*c_S_1_2;
-  const T d_Sinv_1_2_by_m0 = part_Sinv_1_2_wrt_S_0_0 + p_cx*part_Sinv_1_2_wrt_S_1_2 + part_Sinv_1_2_wrt_Sinv_det*d_Sinv_det_by_m0;
-  const T d_Sinv_1_2_by_J0 = part_Sinv_1_2_wrt_Sinv_det*part_Sinv_det_wrt_S_2_2;
-  const T d_Sinv_1_2_by_mw = part_Sinv_1_2_wrt_Sinv_det*d_Sinv_det_by_mw - T(4)*t4*c_S_1_2;
-  const T d_Sinv_1_2_by_Ja = part_Sinv_1_2_wrt_Sinv_det*d_Sinv_det_by_Ja + part_Sinv_1_2_wrt_S_0_0*d_S_0_0_by_Ja;
-  const T d_Sinv_1_2_by_Jd = d_Sinv_det_by_Jd*part_Sinv_1_2_wrt_Sinv_det;
-  const T d_Sinv_1_2_by_r = part_Sinv_1_2_wrt_Sinv_det*d_Sinv_det_by_r + part_Sinv_1_2_wrt_S_0_0*d_S_0_0_by_r;
-  const T d_Sinv_1_2_by_L = d_Sinv_det_by_L*part_Sinv_1_2_wrt_Sinv_det;
-  const T d_Sinv_1_2_by_cx = part_Sinv_1_2_wrt_Sinv_det*d_Sinv_det_by_cx + p_m0*part_Sinv_1_2_wrt_S_1_2;
-  const T part_Sinv_2_2_wrt_S_0_0 = T(2)*c_S_0_0*t4;
-  const T part_Sinv_2_2_wrt_Sinv_det = -t5*part_Sinv_det_wrt_S_2_2;
-  const T d_Sinv_2_2_by_m0 = part_Sinv_2_2_wrt_S_0_0 + part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_m0;
-  const T d_Sinv_2_2_by_J0 = part_Sinv_2_2_wrt_Sinv_det*part_Sinv_det_wrt_S_2_2;
-  const T d_Sinv_2_2_by_mw = T(8)*c_S_0_0*t4 + part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_mw;
-  const T d_Sinv_2_2_by_Ja = part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_Ja + d_S_0_0_by_Ja*part_Sinv_2_2_wrt_S_0_0;
-  const T d_Sinv_2_2_by_Jd = part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_Jd;
-  const T d_Sinv_2_2_by_r = part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_r + part_Sinv_2_2_wrt_S_0_0*d_S_0_0_by_r;
-  const T d_Sinv_2_2_by_L = part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_L;
-  const T d_Sinv_2_2_by_cx = part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_cx;
-  const T t16 = sqrt(T(2));
-  const T d_G_0_0_by_r = T(0.5)*t0*t16;
-  const T d_G_0_2_by_r = -T(0.5)*t0*t16;
+  const T t6 = T(1)/c_Sinv_det;
+  const T t7 = c_S_0_0*t6*d_S_2_2_by_m0;
+  const T t8 = t6*c_S_2_2;
+  const T t9 = -c_S_0_0*t5*c_S_2_2*d_Sinv_det_by_m0;
+  const T d_Sinv_0_0_by_m0 = t3*t5*d_Sinv_det_by_m0 + t7 + t8 - T(2)*p_cx*t6*c_S_1_2 + t9;
+  const T t10 = -d_Sinv_det_by_J0*c_S_0_0*t5*c_S_2_2;
+  const T t11 = c_S_0_0*t6;
+  const T d_Sinv_0_0_by_J0 = t10 + d_Sinv_det_by_J0*t3*t5 + t11;
+  const T t12 = T(4)*t6*c_S_2_2;
+  const T t13 = d_S_2_2_by_mw*c_S_0_0*t6;
+  const T t14 = -c_S_0_0*t5*c_S_2_2*d_Sinv_det_by_mw;
+  const T d_Sinv_0_0_by_mw = t3*t5*d_Sinv_det_by_mw + t12 + t13 + t14;
+  const T t15 = -c_S_0_0*t5*c_S_2_2*d_Sinv_det_by_Ja;
+  const T t16 = c_S_0_0*d_S_2_2_by_Ja*t6;
+  const T t17 = d_S_0_0_by_Ja*t6*c_S_2_2;
+  const T d_Sinv_0_0_by_Ja = t3*t5*d_Sinv_det_by_Ja + t15 + t16 + t17;
+  const T t18 = -d_Sinv_det_by_Jd*c_S_0_0*t5*c_S_2_2;
+  const T t19 = T(4)*c_S_0_0*t6;
+  const T d_Sinv_0_0_by_Jd = d_Sinv_det_by_Jd*t3*t5 + t18 + t19;
+  const T t20 = t6*c_S_2_2*d_S_0_0_by_r;
+  const T t21 = -d_Sinv_det_by_r*c_S_0_0*t5*c_S_2_2;
+  const T t22 = c_S_0_0*t6*d_S_2_2_by_r;
+  const T d_Sinv_0_0_by_r = t20 + t21 + t22 + d_Sinv_det_by_r*t3*t5;
+  const T t23 = d_S_2_2_by_L*c_S_0_0*t6;
+  const T t24 = -c_S_0_0*d_Sinv_det_by_L*t5*c_S_2_2;
+  const T d_Sinv_0_0_by_L = t3*d_Sinv_det_by_L*t5 + t23 + t24;
+  const T t25 = -c_S_0_0*t5*c_S_2_2*d_Sinv_det_by_cx;
+  const T t26 = c_S_0_0*t6*d_S_2_2_by_cx;
+  const T d_Sinv_0_0_by_cx = -T(2)*p_m0*t6*c_S_1_2 + t25 + t3*t5*d_Sinv_det_by_cx + t26;
+  const T d_Sinv_1_1_by_m0 = t7 + t8 + t9;
+  const T d_Sinv_1_1_by_J0 = t10 + t11;
+  const T d_Sinv_1_1_by_mw = t12 + t13 + t14;
+  const T d_Sinv_1_1_by_Ja = t15 + t16 + t17;
+  const T d_Sinv_1_1_by_Jd = t18 + t19;
+  const T d_Sinv_1_1_by_r = t20 + t21 + t22;
+  const T d_Sinv_1_1_by_L = t23 + t24;
+  const T d_Sinv_1_1_by_cx = t25 + t26;
+  const T d_Sinv_1_2_by_m0 = c_S_0_0*t5*c_S_1_2*d_Sinv_det_by_m0 - p_cx*c_S_0_0*t6 - t6*c_S_1_2;
+  const T d_Sinv_1_2_by_J0 = d_Sinv_det_by_J0*c_S_0_0*t5*c_S_1_2;
+  const T d_Sinv_1_2_by_mw = -T(4)*t6*c_S_1_2 + c_S_0_0*t5*c_S_1_2*d_Sinv_det_by_mw;
+  const T d_Sinv_1_2_by_Ja = c_S_0_0*t5*c_S_1_2*d_Sinv_det_by_Ja - d_S_0_0_by_Ja*t6*c_S_1_2;
+  const T d_Sinv_1_2_by_Jd = d_Sinv_det_by_Jd*c_S_0_0*t5*c_S_1_2;
+  const T d_Sinv_1_2_by_r = -t6*c_S_1_2*d_S_0_0_by_r + d_Sinv_det_by_r*c_S_0_0*t5*c_S_1_2;
+  const T d_Sinv_1_2_by_L = c_S_0_0*d_Sinv_det_by_L*t5*c_S_1_2;
+  const T d_Sinv_1_2_by_cx = -p_m0*c_S_0_0*t6 + c_S_0_0*t5*c_S_1_2*d_Sinv_det_by_cx;
+  const T d_Sinv_2_2_by_m0 = -t5*t4*d_Sinv_det_by_m0 + T(2)*c_S_0_0*t6;
+  const T d_Sinv_2_2_by_J0 = -d_Sinv_det_by_J0*t5*t4;
+  const T d_Sinv_2_2_by_mw = T(8)*c_S_0_0*t6 - t5*t4*d_Sinv_det_by_mw;
+  const T d_Sinv_2_2_by_Ja = -t5*t4*d_Sinv_det_by_Ja + T(2)*c_S_0_0*d_S_0_0_by_Ja*t6;
+  const T d_Sinv_2_2_by_Jd = -d_Sinv_det_by_Jd*t5*t4;
+  const T d_Sinv_2_2_by_r = -d_Sinv_det_by_r*t5*t4 + T(2)*c_S_0_0*t6*d_S_0_0_by_r;
+  const T d_Sinv_2_2_by_L = -d_Sinv_det_by_L*t5*t4;
+  const T d_Sinv_2_2_by_cx = -t5*t4*d_Sinv_det_by_cx;
+  const T t27 = sqrt(T(2));
+  const T d_G_0_0_by_r = T(0.5)*t0*t27;
+  const T d_G_0_2_by_r = -T(0.5)*t0*t27;
   const T d_G_2_0_by_r = -t0*p_L;
   const T d_G_2_0_by_L = T(1)/p_r;
   const T d_H_0_0_by_m0 = c_G_0_0*d_Sinv_0_0_by_m0;
-  const T d_H_0_0_by_J0 = d_Sinv_0_0_by_J0*c_G_0_0;
+  const T d_H_0_0_by_J0 = c_G_0_0*d_Sinv_0_0_by_J0;
   const T d_H_0_0_by_mw = c_G_0_0*d_Sinv_0_0_by_mw;
   const T d_H_0_0_by_Ja = c_G_0_0*d_Sinv_0_0_by_Ja;
   const T d_H_0_0_by_Jd = c_G_0_0*d_Sinv_0_0_by_Jd;
-  const T d_H_0_0_by_r = c_Sinv_0_0*d_G_0_0_by_r + c_G_0_0*d_Sinv_0_0_by_r;
+  const T d_H_0_0_by_r = c_G_0_0*d_Sinv_0_0_by_r + c_Sinv_0_0*d_G_0_0_by_r;
   const T d_H_0_0_by_L = c_G_0_0*d_Sinv_0_0_by_L;
   const T d_H_0_0_by_cx = c_G_0_0*d_Sinv_0_0_by_cx;
   const T d_H_0_2_by_m0 = c_G_0_2*d_Sinv_0_0_by_m0;
-  const T d_H_0_2_by_J0 = d_Sinv_0_0_by_J0*c_G_0_2;
+  const T d_H_0_2_by_J0 = c_G_0_2*d_Sinv_0_0_by_J0;
   const T d_H_0_2_by_mw = c_G_0_2*d_Sinv_0_0_by_mw;
   const T d_H_0_2_by_Ja = c_G_0_2*d_Sinv_0_0_by_Ja;
   const T d_H_0_2_by_Jd = c_G_0_2*d_Sinv_0_0_by_Jd;
-  const T d_H_0_2_by_r = d_G_0_2_by_r*c_Sinv_0_0 + c_G_0_2*d_Sinv_0_0_by_r;
+  const T d_H_0_2_by_r = c_G_0_2*d_Sinv_0_0_by_r + d_G_0_2_by_r*c_Sinv_0_0;
   const T d_H_0_2_by_L = c_G_0_2*d_Sinv_0_0_by_L;
   const T d_H_0_2_by_cx = c_G_0_2*d_Sinv_0_0_by_cx;
-  const T t17 = d_Sinv_1_2_by_m0*c_G_2_0;
-  const T d_H_1_0_by_m0 = c_G_0_2*d_Sinv_1_1_by_m0 + t17;
-  const T t18 = d_Sinv_1_2_by_J0*c_G_2_0;
-  const T d_H_1_0_by_J0 = t18 + c_G_0_2*d_Sinv_1_1_by_J0;
-  const T t19 = d_Sinv_1_2_by_mw*c_G_2_0;
-  const T d_H_1_0_by_mw = t19 + c_G_0_2*d_Sinv_1_1_by_mw;
-  const T t20 = d_Sinv_1_2_by_Ja*c_G_2_0;
-  const T d_H_1_0_by_Ja = c_G_0_2*d_Sinv_1_1_by_Ja + t20;
-  const T t21 = d_Sinv_1_2_by_Jd*c_G_2_0;
-  const T d_H_1_0_by_Jd = t21 + c_G_0_2*d_Sinv_1_1_by_Jd;
-  const T t22 = d_Sinv_1_2_by_r*c_G_2_0;
-  const T t23 = c_Sinv_1_2*d_G_2_0_by_r;
-  const T d_H_1_0_by_r = t22 + c_G_0_2*d_Sinv_1_1_by_r + d_G_0_2_by_r*c_Sinv_1_1 + t23;
-  const T t24 = d_G_2_0_by_L*c_Sinv_1_2;
-  const T t25 = d_Sinv_1_2_by_L*c_G_2_0;
-  const T d_H_1_0_by_L = t24 + d_Sinv_1_1_by_L*c_G_0_2 + t25;
-  const T t26 = d_Sinv_1_2_by_cx*c_G_2_0;
-  const T d_H_1_0_by_cx = c_G_0_2*d_Sinv_1_1_by_cx + t26;
-  const T d_H_1_1_by_m0 = c_G_0_0*d_Sinv_1_1_by_m0 + t17;
-  const T d_H_1_1_by_J0 = t18 + c_G_0_0*d_Sinv_1_1_by_J0;
-  const T d_H_1_1_by_mw = t19 + c_G_0_0*d_Sinv_1_1_by_mw;
-  const T d_H_1_1_by_Ja = c_G_0_0*d_Sinv_1_1_by_Ja + t20;
-  const T d_H_1_1_by_Jd = t21 + c_G_0_0*d_Sinv_1_1_by_Jd;
-  const T d_H_1_1_by_r = t22 + c_G_0_0*d_Sinv_1_1_by_r + t23 + c_Sinv_1_1*d_G_0_0_by_r;
-  const T d_H_1_1_by_L = t24 + d_Sinv_1_1_by_L*c_G_0_0 + t25;
-  const T d_H_1_1_by_cx = c_G_0_0*d_Sinv_1_1_by_cx + t26;
-  const T t27 = d_Sinv_2_2_by_m0*c_G_2_0;
-  const T d_H_2_0_by_m0 = c_G_0_2*d_Sinv_1_2_by_m0 + t27;
-  const T t28 = d_Sinv_2_2_by_J0*c_G_2_0;
-  const T d_H_2_0_by_J0 = t28 + c_G_0_2*d_Sinv_1_2_by_J0;
-  const T t29 = d_Sinv_2_2_by_mw*c_G_2_0;
-  const T d_H_2_0_by_mw = t29 + c_G_0_2*d_Sinv_1_2_by_mw;
-  const T t30 = d_Sinv_2_2_by_Ja*c_G_2_0;
-  const T d_H_2_0_by_Ja = t30 + c_G_0_2*d_Sinv_1_2_by_Ja;
-  const T t31 = d_Sinv_2_2_by_Jd*c_G_2_0;
-  const T d_H_2_0_by_Jd = t31 + c_G_0_2*d_Sinv_1_2_by_Jd;
-  const T t32 = c_Sinv_2_2*d_G_2_0_by_r;
-  const T t33 = d_Sinv_2_2_by_r*c_G_2_0;
-  const T d_H_2_0_by_r = t32 + t33 + c_G_0_2*d_Sinv_1_2_by_r + d_G_0_2_by_r*c_Sinv_1_2;
-  const T t34 = d_Sinv_2_2_by_L*c_G_2_0;
-  const T t35 = d_G_2_0_by_L*c_Sinv_2_2;
-  const T d_H_2_0_by_L = t34 + t35 + c_G_0_2*d_Sinv_1_2_by_L;
-  const T t36 = d_Sinv_2_2_by_cx*c_G_2_0;
-  const T d_H_2_0_by_cx = c_G_0_2*d_Sinv_1_2_by_cx + t36;
-  const T d_H_2_1_by_m0 = c_G_0_0*d_Sinv_1_2_by_m0 + t27;
-  const T d_H_2_1_by_J0 = t28 + c_G_0_0*d_Sinv_1_2_by_J0;
-  const T d_H_2_1_by_mw = t29 + c_G_0_0*d_Sinv_1_2_by_mw;
-  const T d_H_2_1_by_Ja = t30 + c_G_0_0*d_Sinv_1_2_by_Ja;
-  const T d_H_2_1_by_Jd = t31 + c_G_0_0*d_Sinv_1_2_by_Jd;
-  const T d_H_2_1_by_r = t32 + t33 + c_Sinv_1_2*d_G_0_0_by_r + c_G_0_0*d_Sinv_1_2_by_r;
-  const T d_H_2_1_by_L = t34 + t35 + c_G_0_0*d_Sinv_1_2_by_L;
-  const T d_H_2_1_by_cx = c_G_0_0*d_Sinv_1_2_by_cx + t36;
-  const T t37 = (x_omega*x_omega);
+  const T t28 = d_Sinv_1_2_by_m0*c_G_2_0;
+  const T d_H_1_0_by_m0 = t28 + c_G_0_2*d_Sinv_1_1_by_m0;
+  const T t29 = d_Sinv_1_2_by_J0*c_G_2_0;
+  const T d_H_1_0_by_J0 = c_G_0_2*d_Sinv_1_1_by_J0 + t29;
+  const T t30 = d_Sinv_1_2_by_mw*c_G_2_0;
+  const T d_H_1_0_by_mw = c_G_0_2*d_Sinv_1_1_by_mw + t30;
+  const T t31 = d_Sinv_1_2_by_Ja*c_G_2_0;
+  const T d_H_1_0_by_Ja = t31 + c_G_0_2*d_Sinv_1_1_by_Ja;
+  const T t32 = d_Sinv_1_2_by_Jd*c_G_2_0;
+  const T d_H_1_0_by_Jd = c_G_0_2*d_Sinv_1_1_by_Jd + t32;
+  const T t33 = c_Sinv_1_2*d_G_2_0_by_r;
+  const T t34 = d_Sinv_1_2_by_r*c_G_2_0;
+  const T d_H_1_0_by_r = d_G_0_2_by_r*c_Sinv_1_1 + t33 + t34 + c_G_0_2*d_Sinv_1_1_by_r;
+  const T t35 = d_G_2_0_by_L*c_Sinv_1_2;
+  const T t36 = d_Sinv_1_2_by_L*c_G_2_0;
+  const T d_H_1_0_by_L = t35 + t36 + c_G_0_2*d_Sinv_1_1_by_L;
+  const T t37 = d_Sinv_1_2_by_cx*c_G_2_0;
+  const T d_H_1_0_by_cx = t37 + c_G_0_2*d_Sinv_1_1_by_cx;
+  const T d_H_1_1_by_m0 = t28 + c_G_0_0*d_Sinv_1_1_by_m0;
+  const T d_H_1_1_by_J0 = c_G_0_0*d_Sinv_1_1_by_J0 + t29;
+  const T d_H_1_1_by_mw = c_G_0_0*d_Sinv_1_1_by_mw + t30;
+  const T d_H_1_1_by_Ja = t31 + c_G_0_0*d_Sinv_1_1_by_Ja;
+  const T d_H_1_1_by_Jd = c_G_0_0*d_Sinv_1_1_by_Jd + t32;
+  const T d_H_1_1_by_r = t33 + c_Sinv_1_1*d_G_0_0_by_r + t34 + c_G_0_0*d_Sinv_1_1_by_r;
+  const T d_H_1_1_by_L = t35 + t36 + c_G_0_0*d_Sinv_1_1_by_L;
+  const T d_H_1_1_by_cx = t37 + c_G_0_0*d_Sinv_1_1_by_cx;
+  const T t38 = d_Sinv_2_2_by_m0*c_G_2_0;
+  const T d_H_2_0_by_m0 = t38 + c_G_0_2*d_Sinv_1_2_by_m0;
+  const T t39 = d_Sinv_2_2_by_J0*c_G_2_0;
+  const T d_H_2_0_by_J0 = t39 + c_G_0_2*d_Sinv_1_2_by_J0;
+  const T t40 = d_Sinv_2_2_by_mw*c_G_2_0;
+  const T d_H_2_0_by_mw = t40 + c_G_0_2*d_Sinv_1_2_by_mw;
+  const T t41 = d_Sinv_2_2_by_Ja*c_G_2_0;
+  const T d_H_2_0_by_Ja = c_G_0_2*d_Sinv_1_2_by_Ja + t41;
+  const T t42 = d_Sinv_2_2_by_Jd*c_G_2_0;
+  const T d_H_2_0_by_Jd = c_G_0_2*d_Sinv_1_2_by_Jd + t42;
+  const T t43 = c_Sinv_2_2*d_G_2_0_by_r;
+  const T t44 = d_Sinv_2_2_by_r*c_G_2_0;
+  const T d_H_2_0_by_r = t43 + c_G_0_2*d_Sinv_1_2_by_r + t44 + d_G_0_2_by_r*c_Sinv_1_2;
+  const T t45 = d_Sinv_2_2_by_L*c_G_2_0;
+  const T t46 = d_G_2_0_by_L*c_Sinv_2_2;
+  const T d_H_2_0_by_L = c_G_0_2*d_Sinv_1_2_by_L + t45 + t46;
+  const T t47 = d_Sinv_2_2_by_cx*c_G_2_0;
+  const T d_H_2_0_by_cx = c_G_0_2*d_Sinv_1_2_by_cx + t47;
+  const T d_H_2_1_by_m0 = t38 + c_G_0_0*d_Sinv_1_2_by_m0;
+  const T d_H_2_1_by_J0 = t39 + c_G_0_0*d_Sinv_1_2_by_J0;
+  const T d_H_2_1_by_mw = t40 + c_G_0_0*d_Sinv_1_2_by_mw;
+  const T d_H_2_1_by_Ja = c_G_0_0*d_Sinv_1_2_by_Ja + t41;
+  const T d_H_2_1_by_Jd = c_G_0_0*d_Sinv_1_2_by_Jd + t42;
+  const T d_H_2_1_by_r = t43 + c_G_0_0*d_Sinv_1_2_by_r + t44 + c_Sinv_1_2*d_G_0_0_by_r;
+  const T d_H_2_1_by_L = c_G_0_0*d_Sinv_1_2_by_L + t45 + t46;
+  const T d_H_2_1_by_cx = c_G_0_0*d_Sinv_1_2_by_cx + t47;
+  const T t48 = (x_omega*x_omega);
   J[0] = T(0);
   J[1] = T(0);
   J[2] = T(0);
@@ -609,30 +647,30 @@ void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) {
   J[21] = T(0);
   J[22] = T(0);
   J[23] = T(0);
-  J[24] = x_v2*x_omega*d_Sinv_0_0_by_m0*c_P_0_0 + d_H_0_0_by_m0*u_tau_fl + d_H_0_0_by_m0*u_tau_rl + x_v2*x_omega*c_Sinv_0_0 + c_P_1_2*t37*d_Sinv_0_0_by_m0 + d_H_0_2_by_m0*u_tau_rr + p_cx*c_Sinv_0_0*t37 + d_H_0_2_by_m0*u_tau_fr;
-  J[25] = d_H_0_0_by_J0*u_tau_fl + d_H_0_2_by_J0*u_tau_fr + d_Sinv_0_0_by_J0*x_v2*x_omega*c_P_0_0 + d_H_0_0_by_J0*u_tau_rl + d_H_0_2_by_J0*u_tau_rr + d_Sinv_0_0_by_J0*c_P_1_2*t37;
-  J[26] = T(4)*x_v2*x_omega*c_Sinv_0_0 + d_H_0_0_by_mw*u_tau_fl + d_H_0_2_by_mw*u_tau_rr + d_H_0_2_by_mw*u_tau_fr + c_P_1_2*d_Sinv_0_0_by_mw*t37 + d_Sinv_0_0_by_mw*x_v2*x_omega*c_P_0_0 + d_H_0_0_by_mw*u_tau_rl;
-  J[27] = c_P_1_2*d_Sinv_0_0_by_Ja*t37 + d_H_0_0_by_Ja*u_tau_fl + d_H_0_0_by_Ja*u_tau_rl + d_H_0_2_by_Ja*u_tau_fr + d_H_0_2_by_Ja*u_tau_rr + d_Sinv_0_0_by_Ja*x_v2*x_omega*c_P_0_0;
-  J[28] = x_v2*x_omega*d_Sinv_0_0_by_Jd*c_P_0_0 + d_H_0_0_by_Jd*u_tau_rl + d_H_0_0_by_Jd*u_tau_fl + d_H_0_2_by_Jd*u_tau_rr + d_H_0_2_by_Jd*u_tau_fr + c_P_1_2*t37*d_Sinv_0_0_by_Jd;
-  J[29] = d_H_0_0_by_r*u_tau_fl + c_P_1_2*t37*d_Sinv_0_0_by_r + d_H_0_0_by_r*u_tau_rl + d_H_0_2_by_r*u_tau_fr + x_v2*x_omega*c_P_0_0*d_Sinv_0_0_by_r + d_H_0_2_by_r*u_tau_rr;
-  J[30] = d_H_0_2_by_L*u_tau_rr + d_H_0_2_by_L*u_tau_fr + d_H_0_0_by_L*u_tau_rl + d_Sinv_0_0_by_L*x_v2*x_omega*c_P_0_0 + c_P_1_2*d_Sinv_0_0_by_L*t37 + d_H_0_0_by_L*u_tau_fl;
-  J[31] = u_tau_fr*d_H_0_2_by_cx + u_tau_fl*d_H_0_0_by_cx + c_P_1_2*t37*d_Sinv_0_0_by_cx + d_H_0_2_by_cx*u_tau_rr + d_H_0_0_by_cx*u_tau_rl + x_v2*x_omega*d_Sinv_0_0_by_cx*c_P_0_0 + p_m0*c_Sinv_0_0*t37;
-  J[32] = -x_v1*x_omega*c_Sinv_1_1 - c_P_1_2*d_Sinv_1_2_by_m0*x_v1*x_omega - p_cx*x_v1*x_omega*c_Sinv_1_2 + d_H_1_0_by_m0*u_tau_fl + d_H_1_0_by_m0*u_tau_fr + d_H_1_1_by_m0*u_tau_rr + d_H_1_1_by_m0*u_tau_rl - d_Sinv_1_1_by_m0*x_v1*x_omega*c_P_0_0;
-  J[33] = -d_Sinv_1_1_by_J0*x_v1*x_omega*c_P_0_0 - c_P_1_2*x_v1*x_omega*d_Sinv_1_2_by_J0 + d_H_1_0_by_J0*u_tau_fr + d_H_1_0_by_J0*u_tau_fl + d_H_1_1_by_J0*u_tau_rl + d_H_1_1_by_J0*u_tau_rr;
-  J[34] = d_H_1_0_by_mw*u_tau_fr + d_H_1_0_by_mw*u_tau_fl + d_H_1_1_by_mw*u_tau_rl + d_H_1_1_by_mw*u_tau_rr - T(4)*x_v1*x_omega*c_Sinv_1_1 - c_P_1_2*x_v1*x_omega*d_Sinv_1_2_by_mw - x_v1*x_omega*c_P_0_0*d_Sinv_1_1_by_mw;
-  J[35] = d_H_1_0_by_Ja*u_tau_fr + d_H_1_0_by_Ja*u_tau_fl + d_H_1_1_by_Ja*u_tau_rl + d_H_1_1_by_Ja*u_tau_rr - c_P_1_2*x_v1*x_omega*d_Sinv_1_2_by_Ja - x_v1*x_omega*d_Sinv_1_1_by_Ja*c_P_0_0;
-  J[36] = d_H_1_1_by_Jd*u_tau_rl + d_H_1_1_by_Jd*u_tau_rr - x_v1*x_omega*d_Sinv_1_1_by_Jd*c_P_0_0 - c_P_1_2*x_v1*x_omega*d_Sinv_1_2_by_Jd + d_H_1_0_by_Jd*u_tau_fl + d_H_1_0_by_Jd*u_tau_fr;
-  J[37] = u_tau_fr*d_H_1_0_by_r + u_tau_fl*d_H_1_0_by_r - x_v1*x_omega*d_Sinv_1_1_by_r*c_P_0_0 - c_P_1_2*x_v1*x_omega*d_Sinv_1_2_by_r + d_H_1_1_by_r*u_tau_rl + d_H_1_1_by_r*u_tau_rr;
-  J[38] = -c_P_1_2*d_Sinv_1_2_by_L*x_v1*x_omega - d_Sinv_1_1_by_L*x_v1*x_omega*c_P_0_0 + d_H_1_0_by_L*u_tau_fl + d_H_1_0_by_L*u_tau_fr + d_H_1_1_by_L*u_tau_rl + d_H_1_1_by_L*u_tau_rr;
-  J[39] = u_tau_fr*d_H_1_0_by_cx - c_P_1_2*d_Sinv_1_2_by_cx*x_v1*x_omega + u_tau_fl*d_H_1_0_by_cx - p_m0*x_v1*x_omega*c_Sinv_1_2 - x_v1*x_omega*c_P_0_0*d_Sinv_1_1_by_cx + d_H_1_1_by_cx*u_tau_rl + d_H_1_1_by_cx*u_tau_rr;
-  J[40] = -d_Sinv_1_2_by_m0*x_v1*x_omega*c_P_0_0 - x_v1*x_omega*c_Sinv_1_2 + d_H_2_1_by_m0*u_tau_rl + d_H_2_1_by_m0*u_tau_rr + d_H_2_0_by_m0*u_tau_fr + d_H_2_0_by_m0*u_tau_fl - p_cx*c_Sinv_2_2*x_v1*x_omega - c_P_1_2*x_v1*x_omega*d_Sinv_2_2_by_m0;
-  J[41] = -x_v1*x_omega*d_Sinv_1_2_by_J0*c_P_0_0 + d_H_2_1_by_J0*u_tau_rr + d_H_2_1_by_J0*u_tau_rl + d_H_2_0_by_J0*u_tau_fl + d_H_2_0_by_J0*u_tau_fr - c_P_1_2*x_v1*x_omega*d_Sinv_2_2_by_J0;
-  J[42] = d_H_2_1_by_mw*u_tau_rl + d_H_2_1_by_mw*u_tau_rr - x_v1*x_omega*d_Sinv_1_2_by_mw*c_P_0_0 - T(4)*x_v1*x_omega*c_Sinv_1_2 + d_H_2_0_by_mw*u_tau_fl + d_H_2_0_by_mw*u_tau_fr - c_P_1_2*d_Sinv_2_2_by_mw*x_v1*x_omega;
-  J[43] = d_H_2_0_by_Ja*u_tau_fl + d_H_2_0_by_Ja*u_tau_fr + d_H_2_1_by_Ja*u_tau_rr + d_H_2_1_by_Ja*u_tau_rl - c_P_1_2*x_v1*x_omega*d_Sinv_2_2_by_Ja - x_v1*x_omega*c_P_0_0*d_Sinv_1_2_by_Ja;
-  J[44] = d_H_2_0_by_Jd*u_tau_fr + d_H_2_0_by_Jd*u_tau_fl - x_v1*x_omega*d_Sinv_1_2_by_Jd*c_P_0_0 - c_P_1_2*x_v1*x_omega*d_Sinv_2_2_by_Jd + d_H_2_1_by_Jd*u_tau_rl + d_H_2_1_by_Jd*u_tau_rr;
-  J[45] = -x_v1*x_omega*d_Sinv_1_2_by_r*c_P_0_0 + d_H_2_0_by_r*u_tau_fr + d_H_2_0_by_r*u_tau_fl - c_P_1_2*x_v1*x_omega*d_Sinv_2_2_by_r + d_H_2_1_by_r*u_tau_rr + d_H_2_1_by_r*u_tau_rl;
-  J[46] = -d_Sinv_1_2_by_L*x_v1*x_omega*c_P_0_0 + d_H_2_1_by_L*u_tau_rr + d_H_2_1_by_L*u_tau_rl - c_P_1_2*x_v1*x_omega*d_Sinv_2_2_by_L + d_H_2_0_by_L*u_tau_fl + d_H_2_0_by_L*u_tau_fr;
-  J[47] = -c_P_1_2*d_Sinv_2_2_by_cx*x_v1*x_omega - p_m0*c_Sinv_2_2*x_v1*x_omega + d_H_2_1_by_cx*u_tau_rr + d_H_2_1_by_cx*u_tau_rl + d_H_2_0_by_cx*u_tau_fr + d_H_2_0_by_cx*u_tau_fl - d_Sinv_1_2_by_cx*x_v1*x_omega*c_P_0_0;
+  J[24] = x_v2*x_omega*c_Sinv_0_0 + d_H_0_2_by_m0*u_tau_fr + d_H_0_0_by_m0*u_tau_rl + d_H_0_2_by_m0*u_tau_rr + d_H_0_0_by_m0*u_tau_fl + x_v2*x_omega*d_Sinv_0_0_by_m0*c_P_0_0 + c_P_1_2*t48*d_Sinv_0_0_by_m0 + p_cx*c_Sinv_0_0*t48;
+  J[25] = x_v2*x_omega*d_Sinv_0_0_by_J0*c_P_0_0 + d_H_0_2_by_J0*u_tau_rr + d_H_0_2_by_J0*u_tau_fr + c_P_1_2*t48*d_Sinv_0_0_by_J0 + d_H_0_0_by_J0*u_tau_fl + d_H_0_0_by_J0*u_tau_rl;
+  J[26] = d_H_0_2_by_mw*u_tau_fr + T(4)*x_v2*x_omega*c_Sinv_0_0 + c_P_1_2*d_Sinv_0_0_by_mw*t48 + d_H_0_2_by_mw*u_tau_rr + d_H_0_0_by_mw*u_tau_rl + d_H_0_0_by_mw*u_tau_fl + d_Sinv_0_0_by_mw*x_v2*x_omega*c_P_0_0;
+  J[27] = d_H_0_2_by_Ja*u_tau_fr + c_P_1_2*t48*d_Sinv_0_0_by_Ja + d_H_0_0_by_Ja*u_tau_rl + d_H_0_0_by_Ja*u_tau_fl + x_v2*x_omega*c_P_0_0*d_Sinv_0_0_by_Ja + d_H_0_2_by_Ja*u_tau_rr;
+  J[28] = c_P_1_2*t48*d_Sinv_0_0_by_Jd + d_H_0_2_by_Jd*u_tau_fr + d_H_0_2_by_Jd*u_tau_rr + x_v2*x_omega*d_Sinv_0_0_by_Jd*c_P_0_0 + d_H_0_0_by_Jd*u_tau_fl + d_H_0_0_by_Jd*u_tau_rl;
+  J[29] = d_H_0_0_by_r*u_tau_rl + d_H_0_0_by_r*u_tau_fl + c_P_1_2*d_Sinv_0_0_by_r*t48 + d_Sinv_0_0_by_r*x_v2*x_omega*c_P_0_0 + d_H_0_2_by_r*u_tau_fr + d_H_0_2_by_r*u_tau_rr;
+  J[30] = d_H_0_2_by_L*u_tau_rr + d_H_0_2_by_L*u_tau_fr + c_P_1_2*t48*d_Sinv_0_0_by_L + d_H_0_0_by_L*u_tau_rl + x_v2*x_omega*c_P_0_0*d_Sinv_0_0_by_L + d_H_0_0_by_L*u_tau_fl;
+  J[31] = d_H_0_2_by_cx*u_tau_fr + c_P_1_2*t48*d_Sinv_0_0_by_cx + d_H_0_2_by_cx*u_tau_rr + x_v2*x_omega*d_Sinv_0_0_by_cx*c_P_0_0 + d_H_0_0_by_cx*u_tau_fl + p_m0*c_Sinv_0_0*t48 + d_H_0_0_by_cx*u_tau_rl;
+  J[32] = d_H_1_1_by_m0*u_tau_rr + d_H_1_1_by_m0*u_tau_rl - p_cx*x_v1*x_omega*c_Sinv_1_2 + d_H_1_0_by_m0*u_tau_fr + d_H_1_0_by_m0*u_tau_fl - c_P_1_2*x_v1*x_omega*d_Sinv_1_2_by_m0 - x_v1*x_omega*d_Sinv_1_1_by_m0*c_P_0_0 - x_v1*x_omega*c_Sinv_1_1;
+  J[33] = -x_v1*x_omega*d_Sinv_1_1_by_J0*c_P_0_0 + d_H_1_1_by_J0*u_tau_rl + d_H_1_1_by_J0*u_tau_rr + d_H_1_0_by_J0*u_tau_fl + d_H_1_0_by_J0*u_tau_fr - c_P_1_2*x_v1*x_omega*d_Sinv_1_2_by_J0;
+  J[34] = d_H_1_0_by_mw*u_tau_fl + d_H_1_0_by_mw*u_tau_fr + d_H_1_1_by_mw*u_tau_rl + d_H_1_1_by_mw*u_tau_rr - d_Sinv_1_1_by_mw*x_v1*x_omega*c_P_0_0 - c_P_1_2*x_v1*x_omega*d_Sinv_1_2_by_mw - T(4)*x_v1*x_omega*c_Sinv_1_1;
+  J[35] = d_H_1_0_by_Ja*u_tau_fr + d_H_1_0_by_Ja*u_tau_fl - x_v1*x_omega*d_Sinv_1_1_by_Ja*c_P_0_0 - c_P_1_2*d_Sinv_1_2_by_Ja*x_v1*x_omega + d_H_1_1_by_Ja*u_tau_rr + d_H_1_1_by_Ja*u_tau_rl;
+  J[36] = d_H_1_1_by_Jd*u_tau_rr + d_H_1_1_by_Jd*u_tau_rl + d_H_1_0_by_Jd*u_tau_fl + d_H_1_0_by_Jd*u_tau_fr - d_Sinv_1_1_by_Jd*x_v1*x_omega*c_P_0_0 - c_P_1_2*d_Sinv_1_2_by_Jd*x_v1*x_omega;
+  J[37] = d_H_1_0_by_r*u_tau_fl + d_H_1_0_by_r*u_tau_fr + d_H_1_1_by_r*u_tau_rr + d_H_1_1_by_r*u_tau_rl - c_P_1_2*d_Sinv_1_2_by_r*x_v1*x_omega - x_v1*x_omega*d_Sinv_1_1_by_r*c_P_0_0;
+  J[38] = -c_P_1_2*d_Sinv_1_2_by_L*x_v1*x_omega + d_H_1_1_by_L*u_tau_rr + d_H_1_1_by_L*u_tau_rl + d_H_1_0_by_L*u_tau_fl + d_H_1_0_by_L*u_tau_fr - x_v1*x_omega*c_P_0_0*d_Sinv_1_1_by_L;
+  J[39] = -x_v1*x_omega*d_Sinv_1_1_by_cx*c_P_0_0 - c_P_1_2*d_Sinv_1_2_by_cx*x_v1*x_omega + d_H_1_0_by_cx*u_tau_fl + d_H_1_0_by_cx*u_tau_fr + d_H_1_1_by_cx*u_tau_rr + d_H_1_1_by_cx*u_tau_rl - p_m0*x_v1*x_omega*c_Sinv_1_2;
+  J[40] = d_H_2_1_by_m0*u_tau_rl + d_H_2_1_by_m0*u_tau_rr - p_cx*c_Sinv_2_2*x_v1*x_omega - c_P_1_2*x_v1*x_omega*d_Sinv_2_2_by_m0 + d_H_2_0_by_m0*u_tau_fl + d_H_2_0_by_m0*u_tau_fr - x_v1*x_omega*c_P_0_0*d_Sinv_1_2_by_m0 - x_v1*x_omega*c_Sinv_1_2;
+  J[41] = -x_v1*x_omega*d_Sinv_1_2_by_J0*c_P_0_0 + d_H_2_1_by_J0*u_tau_rl + d_H_2_1_by_J0*u_tau_rr + d_H_2_0_by_J0*u_tau_fr + d_H_2_0_by_J0*u_tau_fl - c_P_1_2*x_v1*x_omega*d_Sinv_2_2_by_J0;
+  J[42] = d_H_2_0_by_mw*u_tau_fl + d_H_2_0_by_mw*u_tau_fr + d_H_2_1_by_mw*u_tau_rl + d_H_2_1_by_mw*u_tau_rr - c_P_1_2*d_Sinv_2_2_by_mw*x_v1*x_omega - T(4)*x_v1*x_omega*c_Sinv_1_2 - x_v1*x_omega*d_Sinv_1_2_by_mw*c_P_0_0;
+  J[43] = -d_Sinv_1_2_by_Ja*x_v1*x_omega*c_P_0_0 - c_P_1_2*x_v1*x_omega*d_Sinv_2_2_by_Ja + d_H_2_0_by_Ja*u_tau_fl + d_H_2_0_by_Ja*u_tau_fr + d_H_2_1_by_Ja*u_tau_rr + d_H_2_1_by_Ja*u_tau_rl;
+  J[44] = -d_Sinv_1_2_by_Jd*x_v1*x_omega*c_P_0_0 + d_H_2_0_by_Jd*u_tau_fr + d_H_2_0_by_Jd*u_tau_fl - c_P_1_2*x_v1*x_omega*d_Sinv_2_2_by_Jd + d_H_2_1_by_Jd*u_tau_rr + d_H_2_1_by_Jd*u_tau_rl;
+  J[45] = -d_Sinv_1_2_by_r*x_v1*x_omega*c_P_0_0 + d_H_2_1_by_r*u_tau_rl + d_H_2_1_by_r*u_tau_rr - c_P_1_2*x_v1*x_omega*d_Sinv_2_2_by_r + d_H_2_0_by_r*u_tau_fr + d_H_2_0_by_r*u_tau_fl;
+  J[46] = -c_P_1_2*d_Sinv_2_2_by_L*x_v1*x_omega + u_tau_fl*d_H_2_0_by_L + u_tau_fr*d_H_2_0_by_L - d_Sinv_1_2_by_L*x_v1*x_omega*c_P_0_0 + d_H_2_1_by_L*u_tau_rr + d_H_2_1_by_L*u_tau_rl;
+  J[47] = -p_m0*c_Sinv_2_2*x_v1*x_omega - d_Sinv_1_2_by_cx*x_v1*x_omega*c_P_0_0 + d_H_2_0_by_cx*u_tau_fr + d_H_2_0_by_cx*u_tau_fl - c_P_1_2*d_Sinv_2_2_by_cx*x_v1*x_omega + d_H_2_1_by_cx*u_tau_rl + d_H_2_1_by_cx*u_tau_rr;
 }
 
 // Wheel spin rates rate_<wheel> = B z from the rolling constraints.
@@ -817,118 +855,185 @@ void base_parameters(const T* p, T* beta) {
   beta[3] = p_Ja;
 }
 
-}  // namespace omnigen::models::omni4_x
-
-/* The model table, layout version 1: one generated model for type-erased, double-precision use (omnigen::AnyModel,
-   a model compiled into a shared library, a C caller). Every generated header ends with this definition (the same
-   text, behind the same guard) and one table, omnigen::models::<name>::table. Sizes and names are those of the
-   header's namespace; arrays are row-major as documented at the top of the header; a routine the header does not
-   have is a null pointer. Bump the version (and the guard) whenever the layout changes. */
-#ifndef OMNIGEN_MODEL_TABLE_V1
-#define OMNIGEN_MODEL_TABLE_V1
-#define OMNIGEN_MODEL_TABLE_VERSION 1
-#ifdef __cplusplus
-extern "C" {
-#endif
-typedef struct omnigen_model_table_v1 {
-  int version;                   /* OMNIGEN_MODEL_TABLE_VERSION */
-  const char* name;              /* the model (namespace) name */
-  const char* formalism;         /* quasi, chaplygin, pseudoinverse, pseudoinverse_nh */
-  const char* surface;           /* plane, sphere */
-  const char* generator_version; /* omnigen version that wrote the header */
-  const char* spec_hash;         /* FNV-1a 64 of the spec text, 16 hex digits */
-  int nx, nu, np, nc, nw;        /* states, inputs, parameters, prepared constants, wheels */
-  int nz;                        /* body accelerations zdot read by inverse_dynamics and regressor (0: neither) */
-  int ntheta, nbase;             /* regressor: parameters it is linear in, base parameters (0: no regressor) */
-  int nintegrals;                /* outputs of integrals (0: no integrals) */
-  const char* const* state_names;
-  const char* const* state_units;
-  const char* const* input_names;
-  const char* const* input_units;
-  const char* const* param_names;
-  const char* const* param_units; /* "" where the spec gives none */
-  const double* default_params;
-  const char* const* wheel_names;
-  const char* const* theta_names; /* ntheta; null without a regressor, as the next three */
-  const int* theta_index;
-  const int* base_columns;
-  const char* const* base_formulas;
-  void (*prepare)(const double* p, double* c);
-  void (*rhs)(const double* x, const double* u, const double* c, double* xdot);
-  void (*jac_x)(const double* x, const double* u, const double* c, double* J);
-  void (*rhs_jac_x)(const double* x, const double* u, const double* c, double* xdot, double* J);
-  void (*jac_u)(const double* x, const double* u, const double* c, double* J);
-  void (*jac_p)(const double* x, const double* u, const double* p, const double* c, double* J);
-  void (*wheel_rates)(const double* x, const double* c, double* rates);
-  void (*body_velocity)(const double* x, const double* c, double* z);
-  void (*reactions)(const double* x, const double* u, const double* c, double* lambda);
-  void (*energy)(const double* x, const double* c, double* E);
-  void (*potential_energy)(const double* x, const double* c, double* U);
-  void (*integrals)(const double* x, const double* c, double* F);
-  void (*inverse_dynamics)(const double* x, const double* zdot, const double* c, double* u);
-  void (*regressor)(const double* x, const double* zdot, const double* u, const double* p, double* Y, double* bu);
-  void (*base_parameters)(const double* p, double* beta);
-} omnigen_model_table_v1;
-#ifdef __cplusplus
+// Ground force on each wheel at its contact, body frame, F[2*i] = Fx, F[2*i+1] = Fy (N): along the roller axis (ideal rollers), F_i = -lambda_i a_i / (r_i cos gamma_i); sum_i F_i = m a_c.
+template <class T>
+void contact_forces(const T* x, const T* u, const T* c, T* F) {
+  const T x_v1 = x[3];
+  const T x_v2 = x[4];
+  const T x_omega = x[5];
+  const T u_tau_fl = u[0];
+  const T u_tau_rl = u[1];
+  const T u_tau_rr = u[2];
+  const T u_tau_fr = u[3];
+  const T c_Sinv_0_0 = c[4];
+  const T c_Sinv_1_1 = c[5];
+  const T c_Sinv_1_2 = c[6];
+  const T c_Sinv_2_2 = c[7];
+  const T c_H_0_0 = c[11];
+  const T c_H_0_2 = c[12];
+  const T c_H_1_0 = c[13];
+  const T c_H_1_1 = c[14];
+  const T c_H_2_0 = c[15];
+  const T c_H_2_1 = c[16];
+  const T c_P_0_0 = c[17];
+  const T c_P_1_2 = c[18];
+  const T c_L_0_0 = c[23];
+  const T c_L_0_1 = c[24];
+  const T c_L_0_2 = c[25];
+  const T c_Fmap_0_0 = c[42];
+  const T c_Fmap_0_1 = c[43];
+  const T t0 = -x_v1*c_L_0_1*x_omega*c_Sinv_1_1*c_P_0_0;
+  const T t1 = c_H_0_2*c_L_0_0*u_tau_fr;
+  const T t2 = x_v2*c_L_0_0*x_omega*c_Sinv_0_0*c_P_0_0;
+  const T t3 = c_H_0_0*c_L_0_0*u_tau_rl;
+  const T t4 = c_H_0_2*c_L_0_0*u_tau_rr;
+  const T t5 = c_H_2_1*c_L_0_2*u_tau_rl;
+  const T t6 = c_H_2_1*c_L_0_2*u_tau_rr;
+  const T t7 = -c_P_1_2*c_Sinv_2_2*x_v1*c_L_0_2*x_omega;
+  const T t8 = c_L_0_1*c_H_1_1*u_tau_rr;
+  const T t9 = c_L_0_1*c_H_1_1*u_tau_rl;
+  const T t10 = -x_v1*c_L_0_2*x_omega*c_Sinv_1_2*c_P_0_0;
+  const T t11 = c_H_2_0*c_L_0_2*u_tau_fl;
+  const T t12 = c_H_2_0*c_L_0_2*u_tau_fr;
+  const T t13 = c_L_0_1*c_H_1_0*u_tau_fr;
+  const T t14 = c_L_0_1*c_H_1_0*u_tau_fl;
+  const T t15 = (x_omega*x_omega);
+  const T t16 = c_P_1_2*c_L_0_0*c_Sinv_0_0*t15;
+  const T t17 = -c_P_1_2*x_v1*c_L_0_1*x_omega*c_Sinv_1_2;
+  const T t18 = c_H_0_0*c_L_0_0*u_tau_fl;
+  const T lambda_fl = t0 + t1 + t2 + t3 + t4 + t5 + t6 + t7 - u_tau_fl + t8 + t9 + t10 + t11 + t12 + t13 + t14 + t16 + t17 + t18;
+  const T t19 = -c_P_1_2*x_v1*c_L_0_0*x_omega*c_Sinv_1_2;
+  const T t20 = -x_v1*c_L_0_0*x_omega*c_Sinv_1_1*c_P_0_0;
+  const T t21 = c_L_0_0*c_H_1_1*u_tau_rr;
+  const T t22 = c_L_0_0*c_H_1_1*u_tau_rl;
+  const T t23 = c_L_0_0*c_H_1_0*u_tau_fr;
+  const T t24 = c_L_0_0*c_H_1_0*u_tau_fl;
+  const T lambda_rl = t1 + t2 + t3 + t4 + t5 + t6 + t7 + t19 + t20 - u_tau_rl + t10 + t11 + t12 + t16 + t21 + t22 + t18 + t23 + t24;
+  const T t25 = c_H_0_2*c_L_0_1*u_tau_fr;
+  const T t26 = c_H_0_0*c_L_0_1*u_tau_rl;
+  const T t27 = c_H_0_2*c_L_0_1*u_tau_rr;
+  const T t28 = c_P_1_2*c_L_0_1*c_Sinv_0_0*t15;
+  const T t29 = x_v2*c_L_0_1*x_omega*c_Sinv_0_0*c_P_0_0;
+  const T t30 = c_H_0_0*c_L_0_1*u_tau_fl;
+  const T lambda_rr = t25 + t26 + t27 + t5 + t6 + t7 + t19 + t20 + t28 + t29 - u_tau_rr + t10 + t11 + t12 + t21 + t22 + t30 + t23 + t24;
+  const T lambda_fr = t0 + t25 + t26 + t27 + t5 + t6 + t7 - u_tau_fr + t8 + t9 + t28 + t29 + t10 + t11 + t12 + t13 + t14 + t17 + t30;
+  const T t31 = lambda_rl*c_Fmap_0_0;
+  const T t32 = lambda_fr*c_Fmap_0_1;
+  F[0] = c_Fmap_0_0*lambda_fl;
+  F[1] = c_Fmap_0_1*lambda_fl;
+  F[2] = t31;
+  F[3] = t31;
+  F[4] = c_Fmap_0_1*lambda_rr;
+  F[5] = c_Fmap_0_0*lambda_rr;
+  F[6] = t32;
+  F[7] = t32;
 }
-#endif
-#endif /* OMNIGEN_MODEL_TABLE_V1 */
 
-namespace omnigen::models::omni4_x {
+// Normal load on each wheel N[i] (N, > 0 while in contact): the whole vehicle's balance of weight, the moments of the horizontal inertial forces at the bodies' heights and the wheels' spin momentum rate; for more than three wheels the loads of a rigid platform on equal vertical wheel stiffnesses (linear in the contact position).
+template <class T>
+void normal_loads(const T* x, const T* u, const T* c, T* N) {
+  const T x_v1 = x[3];
+  const T x_v2 = x[4];
+  const T x_omega = x[5];
+  const T u_tau_fl = u[0];
+  const T u_tau_rl = u[1];
+  const T u_tau_rr = u[2];
+  const T u_tau_fr = u[3];
+  const T c_Sinv_0_0 = c[4];
+  const T c_Sinv_1_1 = c[5];
+  const T c_Sinv_1_2 = c[6];
+  const T c_Sinv_2_2 = c[7];
+  const T c_H_0_0 = c[11];
+  const T c_H_0_2 = c[12];
+  const T c_H_1_0 = c[13];
+  const T c_H_1_1 = c[14];
+  const T c_H_2_0 = c[15];
+  const T c_H_2_1 = c[16];
+  const T c_P_0_0 = c[17];
+  const T c_P_1_2 = c[18];
+  const T c_B_0_0 = c[20];
+  const T c_B_0_1 = c[21];
+  const T c_B_0_2 = c[22];
+  const T c_Nmap_0_0 = c[48];
+  const T c_Nmap_0_1 = c[49];
+  const T c_Nmap_1_1 = c[50];
+  const T c_Nbody_0_0 = c[51];
+  const T c_Nbody_0_1 = c[52];
+  const T c_Nbody_1_0 = c[53];
+  const T c_Nbody_1_1 = c[54];
+  const T c_Nbody_1_3 = c[55];
+  const T c_Nbody_2_1 = c[56];
+  const T c_Nspin_0_0 = c[57];
+  const T c_Nspin_0_1 = c[58];
+  const T c_Nspin_0_2 = c[59];
+  const T t0 = (x_omega*x_omega);
+  const T acc_v1 = x_v2*x_omega*c_Sinv_0_0*c_P_0_0 + c_H_0_0*u_tau_fl + c_H_0_2*u_tau_fr + c_H_0_0*u_tau_rl + c_H_0_2*u_tau_rr + c_P_1_2*c_Sinv_0_0*t0;
+  const T acc_v2 = c_H_1_1*u_tau_rr + c_H_1_1*u_tau_rl + c_H_1_0*u_tau_fl + c_H_1_0*u_tau_fr - c_P_1_2*x_v1*x_omega*c_Sinv_1_2 - x_v1*x_omega*c_Sinv_1_1*c_P_0_0;
+  const T acc_omega = c_H_2_0*u_tau_fr + c_H_2_0*u_tau_fl + c_H_2_1*u_tau_rr + c_H_2_1*u_tau_rl - x_v1*x_omega*c_Sinv_1_2*c_P_0_0 - c_P_1_2*c_Sinv_2_2*x_v1*x_omega;
+  const T t1 = c_B_0_1*x_v2;
+  const T t2 = c_B_0_0*x_v1;
+  const T t3 = c_B_0_2*x_omega;
+  const T rate_fl = t1 + t2 + t3;
+  const T t4 = c_B_0_0*x_v2;
+  const T rate_rl = t4 + t2 + t3;
+  const T t5 = c_B_0_1*x_v1;
+  const T rate_rr = t5 + t4 + t3;
+  const T rate_fr = t1 + t5 + t3;
+  const T t6 = -c_Nspin_0_2*c_Nspin_0_0*c_Nmap_0_1*x_omega*rate_rr;
+  const T t7 = -c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*acc_v2;
+  const T t8 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*acc_v1*c_Nmap_0_1;
+  const T t9 = T(9.8100000000000005)*c_Nmap_0_0*c_Nbody_0_0;
+  const T t10 = -c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*acc_v2;
+  const T t11 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*acc_v2;
+  const T t12 = c_Nspin_0_2*c_Nspin_0_0*rate_fl*c_Nmap_0_1*x_omega;
+  const T t13 = -c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*acc_v1*c_Nmap_0_1;
+  const T t14 = -c_Nspin_0_1*c_Nspin_0_0*rate_fl*c_Nmap_0_1*x_omega;
+  const T t15 = T(39.240000000000002)*c_Nbody_1_0*c_Nmap_0_0;
+  const T t16 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*x_v1*x_omega;
+  const T t17 = T(9.8100000000000005)*c_Nmap_0_1*c_Nbody_0_1*c_Nbody_0_0;
+  const T t18 = -c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*acc_v1*c_Nmap_0_1;
+  const T t19 = c_Nspin_0_1*c_Nspin_0_0*c_Nmap_0_1*x_omega*rate_rr;
+  const T t20 = T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*x_v2*x_omega;
+  const T t21 = T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_1*t0;
+  const T t22 = -c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*acc_v2;
+  const T t23 = c_Nspin_0_2*c_Nspin_0_0*rate_fl*c_Nmap_1_1*x_omega;
+  const T t24 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*acc_v1*c_Nmap_1_1;
+  const T t25 = T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*t0*c_Nbody_2_1;
+  const T t26 = -T(2)*acc_omega*c_Nspin_0_1*c_Nspin_0_0*c_B_0_2*c_Nmap_1_1;
+  const T t27 = T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*x_v2*x_omega;
+  const T t28 = -c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*acc_v2;
+  const T t29 = T(19.620000000000001)*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_1;
+  const T t30 = T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*t0*c_Nbody_2_1;
+  const T t31 = T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_1_1*t0;
+  const T t32 = T(19.620000000000001)*c_Nbody_1_0*c_Nmap_1_1*c_Nbody_2_1;
+  const T t33 = T(9.8100000000000005)*c_Nmap_1_1*c_Nbody_0_1*c_Nbody_0_0;
+  const T t34 = -T(2)*acc_omega*c_Nspin_0_1*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1;
+  const T t35 = -T(2)*acc_omega*c_Nspin_0_2*c_Nspin_0_0*c_B_0_2*c_Nmap_1_1;
+  const T t36 = T(19.620000000000001)*c_Nbody_1_0*c_Nmap_0_1*c_Nbody_2_1;
+  const T t37 = -T(2)*acc_omega*c_Nspin_0_2*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1;
+  const T t38 = c_Nspin_0_1*c_Nspin_0_0*c_Nmap_1_1*x_omega*rate_rr;
+  const T t39 = T(19.620000000000001)*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_1_1;
+  const T t40 = -c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*acc_v1*c_Nmap_1_1;
+  const T t41 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*acc_v2;
+  const T t42 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*x_v1*x_omega;
+  const T t43 = -c_Nspin_0_1*c_Nspin_0_0*rate_fl*c_Nmap_1_1*x_omega;
+  const T t44 = -c_Nspin_0_2*c_Nspin_0_0*c_Nmap_1_1*x_omega*rate_rr;
+  const T t45 = -c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*acc_v1*c_Nmap_1_1;
+  N[0] = t6 + t7 + t8 + T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_1*t0 + t9 + t10 + t11 - T(3)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*acc_v2 + t12 + t13 + T(39.240000000000002)*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_1 + t14 + T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*t0*c_Nbody_2_1 + t15 + t16 - T(3)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*acc_v1*c_Nmap_0_1 + t17 - T(4)*acc_omega*c_Nspin_0_1*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1 + t18 + t19 + t20 - T(3)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*acc_v1*c_Nmap_0_1 + T(39.240000000000002)*c_Nbody_1_0*c_Nmap_0_1*c_Nbody_2_1 - T(4)*acc_omega*c_Nspin_0_2*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1 - T(3)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*acc_v2;
+  N[1] = t6 + t21 - c_Nspin_0_2*c_Nspin_0_0*c_Nmap_0_1*x_omega*rate_fr + t9 + t22 + T(2)*acc_omega*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*c_Nbody_2_1 + t23 + t24 + c_Nspin_0_1*c_Nspin_0_0*c_Nmap_1_1*rate_rl*x_omega + t25 - T(2)*acc_omega*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_1 + t11 + t26 + t27 - T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*acc_v2 + t28 + t13 - c_Nspin_0_1*c_Nspin_0_0*c_Nmap_0_1*rate_rl*x_omega + t29 + t14 + t30 + t15 - T(2)*acc_omega*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_Nbody_2_1 + t16 - c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*acc_v2 - c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*acc_v2 + c_Nspin_0_2*c_Nspin_0_0*c_Nmap_1_1*x_omega*rate_fr + t31 - c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*acc_v1*c_Nmap_0_1 + t32 + t33 - T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*acc_v1*c_Nmap_1_1 + t34 + t35 + T(2)*acc_omega*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_1_1 + t18 - c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*acc_v1*c_Nmap_0_1 + t36 + t37 + t38 + t39 - T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*acc_v1*c_Nmap_1_1 - T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*acc_v2;
+  N[2] = t40 + t9 + t22 + t23 + t24 + T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*t0*c_Nbody_2_1 + t41 + t42 - T(4)*acc_omega*c_Nspin_0_1*c_Nspin_0_0*c_B_0_2*c_Nmap_1_1 + t27 + t28 + t43 + t15 - T(3)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*acc_v2 - T(3)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*acc_v2 + T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_1_1*t0 + T(39.240000000000002)*c_Nbody_1_0*c_Nmap_1_1*c_Nbody_2_1 + t33 - T(3)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*acc_v1*c_Nmap_1_1 + t44 - T(4)*acc_omega*c_Nspin_0_2*c_Nspin_0_0*c_B_0_2*c_Nmap_1_1 + t45 + t38 + T(39.240000000000002)*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_1_1 - T(3)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*acc_v1*c_Nmap_1_1;
+  N[3] = t7 + t8 + t40 + t21 + t9 - T(2)*acc_omega*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_1*c_Nbody_2_1 + t10 + t25 + t41 + t42 + t26 + c_Nspin_0_2*c_Nspin_0_0*c_Nmap_0_1*x_omega*rate_fr - c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*acc_v2 + t12 - T(2)*acc_omega*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_1_1 + t29 + t43 + t30 + t15 - T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*c_Nmap_1_1*acc_v2 - T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_1_1*acc_v2 + t31 - T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*acc_v1*c_Nmap_0_1 + t17 + T(2)*acc_omega*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*c_Nbody_2_1 - c_Nspin_0_2*c_Nspin_0_0*c_Nmap_1_1*x_omega*rate_fr + t32 + c_Nspin_0_1*c_Nspin_0_0*c_Nmap_0_1*rate_rl*x_omega - c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*acc_v1*c_Nmap_1_1 + t44 + t34 + t35 + t19 + t20 - T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*acc_v1*c_Nmap_0_1 + t36 + t37 + T(2)*acc_omega*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_1 + t45 + t39 - c_Nspin_0_1*c_Nspin_0_0*c_Nmap_1_1*rate_rl*x_omega - c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*acc_v1*c_Nmap_1_1 - c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*acc_v2;
+}
 
-inline constexpr std::array<const char*, nx> state_units = {"m", "m", "rad", "m/s", "m/s", "rad/s"};
-inline constexpr std::array<const char*, nu> input_units = {"N m", "N m", "N m", "N m"};
-inline constexpr std::array<const char*, np> param_units = {"kg", "kg m^2", "kg", "kg m^2", "kg m^2", "m", "m", "m"};
-
-// The model as a type, for code templated on the model and the scalar type (omnigen::Prepared<model>, the
-// runtime's GeneratedModel concept, ceres::Jet): the sizes, names and routines above as static members.
-struct model {
-  static constexpr int nx = ::omnigen::models::omni4_x::nx;
-  static constexpr int nu = ::omnigen::models::omni4_x::nu;
-  static constexpr int np = ::omnigen::models::omni4_x::np;
-  static constexpr int nc = ::omnigen::models::omni4_x::nc;
-  static constexpr int nw = ::omnigen::models::omni4_x::nw;
-  static constexpr int ntheta = ::omnigen::models::omni4_x::ntheta;
-  static constexpr int nbase = ::omnigen::models::omni4_x::nbase;
-  static constexpr const char* model_name = ::omnigen::models::omni4_x::model_name;
-  static constexpr const char* formalism = ::omnigen::models::omni4_x::formalism;
-  static constexpr const auto& state_names = ::omnigen::models::omni4_x::state_names;
-  static constexpr const auto& input_names = ::omnigen::models::omni4_x::input_names;
-  static constexpr const auto& param_names = ::omnigen::models::omni4_x::param_names;
-  static constexpr const auto& wheel_names = ::omnigen::models::omni4_x::wheel_names;
-  static constexpr const auto& default_params = ::omnigen::models::omni4_x::default_params;
-  static constexpr const auto& state_units = ::omnigen::models::omni4_x::state_units;
-  static constexpr const auto& input_units = ::omnigen::models::omni4_x::input_units;
-  static constexpr const auto& param_units = ::omnigen::models::omni4_x::param_units;
-  static constexpr const auto& theta_names = ::omnigen::models::omni4_x::theta_names;
-  static constexpr const auto& theta_index = ::omnigen::models::omni4_x::theta_index;
-  static constexpr const auto& base_columns = ::omnigen::models::omni4_x::base_columns;
-  static constexpr const auto& base_formulas = ::omnigen::models::omni4_x::base_formulas;
-  template <class T> static void prepare(const T* p, T* c) { ::omnigen::models::omni4_x::prepare(p, c); }
-  template <class T> static void rhs(const T* x, const T* u, const T* c, T* xdot) { ::omnigen::models::omni4_x::rhs(x, u, c, xdot); }
-  template <class T> static void jac_x(const T* x, const T* u, const T* c, T* J) { ::omnigen::models::omni4_x::jac_x(x, u, c, J); }
-  template <class T> static void rhs_jac_x(const T* x, const T* u, const T* c, T* xdot, T* J) { ::omnigen::models::omni4_x::rhs_jac_x(x, u, c, xdot, J); }
-  template <class T> static void jac_u(const T* x, const T* u, const T* c, T* J) { ::omnigen::models::omni4_x::jac_u(x, u, c, J); }
-  template <class T> static void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) { ::omnigen::models::omni4_x::jac_p(x, u, p, c, J); }
-  template <class T> static void wheel_rates(const T* x, const T* c, T* rates) { ::omnigen::models::omni4_x::wheel_rates(x, c, rates); }
-  template <class T> static void reactions(const T* x, const T* u, const T* c, T* lambda) { ::omnigen::models::omni4_x::reactions(x, u, c, lambda); }
-  template <class T> static void energy(const T* x, const T* c, T* E) { ::omnigen::models::omni4_x::energy(x, c, E); }
-  template <class T> static void inverse_dynamics(const T* x, const T* zdot, const T* c, T* u) { ::omnigen::models::omni4_x::inverse_dynamics(x, zdot, c, u); }
-  template <class T> static void regressor(const T* x, const T* zdot, const T* u, const T* p, T* Y, T* bu) { ::omnigen::models::omni4_x::regressor(x, zdot, u, p, Y, bu); }
-  template <class T> static void base_parameters(const T* p, T* beta) { ::omnigen::models::omni4_x::base_parameters(p, beta); }
-};
-
-// This model's table (see omnigen_model_table_v1 above).
-inline constexpr omnigen_model_table_v1 table = {
-    OMNIGEN_MODEL_TABLE_VERSION, model_name, formalism, "plane", generator_version, spec_hash,
-    nx, nu, np, nc, nw, 3, ntheta, nbase, 0,
-    state_names.data(), state_units.data(), input_names.data(), input_units.data(), param_names.data(),
-    param_units.data(), default_params.data(), wheel_names.data(),
-    theta_names.data(), theta_index.data(), base_columns.data(), base_formulas.data(),
-    &prepare<double>, &rhs<double>, &jac_x<double>, &rhs_jac_x<double>,
-    &jac_u<double>, &jac_p<double>, &wheel_rates<double>, nullptr,
-    &reactions<double>, &energy<double>, nullptr, nullptr,
-    &inverse_dynamics<double>, &regressor<double>, &base_parameters<double>};
+// Friction coefficient mu of each wheel's contact (0 where the spec gives none: see mu_given).
+template <class T>
+void friction_coefficients(const T* c, T* mu) {
+  (void)c;
+  mu[0] = T(0);
+  mu[1] = T(0);
+  mu[2] = T(0);
+  mu[3] = T(0);
+}
 
 }  // namespace omnigen::models::omni4_x
 

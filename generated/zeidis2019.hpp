@@ -8,7 +8,7 @@
 // (double, float, ceres::Jet, ...), allocates nothing, throws nothing and keeps no state. Arrays are plain
 // pointers; matrices are row-major. Outputs may alias inputs (all inputs are read first).
 //
-//   nx = 6 states, nu = 4 inputs, np = 8 parameters, nc = 48 prepared constants, nw = 4 wheels
+//   nx = 6 states, nu = 4 inputs, np = 8 parameters, nc = 69 prepared constants, nw = 4 wheels
 //
 //   state x:
 //     x[0] x [m] position of O, world
@@ -56,6 +56,12 @@
 //         Inverse-dynamics regressor: residual = Y theta - bu = S zdot - X0(z) - G tau_axle(u, rates), zero exactly on the equations of motion; Y[a*ntheta + j] (row-major 3 x ntheta) = d residual_a / d theta_j, theta = p[theta_index[j]] (masses, inertias, friction); bu = the theta-free part (actuator torques through G). Geometry and actuator constants are read from p.
 //     void base_parameters(const T* p[np], T* beta[nbase])
 //         Base parameters beta[k] (formulas in base_formulas): Y theta = Y[:, base_columns] beta for every state, so beta is what the data can determine.
+//     void contact_forces(const T* x[nx], const T* u[nu], const T* c[nc], T* F[2*nw])
+//         Ground force on each wheel at its contact, body frame, F[2*i] = Fx, F[2*i+1] = Fy (N): along the roller axis (ideal rollers), F_i = -lambda_i a_i / (r_i cos gamma_i); sum_i F_i = m a_c.
+//     void normal_loads(const T* x[nx], const T* u[nu], const T* c[nc], T* N[nw])
+//         Normal load on each wheel N[i] (N, > 0 while in contact): the whole vehicle's balance of weight, the moments of the horizontal inertial forces at the bodies' heights and the wheels' spin momentum rate; for more than three wheels the loads of a rigid platform on equal vertical wheel stiffnesses (linear in the contact position).
+//     void friction_coefficients(const T* c[nc], T* mu[nw])
+//         Friction coefficient mu of each wheel's contact (0 where the spec gives none: see mu_given).
 
 #ifndef OMNIGEN_MODEL_zeidis2019
 #define OMNIGEN_MODEL_zeidis2019
@@ -68,7 +74,7 @@ namespace omnigen::models::zeidis2019 {
 inline constexpr int nx = 6;
 inline constexpr int nu = 4;
 inline constexpr int np = 8;
-inline constexpr int nc = 48;
+inline constexpr int nc = 69;
 inline constexpr int nw = 4;
 inline constexpr const char* model_name = "zeidis2019";
 inline constexpr const char* formalism = "quasi";
@@ -86,7 +92,10 @@ inline constexpr int nbase = 3;
 inline constexpr std::array<const char*, ntheta> theta_names = {"m0", "J0", "m1", "J1", "J2"};
 inline constexpr std::array<int, ntheta> theta_index = {0, 1, 2, 3, 4};
 inline constexpr std::array<int, nbase> base_columns = {0, 1, 3};  // theta column of each base parameter
-inline constexpr std::array<const char*, nbase> base_formulas = {"m0 - 4/-1*m1", "J0 + (-4*l^2 - 4*rho^2)/-1*m1 - 4/-1*J2", "J1"};
+inline constexpr std::array<const char*, nbase> base_formulas = {"m0 + 4*m1", "J0 + (4*l^2 + 4*rho^2)*m1 + 4*J2", "J1"};
+// Contact (contact_forces, normal_loads): whether the spec gives platform.com_height (else 0) and each wheel's mu.
+inline constexpr bool com_height_given = false;
+inline constexpr std::array<bool, nw> mu_given = {false, false, false, false};
 
 // Computes the nc prepared constants c from the np parameters p; call once per parameter set.
 template <class T>
@@ -170,6 +179,19 @@ void prepare(const T* p, T* c) {
   const T c_Gpinv_3_0 = t13 + t22 + t15;
   const T c_Gpinv_3_1 = t16 + t18 + t24;
   const T c_Gpinv_3_2 = t19 + t26 + t21;
+  const T c_AAt_1_1 = T(4)*t3;
+  const T c_AAt_2_2 = T(4)*t1;
+  const T c_AAtinv_det = T(4)*c_AAt_2_2*c_AAt_1_1;
+  const T t27 = T(1)/c_AAtinv_det;
+  const T c_AAtinv_0_0 = c_AAt_2_2*c_AAt_1_1*t27;
+  const T c_AAtinv_1_1 = T(4)*c_AAt_2_2*t27;
+  const T c_AAtinv_2_2 = T(4)*c_AAt_1_1*t27;
+  const T c_Nmap_0_1 = c_AAtinv_1_1*p_rho;
+  const T c_Nmap_0_2 = p_l*c_AAtinv_2_2;
+  const T c_Nmap_1_2 = -p_l*c_AAtinv_2_2;
+  const T c_Nmap_2_1 = -c_AAtinv_1_1*p_rho;
+  const T c_Nbody_2_2 = -p_l;
+  const T c_Nbody_3_1 = -p_rho;
   c[0] = c_S_0_0;
   c[1] = c_S_2_2;
   c[2] = c_Sinv_det;
@@ -218,6 +240,27 @@ void prepare(const T* p, T* c) {
   c[45] = c_Gpinv_3_0;
   c[46] = c_Gpinv_3_1;
   c[47] = c_Gpinv_3_2;
+  c[48] = c_G_1_0;
+  c[49] = c_G_0_0;
+  c[50] = c_AAt_1_1;
+  c[51] = c_AAt_2_2;
+  c[52] = c_AAtinv_det;
+  c[53] = c_AAtinv_0_0;
+  c[54] = c_AAtinv_1_1;
+  c[55] = c_AAtinv_2_2;
+  c[56] = c_AAtinv_0_0;
+  c[57] = c_Nmap_0_1;
+  c[58] = c_Nmap_0_2;
+  c[59] = c_Nmap_1_2;
+  c[60] = c_Nmap_2_1;
+  c[61] = p_m0;
+  c[62] = p_m1;
+  c[63] = p_rho;
+  c[64] = p_l;
+  c[65] = p_R;
+  c[66] = c_Nbody_2_2;
+  c[67] = c_Nbody_3_1;
+  c[68] = p_J1;
 }
 
 // State derivative xdot = f(x, u) (Borisov Eq. 2.3 with the kinematics).
@@ -444,37 +487,33 @@ void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) {
   const T t4 = T(8)*p_J1*d_G_1_0_by_R*p_rho;
   const T d_S_2_2_by_rho = t3 + t4 + T(8)*p_m1*p_rho;
   const T d_S_2_2_by_l = t3 + T(8)*p_m1*p_l + t4;
-  const T part_Sinv_det_wrt_S_0_0 = T(2)*c_S_0_0*c_S_2_2;
-  const T part_Sinv_det_wrt_S_2_2 = (c_S_0_0*c_S_0_0);
-  const T d_Sinv_det_by_m1 = T(8)*c_S_0_0*c_S_2_2 + part_Sinv_det_wrt_S_2_2*d_S_2_2_by_m1;
-  const T d_Sinv_det_by_J1 = d_S_0_0_by_J1*part_Sinv_det_wrt_S_0_0 + d_S_2_2_by_J1*part_Sinv_det_wrt_S_2_2;
-  const T d_Sinv_det_by_J2 = T(4)*part_Sinv_det_wrt_S_2_2;
-  const T d_Sinv_det_by_R = part_Sinv_det_wrt_S_0_0*d_S_0_0_by_R + d_S_2_2_by_R*part_Sinv_det_wrt_S_2_2;
-  const T d_Sinv_det_by_rho = part_Sinv_det_wrt_S_2_2*d_S_2_2_by_rho;
-  const T d_Sinv_det_by_l = part_Sinv_det_wrt_S_2_2*d_S_2_2_by_l;
-  const T t5 = T(1)/c_Sinv_det;
-  const T part_Sinv_0_0_wrt_S_0_0 = t5*c_S_2_2;
-  const T part_Sinv_0_0_wrt_S_2_2 = c_S_0_0*t5;
+  const T d_Sinv_det_by_m0 = T(2)*c_S_0_0*c_S_2_2;
+  const T t5 = (c_S_0_0*c_S_0_0);
+  const T d_Sinv_det_by_J0 = t5;
+  const T d_Sinv_det_by_m1 = T(8)*c_S_0_0*c_S_2_2 + t5*d_S_2_2_by_m1;
+  const T d_Sinv_det_by_J1 = T(2)*c_S_0_0*d_S_0_0_by_J1*c_S_2_2 + d_S_2_2_by_J1*t5;
+  const T d_Sinv_det_by_J2 = T(4)*t5;
+  const T d_Sinv_det_by_R = d_S_2_2_by_R*t5 + T(2)*c_S_0_0*c_S_2_2*d_S_0_0_by_R;
+  const T d_Sinv_det_by_rho = t5*d_S_2_2_by_rho;
+  const T d_Sinv_det_by_l = t5*d_S_2_2_by_l;
   const T t6 = T(1)/(c_Sinv_det*c_Sinv_det);
-  const T part_Sinv_0_0_wrt_Sinv_det = -c_S_0_0*t6*c_S_2_2;
-  const T d_Sinv_0_0_by_m0 = part_Sinv_0_0_wrt_S_0_0 + part_Sinv_det_wrt_S_0_0*part_Sinv_0_0_wrt_Sinv_det;
-  const T d_Sinv_0_0_by_J0 = part_Sinv_0_0_wrt_S_2_2 + part_Sinv_det_wrt_S_2_2*part_Sinv_0_0_wrt_Sinv_det;
-  const T d_Sinv_0_0_by_m1 = T(4)*t5*c_S_2_2 + part_Sinv_0_0_wrt_S_2_2*d_S_2_2_by_m1 + d_Sinv_det_by_m1*part_Sinv_0_0_wrt_Sinv_det;
-  const T d_Sinv_0_0_by_J1 = part_Sinv_0_0_wrt_Sinv_det*d_Sinv_det_by_J1 + d_S_0_0_by_J1*part_Sinv_0_0_wrt_S_0_0 + part_Sinv_0_0_wrt_S_2_2*d_S_2_2_by_J1;
-  const T d_Sinv_0_0_by_J2 = T(4)*c_S_0_0*t5 + d_Sinv_det_by_J2*part_Sinv_0_0_wrt_Sinv_det;
-  const T d_Sinv_0_0_by_R = d_Sinv_det_by_R*part_Sinv_0_0_wrt_Sinv_det + part_Sinv_0_0_wrt_S_0_0*d_S_0_0_by_R + d_S_2_2_by_R*part_Sinv_0_0_wrt_S_2_2;
-  const T d_Sinv_0_0_by_rho = part_Sinv_0_0_wrt_Sinv_det*d_Sinv_det_by_rho + part_Sinv_0_0_wrt_S_2_2*d_S_2_2_by_rho;
-  const T d_Sinv_0_0_by_l = part_Sinv_0_0_wrt_Sinv_det*d_Sinv_det_by_l + part_Sinv_0_0_wrt_S_2_2*d_S_2_2_by_l;
-  const T part_Sinv_2_2_wrt_S_0_0 = T(2)*c_S_0_0*t5;
-  const T part_Sinv_2_2_wrt_Sinv_det = -t6*part_Sinv_det_wrt_S_2_2;
-  const T d_Sinv_2_2_by_m0 = part_Sinv_2_2_wrt_S_0_0 + part_Sinv_2_2_wrt_Sinv_det*part_Sinv_det_wrt_S_0_0;
-  const T d_Sinv_2_2_by_J0 = part_Sinv_2_2_wrt_Sinv_det*part_Sinv_det_wrt_S_2_2;
-  const T d_Sinv_2_2_by_m1 = T(8)*c_S_0_0*t5 + part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_m1;
-  const T d_Sinv_2_2_by_J1 = part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_J1 + d_S_0_0_by_J1*part_Sinv_2_2_wrt_S_0_0;
-  const T d_Sinv_2_2_by_J2 = part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_J2;
-  const T d_Sinv_2_2_by_R = part_Sinv_2_2_wrt_S_0_0*d_S_0_0_by_R + part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_R;
-  const T d_Sinv_2_2_by_rho = part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_rho;
-  const T d_Sinv_2_2_by_l = part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_l;
+  const T t7 = T(1)/c_Sinv_det;
+  const T d_Sinv_0_0_by_m0 = -d_Sinv_det_by_m0*c_S_0_0*t6*c_S_2_2 + t7*c_S_2_2;
+  const T d_Sinv_0_0_by_J0 = -d_Sinv_det_by_J0*c_S_0_0*t6*c_S_2_2 + c_S_0_0*t7;
+  const T d_Sinv_0_0_by_m1 = c_S_0_0*t7*d_S_2_2_by_m1 + T(4)*t7*c_S_2_2 - c_S_0_0*d_Sinv_det_by_m1*t6*c_S_2_2;
+  const T d_Sinv_0_0_by_J1 = c_S_0_0*t7*d_S_2_2_by_J1 + d_S_0_0_by_J1*t7*c_S_2_2 - d_Sinv_det_by_J1*c_S_0_0*t6*c_S_2_2;
+  const T d_Sinv_0_0_by_J2 = -d_Sinv_det_by_J2*c_S_0_0*t6*c_S_2_2 + T(4)*c_S_0_0*t7;
+  const T d_Sinv_0_0_by_R = t7*c_S_2_2*d_S_0_0_by_R + d_S_2_2_by_R*c_S_0_0*t7 - c_S_0_0*d_Sinv_det_by_R*t6*c_S_2_2;
+  const T d_Sinv_0_0_by_rho = -c_S_0_0*t6*c_S_2_2*d_Sinv_det_by_rho + c_S_0_0*t7*d_S_2_2_by_rho;
+  const T d_Sinv_0_0_by_l = c_S_0_0*t7*d_S_2_2_by_l - c_S_0_0*t6*c_S_2_2*d_Sinv_det_by_l;
+  const T d_Sinv_2_2_by_m0 = -d_Sinv_det_by_m0*t6*t5 + T(2)*c_S_0_0*t7;
+  const T d_Sinv_2_2_by_J0 = -d_Sinv_det_by_J0*t6*t5;
+  const T d_Sinv_2_2_by_m1 = -d_Sinv_det_by_m1*t6*t5 + T(8)*c_S_0_0*t7;
+  const T d_Sinv_2_2_by_J1 = T(2)*c_S_0_0*d_S_0_0_by_J1*t7 - d_Sinv_det_by_J1*t6*t5;
+  const T d_Sinv_2_2_by_J2 = -d_Sinv_det_by_J2*t6*t5;
+  const T d_Sinv_2_2_by_R = -d_Sinv_det_by_R*t6*t5 + T(2)*c_S_0_0*t7*d_S_0_0_by_R;
+  const T d_Sinv_2_2_by_rho = -t6*t5*d_Sinv_det_by_rho;
+  const T d_Sinv_2_2_by_l = -t6*t5*d_Sinv_det_by_l;
   const T d_G_0_0_by_R = -d_G_1_0_by_R;
   const T d_G_2_0_by_R = d_G_1_0_by_R*p_l + d_G_1_0_by_R*p_rho;
   const T d_G_2_1_by_rho = T(1)/p_R;
@@ -501,35 +540,35 @@ void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) {
   const T d_H_2_0_by_m1 = d_Sinv_2_2_by_m1*c_G_2_0;
   const T d_H_2_0_by_J1 = d_Sinv_2_2_by_J1*c_G_2_0;
   const T d_H_2_0_by_J2 = d_Sinv_2_2_by_J2*c_G_2_0;
-  const T d_H_2_0_by_R = d_G_2_0_by_R*c_Sinv_2_2 + d_Sinv_2_2_by_R*c_G_2_0;
-  const T t7 = c_Sinv_2_2*d_G_2_0_by_rho;
-  const T d_H_2_0_by_rho = d_Sinv_2_2_by_rho*c_G_2_0 + t7;
-  const T d_H_2_0_by_l = t7 + d_Sinv_2_2_by_l*c_G_2_0;
+  const T d_H_2_0_by_R = d_Sinv_2_2_by_R*c_G_2_0 + d_G_2_0_by_R*c_Sinv_2_2;
+  const T t8 = c_Sinv_2_2*d_G_2_0_by_rho;
+  const T d_H_2_0_by_rho = t8 + d_Sinv_2_2_by_rho*c_G_2_0;
+  const T d_H_2_0_by_l = t8 + d_Sinv_2_2_by_l*c_G_2_0;
   const T d_H_2_1_by_m0 = d_Sinv_2_2_by_m0*c_G_2_1;
   const T d_H_2_1_by_J0 = d_Sinv_2_2_by_J0*c_G_2_1;
   const T d_H_2_1_by_m1 = d_Sinv_2_2_by_m1*c_G_2_1;
   const T d_H_2_1_by_J1 = d_Sinv_2_2_by_J1*c_G_2_1;
   const T d_H_2_1_by_J2 = d_Sinv_2_2_by_J2*c_G_2_1;
-  const T d_H_2_1_by_R = d_G_2_1_by_R*c_Sinv_2_2 + d_Sinv_2_2_by_R*c_G_2_1;
-  const T t8 = d_G_2_1_by_rho*c_Sinv_2_2;
-  const T d_H_2_1_by_rho = d_Sinv_2_2_by_rho*c_G_2_1 + t8;
-  const T d_H_2_1_by_l = d_Sinv_2_2_by_l*c_G_2_1 + t8;
-  const T t9 = d_H_0_0_by_m0*u_tau_rl;
+  const T d_H_2_1_by_R = d_Sinv_2_2_by_R*c_G_2_1 + d_G_2_1_by_R*c_Sinv_2_2;
+  const T t9 = d_G_2_1_by_rho*c_Sinv_2_2;
+  const T d_H_2_1_by_rho = d_Sinv_2_2_by_rho*c_G_2_1 + t9;
+  const T d_H_2_1_by_l = d_Sinv_2_2_by_l*c_G_2_1 + t9;
   const T t10 = d_H_0_0_by_m0*u_tau_fr;
-  const T t11 = d_H_0_0_by_J0*u_tau_fr;
-  const T t12 = d_H_0_0_by_J0*u_tau_rl;
-  const T t13 = d_H_0_0_by_m1*u_tau_rl;
+  const T t11 = d_H_0_0_by_m0*u_tau_rl;
+  const T t12 = d_H_0_0_by_J0*u_tau_fr;
+  const T t13 = d_H_0_0_by_J0*u_tau_rl;
   const T t14 = d_H_0_0_by_m1*u_tau_fr;
-  const T t15 = d_H_0_0_by_J1*u_tau_fr;
-  const T t16 = d_H_0_0_by_J1*u_tau_rl;
-  const T t17 = d_H_0_0_by_J2*u_tau_fr;
-  const T t18 = d_H_0_0_by_J2*u_tau_rl;
-  const T t19 = d_H_0_0_by_R*u_tau_rl;
+  const T t15 = d_H_0_0_by_m1*u_tau_rl;
+  const T t16 = d_H_0_0_by_J1*u_tau_fr;
+  const T t17 = d_H_0_0_by_J1*u_tau_rl;
+  const T t18 = d_H_0_0_by_J2*u_tau_fr;
+  const T t19 = d_H_0_0_by_J2*u_tau_rl;
   const T t20 = d_H_0_0_by_R*u_tau_fr;
-  const T t21 = d_H_0_0_by_rho*u_tau_fr;
-  const T t22 = d_H_0_0_by_rho*u_tau_rl;
-  const T t23 = d_H_0_0_by_l*u_tau_fr;
+  const T t21 = d_H_0_0_by_R*u_tau_rl;
+  const T t22 = d_H_0_0_by_rho*u_tau_fr;
+  const T t23 = d_H_0_0_by_rho*u_tau_rl;
   const T t24 = d_H_0_0_by_l*u_tau_rl;
+  const T t25 = d_H_0_0_by_l*u_tau_fr;
   J[0] = T(0);
   J[1] = T(0);
   J[2] = T(0);
@@ -554,30 +593,30 @@ void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) {
   J[21] = T(0);
   J[22] = T(0);
   J[23] = T(0);
-  J[24] = t9 + d_H_0_0_by_m0*u_tau_rr + t10 + d_H_0_0_by_m0*u_tau_fl + x_v2*x_omega*c_Sinv_0_0 + x_v2*x_omega*d_Sinv_0_0_by_m0*c_P_0_0;
-  J[25] = t11 + d_H_0_0_by_J0*u_tau_fl + d_Sinv_0_0_by_J0*x_v2*x_omega*c_P_0_0 + t12 + d_H_0_0_by_J0*u_tau_rr;
-  J[26] = T(4)*x_v2*x_omega*c_Sinv_0_0 + t13 + d_H_0_0_by_m1*u_tau_rr + d_Sinv_0_0_by_m1*x_v2*x_omega*c_P_0_0 + t14 + d_H_0_0_by_m1*u_tau_fl;
-  J[27] = t15 + d_H_0_0_by_J1*u_tau_fl + t16 + d_H_0_0_by_J1*u_tau_rr + d_Sinv_0_0_by_J1*x_v2*x_omega*c_P_0_0;
-  J[28] = t17 + d_H_0_0_by_J2*u_tau_fl + x_v2*x_omega*d_Sinv_0_0_by_J2*c_P_0_0 + t18 + d_H_0_0_by_J2*u_tau_rr;
-  J[29] = d_H_0_0_by_R*u_tau_rr + t19 + t20 + d_H_0_0_by_R*u_tau_fl + x_v2*x_omega*d_Sinv_0_0_by_R*c_P_0_0;
-  J[30] = t21 + d_H_0_0_by_rho*u_tau_fl + x_v2*d_Sinv_0_0_by_rho*x_omega*c_P_0_0 + t22 + d_H_0_0_by_rho*u_tau_rr;
-  J[31] = d_H_0_0_by_l*u_tau_fl + t23 + x_v2*x_omega*d_Sinv_0_0_by_l*c_P_0_0 + d_H_0_0_by_l*u_tau_rr + t24;
-  J[32] = t9 + d_H_1_0_by_m0*u_tau_fl + t10 - x_v1*x_omega*d_Sinv_0_0_by_m0*c_P_0_0 + d_H_1_0_by_m0*u_tau_rr - x_v1*x_omega*c_Sinv_0_0;
-  J[33] = -d_Sinv_0_0_by_J0*x_v1*x_omega*c_P_0_0 + t11 + t12 + d_H_1_0_by_J0*u_tau_rr + d_H_1_0_by_J0*u_tau_fl;
-  J[34] = u_tau_fl*d_H_1_0_by_m1 + d_H_1_0_by_m1*u_tau_rr - d_Sinv_0_0_by_m1*x_v1*x_omega*c_P_0_0 + t13 + t14 - T(4)*x_v1*x_omega*c_Sinv_0_0;
-  J[35] = t15 + t16 + d_H_1_0_by_J1*u_tau_rr + d_H_1_0_by_J1*u_tau_fl - d_Sinv_0_0_by_J1*x_v1*x_omega*c_P_0_0;
-  J[36] = t17 - x_v1*x_omega*d_Sinv_0_0_by_J2*c_P_0_0 + d_H_1_0_by_J2*u_tau_rr + d_H_1_0_by_J2*u_tau_fl + t18;
-  J[37] = t19 - x_v1*x_omega*d_Sinv_0_0_by_R*c_P_0_0 + t20 + d_H_1_0_by_R*u_tau_fl + d_H_1_0_by_R*u_tau_rr;
-  J[38] = d_H_1_0_by_rho*u_tau_fl + d_H_1_0_by_rho*u_tau_rr + t21 - x_v1*d_Sinv_0_0_by_rho*x_omega*c_P_0_0 + t22;
-  J[39] = d_H_1_0_by_l*u_tau_rr + t23 + d_H_1_0_by_l*u_tau_fl - x_v1*x_omega*d_Sinv_0_0_by_l*c_P_0_0 + t24;
-  J[40] = d_H_2_0_by_m0*u_tau_fl + d_H_2_1_by_m0*u_tau_fr + d_H_2_0_by_m0*u_tau_rl + d_H_2_1_by_m0*u_tau_rr;
-  J[41] = d_H_2_0_by_J0*u_tau_fl + d_H_2_1_by_J0*u_tau_fr + d_H_2_1_by_J0*u_tau_rr + d_H_2_0_by_J0*u_tau_rl;
-  J[42] = d_H_2_0_by_m1*u_tau_rl + d_H_2_1_by_m1*u_tau_rr + d_H_2_1_by_m1*u_tau_fr + d_H_2_0_by_m1*u_tau_fl;
-  J[43] = d_H_2_0_by_J1*u_tau_rl + d_H_2_1_by_J1*u_tau_rr + d_H_2_0_by_J1*u_tau_fl + d_H_2_1_by_J1*u_tau_fr;
-  J[44] = d_H_2_0_by_J2*u_tau_rl + d_H_2_1_by_J2*u_tau_rr + d_H_2_0_by_J2*u_tau_fl + d_H_2_1_by_J2*u_tau_fr;
-  J[45] = d_H_2_0_by_R*u_tau_fl + d_H_2_1_by_R*u_tau_fr + d_H_2_1_by_R*u_tau_rr + d_H_2_0_by_R*u_tau_rl;
-  J[46] = d_H_2_0_by_rho*u_tau_rl + d_H_2_0_by_rho*u_tau_fl + d_H_2_1_by_rho*u_tau_fr + d_H_2_1_by_rho*u_tau_rr;
-  J[47] = d_H_2_0_by_l*u_tau_rl + d_H_2_0_by_l*u_tau_fl + d_H_2_1_by_l*u_tau_fr + d_H_2_1_by_l*u_tau_rr;
+  J[24] = x_v2*x_omega*c_Sinv_0_0 + x_v2*d_Sinv_0_0_by_m0*x_omega*c_P_0_0 + t10 + d_H_0_0_by_m0*u_tau_fl + d_H_0_0_by_m0*u_tau_rr + t11;
+  J[25] = d_H_0_0_by_J0*u_tau_fl + t12 + t13 + d_H_0_0_by_J0*u_tau_rr + x_v2*x_omega*d_Sinv_0_0_by_J0*c_P_0_0;
+  J[26] = T(4)*x_v2*x_omega*c_Sinv_0_0 + x_v2*x_omega*d_Sinv_0_0_by_m1*c_P_0_0 + t14 + d_H_0_0_by_m1*u_tau_fl + t15 + d_H_0_0_by_m1*u_tau_rr;
+  J[27] = t16 + d_H_0_0_by_J1*u_tau_fl + d_H_0_0_by_J1*u_tau_rr + t17 + x_v2*x_omega*d_Sinv_0_0_by_J1*c_P_0_0;
+  J[28] = d_Sinv_0_0_by_J2*x_v2*x_omega*c_P_0_0 + t18 + d_H_0_0_by_J2*u_tau_fl + t19 + d_H_0_0_by_J2*u_tau_rr;
+  J[29] = d_H_0_0_by_R*u_tau_fl + t20 + x_v2*x_omega*d_Sinv_0_0_by_R*c_P_0_0 + d_H_0_0_by_R*u_tau_rr + t21;
+  J[30] = t22 + d_H_0_0_by_rho*u_tau_fl + d_H_0_0_by_rho*u_tau_rr + t23 + x_v2*d_Sinv_0_0_by_rho*x_omega*c_P_0_0;
+  J[31] = x_v2*x_omega*d_Sinv_0_0_by_l*c_P_0_0 + d_H_0_0_by_l*u_tau_rr + t24 + t25 + d_H_0_0_by_l*u_tau_fl;
+  J[32] = -x_v1*x_omega*c_Sinv_0_0 - x_v1*d_Sinv_0_0_by_m0*x_omega*c_P_0_0 + t10 + d_H_1_0_by_m0*u_tau_fl + t11 + d_H_1_0_by_m0*u_tau_rr;
+  J[33] = -x_v1*x_omega*d_Sinv_0_0_by_J0*c_P_0_0 + t12 + t13 + d_H_1_0_by_J0*u_tau_rr + d_H_1_0_by_J0*u_tau_fl;
+  J[34] = -T(4)*x_v1*x_omega*c_Sinv_0_0 + d_H_1_0_by_m1*u_tau_fl + d_H_1_0_by_m1*u_tau_rr + t14 + t15 - x_v1*x_omega*d_Sinv_0_0_by_m1*c_P_0_0;
+  J[35] = d_H_1_0_by_J1*u_tau_fl + d_H_1_0_by_J1*u_tau_rr - x_v1*x_omega*d_Sinv_0_0_by_J1*c_P_0_0 + t16 + t17;
+  J[36] = d_H_1_0_by_J2*u_tau_rr + t18 - d_Sinv_0_0_by_J2*x_v1*x_omega*c_P_0_0 + t19 + d_H_1_0_by_J2*u_tau_fl;
+  J[37] = -x_v1*x_omega*d_Sinv_0_0_by_R*c_P_0_0 + t20 + t21 + d_H_1_0_by_R*u_tau_rr + d_H_1_0_by_R*u_tau_fl;
+  J[38] = t22 + t23 - x_v1*d_Sinv_0_0_by_rho*x_omega*c_P_0_0 + d_H_1_0_by_rho*u_tau_fl + d_H_1_0_by_rho*u_tau_rr;
+  J[39] = d_H_1_0_by_l*u_tau_fl + d_H_1_0_by_l*u_tau_rr + t24 - x_v1*x_omega*d_Sinv_0_0_by_l*c_P_0_0 + t25;
+  J[40] = d_H_2_0_by_m0*u_tau_rl + d_H_2_1_by_m0*u_tau_rr + d_H_2_0_by_m0*u_tau_fl + d_H_2_1_by_m0*u_tau_fr;
+  J[41] = d_H_2_0_by_J0*u_tau_rl + d_H_2_1_by_J0*u_tau_rr + d_H_2_0_by_J0*u_tau_fl + d_H_2_1_by_J0*u_tau_fr;
+  J[42] = d_H_2_0_by_m1*u_tau_fl + d_H_2_1_by_m1*u_tau_fr + d_H_2_1_by_m1*u_tau_rr + d_H_2_0_by_m1*u_tau_rl;
+  J[43] = d_H_2_1_by_J1*u_tau_rr + d_H_2_0_by_J1*u_tau_rl + d_H_2_1_by_J1*u_tau_fr + d_H_2_0_by_J1*u_tau_fl;
+  J[44] = d_H_2_1_by_J2*u_tau_rr + d_H_2_0_by_J2*u_tau_rl + d_H_2_1_by_J2*u_tau_fr + d_H_2_0_by_J2*u_tau_fl;
+  J[45] = d_H_2_0_by_R*u_tau_fl + d_H_2_0_by_R*u_tau_rl + d_H_2_1_by_R*u_tau_rr + d_H_2_1_by_R*u_tau_fr;
+  J[46] = d_H_2_0_by_rho*u_tau_rl + d_H_2_1_by_rho*u_tau_fr + d_H_2_0_by_rho*u_tau_fl + d_H_2_1_by_rho*u_tau_rr;
+  J[47] = u_tau_fl*d_H_2_0_by_l + d_H_2_1_by_l*u_tau_fr + d_H_2_1_by_l*u_tau_rr + d_H_2_0_by_l*u_tau_rl;
 }
 
 // Wheel spin rates rate_<wheel> = B z from the rolling constraints.
@@ -748,118 +787,182 @@ void base_parameters(const T* p, T* beta) {
   beta[2] = p_J1;
 }
 
-}  // namespace omnigen::models::zeidis2019
-
-/* The model table, layout version 1: one generated model for type-erased, double-precision use (omnigen::AnyModel,
-   a model compiled into a shared library, a C caller). Every generated header ends with this definition (the same
-   text, behind the same guard) and one table, omnigen::models::<name>::table. Sizes and names are those of the
-   header's namespace; arrays are row-major as documented at the top of the header; a routine the header does not
-   have is a null pointer. Bump the version (and the guard) whenever the layout changes. */
-#ifndef OMNIGEN_MODEL_TABLE_V1
-#define OMNIGEN_MODEL_TABLE_V1
-#define OMNIGEN_MODEL_TABLE_VERSION 1
-#ifdef __cplusplus
-extern "C" {
-#endif
-typedef struct omnigen_model_table_v1 {
-  int version;                   /* OMNIGEN_MODEL_TABLE_VERSION */
-  const char* name;              /* the model (namespace) name */
-  const char* formalism;         /* quasi, chaplygin, pseudoinverse, pseudoinverse_nh */
-  const char* surface;           /* plane, sphere */
-  const char* generator_version; /* omnigen version that wrote the header */
-  const char* spec_hash;         /* FNV-1a 64 of the spec text, 16 hex digits */
-  int nx, nu, np, nc, nw;        /* states, inputs, parameters, prepared constants, wheels */
-  int nz;                        /* body accelerations zdot read by inverse_dynamics and regressor (0: neither) */
-  int ntheta, nbase;             /* regressor: parameters it is linear in, base parameters (0: no regressor) */
-  int nintegrals;                /* outputs of integrals (0: no integrals) */
-  const char* const* state_names;
-  const char* const* state_units;
-  const char* const* input_names;
-  const char* const* input_units;
-  const char* const* param_names;
-  const char* const* param_units; /* "" where the spec gives none */
-  const double* default_params;
-  const char* const* wheel_names;
-  const char* const* theta_names; /* ntheta; null without a regressor, as the next three */
-  const int* theta_index;
-  const int* base_columns;
-  const char* const* base_formulas;
-  void (*prepare)(const double* p, double* c);
-  void (*rhs)(const double* x, const double* u, const double* c, double* xdot);
-  void (*jac_x)(const double* x, const double* u, const double* c, double* J);
-  void (*rhs_jac_x)(const double* x, const double* u, const double* c, double* xdot, double* J);
-  void (*jac_u)(const double* x, const double* u, const double* c, double* J);
-  void (*jac_p)(const double* x, const double* u, const double* p, const double* c, double* J);
-  void (*wheel_rates)(const double* x, const double* c, double* rates);
-  void (*body_velocity)(const double* x, const double* c, double* z);
-  void (*reactions)(const double* x, const double* u, const double* c, double* lambda);
-  void (*energy)(const double* x, const double* c, double* E);
-  void (*potential_energy)(const double* x, const double* c, double* U);
-  void (*integrals)(const double* x, const double* c, double* F);
-  void (*inverse_dynamics)(const double* x, const double* zdot, const double* c, double* u);
-  void (*regressor)(const double* x, const double* zdot, const double* u, const double* p, double* Y, double* bu);
-  void (*base_parameters)(const double* p, double* beta);
-} omnigen_model_table_v1;
-#ifdef __cplusplus
+// Ground force on each wheel at its contact, body frame, F[2*i] = Fx, F[2*i+1] = Fy (N): along the roller axis (ideal rollers), F_i = -lambda_i a_i / (r_i cos gamma_i); sum_i F_i = m a_c.
+template <class T>
+void contact_forces(const T* x, const T* u, const T* c, T* F) {
+  const T x_v1 = x[3];
+  const T x_v2 = x[4];
+  const T x_omega = x[5];
+  const T u_tau_fl = u[0];
+  const T u_tau_fr = u[1];
+  const T u_tau_rl = u[2];
+  const T u_tau_rr = u[3];
+  const T c_Sinv_0_0 = c[3];
+  const T c_H_0_0 = c[9];
+  const T c_H_1_0 = c[10];
+  const T c_H_2_0 = c[11];
+  const T c_H_2_1 = c[12];
+  const T c_P_0_0 = c[13];
+  const T c_L_0_0 = c[19];
+  const T c_L_0_1 = c[20];
+  const T c_L_0_2 = c[21];
+  const T c_L_1_2 = c[22];
+  const T c_Fmap_0_0 = c[48];
+  const T c_Fmap_0_1 = c[49];
+  const T t0 = -x_v1*c_L_0_1*x_omega*c_Sinv_0_0*c_P_0_0;
+  const T t1 = x_v2*c_L_0_0*x_omega*c_Sinv_0_0*c_P_0_0;
+  const T t2 = c_H_0_0*c_L_0_0*u_tau_rr;
+  const T t3 = c_H_0_0*c_L_0_1*u_tau_rl;
+  const T t4 = c_H_0_0*c_L_0_0*u_tau_rl;
+  const T t5 = c_H_2_0*c_L_0_2*u_tau_rl;
+  const T t6 = c_H_2_1*c_L_0_2*u_tau_rr;
+  const T t7 = c_L_0_1*c_H_1_0*u_tau_rr;
+  const T t8 = c_H_2_0*c_L_0_2*u_tau_fl;
+  const T t9 = c_L_0_1*c_H_1_0*u_tau_fl;
+  const T t10 = c_H_2_1*c_L_0_2*u_tau_fr;
+  const T t11 = c_H_0_0*c_L_0_1*u_tau_fr;
+  const T t12 = c_H_0_0*c_L_0_0*u_tau_fr;
+  const T t13 = c_H_0_0*c_L_0_0*u_tau_fl;
+  const T lambda_fl = t0 + t1 + t2 + t3 + t4 + t5 + t6 - u_tau_fl + t7 + t8 + t9 + t10 + t11 + t12 + t13;
+  const T t14 = c_H_2_1*c_L_1_2*u_tau_rr;
+  const T t15 = c_H_2_0*c_L_1_2*u_tau_rl;
+  const T t16 = -x_v1*c_L_0_0*x_omega*c_Sinv_0_0*c_P_0_0;
+  const T t17 = T(2)*c_H_0_0*c_L_0_0*u_tau_fr;
+  const T t18 = T(2)*c_H_0_0*c_L_0_0*u_tau_rl;
+  const T t19 = c_L_0_0*c_H_1_0*u_tau_rr;
+  const T t20 = c_H_2_1*u_tau_fr*c_L_1_2;
+  const T t21 = c_H_2_0*u_tau_fl*c_L_1_2;
+  const T t22 = c_L_0_0*c_H_1_0*u_tau_fl;
+  const T lambda_fr = t1 + t2 + t14 + t15 - u_tau_fr + t16 + t17 + t18 + t19 + t20 + t21 + t13 + t22;
+  const T lambda_rl = t1 + t2 + t5 + t6 + t16 + t17 + t18 - u_tau_rl + t8 + t10 + t19 + t13 + t22;
+  const T lambda_rr = t0 + t1 + t2 + t3 + t4 + t14 + t15 + t7 - u_tau_rr + t9 + t20 + t21 + t11 + t12 + t13;
+  const T t23 = c_Fmap_0_0*lambda_fr;
+  const T t24 = lambda_rl*c_Fmap_0_0;
+  F[0] = lambda_fl*c_Fmap_0_0;
+  F[1] = lambda_fl*c_Fmap_0_1;
+  F[2] = t23;
+  F[3] = t23;
+  F[4] = t24;
+  F[5] = t24;
+  F[6] = c_Fmap_0_0*lambda_rr;
+  F[7] = c_Fmap_0_1*lambda_rr;
 }
-#endif
-#endif /* OMNIGEN_MODEL_TABLE_V1 */
 
-namespace omnigen::models::zeidis2019 {
+// Normal load on each wheel N[i] (N, > 0 while in contact): the whole vehicle's balance of weight, the moments of the horizontal inertial forces at the bodies' heights and the wheels' spin momentum rate; for more than three wheels the loads of a rigid platform on equal vertical wheel stiffnesses (linear in the contact position).
+template <class T>
+void normal_loads(const T* x, const T* u, const T* c, T* N) {
+  const T x_v1 = x[3];
+  const T x_v2 = x[4];
+  const T x_omega = x[5];
+  const T u_tau_fl = u[0];
+  const T u_tau_fr = u[1];
+  const T u_tau_rl = u[2];
+  const T u_tau_rr = u[3];
+  const T c_Sinv_0_0 = c[3];
+  const T c_H_0_0 = c[9];
+  const T c_H_1_0 = c[10];
+  const T c_H_2_0 = c[11];
+  const T c_H_2_1 = c[12];
+  const T c_P_0_0 = c[13];
+  const T c_B_0_0 = c[15];
+  const T c_B_0_1 = c[16];
+  const T c_B_0_2 = c[17];
+  const T c_B_1_2 = c[18];
+  const T c_Nmap_0_0 = c[56];
+  const T c_Nmap_0_1 = c[57];
+  const T c_Nmap_0_2 = c[58];
+  const T c_Nmap_1_2 = c[59];
+  const T c_Nmap_2_1 = c[60];
+  const T c_Nbody_0_0 = c[61];
+  const T c_Nbody_1_0 = c[62];
+  const T c_Nbody_1_1 = c[63];
+  const T c_Nbody_1_2 = c[64];
+  const T c_Nbody_1_3 = c[65];
+  const T c_Nbody_2_2 = c[66];
+  const T c_Nbody_3_1 = c[67];
+  const T c_Nspin_0_0 = c[68];
+  const T t0 = c_H_0_0*u_tau_fr;
+  const T t1 = c_H_0_0*u_tau_rl;
+  const T acc_v1 = x_v2*x_omega*c_Sinv_0_0*c_P_0_0 + t0 + c_H_0_0*u_tau_fl + t1 + c_H_0_0*u_tau_rr;
+  const T acc_v2 = -x_v1*x_omega*c_Sinv_0_0*c_P_0_0 + c_H_1_0*u_tau_rr + t0 + t1 + c_H_1_0*u_tau_fl;
+  const T acc_omega = c_H_2_0*u_tau_fl + c_H_2_1*u_tau_fr + c_H_2_1*u_tau_rr + c_H_2_0*u_tau_rl;
+  const T t2 = c_B_0_1*x_v2;
+  const T t3 = c_B_0_0*x_v1;
+  const T t4 = c_B_0_2*x_omega;
+  const T rate_fl = t2 + t3 + t4;
+  const T t5 = c_B_0_0*x_v2;
+  const T t6 = c_B_1_2*x_omega;
+  const T rate_fr = t5 + t3 + t6;
+  const T rate_rl = t5 + t3 + t4;
+  const T rate_rr = t2 + t3 + t6;
+  const T t7 = (x_omega*x_omega);
+  const T t8 = T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_1*t7;
+  const T t9 = T(9.8100000000000005)*c_Nmap_0_0*c_Nbody_0_0;
+  const T t10 = -T(4)*acc_v1*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1;
+  const T t11 = T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_2*t7*c_Nbody_2_2;
+  const T t12 = T(19.620000000000001)*c_Nbody_1_0*c_Nmap_0_2*c_Nbody_2_2;
+  const T t13 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_2*acc_v2;
+  const T t14 = T(19.620000000000001)*c_Nbody_1_2*c_Nbody_1_0*c_Nmap_0_2;
+  const T t15 = -c_Nspin_0_0*c_Nmap_0_2*rate_rl*x_omega;
+  const T t16 = -T(2)*c_Nspin_0_0*c_B_0_2*c_Nmap_0_1*acc_omega;
+  const T t17 = -T(2)*c_Nspin_0_0*c_B_0_1*c_Nmap_0_1*acc_v2;
+  const T t18 = -T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_2*acc_omega*c_Nbody_3_1;
+  const T t19 = T(19.620000000000001)*c_Nbody_1_0*c_Nmap_0_1*c_Nbody_3_1;
+  const T t20 = -T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_2*acc_omega;
+  const T t21 = -T(4)*c_Nspin_0_0*c_B_0_0*acc_v1*c_Nmap_0_1;
+  const T t22 = -T(2)*c_Nspin_0_0*c_B_1_2*c_Nmap_0_1*acc_omega;
+  const T t23 = T(19.620000000000001)*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_0_1;
+  const T t24 = -c_Nspin_0_0*rate_fl*c_Nmap_0_2*x_omega;
+  const T t25 = T(39.240000000000002)*c_Nbody_1_0*c_Nmap_0_0;
+  const T t26 = T(2)*c_Nbody_1_2*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_2*t7;
+  const T t27 = -T(2)*c_Nspin_0_0*c_B_0_0*c_Nmap_0_1*acc_v2;
+  const T t28 = -c_Nspin_0_0*c_Nmap_0_2*x_omega*rate_rr;
+  const T t29 = -c_Nspin_0_0*c_Nmap_0_2*x_omega*rate_fr;
+  const T t30 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_2*x_v1*x_omega;
+  const T t31 = T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*x_v2*x_omega;
+  const T t32 = T(2)*c_Nbody_1_2*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*acc_omega;
+  const T t33 = T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*t7*c_Nbody_3_1;
+  const T t34 = T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_0_1*acc_omega*c_Nbody_2_2;
+  const T t35 = T(19.620000000000001)*c_Nbody_1_2*c_Nbody_1_0*c_Nmap_1_2;
+  const T t36 = T(2)*c_Nbody_1_2*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_2*t7;
+  const T t37 = -c_Nspin_0_0*rate_fl*c_Nmap_1_2*x_omega;
+  const T t38 = T(19.620000000000001)*c_Nbody_1_0*c_Nmap_1_2*c_Nbody_2_2;
+  const T t39 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_2*acc_v2;
+  const T t40 = -T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*c_Nmap_1_2*acc_omega;
+  const T t41 = -T(4)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_2*x_v1*x_omega;
+  const T t42 = -T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_2*acc_omega*c_Nbody_3_1;
+  const T t43 = T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nmap_1_2*t7*c_Nbody_2_2;
+  const T t44 = -c_Nspin_0_0*c_Nmap_1_2*x_omega*rate_fr;
+  const T t45 = -c_Nspin_0_0*c_Nmap_1_2*x_omega*rate_rr;
+  const T t46 = -c_Nspin_0_0*c_Nmap_1_2*rate_rl*x_omega;
+  const T t47 = -T(2)*c_Nspin_0_0*c_Nmap_2_1*c_B_1_2*acc_omega;
+  const T t48 = T(2)*c_Nmap_2_1*c_Nbody_1_3*c_Nbody_1_0*t7*c_Nbody_3_1;
+  const T t49 = T(2)*c_Nmap_2_1*c_Nbody_1_3*c_Nbody_1_0*acc_omega*c_Nbody_2_2;
+  const T t50 = -T(4)*c_Nmap_2_1*acc_v1*c_Nbody_1_3*c_Nbody_1_0;
+  const T t51 = T(2)*c_Nmap_2_1*c_Nbody_1_2*c_Nbody_1_3*c_Nbody_1_0*acc_omega;
+  const T t52 = T(4)*c_Nmap_2_1*c_Nbody_1_3*c_Nbody_1_0*x_v2*x_omega;
+  const T t53 = T(19.620000000000001)*c_Nmap_2_1*c_Nbody_1_0*c_Nbody_1_1;
+  const T t54 = T(2)*c_Nmap_2_1*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*t7;
+  const T t55 = T(19.620000000000001)*c_Nmap_2_1*c_Nbody_1_0*c_Nbody_3_1;
+  const T t56 = -T(2)*c_Nspin_0_0*c_B_0_2*c_Nmap_2_1*acc_omega;
+  const T t57 = -T(2)*c_Nspin_0_0*c_B_0_1*c_Nmap_2_1*acc_v2;
+  const T t58 = -T(2)*c_Nspin_0_0*c_B_0_0*c_Nmap_2_1*acc_v2;
+  const T t59 = -T(4)*c_Nspin_0_0*c_B_0_0*c_Nmap_2_1*acc_v1;
+  N[0] = t8 + t9 + t10 + t11 + t12 + t13 + t14 + t15 + t16 + t17 + t18 + t19 + t20 + t21 + t22 + t23 + t24 + t25 + t26 + t27 + t28 + t29 + t30 + t31 + t32 + t33 + t34;
+  N[1] = t8 + t9 + t10 + t16 + t35 + t17 + t19 + t36 + t21 + t22 + t23 + t25 + t37 + t38 + t39 + t40 + t41 + t27 + t42 + t31 + t43 + t32 + t44 + t33 + t45 + t46 + t34;
+  N[2] = t9 + t11 + t47 + t12 + t13 + t14 + t15 + t48 + t49 + t18 + t50 + t20 + t51 + t24 + t25 + t52 + t53 + t54 + t26 + t28 + t29 + t30 + t55 + t56 + t57 + t58 + t59;
+  N[3] = t9 + t47 + t48 + t49 + t35 + t50 + t51 + t36 + t25 + t37 + t52 + t38 + t39 + t53 + t40 + t41 + t54 + t42 + t43 + t55 + t56 + t57 + t44 + t58 + t45 + t59 + t46;
+}
 
-inline constexpr std::array<const char*, nx> state_units = {"m", "m", "rad", "m/s", "m/s", "rad/s"};
-inline constexpr std::array<const char*, nu> input_units = {"N m", "N m", "N m", "N m"};
-inline constexpr std::array<const char*, np> param_units = {"kg", "kg m^2", "kg", "kg m^2", "kg m^2", "m", "m", "m"};
-
-// The model as a type, for code templated on the model and the scalar type (omnigen::Prepared<model>, the
-// runtime's GeneratedModel concept, ceres::Jet): the sizes, names and routines above as static members.
-struct model {
-  static constexpr int nx = ::omnigen::models::zeidis2019::nx;
-  static constexpr int nu = ::omnigen::models::zeidis2019::nu;
-  static constexpr int np = ::omnigen::models::zeidis2019::np;
-  static constexpr int nc = ::omnigen::models::zeidis2019::nc;
-  static constexpr int nw = ::omnigen::models::zeidis2019::nw;
-  static constexpr int ntheta = ::omnigen::models::zeidis2019::ntheta;
-  static constexpr int nbase = ::omnigen::models::zeidis2019::nbase;
-  static constexpr const char* model_name = ::omnigen::models::zeidis2019::model_name;
-  static constexpr const char* formalism = ::omnigen::models::zeidis2019::formalism;
-  static constexpr const auto& state_names = ::omnigen::models::zeidis2019::state_names;
-  static constexpr const auto& input_names = ::omnigen::models::zeidis2019::input_names;
-  static constexpr const auto& param_names = ::omnigen::models::zeidis2019::param_names;
-  static constexpr const auto& wheel_names = ::omnigen::models::zeidis2019::wheel_names;
-  static constexpr const auto& default_params = ::omnigen::models::zeidis2019::default_params;
-  static constexpr const auto& state_units = ::omnigen::models::zeidis2019::state_units;
-  static constexpr const auto& input_units = ::omnigen::models::zeidis2019::input_units;
-  static constexpr const auto& param_units = ::omnigen::models::zeidis2019::param_units;
-  static constexpr const auto& theta_names = ::omnigen::models::zeidis2019::theta_names;
-  static constexpr const auto& theta_index = ::omnigen::models::zeidis2019::theta_index;
-  static constexpr const auto& base_columns = ::omnigen::models::zeidis2019::base_columns;
-  static constexpr const auto& base_formulas = ::omnigen::models::zeidis2019::base_formulas;
-  template <class T> static void prepare(const T* p, T* c) { ::omnigen::models::zeidis2019::prepare(p, c); }
-  template <class T> static void rhs(const T* x, const T* u, const T* c, T* xdot) { ::omnigen::models::zeidis2019::rhs(x, u, c, xdot); }
-  template <class T> static void jac_x(const T* x, const T* u, const T* c, T* J) { ::omnigen::models::zeidis2019::jac_x(x, u, c, J); }
-  template <class T> static void rhs_jac_x(const T* x, const T* u, const T* c, T* xdot, T* J) { ::omnigen::models::zeidis2019::rhs_jac_x(x, u, c, xdot, J); }
-  template <class T> static void jac_u(const T* x, const T* u, const T* c, T* J) { ::omnigen::models::zeidis2019::jac_u(x, u, c, J); }
-  template <class T> static void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) { ::omnigen::models::zeidis2019::jac_p(x, u, p, c, J); }
-  template <class T> static void wheel_rates(const T* x, const T* c, T* rates) { ::omnigen::models::zeidis2019::wheel_rates(x, c, rates); }
-  template <class T> static void reactions(const T* x, const T* u, const T* c, T* lambda) { ::omnigen::models::zeidis2019::reactions(x, u, c, lambda); }
-  template <class T> static void energy(const T* x, const T* c, T* E) { ::omnigen::models::zeidis2019::energy(x, c, E); }
-  template <class T> static void inverse_dynamics(const T* x, const T* zdot, const T* c, T* u) { ::omnigen::models::zeidis2019::inverse_dynamics(x, zdot, c, u); }
-  template <class T> static void regressor(const T* x, const T* zdot, const T* u, const T* p, T* Y, T* bu) { ::omnigen::models::zeidis2019::regressor(x, zdot, u, p, Y, bu); }
-  template <class T> static void base_parameters(const T* p, T* beta) { ::omnigen::models::zeidis2019::base_parameters(p, beta); }
-};
-
-// This model's table (see omnigen_model_table_v1 above).
-inline constexpr omnigen_model_table_v1 table = {
-    OMNIGEN_MODEL_TABLE_VERSION, model_name, formalism, "plane", generator_version, spec_hash,
-    nx, nu, np, nc, nw, 3, ntheta, nbase, 0,
-    state_names.data(), state_units.data(), input_names.data(), input_units.data(), param_names.data(),
-    param_units.data(), default_params.data(), wheel_names.data(),
-    theta_names.data(), theta_index.data(), base_columns.data(), base_formulas.data(),
-    &prepare<double>, &rhs<double>, &jac_x<double>, &rhs_jac_x<double>,
-    &jac_u<double>, &jac_p<double>, &wheel_rates<double>, nullptr,
-    &reactions<double>, &energy<double>, nullptr, nullptr,
-    &inverse_dynamics<double>, &regressor<double>, &base_parameters<double>};
+// Friction coefficient mu of each wheel's contact (0 where the spec gives none: see mu_given).
+template <class T>
+void friction_coefficients(const T* c, T* mu) {
+  (void)c;
+  mu[0] = T(0);
+  mu[1] = T(0);
+  mu[2] = T(0);
+  mu[3] = T(0);
+}
 
 }  // namespace omnigen::models::zeidis2019
 

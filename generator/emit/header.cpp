@@ -100,7 +100,8 @@ std::string units_list(const std::vector<Named>& v) {
 // The routines of the model table, in the order of its function pointers (runtime/omnigen/model_table.h).
 const std::vector<std::string> kTableRoutines = {
     "prepare",  "rhs",       "jac_x",     "rhs_jac_x",        "jac_u",            "jac_p",     "wheel_rates",    "body_velocity",
-    "reactions", "energy",   "potential_energy", "integrals", "inverse_dynamics", "regressor", "base_parameters"};
+    "reactions", "energy",   "potential_energy", "integrals", "inverse_dynamics", "regressor", "base_parameters",
+    "contact_forces", "normal_loads", "friction_coefficients"};
 
 // After the namespace: the table's C definition, the model as a type (`model`, for code templated on the model and
 // the scalar) and the table itself. Everything in it follows from the Model, so it is as deterministic as the rest.
@@ -148,7 +149,8 @@ void print_table(std::ostream& h, const Model& m) {
                   : "    nullptr, nullptr, nullptr, nullptr,\n");
   for (size_t i = 0; i < kTableRoutines.size(); ++i)
     h << (i % 4 ? " " : "    ") << (find_routine(m, kTableRoutines[i]) ? "&" + kTableRoutines[i] + "<double>" : "nullptr")
-      << (i + 1 < kTableRoutines.size() ? (i % 4 == 3 ? ",\n" : ",") : "};\n\n");
+      << (i + 1 < kTableRoutines.size() ? (i % 4 == 3 ? ",\n" : ",") : ",\n");
+  h << "    " << (find_routine(m, "normal_loads") ? "com_height_given ? 1 : 0" : "0") << "};\n\n";
   h << "}  // namespace omnigen::models::" << m.name << "\n";
 }
 

@@ -42,6 +42,12 @@ struct AnyModel {
   decltype(ModelTable::inverse_dynamics) inverse_dynamics = nullptr;
   decltype(ModelTable::regressor) regressor = nullptr;
   decltype(ModelTable::base_parameters) base_parameters = nullptr;
+  // Contact (docs/contact.md; quasi-velocity headers of plane vehicles, else null): F[2*nw] body frame, N[nw], mu[nw].
+  decltype(ModelTable::contact_forces) contact_forces = nullptr;
+  decltype(ModelTable::normal_loads) normal_loads = nullptr;
+  decltype(ModelTable::friction_coefficients) friction_coefficients = nullptr;
+  std::vector<bool> mu_given;  // per wheel: the spec gives mu (mu > 0 at the defaults; a given mu must be > 0)
+  bool com_height_given = false;
 
   bool is_quasi() const { return formalism == "quasi"; }
   // Index of parameter n, or -1.
@@ -86,6 +92,15 @@ inline AnyModel any_model(const ModelTable& t, const std::string& spec = "") {
   a.jac_p = t.jac_p, a.wheel_rates = t.wheel_rates, a.body_velocity = t.body_velocity, a.reactions = t.reactions;
   a.energy = t.energy, a.potential_energy = t.potential_energy, a.integrals = t.integrals;
   a.inverse_dynamics = t.inverse_dynamics, a.regressor = t.regressor, a.base_parameters = t.base_parameters;
+  a.contact_forces = t.contact_forces, a.normal_loads = t.normal_loads, a.friction_coefficients = t.friction_coefficients;
+  a.com_height_given = t.com_height_given != 0;
+  a.mu_given.assign(static_cast<size_t>(a.nw), false);
+  if (a.friction_coefficients && a.prepare) {
+    std::vector<double> c(static_cast<size_t>(a.nc)), mu(static_cast<size_t>(a.nw));
+    a.prepare(a.default_params.data(), c.data());
+    a.friction_coefficients(c.data(), mu.data());
+    for (size_t i = 0; i < mu.size(); ++i) a.mu_given[i] = mu[i] > 0;
+  }
   return a;
 }
 

@@ -47,6 +47,12 @@ typedef struct omnigen_model_table_v1 {
   void (*inverse_dynamics)(const double* x, const double* zdot, const double* c, double* u);
   void (*regressor)(const double* x, const double* zdot, const double* u, const double* p, double* Y, double* bu);
   void (*base_parameters)(const double* p, double* beta);
+  /* Contact (plane quasi-velocity headers): ground force per wheel F[2 nw] (body frame), normal loads N[nw],
+     friction coefficients mu[nw] (0 where the spec gives none), whether the spec gives the CoM height. */
+  void (*contact_forces)(const double* x, const double* u, const double* c, double* F);
+  void (*normal_loads)(const double* x, const double* u, const double* c, double* N);
+  void (*friction_coefficients)(const double* c, double* mu);
+  int com_height_given;
 } omnigen_model_table_v1;
 #ifdef __cplusplus
 }

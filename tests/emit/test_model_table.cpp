@@ -102,7 +102,8 @@ void check_table(const omnigen_model_table_v1& t, const std::string& header_path
       {"jac_p", t.jac_p}, {"wheel_rates", t.wheel_rates}, {"body_velocity", t.body_velocity},
       {"reactions", t.reactions}, {"energy", t.energy}, {"potential_energy", t.potential_energy},
       {"integrals", t.integrals}, {"inverse_dynamics", t.inverse_dynamics}, {"regressor", t.regressor},
-      {"base_parameters", t.base_parameters}};
+      {"base_parameters", t.base_parameters}, {"contact_forces", t.contact_forces}, {"normal_loads", t.normal_loads},
+      {"friction_coefficients", t.friction_coefficients}};
   std::set<std::string> in_table;
   for (const auto& [name, present] : slots) {
     CHECK_MESSAGE(present == (h.routines.count(name) == 1), name);
@@ -145,6 +146,11 @@ void check_table(const omnigen_model_table_v1& t, const std::string& header_path
     if constexpr (requires(const double* a, double* o) { M::reactions(a, a, a, o); })
       same_output("reactions", t.reactions, [](auto... a) { M::reactions(a...); }, nw, X, U, c);
     same_output("energy", t.energy, [](auto... a) { M::energy(a...); }, 1, X, c);
+    if constexpr (requires(const double* a, double* o) { M::contact_forces(a, a, a, o); }) {
+      same_output("contact_forces", t.contact_forces, [](auto... a) { M::contact_forces(a...); }, 2 * nw, X, U, c);
+      same_output("normal_loads", t.normal_loads, [](auto... a) { M::normal_loads(a...); }, nw, X, U, c);
+      same_output("friction_coefficients", t.friction_coefficients, [](auto... a) { M::friction_coefficients(a...); }, nw, c);
+    }
     if constexpr (requires(const double* a, double* o) { M::potential_energy(a, a, o); })
       same_output("potential_energy", t.potential_energy, [](auto... a) { M::potential_energy(a...); }, 1, X, c);
     if constexpr (requires(const double* a, double* o) { M::integrals(a, a, o); }) {
