@@ -93,7 +93,7 @@ inline constexpr int nbase = 3;
 inline constexpr std::array<const char*, ntheta> theta_names = {"m0", "J0", "mw", "Ja", "Jd"};
 inline constexpr std::array<int, ntheta> theta_index = {0, 1, 2, 3, 4};
 inline constexpr std::array<int, nbase> base_columns = {0, 1, 3};  // theta column of each base parameter
-inline constexpr std::array<const char*, nbase> base_formulas = {"m0 + 6*mw", "J0 + 6*L^2*mw + 6*Jd", "Ja"};
+inline constexpr std::array<const char*, nbase> base_formulas = {"m0 - 6/-1*mw", "J0 - 6*L^2/-1*mw - 6/-1*Jd", "Ja"};
 // Contact (contact_forces, normal_loads): whether the spec gives platform.com_height (else 0) and each wheel's mu.
 inline constexpr bool com_height_given = false;
 inline constexpr std::array<bool, nw> mu_given = {false, false, false, false, false, false};
@@ -555,33 +555,37 @@ void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) {
   const T d_S_2_2_by_Ja = T(6)*d_G_1_3_by_r*t1;
   const T d_S_2_2_by_r = -T(12)*p_Ja*t0*t1;
   const T d_S_2_2_by_L = T(12)*p_mw*p_L + T(12)*p_Ja*d_G_1_3_by_r*p_L;
-  const T d_Sinv_det_by_m0 = T(2)*c_S_0_0*c_S_2_2;
-  const T t2 = (c_S_0_0*c_S_0_0);
-  const T d_Sinv_det_by_J0 = t2;
-  const T d_Sinv_det_by_mw = T(12)*c_S_0_0*c_S_2_2 + d_S_2_2_by_mw*t2;
-  const T d_Sinv_det_by_Ja = T(2)*c_S_0_0*d_S_0_0_by_Ja*c_S_2_2 + d_S_2_2_by_Ja*t2;
-  const T d_Sinv_det_by_Jd = T(6)*t2;
-  const T d_Sinv_det_by_r = T(2)*c_S_0_0*c_S_2_2*d_S_0_0_by_r + t2*d_S_2_2_by_r;
-  const T d_Sinv_det_by_L = t2*d_S_2_2_by_L;
+  const T part_Sinv_det_wrt_S_0_0 = T(2)*c_S_0_0*c_S_2_2;
+  const T part_Sinv_det_wrt_S_2_2 = (c_S_0_0*c_S_0_0);
+  const T d_Sinv_det_by_mw = T(12)*c_S_0_0*c_S_2_2 + d_S_2_2_by_mw*part_Sinv_det_wrt_S_2_2;
+  const T d_Sinv_det_by_Ja = d_S_0_0_by_Ja*part_Sinv_det_wrt_S_0_0 + d_S_2_2_by_Ja*part_Sinv_det_wrt_S_2_2;
+  const T d_Sinv_det_by_Jd = T(6)*part_Sinv_det_wrt_S_2_2;
+  const T d_Sinv_det_by_r = part_Sinv_det_wrt_S_0_0*d_S_0_0_by_r + part_Sinv_det_wrt_S_2_2*d_S_2_2_by_r;
+  const T d_Sinv_det_by_L = part_Sinv_det_wrt_S_2_2*d_S_2_2_by_L;
+  const T t2 = T(1)/c_Sinv_det;
+  const T part_Sinv_0_0_wrt_S_0_0 = t2*c_S_2_2;
+  const T part_Sinv_0_0_wrt_S_2_2 = c_S_0_0*t2;
   const T t3 = T(1)/(c_Sinv_det*c_Sinv_det);
-  const T t4 = T(1)/c_Sinv_det;
-  const T d_Sinv_0_0_by_m0 = -d_Sinv_det_by_m0*c_S_0_0*t3*c_S_2_2 + t4*c_S_2_2;
-  const T d_Sinv_0_0_by_J0 = -d_Sinv_det_by_J0*c_S_0_0*t3*c_S_2_2 + c_S_0_0*t4;
-  const T d_Sinv_0_0_by_mw = -c_S_0_0*t3*d_Sinv_det_by_mw*c_S_2_2 + T(6)*t4*c_S_2_2 + d_S_2_2_by_mw*c_S_0_0*t4;
-  const T d_Sinv_0_0_by_Ja = -c_S_0_0*t3*d_Sinv_det_by_Ja*c_S_2_2 + c_S_0_0*d_S_2_2_by_Ja*t4 + d_S_0_0_by_Ja*t4*c_S_2_2;
-  const T d_Sinv_0_0_by_Jd = -d_Sinv_det_by_Jd*c_S_0_0*t3*c_S_2_2 + T(6)*c_S_0_0*t4;
-  const T d_Sinv_0_0_by_r = t4*c_S_2_2*d_S_0_0_by_r + c_S_0_0*t4*d_S_2_2_by_r - c_S_0_0*t3*c_S_2_2*d_Sinv_det_by_r;
-  const T d_Sinv_0_0_by_L = c_S_0_0*t4*d_S_2_2_by_L - c_S_0_0*t3*c_S_2_2*d_Sinv_det_by_L;
-  const T d_Sinv_2_2_by_m0 = -d_Sinv_det_by_m0*t3*t2 + T(2)*c_S_0_0*t4;
-  const T d_Sinv_2_2_by_J0 = -d_Sinv_det_by_J0*t3*t2;
-  const T d_Sinv_2_2_by_mw = -t3*d_Sinv_det_by_mw*t2 + T(12)*c_S_0_0*t4;
-  const T d_Sinv_2_2_by_Ja = -t3*d_Sinv_det_by_Ja*t2 + T(2)*c_S_0_0*d_S_0_0_by_Ja*t4;
-  const T d_Sinv_2_2_by_Jd = -d_Sinv_det_by_Jd*t3*t2;
-  const T d_Sinv_2_2_by_r = -t3*t2*d_Sinv_det_by_r + T(2)*c_S_0_0*t4*d_S_0_0_by_r;
-  const T d_Sinv_2_2_by_L = -t3*t2*d_Sinv_det_by_L;
-  const T t5 = sqrt(T(3));
-  const T d_G_0_1_by_r = T(0.5)*d_G_1_3_by_r*t5;
-  const T d_G_0_4_by_r = -T(0.5)*d_G_1_3_by_r*t5;
+  const T part_Sinv_0_0_wrt_Sinv_det = -c_S_0_0*t3*c_S_2_2;
+  const T d_Sinv_0_0_by_m0 = part_Sinv_0_0_wrt_S_0_0 + part_Sinv_det_wrt_S_0_0*part_Sinv_0_0_wrt_Sinv_det;
+  const T d_Sinv_0_0_by_J0 = part_Sinv_0_0_wrt_S_2_2 + part_Sinv_det_wrt_S_2_2*part_Sinv_0_0_wrt_Sinv_det;
+  const T d_Sinv_0_0_by_mw = d_Sinv_det_by_mw*part_Sinv_0_0_wrt_Sinv_det + T(6)*t2*c_S_2_2 + d_S_2_2_by_mw*part_Sinv_0_0_wrt_S_2_2;
+  const T d_Sinv_0_0_by_Ja = d_Sinv_det_by_Ja*part_Sinv_0_0_wrt_Sinv_det + d_S_0_0_by_Ja*part_Sinv_0_0_wrt_S_0_0 + part_Sinv_0_0_wrt_S_2_2*d_S_2_2_by_Ja;
+  const T d_Sinv_0_0_by_Jd = T(6)*c_S_0_0*t2 + d_Sinv_det_by_Jd*part_Sinv_0_0_wrt_Sinv_det;
+  const T d_Sinv_0_0_by_r = part_Sinv_0_0_wrt_S_2_2*d_S_2_2_by_r + part_Sinv_0_0_wrt_S_0_0*d_S_0_0_by_r + d_Sinv_det_by_r*part_Sinv_0_0_wrt_Sinv_det;
+  const T d_Sinv_0_0_by_L = part_Sinv_0_0_wrt_Sinv_det*d_Sinv_det_by_L + part_Sinv_0_0_wrt_S_2_2*d_S_2_2_by_L;
+  const T part_Sinv_2_2_wrt_S_0_0 = T(2)*c_S_0_0*t2;
+  const T part_Sinv_2_2_wrt_Sinv_det = -t3*part_Sinv_det_wrt_S_2_2;
+  const T d_Sinv_2_2_by_m0 = part_Sinv_2_2_wrt_S_0_0 + part_Sinv_2_2_wrt_Sinv_det*part_Sinv_det_wrt_S_0_0;
+  const T d_Sinv_2_2_by_J0 = part_Sinv_2_2_wrt_Sinv_det*part_Sinv_det_wrt_S_2_2;
+  const T d_Sinv_2_2_by_mw = T(12)*c_S_0_0*t2 + part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_mw;
+  const T d_Sinv_2_2_by_Ja = d_S_0_0_by_Ja*part_Sinv_2_2_wrt_S_0_0 + d_Sinv_det_by_Ja*part_Sinv_2_2_wrt_Sinv_det;
+  const T d_Sinv_2_2_by_Jd = part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_Jd;
+  const T d_Sinv_2_2_by_r = part_Sinv_2_2_wrt_S_0_0*d_S_0_0_by_r + part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_r;
+  const T d_Sinv_2_2_by_L = part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_L;
+  const T t4 = sqrt(T(3));
+  const T d_G_0_1_by_r = T(0.5)*d_G_1_3_by_r*t4;
+  const T d_G_0_4_by_r = -T(0.5)*d_G_1_3_by_r*t4;
   const T d_G_1_0_by_r = -d_G_1_3_by_r;
   const T d_G_1_1_by_r = -T(0.5)*d_G_1_3_by_r;
   const T d_G_1_2_by_r = T(0.5)*d_G_1_3_by_r;
@@ -592,7 +596,7 @@ void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) {
   const T d_H_0_1_by_mw = c_G_0_1*d_Sinv_0_0_by_mw;
   const T d_H_0_1_by_Ja = c_G_0_1*d_Sinv_0_0_by_Ja;
   const T d_H_0_1_by_Jd = c_G_0_1*d_Sinv_0_0_by_Jd;
-  const T d_H_0_1_by_r = c_Sinv_0_0*d_G_0_1_by_r + c_G_0_1*d_Sinv_0_0_by_r;
+  const T d_H_0_1_by_r = c_G_0_1*d_Sinv_0_0_by_r + c_Sinv_0_0*d_G_0_1_by_r;
   const T d_H_0_1_by_L = c_G_0_1*d_Sinv_0_0_by_L;
   const T d_H_0_4_by_m0 = c_G_0_4*d_Sinv_0_0_by_m0;
   const T d_H_0_4_by_J0 = c_G_0_4*d_Sinv_0_0_by_J0;
@@ -620,7 +624,7 @@ void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) {
   const T d_H_1_2_by_mw = c_G_1_2*d_Sinv_0_0_by_mw;
   const T d_H_1_2_by_Ja = c_G_1_2*d_Sinv_0_0_by_Ja;
   const T d_H_1_2_by_Jd = c_G_1_2*d_Sinv_0_0_by_Jd;
-  const T d_H_1_2_by_r = d_G_1_2_by_r*c_Sinv_0_0 + c_G_1_2*d_Sinv_0_0_by_r;
+  const T d_H_1_2_by_r = c_G_1_2*d_Sinv_0_0_by_r + d_G_1_2_by_r*c_Sinv_0_0;
   const T d_H_1_2_by_L = c_G_1_2*d_Sinv_0_0_by_L;
   const T d_H_1_3_by_m0 = c_G_1_3*d_Sinv_0_0_by_m0;
   const T d_H_1_3_by_J0 = c_G_1_3*d_Sinv_0_0_by_J0;
@@ -632,7 +636,7 @@ void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) {
   const T d_H_2_0_by_m0 = d_Sinv_2_2_by_m0*c_G_2_0;
   const T d_H_2_0_by_J0 = d_Sinv_2_2_by_J0*c_G_2_0;
   const T d_H_2_0_by_mw = d_Sinv_2_2_by_mw*c_G_2_0;
-  const T d_H_2_0_by_Ja = c_G_2_0*d_Sinv_2_2_by_Ja;
+  const T d_H_2_0_by_Ja = d_Sinv_2_2_by_Ja*c_G_2_0;
   const T d_H_2_0_by_Jd = d_Sinv_2_2_by_Jd*c_G_2_0;
   const T d_H_2_0_by_r = c_Sinv_2_2*d_G_2_0_by_r + d_Sinv_2_2_by_r*c_G_2_0;
   const T d_H_2_0_by_L = d_Sinv_2_2_by_L*c_G_2_0 + d_G_2_0_by_L*c_Sinv_2_2;
@@ -657,27 +661,27 @@ void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) {
   J[18] = T(0);
   J[19] = T(0);
   J[20] = T(0);
-  J[21] = x_v2*x_omega*c_Sinv_0_0 + x_v2*d_Sinv_0_0_by_m0*x_omega*c_P_0_0 + d_H_0_1_by_m0*u_tau_w3 + d_H_0_1_by_m0*u_tau_w2 + d_H_0_4_by_m0*u_tau_w6 + d_H_0_4_by_m0*u_tau_w5;
-  J[22] = d_H_0_1_by_J0*u_tau_w3 + d_H_0_1_by_J0*u_tau_w2 + x_v2*x_omega*d_Sinv_0_0_by_J0*c_P_0_0 + d_H_0_4_by_J0*u_tau_w5 + d_H_0_4_by_J0*u_tau_w6;
-  J[23] = T(6)*x_v2*x_omega*c_Sinv_0_0 + d_H_0_4_by_mw*u_tau_w6 + d_H_0_4_by_mw*u_tau_w5 + d_H_0_1_by_mw*u_tau_w2 + d_H_0_1_by_mw*u_tau_w3 + d_Sinv_0_0_by_mw*x_v2*x_omega*c_P_0_0;
+  J[21] = d_H_0_1_by_m0*u_tau_w3 + d_H_0_1_by_m0*u_tau_w2 + d_H_0_4_by_m0*u_tau_w6 + d_H_0_4_by_m0*u_tau_w5 + x_v2*x_omega*c_Sinv_0_0 + x_v2*x_omega*d_Sinv_0_0_by_m0*c_P_0_0;
+  J[22] = d_Sinv_0_0_by_J0*x_v2*x_omega*c_P_0_0 + d_H_0_4_by_J0*u_tau_w5 + d_H_0_4_by_J0*u_tau_w6 + d_H_0_1_by_J0*u_tau_w2 + d_H_0_1_by_J0*u_tau_w3;
+  J[23] = T(6)*x_v2*x_omega*c_Sinv_0_0 + d_Sinv_0_0_by_mw*x_v2*x_omega*c_P_0_0 + d_H_0_4_by_mw*u_tau_w5 + d_H_0_4_by_mw*u_tau_w6 + d_H_0_1_by_mw*u_tau_w2 + d_H_0_1_by_mw*u_tau_w3;
   J[24] = d_H_0_4_by_Ja*u_tau_w5 + d_H_0_4_by_Ja*u_tau_w6 + d_H_0_1_by_Ja*u_tau_w3 + d_H_0_1_by_Ja*u_tau_w2 + x_v2*x_omega*d_Sinv_0_0_by_Ja*c_P_0_0;
-  J[25] = d_H_0_4_by_Jd*u_tau_w5 + d_H_0_4_by_Jd*u_tau_w6 + d_H_0_1_by_Jd*u_tau_w3 + d_H_0_1_by_Jd*u_tau_w2 + d_Sinv_0_0_by_Jd*x_v2*x_omega*c_P_0_0;
-  J[26] = d_H_0_1_by_r*u_tau_w3 + d_H_0_1_by_r*u_tau_w2 + d_H_0_4_by_r*u_tau_w5 + d_H_0_4_by_r*u_tau_w6 + x_v2*x_omega*c_P_0_0*d_Sinv_0_0_by_r;
-  J[27] = d_H_0_1_by_L*u_tau_w3 + d_H_0_1_by_L*u_tau_w2 + d_H_0_4_by_L*u_tau_w6 + d_H_0_4_by_L*u_tau_w5 + x_v2*x_omega*c_P_0_0*d_Sinv_0_0_by_L;
-  J[28] = -x_v1*x_omega*c_Sinv_0_0 - x_v1*d_Sinv_0_0_by_m0*x_omega*c_P_0_0 + d_H_1_0_by_m0*u_tau_w1 + d_H_1_1_by_m0*u_tau_w6 + d_H_1_1_by_m0*u_tau_w2 + d_H_1_3_by_m0*u_tau_w4 + d_H_1_2_by_m0*u_tau_w3 + d_H_1_2_by_m0*u_tau_w5;
-  J[29] = -x_v1*x_omega*d_Sinv_0_0_by_J0*c_P_0_0 + d_H_1_3_by_J0*u_tau_w4 + d_H_1_2_by_J0*u_tau_w5 + d_H_1_2_by_J0*u_tau_w3 + d_H_1_0_by_J0*u_tau_w1 + d_H_1_1_by_J0*u_tau_w2 + d_H_1_1_by_J0*u_tau_w6;
-  J[30] = -T(6)*x_v1*x_omega*c_Sinv_0_0 + d_H_1_0_by_mw*u_tau_w1 + d_H_1_3_by_mw*u_tau_w4 + d_H_1_2_by_mw*u_tau_w5 + d_H_1_2_by_mw*u_tau_w3 - d_Sinv_0_0_by_mw*x_v1*x_omega*c_P_0_0 + d_H_1_1_by_mw*u_tau_w2 + d_H_1_1_by_mw*u_tau_w6;
-  J[31] = -x_v1*x_omega*d_Sinv_0_0_by_Ja*c_P_0_0 + d_H_1_3_by_Ja*u_tau_w4 + d_H_1_2_by_Ja*u_tau_w3 + d_H_1_2_by_Ja*u_tau_w5 + d_H_1_0_by_Ja*u_tau_w1 + d_H_1_1_by_Ja*u_tau_w6 + d_H_1_1_by_Ja*u_tau_w2;
-  J[32] = d_H_1_0_by_Jd*u_tau_w1 + d_H_1_1_by_Jd*u_tau_w6 + d_H_1_1_by_Jd*u_tau_w2 - d_Sinv_0_0_by_Jd*x_v1*x_omega*c_P_0_0 + d_H_1_2_by_Jd*u_tau_w3 + d_H_1_2_by_Jd*u_tau_w5 + d_H_1_3_by_Jd*u_tau_w4;
-  J[33] = d_H_1_2_by_r*u_tau_w5 + d_H_1_2_by_r*u_tau_w3 + d_H_1_3_by_r*u_tau_w4 + d_H_1_0_by_r*u_tau_w1 + d_H_1_1_by_r*u_tau_w2 + d_H_1_1_by_r*u_tau_w6 - x_v1*x_omega*c_P_0_0*d_Sinv_0_0_by_r;
-  J[34] = d_H_1_2_by_L*u_tau_w5 + d_H_1_2_by_L*u_tau_w3 - x_v1*x_omega*c_P_0_0*d_Sinv_0_0_by_L + d_H_1_3_by_L*u_tau_w4 + d_H_1_1_by_L*u_tau_w2 + d_H_1_1_by_L*u_tau_w6 + d_H_1_0_by_L*u_tau_w1;
-  J[35] = d_H_2_0_by_m0*u_tau_w6 + d_H_2_0_by_m0*u_tau_w4 + d_H_2_0_by_m0*u_tau_w5 + d_H_2_0_by_m0*u_tau_w2 + d_H_2_0_by_m0*u_tau_w3 + d_H_2_0_by_m0*u_tau_w1;
-  J[36] = d_H_2_0_by_J0*u_tau_w1 + d_H_2_0_by_J0*u_tau_w6 + d_H_2_0_by_J0*u_tau_w4 + d_H_2_0_by_J0*u_tau_w3 + d_H_2_0_by_J0*u_tau_w5 + d_H_2_0_by_J0*u_tau_w2;
-  J[37] = d_H_2_0_by_mw*u_tau_w1 + d_H_2_0_by_mw*u_tau_w4 + d_H_2_0_by_mw*u_tau_w5 + d_H_2_0_by_mw*u_tau_w2 + d_H_2_0_by_mw*u_tau_w3 + d_H_2_0_by_mw*u_tau_w6;
-  J[38] = d_H_2_0_by_Ja*u_tau_w1 + d_H_2_0_by_Ja*u_tau_w2 + d_H_2_0_by_Ja*u_tau_w3 + d_H_2_0_by_Ja*u_tau_w4 + d_H_2_0_by_Ja*u_tau_w5 + d_H_2_0_by_Ja*u_tau_w6;
-  J[39] = d_H_2_0_by_Jd*u_tau_w6 + d_H_2_0_by_Jd*u_tau_w5 + d_H_2_0_by_Jd*u_tau_w2 + d_H_2_0_by_Jd*u_tau_w3 + d_H_2_0_by_Jd*u_tau_w4 + d_H_2_0_by_Jd*u_tau_w1;
-  J[40] = d_H_2_0_by_r*u_tau_w2 + d_H_2_0_by_r*u_tau_w6 + d_H_2_0_by_r*u_tau_w4 + d_H_2_0_by_r*u_tau_w5 + d_H_2_0_by_r*u_tau_w3 + d_H_2_0_by_r*u_tau_w1;
-  J[41] = d_H_2_0_by_L*u_tau_w1 + d_H_2_0_by_L*u_tau_w4 + d_H_2_0_by_L*u_tau_w5 + d_H_2_0_by_L*u_tau_w3 + d_H_2_0_by_L*u_tau_w2 + d_H_2_0_by_L*u_tau_w6;
+  J[25] = d_H_0_1_by_Jd*u_tau_w2 + d_H_0_1_by_Jd*u_tau_w3 + d_H_0_4_by_Jd*u_tau_w5 + d_H_0_4_by_Jd*u_tau_w6 + x_v2*x_omega*d_Sinv_0_0_by_Jd*c_P_0_0;
+  J[26] = d_H_0_4_by_r*u_tau_w6 + d_H_0_4_by_r*u_tau_w5 + d_H_0_1_by_r*u_tau_w3 + d_H_0_1_by_r*u_tau_w2 + x_v2*x_omega*d_Sinv_0_0_by_r*c_P_0_0;
+  J[27] = d_Sinv_0_0_by_L*x_v2*x_omega*c_P_0_0 + d_H_0_4_by_L*u_tau_w5 + d_H_0_4_by_L*u_tau_w6 + d_H_0_1_by_L*u_tau_w2 + d_H_0_1_by_L*u_tau_w3;
+  J[28] = d_H_1_1_by_m0*u_tau_w6 + d_H_1_1_by_m0*u_tau_w2 + d_H_1_0_by_m0*u_tau_w1 - x_v1*x_omega*d_Sinv_0_0_by_m0*c_P_0_0 + d_H_1_3_by_m0*u_tau_w4 + d_H_1_2_by_m0*u_tau_w3 + d_H_1_2_by_m0*u_tau_w5 - x_v1*x_omega*c_Sinv_0_0;
+  J[29] = d_H_1_2_by_J0*u_tau_w5 + d_H_1_2_by_J0*u_tau_w3 - d_Sinv_0_0_by_J0*x_v1*x_omega*c_P_0_0 + d_H_1_0_by_J0*u_tau_w1 + d_H_1_1_by_J0*u_tau_w2 + d_H_1_1_by_J0*u_tau_w6 + d_H_1_3_by_J0*u_tau_w4;
+  J[30] = d_H_1_1_by_mw*u_tau_w6 + d_H_1_1_by_mw*u_tau_w2 + d_H_1_3_by_mw*u_tau_w4 + d_H_1_0_by_mw*u_tau_w1 - d_Sinv_0_0_by_mw*x_v1*x_omega*c_P_0_0 - T(6)*x_v1*x_omega*c_Sinv_0_0 + d_H_1_2_by_mw*u_tau_w3 + d_H_1_2_by_mw*u_tau_w5;
+  J[31] = d_H_1_3_by_Ja*u_tau_w4 + d_H_1_2_by_Ja*u_tau_w5 + d_H_1_2_by_Ja*u_tau_w3 + d_H_1_0_by_Ja*u_tau_w1 + d_H_1_1_by_Ja*u_tau_w6 + d_H_1_1_by_Ja*u_tau_w2 - x_v1*x_omega*d_Sinv_0_0_by_Ja*c_P_0_0;
+  J[32] = d_H_1_3_by_Jd*u_tau_w4 + d_H_1_2_by_Jd*u_tau_w5 + d_H_1_2_by_Jd*u_tau_w3 - x_v1*x_omega*d_Sinv_0_0_by_Jd*c_P_0_0 + d_H_1_0_by_Jd*u_tau_w1 + d_H_1_1_by_Jd*u_tau_w6 + d_H_1_1_by_Jd*u_tau_w2;
+  J[33] = d_H_1_3_by_r*u_tau_w4 + d_H_1_1_by_r*u_tau_w2 + d_H_1_1_by_r*u_tau_w6 + d_H_1_2_by_r*u_tau_w5 + d_H_1_2_by_r*u_tau_w3 + d_H_1_0_by_r*u_tau_w1 - x_v1*x_omega*d_Sinv_0_0_by_r*c_P_0_0;
+  J[34] = d_H_1_3_by_L*u_tau_w4 - d_Sinv_0_0_by_L*x_v1*x_omega*c_P_0_0 + d_H_1_2_by_L*u_tau_w5 + d_H_1_2_by_L*u_tau_w3 + d_H_1_1_by_L*u_tau_w6 + d_H_1_1_by_L*u_tau_w2 + d_H_1_0_by_L*u_tau_w1;
+  J[35] = d_H_2_0_by_m0*u_tau_w1 + d_H_2_0_by_m0*u_tau_w3 + d_H_2_0_by_m0*u_tau_w4 + d_H_2_0_by_m0*u_tau_w5 + d_H_2_0_by_m0*u_tau_w2 + d_H_2_0_by_m0*u_tau_w6;
+  J[36] = d_H_2_0_by_J0*u_tau_w6 + d_H_2_0_by_J0*u_tau_w4 + d_H_2_0_by_J0*u_tau_w3 + d_H_2_0_by_J0*u_tau_w2 + d_H_2_0_by_J0*u_tau_w5 + d_H_2_0_by_J0*u_tau_w1;
+  J[37] = d_H_2_0_by_mw*u_tau_w1 + d_H_2_0_by_mw*u_tau_w5 + d_H_2_0_by_mw*u_tau_w2 + d_H_2_0_by_mw*u_tau_w4 + d_H_2_0_by_mw*u_tau_w3 + d_H_2_0_by_mw*u_tau_w6;
+  J[38] = d_H_2_0_by_Ja*u_tau_w6 + d_H_2_0_by_Ja*u_tau_w3 + d_H_2_0_by_Ja*u_tau_w2 + d_H_2_0_by_Ja*u_tau_w5 + d_H_2_0_by_Ja*u_tau_w4 + d_H_2_0_by_Ja*u_tau_w1;
+  J[39] = d_H_2_0_by_Jd*u_tau_w5 + d_H_2_0_by_Jd*u_tau_w4 + d_H_2_0_by_Jd*u_tau_w3 + d_H_2_0_by_Jd*u_tau_w2 + d_H_2_0_by_Jd*u_tau_w1 + d_H_2_0_by_Jd*u_tau_w6;
+  J[40] = d_H_2_0_by_r*u_tau_w6 + d_H_2_0_by_r*u_tau_w1 + d_H_2_0_by_r*u_tau_w2 + d_H_2_0_by_r*u_tau_w3 + d_H_2_0_by_r*u_tau_w4 + d_H_2_0_by_r*u_tau_w5;
+  J[41] = d_H_2_0_by_L*u_tau_w6 + d_H_2_0_by_L*u_tau_w4 + d_H_2_0_by_L*u_tau_w5 + d_H_2_0_by_L*u_tau_w2 + d_H_2_0_by_L*u_tau_w3 + d_H_2_0_by_L*u_tau_w1;
 }
 
 // Wheel spin rates rate_<wheel> = B z from the rolling constraints.
@@ -1132,6 +1136,130 @@ void friction_coefficients(const T* c, T* mu) {
   mu[4] = T(0);
   mu[5] = T(0);
 }
+
+}  // namespace omnigen::models::hex6
+
+/* The model table, layout version 1: one generated model for type-erased, double-precision use (omnigen::AnyModel,
+   a model compiled into a shared library, a C caller). Every generated header ends with this definition (the same
+   text, behind the same guard) and one table, omnigen::models::<name>::table. Sizes and names are those of the
+   header's namespace; arrays are row-major as documented at the top of the header; a routine the header does not
+   have is a null pointer. Bump the version (and the guard) whenever the layout changes. */
+#ifndef OMNIGEN_MODEL_TABLE_V1
+#define OMNIGEN_MODEL_TABLE_V1
+#define OMNIGEN_MODEL_TABLE_VERSION 1
+#ifdef __cplusplus
+extern "C" {
+#endif
+typedef struct omnigen_model_table_v1 {
+  int version;                   /* OMNIGEN_MODEL_TABLE_VERSION */
+  const char* name;              /* the model (namespace) name */
+  const char* formalism;         /* quasi, chaplygin, pseudoinverse, pseudoinverse_nh */
+  const char* surface;           /* plane, sphere */
+  const char* generator_version; /* omnigen version that wrote the header */
+  const char* spec_hash;         /* FNV-1a 64 of the spec text, 16 hex digits */
+  int nx, nu, np, nc, nw;        /* states, inputs, parameters, prepared constants, wheels */
+  int nz;                        /* body accelerations zdot read by inverse_dynamics and regressor (0: neither) */
+  int ntheta, nbase;             /* regressor: parameters it is linear in, base parameters (0: no regressor) */
+  int nintegrals;                /* outputs of integrals (0: no integrals) */
+  const char* const* state_names;
+  const char* const* state_units;
+  const char* const* input_names;
+  const char* const* input_units;
+  const char* const* param_names;
+  const char* const* param_units; /* "" where the spec gives none */
+  const double* default_params;
+  const char* const* wheel_names;
+  const char* const* theta_names; /* ntheta; null without a regressor, as the next three */
+  const int* theta_index;
+  const int* base_columns;
+  const char* const* base_formulas;
+  void (*prepare)(const double* p, double* c);
+  void (*rhs)(const double* x, const double* u, const double* c, double* xdot);
+  void (*jac_x)(const double* x, const double* u, const double* c, double* J);
+  void (*rhs_jac_x)(const double* x, const double* u, const double* c, double* xdot, double* J);
+  void (*jac_u)(const double* x, const double* u, const double* c, double* J);
+  void (*jac_p)(const double* x, const double* u, const double* p, const double* c, double* J);
+  void (*wheel_rates)(const double* x, const double* c, double* rates);
+  void (*body_velocity)(const double* x, const double* c, double* z);
+  void (*reactions)(const double* x, const double* u, const double* c, double* lambda);
+  void (*energy)(const double* x, const double* c, double* E);
+  void (*potential_energy)(const double* x, const double* c, double* U);
+  void (*integrals)(const double* x, const double* c, double* F);
+  void (*inverse_dynamics)(const double* x, const double* zdot, const double* c, double* u);
+  void (*regressor)(const double* x, const double* zdot, const double* u, const double* p, double* Y, double* bu);
+  void (*base_parameters)(const double* p, double* beta);
+  /* Contact (plane quasi-velocity headers): ground force per wheel F[2 nw] (body frame), normal loads N[nw],
+     friction coefficients mu[nw] (0 where the spec gives none), whether the spec gives the CoM height. */
+  void (*contact_forces)(const double* x, const double* u, const double* c, double* F);
+  void (*normal_loads)(const double* x, const double* u, const double* c, double* N);
+  void (*friction_coefficients)(const double* c, double* mu);
+  int com_height_given;
+} omnigen_model_table_v1;
+#ifdef __cplusplus
+}
+#endif
+#endif /* OMNIGEN_MODEL_TABLE_V1 */
+
+namespace omnigen::models::hex6 {
+
+inline constexpr std::array<const char*, nx> state_units = {"m", "m", "rad", "m/s", "m/s", "rad/s"};
+inline constexpr std::array<const char*, nu> input_units = {"N m", "N m", "N m", "N m", "N m", "N m"};
+inline constexpr std::array<const char*, np> param_units = {"kg", "kg m^2", "kg", "kg m^2", "kg m^2", "m", "m"};
+
+// The model as a type, for code templated on the model and the scalar type (omnigen::Prepared<model>, the
+// runtime's GeneratedModel concept, ceres::Jet): the sizes, names and routines above as static members.
+struct model {
+  static constexpr int nx = ::omnigen::models::hex6::nx;
+  static constexpr int nu = ::omnigen::models::hex6::nu;
+  static constexpr int np = ::omnigen::models::hex6::np;
+  static constexpr int nc = ::omnigen::models::hex6::nc;
+  static constexpr int nw = ::omnigen::models::hex6::nw;
+  static constexpr int ntheta = ::omnigen::models::hex6::ntheta;
+  static constexpr int nbase = ::omnigen::models::hex6::nbase;
+  static constexpr const char* model_name = ::omnigen::models::hex6::model_name;
+  static constexpr const char* formalism = ::omnigen::models::hex6::formalism;
+  static constexpr const auto& state_names = ::omnigen::models::hex6::state_names;
+  static constexpr const auto& input_names = ::omnigen::models::hex6::input_names;
+  static constexpr const auto& param_names = ::omnigen::models::hex6::param_names;
+  static constexpr const auto& wheel_names = ::omnigen::models::hex6::wheel_names;
+  static constexpr const auto& default_params = ::omnigen::models::hex6::default_params;
+  static constexpr const auto& state_units = ::omnigen::models::hex6::state_units;
+  static constexpr const auto& input_units = ::omnigen::models::hex6::input_units;
+  static constexpr const auto& param_units = ::omnigen::models::hex6::param_units;
+  static constexpr const auto& theta_names = ::omnigen::models::hex6::theta_names;
+  static constexpr const auto& theta_index = ::omnigen::models::hex6::theta_index;
+  static constexpr const auto& base_columns = ::omnigen::models::hex6::base_columns;
+  static constexpr const auto& base_formulas = ::omnigen::models::hex6::base_formulas;
+  template <class T> static void prepare(const T* p, T* c) { ::omnigen::models::hex6::prepare(p, c); }
+  template <class T> static void rhs(const T* x, const T* u, const T* c, T* xdot) { ::omnigen::models::hex6::rhs(x, u, c, xdot); }
+  template <class T> static void jac_x(const T* x, const T* u, const T* c, T* J) { ::omnigen::models::hex6::jac_x(x, u, c, J); }
+  template <class T> static void rhs_jac_x(const T* x, const T* u, const T* c, T* xdot, T* J) { ::omnigen::models::hex6::rhs_jac_x(x, u, c, xdot, J); }
+  template <class T> static void jac_u(const T* x, const T* u, const T* c, T* J) { ::omnigen::models::hex6::jac_u(x, u, c, J); }
+  template <class T> static void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) { ::omnigen::models::hex6::jac_p(x, u, p, c, J); }
+  template <class T> static void wheel_rates(const T* x, const T* c, T* rates) { ::omnigen::models::hex6::wheel_rates(x, c, rates); }
+  template <class T> static void reactions(const T* x, const T* u, const T* c, T* lambda) { ::omnigen::models::hex6::reactions(x, u, c, lambda); }
+  template <class T> static void energy(const T* x, const T* c, T* E) { ::omnigen::models::hex6::energy(x, c, E); }
+  template <class T> static void inverse_dynamics(const T* x, const T* zdot, const T* c, T* u) { ::omnigen::models::hex6::inverse_dynamics(x, zdot, c, u); }
+  template <class T> static void regressor(const T* x, const T* zdot, const T* u, const T* p, T* Y, T* bu) { ::omnigen::models::hex6::regressor(x, zdot, u, p, Y, bu); }
+  template <class T> static void base_parameters(const T* p, T* beta) { ::omnigen::models::hex6::base_parameters(p, beta); }
+  template <class T> static void contact_forces(const T* x, const T* u, const T* c, T* F) { ::omnigen::models::hex6::contact_forces(x, u, c, F); }
+  template <class T> static void normal_loads(const T* x, const T* u, const T* c, T* N) { ::omnigen::models::hex6::normal_loads(x, u, c, N); }
+  template <class T> static void friction_coefficients(const T* c, T* mu) { ::omnigen::models::hex6::friction_coefficients(c, mu); }
+};
+
+// This model's table (see omnigen_model_table_v1 above).
+inline constexpr omnigen_model_table_v1 table = {
+    OMNIGEN_MODEL_TABLE_VERSION, model_name, formalism, "plane", generator_version, spec_hash,
+    nx, nu, np, nc, nw, 3, ntheta, nbase, 0,
+    state_names.data(), state_units.data(), input_names.data(), input_units.data(), param_names.data(),
+    param_units.data(), default_params.data(), wheel_names.data(),
+    theta_names.data(), theta_index.data(), base_columns.data(), base_formulas.data(),
+    &prepare<double>, &rhs<double>, &jac_x<double>, &rhs_jac_x<double>,
+    &jac_u<double>, &jac_p<double>, &wheel_rates<double>, nullptr,
+    &reactions<double>, &energy<double>, nullptr, nullptr,
+    &inverse_dynamics<double>, &regressor<double>, &base_parameters<double>, &contact_forces<double>,
+    &normal_loads<double>, &friction_coefficients<double>,
+    com_height_given ? 1 : 0};
 
 }  // namespace omnigen::models::hex6
 

@@ -92,7 +92,7 @@ inline constexpr int nbase = 4;
 inline constexpr std::array<const char*, ntheta> theta_names = {"m0", "J0", "mw", "Ja", "Jd"};
 inline constexpr std::array<int, ntheta> theta_index = {0, 1, 2, 3, 4};
 inline constexpr std::array<int, nbase> base_columns = {0, 1, 2, 3};  // theta column of each base parameter
-inline constexpr std::array<const char*, nbase> base_formulas = {"m0", "J0 + 4*Jd", "mw", "Ja"};
+inline constexpr std::array<const char*, nbase> base_formulas = {"m0", "J0 - 4/-1*Jd", "mw", "Ja"};
 // Contact (contact_forces, normal_loads): whether the spec gives platform.com_height (else 0) and each wheel's mu.
 inline constexpr bool com_height_given = false;
 inline constexpr std::array<bool, nw> mu_given = {false, false, false, false};
@@ -486,143 +486,144 @@ void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) {
   const T d_S_2_2_by_L = T(8)*p_mw*p_L + T(8)*p_Ja*t0*p_L;
   const T d_S_2_2_by_cx = T(2)*p_m0*p_cx;
   const T t3 = (c_S_1_2*c_S_1_2);
-  const T t4 = (c_S_0_0*c_S_0_0);
-  const T d_Sinv_det_by_m0 = T(2)*c_S_0_0*c_S_2_2 - t3 + t4*d_S_2_2_by_m0 - T(2)*p_cx*c_S_0_0*c_S_1_2;
-  const T d_Sinv_det_by_J0 = t4;
-  const T d_Sinv_det_by_mw = T(8)*c_S_0_0*c_S_2_2 - T(4)*t3 + d_S_2_2_by_mw*t4;
-  const T d_Sinv_det_by_Ja = -t3*d_S_0_0_by_Ja + T(2)*c_S_0_0*d_S_0_0_by_Ja*c_S_2_2 + d_S_2_2_by_Ja*t4;
-  const T d_Sinv_det_by_Jd = T(4)*t4;
-  const T d_Sinv_det_by_r = t4*d_S_2_2_by_r - t3*d_S_0_0_by_r + T(2)*c_S_0_0*c_S_2_2*d_S_0_0_by_r;
-  const T d_Sinv_det_by_L = d_S_2_2_by_L*t4;
-  const T d_Sinv_det_by_cx = t4*d_S_2_2_by_cx - T(2)*p_m0*c_S_0_0*c_S_1_2;
+  const T part_Sinv_det_wrt_S_0_0 = -t3 + T(2)*c_S_0_0*c_S_2_2;
+  const T part_Sinv_det_wrt_S_1_2 = -T(2)*c_S_0_0*c_S_1_2;
+  const T part_Sinv_det_wrt_S_2_2 = (c_S_0_0*c_S_0_0);
+  const T d_Sinv_det_by_m0 = part_Sinv_det_wrt_S_0_0 + part_Sinv_det_wrt_S_2_2*d_S_2_2_by_m0 + p_cx*part_Sinv_det_wrt_S_1_2;
+  const T d_Sinv_det_by_mw = T(4)*part_Sinv_det_wrt_S_0_0 + d_S_2_2_by_mw*part_Sinv_det_wrt_S_2_2;
+  const T d_Sinv_det_by_Ja = d_S_0_0_by_Ja*part_Sinv_det_wrt_S_0_0 + d_S_2_2_by_Ja*part_Sinv_det_wrt_S_2_2;
+  const T d_Sinv_det_by_Jd = T(4)*part_Sinv_det_wrt_S_2_2;
+  const T d_Sinv_det_by_r = part_Sinv_det_wrt_S_2_2*d_S_2_2_by_r + part_Sinv_det_wrt_S_0_0*d_S_0_0_by_r;
+  const T d_Sinv_det_by_L = d_S_2_2_by_L*part_Sinv_det_wrt_S_2_2;
+  const T d_Sinv_det_by_cx = part_Sinv_det_wrt_S_2_2*d_S_2_2_by_cx + p_m0*part_Sinv_det_wrt_S_1_2;
+  const T t4 = T(1)/c_Sinv_det;
+  const T part_Sinv_0_0_wrt_S_0_0 = t4*c_S_2_2;
+  const T part_Sinv_0_0_wrt_S_1_2 = -T(2)*t4*c_S_1_2;
+  const T part_Sinv_0_0_wrt_S_2_2 = c_S_0_0*t4;
   const T t5 = T(1)/(c_Sinv_det*c_Sinv_det);
-  const T t6 = T(1)/c_Sinv_det;
-  const T t7 = c_S_0_0*t6*d_S_2_2_by_m0;
-  const T t8 = t6*c_S_2_2;
-  const T t9 = -c_S_0_0*t5*c_S_2_2*d_Sinv_det_by_m0;
-  const T d_Sinv_0_0_by_m0 = t3*t5*d_Sinv_det_by_m0 + t7 + t8 - T(2)*p_cx*t6*c_S_1_2 + t9;
-  const T t10 = -d_Sinv_det_by_J0*c_S_0_0*t5*c_S_2_2;
-  const T t11 = c_S_0_0*t6;
-  const T d_Sinv_0_0_by_J0 = t10 + d_Sinv_det_by_J0*t3*t5 + t11;
-  const T t12 = T(4)*t6*c_S_2_2;
-  const T t13 = d_S_2_2_by_mw*c_S_0_0*t6;
-  const T t14 = -c_S_0_0*t5*c_S_2_2*d_Sinv_det_by_mw;
-  const T d_Sinv_0_0_by_mw = t3*t5*d_Sinv_det_by_mw + t12 + t13 + t14;
-  const T t15 = -c_S_0_0*t5*c_S_2_2*d_Sinv_det_by_Ja;
-  const T t16 = c_S_0_0*d_S_2_2_by_Ja*t6;
-  const T t17 = d_S_0_0_by_Ja*t6*c_S_2_2;
-  const T d_Sinv_0_0_by_Ja = t3*t5*d_Sinv_det_by_Ja + t15 + t16 + t17;
-  const T t18 = -d_Sinv_det_by_Jd*c_S_0_0*t5*c_S_2_2;
-  const T t19 = T(4)*c_S_0_0*t6;
-  const T d_Sinv_0_0_by_Jd = d_Sinv_det_by_Jd*t3*t5 + t18 + t19;
-  const T t20 = t6*c_S_2_2*d_S_0_0_by_r;
-  const T t21 = -d_Sinv_det_by_r*c_S_0_0*t5*c_S_2_2;
-  const T t22 = c_S_0_0*t6*d_S_2_2_by_r;
-  const T d_Sinv_0_0_by_r = t20 + t21 + t22 + d_Sinv_det_by_r*t3*t5;
-  const T t23 = d_S_2_2_by_L*c_S_0_0*t6;
-  const T t24 = -c_S_0_0*d_Sinv_det_by_L*t5*c_S_2_2;
-  const T d_Sinv_0_0_by_L = t3*d_Sinv_det_by_L*t5 + t23 + t24;
-  const T t25 = -c_S_0_0*t5*c_S_2_2*d_Sinv_det_by_cx;
-  const T t26 = c_S_0_0*t6*d_S_2_2_by_cx;
-  const T d_Sinv_0_0_by_cx = -T(2)*p_m0*t6*c_S_1_2 + t25 + t3*t5*d_Sinv_det_by_cx + t26;
-  const T d_Sinv_1_1_by_m0 = t7 + t8 + t9;
-  const T d_Sinv_1_1_by_J0 = t10 + t11;
-  const T d_Sinv_1_1_by_mw = t12 + t13 + t14;
-  const T d_Sinv_1_1_by_Ja = t15 + t16 + t17;
-  const T d_Sinv_1_1_by_Jd = t18 + t19;
-  const T d_Sinv_1_1_by_r = t20 + t21 + t22;
-  const T d_Sinv_1_1_by_L = t23 + t24;
-  const T d_Sinv_1_1_by_cx = t25 + t26;
-  const T d_Sinv_1_2_by_m0 = c_S_0_0*t5*c_S_1_2*d_Sinv_det_by_m0 - p_cx*c_S_0_0*t6 - t6*c_S_1_2;
-  const T d_Sinv_1_2_by_J0 = d_Sinv_det_by_J0*c_S_0_0*t5*c_S_1_2;
-  const T d_Sinv_1_2_by_mw = -T(4)*t6*c_S_1_2 + c_S_0_0*t5*c_S_1_2*d_Sinv_det_by_mw;
-  const T d_Sinv_1_2_by_Ja = c_S_0_0*t5*c_S_1_2*d_Sinv_det_by_Ja - d_S_0_0_by_Ja*t6*c_S_1_2;
-  const T d_Sinv_1_2_by_Jd = d_Sinv_det_by_Jd*c_S_0_0*t5*c_S_1_2;
-  const T d_Sinv_1_2_by_r = -t6*c_S_1_2*d_S_0_0_by_r + d_Sinv_det_by_r*c_S_0_0*t5*c_S_1_2;
-  const T d_Sinv_1_2_by_L = c_S_0_0*d_Sinv_det_by_L*t5*c_S_1_2;
-  const T d_Sinv_1_2_by_cx = -p_m0*c_S_0_0*t6 + c_S_0_0*t5*c_S_1_2*d_Sinv_det_by_cx;
-  const T d_Sinv_2_2_by_m0 = -t5*t4*d_Sinv_det_by_m0 + T(2)*c_S_0_0*t6;
-  const T d_Sinv_2_2_by_J0 = -d_Sinv_det_by_J0*t5*t4;
-  const T d_Sinv_2_2_by_mw = T(8)*c_S_0_0*t6 - t5*t4*d_Sinv_det_by_mw;
-  const T d_Sinv_2_2_by_Ja = -t5*t4*d_Sinv_det_by_Ja + T(2)*c_S_0_0*d_S_0_0_by_Ja*t6;
-  const T d_Sinv_2_2_by_Jd = -d_Sinv_det_by_Jd*t5*t4;
-  const T d_Sinv_2_2_by_r = -d_Sinv_det_by_r*t5*t4 + T(2)*c_S_0_0*t6*d_S_0_0_by_r;
-  const T d_Sinv_2_2_by_L = -d_Sinv_det_by_L*t5*t4;
-  const T d_Sinv_2_2_by_cx = -t5*t4*d_Sinv_det_by_cx;
-  const T t27 = sqrt(T(2));
-  const T d_G_0_0_by_r = T(0.5)*t0*t27;
-  const T d_G_0_2_by_r = -T(0.5)*t0*t27;
+  const T part_Sinv_1_1_wrt_Sinv_det = -c_S_0_0*t5*c_S_2_2;
+  const T part_Sinv_0_0_wrt_Sinv_det = t3*t5 + part_Sinv_1_1_wrt_Sinv_det;
+  const T t6 = part_Sinv_0_0_wrt_S_2_2*d_S_2_2_by_m0;
+  const T d_Sinv_0_0_by_m0 = part_Sinv_0_0_wrt_S_1_2*p_cx + t6 + part_Sinv_0_0_wrt_S_0_0 + part_Sinv_0_0_wrt_Sinv_det*d_Sinv_det_by_m0;
+  const T d_Sinv_0_0_by_J0 = part_Sinv_0_0_wrt_S_2_2 + part_Sinv_0_0_wrt_Sinv_det*part_Sinv_det_wrt_S_2_2;
+  const T t7 = T(4)*t4*c_S_2_2;
+  const T t8 = d_S_2_2_by_mw*part_Sinv_0_0_wrt_S_2_2;
+  const T d_Sinv_0_0_by_mw = t7 + t8 + part_Sinv_0_0_wrt_Sinv_det*d_Sinv_det_by_mw;
+  const T t9 = d_S_0_0_by_Ja*part_Sinv_0_0_wrt_S_0_0;
+  const T t10 = part_Sinv_0_0_wrt_S_2_2*d_S_2_2_by_Ja;
+  const T d_Sinv_0_0_by_Ja = t9 + t10 + part_Sinv_0_0_wrt_Sinv_det*d_Sinv_det_by_Ja;
+  const T t11 = T(4)*c_S_0_0*t4;
+  const T d_Sinv_0_0_by_Jd = t11 + d_Sinv_det_by_Jd*part_Sinv_0_0_wrt_Sinv_det;
+  const T t12 = part_Sinv_0_0_wrt_S_2_2*d_S_2_2_by_r;
+  const T t13 = part_Sinv_0_0_wrt_S_0_0*d_S_0_0_by_r;
+  const T d_Sinv_0_0_by_r = t12 + t13 + part_Sinv_0_0_wrt_Sinv_det*d_Sinv_det_by_r;
+  const T t14 = d_S_2_2_by_L*part_Sinv_0_0_wrt_S_2_2;
+  const T d_Sinv_0_0_by_L = d_Sinv_det_by_L*part_Sinv_0_0_wrt_Sinv_det + t14;
+  const T t15 = part_Sinv_0_0_wrt_S_2_2*d_S_2_2_by_cx;
+  const T d_Sinv_0_0_by_cx = part_Sinv_0_0_wrt_S_1_2*p_m0 + t15 + part_Sinv_0_0_wrt_Sinv_det*d_Sinv_det_by_cx;
+  const T d_Sinv_1_1_by_m0 = t6 + d_Sinv_det_by_m0*part_Sinv_1_1_wrt_Sinv_det + part_Sinv_0_0_wrt_S_0_0;
+  const T d_Sinv_1_1_by_J0 = part_Sinv_0_0_wrt_S_2_2 + part_Sinv_det_wrt_S_2_2*part_Sinv_1_1_wrt_Sinv_det;
+  const T d_Sinv_1_1_by_mw = part_Sinv_1_1_wrt_Sinv_det*d_Sinv_det_by_mw + t7 + t8;
+  const T d_Sinv_1_1_by_Ja = t9 + d_Sinv_det_by_Ja*part_Sinv_1_1_wrt_Sinv_det + t10;
+  const T d_Sinv_1_1_by_Jd = t11 + d_Sinv_det_by_Jd*part_Sinv_1_1_wrt_Sinv_det;
+  const T d_Sinv_1_1_by_r = t12 + d_Sinv_det_by_r*part_Sinv_1_1_wrt_Sinv_det + t13;
+  const T d_Sinv_1_1_by_L = d_Sinv_det_by_L*part_Sinv_1_1_wrt_Sinv_det + t14;
+  const T d_Sinv_1_1_by_cx = t15 + d_Sinv_det_by_cx*part_Sinv_1_1_wrt_Sinv_det;
+  const T part_Sinv_1_2_wrt_S_0_0 = -t4*c_S_1_2;
+  const T part_Sinv_1_2_wrt_S_1_2 = -c_S_0_0*t4;
+  const T part_Sinv_1_2_wrt_Sinv_det = c_S_0_0*t5*c_S_1_2;
+  const T d_Sinv_1_2_by_m0 = part_Sinv_1_2_wrt_S_0_0 + p_cx*part_Sinv_1_2_wrt_S_1_2 + part_Sinv_1_2_wrt_Sinv_det*d_Sinv_det_by_m0;
+  const T d_Sinv_1_2_by_J0 = part_Sinv_1_2_wrt_Sinv_det*part_Sinv_det_wrt_S_2_2;
+  const T d_Sinv_1_2_by_mw = part_Sinv_1_2_wrt_Sinv_det*d_Sinv_det_by_mw - T(4)*t4*c_S_1_2;
+  const T d_Sinv_1_2_by_Ja = part_Sinv_1_2_wrt_Sinv_det*d_Sinv_det_by_Ja + part_Sinv_1_2_wrt_S_0_0*d_S_0_0_by_Ja;
+  const T d_Sinv_1_2_by_Jd = d_Sinv_det_by_Jd*part_Sinv_1_2_wrt_Sinv_det;
+  const T d_Sinv_1_2_by_r = part_Sinv_1_2_wrt_Sinv_det*d_Sinv_det_by_r + part_Sinv_1_2_wrt_S_0_0*d_S_0_0_by_r;
+  const T d_Sinv_1_2_by_L = d_Sinv_det_by_L*part_Sinv_1_2_wrt_Sinv_det;
+  const T d_Sinv_1_2_by_cx = part_Sinv_1_2_wrt_Sinv_det*d_Sinv_det_by_cx + p_m0*part_Sinv_1_2_wrt_S_1_2;
+  const T part_Sinv_2_2_wrt_S_0_0 = T(2)*c_S_0_0*t4;
+  const T part_Sinv_2_2_wrt_Sinv_det = -t5*part_Sinv_det_wrt_S_2_2;
+  const T d_Sinv_2_2_by_m0 = part_Sinv_2_2_wrt_S_0_0 + part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_m0;
+  const T d_Sinv_2_2_by_J0 = part_Sinv_2_2_wrt_Sinv_det*part_Sinv_det_wrt_S_2_2;
+  const T d_Sinv_2_2_by_mw = T(8)*c_S_0_0*t4 + part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_mw;
+  const T d_Sinv_2_2_by_Ja = part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_Ja + d_S_0_0_by_Ja*part_Sinv_2_2_wrt_S_0_0;
+  const T d_Sinv_2_2_by_Jd = part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_Jd;
+  const T d_Sinv_2_2_by_r = part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_r + part_Sinv_2_2_wrt_S_0_0*d_S_0_0_by_r;
+  const T d_Sinv_2_2_by_L = part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_L;
+  const T d_Sinv_2_2_by_cx = part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_cx;
+  const T t16 = sqrt(T(2));
+  const T d_G_0_0_by_r = T(0.5)*t0*t16;
+  const T d_G_0_2_by_r = -T(0.5)*t0*t16;
   const T d_G_2_0_by_r = -t0*p_L;
   const T d_G_2_0_by_L = T(1)/p_r;
   const T d_H_0_0_by_m0 = c_G_0_0*d_Sinv_0_0_by_m0;
-  const T d_H_0_0_by_J0 = c_G_0_0*d_Sinv_0_0_by_J0;
+  const T d_H_0_0_by_J0 = d_Sinv_0_0_by_J0*c_G_0_0;
   const T d_H_0_0_by_mw = c_G_0_0*d_Sinv_0_0_by_mw;
   const T d_H_0_0_by_Ja = c_G_0_0*d_Sinv_0_0_by_Ja;
   const T d_H_0_0_by_Jd = c_G_0_0*d_Sinv_0_0_by_Jd;
-  const T d_H_0_0_by_r = c_G_0_0*d_Sinv_0_0_by_r + c_Sinv_0_0*d_G_0_0_by_r;
+  const T d_H_0_0_by_r = c_Sinv_0_0*d_G_0_0_by_r + c_G_0_0*d_Sinv_0_0_by_r;
   const T d_H_0_0_by_L = c_G_0_0*d_Sinv_0_0_by_L;
   const T d_H_0_0_by_cx = c_G_0_0*d_Sinv_0_0_by_cx;
   const T d_H_0_2_by_m0 = c_G_0_2*d_Sinv_0_0_by_m0;
-  const T d_H_0_2_by_J0 = c_G_0_2*d_Sinv_0_0_by_J0;
+  const T d_H_0_2_by_J0 = d_Sinv_0_0_by_J0*c_G_0_2;
   const T d_H_0_2_by_mw = c_G_0_2*d_Sinv_0_0_by_mw;
   const T d_H_0_2_by_Ja = c_G_0_2*d_Sinv_0_0_by_Ja;
   const T d_H_0_2_by_Jd = c_G_0_2*d_Sinv_0_0_by_Jd;
-  const T d_H_0_2_by_r = c_G_0_2*d_Sinv_0_0_by_r + d_G_0_2_by_r*c_Sinv_0_0;
+  const T d_H_0_2_by_r = d_G_0_2_by_r*c_Sinv_0_0 + c_G_0_2*d_Sinv_0_0_by_r;
   const T d_H_0_2_by_L = c_G_0_2*d_Sinv_0_0_by_L;
   const T d_H_0_2_by_cx = c_G_0_2*d_Sinv_0_0_by_cx;
-  const T t28 = d_Sinv_1_2_by_m0*c_G_2_0;
-  const T d_H_1_0_by_m0 = t28 + c_G_0_2*d_Sinv_1_1_by_m0;
-  const T t29 = d_Sinv_1_2_by_J0*c_G_2_0;
-  const T d_H_1_0_by_J0 = c_G_0_2*d_Sinv_1_1_by_J0 + t29;
-  const T t30 = d_Sinv_1_2_by_mw*c_G_2_0;
-  const T d_H_1_0_by_mw = c_G_0_2*d_Sinv_1_1_by_mw + t30;
-  const T t31 = d_Sinv_1_2_by_Ja*c_G_2_0;
-  const T d_H_1_0_by_Ja = t31 + c_G_0_2*d_Sinv_1_1_by_Ja;
-  const T t32 = d_Sinv_1_2_by_Jd*c_G_2_0;
-  const T d_H_1_0_by_Jd = c_G_0_2*d_Sinv_1_1_by_Jd + t32;
-  const T t33 = c_Sinv_1_2*d_G_2_0_by_r;
-  const T t34 = d_Sinv_1_2_by_r*c_G_2_0;
-  const T d_H_1_0_by_r = d_G_0_2_by_r*c_Sinv_1_1 + t33 + t34 + c_G_0_2*d_Sinv_1_1_by_r;
-  const T t35 = d_G_2_0_by_L*c_Sinv_1_2;
-  const T t36 = d_Sinv_1_2_by_L*c_G_2_0;
-  const T d_H_1_0_by_L = t35 + t36 + c_G_0_2*d_Sinv_1_1_by_L;
-  const T t37 = d_Sinv_1_2_by_cx*c_G_2_0;
-  const T d_H_1_0_by_cx = t37 + c_G_0_2*d_Sinv_1_1_by_cx;
-  const T d_H_1_1_by_m0 = t28 + c_G_0_0*d_Sinv_1_1_by_m0;
-  const T d_H_1_1_by_J0 = c_G_0_0*d_Sinv_1_1_by_J0 + t29;
-  const T d_H_1_1_by_mw = c_G_0_0*d_Sinv_1_1_by_mw + t30;
-  const T d_H_1_1_by_Ja = t31 + c_G_0_0*d_Sinv_1_1_by_Ja;
-  const T d_H_1_1_by_Jd = c_G_0_0*d_Sinv_1_1_by_Jd + t32;
-  const T d_H_1_1_by_r = t33 + c_Sinv_1_1*d_G_0_0_by_r + t34 + c_G_0_0*d_Sinv_1_1_by_r;
-  const T d_H_1_1_by_L = t35 + t36 + c_G_0_0*d_Sinv_1_1_by_L;
-  const T d_H_1_1_by_cx = t37 + c_G_0_0*d_Sinv_1_1_by_cx;
-  const T t38 = d_Sinv_2_2_by_m0*c_G_2_0;
-  const T d_H_2_0_by_m0 = t38 + c_G_0_2*d_Sinv_1_2_by_m0;
-  const T t39 = d_Sinv_2_2_by_J0*c_G_2_0;
-  const T d_H_2_0_by_J0 = t39 + c_G_0_2*d_Sinv_1_2_by_J0;
-  const T t40 = d_Sinv_2_2_by_mw*c_G_2_0;
-  const T d_H_2_0_by_mw = t40 + c_G_0_2*d_Sinv_1_2_by_mw;
-  const T t41 = d_Sinv_2_2_by_Ja*c_G_2_0;
-  const T d_H_2_0_by_Ja = c_G_0_2*d_Sinv_1_2_by_Ja + t41;
-  const T t42 = d_Sinv_2_2_by_Jd*c_G_2_0;
-  const T d_H_2_0_by_Jd = c_G_0_2*d_Sinv_1_2_by_Jd + t42;
-  const T t43 = c_Sinv_2_2*d_G_2_0_by_r;
-  const T t44 = d_Sinv_2_2_by_r*c_G_2_0;
-  const T d_H_2_0_by_r = t43 + c_G_0_2*d_Sinv_1_2_by_r + t44 + d_G_0_2_by_r*c_Sinv_1_2;
-  const T t45 = d_Sinv_2_2_by_L*c_G_2_0;
-  const T t46 = d_G_2_0_by_L*c_Sinv_2_2;
-  const T d_H_2_0_by_L = c_G_0_2*d_Sinv_1_2_by_L + t45 + t46;
-  const T t47 = d_Sinv_2_2_by_cx*c_G_2_0;
-  const T d_H_2_0_by_cx = c_G_0_2*d_Sinv_1_2_by_cx + t47;
-  const T d_H_2_1_by_m0 = t38 + c_G_0_0*d_Sinv_1_2_by_m0;
-  const T d_H_2_1_by_J0 = t39 + c_G_0_0*d_Sinv_1_2_by_J0;
-  const T d_H_2_1_by_mw = t40 + c_G_0_0*d_Sinv_1_2_by_mw;
-  const T d_H_2_1_by_Ja = c_G_0_0*d_Sinv_1_2_by_Ja + t41;
-  const T d_H_2_1_by_Jd = c_G_0_0*d_Sinv_1_2_by_Jd + t42;
-  const T d_H_2_1_by_r = t43 + c_G_0_0*d_Sinv_1_2_by_r + t44 + c_Sinv_1_2*d_G_0_0_by_r;
-  const T d_H_2_1_by_L = c_G_0_0*d_Sinv_1_2_by_L + t45 + t46;
-  const T d_H_2_1_by_cx = c_G_0_0*d_Sinv_1_2_by_cx + t47;
-  const T t48 = (x_omega*x_omega);
+  const T t17 = d_Sinv_1_2_by_m0*c_G_2_0;
+  const T d_H_1_0_by_m0 = c_G_0_2*d_Sinv_1_1_by_m0 + t17;
+  const T t18 = d_Sinv_1_2_by_J0*c_G_2_0;
+  const T d_H_1_0_by_J0 = t18 + c_G_0_2*d_Sinv_1_1_by_J0;
+  const T t19 = d_Sinv_1_2_by_mw*c_G_2_0;
+  const T d_H_1_0_by_mw = t19 + c_G_0_2*d_Sinv_1_1_by_mw;
+  const T t20 = d_Sinv_1_2_by_Ja*c_G_2_0;
+  const T d_H_1_0_by_Ja = c_G_0_2*d_Sinv_1_1_by_Ja + t20;
+  const T t21 = d_Sinv_1_2_by_Jd*c_G_2_0;
+  const T d_H_1_0_by_Jd = t21 + c_G_0_2*d_Sinv_1_1_by_Jd;
+  const T t22 = d_Sinv_1_2_by_r*c_G_2_0;
+  const T t23 = c_Sinv_1_2*d_G_2_0_by_r;
+  const T d_H_1_0_by_r = t22 + c_G_0_2*d_Sinv_1_1_by_r + d_G_0_2_by_r*c_Sinv_1_1 + t23;
+  const T t24 = d_G_2_0_by_L*c_Sinv_1_2;
+  const T t25 = d_Sinv_1_2_by_L*c_G_2_0;
+  const T d_H_1_0_by_L = t24 + d_Sinv_1_1_by_L*c_G_0_2 + t25;
+  const T t26 = d_Sinv_1_2_by_cx*c_G_2_0;
+  const T d_H_1_0_by_cx = c_G_0_2*d_Sinv_1_1_by_cx + t26;
+  const T d_H_1_1_by_m0 = c_G_0_0*d_Sinv_1_1_by_m0 + t17;
+  const T d_H_1_1_by_J0 = t18 + c_G_0_0*d_Sinv_1_1_by_J0;
+  const T d_H_1_1_by_mw = t19 + c_G_0_0*d_Sinv_1_1_by_mw;
+  const T d_H_1_1_by_Ja = c_G_0_0*d_Sinv_1_1_by_Ja + t20;
+  const T d_H_1_1_by_Jd = t21 + c_G_0_0*d_Sinv_1_1_by_Jd;
+  const T d_H_1_1_by_r = t22 + c_G_0_0*d_Sinv_1_1_by_r + t23 + c_Sinv_1_1*d_G_0_0_by_r;
+  const T d_H_1_1_by_L = t24 + d_Sinv_1_1_by_L*c_G_0_0 + t25;
+  const T d_H_1_1_by_cx = c_G_0_0*d_Sinv_1_1_by_cx + t26;
+  const T t27 = d_Sinv_2_2_by_m0*c_G_2_0;
+  const T d_H_2_0_by_m0 = c_G_0_2*d_Sinv_1_2_by_m0 + t27;
+  const T t28 = d_Sinv_2_2_by_J0*c_G_2_0;
+  const T d_H_2_0_by_J0 = t28 + c_G_0_2*d_Sinv_1_2_by_J0;
+  const T t29 = d_Sinv_2_2_by_mw*c_G_2_0;
+  const T d_H_2_0_by_mw = t29 + c_G_0_2*d_Sinv_1_2_by_mw;
+  const T t30 = d_Sinv_2_2_by_Ja*c_G_2_0;
+  const T d_H_2_0_by_Ja = t30 + c_G_0_2*d_Sinv_1_2_by_Ja;
+  const T t31 = d_Sinv_2_2_by_Jd*c_G_2_0;
+  const T d_H_2_0_by_Jd = t31 + c_G_0_2*d_Sinv_1_2_by_Jd;
+  const T t32 = c_Sinv_2_2*d_G_2_0_by_r;
+  const T t33 = d_Sinv_2_2_by_r*c_G_2_0;
+  const T d_H_2_0_by_r = t32 + t33 + c_G_0_2*d_Sinv_1_2_by_r + d_G_0_2_by_r*c_Sinv_1_2;
+  const T t34 = d_Sinv_2_2_by_L*c_G_2_0;
+  const T t35 = d_G_2_0_by_L*c_Sinv_2_2;
+  const T d_H_2_0_by_L = t34 + t35 + c_G_0_2*d_Sinv_1_2_by_L;
+  const T t36 = d_Sinv_2_2_by_cx*c_G_2_0;
+  const T d_H_2_0_by_cx = c_G_0_2*d_Sinv_1_2_by_cx + t36;
+  const T d_H_2_1_by_m0 = c_G_0_0*d_Sinv_1_2_by_m0 + t27;
+  const T d_H_2_1_by_J0 = t28 + c_G_0_0*d_Sinv_1_2_by_J0;
+  const T d_H_2_1_by_mw = t29 + c_G_0_0*d_Sinv_1_2_by_mw;
+  const T d_H_2_1_by_Ja = t30 + c_G_0_0*d_Sinv_1_2_by_Ja;
+  const T d_H_2_1_by_Jd = t31 + c_G_0_0*d_Sinv_1_2_by_Jd;
+  const T d_H_2_1_by_r = t32 + t33 + c_Sinv_1_2*d_G_0_0_by_r + c_G_0_0*d_Sinv_1_2_by_r;
+  const T d_H_2_1_by_L = t34 + t35 + c_G_0_0*d_Sinv_1_2_by_L;
+  const T d_H_2_1_by_cx = c_G_0_0*d_Sinv_1_2_by_cx + t36;
+  const T t37 = (x_omega*x_omega);
   J[0] = T(0);
   J[1] = T(0);
   J[2] = T(0);
@@ -647,30 +648,30 @@ void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) {
   J[21] = T(0);
   J[22] = T(0);
   J[23] = T(0);
-  J[24] = x_v2*x_omega*c_Sinv_0_0 + d_H_0_2_by_m0*u_tau_fr + d_H_0_0_by_m0*u_tau_rl + d_H_0_2_by_m0*u_tau_rr + d_H_0_0_by_m0*u_tau_fl + x_v2*x_omega*d_Sinv_0_0_by_m0*c_P_0_0 + c_P_1_2*t48*d_Sinv_0_0_by_m0 + p_cx*c_Sinv_0_0*t48;
-  J[25] = x_v2*x_omega*d_Sinv_0_0_by_J0*c_P_0_0 + d_H_0_2_by_J0*u_tau_rr + d_H_0_2_by_J0*u_tau_fr + c_P_1_2*t48*d_Sinv_0_0_by_J0 + d_H_0_0_by_J0*u_tau_fl + d_H_0_0_by_J0*u_tau_rl;
-  J[26] = d_H_0_2_by_mw*u_tau_fr + T(4)*x_v2*x_omega*c_Sinv_0_0 + c_P_1_2*d_Sinv_0_0_by_mw*t48 + d_H_0_2_by_mw*u_tau_rr + d_H_0_0_by_mw*u_tau_rl + d_H_0_0_by_mw*u_tau_fl + d_Sinv_0_0_by_mw*x_v2*x_omega*c_P_0_0;
-  J[27] = d_H_0_2_by_Ja*u_tau_fr + c_P_1_2*t48*d_Sinv_0_0_by_Ja + d_H_0_0_by_Ja*u_tau_rl + d_H_0_0_by_Ja*u_tau_fl + x_v2*x_omega*c_P_0_0*d_Sinv_0_0_by_Ja + d_H_0_2_by_Ja*u_tau_rr;
-  J[28] = c_P_1_2*t48*d_Sinv_0_0_by_Jd + d_H_0_2_by_Jd*u_tau_fr + d_H_0_2_by_Jd*u_tau_rr + x_v2*x_omega*d_Sinv_0_0_by_Jd*c_P_0_0 + d_H_0_0_by_Jd*u_tau_fl + d_H_0_0_by_Jd*u_tau_rl;
-  J[29] = d_H_0_0_by_r*u_tau_rl + d_H_0_0_by_r*u_tau_fl + c_P_1_2*d_Sinv_0_0_by_r*t48 + d_Sinv_0_0_by_r*x_v2*x_omega*c_P_0_0 + d_H_0_2_by_r*u_tau_fr + d_H_0_2_by_r*u_tau_rr;
-  J[30] = d_H_0_2_by_L*u_tau_rr + d_H_0_2_by_L*u_tau_fr + c_P_1_2*t48*d_Sinv_0_0_by_L + d_H_0_0_by_L*u_tau_rl + x_v2*x_omega*c_P_0_0*d_Sinv_0_0_by_L + d_H_0_0_by_L*u_tau_fl;
-  J[31] = d_H_0_2_by_cx*u_tau_fr + c_P_1_2*t48*d_Sinv_0_0_by_cx + d_H_0_2_by_cx*u_tau_rr + x_v2*x_omega*d_Sinv_0_0_by_cx*c_P_0_0 + d_H_0_0_by_cx*u_tau_fl + p_m0*c_Sinv_0_0*t48 + d_H_0_0_by_cx*u_tau_rl;
-  J[32] = d_H_1_1_by_m0*u_tau_rr + d_H_1_1_by_m0*u_tau_rl - p_cx*x_v1*x_omega*c_Sinv_1_2 + d_H_1_0_by_m0*u_tau_fr + d_H_1_0_by_m0*u_tau_fl - c_P_1_2*x_v1*x_omega*d_Sinv_1_2_by_m0 - x_v1*x_omega*d_Sinv_1_1_by_m0*c_P_0_0 - x_v1*x_omega*c_Sinv_1_1;
-  J[33] = -x_v1*x_omega*d_Sinv_1_1_by_J0*c_P_0_0 + d_H_1_1_by_J0*u_tau_rl + d_H_1_1_by_J0*u_tau_rr + d_H_1_0_by_J0*u_tau_fl + d_H_1_0_by_J0*u_tau_fr - c_P_1_2*x_v1*x_omega*d_Sinv_1_2_by_J0;
-  J[34] = d_H_1_0_by_mw*u_tau_fl + d_H_1_0_by_mw*u_tau_fr + d_H_1_1_by_mw*u_tau_rl + d_H_1_1_by_mw*u_tau_rr - d_Sinv_1_1_by_mw*x_v1*x_omega*c_P_0_0 - c_P_1_2*x_v1*x_omega*d_Sinv_1_2_by_mw - T(4)*x_v1*x_omega*c_Sinv_1_1;
-  J[35] = d_H_1_0_by_Ja*u_tau_fr + d_H_1_0_by_Ja*u_tau_fl - x_v1*x_omega*d_Sinv_1_1_by_Ja*c_P_0_0 - c_P_1_2*d_Sinv_1_2_by_Ja*x_v1*x_omega + d_H_1_1_by_Ja*u_tau_rr + d_H_1_1_by_Ja*u_tau_rl;
-  J[36] = d_H_1_1_by_Jd*u_tau_rr + d_H_1_1_by_Jd*u_tau_rl + d_H_1_0_by_Jd*u_tau_fl + d_H_1_0_by_Jd*u_tau_fr - d_Sinv_1_1_by_Jd*x_v1*x_omega*c_P_0_0 - c_P_1_2*d_Sinv_1_2_by_Jd*x_v1*x_omega;
-  J[37] = d_H_1_0_by_r*u_tau_fl + d_H_1_0_by_r*u_tau_fr + d_H_1_1_by_r*u_tau_rr + d_H_1_1_by_r*u_tau_rl - c_P_1_2*d_Sinv_1_2_by_r*x_v1*x_omega - x_v1*x_omega*d_Sinv_1_1_by_r*c_P_0_0;
-  J[38] = -c_P_1_2*d_Sinv_1_2_by_L*x_v1*x_omega + d_H_1_1_by_L*u_tau_rr + d_H_1_1_by_L*u_tau_rl + d_H_1_0_by_L*u_tau_fl + d_H_1_0_by_L*u_tau_fr - x_v1*x_omega*c_P_0_0*d_Sinv_1_1_by_L;
-  J[39] = -x_v1*x_omega*d_Sinv_1_1_by_cx*c_P_0_0 - c_P_1_2*d_Sinv_1_2_by_cx*x_v1*x_omega + d_H_1_0_by_cx*u_tau_fl + d_H_1_0_by_cx*u_tau_fr + d_H_1_1_by_cx*u_tau_rr + d_H_1_1_by_cx*u_tau_rl - p_m0*x_v1*x_omega*c_Sinv_1_2;
-  J[40] = d_H_2_1_by_m0*u_tau_rl + d_H_2_1_by_m0*u_tau_rr - p_cx*c_Sinv_2_2*x_v1*x_omega - c_P_1_2*x_v1*x_omega*d_Sinv_2_2_by_m0 + d_H_2_0_by_m0*u_tau_fl + d_H_2_0_by_m0*u_tau_fr - x_v1*x_omega*c_P_0_0*d_Sinv_1_2_by_m0 - x_v1*x_omega*c_Sinv_1_2;
-  J[41] = -x_v1*x_omega*d_Sinv_1_2_by_J0*c_P_0_0 + d_H_2_1_by_J0*u_tau_rl + d_H_2_1_by_J0*u_tau_rr + d_H_2_0_by_J0*u_tau_fr + d_H_2_0_by_J0*u_tau_fl - c_P_1_2*x_v1*x_omega*d_Sinv_2_2_by_J0;
-  J[42] = d_H_2_0_by_mw*u_tau_fl + d_H_2_0_by_mw*u_tau_fr + d_H_2_1_by_mw*u_tau_rl + d_H_2_1_by_mw*u_tau_rr - c_P_1_2*d_Sinv_2_2_by_mw*x_v1*x_omega - T(4)*x_v1*x_omega*c_Sinv_1_2 - x_v1*x_omega*d_Sinv_1_2_by_mw*c_P_0_0;
-  J[43] = -d_Sinv_1_2_by_Ja*x_v1*x_omega*c_P_0_0 - c_P_1_2*x_v1*x_omega*d_Sinv_2_2_by_Ja + d_H_2_0_by_Ja*u_tau_fl + d_H_2_0_by_Ja*u_tau_fr + d_H_2_1_by_Ja*u_tau_rr + d_H_2_1_by_Ja*u_tau_rl;
-  J[44] = -d_Sinv_1_2_by_Jd*x_v1*x_omega*c_P_0_0 + d_H_2_0_by_Jd*u_tau_fr + d_H_2_0_by_Jd*u_tau_fl - c_P_1_2*x_v1*x_omega*d_Sinv_2_2_by_Jd + d_H_2_1_by_Jd*u_tau_rr + d_H_2_1_by_Jd*u_tau_rl;
-  J[45] = -d_Sinv_1_2_by_r*x_v1*x_omega*c_P_0_0 + d_H_2_1_by_r*u_tau_rl + d_H_2_1_by_r*u_tau_rr - c_P_1_2*x_v1*x_omega*d_Sinv_2_2_by_r + d_H_2_0_by_r*u_tau_fr + d_H_2_0_by_r*u_tau_fl;
-  J[46] = -c_P_1_2*d_Sinv_2_2_by_L*x_v1*x_omega + u_tau_fl*d_H_2_0_by_L + u_tau_fr*d_H_2_0_by_L - d_Sinv_1_2_by_L*x_v1*x_omega*c_P_0_0 + d_H_2_1_by_L*u_tau_rr + d_H_2_1_by_L*u_tau_rl;
-  J[47] = -p_m0*c_Sinv_2_2*x_v1*x_omega - d_Sinv_1_2_by_cx*x_v1*x_omega*c_P_0_0 + d_H_2_0_by_cx*u_tau_fr + d_H_2_0_by_cx*u_tau_fl - c_P_1_2*d_Sinv_2_2_by_cx*x_v1*x_omega + d_H_2_1_by_cx*u_tau_rl + d_H_2_1_by_cx*u_tau_rr;
+  J[24] = x_v2*x_omega*d_Sinv_0_0_by_m0*c_P_0_0 + d_H_0_0_by_m0*u_tau_fl + d_H_0_0_by_m0*u_tau_rl + x_v2*x_omega*c_Sinv_0_0 + c_P_1_2*t37*d_Sinv_0_0_by_m0 + d_H_0_2_by_m0*u_tau_rr + p_cx*c_Sinv_0_0*t37 + d_H_0_2_by_m0*u_tau_fr;
+  J[25] = d_H_0_0_by_J0*u_tau_fl + d_H_0_2_by_J0*u_tau_fr + d_Sinv_0_0_by_J0*x_v2*x_omega*c_P_0_0 + d_H_0_0_by_J0*u_tau_rl + d_H_0_2_by_J0*u_tau_rr + d_Sinv_0_0_by_J0*c_P_1_2*t37;
+  J[26] = T(4)*x_v2*x_omega*c_Sinv_0_0 + d_H_0_0_by_mw*u_tau_fl + d_H_0_2_by_mw*u_tau_rr + d_H_0_2_by_mw*u_tau_fr + c_P_1_2*d_Sinv_0_0_by_mw*t37 + d_Sinv_0_0_by_mw*x_v2*x_omega*c_P_0_0 + d_H_0_0_by_mw*u_tau_rl;
+  J[27] = c_P_1_2*d_Sinv_0_0_by_Ja*t37 + d_H_0_0_by_Ja*u_tau_fl + d_H_0_0_by_Ja*u_tau_rl + d_H_0_2_by_Ja*u_tau_fr + d_H_0_2_by_Ja*u_tau_rr + d_Sinv_0_0_by_Ja*x_v2*x_omega*c_P_0_0;
+  J[28] = x_v2*x_omega*d_Sinv_0_0_by_Jd*c_P_0_0 + d_H_0_0_by_Jd*u_tau_rl + d_H_0_0_by_Jd*u_tau_fl + d_H_0_2_by_Jd*u_tau_rr + d_H_0_2_by_Jd*u_tau_fr + c_P_1_2*t37*d_Sinv_0_0_by_Jd;
+  J[29] = d_H_0_0_by_r*u_tau_fl + c_P_1_2*t37*d_Sinv_0_0_by_r + d_H_0_0_by_r*u_tau_rl + d_H_0_2_by_r*u_tau_fr + x_v2*x_omega*c_P_0_0*d_Sinv_0_0_by_r + d_H_0_2_by_r*u_tau_rr;
+  J[30] = d_H_0_2_by_L*u_tau_rr + d_H_0_2_by_L*u_tau_fr + d_H_0_0_by_L*u_tau_rl + d_Sinv_0_0_by_L*x_v2*x_omega*c_P_0_0 + c_P_1_2*d_Sinv_0_0_by_L*t37 + d_H_0_0_by_L*u_tau_fl;
+  J[31] = u_tau_fr*d_H_0_2_by_cx + u_tau_fl*d_H_0_0_by_cx + c_P_1_2*t37*d_Sinv_0_0_by_cx + d_H_0_2_by_cx*u_tau_rr + d_H_0_0_by_cx*u_tau_rl + x_v2*x_omega*d_Sinv_0_0_by_cx*c_P_0_0 + p_m0*c_Sinv_0_0*t37;
+  J[32] = -x_v1*x_omega*c_Sinv_1_1 - c_P_1_2*d_Sinv_1_2_by_m0*x_v1*x_omega - p_cx*x_v1*x_omega*c_Sinv_1_2 + d_H_1_0_by_m0*u_tau_fl + d_H_1_0_by_m0*u_tau_fr + d_H_1_1_by_m0*u_tau_rr + d_H_1_1_by_m0*u_tau_rl - d_Sinv_1_1_by_m0*x_v1*x_omega*c_P_0_0;
+  J[33] = -d_Sinv_1_1_by_J0*x_v1*x_omega*c_P_0_0 - c_P_1_2*x_v1*x_omega*d_Sinv_1_2_by_J0 + d_H_1_0_by_J0*u_tau_fr + d_H_1_0_by_J0*u_tau_fl + d_H_1_1_by_J0*u_tau_rl + d_H_1_1_by_J0*u_tau_rr;
+  J[34] = d_H_1_0_by_mw*u_tau_fr + d_H_1_0_by_mw*u_tau_fl + d_H_1_1_by_mw*u_tau_rl + d_H_1_1_by_mw*u_tau_rr - T(4)*x_v1*x_omega*c_Sinv_1_1 - c_P_1_2*x_v1*x_omega*d_Sinv_1_2_by_mw - x_v1*x_omega*c_P_0_0*d_Sinv_1_1_by_mw;
+  J[35] = d_H_1_0_by_Ja*u_tau_fr + d_H_1_0_by_Ja*u_tau_fl + d_H_1_1_by_Ja*u_tau_rl + d_H_1_1_by_Ja*u_tau_rr - c_P_1_2*x_v1*x_omega*d_Sinv_1_2_by_Ja - x_v1*x_omega*d_Sinv_1_1_by_Ja*c_P_0_0;
+  J[36] = d_H_1_1_by_Jd*u_tau_rl + d_H_1_1_by_Jd*u_tau_rr - x_v1*x_omega*d_Sinv_1_1_by_Jd*c_P_0_0 - c_P_1_2*x_v1*x_omega*d_Sinv_1_2_by_Jd + d_H_1_0_by_Jd*u_tau_fl + d_H_1_0_by_Jd*u_tau_fr;
+  J[37] = u_tau_fr*d_H_1_0_by_r + u_tau_fl*d_H_1_0_by_r - x_v1*x_omega*d_Sinv_1_1_by_r*c_P_0_0 - c_P_1_2*x_v1*x_omega*d_Sinv_1_2_by_r + d_H_1_1_by_r*u_tau_rl + d_H_1_1_by_r*u_tau_rr;
+  J[38] = -c_P_1_2*d_Sinv_1_2_by_L*x_v1*x_omega - d_Sinv_1_1_by_L*x_v1*x_omega*c_P_0_0 + d_H_1_0_by_L*u_tau_fl + d_H_1_0_by_L*u_tau_fr + d_H_1_1_by_L*u_tau_rl + d_H_1_1_by_L*u_tau_rr;
+  J[39] = u_tau_fr*d_H_1_0_by_cx - c_P_1_2*d_Sinv_1_2_by_cx*x_v1*x_omega + u_tau_fl*d_H_1_0_by_cx - p_m0*x_v1*x_omega*c_Sinv_1_2 - x_v1*x_omega*c_P_0_0*d_Sinv_1_1_by_cx + d_H_1_1_by_cx*u_tau_rl + d_H_1_1_by_cx*u_tau_rr;
+  J[40] = -d_Sinv_1_2_by_m0*x_v1*x_omega*c_P_0_0 - x_v1*x_omega*c_Sinv_1_2 + d_H_2_1_by_m0*u_tau_rl + d_H_2_1_by_m0*u_tau_rr + d_H_2_0_by_m0*u_tau_fr + d_H_2_0_by_m0*u_tau_fl - p_cx*c_Sinv_2_2*x_v1*x_omega - c_P_1_2*x_v1*x_omega*d_Sinv_2_2_by_m0;
+  J[41] = -x_v1*x_omega*d_Sinv_1_2_by_J0*c_P_0_0 + d_H_2_1_by_J0*u_tau_rr + d_H_2_1_by_J0*u_tau_rl + d_H_2_0_by_J0*u_tau_fl + d_H_2_0_by_J0*u_tau_fr - c_P_1_2*x_v1*x_omega*d_Sinv_2_2_by_J0;
+  J[42] = d_H_2_1_by_mw*u_tau_rl + d_H_2_1_by_mw*u_tau_rr - x_v1*x_omega*d_Sinv_1_2_by_mw*c_P_0_0 - T(4)*x_v1*x_omega*c_Sinv_1_2 + d_H_2_0_by_mw*u_tau_fl + d_H_2_0_by_mw*u_tau_fr - c_P_1_2*d_Sinv_2_2_by_mw*x_v1*x_omega;
+  J[43] = d_H_2_0_by_Ja*u_tau_fl + d_H_2_0_by_Ja*u_tau_fr + d_H_2_1_by_Ja*u_tau_rr + d_H_2_1_by_Ja*u_tau_rl - c_P_1_2*x_v1*x_omega*d_Sinv_2_2_by_Ja - x_v1*x_omega*c_P_0_0*d_Sinv_1_2_by_Ja;
+  J[44] = d_H_2_0_by_Jd*u_tau_fr + d_H_2_0_by_Jd*u_tau_fl - x_v1*x_omega*d_Sinv_1_2_by_Jd*c_P_0_0 - c_P_1_2*x_v1*x_omega*d_Sinv_2_2_by_Jd + d_H_2_1_by_Jd*u_tau_rl + d_H_2_1_by_Jd*u_tau_rr;
+  J[45] = -x_v1*x_omega*d_Sinv_1_2_by_r*c_P_0_0 + d_H_2_0_by_r*u_tau_fr + d_H_2_0_by_r*u_tau_fl - c_P_1_2*x_v1*x_omega*d_Sinv_2_2_by_r + d_H_2_1_by_r*u_tau_rr + d_H_2_1_by_r*u_tau_rl;
+  J[46] = -d_Sinv_1_2_by_L*x_v1*x_omega*c_P_0_0 + d_H_2_1_by_L*u_tau_rr + d_H_2_1_by_L*u_tau_rl - c_P_1_2*x_v1*x_omega*d_Sinv_2_2_by_L + d_H_2_0_by_L*u_tau_fl + d_H_2_0_by_L*u_tau_fr;
+  J[47] = -c_P_1_2*d_Sinv_2_2_by_cx*x_v1*x_omega - p_m0*c_Sinv_2_2*x_v1*x_omega + d_H_2_1_by_cx*u_tau_rr + d_H_2_1_by_cx*u_tau_rl + d_H_2_0_by_cx*u_tau_fr + d_H_2_0_by_cx*u_tau_fl - d_Sinv_1_2_by_cx*x_v1*x_omega*c_P_0_0;
 }
 
 // Wheel spin rates rate_<wheel> = B z from the rolling constraints.
@@ -1034,6 +1035,130 @@ void friction_coefficients(const T* c, T* mu) {
   mu[2] = T(0);
   mu[3] = T(0);
 }
+
+}  // namespace omnigen::models::omni4_x
+
+/* The model table, layout version 1: one generated model for type-erased, double-precision use (omnigen::AnyModel,
+   a model compiled into a shared library, a C caller). Every generated header ends with this definition (the same
+   text, behind the same guard) and one table, omnigen::models::<name>::table. Sizes and names are those of the
+   header's namespace; arrays are row-major as documented at the top of the header; a routine the header does not
+   have is a null pointer. Bump the version (and the guard) whenever the layout changes. */
+#ifndef OMNIGEN_MODEL_TABLE_V1
+#define OMNIGEN_MODEL_TABLE_V1
+#define OMNIGEN_MODEL_TABLE_VERSION 1
+#ifdef __cplusplus
+extern "C" {
+#endif
+typedef struct omnigen_model_table_v1 {
+  int version;                   /* OMNIGEN_MODEL_TABLE_VERSION */
+  const char* name;              /* the model (namespace) name */
+  const char* formalism;         /* quasi, chaplygin, pseudoinverse, pseudoinverse_nh */
+  const char* surface;           /* plane, sphere */
+  const char* generator_version; /* omnigen version that wrote the header */
+  const char* spec_hash;         /* FNV-1a 64 of the spec text, 16 hex digits */
+  int nx, nu, np, nc, nw;        /* states, inputs, parameters, prepared constants, wheels */
+  int nz;                        /* body accelerations zdot read by inverse_dynamics and regressor (0: neither) */
+  int ntheta, nbase;             /* regressor: parameters it is linear in, base parameters (0: no regressor) */
+  int nintegrals;                /* outputs of integrals (0: no integrals) */
+  const char* const* state_names;
+  const char* const* state_units;
+  const char* const* input_names;
+  const char* const* input_units;
+  const char* const* param_names;
+  const char* const* param_units; /* "" where the spec gives none */
+  const double* default_params;
+  const char* const* wheel_names;
+  const char* const* theta_names; /* ntheta; null without a regressor, as the next three */
+  const int* theta_index;
+  const int* base_columns;
+  const char* const* base_formulas;
+  void (*prepare)(const double* p, double* c);
+  void (*rhs)(const double* x, const double* u, const double* c, double* xdot);
+  void (*jac_x)(const double* x, const double* u, const double* c, double* J);
+  void (*rhs_jac_x)(const double* x, const double* u, const double* c, double* xdot, double* J);
+  void (*jac_u)(const double* x, const double* u, const double* c, double* J);
+  void (*jac_p)(const double* x, const double* u, const double* p, const double* c, double* J);
+  void (*wheel_rates)(const double* x, const double* c, double* rates);
+  void (*body_velocity)(const double* x, const double* c, double* z);
+  void (*reactions)(const double* x, const double* u, const double* c, double* lambda);
+  void (*energy)(const double* x, const double* c, double* E);
+  void (*potential_energy)(const double* x, const double* c, double* U);
+  void (*integrals)(const double* x, const double* c, double* F);
+  void (*inverse_dynamics)(const double* x, const double* zdot, const double* c, double* u);
+  void (*regressor)(const double* x, const double* zdot, const double* u, const double* p, double* Y, double* bu);
+  void (*base_parameters)(const double* p, double* beta);
+  /* Contact (plane quasi-velocity headers): ground force per wheel F[2 nw] (body frame), normal loads N[nw],
+     friction coefficients mu[nw] (0 where the spec gives none), whether the spec gives the CoM height. */
+  void (*contact_forces)(const double* x, const double* u, const double* c, double* F);
+  void (*normal_loads)(const double* x, const double* u, const double* c, double* N);
+  void (*friction_coefficients)(const double* c, double* mu);
+  int com_height_given;
+} omnigen_model_table_v1;
+#ifdef __cplusplus
+}
+#endif
+#endif /* OMNIGEN_MODEL_TABLE_V1 */
+
+namespace omnigen::models::omni4_x {
+
+inline constexpr std::array<const char*, nx> state_units = {"m", "m", "rad", "m/s", "m/s", "rad/s"};
+inline constexpr std::array<const char*, nu> input_units = {"N m", "N m", "N m", "N m"};
+inline constexpr std::array<const char*, np> param_units = {"kg", "kg m^2", "kg", "kg m^2", "kg m^2", "m", "m", "m"};
+
+// The model as a type, for code templated on the model and the scalar type (omnigen::Prepared<model>, the
+// runtime's GeneratedModel concept, ceres::Jet): the sizes, names and routines above as static members.
+struct model {
+  static constexpr int nx = ::omnigen::models::omni4_x::nx;
+  static constexpr int nu = ::omnigen::models::omni4_x::nu;
+  static constexpr int np = ::omnigen::models::omni4_x::np;
+  static constexpr int nc = ::omnigen::models::omni4_x::nc;
+  static constexpr int nw = ::omnigen::models::omni4_x::nw;
+  static constexpr int ntheta = ::omnigen::models::omni4_x::ntheta;
+  static constexpr int nbase = ::omnigen::models::omni4_x::nbase;
+  static constexpr const char* model_name = ::omnigen::models::omni4_x::model_name;
+  static constexpr const char* formalism = ::omnigen::models::omni4_x::formalism;
+  static constexpr const auto& state_names = ::omnigen::models::omni4_x::state_names;
+  static constexpr const auto& input_names = ::omnigen::models::omni4_x::input_names;
+  static constexpr const auto& param_names = ::omnigen::models::omni4_x::param_names;
+  static constexpr const auto& wheel_names = ::omnigen::models::omni4_x::wheel_names;
+  static constexpr const auto& default_params = ::omnigen::models::omni4_x::default_params;
+  static constexpr const auto& state_units = ::omnigen::models::omni4_x::state_units;
+  static constexpr const auto& input_units = ::omnigen::models::omni4_x::input_units;
+  static constexpr const auto& param_units = ::omnigen::models::omni4_x::param_units;
+  static constexpr const auto& theta_names = ::omnigen::models::omni4_x::theta_names;
+  static constexpr const auto& theta_index = ::omnigen::models::omni4_x::theta_index;
+  static constexpr const auto& base_columns = ::omnigen::models::omni4_x::base_columns;
+  static constexpr const auto& base_formulas = ::omnigen::models::omni4_x::base_formulas;
+  template <class T> static void prepare(const T* p, T* c) { ::omnigen::models::omni4_x::prepare(p, c); }
+  template <class T> static void rhs(const T* x, const T* u, const T* c, T* xdot) { ::omnigen::models::omni4_x::rhs(x, u, c, xdot); }
+  template <class T> static void jac_x(const T* x, const T* u, const T* c, T* J) { ::omnigen::models::omni4_x::jac_x(x, u, c, J); }
+  template <class T> static void rhs_jac_x(const T* x, const T* u, const T* c, T* xdot, T* J) { ::omnigen::models::omni4_x::rhs_jac_x(x, u, c, xdot, J); }
+  template <class T> static void jac_u(const T* x, const T* u, const T* c, T* J) { ::omnigen::models::omni4_x::jac_u(x, u, c, J); }
+  template <class T> static void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) { ::omnigen::models::omni4_x::jac_p(x, u, p, c, J); }
+  template <class T> static void wheel_rates(const T* x, const T* c, T* rates) { ::omnigen::models::omni4_x::wheel_rates(x, c, rates); }
+  template <class T> static void reactions(const T* x, const T* u, const T* c, T* lambda) { ::omnigen::models::omni4_x::reactions(x, u, c, lambda); }
+  template <class T> static void energy(const T* x, const T* c, T* E) { ::omnigen::models::omni4_x::energy(x, c, E); }
+  template <class T> static void inverse_dynamics(const T* x, const T* zdot, const T* c, T* u) { ::omnigen::models::omni4_x::inverse_dynamics(x, zdot, c, u); }
+  template <class T> static void regressor(const T* x, const T* zdot, const T* u, const T* p, T* Y, T* bu) { ::omnigen::models::omni4_x::regressor(x, zdot, u, p, Y, bu); }
+  template <class T> static void base_parameters(const T* p, T* beta) { ::omnigen::models::omni4_x::base_parameters(p, beta); }
+  template <class T> static void contact_forces(const T* x, const T* u, const T* c, T* F) { ::omnigen::models::omni4_x::contact_forces(x, u, c, F); }
+  template <class T> static void normal_loads(const T* x, const T* u, const T* c, T* N) { ::omnigen::models::omni4_x::normal_loads(x, u, c, N); }
+  template <class T> static void friction_coefficients(const T* c, T* mu) { ::omnigen::models::omni4_x::friction_coefficients(c, mu); }
+};
+
+// This model's table (see omnigen_model_table_v1 above).
+inline constexpr omnigen_model_table_v1 table = {
+    OMNIGEN_MODEL_TABLE_VERSION, model_name, formalism, "plane", generator_version, spec_hash,
+    nx, nu, np, nc, nw, 3, ntheta, nbase, 0,
+    state_names.data(), state_units.data(), input_names.data(), input_units.data(), param_names.data(),
+    param_units.data(), default_params.data(), wheel_names.data(),
+    theta_names.data(), theta_index.data(), base_columns.data(), base_formulas.data(),
+    &prepare<double>, &rhs<double>, &jac_x<double>, &rhs_jac_x<double>,
+    &jac_u<double>, &jac_p<double>, &wheel_rates<double>, nullptr,
+    &reactions<double>, &energy<double>, nullptr, nullptr,
+    &inverse_dynamics<double>, &regressor<double>, &base_parameters<double>, &contact_forces<double>,
+    &normal_loads<double>, &friction_coefficients<double>,
+    com_height_given ? 1 : 0};
 
 }  // namespace omnigen::models::omni4_x
 

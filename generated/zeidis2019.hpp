@@ -92,7 +92,7 @@ inline constexpr int nbase = 3;
 inline constexpr std::array<const char*, ntheta> theta_names = {"m0", "J0", "m1", "J1", "J2"};
 inline constexpr std::array<int, ntheta> theta_index = {0, 1, 2, 3, 4};
 inline constexpr std::array<int, nbase> base_columns = {0, 1, 3};  // theta column of each base parameter
-inline constexpr std::array<const char*, nbase> base_formulas = {"m0 + 4*m1", "J0 + (4*l^2 + 4*rho^2)*m1 + 4*J2", "J1"};
+inline constexpr std::array<const char*, nbase> base_formulas = {"m0 - 4/-1*m1", "J0 + (-4*l^2 - 4*rho^2)/-1*m1 - 4/-1*J2", "J1"};
 // Contact (contact_forces, normal_loads): whether the spec gives platform.com_height (else 0) and each wheel's mu.
 inline constexpr bool com_height_given = false;
 inline constexpr std::array<bool, nw> mu_given = {false, false, false, false};
@@ -487,33 +487,37 @@ void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) {
   const T t4 = T(8)*p_J1*d_G_1_0_by_R*p_rho;
   const T d_S_2_2_by_rho = t3 + t4 + T(8)*p_m1*p_rho;
   const T d_S_2_2_by_l = t3 + T(8)*p_m1*p_l + t4;
-  const T d_Sinv_det_by_m0 = T(2)*c_S_0_0*c_S_2_2;
-  const T t5 = (c_S_0_0*c_S_0_0);
-  const T d_Sinv_det_by_J0 = t5;
-  const T d_Sinv_det_by_m1 = T(8)*c_S_0_0*c_S_2_2 + t5*d_S_2_2_by_m1;
-  const T d_Sinv_det_by_J1 = T(2)*c_S_0_0*d_S_0_0_by_J1*c_S_2_2 + d_S_2_2_by_J1*t5;
-  const T d_Sinv_det_by_J2 = T(4)*t5;
-  const T d_Sinv_det_by_R = d_S_2_2_by_R*t5 + T(2)*c_S_0_0*c_S_2_2*d_S_0_0_by_R;
-  const T d_Sinv_det_by_rho = t5*d_S_2_2_by_rho;
-  const T d_Sinv_det_by_l = t5*d_S_2_2_by_l;
+  const T part_Sinv_det_wrt_S_0_0 = T(2)*c_S_0_0*c_S_2_2;
+  const T part_Sinv_det_wrt_S_2_2 = (c_S_0_0*c_S_0_0);
+  const T d_Sinv_det_by_m1 = T(8)*c_S_0_0*c_S_2_2 + part_Sinv_det_wrt_S_2_2*d_S_2_2_by_m1;
+  const T d_Sinv_det_by_J1 = d_S_0_0_by_J1*part_Sinv_det_wrt_S_0_0 + d_S_2_2_by_J1*part_Sinv_det_wrt_S_2_2;
+  const T d_Sinv_det_by_J2 = T(4)*part_Sinv_det_wrt_S_2_2;
+  const T d_Sinv_det_by_R = part_Sinv_det_wrt_S_0_0*d_S_0_0_by_R + d_S_2_2_by_R*part_Sinv_det_wrt_S_2_2;
+  const T d_Sinv_det_by_rho = part_Sinv_det_wrt_S_2_2*d_S_2_2_by_rho;
+  const T d_Sinv_det_by_l = part_Sinv_det_wrt_S_2_2*d_S_2_2_by_l;
+  const T t5 = T(1)/c_Sinv_det;
+  const T part_Sinv_0_0_wrt_S_0_0 = t5*c_S_2_2;
+  const T part_Sinv_0_0_wrt_S_2_2 = c_S_0_0*t5;
   const T t6 = T(1)/(c_Sinv_det*c_Sinv_det);
-  const T t7 = T(1)/c_Sinv_det;
-  const T d_Sinv_0_0_by_m0 = -d_Sinv_det_by_m0*c_S_0_0*t6*c_S_2_2 + t7*c_S_2_2;
-  const T d_Sinv_0_0_by_J0 = -d_Sinv_det_by_J0*c_S_0_0*t6*c_S_2_2 + c_S_0_0*t7;
-  const T d_Sinv_0_0_by_m1 = c_S_0_0*t7*d_S_2_2_by_m1 + T(4)*t7*c_S_2_2 - c_S_0_0*d_Sinv_det_by_m1*t6*c_S_2_2;
-  const T d_Sinv_0_0_by_J1 = c_S_0_0*t7*d_S_2_2_by_J1 + d_S_0_0_by_J1*t7*c_S_2_2 - d_Sinv_det_by_J1*c_S_0_0*t6*c_S_2_2;
-  const T d_Sinv_0_0_by_J2 = -d_Sinv_det_by_J2*c_S_0_0*t6*c_S_2_2 + T(4)*c_S_0_0*t7;
-  const T d_Sinv_0_0_by_R = t7*c_S_2_2*d_S_0_0_by_R + d_S_2_2_by_R*c_S_0_0*t7 - c_S_0_0*d_Sinv_det_by_R*t6*c_S_2_2;
-  const T d_Sinv_0_0_by_rho = -c_S_0_0*t6*c_S_2_2*d_Sinv_det_by_rho + c_S_0_0*t7*d_S_2_2_by_rho;
-  const T d_Sinv_0_0_by_l = c_S_0_0*t7*d_S_2_2_by_l - c_S_0_0*t6*c_S_2_2*d_Sinv_det_by_l;
-  const T d_Sinv_2_2_by_m0 = -d_Sinv_det_by_m0*t6*t5 + T(2)*c_S_0_0*t7;
-  const T d_Sinv_2_2_by_J0 = -d_Sinv_det_by_J0*t6*t5;
-  const T d_Sinv_2_2_by_m1 = -d_Sinv_det_by_m1*t6*t5 + T(8)*c_S_0_0*t7;
-  const T d_Sinv_2_2_by_J1 = T(2)*c_S_0_0*d_S_0_0_by_J1*t7 - d_Sinv_det_by_J1*t6*t5;
-  const T d_Sinv_2_2_by_J2 = -d_Sinv_det_by_J2*t6*t5;
-  const T d_Sinv_2_2_by_R = -d_Sinv_det_by_R*t6*t5 + T(2)*c_S_0_0*t7*d_S_0_0_by_R;
-  const T d_Sinv_2_2_by_rho = -t6*t5*d_Sinv_det_by_rho;
-  const T d_Sinv_2_2_by_l = -t6*t5*d_Sinv_det_by_l;
+  const T part_Sinv_0_0_wrt_Sinv_det = -c_S_0_0*t6*c_S_2_2;
+  const T d_Sinv_0_0_by_m0 = part_Sinv_0_0_wrt_S_0_0 + part_Sinv_det_wrt_S_0_0*part_Sinv_0_0_wrt_Sinv_det;
+  const T d_Sinv_0_0_by_J0 = part_Sinv_0_0_wrt_S_2_2 + part_Sinv_det_wrt_S_2_2*part_Sinv_0_0_wrt_Sinv_det;
+  const T d_Sinv_0_0_by_m1 = T(4)*t5*c_S_2_2 + part_Sinv_0_0_wrt_S_2_2*d_S_2_2_by_m1 + d_Sinv_det_by_m1*part_Sinv_0_0_wrt_Sinv_det;
+  const T d_Sinv_0_0_by_J1 = part_Sinv_0_0_wrt_Sinv_det*d_Sinv_det_by_J1 + d_S_0_0_by_J1*part_Sinv_0_0_wrt_S_0_0 + part_Sinv_0_0_wrt_S_2_2*d_S_2_2_by_J1;
+  const T d_Sinv_0_0_by_J2 = T(4)*c_S_0_0*t5 + d_Sinv_det_by_J2*part_Sinv_0_0_wrt_Sinv_det;
+  const T d_Sinv_0_0_by_R = d_Sinv_det_by_R*part_Sinv_0_0_wrt_Sinv_det + part_Sinv_0_0_wrt_S_0_0*d_S_0_0_by_R + d_S_2_2_by_R*part_Sinv_0_0_wrt_S_2_2;
+  const T d_Sinv_0_0_by_rho = part_Sinv_0_0_wrt_Sinv_det*d_Sinv_det_by_rho + part_Sinv_0_0_wrt_S_2_2*d_S_2_2_by_rho;
+  const T d_Sinv_0_0_by_l = part_Sinv_0_0_wrt_Sinv_det*d_Sinv_det_by_l + part_Sinv_0_0_wrt_S_2_2*d_S_2_2_by_l;
+  const T part_Sinv_2_2_wrt_S_0_0 = T(2)*c_S_0_0*t5;
+  const T part_Sinv_2_2_wrt_Sinv_det = -t6*part_Sinv_det_wrt_S_2_2;
+  const T d_Sinv_2_2_by_m0 = part_Sinv_2_2_wrt_S_0_0 + part_Sinv_2_2_wrt_Sinv_det*part_Sinv_det_wrt_S_0_0;
+  const T d_Sinv_2_2_by_J0 = part_Sinv_2_2_wrt_Sinv_det*part_Sinv_det_wrt_S_2_2;
+  const T d_Sinv_2_2_by_m1 = T(8)*c_S_0_0*t5 + part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_m1;
+  const T d_Sinv_2_2_by_J1 = part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_J1 + d_S_0_0_by_J1*part_Sinv_2_2_wrt_S_0_0;
+  const T d_Sinv_2_2_by_J2 = part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_J2;
+  const T d_Sinv_2_2_by_R = part_Sinv_2_2_wrt_S_0_0*d_S_0_0_by_R + part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_R;
+  const T d_Sinv_2_2_by_rho = part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_rho;
+  const T d_Sinv_2_2_by_l = part_Sinv_2_2_wrt_Sinv_det*d_Sinv_det_by_l;
   const T d_G_0_0_by_R = -d_G_1_0_by_R;
   const T d_G_2_0_by_R = d_G_1_0_by_R*p_l + d_G_1_0_by_R*p_rho;
   const T d_G_2_1_by_rho = T(1)/p_R;
@@ -540,35 +544,35 @@ void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) {
   const T d_H_2_0_by_m1 = d_Sinv_2_2_by_m1*c_G_2_0;
   const T d_H_2_0_by_J1 = d_Sinv_2_2_by_J1*c_G_2_0;
   const T d_H_2_0_by_J2 = d_Sinv_2_2_by_J2*c_G_2_0;
-  const T d_H_2_0_by_R = d_Sinv_2_2_by_R*c_G_2_0 + d_G_2_0_by_R*c_Sinv_2_2;
-  const T t8 = c_Sinv_2_2*d_G_2_0_by_rho;
-  const T d_H_2_0_by_rho = t8 + d_Sinv_2_2_by_rho*c_G_2_0;
-  const T d_H_2_0_by_l = t8 + d_Sinv_2_2_by_l*c_G_2_0;
+  const T d_H_2_0_by_R = d_G_2_0_by_R*c_Sinv_2_2 + d_Sinv_2_2_by_R*c_G_2_0;
+  const T t7 = c_Sinv_2_2*d_G_2_0_by_rho;
+  const T d_H_2_0_by_rho = d_Sinv_2_2_by_rho*c_G_2_0 + t7;
+  const T d_H_2_0_by_l = t7 + d_Sinv_2_2_by_l*c_G_2_0;
   const T d_H_2_1_by_m0 = d_Sinv_2_2_by_m0*c_G_2_1;
   const T d_H_2_1_by_J0 = d_Sinv_2_2_by_J0*c_G_2_1;
   const T d_H_2_1_by_m1 = d_Sinv_2_2_by_m1*c_G_2_1;
   const T d_H_2_1_by_J1 = d_Sinv_2_2_by_J1*c_G_2_1;
   const T d_H_2_1_by_J2 = d_Sinv_2_2_by_J2*c_G_2_1;
-  const T d_H_2_1_by_R = d_Sinv_2_2_by_R*c_G_2_1 + d_G_2_1_by_R*c_Sinv_2_2;
-  const T t9 = d_G_2_1_by_rho*c_Sinv_2_2;
-  const T d_H_2_1_by_rho = d_Sinv_2_2_by_rho*c_G_2_1 + t9;
-  const T d_H_2_1_by_l = d_Sinv_2_2_by_l*c_G_2_1 + t9;
+  const T d_H_2_1_by_R = d_G_2_1_by_R*c_Sinv_2_2 + d_Sinv_2_2_by_R*c_G_2_1;
+  const T t8 = d_G_2_1_by_rho*c_Sinv_2_2;
+  const T d_H_2_1_by_rho = d_Sinv_2_2_by_rho*c_G_2_1 + t8;
+  const T d_H_2_1_by_l = d_Sinv_2_2_by_l*c_G_2_1 + t8;
+  const T t9 = d_H_0_0_by_m0*u_tau_rl;
   const T t10 = d_H_0_0_by_m0*u_tau_fr;
-  const T t11 = d_H_0_0_by_m0*u_tau_rl;
-  const T t12 = d_H_0_0_by_J0*u_tau_fr;
-  const T t13 = d_H_0_0_by_J0*u_tau_rl;
+  const T t11 = d_H_0_0_by_J0*u_tau_fr;
+  const T t12 = d_H_0_0_by_J0*u_tau_rl;
+  const T t13 = d_H_0_0_by_m1*u_tau_rl;
   const T t14 = d_H_0_0_by_m1*u_tau_fr;
-  const T t15 = d_H_0_0_by_m1*u_tau_rl;
-  const T t16 = d_H_0_0_by_J1*u_tau_fr;
-  const T t17 = d_H_0_0_by_J1*u_tau_rl;
-  const T t18 = d_H_0_0_by_J2*u_tau_fr;
-  const T t19 = d_H_0_0_by_J2*u_tau_rl;
+  const T t15 = d_H_0_0_by_J1*u_tau_fr;
+  const T t16 = d_H_0_0_by_J1*u_tau_rl;
+  const T t17 = d_H_0_0_by_J2*u_tau_fr;
+  const T t18 = d_H_0_0_by_J2*u_tau_rl;
+  const T t19 = d_H_0_0_by_R*u_tau_rl;
   const T t20 = d_H_0_0_by_R*u_tau_fr;
-  const T t21 = d_H_0_0_by_R*u_tau_rl;
-  const T t22 = d_H_0_0_by_rho*u_tau_fr;
-  const T t23 = d_H_0_0_by_rho*u_tau_rl;
+  const T t21 = d_H_0_0_by_rho*u_tau_fr;
+  const T t22 = d_H_0_0_by_rho*u_tau_rl;
+  const T t23 = d_H_0_0_by_l*u_tau_fr;
   const T t24 = d_H_0_0_by_l*u_tau_rl;
-  const T t25 = d_H_0_0_by_l*u_tau_fr;
   J[0] = T(0);
   J[1] = T(0);
   J[2] = T(0);
@@ -593,30 +597,30 @@ void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) {
   J[21] = T(0);
   J[22] = T(0);
   J[23] = T(0);
-  J[24] = x_v2*x_omega*c_Sinv_0_0 + x_v2*d_Sinv_0_0_by_m0*x_omega*c_P_0_0 + t10 + d_H_0_0_by_m0*u_tau_fl + d_H_0_0_by_m0*u_tau_rr + t11;
-  J[25] = d_H_0_0_by_J0*u_tau_fl + t12 + t13 + d_H_0_0_by_J0*u_tau_rr + x_v2*x_omega*d_Sinv_0_0_by_J0*c_P_0_0;
-  J[26] = T(4)*x_v2*x_omega*c_Sinv_0_0 + x_v2*x_omega*d_Sinv_0_0_by_m1*c_P_0_0 + t14 + d_H_0_0_by_m1*u_tau_fl + t15 + d_H_0_0_by_m1*u_tau_rr;
-  J[27] = t16 + d_H_0_0_by_J1*u_tau_fl + d_H_0_0_by_J1*u_tau_rr + t17 + x_v2*x_omega*d_Sinv_0_0_by_J1*c_P_0_0;
-  J[28] = d_Sinv_0_0_by_J2*x_v2*x_omega*c_P_0_0 + t18 + d_H_0_0_by_J2*u_tau_fl + t19 + d_H_0_0_by_J2*u_tau_rr;
-  J[29] = d_H_0_0_by_R*u_tau_fl + t20 + x_v2*x_omega*d_Sinv_0_0_by_R*c_P_0_0 + d_H_0_0_by_R*u_tau_rr + t21;
-  J[30] = t22 + d_H_0_0_by_rho*u_tau_fl + d_H_0_0_by_rho*u_tau_rr + t23 + x_v2*d_Sinv_0_0_by_rho*x_omega*c_P_0_0;
-  J[31] = x_v2*x_omega*d_Sinv_0_0_by_l*c_P_0_0 + d_H_0_0_by_l*u_tau_rr + t24 + t25 + d_H_0_0_by_l*u_tau_fl;
-  J[32] = -x_v1*x_omega*c_Sinv_0_0 - x_v1*d_Sinv_0_0_by_m0*x_omega*c_P_0_0 + t10 + d_H_1_0_by_m0*u_tau_fl + t11 + d_H_1_0_by_m0*u_tau_rr;
-  J[33] = -x_v1*x_omega*d_Sinv_0_0_by_J0*c_P_0_0 + t12 + t13 + d_H_1_0_by_J0*u_tau_rr + d_H_1_0_by_J0*u_tau_fl;
-  J[34] = -T(4)*x_v1*x_omega*c_Sinv_0_0 + d_H_1_0_by_m1*u_tau_fl + d_H_1_0_by_m1*u_tau_rr + t14 + t15 - x_v1*x_omega*d_Sinv_0_0_by_m1*c_P_0_0;
-  J[35] = d_H_1_0_by_J1*u_tau_fl + d_H_1_0_by_J1*u_tau_rr - x_v1*x_omega*d_Sinv_0_0_by_J1*c_P_0_0 + t16 + t17;
-  J[36] = d_H_1_0_by_J2*u_tau_rr + t18 - d_Sinv_0_0_by_J2*x_v1*x_omega*c_P_0_0 + t19 + d_H_1_0_by_J2*u_tau_fl;
-  J[37] = -x_v1*x_omega*d_Sinv_0_0_by_R*c_P_0_0 + t20 + t21 + d_H_1_0_by_R*u_tau_rr + d_H_1_0_by_R*u_tau_fl;
-  J[38] = t22 + t23 - x_v1*d_Sinv_0_0_by_rho*x_omega*c_P_0_0 + d_H_1_0_by_rho*u_tau_fl + d_H_1_0_by_rho*u_tau_rr;
-  J[39] = d_H_1_0_by_l*u_tau_fl + d_H_1_0_by_l*u_tau_rr + t24 - x_v1*x_omega*d_Sinv_0_0_by_l*c_P_0_0 + t25;
-  J[40] = d_H_2_0_by_m0*u_tau_rl + d_H_2_1_by_m0*u_tau_rr + d_H_2_0_by_m0*u_tau_fl + d_H_2_1_by_m0*u_tau_fr;
-  J[41] = d_H_2_0_by_J0*u_tau_rl + d_H_2_1_by_J0*u_tau_rr + d_H_2_0_by_J0*u_tau_fl + d_H_2_1_by_J0*u_tau_fr;
-  J[42] = d_H_2_0_by_m1*u_tau_fl + d_H_2_1_by_m1*u_tau_fr + d_H_2_1_by_m1*u_tau_rr + d_H_2_0_by_m1*u_tau_rl;
-  J[43] = d_H_2_1_by_J1*u_tau_rr + d_H_2_0_by_J1*u_tau_rl + d_H_2_1_by_J1*u_tau_fr + d_H_2_0_by_J1*u_tau_fl;
-  J[44] = d_H_2_1_by_J2*u_tau_rr + d_H_2_0_by_J2*u_tau_rl + d_H_2_1_by_J2*u_tau_fr + d_H_2_0_by_J2*u_tau_fl;
-  J[45] = d_H_2_0_by_R*u_tau_fl + d_H_2_0_by_R*u_tau_rl + d_H_2_1_by_R*u_tau_rr + d_H_2_1_by_R*u_tau_fr;
-  J[46] = d_H_2_0_by_rho*u_tau_rl + d_H_2_1_by_rho*u_tau_fr + d_H_2_0_by_rho*u_tau_fl + d_H_2_1_by_rho*u_tau_rr;
-  J[47] = u_tau_fl*d_H_2_0_by_l + d_H_2_1_by_l*u_tau_fr + d_H_2_1_by_l*u_tau_rr + d_H_2_0_by_l*u_tau_rl;
+  J[24] = t9 + d_H_0_0_by_m0*u_tau_rr + t10 + d_H_0_0_by_m0*u_tau_fl + x_v2*x_omega*c_Sinv_0_0 + x_v2*x_omega*d_Sinv_0_0_by_m0*c_P_0_0;
+  J[25] = t11 + d_H_0_0_by_J0*u_tau_fl + d_Sinv_0_0_by_J0*x_v2*x_omega*c_P_0_0 + t12 + d_H_0_0_by_J0*u_tau_rr;
+  J[26] = T(4)*x_v2*x_omega*c_Sinv_0_0 + t13 + d_H_0_0_by_m1*u_tau_rr + d_Sinv_0_0_by_m1*x_v2*x_omega*c_P_0_0 + t14 + d_H_0_0_by_m1*u_tau_fl;
+  J[27] = t15 + d_H_0_0_by_J1*u_tau_fl + t16 + d_H_0_0_by_J1*u_tau_rr + d_Sinv_0_0_by_J1*x_v2*x_omega*c_P_0_0;
+  J[28] = t17 + d_H_0_0_by_J2*u_tau_fl + x_v2*x_omega*d_Sinv_0_0_by_J2*c_P_0_0 + t18 + d_H_0_0_by_J2*u_tau_rr;
+  J[29] = d_H_0_0_by_R*u_tau_rr + t19 + t20 + d_H_0_0_by_R*u_tau_fl + x_v2*x_omega*d_Sinv_0_0_by_R*c_P_0_0;
+  J[30] = t21 + d_H_0_0_by_rho*u_tau_fl + x_v2*d_Sinv_0_0_by_rho*x_omega*c_P_0_0 + t22 + d_H_0_0_by_rho*u_tau_rr;
+  J[31] = d_H_0_0_by_l*u_tau_fl + t23 + x_v2*x_omega*d_Sinv_0_0_by_l*c_P_0_0 + d_H_0_0_by_l*u_tau_rr + t24;
+  J[32] = t9 + d_H_1_0_by_m0*u_tau_fl + t10 - x_v1*x_omega*d_Sinv_0_0_by_m0*c_P_0_0 + d_H_1_0_by_m0*u_tau_rr - x_v1*x_omega*c_Sinv_0_0;
+  J[33] = -d_Sinv_0_0_by_J0*x_v1*x_omega*c_P_0_0 + t11 + t12 + d_H_1_0_by_J0*u_tau_rr + d_H_1_0_by_J0*u_tau_fl;
+  J[34] = u_tau_fl*d_H_1_0_by_m1 + d_H_1_0_by_m1*u_tau_rr - d_Sinv_0_0_by_m1*x_v1*x_omega*c_P_0_0 + t13 + t14 - T(4)*x_v1*x_omega*c_Sinv_0_0;
+  J[35] = t15 + t16 + d_H_1_0_by_J1*u_tau_rr + d_H_1_0_by_J1*u_tau_fl - d_Sinv_0_0_by_J1*x_v1*x_omega*c_P_0_0;
+  J[36] = t17 - x_v1*x_omega*d_Sinv_0_0_by_J2*c_P_0_0 + d_H_1_0_by_J2*u_tau_rr + d_H_1_0_by_J2*u_tau_fl + t18;
+  J[37] = t19 - x_v1*x_omega*d_Sinv_0_0_by_R*c_P_0_0 + t20 + d_H_1_0_by_R*u_tau_fl + d_H_1_0_by_R*u_tau_rr;
+  J[38] = d_H_1_0_by_rho*u_tau_fl + d_H_1_0_by_rho*u_tau_rr + t21 - x_v1*d_Sinv_0_0_by_rho*x_omega*c_P_0_0 + t22;
+  J[39] = d_H_1_0_by_l*u_tau_rr + t23 + d_H_1_0_by_l*u_tau_fl - x_v1*x_omega*d_Sinv_0_0_by_l*c_P_0_0 + t24;
+  J[40] = d_H_2_0_by_m0*u_tau_fl + d_H_2_1_by_m0*u_tau_fr + d_H_2_0_by_m0*u_tau_rl + d_H_2_1_by_m0*u_tau_rr;
+  J[41] = d_H_2_0_by_J0*u_tau_fl + d_H_2_1_by_J0*u_tau_fr + d_H_2_1_by_J0*u_tau_rr + d_H_2_0_by_J0*u_tau_rl;
+  J[42] = d_H_2_0_by_m1*u_tau_rl + d_H_2_1_by_m1*u_tau_rr + d_H_2_1_by_m1*u_tau_fr + d_H_2_0_by_m1*u_tau_fl;
+  J[43] = d_H_2_0_by_J1*u_tau_rl + d_H_2_1_by_J1*u_tau_rr + d_H_2_0_by_J1*u_tau_fl + d_H_2_1_by_J1*u_tau_fr;
+  J[44] = d_H_2_0_by_J2*u_tau_rl + d_H_2_1_by_J2*u_tau_rr + d_H_2_0_by_J2*u_tau_fl + d_H_2_1_by_J2*u_tau_fr;
+  J[45] = d_H_2_0_by_R*u_tau_fl + d_H_2_1_by_R*u_tau_fr + d_H_2_1_by_R*u_tau_rr + d_H_2_0_by_R*u_tau_rl;
+  J[46] = d_H_2_0_by_rho*u_tau_rl + d_H_2_0_by_rho*u_tau_fl + d_H_2_1_by_rho*u_tau_fr + d_H_2_1_by_rho*u_tau_rr;
+  J[47] = d_H_2_0_by_l*u_tau_rl + d_H_2_0_by_l*u_tau_fl + d_H_2_1_by_l*u_tau_fr + d_H_2_1_by_l*u_tau_rr;
 }
 
 // Wheel spin rates rate_<wheel> = B z from the rolling constraints.
@@ -963,6 +967,130 @@ void friction_coefficients(const T* c, T* mu) {
   mu[2] = T(0);
   mu[3] = T(0);
 }
+
+}  // namespace omnigen::models::zeidis2019
+
+/* The model table, layout version 1: one generated model for type-erased, double-precision use (omnigen::AnyModel,
+   a model compiled into a shared library, a C caller). Every generated header ends with this definition (the same
+   text, behind the same guard) and one table, omnigen::models::<name>::table. Sizes and names are those of the
+   header's namespace; arrays are row-major as documented at the top of the header; a routine the header does not
+   have is a null pointer. Bump the version (and the guard) whenever the layout changes. */
+#ifndef OMNIGEN_MODEL_TABLE_V1
+#define OMNIGEN_MODEL_TABLE_V1
+#define OMNIGEN_MODEL_TABLE_VERSION 1
+#ifdef __cplusplus
+extern "C" {
+#endif
+typedef struct omnigen_model_table_v1 {
+  int version;                   /* OMNIGEN_MODEL_TABLE_VERSION */
+  const char* name;              /* the model (namespace) name */
+  const char* formalism;         /* quasi, chaplygin, pseudoinverse, pseudoinverse_nh */
+  const char* surface;           /* plane, sphere */
+  const char* generator_version; /* omnigen version that wrote the header */
+  const char* spec_hash;         /* FNV-1a 64 of the spec text, 16 hex digits */
+  int nx, nu, np, nc, nw;        /* states, inputs, parameters, prepared constants, wheels */
+  int nz;                        /* body accelerations zdot read by inverse_dynamics and regressor (0: neither) */
+  int ntheta, nbase;             /* regressor: parameters it is linear in, base parameters (0: no regressor) */
+  int nintegrals;                /* outputs of integrals (0: no integrals) */
+  const char* const* state_names;
+  const char* const* state_units;
+  const char* const* input_names;
+  const char* const* input_units;
+  const char* const* param_names;
+  const char* const* param_units; /* "" where the spec gives none */
+  const double* default_params;
+  const char* const* wheel_names;
+  const char* const* theta_names; /* ntheta; null without a regressor, as the next three */
+  const int* theta_index;
+  const int* base_columns;
+  const char* const* base_formulas;
+  void (*prepare)(const double* p, double* c);
+  void (*rhs)(const double* x, const double* u, const double* c, double* xdot);
+  void (*jac_x)(const double* x, const double* u, const double* c, double* J);
+  void (*rhs_jac_x)(const double* x, const double* u, const double* c, double* xdot, double* J);
+  void (*jac_u)(const double* x, const double* u, const double* c, double* J);
+  void (*jac_p)(const double* x, const double* u, const double* p, const double* c, double* J);
+  void (*wheel_rates)(const double* x, const double* c, double* rates);
+  void (*body_velocity)(const double* x, const double* c, double* z);
+  void (*reactions)(const double* x, const double* u, const double* c, double* lambda);
+  void (*energy)(const double* x, const double* c, double* E);
+  void (*potential_energy)(const double* x, const double* c, double* U);
+  void (*integrals)(const double* x, const double* c, double* F);
+  void (*inverse_dynamics)(const double* x, const double* zdot, const double* c, double* u);
+  void (*regressor)(const double* x, const double* zdot, const double* u, const double* p, double* Y, double* bu);
+  void (*base_parameters)(const double* p, double* beta);
+  /* Contact (plane quasi-velocity headers): ground force per wheel F[2 nw] (body frame), normal loads N[nw],
+     friction coefficients mu[nw] (0 where the spec gives none), whether the spec gives the CoM height. */
+  void (*contact_forces)(const double* x, const double* u, const double* c, double* F);
+  void (*normal_loads)(const double* x, const double* u, const double* c, double* N);
+  void (*friction_coefficients)(const double* c, double* mu);
+  int com_height_given;
+} omnigen_model_table_v1;
+#ifdef __cplusplus
+}
+#endif
+#endif /* OMNIGEN_MODEL_TABLE_V1 */
+
+namespace omnigen::models::zeidis2019 {
+
+inline constexpr std::array<const char*, nx> state_units = {"m", "m", "rad", "m/s", "m/s", "rad/s"};
+inline constexpr std::array<const char*, nu> input_units = {"N m", "N m", "N m", "N m"};
+inline constexpr std::array<const char*, np> param_units = {"kg", "kg m^2", "kg", "kg m^2", "kg m^2", "m", "m", "m"};
+
+// The model as a type, for code templated on the model and the scalar type (omnigen::Prepared<model>, the
+// runtime's GeneratedModel concept, ceres::Jet): the sizes, names and routines above as static members.
+struct model {
+  static constexpr int nx = ::omnigen::models::zeidis2019::nx;
+  static constexpr int nu = ::omnigen::models::zeidis2019::nu;
+  static constexpr int np = ::omnigen::models::zeidis2019::np;
+  static constexpr int nc = ::omnigen::models::zeidis2019::nc;
+  static constexpr int nw = ::omnigen::models::zeidis2019::nw;
+  static constexpr int ntheta = ::omnigen::models::zeidis2019::ntheta;
+  static constexpr int nbase = ::omnigen::models::zeidis2019::nbase;
+  static constexpr const char* model_name = ::omnigen::models::zeidis2019::model_name;
+  static constexpr const char* formalism = ::omnigen::models::zeidis2019::formalism;
+  static constexpr const auto& state_names = ::omnigen::models::zeidis2019::state_names;
+  static constexpr const auto& input_names = ::omnigen::models::zeidis2019::input_names;
+  static constexpr const auto& param_names = ::omnigen::models::zeidis2019::param_names;
+  static constexpr const auto& wheel_names = ::omnigen::models::zeidis2019::wheel_names;
+  static constexpr const auto& default_params = ::omnigen::models::zeidis2019::default_params;
+  static constexpr const auto& state_units = ::omnigen::models::zeidis2019::state_units;
+  static constexpr const auto& input_units = ::omnigen::models::zeidis2019::input_units;
+  static constexpr const auto& param_units = ::omnigen::models::zeidis2019::param_units;
+  static constexpr const auto& theta_names = ::omnigen::models::zeidis2019::theta_names;
+  static constexpr const auto& theta_index = ::omnigen::models::zeidis2019::theta_index;
+  static constexpr const auto& base_columns = ::omnigen::models::zeidis2019::base_columns;
+  static constexpr const auto& base_formulas = ::omnigen::models::zeidis2019::base_formulas;
+  template <class T> static void prepare(const T* p, T* c) { ::omnigen::models::zeidis2019::prepare(p, c); }
+  template <class T> static void rhs(const T* x, const T* u, const T* c, T* xdot) { ::omnigen::models::zeidis2019::rhs(x, u, c, xdot); }
+  template <class T> static void jac_x(const T* x, const T* u, const T* c, T* J) { ::omnigen::models::zeidis2019::jac_x(x, u, c, J); }
+  template <class T> static void rhs_jac_x(const T* x, const T* u, const T* c, T* xdot, T* J) { ::omnigen::models::zeidis2019::rhs_jac_x(x, u, c, xdot, J); }
+  template <class T> static void jac_u(const T* x, const T* u, const T* c, T* J) { ::omnigen::models::zeidis2019::jac_u(x, u, c, J); }
+  template <class T> static void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) { ::omnigen::models::zeidis2019::jac_p(x, u, p, c, J); }
+  template <class T> static void wheel_rates(const T* x, const T* c, T* rates) { ::omnigen::models::zeidis2019::wheel_rates(x, c, rates); }
+  template <class T> static void reactions(const T* x, const T* u, const T* c, T* lambda) { ::omnigen::models::zeidis2019::reactions(x, u, c, lambda); }
+  template <class T> static void energy(const T* x, const T* c, T* E) { ::omnigen::models::zeidis2019::energy(x, c, E); }
+  template <class T> static void inverse_dynamics(const T* x, const T* zdot, const T* c, T* u) { ::omnigen::models::zeidis2019::inverse_dynamics(x, zdot, c, u); }
+  template <class T> static void regressor(const T* x, const T* zdot, const T* u, const T* p, T* Y, T* bu) { ::omnigen::models::zeidis2019::regressor(x, zdot, u, p, Y, bu); }
+  template <class T> static void base_parameters(const T* p, T* beta) { ::omnigen::models::zeidis2019::base_parameters(p, beta); }
+  template <class T> static void contact_forces(const T* x, const T* u, const T* c, T* F) { ::omnigen::models::zeidis2019::contact_forces(x, u, c, F); }
+  template <class T> static void normal_loads(const T* x, const T* u, const T* c, T* N) { ::omnigen::models::zeidis2019::normal_loads(x, u, c, N); }
+  template <class T> static void friction_coefficients(const T* c, T* mu) { ::omnigen::models::zeidis2019::friction_coefficients(c, mu); }
+};
+
+// This model's table (see omnigen_model_table_v1 above).
+inline constexpr omnigen_model_table_v1 table = {
+    OMNIGEN_MODEL_TABLE_VERSION, model_name, formalism, "plane", generator_version, spec_hash,
+    nx, nu, np, nc, nw, 3, ntheta, nbase, 0,
+    state_names.data(), state_units.data(), input_names.data(), input_units.data(), param_names.data(),
+    param_units.data(), default_params.data(), wheel_names.data(),
+    theta_names.data(), theta_index.data(), base_columns.data(), base_formulas.data(),
+    &prepare<double>, &rhs<double>, &jac_x<double>, &rhs_jac_x<double>,
+    &jac_u<double>, &jac_p<double>, &wheel_rates<double>, nullptr,
+    &reactions<double>, &energy<double>, nullptr, nullptr,
+    &inverse_dynamics<double>, &regressor<double>, &base_parameters<double>, &contact_forces<double>,
+    &normal_loads<double>, &friction_coefficients<double>,
+    com_height_given ? 1 : 0};
 
 }  // namespace omnigen::models::zeidis2019
 

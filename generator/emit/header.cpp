@@ -91,10 +91,17 @@ int numeric_size(const Model& m, const std::string& name, const std::string& arg
   return 0;
 }
 
+// Units go into string literals: they come from the unit table (runtime/omnigen/units.hpp) or the emitter, so
+// they are printable ASCII; anything else (a quote, a backslash, a control) is refused, never written.
 std::string units_list(const std::vector<Named>& v) {
-  std::vector<std::string> u;
-  for (const auto& x : v) u.push_back(x.unit);
-  return quoted_list(u);
+  std::string s;
+  for (size_t i = 0; i < v.size(); ++i) {
+    for (char c : v[i].unit)
+      if (c < 0x20 || c > 0x7e || c == '"' || c == '\\' || c == '?')
+        throw std::invalid_argument("print_header: the unit '" + v[i].unit + "' cannot be written into a string literal");
+    s += std::string(i ? ", " : "") + "\"" + v[i].unit + "\"";
+  }
+  return s;
 }
 
 // The routines of the model table, in the order of its function pointers (runtime/omnigen/model_table.h).
