@@ -124,7 +124,8 @@ std::optional<units::Dimension> field_dimension(const std::string& field) {
 void FieldReader::check_dimension(const ex& value, const YAML::Node& n, const std::string& field) const {
   // A bare angle is radians; an angle beyond one turn was most likely meant in degrees.
   const std::string key = field.substr(field.rfind('.') == std::string::npos ? 0 : field.rfind('.') + 1);
-  if (key == "drive_angle" || key == "roller_angle") {
+  // (Only a number written as such: a parameter or an expression may be any angle the user computed.)
+  if ((key == "drive_angle" || key == "roller_angle") && GiNaC::is_a<GiNaC::numeric>(value)) {
     const double v = number(value, pos_of(n, file_), field);
     if (std::abs(v) > 2 * M_PI) {
       const SourcePos at = pos_of(n, file_);

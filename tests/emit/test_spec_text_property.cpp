@@ -115,7 +115,7 @@ TEST_CASE("property: spec text never becomes code in the emitted header") {
     std::set<std::string> texts;
     free_texts(YAML::LoadFile(spec.string()), texts);
     // Each line of a text counts on its own too: a text that left its comment line by line is found.
-    for (const std::string whole : std::set<std::string>(texts)) {
+    for (const std::string& whole : std::set<std::string>(texts)) {
       std::string line;
       for (char c : whole + "\n")
         if (c == '\n' || c == '\r') texts.insert(line), line.clear();
