@@ -35,8 +35,9 @@ CseResult common_subexpressions(const Dag& dag, const std::vector<int>& roots, c
     ++uses[static_cast<size_t>(r)];
     count(r);
   }
+  // A named intermediate no output uses is not emitted (a fold can zero its only use: an unused variable).
   std::vector<char> forced(dag.size(), 0);
-  for (int a : always) forced[static_cast<size_t>(a)] = 1;
+  for (int a : always) forced[static_cast<size_t>(a)] = seen[static_cast<size_t>(a)];
 
   CseResult result;
   std::vector<char> emitted(dag.size(), 0);
@@ -48,7 +49,8 @@ CseResult common_subexpressions(const Dag& dag, const std::vector<int>& roots, c
     if (forced[static_cast<size_t>(id)] || (uses[static_cast<size_t>(id)] >= 2 && !is_trivial(dag, n)))
       result.temporaries.push_back(id);
   };
-  for (int a : always) visit(a);
+  for (int a : always)
+    if (seen[static_cast<size_t>(a)]) visit(a);
   for (int r : roots) visit(r);
   return result;
 }
