@@ -90,7 +90,7 @@ inline constexpr int nbase = 3;
 inline constexpr std::array<const char*, ntheta> theta_names = {"m0", "J0", "mw", "Ja", "Jd"};
 inline constexpr std::array<int, ntheta> theta_index = {0, 1, 2, 3, 4};
 inline constexpr std::array<int, nbase> base_columns = {0, 1, 3};  // theta column of each base parameter
-inline constexpr std::array<const char*, nbase> base_formulas = {"m0 - 3/-1*mw", "J0 - 3*L^2/-1*mw - 3/-1*Jd", "Ja"};
+inline constexpr std::array<const char*, nbase> base_formulas = {"m0 + 3*mw", "J0 + 3*L^2*mw + 3*Jd", "Ja"};
 // Contact (contact_forces, normal_loads): whether the spec gives platform.com_height (else 0) and each wheel's mu.
 inline constexpr bool com_height_given = false;
 inline constexpr std::array<bool, nw> mu_given = {false, false, false};

@@ -92,7 +92,7 @@ inline constexpr int nbase = 4;
 inline constexpr std::array<const char*, ntheta> theta_names = {"m0", "J0", "mw", "Ja", "Jd"};
 inline constexpr std::array<int, ntheta> theta_index = {0, 1, 2, 3, 4};
 inline constexpr std::array<int, nbase> base_columns = {0, 1, 2, 3};  // theta column of each base parameter
-inline constexpr std::array<const char*, nbase> base_formulas = {"m0", "J0 - 4/-1*Jd", "mw", "Ja"};
+inline constexpr std::array<const char*, nbase> base_formulas = {"m0", "J0 + 4*Jd", "mw", "Ja"};
 // Contact (contact_forces, normal_loads): whether the spec gives platform.com_height (else 0) and each wheel's mu.
 inline constexpr bool com_height_given = false;
 inline constexpr std::array<bool, nw> mu_given = {false, false, false, false};

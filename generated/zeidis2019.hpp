@@ -92,7 +92,7 @@ inline constexpr int nbase = 3;
 inline constexpr std::array<const char*, ntheta> theta_names = {"m0", "J0", "m1", "J1", "J2"};
 inline constexpr std::array<int, ntheta> theta_index = {0, 1, 2, 3, 4};
 inline constexpr std::array<int, nbase> base_columns = {0, 1, 3};  // theta column of each base parameter
-inline constexpr std::array<const char*, nbase> base_formulas = {"m0 - 4/-1*m1", "J0 + (-4*l^2 - 4*rho^2)/-1*m1 - 4/-1*J2", "J1"};
+inline constexpr std::array<const char*, nbase> base_formulas = {"m0 + 4*m1", "J0 + (4*l^2 + 4*rho^2)*m1 + 4*J2", "J1"};
 // Contact (contact_forces, normal_loads): whether the spec gives platform.com_height (else 0) and each wheel's mu.
 inline constexpr bool com_height_given = false;
 inline constexpr std::array<bool, nw> mu_given = {false, false, false, false};

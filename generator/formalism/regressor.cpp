@@ -253,7 +253,9 @@ Regressor derive_regressor(const Spec& spec, const PlaneEquations& eq, const GiN
       // in one run, -(b - a)^-1 (c - d) in the next): the denominator's sign is chosen here, by its text.
       const ex nd = GiNaC::numer_denom(GiNaC::normal(c[k]));
       ex num = GiNaC::expand(nd.op(0)), den = GiNaC::expand(nd.op(1));
-      if (canonical_string(GiNaC::expand(-den)) < canonical_string(den)) num = GiNaC::expand(-num), den = GiNaC::expand(-den);
+      const bool flip = GiNaC::is_a<GiNaC::numeric>(den) ? GiNaC::ex_to<GiNaC::numeric>(den).is_negative()  // a number: positive
+                                                          : canonical_string(GiNaC::expand(-den)) < canonical_string(den);
+      if (flip) num = GiNaC::expand(-num), den = GiNaC::expand(-den);
       const ex cj = den == 1 ? num : num / den;
       const std::string name = canonical_string(reg.theta[j]);
       if (cj == 1) f += " + " + name;

@@ -509,7 +509,11 @@ class Reader : public FieldReader {
         throw InputError(spec.wheels_pos, "wheels", msg + " (pass --allow-uncontrollable to derive it anyway)");
       spec.warnings.push_back(msg);
     }
-    require_standing(geo, spec);
+    // Only where the spec asks for the contact analysis (a CoM height or a friction coefficient): a layout with
+    // collinear wheels is otherwise a valid (uncontrollable) vehicle to derive and certify.
+    bool contact = spec.platform.com_height_given;
+    for (const auto& w : spec.wheels) contact = contact || w.mu_given;
+    if (contact) require_standing(geo, spec);
   }
 };
 

@@ -30,7 +30,7 @@ expect 2 "too few samples: 19 rows" -- "$omnisim" fit --model kiwi3 --log "$tmp/
 printf 'columns:\n  phi: {column: phi, unit: mm}\n' > "$tmp/badunit.yaml"
 expect 2 "badunit.yaml:2:.*unit 'mm' is a length; 'phi' is an angle" -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --map "$tmp/badunit.yaml" --free m0
 printf 'columns:\n  heading: {column: phi}\n' > "$tmp/badname.yaml"
-expect 2 "badname.yaml:2:3: error: field 'columns.heading': unknown signal name" -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --map "$tmp/badname.yaml" --free m0
+expect 2 "badname.yaml:2:3: error: field 'columns.heading': model kiwi3 has no signal 'heading'" -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --map "$tmp/badname.yaml" --free m0
 expect 2 "unknown parameter 'mass'" -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --free mass
 expect 2 "is geometry" -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --free L
 expect 2 "cannot open" -- "$omnisim" fit --model kiwi3 --log "$tmp/none.csv" --free m0
@@ -66,8 +66,10 @@ expect 2 "badrows.yaml:1:14: error: field 'header_rows': expected a whole number
 awk -F, -v OFS=, 'NR >= 13 { $1 = $1 + 0.5 } { print }' "$tmp/log.csv" > "$tmp/gap.csv"
 printf 'max_gap: {value: 50, unit: ms}\n' > "$tmp/gap.yaml"
 expect 2 "gap.csv:13:1: error: column 't': time step of 0.51 s since line 12 (t = 0.1 s, now 0.61 s); expected a gap of at most 50 ms (max_gap, .*gap.yaml:1:1)" -- "$omnisim" fit --model kiwi3 --log "$tmp/gap.csv" --map "$tmp/gap.yaml" --free m0
-# An unsigned column given the sign of another (sign_from) holds a negative value (tau_w2 = -0.02 is field 15).
-col=$(sed -n 2p "$tmp/log.csv" | awk -F, '{ n = 1; for (k = 1; k < 15; ++k) n += length($k) + 1; print n }')
+# An unsigned column given the sign of another (sign_from) holds a negative value (tau_w2 = -0.02; its field
+# found from the header).
+field=$(head -1 "$tmp/log.csv" | tr , '\n' | grep -n '^tau_w2$' | cut -d: -f1)
+col=$(sed -n 2p "$tmp/log.csv" | awk -F, -v f="$field" '{ n = 1; for (k = 1; k < f; ++k) n += length($k) + 1; print n }')
 printf 'columns:\n  tau_w2: {column: tau_w2, sign_from: tau_w1}\n' > "$tmp/sign.yaml"
 expect 2 "log.csv:2:$col: error: column 'tau_w2': expected a magnitude >= 0 (the mapping gives 'tau_w2' the sign of column 'tau_w1'), got -0.02" -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --map "$tmp/sign.yaml" --free m0
 # --free none: nothing fitted; the true parameters predict the log open loop from its first sample (R^2 ~ 1:

@@ -66,7 +66,9 @@ expect 0 "" -- "$omnisim" plan --model zeidis2019 --formalism chaplygin --trajec
 for n in tau_fl tau_fr tau_rl tau_rr; do
   close "$(col "$tmp/pq.csv" $n)" "$(col "$tmp/pc.csv" $n)" 1e-9 || { echo "FAIL: chaplygin plan $n"; fail=1; }
 done
-head -1 "$tmp/pc.csv" | grep -q lambda && { echo "FAIL: chaplygin plan claims reactions"; fail=1; }
+for n in lambda_fl lambda_fr lambda_rl lambda_rr; do  # Chaplygin's reactions are the quasi-velocity model's
+  close "$(col "$tmp/pq.csv" $n)" "$(col "$tmp/pc.csv" $n)" 1e-9 || { echo "FAIL: chaplygin plan $n"; fail=1; }
+done
 
 # --- input CSV ---------------------------------------------------------------------------------------------------
 printf 't,tau_fl,tau_fr,tau_rl,tau_rr\n0,0.05,0.25,-0.05,0.2\n0.3,0.05,0.25,-0.05,0.2\n2,0.05,0.25,-0.05,0.2\n' > "$tmp/const.csv"

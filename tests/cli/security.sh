@@ -80,7 +80,7 @@ rm -rf cache
 CXX='c++ ; touch PWNED7' expect 1 "compiling the generated model failed" -- "$omnisim" eval --model "$root/specs/kiwi3.yaml" --state v1=1
 gone "CXX is split into words, not given to a shell" "PWNED*"
 rm -rf cache
-CXX='"c++' expect 2 "CXX: unclosed \"" -- "$omnisim" eval --model "$root/specs/kiwi3.yaml" --state v1=1
+CXX='"c++' expect 2 "CXX: error: unclosed \"" -- "$omnisim" eval --model "$root/specs/kiwi3.yaml" --state v1=1
 
 # 3. JSON: a file name that is not UTF-8 or holds control characters gives valid JSON (U+FFFD for the bad byte).
 bad=$'v\xff\x01"\\.csv'

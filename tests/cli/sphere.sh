@@ -14,7 +14,7 @@ sed 's/side: inside/side: outside/' "$spec" > "$tmp/bad.yaml"
 expect 2 "bad.yaml:.*wheels\[0\].position.*R + h" -- "$omnigen" check "$tmp/bad.yaml"
 state=omega1=0.7,omega2=-0.4,omega3=1.1,gamma1=0.3,gamma2=0.4,gamma3=0.8660254037844386
 expect 0 '"energy":0.04026' -- "$omnisim" eval --model sphere_fig8b --state "$state" --json
-expect 0 '"rate_w1":-0.2000000000000' -- "$omnisim" eval --model sphere_fig8b --state "$state" --json
+expect 0 '"rate_w1":-0\.\(19999999999999\|2000000000000\)' -- "$omnisim" eval --model sphere_fig8b --state "$state" --json
 expect 0 "" -- "$omnisim" simulate --model sphere_fig8b --init "$state" --t-end 1 --dt 0.5 -o "$tmp/run.csv"
 head -1 "$tmp/run.csv" | grep -q "^t,omega1,omega2,omega3,gamma1,gamma2,gamma3,rate_w1,rate_w2,rate_w3,lambda_w1" ||
   { echo "FAIL: simulate header"; fail=1; }

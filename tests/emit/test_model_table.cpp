@@ -160,7 +160,9 @@ void check_table(const omnigen_model_table_v1& t, const std::string& header_path
       CHECK(t.nintegrals == 0);
     }
     if constexpr (requires(const double* a, double* o) { M::inverse_dynamics(a, a, a, o); }) {
-      CHECK(t.nz == 3);  // zdot = (v1dot, v2dot, omegadot) or the sphere's angular accelerations
+      // zdot = (v1dot, v2dot, omegadot), the sphere's angular accelerations, or the wheel accelerations of the
+      // Chaplygin (3) and pseudo-inverse (n = nx - 3) models' independent coordinates.
+      CHECK((t.nz == 3 || t.nz == M::nx - 3));
       same_output("inverse_dynamics", t.inverse_dynamics, [](auto... a) { M::inverse_dynamics(a...); }, nu, X, Z, c);
     }
     if constexpr (requires(const double* a, double* o) { M::regressor(a, a, a, a, o, o); }) {

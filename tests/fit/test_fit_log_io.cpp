@@ -215,7 +215,7 @@ TEST_CASE("fit log io: each bad mapping key names file:line:column, the field an
   // Units come from the one table (runtime/omnigen/units.hpp): ns for ROS stamps, Nm as usually spelt.
   CHECK(map_error("u1.yaml", "time: {column: stamp, unit: ns}\n").empty());
   CHECK(map_error("u2.yaml", "columns:\n  phi: {column: ang, unit: furlong}\n") ==
-        f + "u2.yaml:2:33: error: field 'columns.phi.unit': unit 'furlong' is unknown; 'phi' is an angle (e.g. rad)");
+        f + "u2.yaml:2:28: error: field 'columns.phi.unit': unit 'furlong' is unknown; 'phi' is an angle (e.g. rad)");
   CHECK(omnigen::fitio::unit_factor("Nm", "torque") == 1.0);
   CHECK(omnigen::fitio::unit_factor("mN m", "torque") == doctest::Approx(1e-3).epsilon(1e-15));
   CHECK(omnigen::fitio::unit_factor("ns", "time") == doctest::Approx(1e-9).epsilon(1e-15));

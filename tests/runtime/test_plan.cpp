@@ -145,7 +145,12 @@ TEST_CASE("planning for Chaplygin and pseudo-inverse models: torques that make e
   MESSAGE("peak torque " << peak << " N m; Chaplygin - quasi " << diff_chap << ", pseudo-inverse - quasi " << diff_pinv);
   CHECK(diff_chap < 1e-10 * peak);
   CHECK(diff_pinv > 1e-3 * peak);  // a different model needs different torques
-  CHECK(pc[0].lambda.empty());
+  // Chaplygin's reactions are the quasi-velocity model's (one mechanics, Borisov Eq. 2.2 along the same motion).
+  REQUIRE(pc[0].lambda.size() == pq[0].lambda.size());
+  double diff_lambda = 0;
+  for (size_t k = 0; k < pq.size(); ++k)
+    for (size_t i = 0; i < pq[k].lambda.size(); ++i) diff_lambda = std::max(diff_lambda, std::abs(pq[k].lambda[i] - pc[k].lambda[i]));
+  CHECK(diff_lambda < 1e-10 * peak);
   // Each model driven by its own planned torques (recomputed at every time) follows the trajectory.
   for (const auto* mc : {&chap, &pinv}) {
     const AnyModel& m = *mc;
