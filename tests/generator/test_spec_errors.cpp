@@ -205,11 +205,14 @@ TEST_CASE("spec error catalogue") {
   SUBCASE("com_height of an undefined parameter") {
     expect_error(replace_line(kGood, 6, "platform: {mass: 4, inertia: 0.1, com_height: hc}"), {6, "platform.com_height", "undefined parameter 'hc'"});
   }
-  SUBCASE("wheel centres on one line (controllable, but cannot stand)") {
-    const std::string t = replace_line(replace_line(replace_line(kGood, 8,
+  SUBCASE("wheel centres on one line (controllable, but cannot stand): an error where contact is asked for") {
+    const std::string line = replace_line(replace_line(replace_line(kGood, 8,
         "  - {name: a, position: [L, 0], drive_angle: 0, radius: r, inertia_axial: 4e-4}"), 9,
         "  - {name: b, position: [0, 0], drive_angle: 90deg, radius: r, inertia_axial: 4e-4}"), 10,
         "  - {name: c, position: [-L, 0], drive_angle: 90deg, roller_angle: 45deg, radius: r, inertia_axial: 4e-4}");
+    // Without a CoM height or a friction coefficient the layout derives (its normal loads are not asked for).
+    CHECK_NOTHROW(parse_spec_string(line, "case.yaml"));
+    const std::string t = replace_line(line, 6, "platform: {mass: 4, inertia: 0.1, com: [0, 0], com_height: 0.05}");
     expect_error(t, {8, "wheels", "lie on one line"});
   }
   SUBCASE("mu not positive") {
