@@ -28,11 +28,11 @@ SPEC
 "$omnisim" simulate --model kiwi3 --input tau_w1=0.05,tau_w2=-0.02,tau_w3=0.03 --param m0=3,J0=0.04 --t-end 3 --dt 0.01 -o "$tmp/sim.csv" || fail=1
 awk -F, 'NR == 1 { print $0 ",tau_w1,tau_w2,tau_w3"; next } { print $0 ",0.05,-0.02,0.03" }' "$tmp/sim.csv" > "$tmp/log.csv"
 
-expect 0 '"converged": true' -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --free m0,J0 --json
+expect 0 '"converged":true' -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --free m0,J0 --json
 cp "$tmp/out" "$tmp/bundled.json"
 expect 0 "compiling the model of" -- "$omnisim" fit --model "$tmp/my_robot.yaml" --log "$tmp/log.csv" --free m0,J0 --json
 cp "$tmp/out" "$tmp/path.json"
-grep -q '"model": "my_robot"' "$tmp/path.json" || { echo "FAIL: the spec-path fit is not of my_robot"; cat "$tmp/path.json"; fail=1; }
+grep -q '"model":"my_robot"' "$tmp/path.json" || { echo "FAIL: the spec-path fit is not of my_robot"; cat "$tmp/path.json"; fail=1; }
 # The same numbers, in the same order.
 numbers() { sed 's/"[^"]*"//g' "$1" | grep -oE '[-+]?[0-9][0-9.]*(e[-+]?[0-9]+)?'; }
 paste <(numbers "$tmp/bundled.json") <(numbers "$tmp/path.json") > "$tmp/pairs"
@@ -40,10 +40,10 @@ paste <(numbers "$tmp/bundled.json") <(numbers "$tmp/path.json") > "$tmp/pairs"
 awk '{ a = $1; b = $2; d = a - b; if (d < 0) d = -d; m = (a < 0 ? -a : a); if (m < 1e-300) m = 1e-300;
        if (NF != 2 || d > 1e-12 * m) { print "FAIL: compiled-in " a " vs spec path " b; bad = 1 } } END { exit bad }' "$tmp/pairs" || fail=1
 # The parameters the log was made with, to 1e-4 relative (noise-free log).
-grep -o '"m0": [0-9.e+-]*' "$tmp/path.json" | head -1 | awk '{ if ($2 < 2.9997 || $2 > 3.0003) { print "FAIL: m0 = " $2; exit 1 } }' || fail=1
-grep -o '"J0": [0-9.e+-]*' "$tmp/path.json" | head -1 | awk '{ if ($2 < 0.039996 || $2 > 0.040004) { print "FAIL: J0 = " $2; exit 1 } }' || fail=1
+grep -o '"m0":[0-9.e+-]*' "$tmp/path.json" | head -1 | awk -F: '{ if ($2 < 2.9997 || $2 > 3.0003) { print "FAIL: m0 = " $2; exit 1 } }' || fail=1
+grep -o '"J0":[0-9.e+-]*' "$tmp/path.json" | head -1 | awk -F: '{ if ($2 < 0.039996 || $2 > 0.040004) { print "FAIL: J0 = " $2; exit 1 } }' || fail=1
 # The second run loads the cache; a spec error is the spec's file:line:column; a model without regressor is refused.
-expect 0 '"converged": true' -- "$omnisim" fit --model "$tmp/my_robot.yaml" --log "$tmp/log.csv" --free m0,J0 --json
+expect 0 '"converged":true' -- "$omnisim" fit --model "$tmp/my_robot.yaml" --log "$tmp/log.csv" --free m0,J0 --json
 grep -q "compiling" "$tmp/err" && { echo "FAIL: the second run recompiled"; fail=1; }
 sed 's/mass: m0, inertia: J0/mass: m0, inertia: J9/' "$tmp/my_robot.yaml" > "$tmp/broken.yaml"
 expect 2 "broken.yaml:11:.*undefined parameter 'J9'" -- "$omnisim" fit --model "$tmp/broken.yaml" --log "$tmp/log.csv" --free m0
