@@ -105,7 +105,9 @@ void check_table(const omnigen_model_table_v1& t, const std::string& header_path
       {"base_parameters", t.base_parameters}, {"contact_forces", t.contact_forces}, {"normal_loads", t.normal_loads},
       {"friction_coefficients", t.friction_coefficients}};
   std::set<std::string> in_table;
-  for (const auto& [name, present] : slots) {
+  for (const auto& slot : slots) {  // no structured binding: doctest's messages capture it (clang 14 refuses)
+    const std::string& name = slot.first;
+    const bool present = slot.second;
     CHECK_MESSAGE(present == (h.routines.count(name) == 1), name);
     if (present) in_table.insert(name);
   }

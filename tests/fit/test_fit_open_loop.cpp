@@ -67,7 +67,9 @@ TEST_CASE("open-loop validation on a log simulated from known parameters: truth 
   // the start: the velocities from the smoothed log at t0 (a one-sided cubic fit). kiwi3 has no friction, so
   // that small error is never damped and drifts linearly: RMS 0.06-0.13 rad after 10 s, against wheel angles
   // whose spread is ~260 rad: R^2 is 1 to ~1e-7, NRMSE fit ~99.95.
-  for (const auto& [name, f] : good.signals) {
+  for (const auto& signal : good.signals) {  // no structured binding: INFO captures it (clang 14 refuses)
+    const std::string& name = signal.first;
+    const auto& f = signal.second;
     INFO(name << ": R^2 " << f.r2 << ", NRMSE fit " << f.nrmse_fit << ", RMS " << f.rms);
     CHECK(f.r2 > 1 - 1e-5);
     CHECK(f.nrmse_fit > 99.5);
@@ -77,7 +79,9 @@ TEST_CASE("open-loop validation on a log simulated from known parameters: truth 
   std::vector<double> wrong = truth;
   wrong[static_cast<size_t>(m.param("m0"))] *= 2, wrong[static_cast<size_t>(m.param("J0"))] *= 2, wrong[static_cast<size_t>(m.param("Ja"))] *= 0.5;
   const omnigen::OpenLoop bad = omnigen::open_loop(m, log, wrong, opt);
-  for (const auto& [name, f] : bad.signals) {
+  for (const auto& signal : bad.signals) {
+    const std::string& name = signal.first;
+    const auto& f = signal.second;
     INFO(name << ": R^2 " << f.r2 << ", NRMSE fit " << f.nrmse_fit);
     CHECK(f.r2 < 0.99);
     CHECK(f.nrmse_fit < 90);
