@@ -17,13 +17,7 @@ using GiNaC::matrix;
 
 namespace {
 
-std::string num(double v) {
-  if (v == 0) v = 0;  // no "-0"
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
+std::string num(double v) { return certificate_number(v); }
 
 // A number as the text gives it (10 significant digits, no -0): the JSON holds the double nearest to that text.
 double rounded(double v) { return std::strtod(num(v).c_str(), nullptr); }

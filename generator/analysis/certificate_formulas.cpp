@@ -12,19 +12,21 @@ namespace omnigen {
 
 using GiNaC::ex;
 
-namespace {
-
-std::string str(const ex& e) {
-  std::ostringstream s;
-  s << e;
-  return s.str();
-}
-
-std::string num(double v) {
+std::string certificate_number(double v) {
   if (v == 0) v = 0;  // no "-0"
   std::ostringstream s;
   s.precision(10);
   s << v;
+  return s.str();
+}
+
+namespace {
+
+std::string num(double v) { return certificate_number(v); }
+
+std::string str(const ex& e) {
+  std::ostringstream s;
+  s << e;
   return s.str();
 }
 

@@ -18,6 +18,9 @@
 
 namespace omnigen {
 
+// A number as the certificate prints it: 10 significant digits, no "-0" (text and JSON alike).
+std::string certificate_number(double v);
+
 enum class FormulaMode { automatic, symbolic, numeric };
 
 struct CertificateFormulas {
