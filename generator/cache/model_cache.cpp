@@ -7,6 +7,7 @@
 // rename: complete or absent.
 #include "cache/model_cache.hpp"
 
+#include "emit/model.hpp"
 #include "process.hpp"
 #include "safe_text.hpp"
 
@@ -40,19 +41,11 @@ std::string read_file(const fs::path& p) {
   return s.str();
 }
 
-std::string hex_fnv1a64(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char ch : s) h = (h ^ ch) * 1099511628211ull;
-  char b[17];
-  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
-  return b;
-}
-
 // The program or library this generator is part of (its size and time go into the key: a rebuilt generator may
 // emit other code under the same version number).
 fs::path generator_binary() {
   Dl_info info{};
-  if (dladdr(reinterpret_cast<const void*>(&hex_fnv1a64), &info) && info.dli_fname && *info.dli_fname) {
+  if (dladdr(reinterpret_cast<const void*>(&read_file), &info) && info.dli_fname && *info.dli_fname) {
     std::error_code ec;
     const fs::path p = fs::canonical(info.dli_fname, ec);
     if (!ec) return p;
@@ -145,7 +138,7 @@ const AnyModel& load_spec_model(const std::string& spec_path, Formalism formalis
   const auto gen_size = fs::file_size(gen, ec);
   const auto gen_time = fs::last_write_time(gen, ec).time_since_epoch().count();
   const std::string content = read_file(spec);
-  const std::string key = hex_fnv1a64(content + '\0' + fname + '\0' + OMNIGEN_VERSION + '\0' +
+  const std::string key = emit::content_hash(content + '\0' + fname + '\0' + OMNIGEN_VERSION + '\0' +
                                       std::to_string(OMNIGEN_MODEL_TABLE_VERSION) + '\0' + std::to_string(gen_size) +
                                       '\0' + std::to_string(gen_time) + '\0' + compiler());
   if (auto it = loaded.find(key); it != loaded.end()) return *it->second;
