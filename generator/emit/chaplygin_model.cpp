@@ -88,12 +88,20 @@ Model build_chaplygin_model(const Spec& spec, const PlaneEquations& eq, const st
   const ex c = GiNaC::cos(v.phi), s = GiNaC::sin(v.phi);
   std::vector<ex> rhs = {c * z(0, 0) - s * z(1, 0), s * z(0, 0) + c * z(1, 0), z(2, 0)};
   matrix extra(static_cast<unsigned>(m), 1);
-  for (unsigned k = 0; k < m; ++k) extra(k, 0) = qd.transpose().mul(E[k]).mul(qd)(0, 0) / 2;
-  const matrix qdd = H.mul(column(eq.inputs())).sub(Minv.mul(extra));
+  matrix extra_shared(static_cast<unsigned>(m), 1);  // P_s by name: every row of qddot uses all of them
+  std::vector<ModelBuilder::Intermediate> shared;
+  for (unsigned k = 0; k < m; ++k) {
+    extra(k, 0) = qd.transpose().mul(E[k]).mul(qd)(0, 0) / 2;
+    extra_shared(k, 0) = sym("Ps_" + std::to_string(k));
+    shared.push_back({extra_shared(k, 0), extra(k, 0)});
+  }
+  const matrix qdd = H.mul(column(eq.inputs())).sub(Minv.mul(extra_shared));
   for (unsigned k = 0; k < m; ++k) rhs.push_back(qdd(k, 0));
-  b.add_dynamics_routines(rhs, ch.kind == "chaplygin"
-                                   ? "State derivative: Chaplygin's equations M* qddot + P_s = Q (Zeidis & Zimmermann 2019, Eq. 22-25)."
-                                   : "State derivative of the pseudo-inverse model (Zeidis & Zimmermann 2019, Eq. 36 with 41 or 55).");
+  b.add_dynamics_routines(rhs,
+                          ch.kind == "chaplygin"
+                              ? "State derivative: Chaplygin's equations M* qddot + P_s = Q (Zeidis & Zimmermann 2019, Eq. 22-25)."
+                              : "State derivative of the pseudo-inverse model (Zeidis & Zimmermann 2019, Eq. 36 with 41 or 55).",
+                          shared);
 
   Model& mo = b.model();
   Routine r_rates = b.routine("wheel_rates", "Spin rates of all wheels, W qdot.", {b.arg_x(), b.arg_c(), {"rates", true, "nw", "order of wheel_names"}},

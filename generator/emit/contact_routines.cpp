@@ -76,6 +76,8 @@ std::vector<Routine> contact_routines(ModelBuilder& b, const Spec& spec, const C
     r.locals.emplace_back(name, value);
     return sym(name);
   };
+  const char* acc_names[3] = {"acc_v1", "acc_v2", "acc_omega"};  // the names lambda may be written in
+  for (unsigned a = 0; a < 3; ++a) local(r_force, acc_names[a], m.zdot(a, 0));
   for (unsigned i = 0; i < n; ++i) {
     const ex lam = local(r_force, "lambda_" + spec.wheels[i].name, m.lambda(i, 0));
     for (unsigned j = 0; j < 2; ++j) r_force.outputs.push_back({"F", static_cast<int>(2 * i + j), k.force_map(i, j) * lam});
@@ -113,7 +115,9 @@ std::vector<Routine> contact_routines(ModelBuilder& b, const Spec& spec, const C
     Dx += I * (ratedot * (-ty) - rate * om * tx);
     Dy += I * (ratedot * tx - rate * om * ty);
   }
-  const ex rhs[3] = {W, -Dy, Dx};  // sum N_i, sum N_i x_i, sum N_i y_i
+  // sum N_i, sum N_i x_i, sum N_i y_i: named, since every wheel's load is a combination of all three (written out,
+  // a 64-wheel ring's normal_loads was 3 MB).
+  const ex rhs[3] = {local(r_load, "load_sum", W), local(r_load, "load_moment_x", -Dy), local(r_load, "load_moment_y", Dx)};
   for (unsigned i = 0; i < n; ++i) {
     ex Ni = 0;
     for (unsigned j = 0; j < 3; ++j) Ni += k.load_map(i, j) * rhs[j];

@@ -28,7 +28,7 @@ struct ContactMotion {
   GiNaC::matrix zdot;           // 3 x 1 body accelerations
   GiNaC::matrix B;              // nw x 3, constant: wheel spin rates = B z
   GiNaC::matrix rates;          // nw x 1 wheel spin rates
-  GiNaC::matrix lambda;         // nw x 1 constraint torques on the spins
+  GiNaC::matrix lambda;         // nw x 1 constraint torques on the spins, in zdot or in the locals acc_v1, acc_v2, acc_omega
 };
 
 // contact_forces(x, u, c, F), normal_loads(x, u, c, N), friction_coefficients(c, mu), and the declarations

@@ -180,7 +180,12 @@ Routine ModelBuilder::routine(std::string name, std::string doc, std::vector<Arg
   return r;
 }
 
-void ModelBuilder::add_dynamics_routines(const std::vector<ex>& rhs, const std::string& rhs_doc) {
+void ModelBuilder::add_dynamics_routines(const std::vector<ex>& rhs_shared, const std::string& rhs_doc,
+                                         const std::vector<Intermediate>& intermediates) {
+  GiNaC::exmap expand_shared;
+  for (const auto& e : intermediates) expand_shared[e.symbol] = e.value;
+  std::vector<ex> rhs;
+  for (const ex& r : rhs_shared) rhs.push_back(expand_shared.empty() ? r : r.subs(expand_shared));
   const std::vector<ex>& state = state_;
   const std::vector<ex>& inputs = inputs_;
   const std::vector<ex>& params = params_;
@@ -280,9 +285,27 @@ void ModelBuilder::add_dynamics_routines(const std::vector<ex>& rhs, const std::
       index[c.name] = done.size();
       done.push_back(nd);
     }
+    // The intermediates: a local each (the rows' partials by them use them), then their derivatives as above.
+    for (const auto& sh : intermediates) {
+      const std::string name = GiNaC::ex_to<GiNaC::symbol>(sh.symbol).get_name();
+      const ex e = sh.value.subs(fold);
+      r_jp.locals.emplace_back(name, e);
+      const auto parts = partials(e, "");
+      Needed nd{GiNaC::ex_to<GiNaC::symbol>(sh.symbol), std::vector<ex>(static_cast<size_t>(np))};
+      for (int j = 0; j < np; ++j) {
+        const ex s = chain(e, parts, j);
+        if (s.is_zero()) continue;
+        const std::string local = "d_" + name + "_by_" + param_names[static_cast<size_t>(j)];
+        r_jp.locals.emplace_back(local, s);
+        nd.d[static_cast<size_t>(j)] = sym(local);
+      }
+      index[name] = done.size();
+      done.push_back(nd);
+    }
     for (int i = 0; i < nx; ++i) {
-      const auto parts = partials(rhs[static_cast<size_t>(i)], "");
-      for (int j = 0; j < np; ++j) r_jp.outputs.push_back({"J", i * np + j, chain(rhs[static_cast<size_t>(i)], parts, j)});
+      const ex& row = rhs_shared[static_cast<size_t>(i)];
+      const auto parts = partials(row, "");
+      for (int j = 0; j < np; ++j) r_jp.outputs.push_back({"J", i * np + j, chain(row, parts, j)});
     }
   }
 

@@ -48,8 +48,16 @@ class ModelBuilder {
 
   Routine routine(std::string name, std::string doc, std::vector<Argument> args, std::vector<InputBinding> ins) const;
 
-  // rhs, jac_x, rhs_jac_x, jac_u, jac_p from the state derivative (in state, inputs, constants).
-  void add_dynamics_routines(const std::vector<GiNaC::ex>& rhs, const std::string& rhs_doc);
+  // A quantity of the state, inputs and constants that the state derivative shares between its rows (e.g.
+  // Chaplygin's P_s): rhs may be written in its symbol.
+  struct Intermediate {
+    GiNaC::ex symbol, value;
+  };
+  // rhs, jac_x, rhs_jac_x, jac_u, jac_p from the state derivative (in state, inputs, constants and the
+  // intermediates). rhs, jac_x and jac_u see the intermediates substituted; jac_p differentiates through them
+  // (d rhs/d p = direct + sum_e d rhs/d e * d e/d p), which keeps it linear in their size instead of a product.
+  void add_dynamics_routines(const std::vector<GiNaC::ex>& rhs, const std::string& rhs_doc,
+                             const std::vector<Intermediate>& intermediates = {});
 
  private:
   Model m_;

@@ -532,7 +532,8 @@ bool is_reserved_name(const std::string& name) {
       "return", "static", "struct", "class", "template", "typename", "namespace", "using", "if", "else", "for",
       "while", "do", "switch", "case", "break", "continue", "true", "false", "void", "inline", "constexpr"};
   if (reserved.count(name)) return true;
-  for (const char* prefix : {"tau_", "rate_", "lambda_", "angle_", "omnigen_", "c_", "d_", "current_", "voltage_", "pwm_"})
+  // c_, d_, part_, Ps_: names of the generated code's constants and locals
+  for (const char* prefix : {"tau_", "rate_", "lambda_", "angle_", "omnigen_", "c_", "d_", "part_", "Ps_", "current_", "voltage_", "pwm_"})
     if (name.rfind(prefix, 0) == 0) return true;
   return false;
 }

@@ -22,6 +22,15 @@
 #include "random6.hpp"
 #include "random7.hpp"
 #include "random8.hpp"
+#include "random3_chaplygin.hpp"
+#include "random4_chaplygin.hpp"
+#include "random5_chaplygin.hpp"
+#include "random6_chaplygin.hpp"
+#include "random7_chaplygin.hpp"
+#include "random8_chaplygin.hpp"
+#include "zeidis2019_chaplygin.hpp"
+#include "zeidis2019_pinv.hpp"
+#include "zeidis2019_pinv_nh.hpp"
 #include "spec/spec.hpp"
 #include "support/fullcoord.hpp"
 #include "symbolic/symbols.hpp"
@@ -40,6 +49,12 @@ struct random5_ops : omnigen::models::random5::model { static constexpr const ch
 struct random6_ops : omnigen::models::random6::model { static constexpr const char* spec = OMNIGEN_SOURCE_DIR "/tests/data/random6.yaml"; };
 struct random7_ops : omnigen::models::random7::model { static constexpr const char* spec = OMNIGEN_SOURCE_DIR "/tests/data/random7.yaml"; };
 struct random8_ops : omnigen::models::random8::model { static constexpr const char* spec = OMNIGEN_SOURCE_DIR "/tests/data/random8.yaml"; };
+
+// The Chaplygin and pseudo-inverse headers: their Jacobians (jac_p through Chaplygin's P_s) against Jets and
+// finite differences; the rest of these models is checked in tests/formalism/test_formalisms_agree.cpp.
+template <class M>
+struct spec_less : M { static constexpr const char* spec = M::model_name; };
+namespace cz = omnigen::models;
 
 namespace {
 
@@ -83,7 +98,8 @@ template <class M>
 Sample sample(std::mt19937_64& rng, bool perturb_params) {
   std::uniform_real_distribution<double> U(-1, 1);
   Sample s;
-  s.x = {U(rng), U(rng), 3 * U(rng), 2 * U(rng), 2 * U(rng), 3 * U(rng)};
+  s.x = {U(rng), U(rng), 3 * U(rng)};  // pose, then the velocities: (v1, v2, omega) or Chaplygin's wheel rates
+  for (int i = 3; i < M::nx; ++i) s.x.push_back((i == 5 ? 3 : 2) * U(rng));
   for (int i = 0; i < M::nu; ++i) s.u.push_back(U(rng));
   for (int k = 0; k < M::np; ++k) {
     const double d = M::default_params[static_cast<size_t>(k)];
@@ -123,8 +139,9 @@ void check_against_first_principles() {
 template <int N>
 using Jet = ceres::Jet<double, N>;
 
+// jet_tol, fd_tol: see the callers.
 template <class M>
-void check_jacobians() {
+void check_jacobians(double jet_tol = 1e-12, double fd_tol = 1e-6) {
   std::mt19937_64 rng(7);
   for (int trial = 0; trial < 5; ++trial) {
     const Sample s = sample<M>(rng, true);
@@ -150,10 +167,10 @@ void check_jacobians() {
       for (int j = 0; j < M::nu; ++j) ju[i * M::nu + j] = fj[i].v[M::nx + j];
       for (int j = 0; j < M::np; ++j) jp[i * M::np + j] = fj[i].v[M::nx + M::nu + j];
     }
-    INFO("model ", M::spec);
-    CHECK(rel_err(Jx, jx) <= 1e-12);
-    CHECK(rel_err(Ju, ju) <= 1e-12);
-    CHECK(rel_err(Jp, jp) <= 1e-12);
+    INFO("model ", std::string(M::spec));
+    CHECK(rel_err(Jx, jx) <= jet_tol);
+    CHECK(rel_err(Ju, ju) <= jet_tol);
+    CHECK(rel_err(Jp, jp) <= jet_tol);
 
     // Central differences, h = 1e-6 relative: truncation ~h^2 |f'''|, rounding ~eps/h, both below 1e-6 here.
     auto rhs_at = [&](std::vector<double> x, std::vector<double> u, std::vector<double> p) {
@@ -179,8 +196,8 @@ void check_jacobians() {
       const auto a = rhs_at(s.x, s.u, pp), b = rhs_at(s.x, s.u, pm);
       for (int i = 0; i < M::nx; ++i) fdp[i * M::np + j] = (a[i] - b[i]) / (2 * h);
     }
-    CHECK(rel_err(Jx, fdx) <= 1e-6);
-    CHECK(rel_err(Jp, fdp) <= 1e-6);
+    CHECK(rel_err(Jx, fdx) <= fd_tol);
+    CHECK(rel_err(Jp, fdp) <= fd_tol);
   }
 }
 
@@ -196,7 +213,7 @@ void check_inverse_dynamics() {
     M::inverse_dynamics(s.x.data(), f.data() + 3, c.data(), u.data());
     std::vector<double> f2(M::nx);
     M::rhs(s.x.data(), u.data(), c.data(), f2.data());
-    INFO("model ", M::spec);
+    INFO("model ", std::string(M::spec));
     CHECK(rel_err(f2, f) <= 1e-12);
     if (M::nu == 3) CHECK(rel_err(u, s.u) <= 1e-10);
     // Minimum norm: against an SVD pseudo-inverse of the first-principles map tau -> zdot (affine, probed).
@@ -241,6 +258,25 @@ TEST_CASE("random layouts n = 3..8: generated models vs references") {
   check_all<random6_ops>();
   check_all<random7_ops>();
   check_all<random8_ops>();
+}
+
+TEST_CASE("Chaplygin and pseudo-inverse headers: jac_x, jac_u, jac_p against Jets and finite differences") {
+  // Looser than for the quasi-velocity headers: with the parameters perturbed by 20 %, P = B_I^-1 of some random
+  // layouts is ill-conditioned (entries of J to 2e4), and the same jac_p in double and in long double differs by up
+  // to 1.2e-11 of the largest entry (random7, measured); two double evaluations in different orders (Jets through
+  // prepare + rhs, and jac_p) agree to ~1e-10. A missing or wrong chain term is of the size of an entry: 1e-9
+  // still sees it. Central differences (h = 1e-6 relative) lose up to 3e-4 to the large third derivatives of
+  // these models: they only guard against the Jets and the header sharing a mistake.
+  const double jet_tol = 1e-9, fd_tol = 1e-3;
+  check_jacobians<spec_less<cz::random3_chaplygin::model>>(jet_tol, fd_tol);
+  check_jacobians<spec_less<cz::random4_chaplygin::model>>(jet_tol, fd_tol);
+  check_jacobians<spec_less<cz::random5_chaplygin::model>>(jet_tol, fd_tol);
+  check_jacobians<spec_less<cz::random6_chaplygin::model>>(jet_tol, fd_tol);
+  check_jacobians<spec_less<cz::random7_chaplygin::model>>(jet_tol, fd_tol);
+  check_jacobians<spec_less<cz::random8_chaplygin::model>>(jet_tol, fd_tol);
+  check_jacobians<spec_less<cz::zeidis2019_chaplygin::model>>(jet_tol, fd_tol);
+  check_jacobians<spec_less<cz::zeidis2019_pinv::model>>(jet_tol, fd_tol);
+  check_jacobians<spec_less<cz::zeidis2019_pinv_nh::model>>(jet_tol, fd_tol);
 }
 
 TEST_CASE("float instantiation agrees with double to float precision") {
