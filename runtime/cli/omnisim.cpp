@@ -21,6 +21,7 @@
 #include "omnigen/contact.hpp"
 #include "omnigen/plan.hpp"
 #include "omnigen/simulate.hpp"
+#include "omnigen/time_scaling.hpp"
 #include "omnigen/track.hpp"
 #include "options.hpp"
 #include "fit.hpp"
@@ -72,7 +73,7 @@ const char* kSimulateUsage =
 const char* kPlanUsage =
     "usage: omnisim plan --model M --trajectory line-rotate|sine|F.csv [--set k=v,...] --t-end T --dt D\n"
     "                    [--param k=v,...] [--weights tau_<wheel>=w,...] [--track [--init k=v,...]] [-o out.csv]\n"
-    "                    [--plot out.png|svg]\n"
+    "                    [--plot out.png|svg] [--max-utilisation U]\n"
     "  line-rotate: Borisov Eq. 4.6 (--set l0=1,psi0=6.2832); sine: Eq. 4.7 (--set R=0.1,l0=1);\n"
     "  F.csv: poses t, x, y, phi, smoothed and differentiated with a cubic smoothing spline (continuous\n"
     "  acceleration; --set smooth=alpha, default 0 = interpolate).\n"
@@ -81,7 +82,10 @@ const char* kPlanUsage =
     "  --track: simulate the closed loop (computed torque + PD on the pose error, --set kp=25,kd=10) from --init\n"
     "  (default: the trajectory's start); CSV: t, x, y, phi, v1, v2, omega, x_ref, y_ref, phi_ref, tau_..., lambda_...\n"
     "  Any formalism: the torques are those that give the model itself the trajectory's accelerations (reactions:\n"
-    "  quasi only). --init names among x, y, phi, v1, v2, omega.\n";
+    "  quasi only). --init names among x, y, phi, v1, v2, omega.\n"
+    "  --max-utilisation U: run the same path slower where needed (ds/dt <= 1, as little extra time as possible) so\n"
+    "  that every wheel with mu keeps |F| / (mu N) <= U (quasi-velocity models of plane vehicles); prints the new\n"
+    "  duration on stderr, rows every duration / round(duration / D). U unreachable even at vanishing speed: exit 2.\n";
 
 struct Setup {
   const AnyModel* model;
@@ -104,6 +108,13 @@ Setup setup(const Options& o, const std::string& state_option) {
 // Why a model has no reactions: the pseudo-inverse model is Lagrange's equations in independent wheel angles.
 std::string no_reactions(const AnyModel& m) {
   return "none: the " + m.formalism + " model (Lagrange's equations in independent wheel angles) has no constraint multipliers";
+}
+
+// A number for people: 4 significant digits.
+std::string fmt_short(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", v);
+  return b;
 }
 
 // What to say instead of contact numbers for a model without contact routines.
@@ -345,9 +356,12 @@ PoseTrajectory trajectory(const Options& o, std::vector<std::pair<std::string, d
 int cmd_plan(const std::vector<std::string>& argv) {
   const auto o = options(argv, {"--track"});
   require_known(o, {"--model", "--formalism", "--trajectory", "--set", "--param", "--t-end", "--dt", "-o", "--plot",
-                    "--track", "--init", "--weights"});
+                    "--track", "--init", "--weights", "--max-utilisation"});
   double t_end, dt;
   times(o, "plan", t_end, dt);
+  const double max_util = o.count("--max-utilisation") ? number(o.at("--max-utilisation"), "--max-utilisation") : 0.0;
+  if (o.count("--max-utilisation") && !(max_util > 0))
+    throw BadInput("--max-utilisation: expected a positive limit on |F| / (mu N), got '" + o.at("--max-utilisation") + "'");
   if (!o.count("--trajectory")) throw BadInput("plan expects --trajectory line-rotate|sine|F.csv");
   if (o.count("--init") && !o.count("--track")) throw BadInput("--init applies to plan --track only");
   if (o.count("--plot")) check_plot_path(o.at("--plot"));
@@ -355,7 +369,7 @@ int cmd_plan(const std::vector<std::string>& argv) {
   const AnyModel& m = *s.model;
   std::vector<std::pair<std::string, double>> extra;
   double last_time;
-  const PoseTrajectory traj = trajectory(o, extra, last_time);
+  PoseTrajectory traj = trajectory(o, extra, last_time);
   std::vector<double> weights;
   if (o.count("--weights")) {
     weights.assign(static_cast<size_t>(m.nu), 1.0);
@@ -369,12 +383,37 @@ int cmd_plan(const std::vector<std::string>& argv) {
   if (t_end > last_time * (1 + 1e-12))
     throw BadInput("--t-end " + fmt(t_end) + " is after the trajectory's last time " + fmt(last_time));
 
+  // --max-utilisation: the same path with the slowest-where-needed timing (time_scaling.hpp); rows every
+  // duration / round(duration / dt).
+  std::string scaled_note;
+  if (o.count("--max-utilisation")) {
+    TimeScalingOptions opt;
+    opt.max_utilisation = max_util, opt.weights = weights;
+    opt.intervals = static_cast<int>(std::max(2000L, 4 * std::lround(t_end / dt)));
+    TimeScaling ts;
+    try {
+      ts = time_scale(m, s.c, traj, t_end, opt);
+    } catch (const TimeScalingError& e) {
+      throw BadInput("--max-utilisation " + o.at("--max-utilisation") + ": " + e.what());
+    }
+    traj = scaled_trajectory(traj, ts);
+    scaled_note = ts.unchanged ? "time scaling: the original timing already keeps every wheel at utilisation <= " +
+                                     o.at("--max-utilisation") + "; duration " + fmt_short(t_end) + " s unchanged"
+                               : "time scaling: utilisation <= " + o.at("--max-utilisation") + ": duration " +
+                                     fmt_short(t_end) + " s -> " + fmt_short(ts.duration) + " s (x" +
+                                     fmt_short(ts.duration / t_end) + "); slowest ds/dt = " + fmt_short(ts.min_sdot) +
+                                     " at t = " + fmt_short(ts.min_sdot_time);
+    dt = ts.duration / static_cast<double>(std::max(1L, std::lround(ts.duration / dt)));
+    t_end = ts.duration;
+  }
+
   std::vector<std::string> columns = {"t", "x", "y", "phi"};
   const bool contact = has_contact(m);
   const std::vector<std::string> contact_cols = contact ? contact_columns(m) : std::vector<std::string>{};
   ContactSummary summary;
   CsvOutput sink(o, m.name + (o.count("--track") ? ": tracking " : ": plan along ") + o.at("--trajectory") +
-                        (o.count("--init") ? " from " + o.at("--init") : ""));
+                        (o.count("--init") ? " from " + o.at("--init") : "") +
+                        (scaled_note.empty() ? "" : ", utilisation <= " + o.at("--max-utilisation") + ": " + fmt_short(t_end) + " s"));
   std::ostream& csv = sink.out();
   if (!o.count("--track")) {
     columns.insert(columns.end(), {"xdot", "ydot", "phidot", "xddot", "yddot", "phiddot"});
@@ -441,6 +480,7 @@ int cmd_plan(const std::vector<std::string>& argv) {
     }
   }
   sink.finish();
+  if (!scaled_note.empty()) std::cerr << scaled_note << "\n";
   std::cerr << (contact ? contact_summary_line(m, summary) : no_contact_note(m)) << "\n";
   return 0;
 }
