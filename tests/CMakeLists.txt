@@ -75,7 +75,7 @@ add_custom_target(test_models DEPENDS ${TEST_MODEL_HEADERS})
 
 add_executable(omnigen_model_tests main.cpp emit/test_generated_models.cpp formalism/test_formalisms_agree.cpp
   analysis/test_free_motion.cpp runtime/test_integrators.cpp runtime/test_rosenbrock.cpp runtime/test_plan.cpp
-  runtime/test_spline_track.cpp)
+  runtime/test_spline_track.cpp runtime/test_time_scaling.cpp)
 add_dependencies(omnigen_model_tests test_models)
 target_include_directories(omnigen_model_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/generated ${TEST_MODEL_DIR})
 target_link_libraries(omnigen_model_tests PRIVATE omnigen_core omnigen_runtime Ceres::ceres doctest::doctest)
@@ -85,7 +85,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
 endif()
 target_compile_definitions(omnigen_model_tests PRIVATE OMNIGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   OMNIGEN_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/reference")
-add_test(NAME test_generated_models COMMAND omnigen_model_tests -sfe=*test_integrators.cpp,*test_rosenbrock.cpp,*test_plan.cpp,*test_spline_track.cpp,*test_sphere_model.cpp)
+add_test(NAME test_generated_models COMMAND omnigen_model_tests -sfe=*test_integrators.cpp,*test_rosenbrock.cpp,*test_plan.cpp,*test_spline_track.cpp,*test_sphere_model.cpp,*test_time_scaling.cpp)
 # Contact forces and normal loads against Newton-Euler and the first-principles multipliers (docs/contact.md).
 add_executable(omnigen_contact_tests main.cpp emit/test_contact.cpp)
 add_dependencies(omnigen_contact_tests test_models)
@@ -98,6 +98,8 @@ endif()
 add_test(NAME test_contact COMMAND omnigen_contact_tests)
 add_test(NAME test_integrators COMMAND omnigen_model_tests -sf=*test_integrators.cpp,*test_rosenbrock.cpp)
 add_test(NAME test_plan COMMAND omnigen_model_tests -sf=*test_plan.cpp,*test_spline_track.cpp)
+# plan --max-utilisation: time scaling under the friction cones (docs/contact.md).
+add_test(NAME test_time_scaling COMMAND omnigen_model_tests -sf=*test_time_scaling.cpp)
 
 # Every committed header compiles on its own as C++17, warning-free, for double, float and ceres::Jet.
 file(GLOB GENERATED_HEADERS ${PROJECT_SOURCE_DIR}/generated/*.hpp)
@@ -122,6 +124,7 @@ add_test(NAME generated_deterministic COMMAND ${PROJECT_SOURCE_DIR}/scripts/chec
 target_compile_options(omnigen_model_tests PRIVATE -O1)
 
 add_test(NAME cli_omnisim COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/omnisim.sh $<TARGET_FILE:omnisim> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_plan_time_scaling COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/plan_time_scaling.sh $<TARGET_FILE:omnisim>)
 add_test(NAME cli_omnisim_inputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/omnisim_inputs.sh $<TARGET_FILE:omnisim> ${PROJECT_SOURCE_DIR})
 
 # ---- paper reproductions ----
