@@ -64,7 +64,7 @@ add_custom_command(OUTPUT ${TEST_MODEL_DIR}/zeidis2019_folded.hpp
   DEPENDS omnigen ${PROJECT_SOURCE_DIR}/specs/zeidis2019.yaml VERBATIM)
 list(APPEND TEST_MODEL_HEADERS ${TEST_MODEL_DIR}/zeidis2019_folded.hpp)
 # Contact-force test vehicles (tests/emit/test_contact.cpp): heights, gravity and mu given.
-foreach(name contact3 contact4)
+foreach(name contact3 contact4 contact4_friction)
   set(spec ${CMAKE_CURRENT_SOURCE_DIR}/data/${name}.yaml)
   add_custom_command(OUTPUT ${TEST_MODEL_DIR}/${name}.hpp
     COMMAND omnigen derive ${spec} -o ${TEST_MODEL_DIR}

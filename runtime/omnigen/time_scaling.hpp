@@ -7,8 +7,10 @@
 // torques and, without axle friction, quadratic in the velocities, so at each path point the ground forces and the
 // normal loads are affine in (u, x) = (sddot, sdot^2): F_i = A u + B x + E, N_i = C u + D x + G. The coefficients
 // are read off the generated inverse dynamics and contact routines at three probes (a fourth checks the affinity;
-// a model with axle friction is refused), nothing is re-derived. Each cone |F_i| <= U mu_i N_i is then convex in
-// (u, x), and along a line in (u, x) it admits an interval of u in closed form.
+// forces that are not, as with axle friction under weighted torques, are refused), nothing is re-derived. (Under
+// the minimum-norm torques the generated inverse dynamics compensates axle friction wheel by wheel, so it does not
+// reach the ground.) Each cone |F_i| <= U mu_i N_i is then convex in (u, x), and along a line in (u, x) it admits an
+// interval of u in closed form.
 //
 // The scheme is the reachability form of TOPP (time-optimal path parameterisation) on a grid s_0 .. s_N, u
 // constant on each interval, x_{k+1} = x_k + 2 u_k ds, every interval's u admissible at both of its ends (at s_k
@@ -37,8 +39,8 @@
 
 namespace omnigen {
 
-// U cannot be met even at vanishing speed (a static load outside its cone, lift-off, axle friction), or the model
-// has no contact routines or no wheel with mu: the message says which.
+// U cannot be met even at vanishing speed (a static load outside its cone: lift-off), the forces are not quadratic in
+// the speed, or the model has no contact routines or no wheel with mu: the message says which.
 struct TimeScalingError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
@@ -168,7 +170,7 @@ class PathCones {
 
   // The cones of the wheels with mu at path point q (s = the original time s_at, for messages), from the model at
   // (u, x) = (0, 0), (1, 0), (0, 1); a fourth evaluation at (1/2, 1/4) checks that the forces are affine in (u, x),
-  // i.e. quadratic in the speed: axle friction (a term in sdot or tanh(rate / eps)) is not.
+  // i.e. quadratic in the speed: axle friction that reaches the ground (a term in sdot or tanh(rate / eps)) is not.
   std::vector<WheelCone> cones(const PoseSample& q, double s_at) {
     const double probe[4][2] = {{0, 0}, {1, 0}, {0, 1}, {0.5, 0.25}};
     for (int j = 0; j < 4; ++j) forces(q, std::sqrt(probe[j][1]), probe[j][0], F_[j].data(), N_[j].data());
@@ -194,8 +196,8 @@ class PathCones {
     // 1e-9 of the largest force or load: the probes are exact formulas evaluated in double.
     if (misfit > 1e-9 * std::max(scale, 1e-300))
       throw TimeScalingError("at s = " + time_scaling_detail::num(s_at) + " the ground forces of " + m_.spec +
-                             " are not quadratic in the speed (axle friction?): time scaling supports models without "
-                             "axle friction only");
+                             " are not quadratic in the speed (axle friction under weighted torques?): time scaling needs "
+                             "cones that are convex in (sddot, sdot^2)");
     return out;
   }
   double mu(size_t w) const { return mu_[w]; }

@@ -13,6 +13,7 @@
 
 #include "borisov2015_mecanum.hpp"
 #include "contact4.hpp"
+#include "contact4_friction.hpp"
 #include "omnigen/time_scaling.hpp"
 #include "zeidis2019.hpp"
 #include "zeidis2019_chaplygin.hpp"
@@ -197,6 +198,19 @@ TEST_CASE("time scaling: U that no speed meets, and models it does not apply to,
   // The same vehicle with its own CoM is reachable (and comes out in the cones; no exception).
   const Prepared upright = prepared(models::contact4::table);
   CHECK_NOTHROW(time_scale(upright.m, upright.c, traj, 1.0, opt));
+
+  // Axle friction: the minimum-norm torques compensate it wheel by wheel, so the ground forces, hence the timing,
+  // are those of the vehicle without it (1e-9: the same cones up to rounding). Weighted torques shift part of the
+  // friction into the constraint torques: forces not quadratic in the speed, refused.
+  const Prepared rubbing = prepared(models::contact4_friction::table);
+  const TimeScaling plain = time_scale(upright.m, upright.c, traj, 1.0, opt), rubbed = time_scale(rubbing.m, rubbing.c, traj, 1.0, opt);
+  CHECK(!plain.unchanged);
+  CHECK(std::abs(rubbed.duration - plain.duration) <= 1e-9 * plain.duration);
+  TimeScalingOptions weighted = opt;
+  weighted.weights = {1, 3, 1, 1};
+  CHECK_THROWS_WITH_AS(time_scale(rubbing.m, rubbing.c, traj, 1.0, weighted), doctest::Contains("not quadratic in the speed"),
+                       TimeScalingError);
+  CHECK_NOTHROW(time_scale(upright.m, upright.c, traj, 1.0, weighted));
 
   const Prepared no_mu = prepared(models::zeidis2019::table);
   CHECK_THROWS_WITH_AS(time_scale(no_mu.m, no_mu.c, traj, 1.0, opt), doctest::Contains("has a friction coefficient mu"),
