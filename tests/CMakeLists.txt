@@ -71,6 +71,14 @@ foreach(name contact3 contact4 contact4_friction)
     DEPENDS omnigen ${spec} VERBATIM)
   list(APPEND TEST_MODEL_HEADERS ${TEST_MODEL_DIR}/${name}.hpp)
 endforeach()
+# Their Chaplygin headers: the same contact forces and loads along the same motion (tests/formalism/test_formalisms_agree.cpp).
+foreach(name contact3 contact4)
+  set(spec ${CMAKE_CURRENT_SOURCE_DIR}/data/${name}.yaml)
+  add_custom_command(OUTPUT ${TEST_MODEL_DIR}/${name}_chaplygin.hpp
+    COMMAND omnigen derive ${spec} -o ${TEST_MODEL_DIR} --formalism chaplygin --name ${name}_chaplygin
+    DEPENDS omnigen ${spec} VERBATIM)
+  list(APPEND TEST_MODEL_HEADERS ${TEST_MODEL_DIR}/${name}_chaplygin.hpp)
+endforeach()
 add_custom_target(test_models DEPENDS ${TEST_MODEL_HEADERS})
 
 add_executable(omnigen_model_tests main.cpp emit/test_generated_models.cpp formalism/test_formalisms_agree.cpp

@@ -1,5 +1,6 @@
 #include "emit/chaplygin_model.hpp"
 
+#include "emit/contact_routines.hpp"
 #include "emit/plane_model.hpp"
 #include "symbolic/polynomial.hpp"
 #include "symbolic/symbols.hpp"
@@ -81,6 +82,9 @@ Model build_chaplygin_model(const Spec& spec, const PlaneEquations& eq, const st
     const matrix WtWinv = b.inverse("WtWinv", b.hoist("WtW", W.transpose().mul(W), "W^T W"), "W^T W");
     Wpinv = b.hoist("Wpinv", W.mul(WtWinv), "minimum-norm inverse W (W^T W)^-1 of W^T");
   }
+  // Contact forces and normal loads (exact model only): the quasi-velocity header's formulas along this motion.
+  ContactConstants contact;
+  if (exact) contact = hoist_contact_constants(b, spec);
   b.finish_constants();
 
   const matrix qd = column(ch.qdot);
@@ -115,6 +119,11 @@ Model build_chaplygin_model(const Spec& spec, const PlaneEquations& eq, const st
     const matrix lam = LPH.mul(column(eq.inputs())).sub(LPMinv.mul(extra)).sub(column(eq.inputs()));
     for (unsigned i = 0; i < lam.rows(); ++i) r_react.outputs.push_back({"lambda", static_cast<int>(i), lam(i, 0)});
     mo.routines.push_back(r_react);
+    // The ground forces follow from these reactions and the loads from the body motion z = P qdot, zdot = P qddot
+    // (docs/contact.md): the same forces as the quasi-velocity header's along the same motion.
+    const std::vector<Routine> contact_rs =
+        contact_routines(b, spec, contact, {{z(0, 0), z(1, 0), z(2, 0)}, P.mul(qdd), B, rates, lam});
+    mo.routines.insert(mo.routines.end(), contact_rs.begin(), contact_rs.end());
   }
   std::vector<ex> acc;
   std::vector<std::string> acc_names;

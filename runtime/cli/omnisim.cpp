@@ -121,9 +121,7 @@ std::string fmt_short(double v) {
 std::string no_contact_note(const AnyModel& m) {
   if (m.formalism == "pseudoinverse" || m.formalism == "pseudoinverse_nh")
     return "contact: the " + m.formalism + " model has no constraint forces (no contact forces or normal loads)";
-  if (m.formalism == "chaplygin")
-    return "contact: not computed for the chaplygin formalism; --formalism quasi gives the same motion with its contact forces";
-  return "contact: this model has no contact routines (plane quasi-velocity models have them)";
+  return "contact: this model has no contact routines (the quasi-velocity and Chaplygin models of plane vehicles have them)";
 }
 
 int cmd_eval(const std::vector<std::string>& argv) {
@@ -431,8 +429,9 @@ int cmd_plan(const std::vector<std::string>& argv) {
       for (double v : r.lambda) csv << "," << fmt(v);
       if (contact) {
         double q[6], zdot[3];
-        body_motion(r.pose, q, zdot);  // quasi-velocity state = pose and body velocities
-        const ContactSample cs = contact_at(m, s.c, q, r.tau.data());
+        body_motion(r.pose, q, zdot);  // pose and body velocities, then the model's own state
+        const std::vector<double> xm = state_from_body(m, s.c, q, q + 3);
+        const ContactSample cs = contact_at(m, s.c, xm.data(), r.tau.data());
         summary.add(r.t, cs);
         for (double v : contact_values(m, cs)) csv << "," << fmt(v);
       }

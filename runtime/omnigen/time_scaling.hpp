@@ -141,31 +141,33 @@ struct WheelCone {
   int wheel;
 };
 
-// Evaluates the cones along the path: model m (quasi-velocity, with contact routines), prepared constants c.
+// Evaluates the cones along the path: model m (with contact routines), prepared constants c.
 class PathCones {
  public:
   PathCones(const AnyModel& m, const std::vector<double>& c, double U, std::vector<double> weights)
       : m_(m), c_(c), U_(U), weights_(std::move(weights)), tau_(static_cast<size_t>(m.nu)),
         F_(4, std::vector<double>(2 * static_cast<size_t>(m.nw))), N_(4, std::vector<double>(static_cast<size_t>(m.nw))),
         mu_(static_cast<size_t>(m.nw)) {
-    if (!has_contact(m) || !m.is_quasi())
+    if (!has_contact(m))
       throw TimeScalingError("the " + m.formalism + " model of " + m.spec +
-                             " has no contact routines (time scaling needs the quasi-velocity model of a plane vehicle)");
+                             " has no contact routines (time scaling needs the quasi-velocity or Chaplygin model of a plane vehicle)");
     m.friction_coefficients(c.data(), mu_.data());
     bool any = false;
     for (size_t i = 0; i < mu_.size(); ++i) any = any || (m.mu_given[i] && mu_[i] > 0);
     if (!any) throw TimeScalingError("no wheel of " + m.spec + " has a friction coefficient mu: nothing to limit");
   }
 
-  // Ground forces F (2 nw) and loads N (nw) at path point q = traj(s) moving with sdot, sddot.
+  // Ground forces F (2 nw) and loads N (nw) at path point q = traj(s) moving with sdot, sddot, at the torques of
+  // plan() (the model's own state: quasi-velocity or Chaplygin, the same forces along the same motion).
   void forces(const PoseSample& q, double sd, double sdd, double* F, double* N) {
     PoseSample p = q;
     for (int i = 0; i < 3; ++i) p.v[i] = q.v[i] * sd, p.a[i] = q.v[i] * sdd + q.a[i] * sd * sd;
-    double x[6], zdot[3];
-    body_motion(p, x, zdot);  // the quasi-velocity state is the pose and the body velocities
-    inverse_dynamics_of(m_, c_, x, zdot, weights_, tau_.data());
-    m_.contact_forces(x, tau_.data(), c_.data(), F);
-    m_.normal_loads(x, tau_.data(), c_.data(), N);
+    double q6[6], zdot[3];
+    body_motion(p, q6, zdot);  // pose and body velocities: the quasi-velocity state
+    const std::vector<double> x = m_.is_quasi() ? std::vector<double>(q6, q6 + 6) : state_from_body(m_, c_, q6, q6 + 3);
+    inverse_dynamics_of(m_, c_, x.data(), zdot, weights_, tau_.data());
+    m_.contact_forces(x.data(), tau_.data(), c_.data(), F);
+    m_.normal_loads(x.data(), tau_.data(), c_.data(), N);
   }
 
   // The cones of the wheels with mu at path point q (s = the original time s_at, for messages), from the model at

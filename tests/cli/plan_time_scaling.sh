@@ -1,8 +1,8 @@
 #!/bin/bash
 # omnisim plan --max-utilisation (docs/contact.md): Borisov's Example 2 time-scaled to U = 0.8 prints the plan's
 # CSV with the new duration on stderr, stays in the cones at its samples and ends at the same pose; a limit the
-# original already meets leaves the plan unchanged; a bad U (not a positive number) or a model without contact
-# routines or without mu exits 2, writing nothing.
+# original already meets leaves the plan unchanged; the Chaplygin model gives the same duration; a bad U (not a
+# positive number) or a model without contact routines or without mu exits 2, writing nothing.
 set -u
 omnisim="$1"
 source "$(dirname "$0")/expect.sh"
@@ -31,7 +31,9 @@ done
 expect 2 "expected a positive limit" -- "${plan[@]}" --max-utilisation 0
 expect 2 "expected a finite number, got 'abc'" -- "${plan[@]}" --max-utilisation abc
 expect 2 "option --max-utilisation expects a value" -- "${plan[@]}" --max-utilisation
-expect 2 "has no contact routines" -- "$omnisim" plan --model borisov2015_mecanum --formalism chaplygin --trajectory sine \
+# The Chaplygin model: the same forces along the same motion, the same duration (4 digits).
+expect 0 "duration 1 s -> $want s" -- "${plan[@]}" --formalism chaplygin --max-utilisation 0.8 -o "$tmp/ch.csv"
+expect 2 "has no contact routines" -- "$omnisim" plan --model borisov2015_mecanum --formalism pseudoinverse --trajectory sine \
   --t-end 1 --dt 0.005 --max-utilisation 0.8
 expect 2 "no wheel of omni4_x has a friction coefficient mu" -- "$omnisim" plan --model omni4_x --trajectory sine \
   --t-end 1 --dt 0.005 --max-utilisation 0.8

@@ -14,6 +14,10 @@
 #include <string>
 #include <vector>
 
+#include "contact3.hpp"
+#include "contact3_chaplygin.hpp"
+#include "contact4.hpp"
+#include "contact4_chaplygin.hpp"
 #include "random3.hpp"
 #include "random3_chaplygin.hpp"
 #include "random4.hpp"
@@ -288,4 +292,55 @@ TEST_CASE("pseudo-inverse header: inverse_dynamics gives the torques whose rhs i
     for (size_t k = 0; k < a.size(); ++k) worst = std::max(worst, std::abs(f[3 + k] - a[k]));
   }
   CHECK(worst < 1e-12);
+}
+
+// ---- contact forces and normal loads of the Chaplygin header (issue 17, docs/contact.md) ----
+namespace {
+
+struct Contact {
+  std::function<void(const double*, const double*, const double*, double*)> forces, loads;
+};
+#define OMNIGEN_CONTACT(NS)                                                                                          \
+  Contact {                                                                                                          \
+    [](const double* x, const double* u, const double* c, double* F) { omnigen::models::NS::contact_forces(x, u, c, F); }, \
+        [](const double* x, const double* u, const double* c, double* N) { omnigen::models::NS::normal_loads(x, u, c, N); } \
+  }
+
+// At random states and torques: the Chaplygin header's ground forces and normal loads equal the quasi-velocity
+// header's (which tests/emit/test_contact.cpp checks against the first-principles multipliers and Newton-Euler).
+void check_contact(const Runner& q, const Contact& cq, const Runner& ch, const Contact& cc, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> U(-1, 1);
+  double worst_f = 0, worst_n = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<double> xq = {U(rng), U(rng), 3 * U(rng), U(rng), U(rng), 2 * U(rng)}, u(static_cast<size_t>(q.nu));
+    for (auto& t : u) t = 0.2 * U(rng);
+    const std::vector<double> xc = to_chaplygin(q, ch, xq);
+    std::vector<double> Fq(2 * static_cast<size_t>(q.nw)), Fc(Fq.size()), Nq(static_cast<size_t>(q.nw)), Nc(Nq.size());
+    cq.forces(xq.data(), u.data(), q.c.data(), Fq.data());
+    cc.forces(xc.data(), u.data(), ch.c.data(), Fc.data());
+    cq.loads(xq.data(), u.data(), q.c.data(), Nq.data());
+    cc.loads(xc.data(), u.data(), ch.c.data(), Nc.data());
+    double fs = 1, ns = 1;
+    for (double v : Fq) fs = std::max(fs, std::abs(v));
+    for (double v : Nq) ns = std::max(ns, std::abs(v));
+    for (size_t i = 0; i < Fq.size(); ++i) worst_f = std::max(worst_f, std::abs(Fq[i] - Fc[i]) / fs);
+    for (size_t i = 0; i < Nq.size(); ++i) worst_n = std::max(worst_n, std::abs(Nq[i] - Nc[i]) / ns);
+  }
+  MESSAGE("n = " << q.nw << ": Chaplygin vs quasi contact forces " << worst_f << ", normal loads " << worst_n);
+  // The issue's 1e-9; the two are the same formulas of the same motion, so the measured gap is rounding (~1e-15).
+  CHECK(worst_f < 1e-9);
+  CHECK(worst_n < 1e-9);
+}
+
+}  // namespace
+
+TEST_CASE("Chaplygin header: contact forces and normal loads equal the quasi-velocity header's, n = 3..8") {
+  check_contact(OMNIGEN_RUNNER(contact3, ), OMNIGEN_CONTACT(contact3), OMNIGEN_RUNNER(contact3_chaplygin, ), OMNIGEN_CONTACT(contact3_chaplygin), 17);
+  check_contact(OMNIGEN_RUNNER(contact4, ), OMNIGEN_CONTACT(contact4), OMNIGEN_RUNNER(contact4_chaplygin, ), OMNIGEN_CONTACT(contact4_chaplygin), 18);
+  check_contact(OMNIGEN_RUNNER(random3, ), OMNIGEN_CONTACT(random3), OMNIGEN_RUNNER(random3_chaplygin, ), OMNIGEN_CONTACT(random3_chaplygin), 33);
+  check_contact(OMNIGEN_RUNNER(random5, ), OMNIGEN_CONTACT(random5), OMNIGEN_RUNNER(random5_chaplygin, ), OMNIGEN_CONTACT(random5_chaplygin), 53);
+  check_contact(OMNIGEN_RUNNER(random8, ), OMNIGEN_CONTACT(random8), OMNIGEN_RUNNER(random8_chaplygin, ), OMNIGEN_CONTACT(random8_chaplygin), 83);
+  check_contact(OMNIGEN_RUNNER(zeidis2019, ), OMNIGEN_CONTACT(zeidis2019), OMNIGEN_RUNNER(zeidis2019_chaplygin, ),
+                OMNIGEN_CONTACT(zeidis2019_chaplygin), 20);
 }

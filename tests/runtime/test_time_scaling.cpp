@@ -16,7 +16,8 @@
 #include "contact4_friction.hpp"
 #include "omnigen/time_scaling.hpp"
 #include "zeidis2019.hpp"
-#include "zeidis2019_chaplygin.hpp"
+#include "contact4_chaplygin.hpp"
+#include "zeidis2019_pinv.hpp"
 
 using namespace omnigen;
 
@@ -212,11 +213,16 @@ TEST_CASE("time scaling: U that no speed meets, and models it does not apply to,
                        TimeScalingError);
   CHECK_NOTHROW(time_scale(upright.m, upright.c, traj, 1.0, weighted));
 
+  // The Chaplygin header of the same vehicle: the same forces along the same motion, so the same timing.
+  const Prepared chaplygin = prepared(models::contact4_chaplygin::table);
+  const TimeScaling by_chaplygin = time_scale(chaplygin.m, chaplygin.c, traj, 1.0, opt);
+  CHECK(std::abs(by_chaplygin.duration - plain.duration) <= 1e-9 * plain.duration);
+
   const Prepared no_mu = prepared(models::zeidis2019::table);
   CHECK_THROWS_WITH_AS(time_scale(no_mu.m, no_mu.c, traj, 1.0, opt), doctest::Contains("has a friction coefficient mu"),
                        TimeScalingError);
-  const Prepared chaplygin = prepared(models::zeidis2019_chaplygin::table);
-  CHECK_THROWS_WITH_AS(time_scale(chaplygin.m, chaplygin.c, traj, 1.0, opt), doctest::Contains("no contact routines"),
+  const Prepared pinv = prepared(models::zeidis2019_pinv::table);
+  CHECK_THROWS_WITH_AS(time_scale(pinv.m, pinv.c, traj, 1.0, opt), doctest::Contains("no contact routines"),
                        TimeScalingError);
   const Prepared P = prepared(models::borisov2015_mecanum::table);
   for (double bad : {0.0, -1.0, std::nan("")}) {
