@@ -387,7 +387,7 @@ int cmd_plan(const std::vector<std::string>& argv) {
   if (o.count("--max-utilisation")) {
     TimeScalingOptions opt;
     opt.max_utilisation = max_util, opt.weights = weights;
-    opt.intervals = static_cast<int>(std::max(2000L, 4 * std::lround(t_end / dt)));
+    opt.intervals = static_cast<int>(std::clamp(4 * std::lround(t_end / dt), 2000L, 100000L));  // 4 per row, bounded
     TimeScaling ts;
     try {
       ts = time_scale(m, s.c, traj, t_end, opt);
