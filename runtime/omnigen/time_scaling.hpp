@@ -65,7 +65,11 @@ struct TimeScaling {
       s_ = std::clamp(tau, 0.0, path_end), sd = 1, sdd = 0;
       return;
     }
-    tau = std::clamp(tau, 0.0, duration);
+    if (tau >= duration) {  // exactly the path's end
+      s_ = path_end, sd = sdot.back(), sdd = sddot.back();
+      return;
+    }
+    tau = std::max(tau, 0.0);
     size_t k = static_cast<size_t>(std::upper_bound(t.begin(), t.end(), tau) - t.begin());
     k = std::min(k == 0 ? 0 : k - 1, sddot.size() - 1);
     const double h = tau - t[k];
