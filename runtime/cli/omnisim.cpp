@@ -84,8 +84,8 @@ const char* kPlanUsage =
     "  Any formalism: the torques are those that give the model itself the trajectory's accelerations (reactions:\n"
     "  quasi only). --init names among x, y, phi, v1, v2, omega.\n"
     "  --max-utilisation U: run the same path slower where needed (ds/dt <= 1, as little extra time as possible) so\n"
-    "  that every wheel with mu keeps |F| / (mu N) <= U (quasi-velocity models of plane vehicles); prints the new\n"
-    "  duration on stderr, rows every duration / round(duration / D). U unreachable even at vanishing speed: exit 2.\n";
+    "  that every wheel with mu keeps |F| / (mu N) <= U (quasi-velocity or Chaplygin models of plane vehicles); the\n"
+    "  new duration on stderr, rows every duration / round(duration / D). U unreachable even at vanishing speed: exit 2.\n";
 
 struct Setup {
   const AnyModel* model;
