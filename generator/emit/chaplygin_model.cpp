@@ -100,6 +100,7 @@ Model build_chaplygin_model(const Spec& spec, const PlaneEquations& eq, const st
     shared.push_back({extra_shared(k, 0), extra(k, 0)});
   }
   const matrix qdd = H.mul(column(eq.inputs())).sub(Minv.mul(extra_shared));
+  const matrix qdd_full = H.mul(column(eq.inputs())).sub(Minv.mul(extra));  // for the routines without the P_s locals
   for (unsigned k = 0; k < m; ++k) rhs.push_back(qdd(k, 0));
   b.add_dynamics_routines(rhs,
                           ch.kind == "chaplygin"
@@ -130,7 +131,7 @@ Model build_chaplygin_model(const Spec& spec, const PlaneEquations& eq, const st
     // The ground forces follow from these reactions and the loads from the body motion z = P qdot, zdot = P qddot
     // (docs/contact.md): the same forces as the quasi-velocity header's along the same motion.
     const std::vector<Routine> contact_rs =
-        contact_routines(b, spec, contact, {{z(0, 0), z(1, 0), z(2, 0)}, P.mul(qdd), B, rates, lam});
+        contact_routines(b, spec, contact, {{z(0, 0), z(1, 0), z(2, 0)}, P.mul(qdd_full), B, rates, lam});
     mo.routines.insert(mo.routines.end(), contact_rs.begin(), contact_rs.end());
   }
   std::vector<ex> acc;
