@@ -18,6 +18,7 @@ add_library(omnigen_core STATIC
   emit/cpp_printer.cpp
   emit/model_builder.cpp
   emit/plane_model.cpp
+  emit/drive_torques.cpp
   emit/contact_routines.cpp
   emit/chaplygin_model.cpp
   emit/header.cpp

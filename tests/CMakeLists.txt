@@ -85,7 +85,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
 endif()
 target_compile_definitions(omnigen_model_tests PRIVATE OMNIGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   OMNIGEN_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/reference")
-add_test(NAME test_generated_models COMMAND omnigen_model_tests -sfe=*test_integrators.cpp,*test_rosenbrock.cpp,*test_plan.cpp,*test_spline_track.cpp,*test_sphere_model.cpp)
+add_test(NAME test_generated_models COMMAND omnigen_model_tests -sfe=*test_integrators.cpp,*test_rosenbrock.cpp,*test_plan.cpp,*test_spline_track.cpp,*test_sphere_model.cpp,*test_sphere_drive.cpp)
 # Contact forces and normal loads against Newton-Euler and the first-principles multipliers (docs/contact.md).
 add_executable(omnigen_contact_tests main.cpp emit/test_contact.cpp)
 add_dependencies(omnigen_contact_tests test_models)
@@ -182,14 +182,18 @@ add_test(NAME cli_sphere COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sphere.sh $<TAR
 add_custom_command(OUTPUT ${TEST_MODEL_DIR}/sphere_quat.hpp
   COMMAND omnigen derive ${CMAKE_CURRENT_SOURCE_DIR}/data/sphere_quat.yaml -o ${TEST_MODEL_DIR}
   DEPENDS omnigen ${CMAKE_CURRENT_SOURCE_DIR}/data/sphere_quat.yaml VERBATIM)
-foreach(name sphere_random3 sphere_random4 sphere_symbolic)
+foreach(name sphere_random3 sphere_random4 sphere_symbolic sphere_drive sphere_friction)
   add_custom_command(OUTPUT ${TEST_MODEL_DIR}/${name}.hpp
     COMMAND omnigen derive ${CMAKE_CURRENT_SOURCE_DIR}/data/${name}.yaml -o ${TEST_MODEL_DIR}
     DEPENDS omnigen ${CMAKE_CURRENT_SOURCE_DIR}/data/${name}.yaml VERBATIM)
 endforeach()
 add_custom_target(sphere_test_models DEPENDS ${TEST_MODEL_DIR}/sphere_quat.hpp ${TEST_MODEL_DIR}/sphere_random3.hpp
-  ${TEST_MODEL_DIR}/sphere_random4.hpp ${TEST_MODEL_DIR}/sphere_symbolic.hpp)
+  ${TEST_MODEL_DIR}/sphere_random4.hpp ${TEST_MODEL_DIR}/sphere_symbolic.hpp
+  ${TEST_MODEL_DIR}/sphere_drive.hpp ${TEST_MODEL_DIR}/sphere_friction.hpp)
 add_dependencies(omnigen_model_tests sphere_test_models)
+# Friction and actuators on sphere wheels (issue 18).
+target_sources(omnigen_model_tests PRIVATE emit/test_sphere_drive.cpp)
+add_test(NAME test_sphere_drive COMMAND omnigen_model_tests -sf=*test_sphere_drive.cpp)
 
 # ---- the model table (issue 14): every header's table against its namespace ----
 add_executable(omnigen_table_tests main.cpp emit/test_model_table.cpp)

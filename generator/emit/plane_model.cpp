@@ -3,7 +3,7 @@
 #include "emit/contact_routines.hpp"
 
 #include "formalism/regressor.hpp"
-#include "symbolic/drive.hpp"
+#include "emit/drive_torques.hpp"
 #include "symbolic/symbols.hpp"
 
 namespace omnigen::emit {
@@ -25,20 +25,17 @@ Model build_plane_model(const Spec& spec, const PlaneEquations& eq, const EmitOp
   ModelBuilder b(spec, "quasi", options);
   const Vehicle& v = eq.vehicle;
   // Inputs: the axle torques, or what the spec's actuators take (current, voltage, PWM).
-  std::vector<ex> inputs;
-  std::vector<Named> input_info;
+  std::vector<std::string> wheel_names;
   std::vector<AxleTorqueLaw> laws;
-  for (const auto& w : spec.wheels) {
-    laws.push_back(axle_torque_law(w));
-    inputs.push_back(sym(laws.back().input_name));
-    input_info.push_back({laws.back().input_name, laws.back().unit, laws.back().description});
-  }
+  for (const auto& w : spec.wheels) wheel_names.push_back(w.name), laws.push_back(axle_torque_law(w));
+  const Drives drives = drives_of(wheel_names, laws);
+  const std::vector<ex>& inputs = drives.inputs;
   std::vector<Named> states = plane_pose_info();
   states.push_back({"v1", "m/s", "velocity of O, body x axis"});
   states.push_back({"v2", "m/s", "velocity of O, body y axis"});
   states.push_back({"omega", "rad/s", "yaw rate"});
   b.set_state(eq.state(), states);
-  b.set_inputs(inputs, input_info);
+  b.set_inputs(inputs, drives.info);
 
   // Prepared constants.
   const matrix S = b.hoist("S", b.folded(eq.qv.S), "reduced mass matrix S");
@@ -54,20 +51,7 @@ Model build_plane_model(const Spec& spec, const PlaneEquations& eq, const EmitOp
   // Axle torques from inputs and wheel rates (actuator and friction law; its coefficients are constants).
   const std::vector<ex> z = {v.v1, v.v2, v.omega};
   const matrix rates = B.mul(column(z));
-  std::vector<ex> axle = inputs;
-  for (size_t i = 0; i < laws.size(); ++i) {
-    if (laws[i].plain) continue;
-    const std::string& w = spec.wheels[i].name;
-    auto coefficient = [&](const std::string& what, const ex& value, const std::string& doc) {
-      const ex f = GiNaC::expand(value.subs(b.fold()));
-      return GiNaC::is_a<GiNaC::numeric>(f) ? f : b.constant(what + "_" + w, f, doc + " of wheel " + w);
-    };
-    axle[i] = axle_torque(coefficient("gain", laws[i].gain, "axle torque per unit input"),
-                          coefficient("damping", laws[i].damping, "viscous and back-EMF damping (N m s)"),
-                          coefficient("coulomb", laws[i].coulomb, "Coulomb friction torque (N m)"),
-                          coefficient("eps", laws[i].eps, "Coulomb smoothing rate (rad/s)"), inputs[i],
-                          rates(static_cast<unsigned>(i), 0));
-  }
+  const std::vector<ex> axle = axle_torques(b, drives, rates);
   const ContactConstants contact = hoist_contact_constants(b, spec);
   b.finish_constants();
 
@@ -107,12 +91,7 @@ Model build_plane_model(const Spec& spec, const PlaneEquations& eq, const EmitOp
   const matrix tau = Gpinv.mul(S.mul(column(acc)).sub(column(K)));
   for (unsigned i = 0; i < tau.rows(); ++i) {
     // With an actuator or friction: solve tau_axle(u, rate) = tau for u (the law is affine in u).
-    ex ui = tau(i, 0);
-    if (!laws[i].plain) {
-      const GiNaC::symbol& s = GiNaC::ex_to<GiNaC::symbol>(inputs[i]);
-      ui = (tau(i, 0) - axle[i].subs(s == 0)) / axle[i].diff(s);
-    }
-    r_inv.outputs.push_back({"u", static_cast<int>(i), ui});
+    r_inv.outputs.push_back({"u", static_cast<int>(i), input_for_torque(drives, i, axle[i], tau(i, 0))});
   }
 
   // The regressor: S zdot - X0 - G tau_axle = Y theta - bu, linear in theta (masses, inertias, friction).

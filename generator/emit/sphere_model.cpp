@@ -1,5 +1,6 @@
 #include "emit/sphere_model.hpp"
 
+#include "emit/drive_torques.hpp"
 #include "symbolic/symbols.hpp"
 
 namespace omnigen::emit {
@@ -39,7 +40,12 @@ Model build_sphere_model(const Spec& spec, const EmitOptions& options) {
   // in them, not in the geometry's quotients.
   const SphereEquations eq = derive_sphere(build_sphere_vehicle(sphere_geometry(spec, prepared), prepared));
   const SphereVehicle& v = eq.vehicle;
-  const std::vector<ex> inputs = eq.inputs();
+  // Inputs: the axle torques, or what the wheels' actuators take (current, voltage, PWM), as on the plane.
+  std::vector<std::string> wheel_names;
+  std::vector<AxleTorqueLaw> laws;
+  for (const auto& w : spec.sphere().wheels) wheel_names.push_back(w.name), laws.push_back(axle_torque_law(w));
+  const Drives drives = drives_of(wheel_names, laws);
+  const std::vector<ex>& inputs = drives.inputs;
   std::vector<Named> states;
   for (int k = 1; k <= 3; ++k)
     states.push_back({std::string("omega") + std::to_string(k), "rad/s", std::string("angular velocity of the vehicle about the sphere's centre, body axis ") + std::to_string(k)});
@@ -57,9 +63,7 @@ Model build_sphere_model(const Spec& spec, const EmitOptions& options) {
     }
   }
   b.set_state(state, states);
-  std::vector<Named> u;
-  for (const auto& w : v.wheels) u.push_back({std::string("tau_").append(w.geo.name), "N m", std::string("axle torque of wheel ").append(w.geo.name)});
-  b.set_inputs(inputs, u);
+  b.set_inputs(inputs, drives.info);
   for (const auto& w : v.wheels) b.model().wheels.push_back(w.geo.name);
 
   // Prepared constants.
@@ -76,15 +80,18 @@ Model build_sphere_model(const Spec& spec, const EmitOptions& options) {
   const matrix GGt = b.hoist("GGt", G.mul(G.transpose()), "G G^T");
   const matrix GGtinv = b.inverse("GGtinv", GGt, "G G^T");
   const matrix Gpinv = b.hoist("Gpinv", G.transpose().mul(GGtinv), "minimum-norm right inverse G^T (G G^T)^-1");
-  b.finish_constants();
-
   const std::vector<ex> w = {v.omega[0], v.omega[1], v.omega[2]};
   const matrix wc = column(w);
+  const matrix rates = B.mul(wc);
+  // Axle torques from the inputs and the wheel rates (actuator and friction law; its coefficients are constants).
+  const std::vector<ex> axle = axle_torques(b, drives, rates);
+  b.finish_constants();
+
   const matrix gam = column({v.gamma[0], v.gamma[1], v.gamma[2]});
   const matrix Pw = P.mul(wc);
   const std::vector<ex> K = so3_algebra(w[0], w[1], w[2]).coadjoint(w, {Pw(0, 0), Pw(1, 0), Pw(2, 0)});
   const matrix drift = column(K).sub(cross(gm, gam));  // J-hat omega x omega - g m r0 x gamma
-  const matrix wdot = Sinv.mul(drift).add(H.mul(column(inputs)));
+  const matrix wdot = Sinv.mul(drift).add(H.mul(column(axle)));
   std::vector<ex> rhs;
   for (unsigned a = 0; a < 3; ++a) rhs.push_back(wdot(a, 0));
   for (const auto& e : eq.poisson) rhs.push_back(e);
@@ -102,12 +109,11 @@ Model build_sphere_model(const Spec& spec, const EmitOptions& options) {
   const Argument ax = b.arg_x(), au = b.arg_u(), ac = b.arg_c();
   Routine r_rates = b.routine("wheel_rates", "Wheel spin rates rate_<wheel> = B omega from the rolling constraints.",
                               {ax, ac, {"rates", true, "nw", "order of wheel_names"}}, {b.x(), b.c()});
-  const matrix rates = B.mul(wc);
   for (unsigned i = 0; i < rates.rows(); ++i) r_rates.outputs.push_back({"rates", static_cast<int>(i), rates(i, 0)});
 
-  Routine r_react = b.routine("reactions", "Constraint torques on the wheel spins: lambda = L omegadot - tau (N m).",
+  Routine r_react = b.routine("reactions", "Constraint torques on the wheel spins: lambda = L omegadot - tau_axle (N m).",
                               {ax, au, ac, {"lambda", true, "nw", "order of wheel_names"}}, {b.x(), b.u(), b.c()});
-  const matrix lam = L.mul(wdot).sub(column(inputs));
+  const matrix lam = L.mul(wdot).sub(column(axle));
   for (unsigned i = 0; i < lam.rows(); ++i) r_react.outputs.push_back({"lambda", static_cast<int>(i), lam(i, 0)});
 
   ex E = 0;
@@ -132,12 +138,13 @@ Model build_sphere_model(const Spec& spec, const EmitOptions& options) {
 
   const std::vector<ex> acc = {sym("omega1dot"), sym("omega2dot"), sym("omega3dot")};
   Routine r_inv = b.routine("inverse_dynamics",
-                            "Axle torques that produce the angular acceleration zdot = omegadot at state x; for more than three "
-                            "wheels the minimum-norm solution (sum tau_i^2 minimal).",
-                            {ax, {"zdot", false, "3", "desired (omega1dot, omega2dot, omega3dot)"}, ac, {"u", true, "nu", "axle torques"}},
+                            "Inputs that produce the angular acceleration zdot = omegadot at state x (with an actuator or friction: the input "
+                            "whose axle torque is the required one); for more than three wheels the minimum-norm axle torques.",
+                            {ax, {"zdot", false, "3", "desired (omega1dot, omega2dot, omega3dot)"}, ac, {"u", true, "nu", "inputs, order of input_names"}},
                             {b.x(), {"zdot", names_of(acc), "a_"}, b.c()});
   const matrix tau = Gpinv.mul(S.mul(column(acc)).sub(drift));
-  for (unsigned i = 0; i < tau.rows(); ++i) r_inv.outputs.push_back({"u", static_cast<int>(i), tau(i, 0)});
+  for (unsigned i = 0; i < tau.rows(); ++i)
+    r_inv.outputs.push_back({"u", static_cast<int>(i), input_for_torque(drives, i, axle[i], tau(i, 0))});
 
   m.routines.insert(m.routines.end(), {r_rates, r_react, r_energy, r_pot, r_int, r_inv});
   m.summary =

@@ -179,4 +179,59 @@ void FieldReader::require_sign(const Quantity& q, bool strictly_positive) const 
                                          " value, got " + fmt_double(v));
 }
 
+FrictionSpec FieldReader::read_friction(const YAML::Node& w, const std::string& where) const {
+  FrictionSpec fr;
+  const YAML::Node f = w["friction"];
+  const std::string field = where + ".friction";
+  fr.viscous = {ex(0), pos_of(w, file_), field + ".viscous"};
+  fr.coulomb = {ex(0), pos_of(w, file_), field + ".coulomb"};
+  fr.eps = {GiNaC::numeric(1, 100), pos_of(w, file_), field + ".eps"};
+  if (!f) return fr;
+  if (!f.IsMap()) fail(f, field, "expected a mapping with keys viscous, coulomb, eps");
+  check_keys(f, field, {"viscous", "coulomb", "eps"});
+  fr.present = true;
+  if (f["viscous"]) fr.viscous = quantity(f["viscous"], field + ".viscous");
+  if (f["coulomb"]) fr.coulomb = quantity(f["coulomb"], field + ".coulomb");
+  if (f["eps"]) fr.eps = quantity(f["eps"], field + ".eps");
+  require_sign(fr.viscous, false);
+  require_sign(fr.coulomb, false);
+  require_sign(fr.eps, true);
+  return fr;
+}
+
+ActuatorSpec FieldReader::read_actuator(const YAML::Node& w, const std::string& where) const {
+  const YAML::Node a = w["actuator"];
+  const std::string field = where + ".actuator";
+  ActuatorSpec act;
+  act.pos = pos_of(a ? a : w, file_);
+  act.torque_constant = {ex(0), act.pos, field + ".torque_constant"};
+  act.gear_ratio = {ex(1), act.pos, field + ".gear_ratio"};
+  act.resistance = {ex(0), act.pos, field + ".resistance"};
+  act.supply_voltage = {ex(0), act.pos, field + ".supply_voltage"};
+  if (!a) return act;
+  if (!a.IsMap()) fail(a, field, "expected a mapping with keys type, torque_constant, gear_ratio, resistance, supply_voltage");
+  check_keys(a, field, {"type", "torque_constant", "gear_ratio", "resistance", "supply_voltage"});
+  if (a["type"]) act.type = string_field(a["type"], field + ".type");
+  // The keys each type uses; any other key is an error (it would silently be ignored).
+  std::vector<std::string> uses;
+  if (act.type == "torque") uses = {};
+  else if (act.type == "current") uses = {"torque_constant", "gear_ratio"};
+  else if (act.type == "voltage") uses = {"torque_constant", "gear_ratio", "resistance"};
+  else if (act.type == "pwm") uses = {"torque_constant", "gear_ratio", "resistance", "supply_voltage"};
+  else fail(a["type"], field + ".type", "expected one of torque, current, voltage, pwm, got '" + act.type + "'");
+  for (const char* key : {"torque_constant", "gear_ratio", "resistance", "supply_voltage"}) {
+    const bool used = std::find(uses.begin(), uses.end(), key) != uses.end();
+    if (a[key] && !used) fail(a[key], field + "." + key, "'" + std::string(key) + "' is not used by a '" + act.type + "' actuator (it uses: " + (uses.empty() ? std::string("nothing") : join(uses, ", ")) + ")");
+    if (!a[key] && used && std::string(key) != "gear_ratio")
+      fail(a, field + "." + key, "missing required field '" + std::string(key) + "' for a '" + act.type + "' actuator");
+  }
+  if (a["torque_constant"]) act.torque_constant = quantity(a["torque_constant"], field + ".torque_constant");
+  if (a["gear_ratio"]) act.gear_ratio = quantity(a["gear_ratio"], field + ".gear_ratio");
+  if (a["resistance"]) act.resistance = quantity(a["resistance"], field + ".resistance");
+  if (a["supply_voltage"]) act.supply_voltage = quantity(a["supply_voltage"], field + ".supply_voltage");
+  for (const Quantity* q : {&act.torque_constant, &act.gear_ratio, &act.resistance, &act.supply_voltage})
+    if (a[q->field.substr(field.size() + 1)]) require_sign(*q, true);
+  return act;
+}
+
 }  // namespace omnigen::spec_detail

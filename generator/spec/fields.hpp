@@ -38,6 +38,11 @@ class FieldReader {
   // Numeric value with every parameter at its spec value; a complex or undefined result is the user's error.
   double number(const GiNaC::ex& e, const SourcePos& pos, const std::string& field) const;
   void require_sign(const Quantity& q, bool strictly_positive) const;
+  // A wheel's drive keys, the same on the plane and the sphere (where = "wheels[i]"):
+  //   friction: {viscous: b, coulomb: c, eps: 0.01}: axle torque -b rate - c tanh(rate / eps); keys optional;
+  //   actuator: {type: torque|current|voltage|pwm, torque_constant, gear_ratio, resistance, supply_voltage}.
+  FrictionSpec read_friction(const YAML::Node& wheel, const std::string& where) const;
+  ActuatorSpec read_actuator(const YAML::Node& wheel, const std::string& where) const;
 
  protected:
   // A field written as one parameter with a unit must have the field's dimension (a mass given in mm is an

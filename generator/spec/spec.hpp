@@ -90,6 +90,8 @@ struct SphereWheelSpec {
   bool s_given = false;            // s: overrides Borisov's s_i (not physical unless equal to the geometric value)
   Quantity s;
   Quantity radius, mass, inertia_axial, inertia_diametral;
+  FrictionSpec friction;  // the same keys and meaning as a plane wheel's (symbolic/drive.hpp)
+  ActuatorSpec actuator;
 };
 
 struct SphereSpec {

@@ -135,7 +135,7 @@ class SphereReader {
       const std::string where = "wheels[" + std::to_string(i) + "]";
       if (!w.IsMap()) r_.fail(w, where, "expected a mapping with keys name, position, axle, roller_axis or roller_angle, radius, ...");
       r_.check_keys(w, where, {"name", "position", "axle", "roller_axis", "roller_angle", "radius", "mass", "inertia_axial",
-                               "inertia_diametral", "s"});
+                               "inertia_diametral", "s", "friction", "actuator"});
       SphereWheelSpec ws;
       ws.pos = r_.pos(w);
       ws.name = r_.string_field(r_.required(w, "name", where), where + ".name");
@@ -150,6 +150,8 @@ class SphereReader {
       ws.mass = r_.optional_quantity(w, "mass", where, 0);
       ws.inertia_axial = r_.quantity(r_.required(w, "inertia_axial", where), where + ".inertia_axial");
       ws.inertia_diametral = r_.optional_quantity(w, "inertia_diametral", where, 0);
+      ws.friction = r_.read_friction(w, where);
+      ws.actuator = r_.read_actuator(w, where);
 
       // The centre lies on the sphere of radius R - h (inside) or R + h (outside), so the wheel touches the
       // surface on the radial line through its centre.

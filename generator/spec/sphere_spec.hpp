@@ -5,7 +5,8 @@
 //   vehicle:  {mass: m, inertia: ..., com: r0}      # or: totals of the whole vehicle about the sphere's centre
 //   wheels:
 //     - {name: w1, position: [x, y, z], axle: [nx, ny, nz], roller_axis: [ax, ay, az] | roller_angle: gamma,
-//        radius: h, inertia_axial: J, mass: 0, inertia_diametral: 0, s: <override of Borisov's s_i>}
+//        radius: h, inertia_axial: J, mass: 0, inertia_diametral: 0, s: <override of Borisov's s_i>,
+//        friction: {...}, actuator: {...}}     # the plane's keys and meaning (FieldReader::read_friction/_actuator)
 #pragma once
 
 #include <functional>

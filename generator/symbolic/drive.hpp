@@ -20,7 +20,10 @@ struct AxleTorqueLaw {
   bool plain = true;        // torque input without friction: tau_axle = u
 };
 
+// One per-wheel drive model for the plane and the sphere: the same keys give the same law and input kind.
+AxleTorqueLaw axle_torque_law(const std::string& wheel, const FrictionSpec& friction, const ActuatorSpec& actuator);
 AxleTorqueLaw axle_torque_law(const WheelSpec& wheel);
+AxleTorqueLaw axle_torque_law(const SphereWheelSpec& wheel);
 
 // The axle torque for input u and spin rate `rate`, with the law's coefficients (or stand-ins for them).
 GiNaC::ex axle_torque(const GiNaC::ex& gain, const GiNaC::ex& damping, const GiNaC::ex& coulomb, const GiNaC::ex& eps,

@@ -8,6 +8,7 @@
 #include "spec/sphere_spec.hpp"
 #include "spec/spec.hpp"
 #include "support/symbolic.hpp"
+#include "symbolic/drive.hpp"
 
 using namespace omnigen;
 
@@ -183,4 +184,81 @@ TEST_CASE("an s override that differs from the geometry is a warning") {
   REQUIRE(s.warnings.size() == 1);
   CHECK(s.warnings[0].find("not physical") != std::string::npos);
   CHECK(s.sphere().wheels[0].s_given);
+}
+
+// ---- friction and actuators on sphere wheels (issue 18): the plane's keys, the plane's law ----
+
+namespace {
+
+// Wheel w1 (line 6) with extra keys inside its mapping.
+std::string w1_with(const std::string& extra) {
+  std::string line = "  - {name: w1, position: [a, 0, sqrt((R-h)^2 - a^2)], axle: [-sqrt((R-h)^2 - a^2), 0, a], roller_axis: [0, 1, 0], radius: h, inertia_axial: J";
+  return replace_line(kSphere, 6, line + extra + "}");
+}
+
+// The error's text starts with file:line:column, the column where `at` begins on line 6.
+void expect_error_at(const std::string& extra, const std::string& at, const std::string& field, const std::string& fragment) {
+  const std::string text = w1_with(extra);
+  size_t start = 0;
+  for (int n = 1; n < 6; ++n) start = text.find('\n', start) + 1;
+  const size_t column = text.find(at, start) - start + 1;
+  try {
+    parse_spec_string(text, "sphere.yaml");
+    FAIL("no error for a spec that should be rejected: ", fragment);
+  } catch (const InputError& err) {
+    const std::string what = err.what();
+    INFO(what);
+    CHECK(what.rfind("sphere.yaml:6:" + std::to_string(column) + ": error: field '" + field + "': ", 0) == 0);
+    CHECK(what.find(fragment) != std::string::npos);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("sphere wheels take the plane's friction and actuator keys and give the plane's law") {
+  const std::string extra = ", friction: {viscous: 0.003, coulomb: 0.001, eps: 0.05}, actuator: {type: pwm, torque_constant: 0.02, "
+                            "resistance: 2.5, gear_ratio: 16, supply_voltage: 12}";
+  const Spec s = parse_spec_string(w1_with(extra), "drive.yaml");
+  const SphereWheelSpec& w = s.sphere().wheels[0];
+  CHECK(w.friction.present);
+  CHECK(w.actuator.type == "pwm");
+  const AxleTorqueLaw law = axle_torque_law(w);
+  CHECK(law.input_name == "pwm_w1");
+  CHECK_FALSE(law.plain);
+  // DC motor with PWM: tau = N k (V_s pwm - N k rate) / R - b rate - c tanh(rate / eps).
+  const double N = 16, k = 0.02, R = 2.5, Vs = 12;
+  CHECK(value(s, law.gain) == doctest::Approx(N * k * Vs / R).epsilon(1e-15));
+  CHECK(value(s, law.damping) == doctest::Approx(0.003 + N * N * k * k / R).epsilon(1e-15));
+  CHECK(value(s, law.coulomb) == doctest::Approx(0.001).epsilon(1e-15));
+  CHECK(value(s, law.eps) == doctest::Approx(0.05).epsilon(1e-15));
+  // The same keys on a plane wheel give the same law (one drive model for both surfaces).
+  const Spec plane = parse_spec_string(
+      "name: p\nplatform: {mass: 1, inertia: 0.1}\nwheels:\n"
+      "  - {name: w1, position: [0.2, 0], drive_angle: 90deg, radius: 0.05, inertia_axial: 1e-4" + extra + "}\n"
+      "  - {name: w2, position: [-0.1, 0.17], drive_angle: 210deg, radius: 0.05, inertia_axial: 1e-4}\n"
+      "  - {name: w3, position: [-0.1, -0.17], drive_angle: 330deg, radius: 0.05, inertia_axial: 1e-4}\n",
+      "plane.yaml");
+  const AxleTorqueLaw pl = axle_torque_law(plane.wheels[0]);
+  CHECK(pl.input_name == law.input_name);
+  CHECK(pl.unit == law.unit);
+  CHECK(test::sym_equal(pl.gain, law.gain));
+  CHECK(test::sym_equal(pl.damping, law.damping));
+  // Without the keys: torque input, no friction.
+  const AxleTorqueLaw plain = axle_torque_law(parse_spec_string(kSphere, "good.yaml").sphere().wheels[1]);
+  CHECK(plain.plain);
+  CHECK(plain.input_name == "tau_w2");
+}
+
+TEST_CASE("bad friction and actuator keys on a sphere wheel name file:line:column, the field and what was expected") {
+  expect_error_at(", friction: {viscus: 0.1}", "viscus", "wheels[0].friction.viscus", "unknown key 'viscus'; did you mean 'viscous'?");
+  expect_error_at(", friction: {viscous: -0.1}", "-0.1", "wheels[0].friction.viscous", "expected a non-negative value, got -0.1");
+  expect_error_at(", friction: {eps: 0}", "0}", "wheels[0].friction.eps", "expected a positive value, got 0");
+  expect_error_at(", friction: 0.1", "0.1", "wheels[0].friction", "expected a mapping with keys viscous, coulomb, eps");
+  expect_error_at(", actuator: {type: hydraulic}", "hydraulic", "wheels[0].actuator.type", "expected one of torque, current, voltage, pwm");
+  expect_error_at(", actuator: {type: current, torque_constant: 0.02, resistance: 2.5}", "2.5}", "wheels[0].actuator.resistance",
+                  "'resistance' is not used by a 'current' actuator");
+  expect_error_at(", actuator: {type: voltage, torque_constant: 0.02}", "{type: voltage", "wheels[0].actuator.resistance",
+                  "missing required field 'resistance' for a 'voltage' actuator");
+  expect_error_at(", actuator: {type: current, torque_constant: kq}", "kq", "wheels[0].actuator.torque_constant", "undefined parameter 'kq'");
+  expect_error_at(", actuatr: {type: current}", "actuatr", "wheels[0].actuatr", "did you mean 'actuator'?");
 }
