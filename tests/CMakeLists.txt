@@ -85,7 +85,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
 endif()
 target_compile_definitions(omnigen_model_tests PRIVATE OMNIGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   OMNIGEN_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/reference")
-add_test(NAME test_generated_models COMMAND omnigen_model_tests -sfe=*test_integrators.cpp,*test_rosenbrock.cpp,*test_plan.cpp,*test_spline_track.cpp,*test_sphere_model.cpp,*test_sphere_drive.cpp)
+add_test(NAME test_generated_models COMMAND omnigen_model_tests -sfe=*test_integrators.cpp,*test_rosenbrock.cpp,*test_plan.cpp,*test_spline_track.cpp,*test_sphere_model.cpp,*test_sphere_drive.cpp,*test_sphere_motion.cpp)
 # Contact forces and normal loads against Newton-Euler and the first-principles multipliers (docs/contact.md).
 add_executable(omnigen_contact_tests main.cpp emit/test_contact.cpp)
 add_dependencies(omnigen_contact_tests test_models)
@@ -194,6 +194,9 @@ add_dependencies(omnigen_model_tests sphere_test_models)
 # Friction and actuators on sphere wheels (issue 18).
 target_sources(omnigen_model_tests PRIVATE emit/test_sphere_drive.cpp)
 add_test(NAME test_sphere_drive COMMAND omnigen_model_tests -sf=*test_sphere_drive.cpp)
+# Orientation and contact points on the sphere (issue 18).
+target_sources(omnigen_model_tests PRIVATE runtime/test_sphere_motion.cpp)
+add_test(NAME test_sphere_motion COMMAND omnigen_model_tests -sf=*test_sphere_motion.cpp)
 
 # ---- the model table (issue 14): every header's table against its namespace ----
 add_executable(omnigen_table_tests main.cpp emit/test_model_table.cpp)

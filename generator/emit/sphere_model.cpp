@@ -77,6 +77,14 @@ Model build_sphere_model(const Spec& spec, const EmitOptions& options) {
   matrix gm_raw(3, 1);
   for (unsigned k = 0; k < 3; ++k) gm_raw(k, 0) = v.g * v.moment[k];
   const matrix gm = b.hoist("gmr0", b.folded(gm_raw), "g m r0 (gravity times the first moment about the centre)");
+  // Where each wheel touches the sphere, seen from its centre: the unit vector r_i / |r_i| (body frame).
+  matrix dirs(3, static_cast<unsigned>(v.wheels.size()));
+  for (unsigned i = 0; i < dirs.cols(); ++i) {
+    const Ex3& r = v.wheels[i].geo.r;
+    const ex len = GiNaC::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+    for (unsigned k = 0; k < 3; ++k) dirs(k, i) = r[k] / len;
+  }
+  const matrix D = b.hoist("d", dirs, "contact directions r_i / |r_i| (column i, body frame)");
   const matrix GGt = b.hoist("GGt", G.mul(G.transpose()), "G G^T");
   const matrix GGtinv = b.inverse("GGtinv", GGt, "G G^T");
   const matrix Gpinv = b.hoist("Gpinv", G.transpose().mul(GGtinv), "minimum-norm right inverse G^T (G G^T)^-1");
@@ -146,7 +154,15 @@ Model build_sphere_model(const Spec& spec, const EmitOptions& options) {
   for (unsigned i = 0; i < tau.rows(); ++i)
     r_inv.outputs.push_back({"u", static_cast<int>(i), input_for_torque(drives, i, axle[i], tau(i, 0))});
 
-  m.routines.insert(m.routines.end(), {r_rates, r_react, r_energy, r_pot, r_int, r_inv});
+  Routine r_dir = b.routine("contact_directions",
+                             "Unit vector from the sphere's centre to each wheel's contact point, body frame: d[3 i + k] = "
+                             "component k of r_i / |r_i| (the contact on the sphere is R d_i; rotated by the orientation it is "
+                             "the point of the sphere the wheel touches).",
+                             {ac, {"d", true, "3*nw", "row i: wheel i (order of wheel_names)"}}, {b.c()});
+  for (unsigned i = 0; i < D.cols(); ++i)
+    for (unsigned k = 0; k < 3; ++k) r_dir.outputs.push_back({"d", static_cast<int>(3 * i + k), D(k, i)});
+
+  m.routines.insert(m.routines.end(), {r_rates, r_react, r_energy, r_pot, r_int, r_inv, r_dir});
   m.summary =
       std::string("Vehicle on a sphere (") + (v.inside ? "inside" : "outside") +
       "; Borisov, Kilin, Mamaev 2015, Sec. 5): quasi-velocity equations on SO(3) derived from the kinetic energy (5.1) "

@@ -21,11 +21,13 @@
 #include "omnigen/contact.hpp"
 #include "omnigen/plan.hpp"
 #include "omnigen/simulate.hpp"
+#include "omnigen/sphere_motion.hpp"
 #include "omnigen/track.hpp"
 #include "options.hpp"
 #include "fit.hpp"
 #include "output.hpp"
 #include "safe_text.hpp"
+#include "sphere_plan.hpp"
 
 namespace {
 
@@ -64,6 +66,8 @@ const char* kSimulateUsage =
     "                        [--hold zoh|linear]] [--param k=v,...] [--formalism F] [--method dopri5|rk4|ros2]\n"
     "                        [--rtol R] [-o out.csv] [--plot out.png|svg]\n"
     "  CSV: t, the states, v1, v2, omega (if not states), rate_<wheel> (if not states), lambda_<wheel> (quasi).\n"
+    "  On a sphere also q0..q3 (orientation, body to sphere-fixed) and per wheel its contact point cx_, cy_, cz_,\n"
+    "  lon_, lat_<wheel> (unit vector, rad; docs/sphere.md).\n"
     "  --input-csv: a CSV with t and some of tau_<wheel> (others from --input, else 0), held between samples\n"
     "  (--hold zoh, default) or interpolated (--hold linear); held at the end values outside its time range.\n"
     "  --method: dopri5 (adaptive, default rtol 1e-10), rk4 (fixed step --dt), ros2 (linearly implicit with the\n"
@@ -81,7 +85,9 @@ const char* kPlanUsage =
     "  --track: simulate the closed loop (computed torque + PD on the pose error, --set kp=25,kd=10) from --init\n"
     "  (default: the trajectory's start); CSV: t, x, y, phi, v1, v2, omega, x_ref, y_ref, phi_ref, tau_..., lambda_...\n"
     "  Any formalism: the torques are those that give the model itself the trajectory's accelerations (reactions:\n"
-    "  quasi only). --init names among x, y, phi, v1, v2, omega.\n";
+    "  quasi only). --init names among x, y, phi, v1, v2, omega.\n"
+    "  On a sphere: --trajectory turn (--set psi0=6.2832,e1=0,e2=0,e3=1,gamma1=0,gamma2=0,gamma3=1: a turn by psi0\n"
+    "  about body axis e with Eq. 4.6's ramp, from the vertical gamma); the inputs, reactions, q and contact points.\n";
 
 struct Setup {
   const AnyModel* model;
@@ -186,7 +192,15 @@ int cmd_simulate(const std::vector<std::string>& argv) {
   if (!(rtol >= 1e-14 && rtol < 1)) throw BadInput("--rtol: expected a tolerance in [1e-14, 1), got " + o.at("--rtol"));
 
   const std::vector<double> out_times = output_times(t_end, dt);
-  const Vec x0 = Eigen::Map<const Vec>(s.x.data(), m.nx);
+  // On a sphere: the orientation (integrated alongside unless the state carries it) and the contact points.
+  const bool sphere = on_sphere(m);
+  const int q_state = sphere ? quaternion_index(m) : -1;
+  std::vector<double> start = s.x;
+  if (sphere && q_state < 0) {
+    const Quaternion q0 = orientation_from_vertical(s.x.data() + 3);
+    start.insert(start.end(), q0.begin(), q0.end());
+  }
+  const Vec x0 = Eigen::Map<const Vec>(start.data(), static_cast<Eigen::Index>(start.size()));
   // An --input-csv is streamed: read and simulated in chunks of rows (each chunk starting with the previous one's
   // last row), never held whole. Every method restarts at each input sample anyway (a breakpoint), so chunks
   // joined at a sample give the same result as one run over the whole series.
@@ -220,6 +234,7 @@ int cmd_simulate(const std::vector<std::string>& argv) {
   SimulateOptions opt;
   opt.method = method == "rk4" ? Method::rk4 : method == "ros2" ? Method::ros2 : Method::dopri5;
   opt.rtol = rtol;
+  if (sphere && q_state < 0) opt.alongside = quaternion_alongside(m);
 
   // Columns: t, states, body velocities and wheel rates that are not states, reactions if the model has them.
   std::vector<std::string> columns = {"t"};
@@ -239,6 +254,10 @@ int cmd_simulate(const std::vector<std::string>& argv) {
   if (contact) {
     const std::vector<std::string> cc = contact_columns(m);
     columns.insert(columns.end(), cc.begin(), cc.end());
+  }
+  if (sphere) {
+    const std::vector<std::string> sc = sphere_columns(m);
+    columns.insert(columns.end(), sc.begin(), sc.end());
   }
   CsvOutput sink(o, m.name + " (" + m.formalism + ")");
   if (!m.reactions) sink.out() << "# reactions: " << no_reactions(m) << "\n";  // a comment: readers skip it
@@ -263,6 +282,12 @@ int cmd_simulate(const std::vector<std::string>& argv) {
       const ContactSample cs = contact_at(m, s.c, x, u);
       summary.add(t, cs);
       for (double v : contact_values(m, cs)) csv << "," << fmt(v);
+    }
+    if (sphere) {
+      const double* q = x + (q_state < 0 ? m.nx : q_state);
+      if (q_state < 0)
+        for (int k = 0; k < 4; ++k) csv << "," << fmt(q[k]);
+      for (double v : contact_points(m, s.c, q)) csv << "," << fmt(v);
     }
     csv << "\n";
   };
@@ -353,6 +378,7 @@ int cmd_plan(const std::vector<std::string>& argv) {
   if (o.count("--plot")) check_plot_path(o.at("--plot"));
   Setup s = setup(o, "--no-state");
   const AnyModel& m = *s.model;
+  if (on_sphere(m)) return plan_on_sphere(o, m, s.c, t_end, dt);  // a turn about a body axis (docs/sphere.md)
   std::vector<std::pair<std::string, double>> extra;
   double last_time;
   const PoseTrajectory traj = trajectory(o, extra, last_time);

@@ -147,7 +147,13 @@ void plot_csv(const std::string& csv, const std::vector<std::string>& columns, c
   group("wheel rates", "rate_");
   group("axle torques", "tau_");
   group("reactions (constraint torques, Eq. 2.2)", "lambda_");
-  const int n = (cx && cy ? 1 : 0) + static_cast<int>(panels.size()), cols = n <= 2 ? n : (n <= 4 ? 2 : 3), rows = (n + cols - 1) / cols;
+  // On a sphere: each wheel's contact path on the fixed sphere, latitude over longitude (lon_<w>, lat_<w>).
+  std::vector<std::pair<int, int>> paths;
+  for (size_t k = 0; k < columns.size(); ++k)
+    if (columns[k].rfind("lon_", 0) == 0)
+      if (const int lat = col(columns, "lat_" + columns[k].substr(4))) paths.emplace_back(static_cast<int>(k) + 1, lat);
+  if (!paths.empty()) group("angular velocity (body axes)", "omega");
+  const int n = (cx && cy ? 1 : 0) + (paths.empty() ? 0 : 1) + static_cast<int>(panels.size()), cols = n <= 2 ? n : (n <= 4 ? 2 : 3), rows = (n + cols - 1) / cols;
   render(out, rows, cols, title, [&](std::ostream& gp, GnuplotFolder& folder) {
     const std::string data = folder.data(csv);
     gp << "set key top left\n";
@@ -161,8 +167,18 @@ void plot_csv(const std::string& csv, const std::vector<std::string>& columns, c
       if (rx && ry) gp << ", " << data << " using " << rx << ":" << ry << " with lines dt 2 lw 1.5 title \"reference\"";
       gp << "\nset size noratio\n";
     }
+    if (!paths.empty()) {
+      // Points, not lines: a path that crosses longitude +-180 deg would draw a line across the whole panel.
+      gp << "set title \"contact paths on the sphere\"\nset xlabel \"longitude [deg]\"\nset ylabel \"latitude [deg]\"\n"
+         << "set xrange [-180:180]\nset yrange [-90:90]\nplot ";
+      for (size_t i = 0; i < paths.size(); ++i)
+        gp << (i ? ", " : "") << data << " using ($" << paths[i].first << "*180/pi):($" << paths[i].second
+           << "*180/pi) with points pt 7 ps 0.4 title " << quoted(columns[static_cast<size_t>(paths[i].first - 1)].substr(4));
+      gp << "\nset autoscale\n";
+    }
     for (const auto& [name, which] : panels) {
-      const std::string unit = name == "coordinates" ? "[m]" : name == "heading" ? "[rad]" : name == "wheel rates" ? "[rad/s]" : "[N m]";
+      const std::string unit = name == "coordinates" ? "[m]" : name == "heading" ? "[rad]"
+                               : name == "wheel rates" || name.rfind("angular", 0) == 0 ? "[rad/s]" : "[N m]";
       panel(gp, data, columns, name, unit, which);
     }
   });

@@ -46,6 +46,8 @@ struct AnyModel {
   decltype(ModelTable::contact_forces) contact_forces = nullptr;
   decltype(ModelTable::normal_loads) normal_loads = nullptr;
   decltype(ModelTable::friction_coefficients) friction_coefficients = nullptr;
+  // Sphere headers: unit contact directions d[3*nw] (body frame) from c; null for the plane.
+  decltype(ModelTable::contact_directions) contact_directions = nullptr;
   std::vector<bool> mu_given;  // per wheel: the spec gives mu (mu > 0 at the defaults; a given mu must be > 0)
   bool com_height_given = false;
 
@@ -94,6 +96,7 @@ inline AnyModel any_model(const ModelTable& t, const std::string& spec = "") {
   a.inverse_dynamics = t.inverse_dynamics, a.regressor = t.regressor, a.base_parameters = t.base_parameters;
   a.contact_forces = t.contact_forces, a.normal_loads = t.normal_loads, a.friction_coefficients = t.friction_coefficients;
   a.com_height_given = t.com_height_given != 0;
+  a.contact_directions = t.contact_directions;
   a.mu_given.assign(static_cast<size_t>(a.nw), false);
   if (a.friction_coefficients && a.prepare) {
     std::vector<double> c(static_cast<size_t>(a.nc)), mu(static_cast<size_t>(a.nw));

@@ -53,6 +53,8 @@ typedef struct omnigen_model_table_v1 {
   void (*normal_loads)(const double* x, const double* u, const double* c, double* N);
   void (*friction_coefficients)(const double* c, double* mu);
   int com_height_given;
+  /* Sphere headers: unit vector from the sphere's centre to each wheel's contact, body frame, d[3 nw]; else null. */
+  void (*contact_directions)(const double* c, double* d);
 } omnigen_model_table_v1;
 #ifdef __cplusplus
 }

@@ -21,6 +21,15 @@ using Observer = std::function<void(double t, const double* x, const double* u)>
 
 enum class Method { dopri5, rk4, ros2 };
 
+// States integrated alongside the model's own, after them in every state vector (x0, the results, the observer's
+// x): e.g. the orientation of a sphere vehicle whose header does not carry it (sphere_motion.hpp). rhs: edot[n]
+// from the model state x[nx] and e[n]; jac (ros2): d edot / d (x, e), n x (nx + n), row-major.
+struct AlongsideStates {
+  int n = 0;
+  std::function<void(const double* x, const double* e, double* edot)> rhs;
+  std::function<void(const double* x, const double* e, double* J)> jac;
+};
+
 struct SimulateOptions {
   Method method = Method::dopri5;
   double rtol = 1e-10;  // dopri5 and ros2 (atol = rtol)
@@ -28,6 +37,7 @@ struct SimulateOptions {
   // an interval the input is held from the left, so a jump at t_k acts from t_k on, for every method alike.
   std::vector<double> breakpoints;
   Observer observer;  // optional
+  AlongsideStates alongside;  // optional
 };
 
 namespace detail {
@@ -39,10 +49,13 @@ inline std::vector<Vec> integrate_segment(const AnyModel& m, const std::vector<d
   std::vector<double> u(static_cast<size_t>(m.nu));
   const double last = std::nextafter(times.back(), times.front());
   const auto held = [&](double t, const double* x) { input(std::min(t, last), x, u.data()); };
+  const AlongsideStates& a = opt.alongside;
+  const int n = m.nx + a.n;
   const Rhs f = [&](double t, const Vec& x, Vec& xdot) {
-    xdot.resize(m.nx);
+    xdot.resize(n);
     held(t, x.data());
     m.rhs(x.data(), u.data(), c.data(), xdot.data());
+    if (a.n) a.rhs(x.data(), x.data() + m.nx, xdot.data() + m.nx);
   };
   if (opt.method == Method::rk4) {  // one step per output interval
     std::vector<Vec> xs = {x0};
@@ -50,13 +63,18 @@ inline std::vector<Vec> integrate_segment(const AnyModel& m, const std::vector<d
     return xs;
   }
   if (opt.method == Method::ros2) {
-    std::vector<double> Jr(static_cast<size_t>(m.nx * m.nx));
+    std::vector<double> Jr(static_cast<size_t>(m.nx * m.nx)), Ja(static_cast<size_t>(a.n * n));
     const Jacobian jac = [&](double t, const Vec& x, Eigen::MatrixXd& J) {
-      // d xdot / dx at fixed input: the generated Jacobian (row-major).
+      // d xdot / dx at fixed input: the generated Jacobian (row-major); the model does not see the states alongside.
       held(t, x.data());
       m.jac_x(x.data(), u.data(), c.data(), Jr.data());
+      J.setZero();
       for (int i = 0; i < m.nx; ++i)
         for (int j = 0; j < m.nx; ++j) J(i, j) = Jr[static_cast<size_t>(i * m.nx + j)];
+      if (!a.n) return;
+      a.jac(x.data(), x.data() + m.nx, Ja.data());
+      for (int i = 0; i < a.n; ++i)
+        for (int j = 0; j < n; ++j) J(m.nx + i, j) = Ja[static_cast<size_t>(i * n + j)];
     };
     Ros2Options o;
     o.rtol = o.atol = opt.rtol;
@@ -64,7 +82,7 @@ inline std::vector<Vec> integrate_segment(const AnyModel& m, const std::vector<d
   }
   Dopri5Options o;
   o.rtol = opt.rtol;
-  o.atol = Vec::Constant(m.nx, opt.rtol);
+  o.atol = Vec::Constant(n, opt.rtol);
   return dopri5(f, times.front(), x0, times, o);
 }
 

@@ -103,7 +103,7 @@ void check_table(const omnigen_model_table_v1& t, const std::string& header_path
       {"reactions", t.reactions}, {"energy", t.energy}, {"potential_energy", t.potential_energy},
       {"integrals", t.integrals}, {"inverse_dynamics", t.inverse_dynamics}, {"regressor", t.regressor},
       {"base_parameters", t.base_parameters}, {"contact_forces", t.contact_forces}, {"normal_loads", t.normal_loads},
-      {"friction_coefficients", t.friction_coefficients}};
+      {"friction_coefficients", t.friction_coefficients}, {"contact_directions", t.contact_directions}};
   std::set<std::string> in_table;
   for (const auto& slot : slots) {  // no structured binding: doctest's messages capture it (clang 14 refuses)
     const std::string& name = slot.first;
@@ -153,6 +153,8 @@ void check_table(const omnigen_model_table_v1& t, const std::string& header_path
       same_output("normal_loads", t.normal_loads, [](auto... a) { M::normal_loads(a...); }, nw, X, U, c);
       same_output("friction_coefficients", t.friction_coefficients, [](auto... a) { M::friction_coefficients(a...); }, nw, c);
     }
+    if constexpr (requires(const double* a, double* o) { M::contact_directions(a, o); })
+      same_output("contact_directions", t.contact_directions, [](auto... a) { M::contact_directions(a...); }, 3 * nw, c);
     if constexpr (requires(const double* a, double* o) { M::potential_energy(a, a, o); })
       same_output("potential_energy", t.potential_energy, [](auto... a) { M::potential_energy(a...); }, 1, X, c);
     if constexpr (requires(const double* a, double* o) { M::integrals(a, a, o); }) {
