@@ -1194,6 +1194,8 @@ typedef struct omnigen_model_table_v1 {
   void (*normal_loads)(const double* x, const double* u, const double* c, double* N);
   void (*friction_coefficients)(const double* c, double* mu);
   int com_height_given;
+  /* Sphere headers: unit vector from the sphere's centre to each wheel's contact, body frame, d[3 nw]; else null. */
+  void (*contact_directions)(const double* c, double* d);
 } omnigen_model_table_v1;
 #ifdef __cplusplus
 }
@@ -1259,7 +1261,8 @@ inline constexpr omnigen_model_table_v1 table = {
     &reactions<double>, &energy<double>, nullptr, nullptr,
     &inverse_dynamics<double>, &regressor<double>, &base_parameters<double>, &contact_forces<double>,
     &normal_loads<double>, &friction_coefficients<double>,
-    com_height_given ? 1 : 0};
+    com_height_given ? 1 : 0,
+    nullptr};
 
 }  // namespace omnigen::models::hex6
 

@@ -8,7 +8,7 @@
 // (double, float, ceres::Jet, ...), allocates nothing, throws nothing and keeps no state. Arrays are plain
 // pointers; matrices are row-major. Outputs may alias inputs (all inputs are read first).
 //
-//   nx = 6 states, nu = 3 inputs, np = 12 parameters, nc = 84 prepared constants, nw = 3 wheels
+//   nx = 6 states, nu = 3 inputs, np = 12 parameters, nc = 90 prepared constants, nw = 3 wheels
 //
 //   state x:
 //     x[0] omega1 [rad/s] angular velocity of the vehicle about the sphere's centre, body axis 1
@@ -50,7 +50,7 @@
 //     void wheel_rates(const T* x[nx], const T* c[nc], T* rates[nw])
 //         Wheel spin rates rate_<wheel> = B omega from the rolling constraints.
 //     void reactions(const T* x[nx], const T* u[nu], const T* c[nc], T* lambda[nw])
-//         Constraint torques on the wheel spins: lambda = L omegadot - tau (N m).
+//         Constraint torques on the wheel spins: lambda = L omegadot - tau_axle (N m).
 //     void energy(const T* x[nx], const T* c[nc], T* E[1])
 //         Kinetic energy on the constraint, Borisov's E = (I-hat omega, omega) / 2 (J).
 //     void potential_energy(const T* x[nx], const T* c[nc], T* U[1])
@@ -58,7 +58,9 @@
 //     void integrals(const T* x[nx], const T* c[nc], T* F[3])
 //         F[0] = F0 = (gamma, gamma); F[1] = F1 = (I-hat omega, J-hat omega) (an integral only if g = 0 and I-hat, J-hat commute, J-hat symmetric; see omnigen check); F[2] = E + U.
 //     void inverse_dynamics(const T* x[nx], const T* zdot[3], const T* c[nc], T* u[nu])
-//         Axle torques that produce the angular acceleration zdot = omegadot at state x; for more than three wheels the minimum-norm solution (sum tau_i^2 minimal).
+//         Inputs that produce the angular acceleration zdot = omegadot at state x (with an actuator or friction: the input whose axle torque is the required one); for more than three wheels the minimum-norm axle torques.
+//     void contact_directions(const T* c[nc], T* d[3*nw])
+//         Unit vector from the sphere's centre to each wheel's contact point, body frame: d[3 i + k] = component k of r_i / |r_i| (the contact on the sphere is R d_i; rotated by the orientation it is the point of the sphere the wheel touches).
 
 #ifndef OMNIGEN_MODEL_sphere_fig8b
 #define OMNIGEN_MODEL_sphere_fig8b
@@ -71,7 +73,7 @@ namespace omnigen::models::sphere_fig8b {
 inline constexpr int nx = 6;
 inline constexpr int nu = 3;
 inline constexpr int np = 12;
-inline constexpr int nc = 84;
+inline constexpr int nc = 90;
 inline constexpr int nw = 3;
 inline constexpr const char* model_name = "sphere_fig8b";
 inline constexpr const char* formalism = "quasi";
@@ -102,80 +104,82 @@ void prepare(const T* p, T* c) {
   const T t0 = -T(2)*p_h*p_R;
   const T t1 = (p_R*p_R);
   const T t2 = (p_h*p_h);
-  const T c_r_w1_2 = sqrt(t0 + t1 + t2 - (p_a*p_a));
-  const T t3 = T(1)/sqrt(t0 + t1 + t2);
-  const T c_n_w1_0 = -c_r_w1_2*t3;
-  const T c_n_w1_2 = p_a*t3;
+  const T t3 = (p_a*p_a);
+  const T c_r_w1_2 = sqrt(t0 + t1 + t2 - t3);
+  const T t4 = T(1)/sqrt(t0 + t1 + t2);
+  const T c_n_w1_0 = -c_r_w1_2*t4;
+  const T c_n_w1_2 = p_a*t4;
   const T c_r_w2_0 = -p_a;
-  const T c_n_w2_2 = -p_a*t3;
-  const T c_r_w3_2 = sqrt(t0 + t1 + t2 - (p_b*p_b));
-  const T c_n_w3_1 = c_r_w3_2*t3;
-  const T c_n_w3_2 = -p_b*t3;
-  const T t4 = T(1)/(-p_R + p_h);
-  const T t5 = T(1)/(c_r_w1_2*p_h*t4*c_n_w1_0 - c_n_w1_2*p_a*p_h*t4);
-  const T c_b_w1_0 = t5*c_r_w1_2*p_h*t4 - t5*c_r_w1_2;
-  const T c_b_w1_2 = t5*p_a - t5*p_a*p_h*t4;
-  const T t6 = T(1)/(-c_r_w1_2*p_h*t4*c_n_w1_0 + c_r_w2_0*c_n_w2_2*p_h*t4);
-  const T c_b_w2_0 = c_r_w1_2*t6 - c_r_w1_2*p_h*t6*t4;
-  const T c_b_w2_2 = -c_r_w2_0*t6 + c_r_w2_0*p_h*t6*t4;
-  const T t7 = T(1)/(-c_n_w3_2*p_b*p_h*t4 + c_r_w3_2*p_h*c_n_w3_1*t4);
-  const T c_b_w3_1 = -c_r_w3_2*t7 + c_r_w3_2*p_h*t4*t7;
-  const T c_b_w3_2 = -p_b*p_h*t4*t7 + p_b*t7;
-  const T t8 = (c_n_w2_2*c_n_w2_2);
-  const T t9 = (c_n_w1_0*c_n_w1_0*c_n_w1_0);
-  const T t10 = (c_b_w1_0*c_b_w1_0);
-  const T t11 = (c_n_w1_2*c_n_w1_2*c_n_w1_2*c_n_w1_2);
-  const T t12 = (c_n_w1_2*c_n_w1_2);
-  const T t13 = (c_n_w1_0*c_n_w1_0);
-  const T t14 = (c_n_w1_0*c_n_w1_0*c_n_w1_0*c_n_w1_0);
-  const T t15 = (c_b_w2_0*c_b_w2_0);
-  const T t16 = (c_n_w2_2*c_n_w2_2*c_n_w2_2*c_n_w2_2);
-  const T c_Ihat_0_0 = -T(2)*c_b_w2_0*p_J*t8*c_n_w1_0 - T(2)*p_J*c_b_w1_0*t9 + t10*t11*p_J + T(2)*t10*t12*p_J*t13 + t10*p_J*t14 + p_I11 - T(2)*t12*p_J*c_b_w1_0*c_n_w1_0 + T(2)*t15*p_J*t8*t13 + t15*p_J*t14 + t15*p_J*t16 - T(2)*c_b_w2_0*p_J*t9;
-  const T t17 = (c_n_w1_2*c_n_w1_2*c_n_w1_2);
-  const T t18 = -t17*p_J*c_b_w1_0;
-  const T t19 = -p_J*t8*c_b_w2_2*c_n_w1_0;
-  const T t20 = -c_n_w2_2*c_b_w2_0*p_J*t13;
-  const T t21 = -c_b_w1_2*p_J*t9;
-  const T t22 = -t12*c_b_w1_2*p_J*c_n_w1_0;
-  const T t23 = -c_n_w1_2*p_J*c_b_w1_0*t13;
-  const T t24 = -p_J*t9*c_b_w2_2;
-  const T t25 = (c_n_w2_2*c_n_w2_2*c_n_w2_2);
-  const T t26 = -c_b_w2_0*p_J*t25;
-  const T c_Ihat_0_2 = t18 + t19 + t20 + t11*c_b_w1_2*p_J*c_b_w1_0 + T(2)*c_b_w2_0*p_J*t8*t13*c_b_w2_2 + c_b_w2_0*p_J*t16*c_b_w2_2 + c_b_w2_0*p_J*t14*c_b_w2_2 + T(2)*t12*c_b_w1_2*p_J*c_b_w1_0*t13 + t21 + t22 + c_b_w1_2*p_J*c_b_w1_0*t14 + t23 + t24 + t26;
-  const T t27 = (c_n_w3_1*c_n_w3_1);
-  const T t28 = (c_n_w3_2*c_n_w3_2);
-  const T t29 = (c_b_w3_1*c_b_w3_1);
-  const T t30 = (c_n_w3_1*c_n_w3_1*c_n_w3_1*c_n_w3_1);
-  const T t31 = (c_n_w3_1*c_n_w3_1*c_n_w3_1);
-  const T t32 = (c_n_w3_2*c_n_w3_2*c_n_w3_2*c_n_w3_2);
-  const T c_Ihat_1_1 = T(2)*t27*p_J*t28*t29 + t30*p_J*t29 - T(2)*t31*p_J*c_b_w3_1 + p_I22 + p_J*t32*t29 - T(2)*p_J*c_n_w3_1*t28*c_b_w3_1;
-  const T t33 = -c_b_w3_2*p_J*c_n_w3_1*t28;
-  const T t34 = -t31*c_b_w3_2*p_J;
-  const T t35 = -c_n_w3_2*t27*p_J*c_b_w3_1;
-  const T t36 = (c_n_w3_2*c_n_w3_2*c_n_w3_2);
-  const T t37 = -p_J*t36*c_b_w3_1;
-  const T c_Ihat_1_2 = t30*c_b_w3_2*p_J*c_b_w3_1 + c_b_w3_2*p_J*t32*c_b_w3_1 + p_I23 + t33 + t34 + t35 + t37 + T(2)*t27*c_b_w3_2*p_J*t28*c_b_w3_1;
-  const T t38 = (c_b_w1_2*c_b_w1_2);
-  const T t39 = (c_b_w2_2*c_b_w2_2);
-  const T t40 = (c_b_w3_2*c_b_w3_2);
-  const T c_Ihat_2_2 = t38*p_J*t14 - T(2)*c_b_w3_2*p_J*t36 + T(2)*t12*t38*p_J*t13 + T(2)*p_J*t8*t13*t39 - T(2)*c_n_w2_2*p_J*t13*c_b_w2_2 - T(2)*c_n_w3_2*t27*c_b_w3_2*p_J + T(2)*t27*t40*p_J*t28 + t40*p_J*t32 + p_I33 - T(2)*t17*c_b_w1_2*p_J + p_J*t16*t39 - T(2)*c_n_w1_2*c_b_w1_2*p_J*t13 + p_J*t14*t39 - T(2)*p_J*t25*c_b_w2_2 + t30*t40*p_J + t11*t38*p_J;
-  const T t41 = (c_Ihat_0_2*c_Ihat_0_2);
-  const T t42 = (c_Ihat_1_2*c_Ihat_1_2);
-  const T c_Ihatinv_det = c_Ihat_2_2*c_Ihat_1_1*c_Ihat_0_0 - c_Ihat_1_1*t41 - t42*c_Ihat_0_0;
-  const T t43 = T(1)/c_Ihatinv_det;
-  const T c_Ihatinv_0_0 = c_Ihat_2_2*c_Ihat_1_1*t43 - t42*t43;
-  const T c_Ihatinv_0_1 = t43*c_Ihat_1_2*c_Ihat_0_2;
-  const T c_Ihatinv_0_2 = -c_Ihat_1_1*t43*c_Ihat_0_2;
-  const T c_Ihatinv_1_1 = c_Ihat_2_2*t43*c_Ihat_0_0 - t43*t41;
-  const T c_Ihatinv_1_2 = -t43*c_Ihat_1_2*c_Ihat_0_0;
-  const T c_Ihatinv_2_2 = c_Ihat_1_1*t43*c_Ihat_0_0;
-  const T c_Jhat_0_0 = -t12*p_J*c_b_w1_0*c_n_w1_0 - c_b_w2_0*p_J*t8*c_n_w1_0 + p_I11 - c_b_w2_0*p_J*t9 - p_J*c_b_w1_0*t9;
-  const T c_Jhat_0_2 = t19 + t21 + t22 + t24;
-  const T c_Jhat_1_1 = -t31*p_J*c_b_w3_1 + p_I22 - p_J*c_n_w3_1*t28*c_b_w3_1;
-  const T c_Jhat_1_2 = p_I23 + t33 + t34;
-  const T c_Jhat_2_0 = t18 + t20 + t23 + t26;
-  const T c_Jhat_2_1 = p_I23 + t35 + t37;
-  const T c_Jhat_2_2 = -c_n_w1_2*c_b_w1_2*p_J*t13 - c_b_w3_2*p_J*t36 - c_n_w2_2*p_J*t13*c_b_w2_2 - c_n_w3_2*t27*c_b_w3_2*p_J + p_I33 - t17*c_b_w1_2*p_J - p_J*t25*c_b_w2_2;
+  const T c_n_w2_2 = -p_a*t4;
+  const T t5 = (p_b*p_b);
+  const T c_r_w3_2 = sqrt(t0 + t1 + t2 - t5);
+  const T c_n_w3_1 = c_r_w3_2*t4;
+  const T c_n_w3_2 = -p_b*t4;
+  const T t6 = T(1)/(-p_R + p_h);
+  const T t7 = T(1)/(c_r_w1_2*p_h*t6*c_n_w1_0 - c_n_w1_2*p_a*p_h*t6);
+  const T c_b_w1_0 = t7*c_r_w1_2*p_h*t6 - t7*c_r_w1_2;
+  const T c_b_w1_2 = t7*p_a - t7*p_a*p_h*t6;
+  const T t8 = T(1)/(-c_r_w1_2*p_h*t6*c_n_w1_0 + c_r_w2_0*c_n_w2_2*p_h*t6);
+  const T c_b_w2_0 = c_r_w1_2*t8 - c_r_w1_2*p_h*t8*t6;
+  const T c_b_w2_2 = -c_r_w2_0*t8 + c_r_w2_0*p_h*t8*t6;
+  const T t9 = T(1)/(-c_n_w3_2*p_b*p_h*t6 + c_r_w3_2*p_h*c_n_w3_1*t6);
+  const T c_b_w3_1 = -c_r_w3_2*t9 + c_r_w3_2*p_h*t6*t9;
+  const T c_b_w3_2 = -p_b*p_h*t6*t9 + p_b*t9;
+  const T t10 = (c_n_w2_2*c_n_w2_2);
+  const T t11 = (c_n_w1_0*c_n_w1_0*c_n_w1_0);
+  const T t12 = (c_b_w1_0*c_b_w1_0);
+  const T t13 = (c_n_w1_2*c_n_w1_2*c_n_w1_2*c_n_w1_2);
+  const T t14 = (c_n_w1_2*c_n_w1_2);
+  const T t15 = (c_n_w1_0*c_n_w1_0);
+  const T t16 = (c_n_w1_0*c_n_w1_0*c_n_w1_0*c_n_w1_0);
+  const T t17 = (c_b_w2_0*c_b_w2_0);
+  const T t18 = (c_n_w2_2*c_n_w2_2*c_n_w2_2*c_n_w2_2);
+  const T c_Ihat_0_0 = -T(2)*c_b_w2_0*p_J*t10*c_n_w1_0 - T(2)*p_J*c_b_w1_0*t11 + t12*t13*p_J + T(2)*t12*t14*p_J*t15 + t12*p_J*t16 + p_I11 - T(2)*t14*p_J*c_b_w1_0*c_n_w1_0 + T(2)*t17*p_J*t10*t15 + t17*p_J*t16 + t17*p_J*t18 - T(2)*c_b_w2_0*p_J*t11;
+  const T t19 = (c_n_w1_2*c_n_w1_2*c_n_w1_2);
+  const T t20 = -t19*p_J*c_b_w1_0;
+  const T t21 = -p_J*t10*c_b_w2_2*c_n_w1_0;
+  const T t22 = -c_n_w2_2*c_b_w2_0*p_J*t15;
+  const T t23 = -c_b_w1_2*p_J*t11;
+  const T t24 = -t14*c_b_w1_2*p_J*c_n_w1_0;
+  const T t25 = -c_n_w1_2*p_J*c_b_w1_0*t15;
+  const T t26 = -p_J*t11*c_b_w2_2;
+  const T t27 = (c_n_w2_2*c_n_w2_2*c_n_w2_2);
+  const T t28 = -c_b_w2_0*p_J*t27;
+  const T c_Ihat_0_2 = t20 + t21 + t22 + t13*c_b_w1_2*p_J*c_b_w1_0 + T(2)*c_b_w2_0*p_J*t10*t15*c_b_w2_2 + c_b_w2_0*p_J*t18*c_b_w2_2 + c_b_w2_0*p_J*t16*c_b_w2_2 + T(2)*t14*c_b_w1_2*p_J*c_b_w1_0*t15 + t23 + t24 + c_b_w1_2*p_J*c_b_w1_0*t16 + t25 + t26 + t28;
+  const T t29 = (c_n_w3_1*c_n_w3_1);
+  const T t30 = (c_n_w3_2*c_n_w3_2);
+  const T t31 = (c_b_w3_1*c_b_w3_1);
+  const T t32 = (c_n_w3_1*c_n_w3_1*c_n_w3_1*c_n_w3_1);
+  const T t33 = (c_n_w3_1*c_n_w3_1*c_n_w3_1);
+  const T t34 = (c_n_w3_2*c_n_w3_2*c_n_w3_2*c_n_w3_2);
+  const T c_Ihat_1_1 = T(2)*t29*p_J*t30*t31 + t32*p_J*t31 - T(2)*t33*p_J*c_b_w3_1 + p_I22 + p_J*t34*t31 - T(2)*p_J*c_n_w3_1*t30*c_b_w3_1;
+  const T t35 = -c_b_w3_2*p_J*c_n_w3_1*t30;
+  const T t36 = -t33*c_b_w3_2*p_J;
+  const T t37 = -c_n_w3_2*t29*p_J*c_b_w3_1;
+  const T t38 = (c_n_w3_2*c_n_w3_2*c_n_w3_2);
+  const T t39 = -p_J*t38*c_b_w3_1;
+  const T c_Ihat_1_2 = t32*c_b_w3_2*p_J*c_b_w3_1 + c_b_w3_2*p_J*t34*c_b_w3_1 + p_I23 + t35 + t36 + t37 + t39 + T(2)*t29*c_b_w3_2*p_J*t30*c_b_w3_1;
+  const T t40 = (c_b_w1_2*c_b_w1_2);
+  const T t41 = (c_b_w2_2*c_b_w2_2);
+  const T t42 = (c_b_w3_2*c_b_w3_2);
+  const T c_Ihat_2_2 = t40*p_J*t16 - T(2)*c_b_w3_2*p_J*t38 + T(2)*t14*t40*p_J*t15 + T(2)*p_J*t10*t15*t41 - T(2)*c_n_w2_2*p_J*t15*c_b_w2_2 - T(2)*c_n_w3_2*t29*c_b_w3_2*p_J + T(2)*t29*t42*p_J*t30 + t42*p_J*t34 + p_I33 - T(2)*t19*c_b_w1_2*p_J + p_J*t18*t41 - T(2)*c_n_w1_2*c_b_w1_2*p_J*t15 + p_J*t16*t41 - T(2)*p_J*t27*c_b_w2_2 + t32*t42*p_J + t13*t40*p_J;
+  const T t43 = (c_Ihat_0_2*c_Ihat_0_2);
+  const T t44 = (c_Ihat_1_2*c_Ihat_1_2);
+  const T c_Ihatinv_det = c_Ihat_2_2*c_Ihat_1_1*c_Ihat_0_0 - c_Ihat_1_1*t43 - t44*c_Ihat_0_0;
+  const T t45 = T(1)/c_Ihatinv_det;
+  const T c_Ihatinv_0_0 = c_Ihat_2_2*c_Ihat_1_1*t45 - t44*t45;
+  const T c_Ihatinv_0_1 = t45*c_Ihat_1_2*c_Ihat_0_2;
+  const T c_Ihatinv_0_2 = -c_Ihat_1_1*t45*c_Ihat_0_2;
+  const T c_Ihatinv_1_1 = c_Ihat_2_2*t45*c_Ihat_0_0 - t45*t43;
+  const T c_Ihatinv_1_2 = -t45*c_Ihat_1_2*c_Ihat_0_0;
+  const T c_Ihatinv_2_2 = c_Ihat_1_1*t45*c_Ihat_0_0;
+  const T c_Jhat_0_0 = -t14*p_J*c_b_w1_0*c_n_w1_0 - c_b_w2_0*p_J*t10*c_n_w1_0 + p_I11 - c_b_w2_0*p_J*t11 - p_J*c_b_w1_0*t11;
+  const T c_Jhat_0_2 = t21 + t23 + t24 + t26;
+  const T c_Jhat_1_1 = -t33*p_J*c_b_w3_1 + p_I22 - p_J*c_n_w3_1*t30*c_b_w3_1;
+  const T c_Jhat_1_2 = p_I23 + t35 + t36;
+  const T c_Jhat_2_0 = t20 + t22 + t25 + t28;
+  const T c_Jhat_2_1 = p_I23 + t37 + t39;
+  const T c_Jhat_2_2 = -c_n_w1_2*c_b_w1_2*p_J*t15 - c_b_w3_2*p_J*t38 - c_n_w2_2*p_J*t15*c_b_w2_2 - c_n_w3_2*t29*c_b_w3_2*p_J + p_I33 - t19*c_b_w1_2*p_J - p_J*t27*c_b_w2_2;
   const T c_G_0_0 = -c_b_w1_0;
   const T c_G_0_1 = -c_b_w2_0;
   const T c_G_1_2 = -c_b_w3_1;
@@ -191,29 +195,39 @@ void prepare(const T* p, T* c) {
   const T c_H_2_0 = c_Ihatinv_0_2*c_G_0_0 + c_G_2_0*c_Ihatinv_2_2;
   const T c_H_2_1 = c_G_2_1*c_Ihatinv_2_2 + c_Ihatinv_0_2*c_G_0_1;
   const T c_H_2_2 = c_G_1_2*c_Ihatinv_1_2 + c_Ihatinv_2_2*c_G_2_2;
-  const T t44 = p_J*t9;
-  const T c_L_0_0 = -T(2)*t12*p_J*c_b_w1_0*t13 + t44 - t11*p_J*c_b_w1_0 + t12*p_J*c_n_w1_0 - p_J*c_b_w1_0*t14;
-  const T c_L_0_2 = -T(2)*t12*c_b_w1_2*p_J*t13 + c_n_w1_2*p_J*t13 + t17*p_J - c_b_w1_2*p_J*t14 - t11*c_b_w1_2*p_J;
-  const T c_L_1_0 = -T(2)*c_b_w2_0*p_J*t8*t13 + t44 - c_b_w2_0*p_J*t14 - c_b_w2_0*p_J*t16 + p_J*t8*c_n_w1_0;
-  const T c_L_1_2 = c_n_w2_2*p_J*t13 - T(2)*p_J*t8*t13*c_b_w2_2 + p_J*t25 - p_J*t14*c_b_w2_2 - p_J*t16*c_b_w2_2;
-  const T c_L_2_1 = -T(2)*t27*p_J*t28*c_b_w3_1 + t31*p_J - t30*p_J*c_b_w3_1 + p_J*c_n_w3_1*t28 - p_J*t32*c_b_w3_1;
-  const T c_L_2_2 = -c_b_w3_2*p_J*t32 - T(2)*t27*c_b_w3_2*p_J*t28 + c_n_w3_2*t27*p_J + p_J*t36 - t30*c_b_w3_2*p_J;
+  const T t46 = p_J*t11;
+  const T c_L_0_0 = -T(2)*t14*p_J*c_b_w1_0*t15 + t46 - t13*p_J*c_b_w1_0 + t14*p_J*c_n_w1_0 - p_J*c_b_w1_0*t16;
+  const T c_L_0_2 = -T(2)*t14*c_b_w1_2*p_J*t15 + c_n_w1_2*p_J*t15 + t19*p_J - c_b_w1_2*p_J*t16 - t13*c_b_w1_2*p_J;
+  const T c_L_1_0 = -T(2)*c_b_w2_0*p_J*t10*t15 + t46 - c_b_w2_0*p_J*t16 - c_b_w2_0*p_J*t18 + p_J*t10*c_n_w1_0;
+  const T c_L_1_2 = c_n_w2_2*p_J*t15 - T(2)*p_J*t10*t15*c_b_w2_2 + p_J*t27 - p_J*t16*c_b_w2_2 - p_J*t18*c_b_w2_2;
+  const T c_L_2_1 = -T(2)*t29*p_J*t30*c_b_w3_1 + t33*p_J - t32*p_J*c_b_w3_1 + p_J*c_n_w3_1*t30 - p_J*t34*c_b_w3_1;
+  const T c_L_2_2 = -c_b_w3_2*p_J*t34 - T(2)*t29*c_b_w3_2*p_J*t30 + c_n_w3_2*t29*p_J + p_J*t38 - t32*c_b_w3_2*p_J;
   const T c_gmr0_2_0 = p_r0*p_m*p_g;
+  const T t47 = (c_r_w1_2*c_r_w1_2);
+  const T t48 = T(1)/sqrt(t47 + t3);
+  const T c_d_0_0 = p_a*t48;
+  const T t49 = T(1)/sqrt(t47 + (c_r_w2_0*c_r_w2_0));
+  const T c_d_0_1 = c_r_w2_0*t49;
+  const T t50 = T(1)/sqrt((c_r_w3_2*c_r_w3_2) + t5);
+  const T c_d_1_2 = t50*p_b;
+  const T c_d_2_0 = c_r_w1_2*t48;
+  const T c_d_2_1 = c_r_w1_2*t49;
+  const T c_d_2_2 = t50*c_r_w3_2;
   const T c_GGt_0_0 = (c_G_0_0*c_G_0_0) + (c_G_0_1*c_G_0_1);
   const T c_GGt_0_2 = c_G_2_0*c_G_0_0 + c_G_0_1*c_G_2_1;
   const T c_GGt_1_1 = (c_G_1_2*c_G_1_2);
   const T c_GGt_1_2 = c_G_1_2*c_G_2_2;
   const T c_GGt_2_2 = (c_G_2_1*c_G_2_1) + (c_G_2_0*c_G_2_0) + (c_G_2_2*c_G_2_2);
-  const T t45 = (c_GGt_0_2*c_GGt_0_2);
-  const T t46 = (c_GGt_1_2*c_GGt_1_2);
-  const T c_GGtinv_det = c_GGt_1_1*c_GGt_2_2*c_GGt_0_0 - t45*c_GGt_1_1 - t46*c_GGt_0_0;
-  const T t47 = T(1)/c_GGtinv_det;
-  const T c_GGtinv_0_0 = c_GGt_1_1*c_GGt_2_2*t47 - t47*t46;
-  const T c_GGtinv_0_1 = c_GGt_0_2*t47*c_GGt_1_2;
-  const T c_GGtinv_0_2 = -c_GGt_1_1*c_GGt_0_2*t47;
-  const T c_GGtinv_1_1 = -t45*t47 + c_GGt_2_2*t47*c_GGt_0_0;
-  const T c_GGtinv_1_2 = -t47*c_GGt_1_2*c_GGt_0_0;
-  const T c_GGtinv_2_2 = c_GGt_1_1*t47*c_GGt_0_0;
+  const T t51 = (c_GGt_0_2*c_GGt_0_2);
+  const T t52 = (c_GGt_1_2*c_GGt_1_2);
+  const T c_GGtinv_det = c_GGt_1_1*c_GGt_2_2*c_GGt_0_0 - t51*c_GGt_1_1 - t52*c_GGt_0_0;
+  const T t53 = T(1)/c_GGtinv_det;
+  const T c_GGtinv_0_0 = c_GGt_1_1*c_GGt_2_2*t53 - t53*t52;
+  const T c_GGtinv_0_1 = c_GGt_0_2*t53*c_GGt_1_2;
+  const T c_GGtinv_0_2 = -c_GGt_1_1*c_GGt_0_2*t53;
+  const T c_GGtinv_1_1 = -t51*t53 + c_GGt_2_2*t53*c_GGt_0_0;
+  const T c_GGtinv_1_2 = -t53*c_GGt_1_2*c_GGt_0_0;
+  const T c_GGtinv_2_2 = c_GGt_1_1*t53*c_GGt_0_0;
   const T c_Gpinv_0_0 = c_GGtinv_0_0*c_G_0_0 + c_GGtinv_0_2*c_G_2_0;
   const T c_Gpinv_0_1 = c_G_2_0*c_GGtinv_1_2 + c_G_0_0*c_GGtinv_0_1;
   const T c_Gpinv_0_2 = c_GGtinv_0_2*c_G_0_0 + c_G_2_0*c_GGtinv_2_2;
@@ -286,27 +300,33 @@ void prepare(const T* p, T* c) {
   c[60] = c_L_2_1;
   c[61] = c_L_2_2;
   c[62] = c_gmr0_2_0;
-  c[63] = c_GGt_0_0;
-  c[64] = c_GGt_0_2;
-  c[65] = c_GGt_1_1;
-  c[66] = c_GGt_1_2;
-  c[67] = c_GGt_2_2;
-  c[68] = c_GGtinv_det;
-  c[69] = c_GGtinv_0_0;
-  c[70] = c_GGtinv_0_1;
-  c[71] = c_GGtinv_0_2;
-  c[72] = c_GGtinv_1_1;
-  c[73] = c_GGtinv_1_2;
-  c[74] = c_GGtinv_2_2;
-  c[75] = c_Gpinv_0_0;
-  c[76] = c_Gpinv_0_1;
-  c[77] = c_Gpinv_0_2;
-  c[78] = c_Gpinv_1_0;
-  c[79] = c_Gpinv_1_1;
-  c[80] = c_Gpinv_1_2;
-  c[81] = c_Gpinv_2_0;
-  c[82] = c_Gpinv_2_1;
-  c[83] = c_Gpinv_2_2;
+  c[63] = c_d_0_0;
+  c[64] = c_d_0_1;
+  c[65] = c_d_1_2;
+  c[66] = c_d_2_0;
+  c[67] = c_d_2_1;
+  c[68] = c_d_2_2;
+  c[69] = c_GGt_0_0;
+  c[70] = c_GGt_0_2;
+  c[71] = c_GGt_1_1;
+  c[72] = c_GGt_1_2;
+  c[73] = c_GGt_2_2;
+  c[74] = c_GGtinv_det;
+  c[75] = c_GGtinv_0_0;
+  c[76] = c_GGtinv_0_1;
+  c[77] = c_GGtinv_0_2;
+  c[78] = c_GGtinv_1_1;
+  c[79] = c_GGtinv_1_2;
+  c[80] = c_GGtinv_2_2;
+  c[81] = c_Gpinv_0_0;
+  c[82] = c_Gpinv_0_1;
+  c[83] = c_Gpinv_0_2;
+  c[84] = c_Gpinv_1_0;
+  c[85] = c_Gpinv_1_1;
+  c[86] = c_Gpinv_1_2;
+  c[87] = c_Gpinv_2_0;
+  c[88] = c_Gpinv_2_1;
+  c[89] = c_Gpinv_2_2;
 }
 
 // State derivative: I-hat omegadot = J-hat omega x omega - g m r0 x gamma + G tau (Borisov Eq. 5.2), gammadot = gamma x omega.
@@ -1125,7 +1145,7 @@ void wheel_rates(const T* x, const T* c, T* rates) {
   rates[2] = c_B_2_2*x_omega3 + c_B_2_1*x_omega2;
 }
 
-// Constraint torques on the wheel spins: lambda = L omegadot - tau (N m).
+// Constraint torques on the wheel spins: lambda = L omegadot - tau_axle (N m).
 template <class T>
 void reactions(const T* x, const T* u, const T* c, T* lambda) {
   const T x_omega1 = x[0];
@@ -1225,7 +1245,7 @@ void integrals(const T* x, const T* c, T* F) {
   F[2] = T(0.5)*c_Ihat_2_2*t0 + T(0.5)*t2*c_Ihat_1_1 + c_Ihat_1_2*x_omega2*x_omega3 + T(0.5)*t1*c_Ihat_0_0 + c_Ihat_0_2*x_omega1*x_omega3 + c_gmr0_2_0*x_gamma3;
 }
 
-// Axle torques that produce the angular acceleration zdot = omegadot at state x; for more than three wheels the minimum-norm solution (sum tau_i^2 minimal).
+// Inputs that produce the angular acceleration zdot = omegadot at state x (with an actuator or friction: the input whose axle torque is the required one); for more than three wheels the minimum-norm axle torques.
 template <class T>
 void inverse_dynamics(const T* x, const T* zdot, const T* c, T* u) {
   const T x_omega1 = x[0];
@@ -1249,21 +1269,41 @@ void inverse_dynamics(const T* x, const T* zdot, const T* c, T* u) {
   const T c_Jhat_2_1 = c[33];
   const T c_Jhat_2_2 = c[34];
   const T c_gmr0_2_0 = c[62];
-  const T c_Gpinv_0_0 = c[75];
-  const T c_Gpinv_0_1 = c[76];
-  const T c_Gpinv_0_2 = c[77];
-  const T c_Gpinv_1_0 = c[78];
-  const T c_Gpinv_1_1 = c[79];
-  const T c_Gpinv_1_2 = c[80];
-  const T c_Gpinv_2_0 = c[81];
-  const T c_Gpinv_2_1 = c[82];
-  const T c_Gpinv_2_2 = c[83];
+  const T c_Gpinv_0_0 = c[81];
+  const T c_Gpinv_0_1 = c[82];
+  const T c_Gpinv_0_2 = c[83];
+  const T c_Gpinv_1_0 = c[84];
+  const T c_Gpinv_1_1 = c[85];
+  const T c_Gpinv_1_2 = c[86];
+  const T c_Gpinv_2_0 = c[87];
+  const T c_Gpinv_2_1 = c[88];
+  const T c_Gpinv_2_2 = c[89];
   const T t0 = (x_omega3*x_omega3);
   const T t1 = (x_omega2*x_omega2);
   const T t2 = (x_omega1*x_omega1);
   u[0] = c_Jhat_2_0*c_Gpinv_0_0*x_omega1*x_omega2 + c_Jhat_0_2*c_Gpinv_0_1*t0 + c_Gpinv_0_1*a_omega2dot*c_Ihat_1_1 + c_Jhat_2_1*c_Gpinv_0_0*t1 + c_Gpinv_0_2*a_omega2dot*c_Ihat_1_2 - c_Jhat_2_1*c_Gpinv_0_1*x_omega1*x_omega2 + c_Gpinv_0_1*a_omega3dot*c_Ihat_1_2 - c_gmr0_2_0*c_Gpinv_0_0*x_gamma2 + c_Gpinv_0_2*c_Jhat_1_1*x_omega1*x_omega2 + c_gmr0_2_0*c_Gpinv_0_1*x_gamma1 + c_Gpinv_0_2*c_Jhat_1_2*x_omega1*x_omega3 - c_Jhat_2_2*c_Gpinv_0_1*x_omega1*x_omega3 - c_Jhat_0_0*c_Gpinv_0_2*x_omega1*x_omega2 + a_omega1dot*c_Gpinv_0_2*c_Ihat_0_2 + a_omega1dot*c_Gpinv_0_0*c_Ihat_0_0 - c_Gpinv_0_0*c_Jhat_1_2*t0 + c_Gpinv_0_0*a_omega3dot*c_Ihat_0_2 + c_Ihat_2_2*c_Gpinv_0_2*a_omega3dot + c_Jhat_0_0*c_Gpinv_0_1*x_omega1*x_omega3 - c_Jhat_0_2*c_Gpinv_0_2*x_omega2*x_omega3 - c_Jhat_2_0*c_Gpinv_0_1*t2 - c_Gpinv_0_0*c_Jhat_1_1*x_omega2*x_omega3 + c_Jhat_2_2*c_Gpinv_0_0*x_omega2*x_omega3;
   u[1] = -c_Jhat_2_0*c_Gpinv_1_1*t2 + c_Gpinv_1_1*a_omega2dot*c_Ihat_1_1 + c_gmr0_2_0*x_gamma1*c_Gpinv_1_1 + c_Jhat_0_2*c_Gpinv_1_1*t0 + a_omega3dot*c_Gpinv_1_0*c_Ihat_0_2 + a_omega3dot*c_Gpinv_1_1*c_Ihat_1_2 + c_Ihat_2_2*a_omega3dot*c_Gpinv_1_2 - c_Jhat_1_2*c_Gpinv_1_0*t0 + c_Jhat_2_2*c_Gpinv_1_0*x_omega2*x_omega3 + a_omega1dot*c_Gpinv_1_2*c_Ihat_0_2 + a_omega1dot*c_Gpinv_1_0*c_Ihat_0_0 + c_Jhat_1_2*c_Gpinv_1_2*x_omega1*x_omega3 - c_Jhat_2_1*c_Gpinv_1_1*x_omega1*x_omega2 - c_gmr0_2_0*x_gamma2*c_Gpinv_1_0 + c_Jhat_1_1*c_Gpinv_1_2*x_omega1*x_omega2 + c_Gpinv_1_2*a_omega2dot*c_Ihat_1_2 - c_Jhat_0_2*c_Gpinv_1_2*x_omega2*x_omega3 + c_Jhat_2_0*c_Gpinv_1_0*x_omega1*x_omega2 - c_Jhat_1_1*c_Gpinv_1_0*x_omega2*x_omega3 - c_Jhat_2_2*c_Gpinv_1_1*x_omega1*x_omega3 + c_Jhat_2_1*c_Gpinv_1_0*t1 + c_Jhat_0_0*c_Gpinv_1_1*x_omega1*x_omega3 - c_Jhat_0_0*c_Gpinv_1_2*x_omega1*x_omega2;
   u[2] = c_gmr0_2_0*c_Gpinv_2_1*x_gamma1 + c_Gpinv_2_2*c_Jhat_1_2*x_omega1*x_omega3 - c_Jhat_0_2*c_Gpinv_2_2*x_omega2*x_omega3 + c_Gpinv_2_2*a_omega2dot*c_Ihat_1_2 + c_Gpinv_2_0*c_Jhat_2_1*t1 + c_Gpinv_2_2*a_omega1dot*c_Ihat_0_2 - c_gmr0_2_0*c_Gpinv_2_0*x_gamma2 - c_Gpinv_2_1*c_Jhat_2_0*t2 + c_Gpinv_2_1*a_omega2dot*c_Ihat_1_1 + c_Gpinv_2_2*c_Ihat_2_2*a_omega3dot + c_Gpinv_2_0*a_omega3dot*c_Ihat_0_2 + c_Gpinv_2_1*a_omega3dot*c_Ihat_1_2 + c_Gpinv_2_2*c_Jhat_1_1*x_omega1*x_omega2 - c_Gpinv_2_0*c_Jhat_1_1*x_omega2*x_omega3 - c_Gpinv_2_1*c_Jhat_2_1*x_omega1*x_omega2 + c_Gpinv_2_0*c_Jhat_2_2*x_omega2*x_omega3 - c_Gpinv_2_0*c_Jhat_1_2*t0 + c_Gpinv_2_0*c_Jhat_2_0*x_omega1*x_omega2 + c_Jhat_0_0*c_Gpinv_2_1*x_omega1*x_omega3 + c_Jhat_0_2*c_Gpinv_2_1*t0 + c_Gpinv_2_0*a_omega1dot*c_Ihat_0_0 - c_Gpinv_2_1*c_Jhat_2_2*x_omega1*x_omega3 - c_Jhat_0_0*c_Gpinv_2_2*x_omega1*x_omega2;
+}
+
+// Unit vector from the sphere's centre to each wheel's contact point, body frame: d[3 i + k] = component k of r_i / |r_i| (the contact on the sphere is R d_i; rotated by the orientation it is the point of the sphere the wheel touches).
+template <class T>
+void contact_directions(const T* c, T* d) {
+  const T c_d_0_0 = c[63];
+  const T c_d_0_1 = c[64];
+  const T c_d_1_2 = c[65];
+  const T c_d_2_0 = c[66];
+  const T c_d_2_1 = c[67];
+  const T c_d_2_2 = c[68];
+  d[0] = c_d_0_0;
+  d[1] = T(0);
+  d[2] = c_d_2_0;
+  d[3] = c_d_0_1;
+  d[4] = T(0);
+  d[5] = c_d_2_1;
+  d[6] = T(0);
+  d[7] = c_d_1_2;
+  d[8] = c_d_2_2;
 }
 
 }  // namespace omnigen::models::sphere_fig8b
@@ -1323,6 +1363,8 @@ typedef struct omnigen_model_table_v1 {
   void (*normal_loads)(const double* x, const double* u, const double* c, double* N);
   void (*friction_coefficients)(const double* c, double* mu);
   int com_height_given;
+  /* Sphere headers: unit vector from the sphere's centre to each wheel's contact, body frame, d[3 nw]; else null. */
+  void (*contact_directions)(const double* c, double* d);
 } omnigen_model_table_v1;
 #ifdef __cplusplus
 }
@@ -1365,6 +1407,7 @@ struct model {
   template <class T> static void potential_energy(const T* x, const T* c, T* U) { ::omnigen::models::sphere_fig8b::potential_energy(x, c, U); }
   template <class T> static void integrals(const T* x, const T* c, T* F) { ::omnigen::models::sphere_fig8b::integrals(x, c, F); }
   template <class T> static void inverse_dynamics(const T* x, const T* zdot, const T* c, T* u) { ::omnigen::models::sphere_fig8b::inverse_dynamics(x, zdot, c, u); }
+  template <class T> static void contact_directions(const T* c, T* d) { ::omnigen::models::sphere_fig8b::contact_directions(c, d); }
 };
 
 // This model's table (see omnigen_model_table_v1 above).
@@ -1379,7 +1422,8 @@ inline constexpr omnigen_model_table_v1 table = {
     &reactions<double>, &energy<double>, &potential_energy<double>, &integrals<double>,
     &inverse_dynamics<double>, nullptr, nullptr, nullptr,
     nullptr, nullptr,
-    0};
+    0,
+    &contact_directions<double>};
 
 }  // namespace omnigen::models::sphere_fig8b
 
