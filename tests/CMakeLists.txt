@@ -168,7 +168,7 @@ add_test(NAME generated_deterministic_sphere COMMAND ${PROJECT_SOURCE_DIR}/scrip
 # Symbolic geometry and random layouts with every number a parameter (issue 18), plane and sphere, 10 processes each.
 set(D ${CMAKE_CURRENT_SOURCE_DIR}/data)
 add_test(NAME generated_deterministic_symbolic COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/emit/deterministic.sh $<TARGET_FILE:omnigen>
-  ${D}/sphere_symbolic.yaml ${D}/sphere_random3.yaml ${D}/sphere_random4.yaml
+  ${D}/sphere_symbolic.yaml ${D}/sphere_random3.yaml ${D}/sphere_random4.yaml ${D}/sphere_drive.yaml
   ${D}/random3.yaml ${D}/random4.yaml ${D}/random5.yaml ${D}/random6.yaml ${D}/random7.yaml ${D}/random8.yaml
   "${D}/random4.yaml:--formalism chaplygin" "${D}/random6.yaml:--formalism chaplygin"
   "${D}/random4.yaml:--formalism pseudoinverse" "${D}/random5.yaml:--formalism pseudoinverse_nh")
