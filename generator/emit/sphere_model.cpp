@@ -132,7 +132,13 @@ Model build_sphere_model(const Spec& spec, const EmitOptions& options) {
   Routine r_energy = b.routine("energy", "Kinetic energy on the constraint, Borisov's E = (I-hat omega, omega) / 2 (J).",
                                {ax, ac, {"E", true, "1", "energy"}}, {b.x(), b.c()});
   r_energy.outputs.push_back({"E", 0, E});
-  Routine r_pot = b.routine("potential_energy", "Potential energy in gravity, U = g m (r0, gamma) (J); E + U is conserved without torques.",
+  // With axle friction or motor damping the axle torque is not zero at zero input: E + U then decreases.
+  bool damped = false;
+  for (const auto& law : laws) damped = damped || !law.damping.is_zero() || !law.coulomb.is_zero();
+  const std::string balance = damped ? "; d(E + U)/dt = sum tau_axle_i rate_i (the axle friction and motor damping dissipate: "
+                                       "E + U is not conserved at zero input)."
+                                     : "; E + U is conserved without torques.";
+  Routine r_pot = b.routine("potential_energy", "Potential energy in gravity, U = g m (r0, gamma) (J)" + balance,
                             {ax, ac, {"U", true, "1", "potential energy"}}, {b.x(), b.c()});
   r_pot.outputs.push_back({"U", 0, U});
   const matrix Sw = S.mul(wc);
