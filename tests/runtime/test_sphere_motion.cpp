@@ -135,3 +135,18 @@ TEST_CASE("the quaternion alongside stays a unit rotation whose vertical is the 
   const std::vector<double> pa = contact_points(m, c, a.xs.back().data() + 6), pb = contact_points(mq, cq, b.xs.back().data() + 6);
   for (size_t i = 0; i < pa.size(); ++i) CHECK(std::abs(pa[i] - pb[i]) < 1e-9);
 }
+
+TEST_CASE("the starting orientation takes the body's vertical to e_z, also for gamma = -e_z and unnormalised gamma") {
+  const double cases[][3] = {{0, 0, 1}, {0, 0, -1}, {0.3, 0.4, 0.866}, {-2, 1, 0.5}, {1, 0, 0}, {1e-9, 0, -1}};
+  for (const auto& g : cases) {
+    const Quaternion q = orientation_from_vertical(g);
+    const double n = std::hypot(g[0], g[1], g[2]);
+    CHECK(std::abs(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3] - 1) < 1e-15);
+    // R(q) (g / |g|) = e_z.
+    const double gu[3] = {g[0] / n, g[1] / n, g[2] / n};
+    const std::array<double, 3> up = rotate(q.data(), gu);
+    CHECK(std::abs(up[0]) < 1e-7);  // 1e-7: at g near -e_z the shortest arc's axis is ill-conditioned (1e-9 tilt)
+    CHECK(std::abs(up[1]) < 1e-7);
+    CHECK(std::abs(up[2] - 1) < 1e-14);
+  }
+}
