@@ -266,3 +266,6 @@ add_test(NAME cli_security COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/security.sh $
 set_tests_properties(cli_security PROPERTIES COST 30)
 # omnigen show --latex: complete documents for a plane and a sphere spec (issue 18).
 add_test(NAME cli_show_latex COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/latex.sh $<TARGET_FILE:omnigen> ${PROJECT_SOURCE_DIR})
+# ---- the details a user meets (issue 20) ----
+# simulate's CSV (wheel angles, inputs) fed straight back to fit.
+add_test(NAME cli_simulate_fit COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/simulate_fit.sh $<TARGET_FILE:omnisim>)

@@ -63,7 +63,9 @@ const char* kSimulateUsage =
     "usage: omnisim simulate --model M --t-end T --dt D [--init k=v,...] [--input k=v,... | --input-csv F\n"
     "                        [--hold zoh|linear]] [--param k=v,...] [--formalism F] [--method dopri5|rk4|ros2]\n"
     "                        [--rtol R] [-o out.csv] [--plot out.png|svg]\n"
-    "  CSV: t, the states, v1, v2, omega (if not states), rate_<wheel> (if not states), lambda_<wheel> (quasi).\n"
+    "  CSV: t, the states, v1, v2, omega (if not states), rate_<wheel> (if not states), lambda_<wheel> (quasi),\n"
+    "  the contact columns (docs/contact.md), angle_<wheel> (integrated from 0) and the inputs applied (tau_<wheel>):\n"
+    "  omnisim fit reads the file as it is.\n"
     "  --input-csv: a CSV with t and some of tau_<wheel> (others from --input, else 0), held between samples\n"
     "  (--hold zoh, default) or interpolated (--hold linear); held at the end values outside its time range.\n"
     "  --method: dopri5 (adaptive, default rtol 1e-10), rk4 (fixed step --dt), ros2 (linearly implicit with the\n"
@@ -186,7 +188,10 @@ int cmd_simulate(const std::vector<std::string>& argv) {
   if (!(rtol >= 1e-14 && rtol < 1)) throw BadInput("--rtol: expected a tolerance in [1e-14, 1), got " + o.at("--rtol"));
 
   const std::vector<double> out_times = output_times(t_end, dt);
-  const Vec x0 = Eigen::Map<const Vec>(s.x.data(), m.nx);
+  SimulateOptions opt;
+  opt.wheel_angles = true;  // angle_<wheel> columns, from 0 at the start: a run that omnisim fit reads back
+  Vec x0 = Vec::Zero(integrated_size(m, opt));
+  x0.head(m.nx) = Eigen::Map<const Vec>(s.x.data(), m.nx);
   // An --input-csv is streamed: read and simulated in chunks of rows (each chunk starting with the previous one's
   // last row), never held whole. Every method restarts at each input sample anyway (a breakpoint), so chunks
   // joined at a sample give the same result as one run over the whole series.
@@ -217,7 +222,6 @@ int cmd_simulate(const std::vector<std::string>& argv) {
     if (series) series->at(t, u);
     else std::copy(s.u.begin(), s.u.end(), u);
   };
-  SimulateOptions opt;
   opt.method = method == "rk4" ? Method::rk4 : method == "ros2" ? Method::ros2 : Method::dopri5;
   opt.rtol = rtol;
 
@@ -240,6 +244,8 @@ int cmd_simulate(const std::vector<std::string>& argv) {
     const std::vector<std::string> cc = contact_columns(m);
     columns.insert(columns.end(), cc.begin(), cc.end());
   }
+  for (const auto& w : m.wheel_names) columns.push_back("angle_" + w);
+  columns.insert(columns.end(), m.input_names.begin(), m.input_names.end());  // the inputs applied, as fit reads them
   CsvOutput sink(o, m.name + " (" + m.formalism + ")");
   if (!m.reactions) sink.out() << "# reactions: " << no_reactions(m) << "\n";  // a comment: readers skip it
   sink.header(columns);
@@ -264,6 +270,8 @@ int cmd_simulate(const std::vector<std::string>& argv) {
       summary.add(t, cs);
       for (double v : contact_values(m, cs)) csv << "," << fmt(v);
     }
+    for (int i = 0; i < m.nw; ++i) csv << "," << fmt(x[m.nx + i]);
+    for (int i = 0; i < m.nu; ++i) csv << "," << fmt(u[i]);
     csv << "\n";
   };
   if (!series) {

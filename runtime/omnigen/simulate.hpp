@@ -27,8 +27,15 @@ struct SimulateOptions {
   // Times where the input jumps or kinks. Every method integrates up to each one and restarts there, and inside
   // an interval the input is held from the left, so a jump at t_k acts from t_k on, for every method alike.
   std::vector<double> breakpoints;
+  // The wheel angles integrated alongside: the integrated state is (x[nx], angle[nw]), the angles' rates the
+  // model's wheel_rates. x0 and the states returned (and seen by the observer) then have nx + nw entries. The
+  // model's own state stays as it is; the angles do not act back on it (they are cyclic coordinates).
+  bool wheel_angles = false;
   Observer observer;  // optional
 };
+
+// Size of the integrated state under `opt`.
+inline int integrated_size(const AnyModel& m, const SimulateOptions& opt) { return m.nx + (opt.wheel_angles ? m.nw : 0); }
 
 namespace detail {
 
@@ -39,10 +46,12 @@ inline std::vector<Vec> integrate_segment(const AnyModel& m, const std::vector<d
   std::vector<double> u(static_cast<size_t>(m.nu));
   const double last = std::nextafter(times.back(), times.front());
   const auto held = [&](double t, const double* x) { input(std::min(t, last), x, u.data()); };
+  const int n = integrated_size(m, opt);
   const Rhs f = [&](double t, const Vec& x, Vec& xdot) {
-    xdot.resize(m.nx);
+    xdot.resize(n);
     held(t, x.data());
     m.rhs(x.data(), u.data(), c.data(), xdot.data());
+    if (opt.wheel_angles) m.wheel_rates(x.data(), c.data(), xdot.data() + m.nx);
   };
   if (opt.method == Method::rk4) {  // one step per output interval
     std::vector<Vec> xs = {x0};
@@ -55,8 +64,23 @@ inline std::vector<Vec> integrate_segment(const AnyModel& m, const std::vector<d
       // d xdot / dx at fixed input: the generated Jacobian (row-major).
       held(t, x.data());
       m.jac_x(x.data(), u.data(), c.data(), Jr.data());
+      J.setZero();
       for (int i = 0; i < m.nx; ++i)
         for (int j = 0; j < m.nx; ++j) J(i, j) = Jr[static_cast<size_t>(i * m.nx + j)];
+      if (opt.wheel_angles) {
+        // d rates / d x by central differences: the rates are linear in the velocities, so this is exact to
+        // rounding (the angle rows never feed back into the model's state).
+        std::vector<double> xp(x.data(), x.data() + m.nx), rp(static_cast<size_t>(m.nw)), rm(static_cast<size_t>(m.nw));
+        for (int j = 0; j < m.nx; ++j) {
+          const double h = 1e-6 * std::max(1.0, std::abs(x(j))), xj = xp[static_cast<size_t>(j)];
+          xp[static_cast<size_t>(j)] = xj + h;
+          m.wheel_rates(xp.data(), c.data(), rp.data());
+          xp[static_cast<size_t>(j)] = xj - h;
+          m.wheel_rates(xp.data(), c.data(), rm.data());
+          xp[static_cast<size_t>(j)] = xj;
+          for (int i = 0; i < m.nw; ++i) J(m.nx + i, j) = (rp[static_cast<size_t>(i)] - rm[static_cast<size_t>(i)]) / (2 * h);
+        }
+      }
     };
     Ros2Options o;
     o.rtol = o.atol = opt.rtol;
@@ -64,7 +88,7 @@ inline std::vector<Vec> integrate_segment(const AnyModel& m, const std::vector<d
   }
   Dopri5Options o;
   o.rtol = opt.rtol;
-  o.atol = Vec::Constant(m.nx, opt.rtol);
+  o.atol = Vec::Constant(n, opt.rtol);
   return dopri5(f, times.front(), x0, times, o);
 }
 

@@ -24,9 +24,9 @@ wheels:
   - {name: w2, position: [-L/2, L*sqrt(3)/2], drive_angle: 210deg, radius: r, mass: mw, inertia_axial: Ja, inertia_diametral: Jd}
   - {name: w3, position: [-L/2, -L*sqrt(3)/2], drive_angle: 330deg, radius: r, mass: mw, inertia_axial: Ja, inertia_diametral: Jd}
 SPEC
-# 3 s from rest under constant torques with m0 = 3, J0 = 0.04 (spec values 2.4, 0.03); the torques as columns.
+# 3 s from rest under constant torques with m0 = 3, J0 = 0.04 (spec values 2.4, 0.03).
 "$omnisim" simulate --model kiwi3 --input tau_w1=0.05,tau_w2=-0.02,tau_w3=0.03 --param m0=3,J0=0.04 --t-end 3 --dt 0.01 -o "$tmp/sim.csv" || fail=1
-awk -F, 'NR == 1 { print $0 ",tau_w1,tau_w2,tau_w3"; next } { print $0 ",0.05,-0.02,0.03" }' "$tmp/sim.csv" > "$tmp/log.csv"
+cp "$tmp/sim.csv" "$tmp/log.csv"  # simulate writes the torques it applied (tau_w1..3)
 
 expect 0 '"converged":true' -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --free m0,J0 --json
 cp "$tmp/out" "$tmp/bundled.json"

@@ -30,7 +30,7 @@ expect 2 "unknown command" -- "$omnisim" frobnicate
 expect 2 "0 < --dt <= --t-end" -- "$omnisim" simulate --model kiwi3 --t-end 1 --dt -1 -o "$tmp/bad.csv"
 [ -e "$tmp/bad.csv" ] && { echo "FAIL: output written for bad input"; fail=1; }
 expect 0 "" -- "$omnisim" simulate --model zeidis2019 --input "$T102" --t-end 1 --dt 0.25 --rtol 1e-12 -o "$tmp/z.csv"
-head -1 "$tmp/z.csv" | grep -q '^t,x,y,phi,v1,v2,omega,rate_fl,rate_fr,rate_rl,rate_rr,lambda_fl,lambda_fr,lambda_rl,lambda_rr,N_fl,Fx_fl,Fy_fl,N_fr,Fx_fr,Fy_fr,N_rl,Fx_rl,Fy_rl,N_rr,Fx_rr,Fy_rr$' ||
+head -1 "$tmp/z.csv" | grep -q '^t,x,y,phi,v1,v2,omega,rate_fl,rate_fr,rate_rl,rate_rr,lambda_fl,lambda_fr,lambda_rl,lambda_rr,N_fl,Fx_fl,Fy_fl,N_fr,Fx_fr,Fy_fr,N_rl,Fx_rl,Fy_rl,N_rr,Fx_rr,Fy_rr,angle_fl,angle_fr,angle_rl,angle_rr,tau_fl,tau_fr,tau_rl,tau_rr$' ||
   { echo "FAIL: CSV header"; head -1 "$tmp/z.csv"; fail=1; }
 # zz_fig4_exact_102.json, snapshots_tight_tolerance at t = 1: x_c, y_c, psi.
 tail -1 "$tmp/z.csv" | awk -F, '{ dx = $2 - 0.22617725672576994; dy = $3 - 0.361243098586712; dp = $4 - 7.248244314155018;

@@ -51,7 +51,7 @@ expect 2 "--name expects an identifier" -- "$omnigen" ring --wheels 3 --name $'x
 
 # 2. A log's file name went into a double-quoted gnuplot title, where gnuplot runs backquoted commands.
 "$omnisim" simulate --model kiwi3 --input tau_w1=0.05,tau_w2=-0.02,tau_w3=0.03 --param m0=3 --t-end 2 --dt 0.01 -o sim.csv || fail=1
-awk -F, 'NR == 1 { print $0 ",tau_w1,tau_w2,tau_w3"; next } { print $0 ",0.05,-0.02,0.03" }' sim.csv > log.csv
+cp sim.csv log.csv  # with the torques applied (simulate writes tau_w1..3)
 cp log.csv 'x`touch PWNED`.txt'
 expect 0 "" -- "$omnisim" fit --model kiwi3 --log 'x`touch PWNED`.txt' --free m0 --plot fit.png
 gone "a backquoted command in a log's name is not run" "PWNED*"
@@ -62,7 +62,7 @@ cp log.csv "$weird.csv"
 expect 0 "" -- "$omnisim" fit --model kiwi3 --log "$weird.csv" --validate "$weird.csv" --free m0 --plot "$weird.svg"
 gone "quotes, backslashes, semicolons in names run nothing" "PWNED*"
 [ -s "$weird.svg" ] && echo "ok: SVG under a weird name" || { echo "FAIL: no SVG"; fail=1; }
-grep -aqF ';`touch PWNED2`;@GPVAL_PWD;system("touch PWNED3")\x0a;print 1.csv: rate_w1</text>' "$weird.svg" &&
+grep -aqF ';`touch PWNED2`;@GPVAL_PWD;system("touch PWNED3")\x0a;print 1.csv: angle_w1</text>' "$weird.svg" &&
   echo "ok: the name is shown as text in the title" || { echo "FAIL: the title does not show the name as written"; fail=1; }
 # gnuplot reads a data file name starting with '<' as a command and an output starting with '|' as a pipe.
 expect 0 "" -- "$omnisim" simulate --model kiwi3 --t-end 0.2 --dt 0.01 -o '<touch PWNED4' --plot "$weird.png"
