@@ -269,3 +269,5 @@ add_test(NAME cli_show_latex COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/latex.sh $<
 # ---- the details a user meets (issue 20) ----
 # simulate's CSV (wheel angles, inputs) fed straight back to fit.
 add_test(NAME cli_simulate_fit COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/simulate_fit.sh $<TARGET_FILE:omnisim>)
+# A fit that does not converge (or converges on a wrong unit) says what to look at.
+add_test(NAME cli_fit_hints COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fit_hints.sh $<TARGET_FILE:omnisim>)

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "omnigen/fit.hpp"
+#include "omnigen/fit_hints.hpp"
 #include "omnigen/fit_log_io.hpp"
 #include <nlohmann/json.hpp>
 
@@ -344,10 +345,16 @@ int cmd_fit(const std::vector<std::string>& argv) {
       for (const auto& h : held) logs_of.push_back(&h);
       plot_traces(traces, logs_of, logs.size(), plot, std::string("omnisim fit: ").append(m->name).append(" (logged vs predicted)"));
     }
-    if (!r.converged) {
-      std::cerr << "omnisim fit: error: the fit did not converge: " << for_terminal(r.message) << "\n";
-      return 1;
-    }
+    // What to look at (omnigen/fit_hints.hpp): after a fit that did not converge everything, after one that did
+    // only a specific cause (a unit, a sign), which the parameters would otherwise absorb silently.
+    const omnigen::FitHints hints = omnigen::fit_hints(*m, data, reference, opt);
+    const bool hint = !r.converged || !hints.causes.empty();
+    if (!r.converged) std::cerr << "omnisim fit: error: the fit did not converge: " << for_terminal(r.message) << "\n";
+    if (hint && !hints.summary.empty()) std::cerr << "omnisim fit: hint: " << for_terminal(hints.summary) << "\n";
+    for (const auto& h : hints.causes) std::cerr << "omnisim fit: hint: " << for_terminal(h) << "\n";
+    for (const auto& h : hints.general)
+      if (!r.converged) std::cerr << "omnisim fit: hint: " << for_terminal(h) << "\n";
+    if (!r.converged) return 1;
     return 0;
   } catch (const Usage& e) {
     std::cerr << "omnisim fit: error: " << for_terminal(e.what()) << "\n" << kFitUsage;

@@ -9,7 +9,7 @@ source "$(dirname "$0")/expect.sh"
 "$omnisim" simulate --model kiwi3 --input tau_w1=0.05,tau_w2=-0.02,tau_w3=0.03 --param m0=3,J0=0.04 --t-end 3 --dt 0.01 -o "$tmp/sim.csv" || fail=1
 cp "$tmp/sim.csv" "$tmp/log.csv"  # simulate writes the torques it applied (tau_w1..3)
 expect 0 '"estimates":{"m0":' -- "$omnisim" fit --model kiwi3 --log "$tmp/log.csv" --free m0,J0 --json
-for key in '"std_errors":{' '"base_parameters":\[{"formula":' '"unidentifiable":\[' '"residual_rms":{"omega"' '"converged":true' '"message":'; do
+for key in '"std_errors":{' '"base_parameters":\[{"formula":' '"unidentifiable":\[' '"residual_rms":{"angle_w1"' '"converged":true' '"message":'; do
   grep -q -- "$key" "$tmp/out" || { echo "FAIL: fit JSON lacks $key"; cat "$tmp/out"; fail=1; }
 done
 # m0 back to 1e-4 relative from a noise-free log.
