@@ -271,3 +271,5 @@ add_test(NAME cli_show_latex COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/latex.sh $<
 add_test(NAME cli_simulate_fit COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/simulate_fit.sh $<TARGET_FILE:omnisim>)
 # A fit that does not converge (or converges on a wrong unit) says what to look at.
 add_test(NAME cli_fit_hints COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fit_hints.sh $<TARGET_FILE:omnisim>)
+# plan --duration / --speed of the built-in paths.
+add_test(NAME cli_plan_duration COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/plan_duration.sh $<TARGET_FILE:omnisim>)

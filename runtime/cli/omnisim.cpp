@@ -73,9 +73,10 @@ const char* kSimulateUsage =
 
 const char* kPlanUsage =
     "usage: omnisim plan --model M --trajectory line-rotate|sine|F.csv [--set k=v,...] --t-end T --dt D\n"
-    "                    [--param k=v,...] [--weights tau_<wheel>=w,...] [--track [--init k=v,...]] [-o out.csv]\n"
-    "                    [--plot out.png|svg]\n"
-    "  line-rotate: Borisov Eq. 4.6 (--set l0=1,psi0=6.2832); sine: Eq. 4.7 (--set R=0.1,l0=1);\n"
+    "                    [--duration S | --speed V] [--param k=v,...] [--weights tau_<wheel>=w,...]\n"
+    "                    [--track [--init k=v,...]] [-o out.csv] [--plot out.png|svg]\n"
+    "  line-rotate: Borisov Eq. 4.6 (--set l0=1,psi0=6.2832); sine: Eq. 4.7 (--set R=0.1,l0=1); both take 1 s:\n"
+    "  --duration S runs the same path in S seconds, --speed V at a mean speed of V m/s along it (torques ~ 1/S^2).\n"
     "  F.csv: poses t, x, y, phi, smoothed and differentiated with a cubic smoothing spline (continuous\n"
     "  acceleration; --set smooth=alpha, default 0 = interpolate).\n"
     "  CSV: t, x, y, phi, xdot, ydot, phidot, xddot, yddot, phiddot, tau_<wheel>..., lambda_<wheel>...\n"
@@ -314,6 +315,38 @@ int cmd_simulate(const std::vector<std::string>& argv) {
   return 0;
 }
 
+// --duration T or --speed v of a built-in path (Eq. 4.6/4.7 take 1 s): the path run in T seconds, or in the time
+// its reference point needs at the mean speed v (T = length / v). Printed on stderr when given.
+PoseTrajectory with_duration(const Options& o, const PoseTrajectory& path, const std::string& kind) {
+  if (o.count("--duration") && o.count("--speed")) throw BadInput("--duration and --speed exclude each other (the speed sets the duration)");
+  double T = 1;
+  if (o.count("--duration")) {
+    const std::string& text = o.at("--duration");
+    try {
+      T = number(text, "--duration");
+    } catch (const BadInput&) {
+      T = -1;
+    }
+    if (!(T > 0) || T > 1e6) throw BadInput("--duration: expected the path's duration in seconds, a number in (0, 1e6], got '" + text + "'");
+    std::cerr << "plan: " << kind << " in " << fmt(T) << " s\n";
+  } else if (o.count("--speed")) {
+    const std::string& text = o.at("--speed");
+    double v = -1;
+    try {
+      v = number(text, "--speed");
+    } catch (const BadInput&) {
+    }
+    if (!(v > 0)) throw BadInput("--speed: expected the mean speed of the reference point along the path in m/s, a positive number, got '" + text + "'");
+    const double length = path_length(path, 1.0);
+    if (!(length > 1e-12))
+      throw BadInput("--speed: the " + kind + " path does not move the reference point (l0 = 0: a turn on the spot); give --duration instead");
+    T = length / v;
+    if (T > 1e6) throw BadInput("--speed " + text + ": the path would take " + fmt(T) + " s; expected at most 1e6 s");
+    std::cerr << "plan: " << kind << " in " << fmt(T) << " s (" << fmt(length) << " m at a mean " << text << " m/s)\n";
+  }
+  return T == 1 ? path : time_scaled(path, T);
+}
+
 // The trajectory of --trajectory with its --set values; `extra` collects the --set names the caller handles.
 PoseTrajectory trajectory(const Options& o, std::vector<std::pair<std::string, double>>& extra, double& last_time) {
   const std::string kind = o.at("--trajectory");
@@ -336,12 +369,15 @@ PoseTrajectory trajectory(const Options& o, std::vector<std::pair<std::string, d
     }
   }
   last_time = 1e300;
-  if (kind == "line-rotate") return line_rotate(v[0], v[1]);
-  if (kind == "sine") {
-    if (!(v[1] > 0)) throw BadInput("--set l0: expected a positive period length");
-    return sine(v[0], v[1]);
+  if (!csv) {
+    if (kind == "sine" && !(v[1] > 0)) throw BadInput("--set l0: expected a positive period length");
+    const PoseTrajectory path = kind == "line-rotate" ? line_rotate(v[0], v[1]) : sine(v[0], v[1]);
+    return with_duration(o, path, kind);
   }
-  if (!csv || !(kind.size() > 4 && kind.compare(kind.size() - 4, 4, ".csv") == 0))
+  if (o.count("--duration") || o.count("--speed"))
+    throw BadInput(std::string(o.count("--duration") ? "--duration" : "--speed") +
+                   " applies to line-rotate and sine; a CSV of poses has its own times");
+  if (!(kind.size() > 4 && kind.compare(kind.size() - 4, 4, ".csv") == 0))
     throw BadInput("--trajectory expects line-rotate, sine or a CSV file of poses (t, x, y, phi), got '" + kind + "'");
   if (v[0] < 0) throw BadInput("--set smooth: expected alpha >= 0");
   const CsvTable table = read_csv(kind);
@@ -353,7 +389,7 @@ PoseTrajectory trajectory(const Options& o, std::vector<std::pair<std::string, d
 int cmd_plan(const std::vector<std::string>& argv) {
   const auto o = options(argv, {"--track"});
   require_known(o, {"--model", "--formalism", "--trajectory", "--set", "--param", "--t-end", "--dt", "-o", "--plot",
-                    "--track", "--init", "--weights"});
+                    "--track", "--init", "--weights", "--duration", "--speed"});
   double t_end, dt;
   times(o, "plan", t_end, dt);
   if (!o.count("--trajectory")) throw BadInput("plan expects --trajectory line-rotate|sine|F.csv");

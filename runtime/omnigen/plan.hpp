@@ -59,6 +59,31 @@ inline PoseTrajectory sine(double R, double l0) {
   };
 }
 
+// The trajectory f run `duration` times as slowly: the same poses, p(t / T), velocities / T, accelerations / T^2.
+// Eq. (4.6) and (4.7) take 1 s; a longer duration plans the same path with smaller torques (by 1/T^2 for a
+// model without friction: every term of the equations is quadratic in the rates).
+inline PoseTrajectory time_scaled(PoseTrajectory f, double duration) {
+  return [f = std::move(f), T = duration](double t) {
+    PoseSample q = f(t / T);
+    for (int i = 0; i < 3; ++i) q.v[i] /= T, q.a[i] /= T * T;
+    return q;
+  };
+}
+
+// Length of the path of the reference point over [0, t_end]: composite Simpson on the speed, 2000 intervals (the
+// speed of Eq. 4.6/4.7 is smooth: 1e-12 relative).
+inline double path_length(const PoseTrajectory& f, double t_end) {
+  const int n = 2000;
+  const double h = t_end / n;
+  double sum = 0;
+  for (int k = 0; k <= n; ++k) {
+    const PoseSample q = f(k * h);
+    const double speed = std::hypot(q.v[0], q.v[1]);
+    sum += speed * (k == 0 || k == n ? 1 : k % 2 ? 4 : 2);
+  }
+  return sum * h / 3;
+}
+
 // Poses from a CSV with columns t, x, y, phi (strictly increasing t, at least 4 rows), through a smoothing spline
 // per coordinate (alpha = 0 interpolates); phi is unwrapped first, so a log that wraps at +-pi turns smoothly.
 // Time is counted from the first row (a log that starts at t = 1234.5 s plans from t = 0).
