@@ -2,6 +2,9 @@
 add_library(omnigen_runtime INTERFACE)
 target_include_directories(omnigen_runtime INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(omnigen_runtime INTERFACE Eigen3::Eigen)
+# The runtime headers and the generated headers are C++17 (tests/runtime/consumer_std.sh builds a consumer as C++17
+# and as C++20); a consumer gets at least C++17 from the target.
+target_compile_features(omnigen_runtime INTERFACE cxx_std_17)
 
 # omnisim compiles in every bundled spec: the committed quasi-velocity headers (generated/), and the Chaplygin and
 # pseudo-inverse headers derived here at build time.

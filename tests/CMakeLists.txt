@@ -273,3 +273,7 @@ add_test(NAME cli_simulate_fit COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/simulate_
 add_test(NAME cli_fit_hints COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fit_hints.sh $<TARGET_FILE:omnisim>)
 # plan --duration / --speed of the built-in paths.
 add_test(NAME cli_plan_duration COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/plan_duration.sh $<TARGET_FILE:omnisim>)
+# The runtime is C++17: a consumer of its headers and a generated header as C++17 and C++20 (-Werror), and the
+# installed omnigen::runtime requiring cxx_std_17. Installs into a temporary prefix (needs the whole build).
+add_test(NAME runtime_consumer_std COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runtime/consumer_std.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(runtime_consumer_std PROPERTIES COST 60)

@@ -1,29 +1,38 @@
-// The model concept every generated header satisfies, and a small value type binding one to its prepared
-// constants (Pinocchio's model/data split: the header is the model, Prepared holds the per-parameter data).
+// The requirements every generated model type satisfies (GeneratedModel, C++17), and a small value type binding
+// one to its prepared constants (Pinocchio's model/data split: the header is the model, Prepared holds the data).
 #pragma once
 
 #include <array>
-#include <concepts>
 #include <cstddef>
+#include <type_traits>
+#include <utility>
 
 namespace omnigen {
 
 // What code templated on a model needs. Every generated header emits a type that satisfies it,
-// omnigen::models::<name>::model (its sizes, names and routines as static members).
+// omnigen::models::<name>::model (its sizes, names and routines as static members). C++17 like the generated
+// headers and the rest of the runtime (a C++20 concept would make every consumer C++20): a constexpr bool from
+// the detection idiom, used as static_assert(GeneratedModel<M>, ...) or in std::enable_if_t.
+namespace detail {
+
+template <class M, class = void>
+struct is_generated_model : std::false_type {};
+
 template <class M>
-concept GeneratedModel = requires(const double* x, const double* u, const double* c, double* out) {
-  { M::nx } -> std::convertible_to<int>;
-  { M::nu } -> std::convertible_to<int>;
-  { M::np } -> std::convertible_to<int>;
-  { M::nc } -> std::convertible_to<int>;
-  M::state_names;
-  M::input_names;
-  M::param_names;
-  M::default_params;
-  M::prepare(x, out);
-  M::rhs(x, u, c, out);
-  M::jac_x(x, u, c, out);
-};
+struct is_generated_model<
+    M, std::void_t<decltype(M::state_names), decltype(M::input_names), decltype(M::param_names), decltype(M::default_params),
+                   decltype(M::prepare(std::declval<const double*>(), std::declval<double*>())),
+                   decltype(M::rhs(std::declval<const double*>(), std::declval<const double*>(), std::declval<const double*>(),
+                                   std::declval<double*>())),
+                   decltype(M::jac_x(std::declval<const double*>(), std::declval<const double*>(), std::declval<const double*>(),
+                                     std::declval<double*>()))>>
+    : std::bool_constant<std::is_convertible_v<decltype(M::nx), int> && std::is_convertible_v<decltype(M::nu), int> &&
+                         std::is_convertible_v<decltype(M::np), int> && std::is_convertible_v<decltype(M::nc), int>> {};
+
+}  // namespace detail
+
+template <class M>
+inline constexpr bool GeneratedModel = detail::is_generated_model<M>::value;
 
 // A generated model with its prepared constants for one parameter set.
 template <class M>
