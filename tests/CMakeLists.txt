@@ -277,3 +277,5 @@ add_test(NAME cli_plan_duration COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/plan_dur
 # installed omnigen::runtime requiring cxx_std_17. Installs into a temporary prefix (needs the whole build).
 add_test(NAME runtime_consumer_std COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runtime/consumer_std.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(runtime_consumer_std PROPERTIES COST 60)
+# simulate --ros-names: odometry columns.
+add_test(NAME cli_simulate_ros COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/simulate_ros.sh $<TARGET_FILE:omnisim>)

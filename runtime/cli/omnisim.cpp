@@ -1,6 +1,7 @@
 // omnisim: evaluate, simulate and plan with generated models. Exit status: 0 success, 2 bad input, 1 internal failure.
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 
 #include <cstdio>
@@ -62,10 +63,11 @@ const char* kEvalUsage =
 const char* kSimulateUsage =
     "usage: omnisim simulate --model M --t-end T --dt D [--init k=v,...] [--input k=v,... | --input-csv F\n"
     "                        [--hold zoh|linear]] [--param k=v,...] [--formalism F] [--method dopri5|rk4|ros2]\n"
-    "                        [--rtol R] [-o out.csv] [--plot out.png|svg]\n"
+    "                        [--rtol R] [-o out.csv] [--plot out.png|svg] [--ros-names]\n"
     "  CSV: t, the states, v1, v2, omega (if not states), rate_<wheel> (if not states), lambda_<wheel> (quasi),\n"
     "  the contact columns (docs/contact.md), angle_<wheel> (integrated from 0) and the inputs applied (tau_<wheel>):\n"
-    "  omnisim fit reads the file as it is.\n"
+    "  omnisim fit reads the file as it is. --ros-names adds odometry columns as nav_msgs/Odometry has them:\n"
+    "  pose_x, pose_y, pose_yaw, pose_qz, pose_qw (world), twist_vx, twist_vy, twist_wz (body frame, REP-103).\n"
     "  --input-csv: a CSV with t and some of tau_<wheel> (others from --input, else 0), held between samples\n"
     "  (--hold zoh, default) or interpolated (--hold linear); held at the end values outside its time range.\n"
     "  --method: dopri5 (adaptive, default rtol 1e-10), rk4 (fixed step --dt), ros2 (linearly implicit with the\n"
@@ -170,9 +172,9 @@ int cmd_eval(const std::vector<std::string>& argv) {
 }
 
 int cmd_simulate(const std::vector<std::string>& argv) {
-  const auto o = options(argv, {});
+  const auto o = options(argv, {"--ros-names"});
   require_known(o, {"--model", "--formalism", "--init", "--input", "--input-csv", "--hold", "--param", "--t-end", "--dt",
-                    "--method", "--rtol", "-o", "--plot"});
+                    "--method", "--rtol", "-o", "--plot", "--ros-names"});
   double t_end, dt;
   times(o, "simulate", t_end, dt);
   const std::string method = o.count("--method") ? o.at("--method") : "dopri5";
@@ -185,6 +187,10 @@ int cmd_simulate(const std::vector<std::string>& argv) {
   if (o.count("--rtol") && method == "rk4") throw BadInput("--rtol applies to dopri5 and ros2; rk4 takes fixed steps of --dt");
   Setup s = setup(o, "--init");
   const AnyModel& m = *s.model;
+  const bool ros = o.count("--ros-names") > 0;
+  if (ros && m.surface != "plane")
+    throw BadInput("--ros-names: odometry columns (pose x, y, yaw; twist in the body frame) are for a vehicle on the plane; " + m.name +
+                   " rolls on a sphere");
   const double rtol = o.count("--rtol") ? number(o.at("--rtol"), "--rtol") : (method == "ros2" ? 1e-8 : 1e-10);
   if (!(rtol >= 1e-14 && rtol < 1)) throw BadInput("--rtol: expected a tolerance in [1e-14, 1), got " + o.at("--rtol"));
 
@@ -247,6 +253,10 @@ int cmd_simulate(const std::vector<std::string>& argv) {
   }
   for (const auto& w : m.wheel_names) columns.push_back("angle_" + w);
   columns.insert(columns.end(), m.input_names.begin(), m.input_names.end());  // the inputs applied, as fit reads them
+  // --ros-names: nav_msgs/Odometry's fields (REP-103 frames, the same as ours: docs/conventions.md): the pose of
+  // the body frame in the world (position, yaw, and the orientation as the quaternion (0, 0, qz, qw)), the twist
+  // in the body frame (child_frame_id base_link): linear x, y and angular z.
+  if (ros) columns.insert(columns.end(), {"pose_x", "pose_y", "pose_yaw", "pose_qz", "pose_qw", "twist_vx", "twist_vy", "twist_wz"});
   CsvOutput sink(o, m.name + " (" + m.formalism + ")");
   if (!m.reactions) sink.out() << "# reactions: " << no_reactions(m) << "\n";  // a comment: readers skip it
   sink.header(columns);
@@ -273,6 +283,12 @@ int cmd_simulate(const std::vector<std::string>& argv) {
     }
     for (int i = 0; i < m.nw; ++i) csv << "," << fmt(x[m.nx + i]);
     for (int i = 0; i < m.nu; ++i) csv << "," << fmt(u[i]);
+    if (ros) {
+      double z[3];
+      body_velocity_of(m, s.c, x, z);
+      csv << "," << fmt(x[0]) << "," << fmt(x[1]) << "," << fmt(x[2]) << "," << fmt(std::sin(x[2] / 2)) << "," << fmt(std::cos(x[2] / 2))
+          << "," << fmt(z[0]) << "," << fmt(z[1]) << "," << fmt(z[2]);
+    }
     csv << "\n";
   };
   if (!series) {
