@@ -279,3 +279,5 @@ add_test(NAME runtime_consumer_std COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runtime/c
 set_tests_properties(runtime_consumer_std PROPERTIES COST 60)
 # simulate --ros-names: odometry columns.
 add_test(NAME cli_simulate_ros COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/simulate_ros.sh $<TARGET_FILE:omnisim>)
+# --plot's gnuplot scripts: the input panel, the path panel's ticks, the fit plot's residual panels.
+add_test(NAME cli_plot_panels COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/plot_panels.sh $<TARGET_FILE:omnisim>)

@@ -2,8 +2,9 @@
 
 #include <unistd.h>
 
-#include <filesystem>
 #include <algorithm>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <sstream>
@@ -100,6 +101,12 @@ void render(const std::string& out, int rows, int cols, const std::string& title
     body(gp, folder);
     gp << "unset multiplot\n";
   }
+  // OMNISIM_PLOT_SCRIPT=F: a copy of the gnuplot script in F (the tests read the panels from it; data files are
+  // named data<N>.csv there).
+  if (const char* keep = std::getenv("OMNISIM_PLOT_SCRIPT"); keep && *keep) {
+    std::error_code ec;
+    std::filesystem::copy_file(script, keep, std::filesystem::copy_options::overwrite_existing, ec);
+  }
   const int status = omnigen::process::run({"gnuplot", script}, log);
   if (status != 0 || !std::filesystem::exists(figure)) {
     std::ifstream in(log);
@@ -145,24 +152,33 @@ void plot_csv(const std::string& csv, const std::vector<std::string>& columns, c
   if (cx && cy) panels.emplace_back("coordinates", present({cx, cy, rx, ry}));
   if (cphi) panels.emplace_back("heading", present({cphi, rphi}));
   group("wheel rates", "rate_");
-  group("axle torques", "tau_");
+  group("axle torques", "tau_");  // the inputs simulate applied, or the torques plan computed
+  group("motor currents", "current_");
+  group("motor voltages", "voltage_");
+  group("PWM duty cycles", "pwm_");
   group("reactions (constraint torques, Eq. 2.2)", "lambda_");
   const int n = (cx && cy ? 1 : 0) + static_cast<int>(panels.size()), cols = n <= 2 ? n : (n <= 4 ? 2 : 3), rows = (n + cols - 1) / cols;
   render(out, rows, cols, title, [&](std::ostream& gp, GnuplotFolder& folder) {
     const std::string data = folder.data(csv);
-    gp << "set key top left\n";
+    // A margin above and below every curve: a constant input would sit on the frame and vanish.
+    gp << "set key top left\nset offsets 0, 0, graph 0.05, graph 0.05\n";
     if (cx && cy) {
       // Equal axes unless the path is much longer one way than the other (a line would shrink to nothing).
       gp << "stats " << data << " using " << cx << ":" << cy << " nooutput\n"
          << "if (STATS_max_y - STATS_min_y > 0.25 * (STATS_max_x - STATS_min_x) && "
          << "STATS_max_x - STATS_min_x > 0.25 * (STATS_max_y - STATS_min_y)) set size ratio -1\n"
+         // Equal axes squeeze one axis: gnuplot's own tick step then crowds its labels into each other
+         // ("-0.50.40.3"). At most about four ticks per axis, on a 1-2-5 step, and short labels.
+         << "nice(r) = (r <= 0 ? 1 : (s = 10**floor(log10(r / 4.0)), q = r / 4.0 / s, (q > 5 ? 10 : q > 2 ? 5 : q > 1 ? 2 : 1) * s))\n"
+         << "set xtics nice(STATS_max_x - STATS_min_x)\nset ytics nice(STATS_max_y - STATS_min_y)\nset format x \"%.3g\"\nset format y \"%.3g\"\n"
          << "set title \"path of the reference point\"\nset xlabel \"x [m]\"\nset ylabel \"y [m]\"\n"
          << "plot " << data << " using " << cx << ":" << cy << " with lines lw 1.5 title \"path\"";
       if (rx && ry) gp << ", " << data << " using " << rx << ":" << ry << " with lines dt 2 lw 1.5 title \"reference\"";
-      gp << "\nset size noratio\n";
+      gp << "\nset size noratio\nset xtics autofreq\nset ytics autofreq\nset format x \"% h\"\nset format y \"% h\"\n";
     }
     for (const auto& [name, which] : panels) {
-      const std::string unit = name == "coordinates" ? "[m]" : name == "heading" ? "[rad]" : name == "wheel rates" ? "[rad/s]" : "[N m]";
+      const std::string unit = name == "coordinates" ? "[m]" : name == "heading" ? "[rad]" : name == "wheel rates" ? "[rad/s]"
+                               : name == "motor currents" ? "[A]" : name == "motor voltages" ? "[V]" : name == "PWM duty cycles" ? "[1]" : "[N m]";
       panel(gp, data, columns, name, unit, which);
     }
   });
@@ -173,20 +189,35 @@ void plot_fit(const std::vector<FitPlotLog>& logs, const std::string& out, const
   size_t cols = 1;
   for (const auto& l : logs) cols = std::max(cols, l.signals.size());
   cols = std::min<size_t>(cols, 4);
+  // Per log, rows of up to `cols` signals, each row with the residuals (logged - predicted) of the same signals in
+  // the row under it; a short row is filled with empty panels so the residuals sit under their signals.
   size_t rows = 0;
-  for (const auto& l : logs) rows += (l.signals.size() + cols - 1) / cols;
+  for (const auto& l : logs) rows += 2 * ((l.signals.size() + cols - 1) / cols);
   render(out, static_cast<int>(rows), static_cast<int>(cols), title, [&](std::ostream& gp, GnuplotFolder& folder) {
     gp << "set key top left\n";
     for (const auto& l : logs) {
       const std::string data = folder.data(l.csv);
-      for (size_t g = 0; g < l.signals.size(); ++g) {
-        const std::string& name = l.signals[g];
-        const std::string unit = name.rfind("rate_", 0) == 0 || name == "omega" ? "[rad/s]" : name == "x" || name == "y" ? "[m]"
-                                 : name == "v1" || name == "v2"                  ? "[m/s]"
-                                                                                 : "[rad]";
-        gp << "set title " << quoted(l.label + ": " + name) << "\nset xlabel \"t [s]\"\nset ylabel " << quoted(name + " " + unit)
-           << "\nplot " << data << " using 1:" << 2 + 2 * g << " with lines lw 1.2 lc rgb \"#888888\" title \"logged\", "
-           << data << " using 1:" << 3 + 2 * g << " with lines lw 1.2 lc rgb \"#c0392b\" title \"predicted\"\n";
+      auto unit = [](const std::string& name) {
+        return name.rfind("rate_", 0) == 0 || name == "omega" ? "[rad/s]" : name == "x" || name == "y" ? "[m]"
+               : name == "v1" || name == "v2"                  ? "[m/s]"
+                                                               : "[rad]";
+      };
+      for (size_t first = 0; first < l.signals.size(); first += cols) {
+        const size_t last = std::min(first + cols, l.signals.size());
+        for (size_t g = first; g < last; ++g) {
+          const std::string& name = l.signals[g];
+          gp << "set title " << quoted(l.label + ": " + name) << "\nset xlabel \"t [s]\"\nset ylabel " << quoted(name + " " + unit(name))
+             << "\nplot " << data << " using 1:" << 2 + 2 * g << " with lines lw 1.2 lc rgb \"#888888\" title \"logged\", "
+             << data << " using 1:" << 3 + 2 * g << " with lines lw 1.2 lc rgb \"#c0392b\" title \"predicted\"\n";
+        }
+        for (size_t g = last; g < first + cols; ++g) gp << "set multiplot next\n";
+        for (size_t g = first; g < last; ++g) {
+          const std::string& name = l.signals[g];
+          gp << "set title " << quoted("residual " + name + " (logged - predicted)") << "\nset xlabel \"t [s]\"\nset ylabel "
+             << quoted(name + " " + unit(name)) << "\nplot " << data << " using 1:($" << 2 + 2 * g << " - $" << 3 + 2 * g
+             << ") with lines lw 1.2 lc rgb \"#2c7fb8\" title \"residual\"\n";
+        }
+        for (size_t g = last; g < first + cols; ++g) gp << "set multiplot next\n";
       }
     }
   });

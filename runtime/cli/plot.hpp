@@ -12,8 +12,9 @@ namespace omnisim {
 void plot_csv(const std::string& csv, const std::vector<std::string>& columns, const std::string& out,
               const std::string& title);
 
-// omnisim fit --plot: per log, a panel per signal with the logged and the predicted values over time. `csv`
-// holds the columns t, then logged and predicted for each signal in turn.
+// omnisim fit --plot: per log, a panel per signal with the logged and the predicted values over time, and under
+// it a panel of the residual (logged - predicted). `csv` holds the columns t, then logged and predicted for each
+// signal in turn.
 struct FitPlotLog {
   std::string label, csv;
   std::vector<std::string> signals;
