@@ -2,7 +2,7 @@
 # A fit that does not converge says what to look at: the start of each log against the model's prediction at the
 # reference parameters. The logs are simulate's own CSV (the spec's parameters, from rest, so the prediction is
 # the log itself up to the unit changed here): angles and heading in degrees, positions in mm, the torques in
-# mN m, one wheel's angle with the wrong sign. The hint names the cause, also when the fit converged to
+# mN m, one wheel's angle with the wrong sign, the time in ms. The hint names the cause, also when the fit converged to
 # parameters that absorbed the unit; a clean log prints no hint.
 set -u
 omnisim="$1"
@@ -44,6 +44,12 @@ convert "$tmp/sim.csv" "$tmp/sign.csv" -1 angle_w2 rate_w2
 expect 1 "did not converge" -- "$omnisim" fit --model kiwi3 --log "$tmp/sign.csv" --free m0,J0 --quiet --max-iterations 5
 grep -qF "hint: angle_w2 moves against its prediction at the start: its sign" "$tmp/err" || { echo "FAIL: the sign not named"; cat "$tmp/err"; fail=1; }
 grep -q "hint: angle_w1 moves against" "$tmp/err" && { echo "FAIL: angle_w1 named for a sign it has right"; fail=1; }
+# Time in milliseconds read as seconds: a 10 "s" time step (21 rows, the fewest a log may have at that step:
+# every row of a 200 "s" log is simulated at 1 ms, so the log is kept short). --free none: nothing to converge.
+awk -F, -v OFS=, 'NR == 1 { print; next } NR <= 22 { $1 = $1 * 1000; print }' "$tmp/sim.csv" > "$tmp/ms.csv"
+expect 0 "" -- "$omnisim" fit --model kiwi3 --log "$tmp/ms.csv" --free none --quiet
+grep -qF "hint: $tmp/ms.csv: the time step is 10 s: milliseconds read as seconds? (time: {column: t, unit: ms})" "$tmp/err" ||
+  { echo "FAIL: milliseconds not named"; cat "$tmp/err"; fail=1; }
 # Converged: no hint.
 expect 0 "" -- "$omnisim" fit --model kiwi3 --log "$tmp/sim.csv" --free m0,J0 --quiet
 grep -q "hint:" "$tmp/err" && { echo "FAIL: a converged fit printed hints"; cat "$tmp/err"; fail=1; }
