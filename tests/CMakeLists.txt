@@ -284,3 +284,18 @@ add_test(NAME cli_security COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/security.sh $
 set_tests_properties(cli_security PROPERTIES COST 30)
 # omnigen show --latex: complete documents for a plane and a sphere spec (issue 18).
 add_test(NAME cli_show_latex COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/latex.sh $<TARGET_FILE:omnigen> ${PROJECT_SOURCE_DIR})
+# ---- the details a user meets (issue 20) ----
+# simulate's CSV (wheel angles, inputs) fed straight back to fit.
+add_test(NAME cli_simulate_fit COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/simulate_fit.sh $<TARGET_FILE:omnisim>)
+# A fit that does not converge (or converges on a wrong unit) says what to look at.
+add_test(NAME cli_fit_hints COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fit_hints.sh $<TARGET_FILE:omnisim>)
+# plan --duration / --speed of the built-in paths.
+add_test(NAME cli_plan_duration COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/plan_duration.sh $<TARGET_FILE:omnisim>)
+# The runtime is C++17: a consumer of its headers and a generated header as C++17 and C++20 (-Werror), and the
+# installed omnigen::runtime requiring cxx_std_17. Installs into a temporary prefix (needs the whole build).
+add_test(NAME runtime_consumer_std COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runtime/consumer_std.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(runtime_consumer_std PROPERTIES COST 60)
+# simulate --ros-names: odometry columns.
+add_test(NAME cli_simulate_ros COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/simulate_ros.sh $<TARGET_FILE:omnisim>)
+# --plot's gnuplot scripts: the input panel, the path panel's ticks, the fit plot's residual panels.
+add_test(NAME cli_plot_panels COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/plot_panels.sh $<TARGET_FILE:omnisim>)

@@ -1,6 +1,7 @@
 // omnisim: evaluate, simulate and plan with generated models. Exit status: 0 success, 2 bad input, 1 internal failure.
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 
 #include <cstdio>
@@ -65,10 +66,13 @@ const char* kEvalUsage =
 const char* kSimulateUsage =
     "usage: omnisim simulate --model M --t-end T --dt D [--init k=v,...] [--input k=v,... | --input-csv F\n"
     "                        [--hold zoh|linear]] [--param k=v,...] [--formalism F] [--method dopri5|rk4|ros2]\n"
-    "                        [--rtol R] [-o out.csv] [--plot out.png|svg]\n"
-    "  CSV: t, the states, v1, v2, omega (if not states), rate_<wheel> (if not states), lambda_<wheel> (quasi).\n"
+    "                        [--rtol R] [-o out.csv] [--plot out.png|svg] [--ros-names]\n"
+    "  CSV: t, the states, v1, v2, omega (if not states), rate_<wheel> (if not states), lambda_<wheel> (quasi),\n"
+    "  the contact columns (docs/contact.md), angle_<wheel> (integrated from 0) and the inputs applied (tau_<wheel>):\n"
+    "  omnisim fit reads the file as it is. --ros-names adds odometry columns as nav_msgs/Odometry has them:\n"
+    "  pose_x, pose_y, pose_yaw, pose_qz, pose_qw (world), twist_vx, twist_vy, twist_wz (body frame, REP-103).\n"
     "  On a sphere also q0..q3 (orientation, body to sphere-fixed) and per wheel its contact point cx_, cy_, cz_,\n"
-    "  lon_, lat_<wheel> (unit vector, rad; docs/sphere.md).\n"
+    "  lon_, lat_<wheel> (unit vector, rad; docs/sphere.md), before the angles.\n"
     "  --input-csv: a CSV with t and some of tau_<wheel> (others from --input, else 0), held between samples\n"
     "  (--hold zoh, default) or interpolated (--hold linear); held at the end values outside its time range.\n"
     "  --method: dopri5 (adaptive, default rtol 1e-10), rk4 (fixed step --dt), ros2 (linearly implicit with the\n"
@@ -76,9 +80,10 @@ const char* kSimulateUsage =
 
 const char* kPlanUsage =
     "usage: omnisim plan --model M --trajectory line-rotate|sine|F.csv [--set k=v,...] --t-end T --dt D\n"
-    "                    [--param k=v,...] [--weights tau_<wheel>=w,...] [--track [--init k=v,...]] [-o out.csv]\n"
-    "                    [--plot out.png|svg] [--max-utilisation U]\n"
-    "  line-rotate: Borisov Eq. 4.6 (--set l0=1,psi0=6.2832); sine: Eq. 4.7 (--set R=0.1,l0=1);\n"
+    "                    [--duration S | --speed V] [--param k=v,...] [--weights tau_<wheel>=w,...]\n"
+    "                    [--track [--init k=v,...]] [-o out.csv] [--plot out.png|svg] [--max-utilisation U]\n"
+    "  line-rotate: Borisov Eq. 4.6 (--set l0=1,psi0=6.2832); sine: Eq. 4.7 (--set R=0.1,l0=1); both take 1 s:\n"
+    "  --duration S runs the same path in S seconds, --speed V at a mean speed of V m/s along it (torques ~ 1/S^2).\n"
     "  F.csv: poses t, x, y, phi, smoothed and differentiated with a cubic smoothing spline (continuous\n"
     "  acceleration; --set smooth=alpha, default 0 = interpolate).\n"
     "  CSV: t, x, y, phi, xdot, ydot, phidot, xddot, yddot, phiddot, tau_<wheel>..., lambda_<wheel>...\n"
@@ -182,9 +187,9 @@ int cmd_eval(const std::vector<std::string>& argv) {
 }
 
 int cmd_simulate(const std::vector<std::string>& argv) {
-  const auto o = options(argv, {});
+  const auto o = options(argv, {"--ros-names"});
   require_known(o, {"--model", "--formalism", "--init", "--input", "--input-csv", "--hold", "--param", "--t-end", "--dt",
-                    "--method", "--rtol", "-o", "--plot"});
+                    "--method", "--rtol", "-o", "--plot", "--ros-names"});
   double t_end, dt;
   times(o, "simulate", t_end, dt);
   const std::string method = o.count("--method") ? o.at("--method") : "dopri5";
@@ -197,6 +202,10 @@ int cmd_simulate(const std::vector<std::string>& argv) {
   if (o.count("--rtol") && method == "rk4") throw BadInput("--rtol applies to dopri5 and ros2; rk4 takes fixed steps of --dt");
   Setup s = setup(o, "--init");
   const AnyModel& m = *s.model;
+  const bool ros = o.count("--ros-names") > 0;
+  if (ros && m.surface != "plane")
+    throw BadInput("--ros-names: odometry columns (pose x, y, yaw; twist in the body frame) are for a vehicle on the plane; " + m.name +
+                   " rolls on a sphere");
   const double rtol = o.count("--rtol") ? number(o.at("--rtol"), "--rtol") : (method == "ros2" ? 1e-8 : 1e-10);
   if (!(rtol >= 1e-14 && rtol < 1)) throw BadInput("--rtol: expected a tolerance in [1e-14, 1), got " + o.at("--rtol"));
 
@@ -204,12 +213,15 @@ int cmd_simulate(const std::vector<std::string>& argv) {
   // On a sphere: the orientation (integrated alongside unless the state carries it) and the contact points.
   const bool sphere = on_sphere(m);
   const int q_state = sphere ? quaternion_index(m) : -1;
-  std::vector<double> start = s.x;
+  SimulateOptions opt;
+  opt.wheel_angles = true;  // angle_<wheel> columns, from 0 at the start: a run that omnisim fit reads back
+  if (sphere && q_state < 0) opt.alongside = quaternion_alongside(m);
+  Vec x0 = Vec::Zero(integrated_size(m, opt));
+  x0.head(m.nx) = Eigen::Map<const Vec>(s.x.data(), m.nx);
   if (sphere && q_state < 0) {
     const Quaternion q0 = orientation_from_vertical(s.x.data() + 3);
-    start.insert(start.end(), q0.begin(), q0.end());
+    for (int k = 0; k < 4; ++k) x0(alongside_offset(m, opt) + k) = q0[static_cast<size_t>(k)];
   }
-  const Vec x0 = Eigen::Map<const Vec>(start.data(), static_cast<Eigen::Index>(start.size()));
   // An --input-csv is streamed: read and simulated in chunks of rows (each chunk starting with the previous one's
   // last row), never held whole. Every method restarts at each input sample anyway (a breakpoint), so chunks
   // joined at a sample give the same result as one run over the whole series.
@@ -240,10 +252,8 @@ int cmd_simulate(const std::vector<std::string>& argv) {
     if (series) series->at(t, u);
     else std::copy(s.u.begin(), s.u.end(), u);
   };
-  SimulateOptions opt;
   opt.method = method == "rk4" ? Method::rk4 : method == "ros2" ? Method::ros2 : Method::dopri5;
   opt.rtol = rtol;
-  if (sphere && q_state < 0) opt.alongside = quaternion_alongside(m);
 
   // Columns: t, states, body velocities and wheel rates that are not states, reactions if the model has them.
   std::vector<std::string> columns = {"t"};
@@ -268,6 +278,12 @@ int cmd_simulate(const std::vector<std::string>& argv) {
     const std::vector<std::string> sc = sphere_columns(m);
     columns.insert(columns.end(), sc.begin(), sc.end());
   }
+  for (const auto& w : m.wheel_names) columns.push_back("angle_" + w);
+  columns.insert(columns.end(), m.input_names.begin(), m.input_names.end());  // the inputs applied, as fit reads them
+  // --ros-names: nav_msgs/Odometry's fields (REP-103 frames, the same as ours: docs/conventions.md): the pose of
+  // the body frame in the world (position, yaw, and the orientation as the quaternion (0, 0, qz, qw)), the twist
+  // in the body frame (child_frame_id base_link): linear x, y and angular z.
+  if (ros) columns.insert(columns.end(), {"pose_x", "pose_y", "pose_yaw", "pose_qz", "pose_qw", "twist_vx", "twist_vy", "twist_wz"});
   CsvOutput sink(o, m.name + " (" + m.formalism + ")");
   if (!m.reactions) sink.out() << "# reactions: " << no_reactions(m) << "\n";  // a comment: readers skip it
   sink.header(columns);
@@ -293,10 +309,18 @@ int cmd_simulate(const std::vector<std::string>& argv) {
       for (double v : contact_values(m, cs)) csv << "," << fmt(v);
     }
     if (sphere) {
-      const double* q = x + (q_state < 0 ? m.nx : q_state);
+      const double* q = x + (q_state < 0 ? alongside_offset(m, opt) : q_state);
       if (q_state < 0)
         for (int k = 0; k < 4; ++k) csv << "," << fmt(q[k]);
       for (double v : contact_points(m, s.c, q)) csv << "," << fmt(v);
+    }
+    for (int i = 0; i < m.nw; ++i) csv << "," << fmt(x[m.nx + i]);
+    for (int i = 0; i < m.nu; ++i) csv << "," << fmt(u[i]);
+    if (ros) {
+      double z[3];
+      body_velocity_of(m, s.c, x, z);
+      csv << "," << fmt(x[0]) << "," << fmt(x[1]) << "," << fmt(x[2]) << "," << fmt(std::sin(x[2] / 2)) << "," << fmt(std::cos(x[2] / 2))
+          << "," << fmt(z[0]) << "," << fmt(z[1]) << "," << fmt(z[2]);
     }
     csv << "\n";
   };
@@ -340,6 +364,38 @@ int cmd_simulate(const std::vector<std::string>& argv) {
   return 0;
 }
 
+// --duration T or --speed v of a built-in path (Eq. 4.6/4.7 take 1 s): the path run in T seconds, or in the time
+// its reference point needs at the mean speed v (T = length / v). Printed on stderr when given.
+PoseTrajectory with_duration(const Options& o, const PoseTrajectory& path, const std::string& kind) {
+  if (o.count("--duration") && o.count("--speed")) throw BadInput("--duration and --speed exclude each other (the speed sets the duration)");
+  double T = 1;
+  if (o.count("--duration")) {
+    const std::string& text = o.at("--duration");
+    try {
+      T = number(text, "--duration");
+    } catch (const BadInput&) {
+      T = -1;
+    }
+    if (!(T > 0) || T > 1e6) throw BadInput("--duration: expected the path's duration in seconds, a number in (0, 1e6], got '" + text + "'");
+    std::cerr << "plan: " << kind << " in " << fmt(T) << " s\n";
+  } else if (o.count("--speed")) {
+    const std::string& text = o.at("--speed");
+    double v = -1;
+    try {
+      v = number(text, "--speed");
+    } catch (const BadInput&) {
+    }
+    if (!(v > 0)) throw BadInput("--speed: expected the mean speed of the reference point along the path in m/s, a positive number, got '" + text + "'");
+    const double length = path_length(path, 1.0);
+    if (!(length > 1e-12))
+      throw BadInput("--speed: the " + kind + " path does not move the reference point (l0 = 0: a turn on the spot); give --duration instead");
+    T = length / v;
+    if (T > 1e6) throw BadInput("--speed " + text + ": the path would take " + fmt(T) + " s; expected at most 1e6 s");
+    std::cerr << "plan: " << kind << " in " << fmt(T) << " s (" << fmt(length) << " m at a mean " << text << " m/s)\n";
+  }
+  return T == 1 ? path : time_scaled(path, T);
+}
+
 // The trajectory of --trajectory with its --set values; `extra` collects the --set names the caller handles.
 PoseTrajectory trajectory(const Options& o, std::vector<std::pair<std::string, double>>& extra, double& last_time) {
   const std::string kind = o.at("--trajectory");
@@ -362,12 +418,15 @@ PoseTrajectory trajectory(const Options& o, std::vector<std::pair<std::string, d
     }
   }
   last_time = 1e300;
-  if (kind == "line-rotate") return line_rotate(v[0], v[1]);
-  if (kind == "sine") {
-    if (!(v[1] > 0)) throw BadInput("--set l0: expected a positive period length");
-    return sine(v[0], v[1]);
+  if (!csv) {
+    if (kind == "sine" && !(v[1] > 0)) throw BadInput("--set l0: expected a positive period length");
+    const PoseTrajectory path = kind == "line-rotate" ? line_rotate(v[0], v[1]) : sine(v[0], v[1]);
+    return with_duration(o, path, kind);
   }
-  if (!csv || !(kind.size() > 4 && kind.compare(kind.size() - 4, 4, ".csv") == 0))
+  if (o.count("--duration") || o.count("--speed"))
+    throw BadInput(std::string(o.count("--duration") ? "--duration" : "--speed") +
+                   " applies to line-rotate and sine; a CSV of poses has its own times");
+  if (!(kind.size() > 4 && kind.compare(kind.size() - 4, 4, ".csv") == 0))
     throw BadInput("--trajectory expects line-rotate, sine or a CSV file of poses (t, x, y, phi), got '" + kind + "'");
   if (v[0] < 0) throw BadInput("--set smooth: expected alpha >= 0");
   const CsvTable table = read_csv(kind);
@@ -379,7 +438,7 @@ PoseTrajectory trajectory(const Options& o, std::vector<std::pair<std::string, d
 int cmd_plan(const std::vector<std::string>& argv) {
   const auto o = options(argv, {"--track"});
   require_known(o, {"--model", "--formalism", "--trajectory", "--set", "--param", "--t-end", "--dt", "-o", "--plot",
-                    "--track", "--init", "--weights", "--max-utilisation"});
+                    "--track", "--init", "--weights", "--duration", "--speed", "--max-utilisation"});
   double t_end, dt;
   times(o, "plan", t_end, dt);
   const double max_util = o.count("--max-utilisation") ? number(o.at("--max-utilisation"), "--max-utilisation") : 0.0;

@@ -36,9 +36,18 @@ struct SimulateOptions {
   // Times where the input jumps or kinks. Every method integrates up to each one and restarts there, and inside
   // an interval the input is held from the left, so a jump at t_k acts from t_k on, for every method alike.
   std::vector<double> breakpoints;
+  // The wheel angles integrated alongside: the integrated state is (x[nx], angle[nw]), the angles' rates the
+  // model's wheel_rates. x0 and the states returned (and seen by the observer) then have nx + nw entries. The
+  // model's own state stays as it is; the angles do not act back on it (they are cyclic coordinates).
+  bool wheel_angles = false;
   Observer observer;  // optional
-  AlongsideStates alongside;  // optional
+  AlongsideStates alongside;  // optional; after the wheel angles
 };
+
+// Size of the integrated state under `opt`: x[nx], then the wheel angles [nw] if asked, then `alongside` [n].
+inline int angles_size(const AnyModel& m, const SimulateOptions& opt) { return opt.wheel_angles ? m.nw : 0; }
+inline int alongside_offset(const AnyModel& m, const SimulateOptions& opt) { return m.nx + angles_size(m, opt); }
+inline int integrated_size(const AnyModel& m, const SimulateOptions& opt) { return alongside_offset(m, opt) + opt.alongside.n; }
 
 namespace detail {
 
@@ -50,12 +59,13 @@ inline std::vector<Vec> integrate_segment(const AnyModel& m, const std::vector<d
   const double last = std::nextafter(times.back(), times.front());
   const auto held = [&](double t, const double* x) { input(std::min(t, last), x, u.data()); };
   const AlongsideStates& a = opt.alongside;
-  const int n = m.nx + a.n;
+  const int n = integrated_size(m, opt), off = alongside_offset(m, opt);
   const Rhs f = [&](double t, const Vec& x, Vec& xdot) {
     xdot.resize(n);
     held(t, x.data());
     m.rhs(x.data(), u.data(), c.data(), xdot.data());
-    if (a.n) a.rhs(x.data(), x.data() + m.nx, xdot.data() + m.nx);
+    if (opt.wheel_angles) m.wheel_rates(x.data(), c.data(), xdot.data() + m.nx);
+    if (a.n) a.rhs(x.data(), x.data() + off, xdot.data() + off);
   };
   if (opt.method == Method::rk4) {  // one step per output interval
     std::vector<Vec> xs = {x0};
@@ -63,7 +73,7 @@ inline std::vector<Vec> integrate_segment(const AnyModel& m, const std::vector<d
     return xs;
   }
   if (opt.method == Method::ros2) {
-    std::vector<double> Jr(static_cast<size_t>(m.nx * m.nx)), Ja(static_cast<size_t>(a.n * n));
+    std::vector<double> Jr(static_cast<size_t>(m.nx * m.nx)), Ja(static_cast<size_t>(a.n * (m.nx + a.n)));
     const Jacobian jac = [&](double t, const Vec& x, Eigen::MatrixXd& J) {
       // d xdot / dx at fixed input: the generated Jacobian (row-major); the model does not see the states alongside.
       held(t, x.data());
@@ -71,10 +81,26 @@ inline std::vector<Vec> integrate_segment(const AnyModel& m, const std::vector<d
       J.setZero();
       for (int i = 0; i < m.nx; ++i)
         for (int j = 0; j < m.nx; ++j) J(i, j) = Jr[static_cast<size_t>(i * m.nx + j)];
+      if (opt.wheel_angles) {
+        // d rates / d x by central differences: the rates are linear in the velocities, so this is exact to
+        // rounding (the angle rows never feed back into the model's state).
+        std::vector<double> xp(x.data(), x.data() + m.nx), rp(static_cast<size_t>(m.nw)), rm(static_cast<size_t>(m.nw));
+        for (int j = 0; j < m.nx; ++j) {
+          const double h = 1e-6 * std::max(1.0, std::abs(x(j))), xj = xp[static_cast<size_t>(j)];
+          xp[static_cast<size_t>(j)] = xj + h;
+          m.wheel_rates(xp.data(), c.data(), rp.data());
+          xp[static_cast<size_t>(j)] = xj - h;
+          m.wheel_rates(xp.data(), c.data(), rm.data());
+          xp[static_cast<size_t>(j)] = xj;
+          for (int i = 0; i < m.nw; ++i) J(m.nx + i, j) = (rp[static_cast<size_t>(i)] - rm[static_cast<size_t>(i)]) / (2 * h);
+        }
+      }
       if (!a.n) return;
-      a.jac(x.data(), x.data() + m.nx, Ja.data());
+      // a's columns are (x, e); here e sits after the wheel angles, which no alongside state depends on.
+      a.jac(x.data(), x.data() + off, Ja.data());
+      const int wa = m.nx + a.n;
       for (int i = 0; i < a.n; ++i)
-        for (int j = 0; j < n; ++j) J(m.nx + i, j) = Ja[static_cast<size_t>(i * n + j)];
+        for (int j = 0; j < wa; ++j) J(off + i, j < m.nx ? j : j + (off - m.nx)) = Ja[static_cast<size_t>(i * wa + j)];
     };
     Ros2Options o;
     o.rtol = o.atol = opt.rtol;
