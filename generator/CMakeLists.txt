@@ -75,4 +75,4 @@ target_sources(omnigen_core PRIVATE emit/sphere_model.cpp)
 target_sources(omnigen_core PRIVATE analysis/sphere_certificate.cpp)
 
 # ---- fit: actuators/friction and the inertial-parameter regressor ----
-target_sources(omnigen_core PRIVATE symbolic/drive.cpp formalism/regressor.cpp)
+target_sources(omnigen_core PRIVATE symbolic/drive.cpp symbolic/body_friction.cpp formalism/regressor.cpp)

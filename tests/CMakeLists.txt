@@ -266,3 +266,40 @@ add_test(NAME cli_security COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/security.sh $
 set_tests_properties(cli_security PROPERTIES COST 30)
 # omnigen show --latex: complete documents for a plane and a sphere spec (issue 18).
 add_test(NAME cli_show_latex COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/latex.sh $<TARGET_FILE:omnigen> ${PROJECT_SOURCE_DIR})
+
+# ---- body friction (issue 16): platform.friction in every plane formalism, the spec's errors ----
+set(BODY_FRICTION_HEADERS)
+foreach(variant "body_friction3:quasi" "body_friction3_chaplygin:chaplygin" "body_friction3_pinv:pseudoinverse" "body_friction_kiwi:quasi")
+  string(REPLACE ":" ";" parts ${variant})
+  list(GET parts 0 name)
+  list(GET parts 1 formalism)
+  string(REGEX REPLACE "_(chaplygin|pinv)$" "" spec_name ${name})
+  add_custom_command(OUTPUT ${TEST_MODEL_DIR}/${name}.hpp
+    COMMAND omnigen derive ${CMAKE_CURRENT_SOURCE_DIR}/data/${spec_name}.yaml -o ${TEST_MODEL_DIR} --formalism ${formalism} --name ${name}
+    DEPENDS omnigen ${CMAKE_CURRENT_SOURCE_DIR}/data/${spec_name}.yaml VERBATIM)
+  list(APPEND BODY_FRICTION_HEADERS ${TEST_MODEL_DIR}/${name}.hpp)
+endforeach()
+add_custom_target(body_friction_test_models DEPENDS ${BODY_FRICTION_HEADERS})
+add_executable(omnigen_body_friction_tests main.cpp emit/test_body_friction.cpp)
+add_dependencies(omnigen_body_friction_tests body_friction_test_models)
+target_include_directories(omnigen_body_friction_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${TEST_MODEL_DIR})
+target_link_libraries(omnigen_body_friction_tests PRIVATE doctest::doctest Eigen3::Eigen)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(omnigen_body_friction_tests PRIVATE -Wno-maybe-uninitialized)
+endif()
+add_test(NAME test_body_friction COMMAND omnigen_body_friction_tests)
+target_sources(omnigen_tests PRIVATE generator/test_body_friction_spec.cpp)
+add_test(NAME test_body_friction_spec COMMAND omnigen_tests -sf=*test_body_friction_spec.cpp)
+# Warning-free as C++17 on its own, like the committed headers (the quasi header; the Chaplygin one instantiated for
+# Jets takes over 10 min to compile on a loaded machine: its routines are checked by the test above).
+foreach(name body_friction3)
+  set(MODEL ${name})
+  configure_file(emit/header_standalone.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/standalone/${name}.cpp @ONLY)
+  add_library(standalone_${name} OBJECT ${CMAKE_CURRENT_BINARY_DIR}/standalone/${name}.cpp)
+  add_dependencies(standalone_${name} body_friction_test_models)
+  set_target_properties(standalone_${name} PROPERTIES CXX_STANDARD 17 CXX_EXTENSIONS OFF)
+  target_compile_options(standalone_${name} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  target_include_directories(standalone_${name} PRIVATE ${TEST_MODEL_DIR})
+  target_link_libraries(standalone_${name} PRIVATE Ceres::ceres)
+  add_dependencies(omnigen_body_friction_tests standalone_${name})
+endforeach()

@@ -81,15 +81,31 @@ Model build_chaplygin_model(const Spec& spec, const PlaneEquations& eq, const st
     const matrix WtWinv = b.inverse("WtWinv", b.hoist("WtW", W.transpose().mul(W), "W^T W"), "W^T W");
     Wpinv = b.hoist("Wpinv", W.mul(WtWinv), "minimum-norm inverse W (W^T W)^-1 of W^T");
   }
-  b.finish_constants();
-
+  // Body friction: generalised forces Q(z) on z = P qdot; on qdot they are P^T Q (the same virtual power).
+  const bool body = spec.platform.friction.present;
   const matrix qd = column(ch.qdot);
   const matrix z = P.mul(qd);
+  // With Vc = C P (the centre of mass's velocity v_c = Vc qdot) and Wz = P's yaw row, P^T Q = Vc^T F + Wz^T M.
+  matrix Vt(1, 1), MinvVt(1, 1), LPMinvVt(1, 1), load(3, 1);  // Vt = [Vc; Wz]^T, load = (F_x, F_y, M)
+  if (body) {
+    const BodyFrictionCoefficients k = body_friction_coefficients(b, spec, v);
+    const matrix C = {{ex(1), ex(0), -k.com_y}, {ex(0), ex(1), k.com_x}, {ex(0), ex(0), ex(1)}};
+    const matrix V = b.hoist("Vc", C.mul(P), "velocity of the centre of mass and yaw rate (v_c, omega) = Vc qdot");
+    Vt = V.transpose();
+    const matrix vq = V.mul(qd);
+    const BodyFrictionLoad f = body_friction_load(k, vq(0, 0), vq(1, 0), vq(2, 0));
+    load = column({f.fx, f.fy, f.moment});
+    MinvVt = b.hoist("MinvVct", Minv.mul(Vt), "Mstar^-1 Vc^T (body forces to accelerations)");
+    if (exact) LPMinvVt = b.hoist("LPMinvVct", LPMinv.mul(Vt), "L P Mstar^-1 Vc^T (body forces to reactions)");
+  }
+  b.finish_constants();
+
   const ex c = GiNaC::cos(v.phi), s = GiNaC::sin(v.phi);
   std::vector<ex> rhs = {c * z(0, 0) - s * z(1, 0), s * z(0, 0) + c * z(1, 0), z(2, 0)};
   matrix extra(static_cast<unsigned>(m), 1);
   for (unsigned k = 0; k < m; ++k) extra(k, 0) = qd.transpose().mul(E[k]).mul(qd)(0, 0) / 2;
-  const matrix qdd = H.mul(column(eq.inputs())).sub(Minv.mul(extra));
+  matrix qdd = H.mul(column(eq.inputs())).sub(Minv.mul(extra));
+  if (body) qdd = qdd.add(MinvVt.mul(load));
   for (unsigned k = 0; k < m; ++k) rhs.push_back(qdd(k, 0));
   b.add_dynamics_routines(rhs, ch.kind == "chaplygin"
                                    ? "State derivative: Chaplygin's equations M* qddot + P_s = Q (Zeidis & Zimmermann 2019, Eq. 22-25)."
@@ -112,7 +128,8 @@ Model build_chaplygin_model(const Spec& spec, const PlaneEquations& eq, const st
                                 "Constraint torques on the wheel spins, Borisov Eq. 2.2 along this motion: lambda = L P qddot - tau (N m); "
                                 "equal to the quasi-velocity header's at the same state and torques.",
                                 {b.arg_x(), b.arg_u(), b.arg_c(), {"lambda", true, "nw", "order of wheel_names"}}, {b.x(), b.u(), b.c()});
-    const matrix lam = LPH.mul(column(eq.inputs())).sub(LPMinv.mul(extra)).sub(column(eq.inputs()));
+    matrix lam = LPH.mul(column(eq.inputs())).sub(LPMinv.mul(extra)).sub(column(eq.inputs()));
+    if (body) lam = lam.add(LPMinvVt.mul(load));
     for (unsigned i = 0; i < lam.rows(); ++i) r_react.outputs.push_back({"lambda", static_cast<int>(i), lam(i, 0)});
     mo.routines.push_back(r_react);
   }
@@ -127,7 +144,9 @@ Model build_chaplygin_model(const Spec& spec, const PlaneEquations& eq, const st
                             {b.arg_x(), {"zdot", false, std::to_string(m), "desired qddot, order of the state's wheel rates"}, b.arg_c(),
                              {"u", true, "nu", "axle torques"}},
                             {b.x(), {"zdot", names_of(acc), "a_"}, b.c()});
-  const matrix tau = Wpinv.mul(Ms.mul(column(acc)).add(extra));
+  matrix generalised = Ms.mul(column(acc)).add(extra);  // = W^T tau (+ P^T Q with body friction)
+  if (body) generalised = generalised.sub(Vt.mul(load));
+  const matrix tau = Wpinv.mul(generalised);
   for (unsigned i = 0; i < tau.rows(); ++i) r_inv.outputs.push_back({"u", static_cast<int>(i), tau(i, 0)});
   mo.routines.push_back(r_inv);
   std::string ind_names;

@@ -21,6 +21,23 @@ std::vector<Named> torque_info(const Vehicle& v) {
   return u;
 }
 
+BodyFrictionCoefficients body_friction_coefficients(ModelBuilder& b, const Spec& spec, const Vehicle& v) {
+  const BodyFrictionSpec& f = spec.platform.friction;
+  auto coefficient = [&](const std::string& what, const ex& value, const std::string& doc) {
+    const ex e = GiNaC::normal(GiNaC::expand(value.subs(b.fold())));
+    return GiNaC::is_a<GiNaC::numeric>(e) ? e : b.constant("body_" + what, e, doc);
+  };
+  return {
+      coefficient("coulomb", f.coulomb.value, "Coulomb friction force of the body (N)"),
+      coefficient("viscous", f.viscous.value, "viscous friction of the body (N s/m)"),
+      coefficient("yaw_coulomb", f.yaw_coulomb.value, "Coulomb friction moment of the body about z (N m)"),
+      coefficient("yaw_viscous", f.yaw_viscous.value, "viscous friction of the body about z (N m s)"),
+      coefficient("eps", f.eps.value, "Coulomb smoothing speed of the body (m/s)"),
+      coefficient("eps_yaw", f.eps_yaw.value, "Coulomb smoothing yaw rate of the body (rad/s)"),
+      coefficient("com_x", v.com_x, "centre of mass of the whole vehicle, body x (m)"),
+      coefficient("com_y", v.com_y, "centre of mass of the whole vehicle, body y (m)")};
+}
+
 Model build_plane_model(const Spec& spec, const PlaneEquations& eq, const EmitOptions& options) {
   ModelBuilder b(spec, "quasi", options);
   const Vehicle& v = eq.vehicle;
@@ -68,12 +85,16 @@ Model build_plane_model(const Spec& spec, const PlaneEquations& eq, const EmitOp
                           coefficient("eps", laws[i].eps, "Coulomb smoothing rate (rad/s)"), inputs[i],
                           rates(static_cast<unsigned>(i), 0));
   }
+  std::vector<ex> body;
+  if (spec.platform.friction.present) body = body_friction_forces(body_friction_coefficients(b, spec, v), z);
   const ContactConstants contact = hoist_contact_constants(b, spec);
   b.finish_constants();
 
-  // zdot = S^-1 K(z, P z) + H tau.
+  // zdot = S^-1 (K(z, P z) + Q_body(z)) + H tau.
   const matrix Pz = P.mul(column(z));
-  const std::vector<ex> K = se2_algebra(v.v1, v.v2, v.omega).coadjoint(z, {Pz(0, 0), Pz(1, 0), Pz(2, 0)});
+  std::vector<ex> K = se2_algebra(v.v1, v.v2, v.omega).coadjoint(z, {Pz(0, 0), Pz(1, 0), Pz(2, 0)});
+  if (spec.platform.friction.present)
+    for (unsigned a = 0; a < 3; ++a) K[a] += body[a];  // the body friction joins the drift (X0 of Borisov Eq. 2.3)
   const matrix zdot = Sinv.mul(column(K)).add(H.mul(column(axle)));
   std::vector<ex> rhs = eq.kinematics;
   for (unsigned a = 0; a < 3; ++a) rhs.push_back(zdot(a, 0));

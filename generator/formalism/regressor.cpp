@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "symbolic/body_friction.hpp"
 #include "symbolic/drive.hpp"
 #include "symbolic/symbols.hpp"
 
@@ -96,6 +97,17 @@ Regressor derive_regressor(const Spec& spec, const PlaneEquations& eq, const GiN
     for (const ex& d : {w.drive_x, w.drive_y, w.roller_x, w.roller_y, w.cos_gamma, w.sin_gamma})
       collect_symbols(folded(d), geometry);
   }
+  // Body friction: linear in its four coefficients; the smoothing speeds and the point it acts at are geometry. That
+  // point, the vehicle's centre of mass, depends on the masses unless it is at O for every mass (a symmetric
+  // layout): the masses are then geometry too (read from p), since F r_c(m) is not linear in F and m jointly.
+  const BodyFrictionSpec& bf = spec.platform.friction;
+  const ex com_x = GiNaC::normal(GiNaC::expand(folded(v.com_x))), com_y = GiNaC::normal(GiNaC::expand(folded(v.com_y)));
+  if (bf.present) {
+    for (const Quantity* q : {&bf.coulomb, &bf.viscous, &bf.yaw_coulomb, &bf.yaw_viscous}) collect_symbols(folded(q->value), dynamic);
+    for (const Quantity* q : {&bf.eps, &bf.eps_yaw}) collect_symbols(folded(q->value), geometry);
+    collect_symbols(com_x, geometry);
+    collect_symbols(com_y, geometry);
+  }
 
   // r = S zdot - X0 - G tau_axle(u, B z).
   const matrix S = GiNaC::ex_to<matrix>(folded(eq.qv.S));
@@ -110,9 +122,14 @@ Regressor derive_regressor(const Spec& spec, const PlaneEquations& eq, const GiN
     for (unsigned a = 0; a < 3; ++a) rate += B(static_cast<unsigned>(i), a) * z[a];
     tau.push_back(folded(axle_torque(law.gain, law.damping, law.coulomb, law.eps, reg.inputs.back(), rate)));
   }
+  std::vector<ex> body(3, ex(0));
+  if (bf.present)
+    body = body_friction_forces({folded(bf.coulomb.value), folded(bf.viscous.value), folded(bf.yaw_coulomb.value),
+                                 folded(bf.yaw_viscous.value), folded(bf.eps.value), folded(bf.eps_yaw.value), com_x, com_y},
+                                z);
   std::vector<ex> r(3);
   for (unsigned a = 0; a < 3; ++a) {
-    ex e = -X0(a, 0);
+    ex e = -X0(a, 0) - body[a];
     for (unsigned b = 0; b < 3; ++b) e += S(a, b) * reg.zdot[b];
     for (size_t i = 0; i < tau.size(); ++i) e -= G(a, static_cast<unsigned>(i)) * tau[i];
     r[a] = e;
@@ -124,6 +141,8 @@ Regressor derive_regressor(const Spec& spec, const PlaneEquations& eq, const GiN
   for (const auto& w : spec.wheels)
     for (const Quantity* q : {&w.mass, &w.inertia_axial, &w.inertia_diametral, &w.friction.viscous, &w.friction.coulomb})
       quantities.push_back(folded(q->value));
+  if (bf.present)
+    for (const Quantity* q : {&bf.coulomb, &bf.viscous, &bf.yaw_coulomb, &bf.yaw_viscous}) quantities.push_back(folded(q->value));
   for (const auto& p : spec.parameters) {
     const ex s = sym(p.name);
     if (fold.count(s) || !dynamic.count(p.name) || geometry.count(p.name)) continue;
@@ -161,15 +180,25 @@ Regressor derive_regressor(const Spec& spec, const PlaneEquations& eq, const GiN
     for (unsigned b = a; b < 3; ++b) entries.push_back(S(a, b));
   for (unsigned a = 0; a < 2; ++a)
     for (unsigned b = 0; b < 3; ++b) entries.push_back(P(a, b));
+  // The body friction's viscous part is linear in z like the axles' (one family of functions, summed); its Coulomb
+  // parts are functions of their own: C^T C z / sqrt(|C z|^2 + eps^2) and omega / sqrt(omega^2 + eps_yaw^2).
+  const matrix C = {{ex(1), ex(0), -com_y}, {ex(0), ex(1), com_x}};
+  const matrix CtC = C.transpose().mul(C);
   for (unsigned a = 0; a < 3; ++a)
     for (unsigned b = 0; b < 3; ++b) {
       ex e = 0;
       for (size_t i = 0; i < spec.wheels.size(); ++i)
         e += G(a, static_cast<unsigned>(i)) * folded(spec.wheels[i].friction.viscous.value) * B(static_cast<unsigned>(i), b);
+      if (bf.present) e += folded(bf.viscous.value) * CtC(a, b) + (a == 2 && b == 2 ? folded(bf.yaw_viscous.value) : ex(0));
       entries.push_back(e);
     }
   for (size_t i = 0; i < spec.wheels.size(); ++i)
     for (unsigned a = 0; a < 3; ++a) entries.push_back(G(a, static_cast<unsigned>(i)) * folded(spec.wheels[i].friction.coulomb.value));
+  if (bf.present) {
+    for (unsigned a = 0; a < 3; ++a)
+      for (unsigned b = a; b < 3; ++b) entries.push_back(folded(bf.coulomb.value) * CtC(a, b));
+    entries.push_back(folded(bf.yaw_coulomb.value));
+  }
   const int nr = static_cast<int>(entries.size());
   std::vector<std::vector<ex>> W(static_cast<size_t>(nr), std::vector<ex>(nt));
   const GiNaC::exmap values = spec.parameter_values();
@@ -253,15 +282,21 @@ Regressor derive_regressor(const Spec& spec, const PlaneEquations& eq, const GiN
       // in one run, -(b - a)^-1 (c - d) in the next): the denominator's sign is chosen here, by its text.
       const ex nd = GiNaC::numer_denom(GiNaC::normal(c[k]));
       ex num = GiNaC::expand(nd.op(0)), den = GiNaC::expand(nd.op(1));
+      // A symbolic denominator: the one whose text does not start with a minus sign (-3*L^2 becomes 3*L^2), else by text.
+      const std::string den_text = canonical_string(den), minus_text = canonical_string(GiNaC::expand(-den));
       const bool flip = GiNaC::is_a<GiNaC::numeric>(den) ? GiNaC::ex_to<GiNaC::numeric>(den).is_negative()  // a number: positive
-                                                          : canonical_string(GiNaC::expand(-den)) < canonical_string(den);
+                        : (den_text[0] == '-') != (minus_text[0] == '-') ? den_text[0] == '-'
+                                                                         : minus_text < den_text;
       if (flip) num = GiNaC::expand(-num), den = GiNaC::expand(-den);
       const ex cj = den == 1 ? num : num / den;
       const std::string name = canonical_string(reg.theta[j]);
       if (cj == 1) f += " + " + name;
       else if (cj == -1) f += " - " + name;
       else {
-        const std::string cs = den == 1 ? canonical_string(num) : canonical_string(num) + "/" + canonical_string(den);
+        // A product or power in the denominator is parenthesised: r^2/(3*L^2), not r^2/3*L^2.
+        const std::string ds = canonical_string(den);
+        const bool atom = GiNaC::is_a<GiNaC::numeric>(den) || GiNaC::is_a<GiNaC::symbol>(den) || ds.front() == '(';
+        const std::string cs = den == 1 ? canonical_string(num) : canonical_string(num) + "/" + (atom ? ds : "(" + ds + ")");
         f += cs[0] == '-' ? " - " + cs.substr(1) + "*" + name : " + " + cs + "*" + name;
       }
     }

@@ -107,9 +107,15 @@ ex FieldReader::expression(const YAML::Node& n, const std::string& field) const 
 namespace {
 // The dimension a spec field expects, from its last key (indices dropped); nullopt for fields without one.
 std::optional<units::Dimension> field_dimension(const std::string& field) {
+  using namespace units::dims;
+  // The body friction's keys (a force and a speed where the axle friction has a torque and a rate).
+  static const std::map<std::string, units::Dimension> body = {
+      {"platform.friction.coulomb", force}, {"platform.friction.viscous", units::Dimension{{0, 1, -1, 0, 0}}},
+      {"platform.friction.yaw_coulomb", torque}, {"platform.friction.yaw_viscous", viscous},
+      {"platform.friction.eps", speed}, {"platform.friction.eps_yaw", angular_rate}};
+  if (const auto b = body.find(field); b != body.end()) return b->second;
   std::string key = field.substr(field.rfind('.') == std::string::npos ? 0 : field.rfind('.') + 1);
   key = key.substr(0, key.find('['));
-  using namespace units::dims;
   static const std::map<std::string, units::Dimension> table = {
       {"mass", mass}, {"inertia", inertia}, {"inertia_axial", inertia}, {"inertia_diametral", inertia},
       {"position", length}, {"com", length}, {"radius", length}, {"drive_angle", none}, {"roller_angle", none},

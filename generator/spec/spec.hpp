@@ -32,12 +32,23 @@ struct Parameter {
   units::Dimension dimension;
 };
 
+// Friction of the body on the floor (optional), as generalised forces on the platform: with v_c the velocity of the
+// whole vehicle's centre of mass, the force -coulomb v_c / sqrt(|v_c|^2 + eps^2) - viscous v_c acts at that centre
+// of mass, and the yaw moment is -yaw_coulomb omega / sqrt(omega^2 + eps_yaw^2) - yaw_viscous omega.
+struct BodyFrictionSpec {
+  bool present = false;
+  SourcePos pos;
+  Quantity coulomb, viscous, yaw_coulomb, yaw_viscous;  // N, N s/m, N m, N m s; 0 when not given
+  Quantity eps, eps_yaw;                                // m/s, rad/s; default 1/100 each
+};
+
 struct PlatformSpec {
   Quantity mass;     // > 0
   Quantity inertia;  // yaw inertia about the platform's own centre of mass, >= 0
   Quantity com_x, com_y;
   bool com_height_given = false;  // platform.com_height: height of the platform's CoM above the ground (docs/contact.md)
   Quantity com_height;            // >= 0; 0 when not given
+  BodyFrictionSpec friction;      // platform.friction
 };
 
 // Friction on a wheel's axle (optional): torque -viscous * rate - coulomb * tanh(rate / eps).

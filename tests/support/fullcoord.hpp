@@ -173,7 +173,10 @@ inline double fullcoord_energy(const FcVehicle& v, const FcState& s) {
     return 0.5 * qd.dot(M * qd);
 }
 
-inline FcResult fullcoord_solve(const FcVehicle& v, const FcState& s, const std::vector<double>& tau) {
+// `external`: optional generalised forces on (x, y, phi) besides the axle torques (world-frame force on O's
+// coordinates and moment about z), e.g. a force F at a body point c contributes (F, (R S c) . F).
+inline FcResult fullcoord_solve(const FcVehicle& v, const FcState& s, const std::vector<double>& tau,
+                                const std::vector<double>& external = {}) {
     using namespace fc_detail;
     const auto g = geometry(v);
     const int n = static_cast<int>(g.size()), N = 3 + n;
@@ -189,6 +192,8 @@ inline FcResult fullcoord_solve(const FcVehicle& v, const FcState& s, const std:
     h(2) -= 0.5 * qd.dot(dM * qd);
     Vec Q = Vec::Zero(N);
     for (int i = 0; i < n; ++i) Q(3 + i) = tau[i];
+    if (!external.empty() && external.size() != 3) throw std::invalid_argument("fullcoord: external needs 3 entries");
+    for (size_t k = 0; k < external.size(); ++k) Q(static_cast<int>(k)) += external[k];
 
     Mat K = Mat::Zero(N + n, N + n);
     K.topLeftCorner(N, N) = M;
