@@ -303,3 +303,5 @@ foreach(name body_friction3)
   target_link_libraries(standalone_${name} PRIVATE Ceres::ceres)
   add_dependencies(omnigen_body_friction_tests standalone_${name})
 endforeach()
+# Predicted inputs and --save-predictions (issue 16).
+add_test(NAME cli_fit_inputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fit_inputs.sh $<TARGET_FILE:omnisim>)

@@ -17,7 +17,9 @@
 #include <string>
 #include <vector>
 
+#include "omnigen/atomic_file.hpp"
 #include "omnigen/fit.hpp"
+#include "omnigen/fit_inputs.hpp"
 #include "omnigen/fit_log_io.hpp"
 #include <nlohmann/json.hpp>
 
@@ -33,6 +35,7 @@ const char* kFitUsage =
     "usage: omnisim fit --model M --log F.csv [--log F2.csv ...] [--map F.yaml] --free p1,p2,...|none\n"
     "                   [--validate F.csv ...] [--set k=v,...] [--segment SECONDS] [--max-iterations N]\n"
     "                   [--robust | --huber K] [--plot F.png|F.svg] [--progress | --quiet] [--json]\n"
+    "                   [--inputs-from SECONDS] [--save-predictions DIR]\n"
     "  M: a compiled-in model (omnisim list) or the path of a spec (derived, compiled and cached on first use).\n"
     "  Fits the free parameters (masses, inertias, friction, motor constants) to logged runs: equation error on\n"
     "  the regressor for a start, then output error with Ceres (multiple shooting). --map renames columns and\n"
@@ -41,6 +44,10 @@ const char* kFitUsage =
     "  --free none fits nothing: the parameters as given (--set) are evaluated on the logs and validated.\n"
     "  --robust rejects outliers (Huber loss beyond 3 noise sigmas, --huber K for another threshold; equation-\n"
     "  error rows beyond 4 RMS dropped). --plot draws logged versus predicted signals for every log.\n"
+    "  Predicted inputs: per log, the inputs the fitted model needs for the smoothed logged motion (inverse\n"
+    "  dynamics through friction and actuators) against the logged ones (RMS, R^2), from --inputs-from seconds\n"
+    "  after each log's start (default 0). --save-predictions DIR writes DIR/<log stem>.csv per log: t, each\n"
+    "  signal and <signal>_pred (open loop for --validate logs), each input and <input>_pred.\n"
     "  Progress: a line per iteration on stderr once the fit runs longer than 2 s (--progress: from the start,\n"
     "  --quiet: never).\n";
 
@@ -127,6 +134,53 @@ std::string dirty_text(const omnigen::FitLog& log) {
   return s.empty() ? s : " (" + s.substr(1, s.size() - 2) + ")";
 }
 
+Json input_json(const omnigen::InputPrediction& p) {
+  Json j = Json::object();
+  for (const auto& [n, v] : p.fit) j[n] = {{"rms", rounded(v.rms)}, {"r2", rounded(v.r2)}};
+  return j;
+}
+
+std::string text_inputs(const omnigen::InputPrediction& p) {
+  std::string s;
+  for (const auto& [n, v] : p.fit) s += "    " + n + ": RMS " + num(v.rms) + ", R^2 " + num(v.r2) + "\n";
+  return s + "    all inputs together: RMS " + num(p.pooled.rms) + ", R^2 " + num(p.pooled.r2) + " (" +
+         std::to_string(p.pooled.samples) + " samples)\n";
+}
+
+// DIR/<stem>.csv: t, each signal and <signal>_pred, each input and <input>_pred, one row per log row; a value
+// the prediction does not have at that row (between the compared samples, a missing reading) is empty.
+void save_predictions(const std::string& dir, const omnigen::FitLog& log, const omnigen::FitTrace& signals, const omnigen::InputPrediction& inputs) {
+  std::map<int, size_t> srow, irow;
+  for (size_t k = 0; k < signals.rows.size(); ++k) srow[signals.rows[k]] = k;
+  for (size_t k = 0; k < inputs.trace.rows.size(); ++k) irow[inputs.trace.rows[k]] = k;
+  std::ostringstream f;
+  f.precision(10);
+  f << "t";
+  for (const auto& n : signals.signals) f << "," << n << "," << n << "_pred";
+  for (const auto& n : inputs.trace.signals) f << "," << n << "," << n << "_pred";
+  f << "\n";
+  auto cell = [&](bool have, double v) {
+    f << ",";
+    if (have && std::isfinite(v)) f << v;
+  };
+  for (size_t j = 0; j < log.size(); ++j) {
+    f << log.t[j];
+    const auto s = srow.find(static_cast<int>(j));
+    for (size_t g = 0; g < signals.signals.size(); ++g) {
+      const bool have = !log.is_missing(signals.signals[g], j);
+      cell(have && log.has(signals.signals[g]), log.has(signals.signals[g]) ? log.at(signals.signals[g])[j] : 0.0);
+      cell(have && s != srow.end(), s != srow.end() ? signals.predicted[g][s->second] : 0.0);
+    }
+    const auto i = irow.find(static_cast<int>(j));
+    for (size_t g = 0; g < inputs.trace.signals.size(); ++g) {
+      cell(!log.is_missing(inputs.trace.signals[g], j), log.at(inputs.trace.signals[g])[j]);
+      cell(i != irow.end(), i != irow.end() ? inputs.trace.predicted[g][i->second] : 0.0);
+    }
+    f << "\n";
+  }
+  omnigen::write_file_atomically(std::filesystem::path(dir) / (std::filesystem::path(log.file).stem().string() + ".csv"), f.str());
+}
+
 // Writes each trace as t, then logged and predicted per signal, into a scratch folder and draws them. A sample
 // without a reading (logs[L] marks it missing) is written as NaN: gnuplot leaves a gap there.
 void plot_traces(const std::vector<omnigen::FitTrace>& traces, const std::vector<const omnigen::FitLog*>& logs_of, size_t n_training,
@@ -166,7 +220,8 @@ void plot_traces(const std::vector<omnigen::FitTrace>& traces, const std::vector
 
 int cmd_fit(const std::vector<std::string>& argv) {
   try {
-    std::string model, map_file, plot;
+    std::string model, map_file, plot, save_dir;
+    double inputs_from = 0;
     std::vector<std::string> logs, free, sets, validate;
     bool json = false, progress = false, quiet = false;
     double segment = 2.0, huber = 0;
@@ -196,6 +251,14 @@ int cmd_fit(const std::vector<std::string>& argv) {
         if (v.empty() || *end != '\0' || !(huber > 0) || !std::isfinite(huber))
           throw Usage("--huber expects a positive threshold in noise sigmas, got '" + v + "'");
       } else if (a == "--plot") plot = value();
+      else if (a == "--save-predictions") save_dir = value();
+      else if (a == "--inputs-from") {
+        const std::string v = value();
+        char* end = nullptr;
+        inputs_from = std::strtod(v.c_str(), &end);
+        if (v.empty() || *end != '\0' || !(inputs_from >= 0) || !std::isfinite(inputs_from))
+          throw Usage("--inputs-from expects a non-negative time in seconds, got '" + v + "'");
+      }
       else if (a == "--help" || a == "-h") return std::cout << kFitUsage, 0;
       else throw Usage("unknown option '" + a + "'");
     }
@@ -205,6 +268,8 @@ int cmd_fit(const std::vector<std::string>& argv) {
     const bool no_fit = free.size() == 1 && free[0] == "none";
     if (no_fit) free.clear();
     if (progress && quiet) throw Usage("--progress and --quiet exclude each other");
+    if (!save_dir.empty() && !std::filesystem::is_directory(save_dir))
+      throw Usage("--save-predictions: '" + save_dir + "' is not an existing folder");
     if (!plot.empty()) {
       try {
         omnisim::check_plot_path(plot);
@@ -268,7 +333,15 @@ int cmd_fit(const std::vector<std::string>& argv) {
       open_traces.push_back(open.back().trace);
       restart.push_back(omnigen::predict_log(*m, log, r.params, opt));
     }
+    // Predicted inputs of every log (fitted and held out), at the estimate.
+    std::vector<omnigen::InputPrediction> fit_inputs, held_inputs;
+    std::vector<const omnigen::FitTrace*> held_input_traces;
+    for (const auto& log : data) fit_inputs.push_back(omnigen::predict_inputs(*m, log, r.params, inputs_from));
+    for (const auto& log : held) held_inputs.push_back(omnigen::predict_inputs(*m, log, r.params, inputs_from));
+    for (const auto& p : held_inputs) held_input_traces.push_back(&p.trace);
 
+    const std::string inputs_when = " (inverse dynamics along the smoothed logged motion" +
+                                    (inputs_from > 0 ? ", t >= " + num(inputs_from) + " s" : std::string()) + ")";
     std::ostringstream o;
     if (json) {  // nlohmann::json escapes every string; a file name that is not UTF-8 gets U+FFFD (replace)
       Json j;
@@ -288,14 +361,18 @@ int cmd_fit(const std::vector<std::string>& argv) {
       j["fit"] = Json::array();
       for (size_t L = 0; L < data.size(); ++L)
         j["fit"].push_back({{"file", logs[L]}, {"signals", fit_json(omnigen::trace_fit(r.traces[L], data[L]), true)},
-                            {"dropped_rows", data[L].dropped_rows}, {"missing_samples", missing_json(data[L])}});
+                            {"inputs", input_json(fit_inputs[L])}, {"dropped_rows", data[L].dropped_rows},
+                            {"missing_samples", missing_json(data[L])}});
       j["validation"] = Json::array();
       for (size_t L = 0; L < held.size(); ++L) {
-        Json v = {{"file", validate[L]}, {"signals", fit_json(open[L].signals, true)}, {"diverged", open[L].diverged},
+        Json v = {{"file", validate[L]}, {"signals", fit_json(open[L].signals, true)}, {"inputs", input_json(held_inputs[L])}, {"diverged", open[L].diverged},
                   {"dropped_rows", held[L].dropped_rows}, {"missing_samples", missing_json(held[L])}, {"segment_restart", Json::object()}};
         for (const auto& [n, x] : restart[L].rms) v["segment_restart"][n] = {{"rms", rounded(x)}};
         j["validation"].push_back(v);
       }
+      const omnigen::SignalFit pooled_inputs = omnigen::pooled_signal_fit(held_input_traces);
+      if (!held.empty()) j["validation_inputs_pooled"] = {{"rms", rounded(pooled_inputs.rms)}, {"r2", rounded(pooled_inputs.r2)}, {"samples", pooled_inputs.samples}};
+      j["inputs_from"] = rounded(inputs_from);
       j["iterations"] = r.iterations;
       j["converged"] = r.converged;
       j["message"] = r.message;
@@ -325,6 +402,7 @@ int cmd_fit(const std::vector<std::string>& argv) {
       o << "\n";
       for (size_t L = 0; L < data.size(); ++L) {
         o << "fit log " << logs[L] << dirty_text(data[L]) << ", segment restart:\n" << text_fit(omnigen::trace_fit(r.traces[L], data[L]));
+        o << "  predicted inputs" << inputs_when << ":\n" << text_inputs(fit_inputs[L]);
       }
       for (size_t L = 0; L < held.size(); ++L) {
         o << "validation " << validate[L] << dirty_text(held[L]) << ", open loop from the first sample" << (open[L].diverged ? " (DIVERGED)" : "")
@@ -332,10 +410,20 @@ int cmd_fit(const std::vector<std::string>& argv) {
         o << "  segment restart RMS (not a prediction):";
         for (const auto& [n, v] : restart[L].rms) o << " " << n << " " << num(v);
         o << "\n";
+        o << "  predicted inputs" << inputs_when << ":\n" << text_inputs(held_inputs[L]);
+      }
+      if (!held.empty()) {
+        const omnigen::SignalFit p = omnigen::pooled_signal_fit(held_input_traces);
+        o << "validation, predicted inputs" << inputs_when << ", pooled over " << held.size() << " log(s) and every input: RMS "
+          << num(p.rms) << ", R^2 " << num(p.r2) << " (" << p.samples << " samples)\n";
       }
       if (held.size() > 1) o << "validation, open loop, pooled over " << held.size() << " logs:\n" << text_fit(pooled_fit(open_traces, held));
     }
     std::cout << (json ? o.str() : for_terminal(o.str())) << std::flush;
+    if (!save_dir.empty()) {
+      for (size_t L = 0; L < data.size(); ++L) save_predictions(save_dir, data[L], r.traces[L], fit_inputs[L]);
+      for (size_t L = 0; L < held.size(); ++L) save_predictions(save_dir, held[L], open[L].trace, held_inputs[L]);
+    }
     if (!plot.empty()) {
       std::vector<omnigen::FitTrace> traces = r.traces;
       traces.insert(traces.end(), open_traces.begin(), open_traces.end());
