@@ -16,3 +16,5 @@ columns:
 # exactly 0 (no reading, not a heading of 0): those rows are dropped, those yaw samples marked missing.
 non_increasing_times: drop
 missing: [{columns: [ax, ay, alpha], when: 0}]
+# The fit docs/fit.md recommends for these runs (the command line overrides each key): robust, J0, kt, Ra, cf free.
+fit: {free: [J0, kt, Ra, cf], robust: true}

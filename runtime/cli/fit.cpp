@@ -39,8 +39,10 @@ const char* kFitUsage =
     "  M: a compiled-in model (omnisim list) or the path of a spec (derived, compiled and cached on first use).\n"
     "  Fits the free parameters (masses, inertias, friction, motor constants) to logged runs: equation error on\n"
     "  the regressor for a start, then output error with Ceres (multiple shooting). --map renames columns and\n"
-    "  converts units (see docs/fit.md). --validate (repeatable) simulates each held-out log open loop from its\n"
-    "  first sample under its logged inputs (RMS, NRMSE fit, R^2 per signal; the segment-restart RMS besides).\n"
+    "  converts units (see docs/fit.md); its fit: {free, set, robust, segment} block is the recommended fit,\n"
+    "  used for each of --free, --set (entry by entry), --robust and --segment not given. --validate\n"
+    "  (repeatable) simulates each held-out log open loop from its first sample under its logged inputs (RMS,\n"
+    "  NRMSE fit, R^2 per signal; the segment-restart RMS besides).\n"
     "  --free none fits nothing: the parameters as given (--set) are evaluated on the logs and validated.\n"
     "  --robust rejects outliers (Huber loss beyond 3 noise sigmas, --huber K for another threshold; equation-\n"
     "  error rows beyond 4 RMS dropped). --plot draws logged versus predicted signals for every log.\n"
@@ -223,7 +225,7 @@ int cmd_fit(const std::vector<std::string>& argv) {
     std::string model, map_file, plot, save_dir;
     double inputs_from = 0;
     std::vector<std::string> logs, free, sets, validate;
-    bool json = false, progress = false, quiet = false;
+    bool json = false, progress = false, quiet = false, free_given = false, robust_given = false, segment_given = false;
     double segment = 2.0, huber = 0;
     int max_iterations = 100;
     for (size_t i = 0; i < argv.size(); ++i) {
@@ -235,19 +237,20 @@ int cmd_fit(const std::vector<std::string>& argv) {
       if (a == "--model") model = value();
       else if (a == "--log") logs.push_back(value());
       else if (a == "--map") map_file = value();
-      else if (a == "--free") free = split(value(), ',');
+      else if (a == "--free") free = split(value(), ','), free_given = true;
       else if (a == "--validate") validate.push_back(value());
       else if (a == "--set") sets = split(value(), ',');
-      else if (a == "--segment") segment = std::stod(value());
+      else if (a == "--segment") segment = std::stod(value()), segment_given = true;
       else if (a == "--max-iterations") max_iterations = std::stoi(value());
       else if (a == "--json") json = true;
       else if (a == "--progress") progress = true;
       else if (a == "--quiet") quiet = true;
-      else if (a == "--robust") huber = 3;
+      else if (a == "--robust") huber = 3, robust_given = true;
       else if (a == "--huber") {
         const std::string v = value();
         char* end = nullptr;
         huber = std::strtod(v.c_str(), &end);
+        robust_given = true;
         if (v.empty() || *end != '\0' || !(huber > 0) || !std::isfinite(huber))
           throw Usage("--huber expects a positive threshold in noise sigmas, got '" + v + "'");
       } else if (a == "--plot") plot = value();
@@ -264,9 +267,6 @@ int cmd_fit(const std::vector<std::string>& argv) {
     }
     if (model.empty()) throw Usage("fit expects --model M");
     if (logs.empty()) throw Usage("fit expects at least one --log F.csv");
-    if (free.empty()) throw Usage("fit expects --free p1,p2,... (the parameters to estimate) or --free none");
-    const bool no_fit = free.size() == 1 && free[0] == "none";
-    if (no_fit) free.clear();
     if (progress && quiet) throw Usage("--progress and --quiet exclude each other");
     if (!save_dir.empty() && !std::filesystem::is_directory(save_dir))
       throw Usage("--save-predictions: '" + save_dir + "' is not an existing folder");
@@ -282,7 +282,19 @@ int cmd_fit(const std::vector<std::string>& argv) {
     const omnigen::AnyModel* m = &omnisim::model_named(model, "quasi");
     if (!m->regressor || !m->jac_p || m->surface != "plane")
       throw Usage("model '" + model + "' has no inertial-parameter regressor: fit takes a vehicle on the plane");
+    // The mapping's recommended fit (its `fit:` block) for each option the command line does not give.
+    omnigen::LogMapping mapping;
+    const bool mapped = !map_file.empty();
+    if (mapped) mapping = omnigen::read_mapping(map_file, *m);
+    const omnigen::LogMapping::FitDefaults& fd = mapping.fit;
+    if (!free_given && fd.has_free) free = fd.free.empty() ? std::vector<std::string>{"none"} : fd.free;
+    if (free.empty()) throw Usage("fit expects --free p1,p2,... (the parameters to estimate) or --free none (or a mapping whose fit: block has free)");
+    const bool no_fit = free.size() == 1 && free[0] == "none";
+    if (no_fit) free.clear();
+    if (!robust_given && fd.has_robust) huber = fd.robust ? 3 : 0;
+    if (!segment_given && fd.has_segment) segment = fd.segment;
     std::vector<double> reference = m->default_params;
+    for (const auto& [name, v] : fd.set) reference[static_cast<size_t>(m->param(name))] = v;
     for (const auto& kv : sets) {
       const auto eq = kv.find('=');
       const int k = eq == std::string::npos ? -1 : m->param(kv.substr(0, eq));
@@ -295,9 +307,6 @@ int cmd_fit(const std::vector<std::string>& argv) {
         for (const auto& n : m->param_names) p += (p.empty() ? "" : ", ") + n;
         throw Usage("--free: unknown parameter '" + f + "' (parameters of " + m->name + ": " + p + ")");
       }
-    omnigen::LogMapping mapping;
-    const bool mapped = !map_file.empty();
-    if (mapped) mapping = omnigen::read_mapping(map_file, *m);
     std::vector<omnigen::FitLog> data;
     for (const auto& f : logs) data.push_back(omnigen::read_fit_log(f, *m, mapped ? &mapping : nullptr));
     std::vector<omnigen::FitLog> held;

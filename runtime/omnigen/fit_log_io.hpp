@@ -72,6 +72,16 @@ struct LogMapping {
   int units_row = 0;        // the header row holding units (0: none)
   bool drop_non_increasing = false;  // non_increasing_times: drop
   std::vector<MissingRule> missing;
+  // fit: {free: [p1, p2] | none, set: {p: value}, robust: true, segment: 2}: the fit the mapping was made for
+  // (omnisim fit uses each key the command line does not give; --set entries override `set` entry by entry).
+  struct FitDefaults {
+    bool has_free = false;
+    std::vector<std::string> free;  // empty with has_free: none
+    std::vector<std::pair<std::string, double>> set;
+    bool has_robust = false, robust = false;
+    bool has_segment = false;
+    double segment = 2;
+  } fit;
 };
 
 namespace fitio {
@@ -241,6 +251,68 @@ inline LogMapping read_mapping(const std::string& path, const AnyModel& m) {
                      (n.IsScalar() ? n.Scalar() : std::string(n.IsMap() ? "a mapping" : "a list")) + "'");
     return static_cast<int>(v);
   };
+  // fit: the recommended fit; parameter names are checked against the model here.
+  auto parameter_named = [&](const YAML::Node& n, const std::string& field) {
+    if (!n.IsScalar() || m.param(n.Scalar()) < 0) {
+      std::string ps;
+      for (const auto& q : m.param_names) ps += (ps.empty() ? "" : ", ") + q;
+      throw LogError(fitio::where(path, n) + "field '" + field + "': expected a parameter of " + m.name + " (" + ps + "), got '" +
+                     (n.IsScalar() ? n.Scalar() : std::string(n.IsMap() ? "a mapping" : "a list")) + "'");
+    }
+    return n.Scalar();
+  };
+  auto read_fit_defaults = [&](const YAML::Node& f) {
+    if (!f.IsMap()) throw LogError(fitio::where(path, f) + "field 'fit': expected a mapping with keys free, set, robust, segment");
+    LogMapping::FitDefaults& d = map.fit;
+    for (auto e = f.begin(); e != f.end(); ++e) {
+      const std::string key = e->first.Scalar(), field = "fit." + key;
+      const YAML::Node v = e->second;
+      if (key == "free") {
+        d.has_free = true;
+        if (v.IsScalar() && v.Scalar() == "none") continue;
+        if (!v.IsSequence() || v.size() == 0)
+          throw LogError(fitio::where(path, v) + "field 'fit.free': expected a list of parameters [p1, p2, ...] or none");
+        for (const auto& q : v) d.free.push_back(parameter_named(q, field));
+      } else if (key == "set") {
+        if (!v.IsMap()) throw LogError(fitio::where(path, v) + "field 'fit.set': expected a mapping parameter: value");
+        for (auto q = v.begin(); q != v.end(); ++q) {
+          const std::string name = parameter_named(q->first, field);
+          double x = 0;
+          bool ok = q->second.IsScalar();
+          if (ok) try {
+              x = q->second.as<double>();
+            } catch (const YAML::Exception&) {
+              ok = false;
+            }
+          if (!ok || !std::isfinite(x))
+            throw LogError(fitio::where(path, q->second) + "field 'fit.set." + name + "': expected a number (in SI units), got '" +
+                           (q->second.IsScalar() ? q->second.Scalar() : std::string(q->second.IsMap() ? "a mapping" : "a list")) + "'");
+          d.set.emplace_back(name, x);
+        }
+      } else if (key == "robust") {
+        bool ok = v.IsScalar();
+        if (ok) try {
+            d.robust = v.as<bool>();
+          } catch (const YAML::Exception&) {
+            ok = false;
+          }
+        if (!ok) throw LogError(fitio::where(path, v) + "field 'fit.robust': expected true or false, got '" + (v.IsScalar() ? v.Scalar() : std::string("a collection")) + "'");
+        d.has_robust = true;
+      } else if (key == "segment") {
+        bool ok = v.IsScalar();
+        if (ok) try {
+            d.segment = v.as<double>();
+          } catch (const YAML::Exception&) {
+            ok = false;
+          }
+        if (!ok || !(d.segment > 0) || !std::isfinite(d.segment))
+          throw LogError(fitio::where(path, v) + "field 'fit.segment': expected a positive number of seconds, got '" + (v.IsScalar() ? v.Scalar() : std::string("a collection")) + "'");
+        d.has_segment = true;
+      } else {
+        throw LogError(fitio::where(path, e->first) + "field '" + field + "': unknown key (valid keys: free, set, robust, segment)");
+      }
+    }
+  };
   YAML::Node names_row, units_row;
   bool has_names_row = false, has_units_row = false;
   std::vector<YAML::Node> rule_at;  // each missing rule, for the error below
@@ -358,9 +430,11 @@ inline LogMapping read_mapping(const std::string& path, const AnyModel& m) {
         rule_at.push_back(r);
         map.missing.push_back(rule);
       }
+    } else if (k == "fit") {
+      read_fit_defaults(v);
     } else if (k != "description") {
       throw LogError(fitio::where(path, it->first) + "field '" + k +
-                     "': unknown key (valid keys: time, columns, delimiter, header_rows, names_row, units_row, max_gap, non_increasing_times, missing, description)");
+                     "': unknown key (valid keys: time, columns, delimiter, header_rows, names_row, units_row, max_gap, non_increasing_times, missing, fit, description)");
     }
   }
   // A missing rule must concern a measured signal: one of its columns mapped (as column or sign_from) to a

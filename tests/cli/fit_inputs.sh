@@ -1,5 +1,6 @@
 #!/bin/bash
-# omnisim fit: predicted inputs (inverse dynamics along the smoothed logged motion) and --save-predictions. Logs
+# omnisim fit: predicted inputs (inverse dynamics along the smoothed logged motion), --save-predictions and the
+# mapping's fit: block. Logs
 # simulated by omnisim itself (kiwi3 under smooth torques that vary in time): with the true parameters the torques
 # the motion needs are the logged ones, up to the smoothing of the logged rates (cubic fits over +-50 ms of a
 # motion whose inputs vary on a 0.5 s scale: well under 1 % of the torque amplitude).
@@ -33,4 +34,26 @@ ls -a "$tmp/pred" | grep -q 'tmp' && { echo "FAIL: --save-predictions left a tem
 expect 0 '"inputs_from":2.0' -- "$omnisim" fit --model kiwi3 --log "$tmp/a.csv" --free none --json --inputs-from 2
 expect 2 "--inputs-from expects a non-negative time in seconds, got '-1'" -- "$omnisim" fit --model kiwi3 --log "$tmp/a.csv" --free none --inputs-from -1
 expect 2 "--save-predictions: '$tmp/none' is not an existing folder" -- "$omnisim" fit --model kiwi3 --log "$tmp/a.csv" --free none --save-predictions "$tmp/none"
+# A mapping's fit: block is the recommended fit: used where the command line gives nothing, overridden where it does.
+printf 'fit:\n  free: [m0, J0]\n  set: {m0: 2.0}\n  robust: true\n  segment: 1.5\n' > "$tmp/fit.yaml"
+expect 0 '"estimates":{"m0":[0-9.e+-]*,"J0":' -- "$omnisim" fit --model kiwi3 --log "$tmp/a.csv" --map "$tmp/fit.yaml" --json
+grep -q '"outliers":{"huber":3.0' "$tmp/out" || { echo "FAIL: fit.robust not applied"; cat "$tmp/out"; fail=1; }
+expect 0 '"estimates":{"J0":[0-9.e+-]*},' -- "$omnisim" fit --model kiwi3 --log "$tmp/a.csv" --map "$tmp/fit.yaml" --free J0 --json
+printf 'fit:\n  free: none\n' > "$tmp/none.yaml"
+expect 0 '"message":"nothing fitted (--free none)"' -- "$omnisim" fit --model kiwi3 --log "$tmp/a.csv" --map "$tmp/none.yaml" --json
+# --set overrides the block's set entry by entry: m0 = 2.0 from the block, then 2.4 (the truth) from --set; with
+# nothing free the inputs are then predicted as logged.
+printf 'fit:\n  free: none\n  set: {m0: 2.0, J0: 0.03}\n' > "$tmp/set.yaml"
+expect 0 '"inputs":{"tau_w1":{"rms":' -- "$omnisim" fit --model kiwi3 --log "$tmp/a.csv" --map "$tmp/set.yaml" --set m0=2.4 --json
+grep -o '"tau_w1":{"rms":[^,]*' "$tmp/out" | awk -F: '{ if (!($3 < 5e-4)) { print "FAIL: --set did not override fit.set: rms " $3; exit 1 } }' || fail=1
+for bad in "free: [mass]|2:10: error: field 'fit.free': expected a parameter of kiwi3" "free: 3|2:9: error: field 'fit.free': expected a list of parameters" \
+           "set: {m0: heavy}|2:13: error: field 'fit.set.m0': expected a number" "set: {mass: 1}|2:9: error: field 'fit.set': expected a parameter" \
+           "robust: maybe|2:11: error: field 'fit.robust': expected true or false" "segment: -1|2:12: error: field 'fit.segment': expected a positive number" \
+           "segmnt: 2|2:3: error: field 'fit.segmnt': unknown key (valid keys: free, set, robust, segment)"; do
+  printf 'fit:\n  %s\n' "${bad%%|*}" > "$tmp/bad.yaml"
+  expect 2 "bad.yaml:${bad#*|}" -- "$omnisim" fit --model kiwi3 --log "$tmp/a.csv" --map "$tmp/bad.yaml" --json
+done
+printf 'fit: [m0]\n' > "$tmp/bad.yaml"
+expect 2 "bad.yaml:1:6: error: field 'fit': expected a mapping with keys free, set, robust, segment" -- "$omnisim" fit --model kiwi3 --log "$tmp/a.csv" --map "$tmp/bad.yaml"
+expect 2 "fit expects --free p1,p2,... (the parameters to estimate) or --free none" -- "$omnisim" fit --model kiwi3 --log "$tmp/a.csv"
 exit $fail
