@@ -29,6 +29,6 @@ find_package(Ceres REQUIRED)
 # Identification (omnigen/fit.hpp, fit_log_io.hpp): the runtime with Ceres and yaml-cpp (the log mappings).
 add_library(omnigen_fit INTERFACE)
 target_link_libraries(omnigen_fit INTERFACE omnigen_runtime Ceres::ceres yaml-cpp)
-target_sources(omnisim PRIVATE cli/fit.cpp)
+target_sources(omnisim PRIVATE cli/fit.cpp cli/slip.cpp)
 target_link_libraries(omnisim PRIVATE omnigen_fit)
 # The real robots of docs/fit.md are fitted by spec path (omnisim fit --model docs/fit/robotino.yaml).

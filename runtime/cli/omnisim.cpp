@@ -24,6 +24,7 @@
 #include "omnigen/track.hpp"
 #include "options.hpp"
 #include "fit.hpp"
+#include "slip.hpp"
 #include "output.hpp"
 #include "safe_text.hpp"
 
@@ -49,6 +50,7 @@ const char* kUsage =
     "             loop (computed torque + PD) from an initial state off the trajectory\n"
     "  fit        fit parameters (masses, inertias, friction, motor constants) to logged runs: equation error,\n"
     "             then output error with Ceres; standard errors, base parameters, --validate on held-out logs\n"
+    "  slip       per log, the body travel the wheels claim against an external pose (camera): slip in %\n"
     "  --version, --help\n"
     "\n"
     "Names (docs/conventions.md): states x, y, phi, v1, v2, omega (quasi) or x, y, phi, rate_<wheel>... (chaplygin,\n"
@@ -473,6 +475,7 @@ int main(int argc, char** argv) {
     if (args[0] == "simulate") return help ? (std::cout << kSimulateUsage << kModelHelp, 0) : cmd_simulate(rest);
     if (args[0] == "plan") return help ? (std::cout << kPlanUsage << kModelHelp, 0) : cmd_plan(rest);
     if (args[0] == "fit") return cmd_fit(rest);
+    if (args[0] == "slip") return cmd_slip(rest);
     throw BadInput("unknown command '" + args[0] + "' (omnisim --help lists them)");
   } catch (const BadInput& e) {  // messages quote file names, log headers and options: escaped for the terminal
     std::cerr << "omnisim: " << safe_text::for_terminal(e.what()) << "\n";

@@ -56,4 +56,19 @@ done
 printf 'fit: [m0]\n' > "$tmp/bad.yaml"
 expect 2 "bad.yaml:1:6: error: field 'fit': expected a mapping with keys free, set, robust, segment" -- "$omnisim" fit --model kiwi3 --log "$tmp/a.csv" --map "$tmp/bad.yaml"
 expect 2 "fit expects --free p1,p2,... (the parameters to estimate) or --free none" -- "$omnisim" fit --model kiwi3 --log "$tmp/a.csv"
+# omnisim slip: the same log read through a wheel mapping and a pose mapping. A simulated run slips by 0 (the pose
+# integrated from the rates by trapezoids at 10 ms against the simulated one: within 0.2 %); its pose scaled by
+# 0.7 slips by 30 %.
+"$omnisim" simulate --model kiwi3 --input tau_w1=0.05,tau_w2=-0.02,tau_w3=0.03 --t-end 3 --dt 0.01 -o "$tmp/s.csv" > /dev/null 2>&1 || fail=1
+awk -F, 'NR == 1 { print $0 ",tau_w1,tau_w2,tau_w3"; next } { print $0 ",0.05,-0.02,0.03" }' "$tmp/s.csv" > "$tmp/slog.csv"
+printf 'description: as logged\n' > "$tmp/plain.yaml"
+printf 'columns:\n  x: {column: x, scale: 0.7}\n  y: {column: y, scale: 0.7}\n' > "$tmp/scaled.yaml"
+expect 0 '"slip":' -- "$omnisim" slip --model kiwi3 --log "$tmp/slog.csv" --map "$tmp/plain.yaml" --pose-map "$tmp/plain.yaml" --json
+grep -o '"slip":[^,]*' "$tmp/out" | awk -F: '{ if (!($2 > -0.002 && $2 < 0.002)) { print "FAIL: slip of a simulated run " $2; exit 1 } }' || fail=1
+expect 0 '"slip":' -- "$omnisim" slip --model kiwi3 --log "$tmp/slog.csv" --map "$tmp/plain.yaml" --pose-map "$tmp/scaled.yaml" --json
+grep -o '"slip":[^,]*' "$tmp/out" | awk -F: '{ if (!($2 > 0.298 && $2 < 0.302)) { print "FAIL: slip of a pose scaled by 0.7: " $2; exit 1 } }' || fail=1
+expect 0 'wheels 0.86[0-9]* m, pose 0.60[0-9]* m in 3 s: slip [23][09]' -- "$omnisim" slip --model kiwi3 --log "$tmp/slog.csv" --map "$tmp/plain.yaml" --pose-map "$tmp/scaled.yaml"
+cut -d, -f1,5-13,23- "$tmp/slog.csv" > "$tmp/nopose.csv"
+expect 2 "has no x, y and phi" -- "$omnisim" slip --model kiwi3 --log "$tmp/nopose.csv" --map "$tmp/plain.yaml" --pose-map "$tmp/plain.yaml"
+expect 2 "slip expects --model, at least one --log, --map and --pose-map" -- "$omnisim" slip --model kiwi3 --log "$tmp/slog.csv" --map "$tmp/plain.yaml"
 exit $fail
