@@ -305,3 +305,8 @@ foreach(name body_friction3)
 endforeach()
 # Predicted inputs and --save-predictions (issue 16).
 add_test(NAME cli_fit_inputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fit_inputs.sh $<TARGET_FILE:omnisim>)
+# The body-friction headers are byte-identical over 10 processes (every formalism that takes them).
+add_test(NAME generated_deterministic_body_friction COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/emit/deterministic.sh $<TARGET_FILE:omnigen>
+  ${CMAKE_CURRENT_SOURCE_DIR}/data/body_friction3.yaml ${CMAKE_CURRENT_SOURCE_DIR}/data/body_friction_kiwi.yaml
+  "${CMAKE_CURRENT_SOURCE_DIR}/data/body_friction3.yaml:--formalism chaplygin" "${CMAKE_CURRENT_SOURCE_DIR}/data/body_friction3.yaml:--formalism pseudoinverse"
+  "${CMAKE_CURRENT_SOURCE_DIR}/data/body_friction3.yaml:--formalism pseudoinverse_nh" ${PROJECT_SOURCE_DIR}/docs/fit/robotino_body.yaml)
