@@ -3,6 +3,7 @@
 #include <string>
 
 #include "formalism/chaplygin.hpp"
+#include "symbolic/body_friction.hpp"
 
 namespace omnigen {
 
@@ -42,6 +43,14 @@ void show_plane(std::ostream& out, const Spec& spec, const PlaneEquations& eq, b
   print_matrix(out, "S (reduced mass matrix)", eq.qv.S, w, w, latex);
   print_matrix(out, "X0 (drift)", eq.qv.X0, w, {}, latex);
   print_matrix(out, "G (input matrix, columns tau_<wheel>)", eq.qv.G, w, taus, latex);
+  if (spec.platform.friction.present) {
+    // The body friction joins X0 in the emitted models (docs/fit.md, "Body friction").
+    const BodyFrictionSpec& f = spec.platform.friction;
+    const std::vector<ex> Q = body_friction_forces({f.coulomb.value, f.viscous.value, f.yaw_coulomb.value, f.yaw_viscous.value,
+                                                    f.eps.value, f.eps_yaw.value, tidy(v.com_x), tidy(v.com_y)},
+                                                   {v.v1, v.v2, v.omega});
+    print_matrix(out, "Q (body friction, platform.friction: S zdot = X0(z) + Q(z) + G tau)", GiNaC::matrix(3, 1, GiNaC::lst{Q[0], Q[1], Q[2]}), w, {}, latex);
+  }
   print_matrix(out, "B (wheel rates rate = B z)", eq.qv.B, wheels, w, latex);
   out << "reactions (Borisov Eq. 2.2): lambda_<wheel> = sum_j L[wheel, j] zdot_j - tau_<wheel>\n";
   print_matrix(out, "L", eq.qv.L, wheels, w, latex);

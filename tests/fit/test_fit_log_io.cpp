@@ -221,7 +221,7 @@ TEST_CASE("fit log io: each bad mapping key names file:line:column, the field an
   CHECK(omnigen::fitio::unit_factor("ns", "time") == doctest::Approx(1e-9).epsilon(1e-15));
   CHECK_FALSE(omnigen::fitio::unit_factor("rad", "duty"));  // an angle is not a duty cycle
   CHECK(map_error("k1.yaml", "delimeter: \";\"\n") ==
-        f + "k1.yaml:1:1: error: field 'delimeter': unknown key (valid keys: time, columns, delimiter, header_rows, names_row, units_row, max_gap, non_increasing_times, missing, description)");
+        f + "k1.yaml:1:1: error: field 'delimeter': unknown key (valid keys: time, columns, delimiter, header_rows, names_row, units_row, max_gap, non_increasing_times, missing, fit, description)");
 }
 
 TEST_CASE("fit log io: a gap longer than the mapping allows, a negative magnitude, a missing sign column") {
