@@ -35,7 +35,7 @@ const char* kFitUsage =
     "usage: omnisim fit --model M --log F.csv [--log F2.csv ...] [--map F.yaml] --free p1,p2,...|none\n"
     "                   [--validate F.csv ...] [--set k=v,...] [--segment SECONDS] [--max-iterations N]\n"
     "                   [--robust | --huber K] [--plot F.png|F.svg] [--progress | --quiet] [--json]\n"
-    "                   [--inputs-from SECONDS] [--save-predictions DIR]\n"
+    "                   [--inputs-from SECONDS] [--save-predictions DIR] [--equation-error]\n"
     "  M: a compiled-in model (omnisim list) or the path of a spec (derived, compiled and cached on first use).\n"
     "  Fits the free parameters (masses, inertias, friction, motor constants) to logged runs: equation error on\n"
     "  the regressor for a start, then output error with Ceres (multiple shooting). --map renames columns and\n"
@@ -50,6 +50,7 @@ const char* kFitUsage =
     "  dynamics through friction and actuators) against the logged ones (RMS, R^2), from --inputs-from seconds\n"
     "  after each log's start (default 0). --save-predictions DIR writes DIR/<log stem>.csv per log: t, each\n"
     "  signal and <signal>_pred (open loop for --validate logs), each input and <input>_pred.\n"
+    "  --equation-error stops after the equation error (least squares of the inputs' equations on the regressor).\n"
     "  Progress: a line per iteration on stderr once the fit runs longer than 2 s (--progress: from the start,\n"
     "  --quiet: never).\n";
 
@@ -228,6 +229,7 @@ int cmd_fit(const std::vector<std::string>& argv) {
     bool json = false, progress = false, quiet = false, free_given = false, robust_given = false, segment_given = false;
     double segment = 2.0, huber = 0;
     int max_iterations = 100;
+    bool equation_only = false;  // --equation-error: the least-squares fit on the regressor only (no output error)
     for (size_t i = 0; i < argv.size(); ++i) {
       const std::string& a = argv[i];
       auto value = [&]() -> std::string {
@@ -242,6 +244,7 @@ int cmd_fit(const std::vector<std::string>& argv) {
       else if (a == "--set") sets = split(value(), ',');
       else if (a == "--segment") segment = std::stod(value()), segment_given = true;
       else if (a == "--max-iterations") max_iterations = std::stoi(value());
+      else if (a == "--equation-error") equation_only = true;
       else if (a == "--json") json = true;
       else if (a == "--progress") progress = true;
       else if (a == "--quiet") quiet = true;
@@ -316,7 +319,7 @@ int cmd_fit(const std::vector<std::string>& argv) {
     opt.segment_seconds = segment;
     opt.progress = progress;
     opt.progress_after = quiet ? -1 : 2.0;
-    opt.max_iterations = max_iterations;
+    opt.max_iterations = equation_only ? 0 : max_iterations;
     opt.huber = huber;
     omnigen::FitReport r;
     if (no_fit) {
@@ -333,6 +336,7 @@ int cmd_fit(const std::vector<std::string>& argv) {
       for (const auto& [n, a] : acc) r.residual_rms[n] = std::sqrt(a.first / std::max(1, a.second));
     } else {
       r = omnigen::fit_parameters(*m, data, free, reference, opt);
+      if (equation_only) r.converged = true, r.message = "equation error only (--equation-error): the regressor's least squares, no output error";
     }
     std::vector<omnigen::OpenLoop> open;
     std::vector<omnigen::Prediction> restart;

@@ -56,6 +56,11 @@ done
 printf 'fit: [m0]\n' > "$tmp/bad.yaml"
 expect 2 "bad.yaml:1:6: error: field 'fit': expected a mapping with keys free, set, robust, segment" -- "$omnisim" fit --model kiwi3 --log "$tmp/a.csv" --map "$tmp/bad.yaml"
 expect 2 "fit expects --free p1,p2,... (the parameters to estimate) or --free none" -- "$omnisim" fit --model kiwi3 --log "$tmp/a.csv"
+# --equation-error: the regressor's least squares only, reported as such (m0 2.4, J0 0.03 within 0.5 % of this
+# noise-free log: the derivatives of the smoothed rates are what limits it).
+expect 0 '"message":"equation error only' -- "$omnisim" fit --model kiwi3 --log "$tmp/a.csv" --free m0,J0 --equation-error --json
+grep -o '"estimates":{"m0":[^,]*,"J0":[^}]*' "$tmp/out" | sed 's/.*"m0":\([^,]*\),"J0":\(.*\)/\1 \2/' |
+  awk '{ if (!($1 > 2.388 && $1 < 2.412 && $2 > 0.02985 && $2 < 0.03015)) { print "FAIL: --equation-error estimates " $0; exit 1 } }' || fail=1
 # omnisim slip: the same log read through a wheel mapping and a pose mapping. A simulated run slips by 0 (the pose
 # integrated from the rates by trapezoids at 10 ms against the simulated one: within 0.2 %); its pose scaled by
 # 0.7 slips by 30 %.
