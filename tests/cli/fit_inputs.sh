@@ -11,7 +11,10 @@ make_log() {  # $1 name, $2 phase: torques of 0.03-0.05 N m amplitude, sampled a
   awk -v ph="$2" 'BEGIN { print "t,tau_w1,tau_w2,tau_w3"; for (i = 0; i <= 300; i++) { t = i * 0.01;
     printf "%.2f,%.8f,%.8f,%.8f\n", t, 0.05 * sin(2 * t + ph), -0.03 + 0.02 * cos(3 * t), 0.03 * sin(1.3 * t + 1 + ph) } }' > "$tmp/$1_in.csv"
   "$omnisim" simulate --model kiwi3 --input-csv "$tmp/$1_in.csv" --t-end 3 --dt 0.01 -o "$tmp/$1_sim.csv" > /dev/null 2>&1 || fail=1
-  paste -d, "$tmp/$1_sim.csv" <(cut -d, -f2- "$tmp/$1_in.csv") > "$tmp/$1.csv"
+  # simulate writes the inputs it applied; without its angle_ columns the fit compares the wheel rates, whose
+  # predicted inputs need one derivative of the smoothed log, not two
+  awk -F, -v OFS=, '!n { for (i = 1; i <= NF; ++i) keep[i] = $i !~ /^angle_/; n = NF }
+    { s = ""; for (i = 1; i <= NF; ++i) if (keep[i]) s = s (s == "" ? "" : ",") $i; print s }' "$tmp/$1_sim.csv" > "$tmp/$1.csv"
 }
 make_log a 0
 make_log b 0.7
@@ -65,7 +68,7 @@ grep -o '"estimates":{"m0":[^,]*,"J0":[^}]*' "$tmp/out" | sed 's/.*"m0":\([^,]*\
 # integrated from the rates by trapezoids at 10 ms against the simulated one: within 0.2 %); its pose scaled by
 # 0.7 slips by 30 %.
 "$omnisim" simulate --model kiwi3 --input tau_w1=0.05,tau_w2=-0.02,tau_w3=0.03 --t-end 3 --dt 0.01 -o "$tmp/s.csv" > /dev/null 2>&1 || fail=1
-awk -F, 'NR == 1 { print $0 ",tau_w1,tau_w2,tau_w3"; next } { print $0 ",0.05,-0.02,0.03" }' "$tmp/s.csv" > "$tmp/slog.csv"
+cp "$tmp/s.csv" "$tmp/slog.csv"  # with the inputs applied
 printf 'description: as logged\n' > "$tmp/plain.yaml"
 printf 'columns:\n  x: {column: x, scale: 0.7}\n  y: {column: y, scale: 0.7}\n' > "$tmp/scaled.yaml"
 expect 0 '"slip":' -- "$omnisim" slip --model kiwi3 --log "$tmp/slog.csv" --map "$tmp/plain.yaml" --pose-map "$tmp/plain.yaml" --json
@@ -73,7 +76,7 @@ grep -o '"slip":[^,]*' "$tmp/out" | awk -F: '{ if (!($2 > -0.002 && $2 < 0.002))
 expect 0 '"slip":' -- "$omnisim" slip --model kiwi3 --log "$tmp/slog.csv" --map "$tmp/plain.yaml" --pose-map "$tmp/scaled.yaml" --json
 grep -o '"slip":[^,]*' "$tmp/out" | awk -F: '{ if (!($2 > 0.298 && $2 < 0.302)) { print "FAIL: slip of a pose scaled by 0.7: " $2; exit 1 } }' || fail=1
 expect 0 'wheels 0.86[0-9]* m, pose 0.60[0-9]* m in 3 s: slip [23][09]' -- "$omnisim" slip --model kiwi3 --log "$tmp/slog.csv" --map "$tmp/plain.yaml" --pose-map "$tmp/scaled.yaml"
-cut -d, -f1,5-13,23- "$tmp/slog.csv" > "$tmp/nopose.csv"
+cut -d, -f1,5- "$tmp/slog.csv" > "$tmp/nopose.csv"  # without x, y, phi
 expect 2 "has no x, y and phi" -- "$omnisim" slip --model kiwi3 --log "$tmp/nopose.csv" --map "$tmp/plain.yaml" --pose-map "$tmp/plain.yaml"
 expect 2 "slip expects --model, at least one --log, --map and --pose-map" -- "$omnisim" slip --model kiwi3 --log "$tmp/slog.csv" --map "$tmp/plain.yaml"
 exit $fail

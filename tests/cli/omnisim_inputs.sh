@@ -19,8 +19,22 @@ expect 0 "" -- "$omnisim" simulate --model "$root/specs/kiwi3.yaml" --input tau_
 grep -q "compiling" "$tmp/err" && { echo "FAIL: second run recompiled"; fail=1; }
 "$omnisim" simulate --model kiwi3 --input tau_w1=0.1 --t-end 1 --dt 0.5 -o "$tmp/c.csv"
 # The compiled-in model adds the contact columns (docs/contact.md), which the plugin table does not carry yet.
-ncol=$(head -1 "$tmp/a.csv" | awk -F, '{ print NF }')
-cmp -s "$tmp/a.csv" <(cut -d, -f1-"$ncol" "$tmp/c.csv") || { echo "FAIL: spec-path model differs from the compiled-in one"; fail=1; }
+# Compare without those columns (N_, Fx_, Fy_, util_<wheel>), wherever they sit.
+drop_contact() {
+  awk -F, -v OFS=, '/^#/ { print; next }
+    !n { for (i = 1; i <= NF; ++i) keep[i] = $i !~ /^(N|Fx|Fy|util)_/; n = NF }
+    { s = ""; for (i = 1; i <= NF; ++i) if (keep[i]) s = s (s == "" ? "" : ",") $i; print s }' "$1"
+}
+# The same header text, compiled by the cache (-O2) and by this build: equal to a few ulp (1e-13 relative), not
+# to the byte (the two compilations may round a product differently).
+paste -d'\n' <(drop_contact "$tmp/a.csv") <(drop_contact "$tmp/c.csv") | awk -F, '
+  NR % 2 { n = split($0, a, ","); next }
+  { if (NF != n) { bad = 1; exit }
+    for (i = 1; i <= NF; ++i) {
+      if (NR == 2) { if ($i != a[i]) bad = 1; continue }
+      d = $i - a[i]; s = ($i < 0 ? -$i : $i); if (s < 1) s = 1
+      if ((d < 0 ? -d : d) > 1e-13 * s) bad = 1 } }
+  END { exit bad }' || { echo "FAIL: spec-path model differs from the compiled-in one"; fail=1; }
 entry=$(ls -d "$tmp"/cache/*/ | head -1)
 for so in "$entry"/model-*.so; do echo "garbage" > "$so"; done
 expect 0 "stale or corrupt (.*); rebuilding" -- "$omnisim" eval --model "$root/specs/kiwi3.yaml" --state v1=1

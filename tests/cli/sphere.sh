@@ -21,7 +21,7 @@ head -1 "$tmp/run.csv" | grep -q "^t,omega1,omega2,omega3,gamma1,gamma2,gamma3,r
 [ "$(wc -l < "$tmp/run.csv")" = 4 ] || { echo "FAIL: simulate rows"; fail=1; }
 # Orientation and contact points (issue 18): q0..q3 (integrated alongside) and cx, cy, cz, lon, lat per wheel,
 # unit vectors on every row; lon = atan2(cy, cx), lat = asin(cz).
-head -1 "$tmp/run.csv" | grep -q ",q0,q1,q2,q3,cx_w1,cy_w1,cz_w1,lon_w1,lat_w1,cx_w2,.*,lon_w3,lat_w3$" ||
+head -1 "$tmp/run.csv" | grep -Eq ",q0,q1,q2,q3,cx_w1,cy_w1,cz_w1,lon_w1,lat_w1,cx_w2,.*,lon_w3,lat_w3(,|$)" ||
   { echo "FAIL: simulate header lacks the orientation and contact columns: $(head -1 "$tmp/run.csv")"; fail=1; }
 unit_check='
   NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
