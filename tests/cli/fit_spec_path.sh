@@ -37,8 +37,11 @@ grep -q '"model":"my_robot"' "$tmp/path.json" || { echo "FAIL: the spec-path fit
 numbers() { sed 's/"[^"]*"//g' "$1" | grep -oE '[-+]?[0-9][0-9.]*(e[-+]?[0-9]+)?'; }
 paste <(numbers "$tmp/bundled.json") <(numbers "$tmp/path.json") > "$tmp/pairs"
 [ "$(wc -l < "$tmp/pairs")" -ge 10 ] || { echo "FAIL: too few numbers in the reports"; cat "$tmp/bundled.json"; fail=1; }
-awk '{ a = $1; b = $2; d = a - b; if (d < 0) d = -d; m = (a < 0 ? -a : a); if (m < 1e-300) m = 1e-300;
-       if (NF != 2 || d > 1e-12 * m) { print "FAIL: compiled-in " a " vs spec path " b; bad = 1 } } END { exit bad }' "$tmp/pairs" || fail=1
+# 1e-12 relative, plus 1e-15 absolute: the residual figures of this noise-free fit sit at the rounding floor
+# (1e-14..1e-9), where two compilations of one header (the cache's c++ -O2, this build's flags, e.g. the sanitizers'
+# -O1) round differently (measured: 2e-19 apart).
+awk '{ a = $1; b = $2; d = a - b; if (d < 0) d = -d; m = (a < 0 ? -a : a);
+       if (NF != 2 || d > 1e-12 * m + 1e-15) { print "FAIL: compiled-in " a " vs spec path " b; bad = 1 } } END { exit bad }' "$tmp/pairs" || fail=1
 # The parameters the log was made with, to 1e-4 relative (noise-free log).
 grep -o '"m0":[0-9.e+-]*' "$tmp/path.json" | head -1 | awk -F: '{ if ($2 < 2.9997 || $2 > 3.0003) { print "FAIL: m0 = " $2; exit 1 } }' || fail=1
 grep -o '"J0":[0-9.e+-]*' "$tmp/path.json" | head -1 | awk -F: '{ if ($2 < 0.039996 || $2 > 0.040004) { print "FAIL: J0 = " $2; exit 1 } }' || fail=1
