@@ -109,19 +109,23 @@ add_test(NAME test_plan COMMAND omnigen_model_tests -sf=*test_plan.cpp,*test_spl
 # plan --max-utilisation: time scaling under the friction cones (docs/contact.md).
 add_test(NAME test_time_scaling COMMAND omnigen_model_tests -sf=*test_time_scaling.cpp)
 
-# Every committed header compiles on its own as C++17, warning-free, for double, float and ceres::Jet.
+# A header compiled on its own as C++17, warning-free, for double, float and ceres::Jet: an object library
+# standalone_<MODEL> built before CONSUMER, after the target MODELS that generates the header.
+function(omnigen_standalone_header MODEL MODELS CONSUMER)
+  configure_file(emit/header_standalone.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/standalone/${MODEL}.cpp @ONLY)
+  add_library(standalone_${MODEL} OBJECT ${CMAKE_CURRENT_BINARY_DIR}/standalone/${MODEL}.cpp)
+  add_dependencies(standalone_${MODEL} ${MODELS})
+  set_target_properties(standalone_${MODEL} PROPERTIES CXX_STANDARD 17 CXX_EXTENSIONS OFF)
+  target_compile_options(standalone_${MODEL} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  target_include_directories(standalone_${MODEL} PRIVATE ${PROJECT_SOURCE_DIR}/generated ${TEST_MODEL_DIR})
+  target_link_libraries(standalone_${MODEL} PRIVATE Ceres::ceres)
+  add_dependencies(${CONSUMER} standalone_${MODEL})
+endfunction()
+# Every committed header.
 file(GLOB GENERATED_HEADERS ${PROJECT_SOURCE_DIR}/generated/*.hpp)
 foreach(hdr ${GENERATED_HEADERS} ${TEST_MODEL_DIR}/zeidis2019_folded.hpp)
   get_filename_component(model ${hdr} NAME_WE)
-  set(MODEL ${model})
-  configure_file(emit/header_standalone.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/standalone/${model}.cpp @ONLY)
-  add_library(standalone_${model} OBJECT ${CMAKE_CURRENT_BINARY_DIR}/standalone/${model}.cpp)
-  add_dependencies(standalone_${model} test_models)
-  set_target_properties(standalone_${model} PROPERTIES CXX_STANDARD 17 CXX_EXTENSIONS OFF)
-  target_compile_options(standalone_${model} PRIVATE -Wall -Wextra -Wpedantic -Werror)
-  target_include_directories(standalone_${model} PRIVATE ${PROJECT_SOURCE_DIR}/generated ${TEST_MODEL_DIR})
-  target_link_libraries(standalone_${model} PRIVATE Ceres::ceres)
-  add_dependencies(omnigen_model_tests standalone_${model})
+  omnigen_standalone_header(${model} test_models omnigen_model_tests)
 endforeach()
 
 add_test(NAME generated_fresh COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-generated $<TARGET_FILE:omnigen>)
@@ -325,17 +329,7 @@ target_sources(omnigen_tests PRIVATE generator/test_body_friction_spec.cpp)
 add_test(NAME test_body_friction_spec COMMAND omnigen_tests -sf=*test_body_friction_spec.cpp)
 # Warning-free as C++17 on its own, like the committed headers (the quasi header; the Chaplygin one instantiated for
 # Jets takes over 10 min to compile on a loaded machine: its routines are checked by the test above).
-foreach(name body_friction3)
-  set(MODEL ${name})
-  configure_file(emit/header_standalone.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/standalone/${name}.cpp @ONLY)
-  add_library(standalone_${name} OBJECT ${CMAKE_CURRENT_BINARY_DIR}/standalone/${name}.cpp)
-  add_dependencies(standalone_${name} body_friction_test_models)
-  set_target_properties(standalone_${name} PROPERTIES CXX_STANDARD 17 CXX_EXTENSIONS OFF)
-  target_compile_options(standalone_${name} PRIVATE -Wall -Wextra -Wpedantic -Werror)
-  target_include_directories(standalone_${name} PRIVATE ${TEST_MODEL_DIR})
-  target_link_libraries(standalone_${name} PRIVATE Ceres::ceres)
-  add_dependencies(omnigen_body_friction_tests standalone_${name})
-endforeach()
+omnigen_standalone_header(body_friction3 body_friction_test_models omnigen_body_friction_tests)
 # Predicted inputs and --save-predictions (issue 16).
 add_test(NAME cli_fit_inputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fit_inputs.sh $<TARGET_FILE:omnisim>)
 # The body-friction headers are byte-identical over 10 processes (every formalism that takes them).

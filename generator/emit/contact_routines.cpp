@@ -76,8 +76,7 @@ std::vector<Routine> contact_routines(ModelBuilder& b, const Spec& spec, const C
     r.locals.emplace_back(name, value);
     return sym(name);
   };
-  const char* acc_names[3] = {"acc_v1", "acc_v2", "acc_omega"};  // the names lambda may be written in
-  for (unsigned a = 0; a < 3; ++a) local(r_force, acc_names[a], m.zdot(a, 0));
+  for (unsigned a = 0; a < 3; ++a) local(r_force, kBodyAccelerationNames[a], m.zdot(a, 0));  // lambda may use them
   for (unsigned i = 0; i < n; ++i) {
     const ex lam = local(r_force, "lambda_" + spec.wheels[i].name, m.lambda(i, 0));
     for (unsigned j = 0; j < 2; ++j) r_force.outputs.push_back({"F", static_cast<int>(2 * i + j), k.force_map(i, j) * lam});
@@ -95,8 +94,8 @@ std::vector<Routine> contact_routines(ModelBuilder& b, const Spec& spec, const C
       "three wheels the loads of a rigid platform on equal vertical wheel stiffnesses (linear in the contact position).",
       {ax, au, ac, {"N", true, "nw", "order of wheel_names"}}, {b.x(), b.u(), b.c()});
   const ex v1 = m.z[0], v2 = m.z[1], om = m.z[2];
-  const ex v1dot = local(r_load, "acc_v1", m.zdot(0, 0)), v2dot = local(r_load, "acc_v2", m.zdot(1, 0));
-  const ex a0x = v1dot - om * v2, a0y = v2dot + om * v1, omdot = local(r_load, "acc_omega", m.zdot(2, 0));
+  const ex v1dot = local(r_load, kBodyAccelerationNames[0], m.zdot(0, 0)), v2dot = local(r_load, kBodyAccelerationNames[1], m.zdot(1, 0));
+  const ex a0x = v1dot - om * v2, a0y = v2dot + om * v1, omdot = local(r_load, kBodyAccelerationNames[2], m.zdot(2, 0));
   const ex g = k.gravity;
   ex W = 0, Dx = 0, Dy = 0;
   auto body = [&](const ex& mass, const ex& px, const ex& py, const ex& pz) {

@@ -22,13 +22,17 @@ struct ContactConstants {
 };
 ContactConstants hoist_contact_constants(ModelBuilder& b, const Spec& spec);
 
+// Names of the body accelerations (v1dot, v2dot, omegadot) as locals of the routines that share them: the
+// reactions, contact forces and normal loads.
+inline constexpr const char* kBodyAccelerationNames[3] = {"acc_v1", "acc_v2", "acc_omega"};
+
 // The motion quantities of the model, in state, input and constant symbols.
 struct ContactMotion {
   std::vector<GiNaC::ex> z;     // (v1, v2, omega)
   GiNaC::matrix zdot;           // 3 x 1 body accelerations
   GiNaC::matrix B;              // nw x 3, constant: wheel spin rates = B z
   GiNaC::matrix rates;          // nw x 1 wheel spin rates
-  GiNaC::matrix lambda;         // nw x 1 constraint torques on the spins, in zdot or in the locals acc_v1, acc_v2, acc_omega
+  GiNaC::matrix lambda;         // nw x 1 constraint torques on the spins, in zdot or in kBodyAccelerationNames
 };
 
 // contact_forces(x, u, c, F), normal_loads(x, u, c, N), friction_coefficients(c, mu), and the declarations

@@ -95,10 +95,9 @@ Model build_plane_model(const Spec& spec, const PlaneEquations& eq, const EmitOp
   // lambda in the named body accelerations acc_* (locals of each routine that uses it): written out, every
   // lambda_i holds every torque (a 64-wheel ring's reactions were O(n^2) terms); named, it is L_i . acc - tau_i.
   matrix acc_named(3, 1);
-  const char* acc_names[3] = {"acc_v1", "acc_v2", "acc_omega"};
   for (unsigned a = 0; a < 3; ++a) {
-    acc_named(a, 0) = sym(acc_names[a]);
-    r_react.locals.emplace_back(acc_names[a], zdot(a, 0));
+    acc_named(a, 0) = sym(kBodyAccelerationNames[a]);
+    r_react.locals.emplace_back(kBodyAccelerationNames[a], zdot(a, 0));
   }
   const matrix lam = L.mul(acc_named).sub(column(axle));
   for (unsigned i = 0; i < lam.rows(); ++i) r_react.outputs.push_back({"lambda", static_cast<int>(i), lam(i, 0)});
