@@ -269,38 +269,29 @@ void ModelBuilder::add_dynamics_routines(const std::vector<ex>& rhs_shared, cons
         if (!done[k].d[static_cast<size_t>(j)].is_zero()) s += de * done[k].d[static_cast<size_t>(j)];
       return GiNaC::expand(s);
     };
-    for (const auto& c : m.constants) {
-      if (!need.count(c.name)) continue;
-      const ex e = c.value.subs(fold);
-      const auto parts = partials(e, c.name.substr(2));
-      Needed nd{GiNaC::ex_to<GiNaC::symbol>(sym(c.name)), std::vector<ex>(static_cast<size_t>(np))};
-      for (int j = 0; j < np; ++j) {
-        const ex s = chain(e, parts, j);
+    // A quantity's derivatives by every parameter, each nonzero one a local d_<stem>_by_<parameter> (a double
+    // underscore would be a reserved identifier in C++); partials by the quantities before it named for `owner`.
+    auto accumulate = [&](const std::string& name, const std::string& stem, const ex& e, const std::string& owner) {
+      const auto parts = partials(e, owner);
+      Needed nd{GiNaC::ex_to<GiNaC::symbol>(sym(name)), std::vector<ex>(static_cast<size_t>(np))};
+      for (int k = 0; k < np; ++k) {
+        const ex s = chain(e, parts, k);
         if (s.is_zero()) continue;
-        // d_<constant>_by_<parameter>: a double underscore would be a reserved identifier in C++.
-        const std::string local = "d_" + c.name.substr(2) + "_by_" + param_names[static_cast<size_t>(j)];
+        const std::string local = "d_" + stem + "_by_" + param_names[static_cast<size_t>(k)];
         r_jp.locals.emplace_back(local, s);
-        nd.d[static_cast<size_t>(j)] = sym(local);
+        nd.d[static_cast<size_t>(k)] = sym(local);
       }
-      index[c.name] = done.size();
+      index[name] = done.size();
       done.push_back(nd);
-    }
+    };
+    for (const auto& c : m.constants)
+      if (need.count(c.name)) accumulate(c.name, c.name.substr(2), c.value.subs(fold), c.name.substr(2));
     // The intermediates: a local each (the rows' partials by them use them), then their derivatives as above.
     for (const auto& sh : intermediates) {
       const std::string name = GiNaC::ex_to<GiNaC::symbol>(sh.symbol).get_name();
       const ex e = sh.value.subs(fold);
       r_jp.locals.emplace_back(name, e);
-      const auto parts = partials(e, "");
-      Needed nd{GiNaC::ex_to<GiNaC::symbol>(sh.symbol), std::vector<ex>(static_cast<size_t>(np))};
-      for (int j = 0; j < np; ++j) {
-        const ex s = chain(e, parts, j);
-        if (s.is_zero()) continue;
-        const std::string local = "d_" + name + "_by_" + param_names[static_cast<size_t>(j)];
-        r_jp.locals.emplace_back(local, s);
-        nd.d[static_cast<size_t>(j)] = sym(local);
-      }
-      index[name] = done.size();
-      done.push_back(nd);
+      accumulate(name, name, e, "");
     }
     for (int i = 0; i < nx; ++i) {
       const ex& row = rhs_shared[static_cast<size_t>(i)];
