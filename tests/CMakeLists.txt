@@ -1,6 +1,8 @@
 # One doctest executable; each test source is registered with CTest on its own (doctest's -sf filter),
 # so ctest reports per area and a failure names the file.
 find_package(doctest REQUIRED)
+# The hardening job builds and runs a subset of the suite under the sanitizers (the end of this file).
+option(OMNIGEN_SANITIZER_SUBSET "leave out the tests that only check numbers or compile code (sanitized builds)" OFF)
 
 set(OMNIGEN_TEST_SOURCES
   generator/test_spec_errors.cpp
@@ -112,6 +114,9 @@ add_test(NAME test_time_scaling COMMAND omnigen_model_tests -sf=*test_time_scali
 # A header compiled on its own as C++17, warning-free, for double, float and ceres::Jet: an object library
 # standalone_<MODEL> built before CONSUMER, after the target MODELS that generates the header.
 function(omnigen_standalone_header MODEL MODELS CONSUMER)
+  if(OMNIGEN_SANITIZER_SUBSET)  # a compile check: the unsanitized build has it
+    return()
+  endif()
   configure_file(emit/header_standalone.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/standalone/${MODEL}.cpp @ONLY)
   add_library(standalone_${MODEL} OBJECT ${CMAKE_CURRENT_BINARY_DIR}/standalone/${MODEL}.cpp)
   add_dependencies(standalone_${MODEL} ${MODELS})
@@ -337,3 +342,21 @@ add_test(NAME generated_deterministic_body_friction COMMAND ${CMAKE_CURRENT_SOUR
   ${CMAKE_CURRENT_SOURCE_DIR}/data/body_friction3.yaml ${CMAKE_CURRENT_SOURCE_DIR}/data/body_friction_kiwi.yaml
   "${CMAKE_CURRENT_SOURCE_DIR}/data/body_friction3.yaml:--formalism chaplygin" "${CMAKE_CURRENT_SOURCE_DIR}/data/body_friction3.yaml:--formalism pseudoinverse"
   "${CMAKE_CURRENT_SOURCE_DIR}/data/body_friction3.yaml:--formalism pseudoinverse_nh" ${PROJECT_SOURCE_DIR}/docs/fit/robotino_body.yaml)
+
+# ---- the sanitizers' subset (scripts/test-hardening, docs/hardening.md) ----
+# .ci/run has 45 min on 2 cores, too few for the whole suite a second time under ASan + UBSan (a cold sanitized
+# build took 2240 CPU s, 880 of them for omnigen_model_tests; the suite 805 s). The sanitized build leaves out what
+# only checks numbers, determinism or that code compiles, and reads no outside input of its own: the model and
+# paper binaries, the standalone-header and firmware compiles, the consumer compiles, the determinism runs, the
+# long fits. Everything that reads a spec, a log, a mapping or a command line stays. The left-out tests are
+# DISABLED, so ctest lists each as "Not Run (Disabled)" rather than hiding it; the unsanitized suite runs them all.
+if(OMNIGEN_SANITIZER_SUBSET)
+  set_target_properties(omnigen_model_tests omnigen_paper_tests PROPERTIES EXCLUDE_FROM_ALL ON)
+  set_tests_properties(
+    test_generated_models test_integrators test_plan test_time_scaling test_sphere_model test_sphere_drive
+    test_sphere_motion test_zeidis_figures test_borisov_free_motion
+    generated_deterministic generated_deterministic_sphere generated_deterministic_symbolic
+    generated_deterministic_body_friction header_firmware runtime_consumer_std
+    test_fit_synthetic_friction test_fit_open_loop cli_fit_hints
+    PROPERTIES DISABLED ON)
+endif()
