@@ -24,10 +24,6 @@ double rounded(double v) { return std::strtod(num(v).c_str(), nullptr); }
 
 double ratio(const RankInfo& r) { return r.sigma_max > 0 ? r.sigma_min / r.sigma_max : 0; }
 
-nlohmann::ordered_json rank_json(const RankInfo& r) {
-  return {{"rank", r.rank}, {"sigma_max", rounded(r.sigma_max)}, {"sigma_min", rounded(r.sigma_min)}, {"gap", rounded(r.gap())}};
-}
-
 // Lie closure of the constraint distribution on q = (x, y, phi, angle_1..angle_n). A field of the distribution
 // and every bracket has the form X = (R(phi) u, c, w) with constant u (2), c (the phi component) and w (angles):
 // the distribution is X_k = (R e_k, [k = 2], B e_k), and since dR/dphi = R J,

@@ -12,14 +12,6 @@ namespace omnigen {
 
 using GiNaC::ex;
 
-std::string certificate_number(double v) {
-  if (v == 0) v = 0;  // no "-0"
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
-
 namespace {
 
 std::string num(double v) { return certificate_number(v); }

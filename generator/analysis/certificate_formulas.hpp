@@ -14,12 +14,10 @@
 #include <string>
 #include <vector>
 
+#include "analysis/numeric_rank.hpp"  // certificate_number
 #include "formalism/plane.hpp"
 
 namespace omnigen {
-
-// A number as the certificate prints it: 10 significant digits, no "-0" (text and JSON alike).
-std::string certificate_number(double v);
 
 enum class FormulaMode { automatic, symbolic, numeric };
 

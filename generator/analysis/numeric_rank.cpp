@@ -1,6 +1,8 @@
 #include "analysis/numeric_rank.hpp"
 
 #include <algorithm>
+#include <cstdlib>
+#include <sstream>
 
 namespace omnigen {
 
@@ -19,6 +21,19 @@ RankInfo rank_info(const Eigen::MatrixXd& M, double scale) {
   }
   if (r.rank < s.size()) r.sigma_next = s(r.rank);
   return r;
+}
+
+std::string certificate_number(double v) {
+  if (v == 0) v = 0;  // no "-0"
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+nlohmann::ordered_json rank_json(const RankInfo& r) {
+  auto rounded = [](double v) { return std::strtod(certificate_number(v).c_str(), nullptr); };
+  return {{"rank", r.rank}, {"sigma_max", rounded(r.sigma_max)}, {"sigma_min", rounded(r.sigma_min)}, {"gap", rounded(r.gap())}};
 }
 
 }  // namespace omnigen

@@ -5,6 +5,9 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <nlohmann/json.hpp>
+
+#include <string>
 
 namespace omnigen {
 
@@ -25,5 +28,10 @@ struct RankInfo {
 // Singular values above rank_threshold * scale * max(1, sigma_max) count (the 1 keeps tiny matrices from counting
 // rounding; scale is the length unit of mixed columns, as in analyse_controllability).
 RankInfo rank_info(const Eigen::MatrixXd& M, double scale = 1.0);
+
+// A number as the certificates print it: 10 significant digits, no "-0".
+std::string certificate_number(double v);
+// A rank in the certificates' JSON: rank, sigma_max, sigma_min and gap, each the double nearest its printed text.
+nlohmann::ordered_json rank_json(const RankInfo& r);
 
 }  // namespace omnigen

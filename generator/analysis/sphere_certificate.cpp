@@ -16,11 +16,42 @@ namespace {
 
 double value(const ex& e, const GiNaC::exmap& at) { return evaluate(e, at); }
 
-Eigen::Matrix3d numeric3(const GiNaC::matrix& M, const GiNaC::exmap& at) {
-  Eigen::Matrix3d A;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) A(i, j) = value(M(static_cast<unsigned>(i), static_cast<unsigned>(j)), at);
+Eigen::MatrixXd numeric(const GiNaC::matrix& M, const GiNaC::exmap& at) {
+  Eigen::MatrixXd A(M.rows(), M.cols());
+  for (unsigned i = 0; i < M.rows(); ++i)
+    for (unsigned j = 0; j < M.cols(); ++j) A(i, j) = evaluate(M(i, j), at);
   return A;
+}
+
+// The rolling constraints on q = (R, angle_1..angle_n), R in SO(3): the distribution is spanned by
+// X_k = (L_k, (B e_k) d/dangle), L_k the left-invariant field of the body rotation e_k. The angle parts have
+// constant coefficients and L_k does not depend on the angles, so [X_j, X_k] = [L_j, L_k] = -L_(e_j x e_k): the
+// brackets add the three pure rotations (no wheel turning), and those close (so(3)). The closure is therefore
+// spanned by the columns of [[I, I], [B, 0]]: rank 3 + rank B, whatever the layout; the integrable combinations
+// are the left null vectors k of B (k^T B = 0, so sum_i k_i angle_i is constant).
+void constraint_analysis(SphereCertificate& c, const SphereEquations& eq, const GiNaC::exmap& at) {
+  const Eigen::MatrixXd B = numeric(eq.qv.B, at), G = numeric(eq.qv.G, at);
+  const Eigen::Index n = B.rows();
+  Eigen::MatrixXd D = Eigen::MatrixXd::Zero(3 + n, 3), C = Eigen::MatrixXd::Zero(3 + n, 6);
+  D.topRows(3).setIdentity();
+  D.bottomRows(n) = B;
+  C.leftCols(3) = D;
+  C.block(0, 3, 3, 3).setIdentity();
+  c.distribution = rank_info(D);
+  c.closure = rank_info(C);
+  c.control = rank_info(G);
+  c.configuration_dim = static_cast<int>(3 + n);
+  c.integrable = c.configuration_dim - c.closure.rank;
+  c.nonholonomic = static_cast<int>(n) - c.integrable;
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(B.transpose(), Eigen::ComputeFullV);
+  const int rank_B = c.closure.rank - 3;
+  for (Eigen::Index k = rank_B; k < n; ++k) {
+    Eigen::VectorXd v = svd.matrixV().col(k);
+    Eigen::Index big = 0;
+    v.cwiseAbs().maxCoeff(&big);
+    if (v(big) < 0) v = -v;  // a sign that does not depend on the SVD's
+    c.relations.emplace_back(v.data(), v.data() + v.size());
+  }
 }
 
 Mat3 to_array(const Eigen::Matrix3d& A) {
@@ -30,12 +61,11 @@ Mat3 to_array(const Eigen::Matrix3d& A) {
   return m;
 }
 
-std::string num(double v) {
-  if (v == 0) v = 0;
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
+std::string num(double v) { return certificate_number(v); }
+
+std::string rank_text(const RankInfo& r) {
+  return "rank " + std::to_string(r.rank) + " (sigma_min = " + num(r.sigma_min) + " = " +
+         num(r.sigma_max > 0 ? r.sigma_min / r.sigma_max : 0) + " sigma_max)";
 }
 
 std::string mat(const Mat3& m) {
@@ -67,7 +97,7 @@ SphereCertificate make_sphere_certificate(const Spec& spec, const SphereEquation
     c.s.push_back(value(w.s, at));
     c.s_geometric.push_back(value(w.s_geometric, at));
   }
-  const Eigen::Matrix3d I = numeric3(eq.qv.S, at), J = numeric3(eq.qv.P, at);
+  const Eigen::Matrix3d I = numeric(eq.qv.S, at), J = numeric(eq.qv.P, at);
   const Eigen::Matrix3d C = I * J - J * I;
   c.Ihat = to_array(I);
   c.Jhat = to_array(J);
@@ -169,6 +199,7 @@ SphereCertificate make_sphere_certificate(const Spec& spec, const SphereEquation
     e << E;
   }
   c.energy_formula = e.str();
+  constraint_analysis(c, eq, at);
   return c;
 }
 
@@ -192,6 +223,24 @@ std::string sphere_certificate_text(const SphereCertificate& c) {
   } else {
     o << "Eq. (5.4)/(5.5): not applicable (needs g = 0 and I-hat, J-hat simultaneously diagonal)\n";
   }
+  o << "rolling constraints on SO(3) x T^" << c.wheels.size() << " (dimension " << c.configuration_dim
+    << "): distribution " << rank_text(c.distribution) << ", Lie closure " << rank_text(c.closure) << "\n";
+  o << "  " << c.integrable << " integrable combination(s), " << c.nonholonomic << " nonholonomic constraint(s)";
+  for (const auto& k : c.relations) {
+    o << "\n  integrable: ";
+    bool first = true;
+    for (size_t i = 0; i < k.size(); ++i) {
+      if (std::abs(k[i]) < 1e-12) continue;
+      o << (k[i] < 0 ? (first ? "-" : " - ") : (first ? "" : " + ")) << num(std::abs(k[i])) << " angle_" << c.wheels[i];
+      first = false;
+    }
+    o << " = const";
+  }
+  o << "\ncontrollability: G has " << rank_text(c.control) << (c.control.rank == 3 ? ": every omega is reached by the torques" : ": not controllable") << "\n";
+  for (const auto* r : {&c.control, &c.closure})
+    if (r->nearly_degenerate())
+      o << "warning: nearly degenerate: sigma_min/sigma_max = " << num(r->sigma_min / r->sigma_max)
+        << " < 1e-6; a rounding of the layout's numbers at the sixth digit could change this rank\n";
   return o.str();
 }
 
@@ -230,6 +279,15 @@ std::string sphere_certificate_json(const SphereCertificate& c) {
                  {"smallest_odd_k", c.smallest_odd_k ? Json(c.smallest_odd_k) : Json(nullptr)}};
   else
     j["eq54"] = nullptr;
+  j["configuration_dim"] = c.configuration_dim;
+  j["distribution"] = rank_json(c.distribution);
+  j["closure"] = rank_json(c.closure);
+  j["integrable"] = c.integrable;
+  j["nonholonomic"] = c.nonholonomic;
+  Json rel = Json::array();
+  for (const auto& k : c.relations) rel.push_back(numbers(k));
+  j["relations"] = rel;
+  j["controllability"] = rank_json(c.control);
   return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 

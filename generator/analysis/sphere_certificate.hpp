@@ -2,13 +2,16 @@
 // and J-hat, their commutator (the standard invariant measure d omega d gamma needs [I-hat, J-hat] = 0), whether
 // F1 = (I-hat omega, J-hat omega) is an integral (decided from dF1/dt, not from the commutator alone), and, when
 // g = 0 and I-hat, J-hat are simultaneously diagonal (in the body axes or in a common eigenbasis), the matrices A
-// and B of Eq. (5.4) and the Borisov-Tsygvintsev condition (5.5) with the smallest odd k satisfying it.
+// and B of Eq. (5.4) and the Borisov-Tsygvintsev condition (5.5) with the smallest odd k satisfying it; and the
+// constraint analysis on the configuration space SO(3) x T^n: the rank of the constraint distribution, of its Lie
+// closure and of G (controllability), each with its singular values, and the integrable combinations of wheel angles.
 #pragma once
 
 #include <array>
 #include <string>
 #include <vector>
 
+#include "analysis/numeric_rank.hpp"
 #include "formalism/sphere.hpp"
 
 namespace omnigen {
@@ -35,6 +38,10 @@ struct SphereCertificate {
   std::string bt;                       // the Borisov-Tsygvintsev verdict
   int smallest_odd_k = 0;               // 0 = none
   std::string energy_formula;
+  // Constraints on SO(3) x T^n (dimension 3 + n): the distribution's fields are X_k = (omega = e_k, rates B e_k).
+  RankInfo distribution, closure, control;  // control: rank G (the torques' reach in omega)
+  int configuration_dim = 0, integrable = 0, nonholonomic = 0;
+  std::vector<std::vector<double>> relations;  // k with sum_i k_i angle_i = const (unit, numerically)
 };
 
 SphereCertificate make_sphere_certificate(const Spec& spec, const SphereEquations& eq);

@@ -5,12 +5,16 @@
 #include <doctest/doctest.h>
 
 #include <array>
+#include <cmath>
+#include <random>
 #include <fstream>
 #include <regex>
 #include <sstream>
 
 #include "analysis/sphere_certificate.hpp"
 #include "spec/spec.hpp"
+#include "support/sphere_newton_euler.hpp"
+#include "support/sphere_spec_text.hpp"
 
 using namespace omnigen;
 
@@ -28,7 +32,99 @@ SphereCertificate check(const std::string& text) {
   return make_sphere_certificate(spec, derive_sphere(spec));
 }
 
+// The wheel-rate map omega -> rates of the Newton-Euler model's no-slip condition (independent of the generator).
+Eigen::MatrixXd rate_map(const ne::Vehicle& v) {
+  Eigen::MatrixXd B(static_cast<Eigen::Index>(v.wheels.size()), 3);
+  const std::vector<double> no_torque(v.wheels.size(), 0.0);
+  for (int a = 0; a < 3; ++a) {
+    const auto r = ne::solve(v, ne::V3::Unit(a), ne::V3::UnitZ(), no_torque).rate;
+    for (size_t i = 0; i < r.size(); ++i) B(static_cast<Eigen::Index>(i), a) = r[i];
+  }
+  return B;
+}
+
+SphereCertificate check(const ne::Vehicle& v) {
+  SpecOptions options;
+  options.allow_uncontrollable = true;  // the degenerate layout below is the point
+  const Spec spec = parse_spec_string(ne::spec_text(v), "random_sphere.yaml", options);
+  return make_sphere_certificate(spec, derive_sphere(spec));
+}
+
+// Three or more wheels on the equator with vertical roller axes: a spin about the vertical slides every roller
+// along its axis, so no wheel drives it (rank B = 2). tilt turns each roller axis by that angle about the radius.
+ne::Vehicle equator_vehicle(int n, double tilt) {
+  ne::Vehicle v;
+  v.R = 0.8;
+  v.g = 9.81;
+  v.m0 = 2;
+  v.c0 = ne::V3(0.01, -0.02, 0.05);
+  v.Ic = ne::M3::Identity() * 0.05;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * M_PI * (i + 0.1 * i * i) / n;
+    const ne::V3 e(std::cos(a), std::sin(a), 0);
+    ne::Wheel w;
+    w.h = 0.06;
+    w.r = (v.R - w.h) * e;
+    w.n = ne::V3::UnitZ().cross(e);
+    w.alpha = std::cos(tilt) * ne::V3::UnitZ() + std::sin(tilt) * w.n;
+    w.m = 0.2;
+    w.J = 2e-4;
+    w.Jt = 1e-4;
+    v.wheels.push_back(w);
+  }
+  return v;
+}
+
 }  // namespace
+
+TEST_CASE("sphere check: rolling constraints on SO(3) x T^n against the Newton-Euler model's no-slip rates") {
+  // The closure is 3 + rank B and the integrable combinations are the left null vectors of B (the certificate's
+  // argument); B here comes from the independent model's rates. Relations are unit vectors: k^T B = 0 to 1e-9 |B|
+  // (17-digit inputs, an SVD of a matrix of condition < 1e3: rounding ~1e-13).
+  std::mt19937_64 rng(5804);
+  for (int n = 3; n <= 6; ++n)
+    for (bool inside : {true, false}) {
+      CAPTURE(n);
+      CAPTURE(inside);
+      const ne::Vehicle v = ne::random_vehicle(rng, n, inside);
+      const SphereCertificate c = check(v);
+      const Eigen::MatrixXd B = rate_map(v);
+      const int rank_B = static_cast<int>(Eigen::JacobiSVD<Eigen::MatrixXd>(B).setThreshold(1e-9).rank());
+      CHECK(rank_B == 3);
+      CHECK(c.configuration_dim == 3 + n);
+      CHECK(c.distribution.rank == 3);
+      CHECK(c.closure.rank == 3 + rank_B);
+      CHECK(c.integrable == n - rank_B);
+      CHECK(c.nonholonomic == rank_B);
+      CHECK(c.control.rank == rank_B);
+      CHECK_FALSE(c.control.nearly_degenerate());
+      REQUIRE(c.relations.size() == static_cast<size_t>(n - rank_B));
+      for (const auto& k : c.relations) {
+        const Eigen::VectorXd kv = Eigen::Map<const Eigen::VectorXd>(k.data(), n);
+        CHECK(kv.norm() == doctest::Approx(1).epsilon(1e-12));
+        CHECK((B.transpose() * kv).norm() <= 1e-9 * B.norm());
+      }
+    }
+}
+
+TEST_CASE("sphere check: a degenerate layout (spin about the vertical undriven) and one 1e-7 away from it") {
+  const SphereCertificate c = check(equator_vehicle(3, 0));
+  CHECK(c.control.rank == 2);
+  CHECK(c.closure.rank == 5);
+  CHECK(c.integrable == 1);
+  CHECK(c.nonholonomic == 2);
+  CHECK(sphere_certificate_text(c).find("not controllable") != std::string::npos);
+  const SphereCertificate near = check(equator_vehicle(3, 1e-7));
+  CHECK(near.control.rank == 3);
+  CHECK(near.control.nearly_degenerate());
+  CHECK(near.control.sigma_min / near.control.sigma_max < 1e-6);
+  CHECK(near.closure.rank == 6);
+  CHECK(near.integrable == 0);
+  const std::string text = sphere_certificate_text(near);
+  CHECK(text.find("every omega is reached") != std::string::npos);
+  CHECK(text.find("warning: nearly degenerate") != std::string::npos);
+  CHECK(sphere_certificate_json(near).find("\"controllability\": {") != std::string::npos);
+}
 
 TEST_CASE("sphere check, Fig. 8b with the paper's s_i: [I-hat, J-hat] != 0, F1 not an integral") {
   const SphereCertificate c = check(fig8b_text());

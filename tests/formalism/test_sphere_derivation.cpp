@@ -12,6 +12,7 @@
 #include "formalism/sphere.hpp"
 #include "spec/spec.hpp"
 #include "support/sphere_newton_euler.hpp"
+#include "support/sphere_spec_text.hpp"
 #include "support/symbolic.hpp"
 #include "symbolic/symbols.hpp"
 
@@ -139,27 +140,6 @@ TEST_CASE("sphere: the derived equations are Borisov Eq. (5.2), inertias, radii 
 
 namespace {
 
-std::string num(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
-std::string vec(const ne::V3& v) { return std::string("[") + num(v(0)) + ", " + num(v(1)) + ", " + num(v(2)) + "]"; }
-
-// The same vehicle as a spec (platform inertia about its own centre of mass).
-std::string spec_text(const ne::Vehicle& v) {
-  std::string t = std::string("name: random_sphere\nsurface: {sphere: {radius: ") + num(v.R) + ", side: " + (v.inside ? "inside" : "outside") +
-                  ", gravity: " + num(v.g) + "}}\nplatform: {mass: " + num(v.m0) + ", com: " + vec(v.c0) + ", inertia: [";
-  for (int i = 0; i < 3; ++i) t += std::string(i ? ", " : "") + "[" + num(v.Ic(i, 0)) + ", " + num(v.Ic(i, 1)) + ", " + num(v.Ic(i, 2)) + "]";
-  t += "]}\nwheels:\n";
-  for (size_t i = 0; i < v.wheels.size(); ++i) {
-    const auto& w = v.wheels[i];
-    t += std::string("  - {name: w") + std::to_string(i + 1) + ", position: " + vec(w.r) + ", axle: " + vec(w.n) + ", roller_axis: " + vec(w.alpha) +
-         ", radius: " + num(w.h) + ", mass: " + num(w.m) + ", inertia_axial: " + num(w.J) + ", inertia_diametral: " + num(w.Jt) + "}\n";
-  }
-  return t;
-}
-
 double value(const ex& e, const GiNaC::exmap& at) { return GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e.subs(at))).to_double(); }
 
 }  // namespace
@@ -170,7 +150,7 @@ TEST_CASE("sphere: derived equations agree with a Newton-Euler model at random l
   double worst = 0, worst_rate = 0, worst_lambda = 0, worst_energy = 0;
   for (int trial = 0; trial < 8; ++trial) {
     const ne::Vehicle v = ne::random_vehicle(rng, 3 + trial % 3, trial % 2 == 0);
-    const Spec spec = parse_spec_string(spec_text(v), "random_sphere.yaml");
+    const Spec spec = parse_spec_string(ne::spec_text(v), "random_sphere.yaml");
     const SphereEquations eq = derive_sphere(spec);
     for (int k = 0; k < 3; ++k) {
       const ne::V3 omega(U(-2, 2), U(-2, 2), U(-2, 2));
