@@ -105,7 +105,11 @@ target_compile_definitions(omnigen_contact_tests PRIVATE OMNIGEN_SOURCE_DIR="${P
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(omnigen_contact_tests PRIVATE -Wno-maybe-uninitialized)
 endif()
-add_test(NAME test_contact COMMAND omnigen_contact_tests)
+add_test(NAME test_contact COMMAND omnigen_contact_tests -sfe=*test_sphere_contact.cpp)
+# On a sphere: against the Newton-Euler model's contact multipliers and the linear momentum balance.
+target_sources(omnigen_contact_tests PRIVATE emit/test_sphere_contact.cpp)
+add_dependencies(omnigen_contact_tests sphere_test_models)
+add_test(NAME test_sphere_contact COMMAND omnigen_contact_tests -sf=*test_sphere_contact.cpp)
 add_test(NAME test_integrators COMMAND omnigen_model_tests -sf=*test_integrators.cpp,*test_rosenbrock.cpp)
 add_test(NAME test_plan COMMAND omnigen_model_tests -sf=*test_plan.cpp,*test_spline_track.cpp)
 # plan --max-utilisation: time scaling under the friction cones (docs/contact.md).
@@ -202,14 +206,14 @@ add_test(NAME cli_sphere COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sphere.sh $<TAR
 add_custom_command(OUTPUT ${TEST_MODEL_DIR}/sphere_quat.hpp
   COMMAND omnigen derive ${CMAKE_CURRENT_SOURCE_DIR}/data/sphere_quat.yaml -o ${TEST_MODEL_DIR}
   DEPENDS omnigen ${CMAKE_CURRENT_SOURCE_DIR}/data/sphere_quat.yaml VERBATIM)
-foreach(name sphere_random3 sphere_random4 sphere_symbolic sphere_drive sphere_friction)
+foreach(name sphere_random3 sphere_random4 sphere_symbolic sphere_drive sphere_friction sphere_contact)
   add_custom_command(OUTPUT ${TEST_MODEL_DIR}/${name}.hpp
     COMMAND omnigen derive ${CMAKE_CURRENT_SOURCE_DIR}/data/${name}.yaml -o ${TEST_MODEL_DIR}
     DEPENDS omnigen ${CMAKE_CURRENT_SOURCE_DIR}/data/${name}.yaml VERBATIM)
 endforeach()
 add_custom_target(sphere_test_models DEPENDS ${TEST_MODEL_DIR}/sphere_quat.hpp ${TEST_MODEL_DIR}/sphere_random3.hpp
   ${TEST_MODEL_DIR}/sphere_random4.hpp ${TEST_MODEL_DIR}/sphere_symbolic.hpp
-  ${TEST_MODEL_DIR}/sphere_drive.hpp ${TEST_MODEL_DIR}/sphere_friction.hpp)
+  ${TEST_MODEL_DIR}/sphere_drive.hpp ${TEST_MODEL_DIR}/sphere_friction.hpp ${TEST_MODEL_DIR}/sphere_contact.hpp)
 add_dependencies(omnigen_model_tests sphere_test_models)
 # Friction and actuators on sphere wheels (issue 18).
 target_sources(omnigen_model_tests PRIVATE emit/test_sphere_drive.cpp)

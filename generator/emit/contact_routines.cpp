@@ -1,6 +1,8 @@
 #include "emit/contact_routines.hpp"
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "symbolic/symbols.hpp"
 
@@ -13,6 +15,21 @@ namespace {
 
 // Folded numeric or parameter expression of a spec quantity.
 ex folded(const ModelBuilder& b, const ex& e) { return GiNaC::expand(e.subs(b.fold())); }
+
+// friction_coefficients(c, mu): mu[i] the hoisted coefficient of wheel i, 0 where the spec gives none.
+Routine friction_routine(const ModelBuilder& b, const std::vector<bool>& given, const matrix& mu) {
+  Routine r = b.routine("friction_coefficients",
+                        "Friction coefficient mu of each wheel's contact (0 where the spec gives none: see mu_given).",
+                        {b.arg_c(), {"mu", true, "nw", "order of wheel_names"}}, {b.c()});
+  for (unsigned i = 0; i < given.size(); ++i) r.outputs.push_back({"mu", static_cast<int>(i), given[i] ? mu(i, 0) : ex(0)});
+  return r;
+}
+
+std::string mu_given_declaration(const std::vector<bool>& given) {
+  std::string list;
+  for (size_t i = 0; i < given.size(); ++i) list += std::string(i ? ", " : "") + (given[i] ? "true" : "false");
+  return "inline constexpr std::array<bool, nw> mu_given = {" + list + "};";
+}
 
 }  // namespace
 
@@ -123,21 +140,112 @@ std::vector<Routine> contact_routines(ModelBuilder& b, const Spec& spec, const C
     r_load.outputs.push_back({"N", static_cast<int>(i), Ni});
   }
 
-  Routine r_mu = b.routine("friction_coefficients",
-                           "Friction coefficient mu of each wheel's contact (0 where the spec gives none: see mu_given).",
-                           {ac, {"mu", true, "nw", "order of wheel_names"}}, {b.c()});
-  std::string given;
-  for (unsigned i = 0; i < n; ++i) {
-    const WheelSpec& w = spec.wheels[i];
-    r_mu.outputs.push_back({"mu", static_cast<int>(i), w.mu_given ? k.mu(i, 0) : ex(0)});
-    given += std::string(i ? ", " : "") + (w.mu_given ? "true" : "false");
-  }
+  std::vector<bool> given;
+  for (const WheelSpec& w : spec.wheels) given.push_back(w.mu_given);
   Model& model = b.model();
   model.declarations.push_back("// Contact (contact_forces, normal_loads): whether the spec gives platform.com_height (else 0) and each wheel's mu.");
   model.declarations.push_back(std::string("inline constexpr bool com_height_given = ") +
                                (spec.platform.com_height_given ? "true" : "false") + ";");
-  model.declarations.push_back("inline constexpr std::array<bool, nw> mu_given = {" + given + "};");
-  return {r_force, r_load, r_mu};
+  model.declarations.push_back(mu_given_declaration(given));
+  return {r_force, r_load, friction_routine(b, given, k.mu)};
+}
+
+SphereContactConstants hoist_sphere_contact_constants(ModelBuilder& b, const Spec& spec, const SphereVehicle& v, const matrix& d) {
+  const unsigned n = static_cast<unsigned>(v.wheels.size());
+  const int sigma = v.inside ? 1 : -1;
+  // The tangential force at Q_i = R r_i / |r_i| is Lambda_i alpha_i (a massless free roller transmits nothing across
+  // its axis); its moment about the axle n_i is the constraint torque on the spin, lambda_i = (n_i, (Q_i - r_i) x
+  // alpha_i) Lambda_i (the normal force passes through the wheel's centre: no moment). alpha_i may have any length.
+  matrix F(n, 3), E(3, n), mu(n, 1);
+  for (unsigned i = 0; i < n; ++i) {
+    const SphereWheelGeometry& w = v.wheels[i].geo;
+    const ex len = GiNaC::sqrt(w.r[0] * w.r[0] + w.r[1] * w.r[1] + w.r[2] * w.r[2]);
+    Ex3 q;  // Q_i - r_i
+    for (unsigned k = 0; k < 3; ++k) q[k] = (v.R / len - 1) * w.r[k];
+    const Ex3 qa = {q[1] * w.alpha[2] - q[2] * w.alpha[1], q[2] * w.alpha[0] - q[0] * w.alpha[2], q[0] * w.alpha[1] - q[1] * w.alpha[0]};
+    const ex arm = w.n[0] * qa[0] + w.n[1] * qa[1] + w.n[2] * qa[2];
+    for (unsigned k = 0; k < 3; ++k) {
+      F(i, k) = w.alpha[k] / arm;
+      // e_i: the direction of the normal force on the wheel, toward the centre inside, away from it outside.
+      E(k, i) = -sigma * d(k, i);
+    }
+    const SphereWheelSpec& ws = spec.sphere().wheels[i];
+    mu(i, 0) = ws.mu_given ? folded(b, ws.mu.value) : ex(0);
+  }
+  SphereContactConstants k;
+  k.force_map = b.hoist("Fmap", b.folded(F), "tangential force per unit reaction, alpha_i / (n_i . ((Q_i - r_i) x alpha_i))");
+  // sum_i N_i e_i = E N is all the linear momentum balance fixes. Equal radial stiffnesses: a small translation t of
+  // the body (a rotation about the centre deflects no contact) loads wheel i by N_i ~ (e_i, t), N = E^T t: the
+  // minimum-norm solution E^T (E E^T)^-1; E^-1 for three wheels.
+  const matrix EEt = b.hoist("EEt", E.mul(E.transpose()), "contact-normal moments E E^T, E = [e_1 ... e_nw]");
+  const matrix EEtinv = b.inverse("EEtinv", EEt, "E E^T");
+  k.load_map = b.hoist("Nmap", E.transpose().mul(EEtinv), "normal-load map E^T (E E^T)^-1");
+  k.moment = b.hoist("mr0", b.folded(column({v.moment[0], v.moment[1], v.moment[2]})), "m r0 (first moment about the centre)");
+  k.weight = b.hoist("gM", b.folded(matrix{{v.g * v.mass}}), "g m (weight)")(0, 0);
+  k.mu = b.hoist("mu", mu, "friction coefficient of each wheel's contact");
+  return k;
+}
+
+std::vector<Routine> sphere_contact_routines(ModelBuilder& b, const Spec& spec, const SphereContactConstants& k,
+                                             const SphereContactMotion& m) {
+  const std::vector<SphereWheelSpec>& wheels = spec.sphere().wheels;
+  const unsigned n = static_cast<unsigned>(wheels.size());
+  const Argument ax = b.arg_x(), au = b.arg_u(), ac = b.arg_c();
+  auto local = [](Routine& r, const std::string& name, const ex& value) {
+    r.locals.emplace_back(name, value);
+    return sym(name);
+  };
+  // omegadot and the reactions by name (locals), as on the plane: every lambda_i is then L_i . acc - tau_i.
+  auto reactions = [&](Routine& r) {
+    matrix acc(3, 1);
+    for (unsigned a = 0; a < 3; ++a) acc(a, 0) = local(r, kSphereAccelerationNames[a], m.omegadot(a, 0));
+    const matrix La = m.L.mul(acc);
+    std::vector<ex> lam;
+    for (unsigned i = 0; i < n; ++i) lam.push_back(local(r, "lambda_" + wheels[i].name, La(i, 0) - m.axle[i]));
+    return std::make_pair(acc, lam);
+  };
+  Routine r_force = b.routine(
+      "contact_forces",
+      "Tangential ground force on each wheel at its contact Q_i, body axes, 3 components per wheel: F[3*i + k] = "
+      "component k of Lambda_i alpha_i (N), along the roller axis (ideal rollers), Lambda_i = lambda_i / (n_i . ((Q_i - "
+      "r_i) x alpha_i)). The normal force N_i is normal_loads' (it passes through the sphere's centre).",
+      {ax, au, ac, {"F", true, "3*nw", "(F1, F2, F3) per wheel, body axes, order of wheel_names"}}, {b.x(), b.u(), b.c()});
+  const std::vector<ex> lam_f = reactions(r_force).second;
+  for (unsigned i = 0; i < n; ++i)
+    for (unsigned c = 0; c < 3; ++c) r_force.outputs.push_back({"F", static_cast<int>(3 * i + c), k.force_map(i, c) * lam_f[i]});
+
+  // Linear momentum of the whole vehicle, body axes (the vehicle turns about the fixed centre O):
+  //   sum_i N_i e_i = m a_G + g m gamma - sum_i Lambda_i alpha_i,  m a_G = omegadot x m r0 + omega x (omega x m r0)
+  // (the wheels' masses sit at their centres, fixed in the body; gravity is -g gamma per unit mass).
+  Routine r_load = b.routine(
+      "normal_loads",
+      "Normal load on each wheel N[i] (N, > 0 while in contact), along the sphere's normal at the contact (pushing the "
+      "wheel toward the centre inside, away from it outside): from the whole vehicle's linear momentum balance, "
+      "sum_i N_i e_i = m a_G + g m gamma - sum_i Lambda_i alpha_i; for more than three wheels the loads of equal "
+      "radial wheel stiffnesses (the minimum-norm solution).",
+      {ax, au, ac, {"N", true, "nw", "order of wheel_names"}}, {b.x(), b.u(), b.c()});
+  const auto [acc, lam] = reactions(r_load);
+  const matrix& r0 = k.moment;
+  const std::vector<ex>& w = m.omega;
+  const ex wr[3] = {w[1] * r0(2, 0) - w[2] * r0(1, 0), w[2] * r0(0, 0) - w[0] * r0(2, 0), w[0] * r0(1, 0) - w[1] * r0(0, 0)};
+  ex load[3];
+  for (unsigned a = 0; a < 3; ++a) {
+    const unsigned b1 = (a + 1) % 3, b2 = (a + 2) % 3;
+    ex f = acc(b1, 0) * r0(b2, 0) - acc(b2, 0) * r0(b1, 0) + w[b1] * wr[b2] - w[b2] * wr[b1] + k.weight * m.gamma[a];
+    for (unsigned i = 0; i < n; ++i) f -= k.force_map(i, a) * lam[i];
+    load[a] = local(r_load, "load_" + std::to_string(a + 1), f);
+  }
+  for (unsigned i = 0; i < n; ++i) {
+    ex Ni = 0;
+    for (unsigned a = 0; a < 3; ++a) Ni += k.load_map(i, a) * load[a];
+    r_load.outputs.push_back({"N", static_cast<int>(i), Ni});
+  }
+
+  std::vector<bool> given;
+  for (const SphereWheelSpec& ws : wheels) given.push_back(ws.mu_given);
+  b.model().declarations.push_back("// Contact (contact_forces, normal_loads): whether the spec gives each wheel's mu.");
+  b.model().declarations.push_back(mu_given_declaration(given));
+  return {r_force, r_load, friction_routine(b, given, k.mu)};
 }
 
 }  // namespace omnigen::emit

@@ -1,5 +1,6 @@
-// Contact forces and normal loads on the plane (issue 17, docs/contact.md): the ground force at each wheel from the
-// constraint reaction, the normal loads from the balance of the whole vehicle, and the friction coefficients.
+// Contact forces and normal loads (issue 17, docs/contact.md) on the plane and on a sphere: the ground force at each
+// wheel from the constraint reaction, the normal loads from the balance of the whole vehicle, and the friction
+// coefficients.
 #pragma once
 
 #include <ginac/ginac.h>
@@ -8,6 +9,7 @@
 
 #include "emit/model_builder.hpp"
 #include "spec/spec.hpp"
+#include "symbolic/sphere_vehicle.hpp"
 
 namespace omnigen::emit {
 
@@ -38,5 +40,34 @@ struct ContactMotion {
 // contact_forces(x, u, c, F), normal_loads(x, u, c, N), friction_coefficients(c, mu), and the declarations
 // com_height_given and mu_given (appended to the model's declarations).
 std::vector<Routine> contact_routines(ModelBuilder& b, const Spec& spec, const ContactConstants& k, const ContactMotion& m);
+
+// ---- on a sphere (docs/contact.md, "On a sphere") ----
+
+// Parameter-only constants of a sphere vehicle, hoisted into prepare(); call before ModelBuilder::finish_constants().
+// d: the hoisted contact directions r_i / |r_i| (3 x nw, column i), as the header's contact_directions gives them.
+struct SphereContactConstants {
+  GiNaC::matrix force_map;  // nw x 3: F_i = force_map[i] * lambda_i = alpha_i / (n_i . ((Q_i - r_i) x alpha_i)) lambda_i
+  GiNaC::matrix load_map;   // nw x 3: N = load_map * (sum_i N_i e_i), minimum norm E^T (E E^T)^-1 (= E^-1 for 3)
+  GiNaC::matrix moment;     // 3 x 1: m r0, the whole vehicle's first moment about the centre
+  GiNaC::ex weight;         // g m
+  GiNaC::matrix mu;         // nw x 1, 0 where not given
+};
+SphereContactConstants hoist_sphere_contact_constants(ModelBuilder& b, const Spec& spec, const SphereVehicle& v, const GiNaC::matrix& d);
+
+// Names of the angular accelerations omegadot as locals of the sphere's contact routines.
+inline constexpr const char* kSphereAccelerationNames[3] = {"acc_omega1", "acc_omega2", "acc_omega3"};
+
+// The motion of the sphere model, in state, input and constant symbols.
+struct SphereContactMotion {
+  std::vector<GiNaC::ex> omega, gamma;  // body axes
+  GiNaC::matrix omegadot;               // 3 x 1
+  GiNaC::matrix L;                      // nw x 3: lambda = L omegadot - tau_axle
+  std::vector<GiNaC::ex> axle;          // axle torques
+};
+
+// contact_forces(x, u, c, F) with F[3 nw] (the tangential force Lambda_i alpha_i, body axes), normal_loads(x, u, c,
+// N), friction_coefficients(c, mu), and the declaration mu_given (appended to the model's declarations).
+std::vector<Routine> sphere_contact_routines(ModelBuilder& b, const Spec& spec, const SphereContactConstants& k,
+                                             const SphereContactMotion& m);
 
 }  // namespace omnigen::emit

@@ -157,7 +157,8 @@ void print_table(std::ostream& h, const Model& m) {
   for (size_t i = 0; i < kTableRoutines.size(); ++i)
     h << (i % 4 ? " " : "    ") << (find_routine(m, kTableRoutines[i]) ? "&" + kTableRoutines[i] + "<double>" : "nullptr")
       << (i + 1 < kTableRoutines.size() ? (i % 4 == 3 ? ",\n" : ",") : ",\n");
-  h << "    " << (find_routine(m, "normal_loads") ? "com_height_given ? 1 : 0" : "0") << ",\n";
+  // com_height has no meaning on a sphere (the centre of mass is a 3-D point of the body): 0 there.
+  h << "    " << (find_routine(m, "normal_loads") && m.surface == "plane" ? "com_height_given ? 1 : 0" : "0") << ",\n";
   h << "    " << (find_routine(m, "contact_directions") ? "&contact_directions<double>" : "nullptr") << "};\n\n";
   h << "}  // namespace omnigen::models::" << m.name << "\n";
 }

@@ -1,5 +1,6 @@
 #include "emit/sphere_model.hpp"
 
+#include "emit/contact_routines.hpp"
 #include "emit/drive_torques.hpp"
 #include "symbolic/symbols.hpp"
 
@@ -93,6 +94,7 @@ Model build_sphere_model(const Spec& spec, const EmitOptions& options) {
   const matrix rates = B.mul(wc);
   // Axle torques from the inputs and the wheel rates (actuator and friction law; its coefficients are constants).
   const std::vector<ex> axle = axle_torques(b, drives, rates);
+  const SphereContactConstants contact = hoist_sphere_contact_constants(b, spec, v, D);
   b.finish_constants();
 
   const matrix gam = column({v.gamma[0], v.gamma[1], v.gamma[2]});
@@ -169,6 +171,10 @@ Model build_sphere_model(const Spec& spec, const EmitOptions& options) {
     for (unsigned k = 0; k < 3; ++k) r_dir.outputs.push_back({"d", static_cast<int>(3 * i + k), D(k, i)});
 
   m.routines.insert(m.routines.end(), {r_rates, r_react, r_energy, r_pot, r_int, r_inv, r_dir});
+  // Ground forces and normal loads (docs/contact.md, "On a sphere"), from the reactions and the linear momentum.
+  const std::vector<Routine> contact_rs =
+      sphere_contact_routines(b, spec, contact, {w, {v.gamma[0], v.gamma[1], v.gamma[2]}, wdot, L, axle});
+  m.routines.insert(m.routines.end(), contact_rs.begin(), contact_rs.end());
   m.summary =
       std::string("Vehicle on a sphere (") + (v.inside ? "inside" : "outside") +
       "; Borisov, Kilin, Mamaev 2015, Sec. 5): quasi-velocity equations on SO(3) derived from the kinetic energy (5.1) "

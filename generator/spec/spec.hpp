@@ -101,6 +101,8 @@ struct SphereWheelSpec {
   bool s_given = false;            // s: overrides Borisov's s_i (not physical unless equal to the geometric value)
   Quantity s;
   Quantity radius, mass, inertia_axial, inertia_diametral;
+  bool mu_given = false;  // mu: friction coefficient at the contact, > 0 (as on the plane; no slip check without)
+  Quantity mu;
   FrictionSpec friction;  // the same keys and meaning as a plane wheel's (symbolic/drive.hpp)
   ActuatorSpec actuator;
 };

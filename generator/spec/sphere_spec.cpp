@@ -135,7 +135,7 @@ class SphereReader {
       const std::string where = "wheels[" + std::to_string(i) + "]";
       if (!w.IsMap()) r_.fail(w, where, "expected a mapping with keys name, position, axle, roller_axis or roller_angle, radius, ...");
       r_.check_keys(w, where, {"name", "position", "axle", "roller_axis", "roller_angle", "radius", "mass", "inertia_axial",
-                               "inertia_diametral", "s", "friction", "actuator"});
+                               "inertia_diametral", "s", "friction", "actuator", "mu"});
       SphereWheelSpec ws;
       ws.pos = r_.pos(w);
       ws.name = r_.string_field(r_.required(w, "name", where), where + ".name");
@@ -150,6 +150,9 @@ class SphereReader {
       ws.mass = r_.optional_quantity(w, "mass", where, 0);
       ws.inertia_axial = r_.quantity(r_.required(w, "inertia_axial", where), where + ".inertia_axial");
       ws.inertia_diametral = r_.optional_quantity(w, "inertia_diametral", where, 0);
+      ws.mu_given = static_cast<bool>(w["mu"]);
+      ws.mu = r_.optional_quantity(w, "mu", where, 0);
+      if (ws.mu_given) r_.require_sign(ws.mu, true);
       ws.friction = r_.read_friction(w, where);
       ws.actuator = r_.read_actuator(w, where);
 
@@ -249,6 +252,27 @@ class SphereReader {
       if (!options_.allow_uncontrollable) throw InputError(sp.wheels_pos, "wheels", msg + " (pass --allow-uncontrollable to derive it anyway)");
       spec.warnings.push_back(msg);
     }
+    bool contact = false;
+    for (const auto& w : sp.wheels) contact = contact || w.mu_given;
+    if (contact) require_loads_determined(sp);
+  }
+
+  // Where the spec asks for the contact analysis (a wheel's mu), as on the plane: the normal forces act along the
+  // contact directions r_i / |r_i| and must balance any force, so those must span R^3 (not all in one plane
+  // through the centre, e.g. every contact on one great circle).
+  void require_loads_determined(const SphereSpec& sp) const {
+    Eigen::MatrixXd D(3, static_cast<Eigen::Index>(sp.wheels.size()));
+    for (size_t i = 0; i < sp.wheels.size(); ++i) {
+      const auto& w = sp.wheels[i];
+      double len = 0;
+      for (int k = 0; k < 3; ++k) len += std::pow(num(w.position[static_cast<size_t>(k)]), 2);
+      for (int k = 0; k < 3; ++k) D(k, static_cast<Eigen::Index>(i)) = num(w.position[static_cast<size_t>(k)]) / std::sqrt(len);
+    }
+    const Eigen::VectorXd sv = D.jacobiSvd().singularValues();
+    if (sv.size() < 3 || !(sv(2) > 1e-9 * sv(0)))
+      throw InputError(sp.wheels_pos, "wheels",
+                       "the contact directions r_i / |r_i| lie in one plane through the sphere's centre: the normal loads "
+                       "cannot balance a force across that plane (they are undetermined); expected contacts that span 3-D");
   }
 };
 

@@ -134,7 +134,7 @@ std::string fmt_short(double v) {
 std::string no_contact_note(const AnyModel& m) {
   if (m.formalism == "pseudoinverse" || m.formalism == "pseudoinverse_nh")
     return "contact: the " + m.formalism + " model has no constraint forces (no contact forces or normal loads)";
-  return "contact: this model has no contact routines (the quasi-velocity and Chaplygin models of plane vehicles have them)";
+  return "contact: this model has no contact routines (the quasi-velocity and Chaplygin models of plane vehicles and sphere models have them)";
 }
 
 int cmd_eval(const std::vector<std::string>& argv) {
@@ -162,7 +162,7 @@ int cmd_eval(const std::vector<std::string>& argv) {
     j["normal_loads"] = contact ? object(m.wheel_names, "N_", cs.N) : Json(nullptr);
     Json forces = contact ? Json::object() : Json(nullptr), util = contact ? Json::object() : Json(nullptr);
     for (size_t i = 0; contact && i < cs.N.size(); ++i) {
-      forces[m.wheel_names[i]] = {cs.F[2 * i], cs.F[2 * i + 1]};
+      forces[m.wheel_names[i]] = cs.force(i);  // [Fx, Fy]; [Fx, Fy, Fz] on a sphere
       if (m.mu_given[i]) util["util_" + m.wheel_names[i]] = cs.util[i];  // inf (lift-off with force) becomes null
     }
     j["contact_forces"] = forces;

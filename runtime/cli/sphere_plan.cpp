@@ -3,6 +3,7 @@
 #include <iostream>
 #include <string>
 
+#include "omnigen/contact.hpp"
 #include "omnigen/sphere_motion.hpp"
 #include "output.hpp"
 
@@ -16,6 +17,9 @@ int plan_on_sphere(const Options& o, const AnyModel& m, const std::vector<double
                    "gamma1, gamma2, gamma3); got '" + o.at("--trajectory") + "'");
   if (o.count("--track")) throw BadInput("--track: closed-loop tracking is for plane models; on a sphere plan gives the open-loop inputs");
   if (o.count("--weights")) throw BadInput("--weights: not for a sphere model (its inputs are the minimum-norm axle torques)");
+  if (o.count("--max-utilisation"))
+    throw BadInput("--max-utilisation: time scaling is for plane models (docs/contact.md); on a sphere plan reports the "
+                   "turn's contact forces, loads and utilisation as timed");
   // Turn by psi0 (default one revolution) about body axis e (default 3), starting with the vertical gamma0.
   const std::vector<std::string> names = {"psi0", "e1", "e2", "e3", "gamma1", "gamma2", "gamma3"};
   std::vector<double> v = {2 * 3.14159265358979323846, 0, 0, 1, 0, 0, 1};
@@ -31,6 +35,13 @@ int plan_on_sphere(const Options& o, const AnyModel& m, const std::vector<double
   const std::vector<std::string> sc = omnigen::sphere_columns(m);
   if (qi >= 0) columns.insert(columns.end(), {"q0", "q1", "q2", "q3"});  // not states of this CSV
   columns.insert(columns.end(), sc.begin(), sc.end());
+  // The contact forces, loads and utilisation along the turn (docs/contact.md), last.
+  const bool contact = omnigen::has_contact(m);
+  omnigen::ContactSummary summary;
+  if (contact) {
+    const std::vector<std::string> cc = omnigen::contact_columns(m);
+    columns.insert(columns.end(), cc.begin(), cc.end());
+  }
   CsvOutput sink(o, m.name + ": turn about a body axis");
   sink.header(columns);
   std::ostream& csv = sink.out();
@@ -49,9 +60,15 @@ int plan_on_sphere(const Options& o, const AnyModel& m, const std::vector<double
     for (double a : lam) csv << "," << fmt(a);
     for (double a : s.q) csv << "," << fmt(a);
     for (double a : omnigen::contact_points(m, c, s.q.data())) csv << "," << fmt(a);
+    if (contact) {
+      const omnigen::ContactSample cs = omnigen::contact_at(m, c, x.data(), u.data());
+      summary.add(t, cs);
+      for (double a : omnigen::contact_values(m, cs)) csv << "," << fmt(a);
+    }
     csv << "\n";
   }
   sink.finish();
+  if (contact) std::cerr << omnigen::contact_summary_line(m, summary) << "\n";
   return 0;
 }
 

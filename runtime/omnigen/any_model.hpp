@@ -42,7 +42,8 @@ struct AnyModel {
   decltype(ModelTable::inverse_dynamics) inverse_dynamics = nullptr;
   decltype(ModelTable::regressor) regressor = nullptr;
   decltype(ModelTable::base_parameters) base_parameters = nullptr;
-  // Contact (docs/contact.md; quasi-velocity headers of plane vehicles, else null): F[2*nw] body frame, N[nw], mu[nw].
+  // Contact (docs/contact.md; quasi-velocity and Chaplygin headers of plane vehicles and sphere headers, else null):
+  // F[2*nw] body frame on the plane, F[3*nw] body axes on a sphere (force_components in contact.hpp), N[nw], mu[nw].
   decltype(ModelTable::contact_forces) contact_forces = nullptr;
   decltype(ModelTable::normal_loads) normal_loads = nullptr;
   decltype(ModelTable::friction_coefficients) friction_coefficients = nullptr;

@@ -152,6 +152,8 @@ class PathCones {
       : m_(m), c_(c), U_(U), weights_(std::move(weights)), tau_(static_cast<size_t>(m.nu)),
         F_(4, std::vector<double>(2 * static_cast<size_t>(m.nw))), N_(4, std::vector<double>(static_cast<size_t>(m.nw))),
         mu_(static_cast<size_t>(m.nw)) {
+    if (m.surface != "plane")  // a sphere model's forces are 3-vectors, and its plans are turns, not pose paths
+      throw TimeScalingError("the model of " + m.spec + " rolls on a " + m.surface + ": time scaling is for plane vehicles");
     if (!has_contact(m))
       throw TimeScalingError("the " + m.formalism + " model of " + m.spec +
                              " has no contact routines (time scaling needs the quasi-velocity or Chaplygin model of a plane vehicle)");

@@ -65,5 +65,31 @@ expect 2 "a sphere model plans a turn about a body axis" -- "$omnisim" plan --mo
 expect 2 "unknown name 'psi'" -- "$omnisim" plan --model sphere_fig8b --trajectory turn --set psi=1 --t-end 1 --dt 0.1
 expect 2 "axis of the turn must be non-zero" -- "$omnisim" plan --model sphere_fig8b --trajectory turn --set e3=0 --t-end 1 --dt 0.1
 expect 2 "closed-loop tracking is for plane models" -- "$omnisim" plan --model sphere_fig8b --trajectory turn --track --t-end 1 --dt 0.1
+# Contact forces, normal loads and utilisation on a sphere (docs/contact.md): tests/data/sphere_contact.yaml is
+# Fig. 8b with m = 2 kg, g = 9.81 m/s^2 and mu. At rest with the centre of mass straight below the centre (gamma =
+# -e3, no torque): N_w1 = N_w2 = m g (R - h) / (2 z1) = 19.62 * 0.1 / 0.16 = 12.2625 N, N_w3 = 0, no tangential force.
+contact="$src/tests/data/sphere_contact.yaml"
+expect 0 '"normal_loads":{"N_w1":12.26\(25\|24999\)' -- "$omnisim" eval --model "$contact" --state gamma3=-1 --json
+expect 0 '"contact_forces":{"w1":\[0.0,0.0,0.0\],"w2":\[0.0,0.0,0.0\],"w3":\[0.0,0.0,0.0\]}' -- "$omnisim" eval --model "$contact" --state gamma3=-1 --json
+expect 0 '"utilisation":{"util_w1":0.0,"util_w2":0.0,"util_w3":0.0}' -- "$omnisim" eval --model "$contact" --state gamma3=-1 --json
+expect 0 "^Fz_w3 = 0" -- "$omnisim" eval --model "$contact" --state gamma3=-1
+# Released tilted (gamma = (0, 0.3, -1) normalised) under a torque on w1: the vehicle swings; every row's
+# utilisation is |(Fx, Fy, Fz)| / (mu N) of its own row (mu = 0.6, 0.6, 0.8 from the spec).
+expect 0 "contact: largest utilisation .* at wheel w[123], t = " -- "$omnisim" simulate --model "$contact" \
+  --init gamma2=0.2873478855663454,gamma3=-0.9578262852211514 --input tau_w1=0.05 --t-end 1 --dt 0.05 -o "$tmp/contact.csv"
+head -1 "$tmp/contact.csv" | grep -q ",lambda_w3,N_w1,Fx_w1,Fy_w1,Fz_w1,N_w2,Fx_w2,Fy_w2,Fz_w2,N_w3,Fx_w3,Fy_w3,Fz_w3,util_w1,util_w2,util_w3,q0," ||
+  { echo "FAIL: sphere simulate lacks the contact columns: $(head -1 "$tmp/contact.csv")"; fail=1; }
+awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
+  { split("0.6 0.6 0.8", mu, " ")
+    for (w = 1; w <= 3; w++) { N = $col["N_w" w]; if (N <= 0) continue; rows++
+      f = sqrt($col["Fx_w" w]^2 + $col["Fy_w" w]^2 + $col["Fz_w" w]^2); d = $col["util_w" w] - f / (mu[w] * N)
+      if (d > 1e-9 || d < -1e-9) bad = bad " w" w "@" NR } }
+  END { if (bad != "" || rows < 40) { print "FAIL: utilisation columns (" rows " loaded rows):" bad; exit 1 } }' "$tmp/contact.csv" || fail=1
+expect 0 "contact: largest utilisation" -- "$omnisim" plan --model "$contact" --trajectory turn --set gamma3=-1 --t-end 1 --dt 0.1 -o "$tmp/cplan.csv"
+head -1 "$tmp/cplan.csv" | grep -q ",lat_w3,N_w1,Fx_w1,Fy_w1,Fz_w1,.*,util_w3$" || { echo "FAIL: sphere plan contact columns: $(head -1 "$tmp/cplan.csv")"; fail=1; }
+expect 2 "time scaling is for plane models" -- "$omnisim" plan --model "$contact" --trajectory turn --t-end 1 --dt 0.1 --max-utilisation 0.8
+# The bundled sphere_fig8b gives no mu: loads and forces, no utilisation.
+expect 0 "contact: no wheel has mu" -- "$omnisim" simulate --model sphere_fig8b --init "$state" --t-end 1 --dt 0.5 -o "$tmp/run2.csv"
+expect 0 '"utilisation":{}' -- "$omnisim" eval --model sphere_fig8b --state "$state" --json
 [ $fail = 0 ] && echo "sphere CLI: all passed"
 exit $fail

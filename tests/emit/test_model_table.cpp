@@ -149,7 +149,9 @@ void check_table(const omnigen_model_table_v1& t, const std::string& header_path
       same_output("reactions", t.reactions, [](auto... a) { M::reactions(a...); }, nw, X, U, c);
     same_output("energy", t.energy, [](auto... a) { M::energy(a...); }, 1, X, c);
     if constexpr (requires(const double* a, double* o) { M::contact_forces(a, a, a, o); }) {
-      same_output("contact_forces", t.contact_forces, [](auto... a) { M::contact_forces(a...); }, 2 * nw, X, U, c);
+      // (Fx, Fy) per wheel on the plane, the tangential 3-vector on a sphere (model_table.h).
+      const int per_wheel = std::string(t.surface) == "sphere" ? 3 : 2;
+      same_output("contact_forces", t.contact_forces, [](auto... a) { M::contact_forces(a...); }, per_wheel * nw, X, U, c);
       same_output("normal_loads", t.normal_loads, [](auto... a) { M::normal_loads(a...); }, nw, X, U, c);
       same_output("friction_coefficients", t.friction_coefficients, [](auto... a) { M::friction_coefficients(a...); }, nw, c);
     }

@@ -262,3 +262,38 @@ TEST_CASE("bad friction and actuator keys on a sphere wheel name file:line:colum
   expect_error_at(", actuator: {type: current, torque_constant: kq}", "kq", "wheels[0].actuator.torque_constant", "undefined parameter 'kq'");
   expect_error_at(", actuatr: {type: current}", "actuatr", "wheels[0].actuatr", "did you mean 'actuator'?");
 }
+
+// ---- a wheel's friction coefficient mu (docs/contact.md): the plane's key, the plane's errors ----
+
+TEST_CASE("sphere wheels take mu as plane wheels do") {
+  const Spec s = parse_spec_string(w1_with(", mu: 0.6"), "mu.yaml");
+  CHECK(s.sphere().wheels[0].mu_given);
+  CHECK(test::sym_equal(s.sphere().wheels[0].mu.value, GiNaC::numeric(3, 5)));
+  CHECK_FALSE(s.sphere().wheels[1].mu_given);
+  CHECK_FALSE(parse_spec_string(kSphere, "good.yaml").sphere().wheels[0].mu_given);
+}
+
+TEST_CASE("bad mu on a sphere wheel names file:line:column, the field and what was expected") {
+  expect_error_at(", mu: 0", "0}", "wheels[0].mu", "expected a positive value, got 0");
+  expect_error_at(", mu: -0.5", "-0.5", "wheels[0].mu", "expected a positive value, got -0.5");
+  expect_error_at(", mu: muw", "muw", "wheels[0].mu", "undefined parameter 'muw'");
+  expect_error_at(", mu: [0.5]", "[0.5]", "wheels[0].mu", "expected a number");
+  expect_error_at(", muu: 0.5", "muu", "wheels[0].muu", "did you mean 'mu'?");
+}
+
+TEST_CASE("with mu, contact directions in one plane through the centre are an error (the loads are undetermined)") {
+  // Three wheels on the great circle z = 0 (rho_i = r_i x alpha_i still span R^3 through tilted rollers).
+  const std::string ring =
+      "name: ring\n"
+      "surface: {sphere: {radius: 0.2, side: inside, gravity: 9.81}}\n"
+      "parameters: {J: 1.5e-3}\n"
+      "vehicle: {mass: 1, inertia: [0.05, 0.05, 0.05]}\n"
+      "wheels:\n"
+      "  - {name: w1, position: [0.1, 0, 0], axle: [0, 0, 1], roller_angle: 30deg, radius: 0.1, inertia_axial: J}\n"
+      "  - {name: w2, position: [-0.05, 0.0866025403784439, 0], axle: [0, 0, 1], roller_angle: 30deg, radius: 0.1, inertia_axial: J}\n"
+      "  - {name: w3, position: [-0.05, -0.0866025403784439, 0], axle: [0.866025403784439, -0.5, 1], roller_angle: -20deg, radius: 0.1, inertia_axial: J}\n";
+  // Without mu the layout derives (its normal loads are not asked for), as on the plane.
+  CHECK_NOTHROW(parse_spec_string(ring, "ring.yaml"));
+  const std::string with_mu = replace_line(ring, 6, "  - {name: w1, position: [0.1, 0, 0], axle: [0, 0, 1], roller_angle: 30deg, radius: 0.1, inertia_axial: J, mu: 0.5}");
+  expect_error(with_mu, 6, "wheels", "lie in one plane through the sphere's centre");
+}

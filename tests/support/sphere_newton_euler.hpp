@@ -45,6 +45,7 @@ struct Vehicle {
 struct Result {
   V3 omegadot;
   std::vector<double> rate, rate_dot, lambda;  // psi', psi'', torque of the contact force about the axle
+  std::vector<double> Lambda;                  // the unknowns: contact force along alpha_i (N, alpha_i unit)
   double kinetic = 0, potential = 0;
 };
 
@@ -58,6 +59,7 @@ inline Result solve(const Vehicle& v, const V3& omega, const V3& gamma, const st
   out.rate.resize(n);
   out.rate_dot.resize(n);
   out.lambda.resize(n);
+  out.Lambda.resize(n);
   // Wheel rates from the no-slip condition (omega x r + (omega + psi' n) x d) . alpha = 0.
   for (int i = 0; i < n; ++i) {
     const Wheel& w = v.wheels[i];
@@ -104,7 +106,8 @@ inline Result solve(const Vehicle& v, const V3& omega, const V3& gamma, const st
   out.omegadot = x.head<3>();
   for (int i = 0; i < n; ++i) {
     out.rate_dot[i] = x(3 + i);
-    out.lambda[i] = v.wheels[i].n.dot(d[i].cross(v.wheels[i].alpha)) * x(3 + n + i);
+    out.Lambda[i] = x(3 + n + i);
+    out.lambda[i] = v.wheels[i].n.dot(d[i].cross(v.wheels[i].alpha)) * out.Lambda[i];
   }
   // Energy: platform and wheels body by body.
   out.kinetic = 0.5 * omega.dot((v.Ic + point_inertia(v.m0, v.c0)) * omega);
