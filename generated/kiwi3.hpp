@@ -877,8 +877,10 @@ typedef struct omnigen_model_table_v1 {
   void (*inverse_dynamics)(const double* x, const double* zdot, const double* c, double* u);
   void (*regressor)(const double* x, const double* zdot, const double* u, const double* p, double* Y, double* bu);
   void (*base_parameters)(const double* p, double* beta);
-  /* Contact (plane quasi-velocity headers): ground force per wheel F[2 nw] (body frame), normal loads N[nw],
-     friction coefficients mu[nw] (0 where the spec gives none), whether the spec gives the CoM height. */
+  /* Contact (quasi-velocity and Chaplygin headers of plane vehicles, sphere headers): ground force per wheel,
+     F[2 nw] (Fx, Fy, body frame) on the plane, F[3 nw] (the tangential force, body axes) on a sphere (surface
+     "sphere"); normal loads N[nw], friction coefficients mu[nw] (0 where the spec gives none), whether the spec
+     gives the CoM height (plane; 0 on a sphere). */
   void (*contact_forces)(const double* x, const double* u, const double* c, double* F);
   void (*normal_loads)(const double* x, const double* u, const double* c, double* N);
   void (*friction_coefficients)(const double* c, double* mu);

@@ -8,7 +8,7 @@
 // (double, float, ceres::Jet, ...), allocates nothing, throws nothing and keeps no state. Arrays are plain
 // pointers; matrices are row-major. Outputs may alias inputs (all inputs are read first).
 //
-//   nx = 6 states, nu = 3 inputs, np = 12 parameters, nc = 90 prepared constants, nw = 3 wheels
+//   nx = 6 states, nu = 3 inputs, np = 12 parameters, nc = 116 prepared constants, nw = 3 wheels
 //
 //   state x:
 //     x[0] omega1 [rad/s] angular velocity of the vehicle about the sphere's centre, body axis 1
@@ -61,6 +61,12 @@
 //         Inputs that produce the angular acceleration zdot = omegadot at state x (with an actuator or friction: the input whose axle torque is the required one); for more than three wheels the minimum-norm axle torques.
 //     void contact_directions(const T* c[nc], T* d[3*nw])
 //         Unit vector from the sphere's centre to each wheel's contact point, body frame: d[3 i + k] = component k of r_i / |r_i| (the contact on the sphere is R d_i; rotated by the orientation it is the point of the sphere the wheel touches).
+//     void contact_forces(const T* x[nx], const T* u[nu], const T* c[nc], T* F[3*nw])
+//         Tangential ground force on each wheel at its contact Q_i, body axes, 3 components per wheel: F[3*i + k] = component k of Lambda_i alpha_i (N), along the roller axis (ideal rollers), Lambda_i = lambda_i / (n_i . ((Q_i - r_i) x alpha_i)). The normal force N_i is normal_loads' (it passes through the sphere's centre).
+//     void normal_loads(const T* x[nx], const T* u[nu], const T* c[nc], T* N[nw])
+//         Normal load on each wheel N[i] (N, > 0 while in contact), along the sphere's normal at the contact (pushing the wheel toward the centre inside, away from it outside): from the whole vehicle's linear momentum balance, sum_i N_i e_i = m a_G + g m gamma - sum_i Lambda_i alpha_i; for more than three wheels the loads of equal radial wheel stiffnesses (the minimum-norm solution).
+//     void friction_coefficients(const T* c[nc], T* mu[nw])
+//         Friction coefficient mu of each wheel's contact (0 where the spec gives none: see mu_given).
 
 #ifndef OMNIGEN_MODEL_sphere_fig8b
 #define OMNIGEN_MODEL_sphere_fig8b
@@ -73,7 +79,7 @@ namespace omnigen::models::sphere_fig8b {
 inline constexpr int nx = 6;
 inline constexpr int nu = 3;
 inline constexpr int np = 12;
-inline constexpr int nc = 90;
+inline constexpr int nc = 116;
 inline constexpr int nw = 3;
 inline constexpr const char* model_name = "sphere_fig8b";
 inline constexpr const char* formalism = "quasi";
@@ -84,6 +90,8 @@ inline constexpr std::array<const char*, nu> input_names = {"tau_w1", "tau_w2", 
 inline constexpr std::array<const char*, np> param_names = {"R", "h", "a", "b", "J", "I11", "I22", "I23", "I33", "m", "r0", "g"};
 inline constexpr std::array<const char*, nw> wheel_names = {"w1", "w2", "w3"};
 inline constexpr std::array<double, np> default_params = {0.20000000000000001, 0.10000000000000001, 0.059999999999999998, 0.050000000000000003, 0.0015, 0.059999999999999998, 0.050000000000000003, 0.0060000000000000001, 0.040000000000000001, 0.0, 0.0, 0.0};
+// Contact (contact_forces, normal_loads): whether the spec gives each wheel's mu.
+inline constexpr std::array<bool, nw> mu_given = {false, false, false};
 
 // Computes the nc prepared constants c from the np parameters p; call once per parameter set.
 template <class T>
@@ -237,6 +245,36 @@ void prepare(const T* p, T* c) {
   const T c_Gpinv_2_0 = c_GGtinv_0_1*c_G_1_2 + c_GGtinv_0_2*c_G_2_2;
   const T c_Gpinv_2_1 = c_GGtinv_1_2*c_G_2_2 + c_GGtinv_1_1*c_G_1_2;
   const T c_Gpinv_2_2 = c_G_1_2*c_GGtinv_1_2 + c_GGtinv_2_2*c_G_2_2;
+  const T t54 = c_r_w1_2*c_n_w1_0;
+  const T c_Fmap_0_1 = T(1)/(-c_r_w1_2*p_R*t48*c_n_w1_0 + t54 - c_n_w1_2*p_a + c_n_w1_2*p_a*p_R*t48);
+  const T c_Fmap_1_1 = T(1)/(-c_r_w1_2*p_R*t49*c_n_w1_0 + t54 - c_r_w2_0*c_n_w2_2 + c_r_w2_0*c_n_w2_2*p_R*t49);
+  const T c_Fmap_2_0 = -T(1)/(-t50*c_r_w3_2*p_R*c_n_w3_1 - c_n_w3_2*p_b + c_r_w3_2*c_n_w3_1 + c_n_w3_2*t50*p_b*p_R);
+  const T c_EEt_0_0 = (c_d_0_0*c_d_0_0) + (c_d_0_1*c_d_0_1);
+  const T c_EEt_0_2 = c_d_2_0*c_d_0_0 + c_d_0_1*c_d_2_1;
+  const T c_EEt_1_1 = (c_d_1_2*c_d_1_2);
+  const T c_EEt_1_2 = c_d_2_2*c_d_1_2;
+  const T c_EEt_2_2 = (c_d_2_1*c_d_2_1) + (c_d_2_0*c_d_2_0) + (c_d_2_2*c_d_2_2);
+  const T t55 = (c_EEt_0_2*c_EEt_0_2);
+  const T t56 = (c_EEt_1_2*c_EEt_1_2);
+  const T c_EEtinv_det = -t55*c_EEt_1_1 - c_EEt_0_0*t56 + c_EEt_2_2*c_EEt_0_0*c_EEt_1_1;
+  const T t57 = T(1)/c_EEtinv_det;
+  const T c_EEtinv_0_0 = -t57*t56 + t57*c_EEt_2_2*c_EEt_1_1;
+  const T c_EEtinv_0_1 = t57*c_EEt_1_2*c_EEt_0_2;
+  const T c_EEtinv_0_2 = -t57*c_EEt_0_2*c_EEt_1_1;
+  const T c_EEtinv_1_1 = t57*c_EEt_2_2*c_EEt_0_0 - t57*t55;
+  const T c_EEtinv_1_2 = -t57*c_EEt_1_2*c_EEt_0_0;
+  const T c_EEtinv_2_2 = t57*c_EEt_0_0*c_EEt_1_1;
+  const T c_Nmap_0_0 = -c_d_2_0*c_EEtinv_0_2 - c_d_0_0*c_EEtinv_0_0;
+  const T c_Nmap_0_1 = -c_EEtinv_0_1*c_d_0_0 - c_d_2_0*c_EEtinv_1_2;
+  const T c_Nmap_0_2 = -c_d_2_0*c_EEtinv_2_2 - c_d_0_0*c_EEtinv_0_2;
+  const T c_Nmap_1_0 = -c_d_0_1*c_EEtinv_0_0 - c_d_2_1*c_EEtinv_0_2;
+  const T c_Nmap_1_1 = -c_d_2_1*c_EEtinv_1_2 - c_d_0_1*c_EEtinv_0_1;
+  const T c_Nmap_1_2 = -c_d_2_1*c_EEtinv_2_2 - c_d_0_1*c_EEtinv_0_2;
+  const T c_Nmap_2_0 = -c_d_2_2*c_EEtinv_0_2 - c_d_1_2*c_EEtinv_0_1;
+  const T c_Nmap_2_1 = -c_d_1_2*c_EEtinv_1_1 - c_d_2_2*c_EEtinv_1_2;
+  const T c_Nmap_2_2 = -c_d_2_2*c_EEtinv_2_2 - c_d_1_2*c_EEtinv_1_2;
+  const T c_mr0_2_0 = p_r0*p_m;
+  const T c_gM_0_0 = p_m*p_g;
   c[0] = c_r_w1_2;
   c[1] = c_n_w1_0;
   c[2] = c_n_w1_2;
@@ -327,6 +365,32 @@ void prepare(const T* p, T* c) {
   c[87] = c_Gpinv_2_0;
   c[88] = c_Gpinv_2_1;
   c[89] = c_Gpinv_2_2;
+  c[90] = c_Fmap_0_1;
+  c[91] = c_Fmap_1_1;
+  c[92] = c_Fmap_2_0;
+  c[93] = c_EEt_0_0;
+  c[94] = c_EEt_0_2;
+  c[95] = c_EEt_1_1;
+  c[96] = c_EEt_1_2;
+  c[97] = c_EEt_2_2;
+  c[98] = c_EEtinv_det;
+  c[99] = c_EEtinv_0_0;
+  c[100] = c_EEtinv_0_1;
+  c[101] = c_EEtinv_0_2;
+  c[102] = c_EEtinv_1_1;
+  c[103] = c_EEtinv_1_2;
+  c[104] = c_EEtinv_2_2;
+  c[105] = c_Nmap_0_0;
+  c[106] = c_Nmap_0_1;
+  c[107] = c_Nmap_0_2;
+  c[108] = c_Nmap_1_0;
+  c[109] = c_Nmap_1_1;
+  c[110] = c_Nmap_1_2;
+  c[111] = c_Nmap_2_0;
+  c[112] = c_Nmap_2_1;
+  c[113] = c_Nmap_2_2;
+  c[114] = c_mr0_2_0;
+  c[115] = c_gM_0_0;
 }
 
 // State derivative: I-hat omegadot = J-hat omega x omega - g m r0 x gamma + G tau (Borisov Eq. 5.2), gammadot = gamma x omega.
@@ -1306,6 +1370,150 @@ void contact_directions(const T* c, T* d) {
   d[8] = c_d_2_2;
 }
 
+// Tangential ground force on each wheel at its contact Q_i, body axes, 3 components per wheel: F[3*i + k] = component k of Lambda_i alpha_i (N), along the roller axis (ideal rollers), Lambda_i = lambda_i / (n_i . ((Q_i - r_i) x alpha_i)). The normal force N_i is normal_loads' (it passes through the sphere's centre).
+template <class T>
+void contact_forces(const T* x, const T* u, const T* c, T* F) {
+  const T x_omega1 = x[0];
+  const T x_omega2 = x[1];
+  const T x_omega3 = x[2];
+  const T x_gamma1 = x[3];
+  const T x_gamma2 = x[4];
+  const T u_tau_w1 = u[0];
+  const T u_tau_w2 = u[1];
+  const T u_tau_w3 = u[2];
+  const T c_Ihatinv_0_0 = c[22];
+  const T c_Ihatinv_0_1 = c[23];
+  const T c_Ihatinv_0_2 = c[24];
+  const T c_Ihatinv_1_1 = c[25];
+  const T c_Ihatinv_1_2 = c[26];
+  const T c_Ihatinv_2_2 = c[27];
+  const T c_Jhat_0_0 = c[28];
+  const T c_Jhat_0_2 = c[29];
+  const T c_Jhat_1_1 = c[30];
+  const T c_Jhat_1_2 = c[31];
+  const T c_Jhat_2_0 = c[32];
+  const T c_Jhat_2_1 = c[33];
+  const T c_Jhat_2_2 = c[34];
+  const T c_H_0_0 = c[41];
+  const T c_H_0_1 = c[42];
+  const T c_H_0_2 = c[43];
+  const T c_H_1_0 = c[44];
+  const T c_H_1_1 = c[45];
+  const T c_H_1_2 = c[46];
+  const T c_H_2_0 = c[47];
+  const T c_H_2_1 = c[48];
+  const T c_H_2_2 = c[49];
+  const T c_L_0_0 = c[56];
+  const T c_L_0_2 = c[57];
+  const T c_L_1_0 = c[58];
+  const T c_L_1_2 = c[59];
+  const T c_L_2_1 = c[60];
+  const T c_L_2_2 = c[61];
+  const T c_gmr0_2_0 = c[62];
+  const T c_Fmap_0_1 = c[90];
+  const T c_Fmap_1_1 = c[91];
+  const T c_Fmap_2_0 = c[92];
+  const T t0 = (x_omega3*x_omega3);
+  const T t1 = (x_omega1*x_omega1);
+  const T t2 = (x_omega2*x_omega2);
+  const T acc_omega1 = c_H_0_0*u_tau_w1 + c_H_0_1*u_tau_w2 + c_H_0_2*u_tau_w3 - c_Jhat_0_0*c_Ihatinv_0_1*x_omega1*x_omega3 + c_Jhat_0_2*c_Ihatinv_0_2*x_omega2*x_omega3 + c_Ihatinv_0_0*c_Jhat_1_2*t0 + c_gmr0_2_0*c_Ihatinv_0_0*x_gamma2 - c_gmr0_2_0*c_Ihatinv_0_1*x_gamma1 + c_Jhat_2_0*c_Ihatinv_0_1*t1 - c_Ihatinv_0_2*c_Jhat_1_1*x_omega1*x_omega2 + c_Jhat_2_2*c_Ihatinv_0_1*x_omega1*x_omega3 - c_Jhat_2_0*c_Ihatinv_0_0*x_omega1*x_omega2 + c_Jhat_2_1*c_Ihatinv_0_1*x_omega1*x_omega2 - c_Ihatinv_0_2*c_Jhat_1_2*x_omega1*x_omega3 - c_Jhat_2_2*c_Ihatinv_0_0*x_omega2*x_omega3 + c_Jhat_0_0*c_Ihatinv_0_2*x_omega1*x_omega2 - c_Jhat_0_2*c_Ihatinv_0_1*t0 - c_Jhat_2_1*c_Ihatinv_0_0*t2 + c_Ihatinv_0_0*c_Jhat_1_1*x_omega2*x_omega3;
+  const T acc_omega2 = c_H_1_2*u_tau_w3 + c_H_1_1*u_tau_w2 + c_H_1_0*u_tau_w1 + c_Jhat_2_1*c_Ihatinv_1_1*x_omega1*x_omega2 - c_Jhat_0_2*c_Ihatinv_1_1*t0 - c_Jhat_1_2*c_Ihatinv_1_2*x_omega1*x_omega3 + c_gmr0_2_0*c_Ihatinv_0_1*x_gamma2 + c_Ihatinv_0_1*c_Jhat_1_2*t0 - c_Jhat_1_1*c_Ihatinv_1_2*x_omega1*x_omega2 + c_Jhat_0_0*c_Ihatinv_1_2*x_omega1*x_omega2 - c_Jhat_2_2*c_Ihatinv_0_1*x_omega2*x_omega3 - c_gmr0_2_0*x_gamma1*c_Ihatinv_1_1 - c_Jhat_2_0*c_Ihatinv_0_1*x_omega1*x_omega2 - c_Jhat_0_0*c_Ihatinv_1_1*x_omega1*x_omega3 + c_Jhat_0_2*c_Ihatinv_1_2*x_omega2*x_omega3 + c_Ihatinv_0_1*c_Jhat_1_1*x_omega2*x_omega3 + c_Jhat_2_2*c_Ihatinv_1_1*x_omega1*x_omega3 - c_Jhat_2_1*c_Ihatinv_0_1*t2 + c_Jhat_2_0*c_Ihatinv_1_1*t1;
+  const T acc_omega3 = -c_Jhat_0_2*c_Ihatinv_1_2*t0 + c_H_2_1*u_tau_w2 + c_H_2_0*u_tau_w1 + c_H_2_2*u_tau_w3 - c_Ihatinv_2_2*c_Jhat_1_1*x_omega1*x_omega2 - c_Jhat_2_0*c_Ihatinv_0_2*x_omega1*x_omega2 + c_gmr0_2_0*c_Ihatinv_0_2*x_gamma2 - c_Jhat_2_2*c_Ihatinv_0_2*x_omega2*x_omega3 + c_Ihatinv_0_2*c_Jhat_1_2*t0 - c_gmr0_2_0*x_gamma1*c_Ihatinv_1_2 + c_Jhat_0_0*c_Ihatinv_2_2*x_omega1*x_omega2 + c_Jhat_0_2*c_Ihatinv_2_2*x_omega2*x_omega3 - c_Jhat_0_0*c_Ihatinv_1_2*x_omega1*x_omega3 + c_Ihatinv_0_2*c_Jhat_1_1*x_omega2*x_omega3 + c_Jhat_2_2*c_Ihatinv_1_2*x_omega1*x_omega3 - c_Jhat_2_1*c_Ihatinv_0_2*t2 + c_Jhat_2_1*c_Ihatinv_1_2*x_omega1*x_omega2 - c_Ihatinv_2_2*c_Jhat_1_2*x_omega1*x_omega3 + c_Jhat_2_0*c_Ihatinv_1_2*t1;
+  const T lambda_w1 = c_L_0_2*acc_omega3 - u_tau_w1 + c_L_0_0*acc_omega1;
+  const T lambda_w2 = -u_tau_w2 + acc_omega3*c_L_1_2 + acc_omega1*c_L_1_0;
+  const T lambda_w3 = acc_omega3*c_L_2_2 - u_tau_w3 + acc_omega2*c_L_2_1;
+  F[0] = T(0);
+  F[1] = lambda_w1*c_Fmap_0_1;
+  F[2] = T(0);
+  F[3] = T(0);
+  F[4] = c_Fmap_1_1*lambda_w2;
+  F[5] = T(0);
+  F[6] = lambda_w3*c_Fmap_2_0;
+  F[7] = T(0);
+  F[8] = T(0);
+}
+
+// Normal load on each wheel N[i] (N, > 0 while in contact), along the sphere's normal at the contact (pushing the wheel toward the centre inside, away from it outside): from the whole vehicle's linear momentum balance, sum_i N_i e_i = m a_G + g m gamma - sum_i Lambda_i alpha_i; for more than three wheels the loads of equal radial wheel stiffnesses (the minimum-norm solution).
+template <class T>
+void normal_loads(const T* x, const T* u, const T* c, T* N) {
+  const T x_omega1 = x[0];
+  const T x_omega2 = x[1];
+  const T x_omega3 = x[2];
+  const T x_gamma1 = x[3];
+  const T x_gamma2 = x[4];
+  const T x_gamma3 = x[5];
+  const T u_tau_w1 = u[0];
+  const T u_tau_w2 = u[1];
+  const T u_tau_w3 = u[2];
+  const T c_Ihatinv_0_0 = c[22];
+  const T c_Ihatinv_0_1 = c[23];
+  const T c_Ihatinv_0_2 = c[24];
+  const T c_Ihatinv_1_1 = c[25];
+  const T c_Ihatinv_1_2 = c[26];
+  const T c_Ihatinv_2_2 = c[27];
+  const T c_Jhat_0_0 = c[28];
+  const T c_Jhat_0_2 = c[29];
+  const T c_Jhat_1_1 = c[30];
+  const T c_Jhat_1_2 = c[31];
+  const T c_Jhat_2_0 = c[32];
+  const T c_Jhat_2_1 = c[33];
+  const T c_Jhat_2_2 = c[34];
+  const T c_H_0_0 = c[41];
+  const T c_H_0_1 = c[42];
+  const T c_H_0_2 = c[43];
+  const T c_H_1_0 = c[44];
+  const T c_H_1_1 = c[45];
+  const T c_H_1_2 = c[46];
+  const T c_H_2_0 = c[47];
+  const T c_H_2_1 = c[48];
+  const T c_H_2_2 = c[49];
+  const T c_L_0_0 = c[56];
+  const T c_L_0_2 = c[57];
+  const T c_L_1_0 = c[58];
+  const T c_L_1_2 = c[59];
+  const T c_L_2_1 = c[60];
+  const T c_L_2_2 = c[61];
+  const T c_gmr0_2_0 = c[62];
+  const T c_Fmap_0_1 = c[90];
+  const T c_Fmap_1_1 = c[91];
+  const T c_Fmap_2_0 = c[92];
+  const T c_Nmap_0_0 = c[105];
+  const T c_Nmap_0_1 = c[106];
+  const T c_Nmap_0_2 = c[107];
+  const T c_Nmap_1_0 = c[108];
+  const T c_Nmap_1_1 = c[109];
+  const T c_Nmap_1_2 = c[110];
+  const T c_Nmap_2_0 = c[111];
+  const T c_Nmap_2_1 = c[112];
+  const T c_Nmap_2_2 = c[113];
+  const T c_mr0_2_0 = c[114];
+  const T c_gM_0_0 = c[115];
+  const T t0 = (x_omega3*x_omega3);
+  const T t1 = (x_omega1*x_omega1);
+  const T t2 = (x_omega2*x_omega2);
+  const T acc_omega1 = c_H_0_0*u_tau_w1 + c_H_0_1*u_tau_w2 + c_H_0_2*u_tau_w3 - c_Jhat_0_0*c_Ihatinv_0_1*x_omega1*x_omega3 + c_Jhat_0_2*c_Ihatinv_0_2*x_omega2*x_omega3 + c_Ihatinv_0_0*c_Jhat_1_2*t0 + c_gmr0_2_0*c_Ihatinv_0_0*x_gamma2 - c_gmr0_2_0*c_Ihatinv_0_1*x_gamma1 + c_Jhat_2_0*c_Ihatinv_0_1*t1 - c_Ihatinv_0_2*c_Jhat_1_1*x_omega1*x_omega2 + c_Jhat_2_2*c_Ihatinv_0_1*x_omega1*x_omega3 - c_Jhat_2_0*c_Ihatinv_0_0*x_omega1*x_omega2 + c_Jhat_2_1*c_Ihatinv_0_1*x_omega1*x_omega2 - c_Ihatinv_0_2*c_Jhat_1_2*x_omega1*x_omega3 - c_Jhat_2_2*c_Ihatinv_0_0*x_omega2*x_omega3 + c_Jhat_0_0*c_Ihatinv_0_2*x_omega1*x_omega2 - c_Jhat_0_2*c_Ihatinv_0_1*t0 - c_Jhat_2_1*c_Ihatinv_0_0*t2 + c_Ihatinv_0_0*c_Jhat_1_1*x_omega2*x_omega3;
+  const T acc_omega2 = c_H_1_2*u_tau_w3 + c_H_1_1*u_tau_w2 + c_H_1_0*u_tau_w1 + c_Jhat_2_1*c_Ihatinv_1_1*x_omega1*x_omega2 - c_Jhat_0_2*c_Ihatinv_1_1*t0 - c_Jhat_1_2*c_Ihatinv_1_2*x_omega1*x_omega3 + c_gmr0_2_0*c_Ihatinv_0_1*x_gamma2 + c_Ihatinv_0_1*c_Jhat_1_2*t0 - c_Jhat_1_1*c_Ihatinv_1_2*x_omega1*x_omega2 + c_Jhat_0_0*c_Ihatinv_1_2*x_omega1*x_omega2 - c_Jhat_2_2*c_Ihatinv_0_1*x_omega2*x_omega3 - c_gmr0_2_0*x_gamma1*c_Ihatinv_1_1 - c_Jhat_2_0*c_Ihatinv_0_1*x_omega1*x_omega2 - c_Jhat_0_0*c_Ihatinv_1_1*x_omega1*x_omega3 + c_Jhat_0_2*c_Ihatinv_1_2*x_omega2*x_omega3 + c_Ihatinv_0_1*c_Jhat_1_1*x_omega2*x_omega3 + c_Jhat_2_2*c_Ihatinv_1_1*x_omega1*x_omega3 - c_Jhat_2_1*c_Ihatinv_0_1*t2 + c_Jhat_2_0*c_Ihatinv_1_1*t1;
+  const T acc_omega3 = -c_Jhat_0_2*c_Ihatinv_1_2*t0 + c_H_2_1*u_tau_w2 + c_H_2_0*u_tau_w1 + c_H_2_2*u_tau_w3 - c_Ihatinv_2_2*c_Jhat_1_1*x_omega1*x_omega2 - c_Jhat_2_0*c_Ihatinv_0_2*x_omega1*x_omega2 + c_gmr0_2_0*c_Ihatinv_0_2*x_gamma2 - c_Jhat_2_2*c_Ihatinv_0_2*x_omega2*x_omega3 + c_Ihatinv_0_2*c_Jhat_1_2*t0 - c_gmr0_2_0*x_gamma1*c_Ihatinv_1_2 + c_Jhat_0_0*c_Ihatinv_2_2*x_omega1*x_omega2 + c_Jhat_0_2*c_Ihatinv_2_2*x_omega2*x_omega3 - c_Jhat_0_0*c_Ihatinv_1_2*x_omega1*x_omega3 + c_Ihatinv_0_2*c_Jhat_1_1*x_omega2*x_omega3 + c_Jhat_2_2*c_Ihatinv_1_2*x_omega1*x_omega3 - c_Jhat_2_1*c_Ihatinv_0_2*t2 + c_Jhat_2_1*c_Ihatinv_1_2*x_omega1*x_omega2 - c_Ihatinv_2_2*c_Jhat_1_2*x_omega1*x_omega3 + c_Jhat_2_0*c_Ihatinv_1_2*t1;
+  const T lambda_w1 = c_L_0_2*acc_omega3 - u_tau_w1 + c_L_0_0*acc_omega1;
+  const T lambda_w2 = -u_tau_w2 + acc_omega3*c_L_1_2 + acc_omega1*c_L_1_0;
+  const T lambda_w3 = acc_omega3*c_L_2_2 - u_tau_w3 + acc_omega2*c_L_2_1;
+  const T load_1 = c_mr0_2_0*x_omega1*x_omega3 + x_gamma1*c_gM_0_0 + c_mr0_2_0*acc_omega2 - lambda_w3*c_Fmap_2_0;
+  const T load_2 = c_mr0_2_0*x_omega2*x_omega3 - c_Fmap_1_1*lambda_w2 - lambda_w1*c_Fmap_0_1 - c_mr0_2_0*acc_omega1 + x_gamma2*c_gM_0_0;
+  const T load_3 = x_gamma3*c_gM_0_0 - c_mr0_2_0*t1 - c_mr0_2_0*t2;
+  N[0] = c_Nmap_0_1*load_2 + c_Nmap_0_0*load_1 + c_Nmap_0_2*load_3;
+  N[1] = load_2*c_Nmap_1_1 + load_1*c_Nmap_1_0 + c_Nmap_1_2*load_3;
+  N[2] = c_Nmap_2_0*load_1 + c_Nmap_2_1*load_2 + c_Nmap_2_2*load_3;
+}
+
+// Friction coefficient mu of each wheel's contact (0 where the spec gives none: see mu_given).
+template <class T>
+void friction_coefficients(const T* c, T* mu) {
+  (void)c;
+  mu[0] = T(0);
+  mu[1] = T(0);
+  mu[2] = T(0);
+}
+
 }  // namespace omnigen::models::sphere_fig8b
 
 /* The model table, layout version 1: one generated model for type-erased, double-precision use (omnigen::AnyModel,
@@ -1357,8 +1565,10 @@ typedef struct omnigen_model_table_v1 {
   void (*inverse_dynamics)(const double* x, const double* zdot, const double* c, double* u);
   void (*regressor)(const double* x, const double* zdot, const double* u, const double* p, double* Y, double* bu);
   void (*base_parameters)(const double* p, double* beta);
-  /* Contact (plane quasi-velocity headers): ground force per wheel F[2 nw] (body frame), normal loads N[nw],
-     friction coefficients mu[nw] (0 where the spec gives none), whether the spec gives the CoM height. */
+  /* Contact (quasi-velocity and Chaplygin headers of plane vehicles, sphere headers): ground force per wheel,
+     F[2 nw] (Fx, Fy, body frame) on the plane, F[3 nw] (the tangential force, body axes) on a sphere (surface
+     "sphere"); normal loads N[nw], friction coefficients mu[nw] (0 where the spec gives none), whether the spec
+     gives the CoM height (plane; 0 on a sphere). */
   void (*contact_forces)(const double* x, const double* u, const double* c, double* F);
   void (*normal_loads)(const double* x, const double* u, const double* c, double* N);
   void (*friction_coefficients)(const double* c, double* mu);
@@ -1408,6 +1618,9 @@ struct model {
   template <class T> static void integrals(const T* x, const T* c, T* F) { ::omnigen::models::sphere_fig8b::integrals(x, c, F); }
   template <class T> static void inverse_dynamics(const T* x, const T* zdot, const T* c, T* u) { ::omnigen::models::sphere_fig8b::inverse_dynamics(x, zdot, c, u); }
   template <class T> static void contact_directions(const T* c, T* d) { ::omnigen::models::sphere_fig8b::contact_directions(c, d); }
+  template <class T> static void contact_forces(const T* x, const T* u, const T* c, T* F) { ::omnigen::models::sphere_fig8b::contact_forces(x, u, c, F); }
+  template <class T> static void normal_loads(const T* x, const T* u, const T* c, T* N) { ::omnigen::models::sphere_fig8b::normal_loads(x, u, c, N); }
+  template <class T> static void friction_coefficients(const T* c, T* mu) { ::omnigen::models::sphere_fig8b::friction_coefficients(c, mu); }
 };
 
 // This model's table (see omnigen_model_table_v1 above).
@@ -1420,8 +1633,8 @@ inline constexpr omnigen_model_table_v1 table = {
     &prepare<double>, &rhs<double>, &jac_x<double>, &rhs_jac_x<double>,
     &jac_u<double>, &jac_p<double>, &wheel_rates<double>, nullptr,
     &reactions<double>, &energy<double>, &potential_energy<double>, &integrals<double>,
-    &inverse_dynamics<double>, nullptr, nullptr, nullptr,
-    nullptr, nullptr,
+    &inverse_dynamics<double>, nullptr, nullptr, &contact_forces<double>,
+    &normal_loads<double>, &friction_coefficients<double>,
     0,
     &contact_directions<double>};
 
