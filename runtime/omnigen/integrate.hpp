@@ -1,4 +1,4 @@
-// Integrators for xdot = f(t, x): fixed-step classical RK4, and adaptive Dormand-Prince 5(4) with per-component
+// Integrators for xdot = f(t, x): fixed-step classical RK4 (also as a stepper over any state type), and adaptive Dormand-Prince 5(4) with per-component
 // rtol/atol, the PI-free standard step controller, dense output (the method's free 4th-order interpolant) and
 // output at requested times. A step-size underflow or a non-finite state throws IntegrationError: never a hang.
 #pragma once
@@ -20,17 +20,43 @@ struct IntegrationError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The two ways RK4 combines states, for a State with Eigen-like arithmetic (vectors, matrices). A state type
+// without it (a state and its sensitivities, say) provides its own rk4_stage / rk4_update, found by argument-
+// dependent lookup.
+template <class State>
+void rk4_stage(State& y, const State& x, double c, const State& k) {  // y = x + c k
+  y = x + c * k;
+}
+template <class State>
+void rk4_update(State& x, double c, const State& k1, const State& k2, const State& k3, const State& k4) {
+  x += c * (k1 + 2 * k2 + 2 * k3 + k4);
+}
+
+// The classical RK4 step as a stepper over a state type: step(f, t, x, h) advances x from t to t + h, with
+// f(t, x, xdot) the derivative. The stages' work space is sized once, from the state given to the constructor.
+template <class State>
+struct Rk4Stepper {
+  explicit Rk4Stepper(const State& shape) : k1(shape), k2(shape), k3(shape), k4(shape), y(shape) {}
+  template <class F>
+  void step(F&& f, double t, State& x, double h) {
+    f(t, x, k1);
+    rk4_stage(y, x, h / 2, k1);
+    f(t + h / 2, y, k2);
+    rk4_stage(y, x, h / 2, k2);
+    f(t + h / 2, y, k3);
+    rk4_stage(y, x, h, k3);
+    f(t + h, y, k4);
+    rk4_update(x, h / 6, k1, k2, k3, k4);
+  }
+  State k1, k2, k3, k4, y;
+};
+
 // Fixed-step RK4 from t0 over `steps` steps of size h.
 inline Vec rk4(const Rhs& f, double t0, Vec x, double h, long steps) {
-  const Eigen::Index n = x.size();
-  Vec k1(n), k2(n), k3(n), k4(n);
+  Rk4Stepper<Vec> stepper(x);
   double t = t0;
   for (long s = 0; s < steps; ++s) {
-    f(t, x, k1);
-    f(t + h / 2, x + h / 2 * k1, k2);
-    f(t + h / 2, x + h / 2 * k2, k3);
-    f(t + h, x + h * k3, k4);
-    x += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+    stepper.step(f, t, x, h);
     t += h;
     if (!x.allFinite()) throw IntegrationError("rk4: non-finite state at t = " + std::to_string(t));
   }
