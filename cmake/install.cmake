@@ -17,6 +17,7 @@ install(TARGETS omnigen omnisim omnigen_runtime omnigen_core omnigen_fit omnigen
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The runtime's headers and the fit library's public ones (runtime/fit/, its sources and private headers, stay out).
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/runtime/omnigen DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
   FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/generator/ DESTINATION ${OMNIGEN_CORE_INCLUDEDIR}

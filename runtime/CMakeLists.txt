@@ -27,11 +27,14 @@ add_executable(omnisim cli/omnisim.cpp cli/bundled_models.cpp cli/models.cpp cli
 target_include_directories(omnisim PRIVATE ${PROJECT_SOURCE_DIR}/generated ${OMNISIM_MODEL_DIR})
 target_link_libraries(omnisim PRIVATE omnigen_runtime omnigen_core omnigen_common nlohmann_json::nlohmann_json)
 
-# ---- fit: omnisim fit (Ceres, yaml-cpp for the log mapping files) ----
+# ---- fit: identification as a compiled library (runtime/fit/), and omnisim fit ----
+# omnigen_fit (exported as omnigen::fit): its public headers are runtime/omnigen/fit*.hpp and name neither Ceres
+# nor yaml-cpp (tests/fit/public_headers.sh checks it), so both are private dependencies: only the library's
+# sources (runtime/fit/*.cpp) are compiled with them.
 find_package(Ceres REQUIRED)
-# Identification (omnigen/fit.hpp, fit_log_io.hpp): the runtime with Ceres and yaml-cpp (the log mappings).
-add_library(omnigen_fit INTERFACE)
-target_link_libraries(omnigen_fit INTERFACE omnigen_runtime Ceres::ceres yaml-cpp)
+add_library(omnigen_fit STATIC fit/equation_error.cpp fit/hints.cpp fit/inputs.cpp fit/kinematics.cpp fit/log_mapping.cpp
+  fit/log_reader.cpp fit/output_error.cpp fit/report.cpp fit/segment_cost.cpp fit/signals.cpp fit/traces.cpp)
+target_link_libraries(omnigen_fit PUBLIC omnigen_runtime PRIVATE Ceres::ceres yaml-cpp nlohmann_json::nlohmann_json)
 target_sources(omnisim PRIVATE cli/fit.cpp cli/slip.cpp)
 target_link_libraries(omnisim PRIVATE omnigen_fit)
 # The real robots of docs/fit.md are fitted by spec path (omnisim fit --model docs/fit/robotino.yaml).

@@ -245,7 +245,7 @@ add_executable(omnigen_fit_tests main.cpp fit/test_regressor_models.cpp fit/test
   fit/test_fit_open_loop.cpp)
 add_dependencies(omnigen_fit_tests fit_test_models)
 target_include_directories(omnigen_fit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/generated ${TEST_MODEL_DIR})
-target_link_libraries(omnigen_fit_tests PRIVATE omnigen_runtime Ceres::ceres yaml-cpp doctest::doctest)
+target_link_libraries(omnigen_fit_tests PRIVATE omnigen_fit doctest::doctest)
 target_compile_definitions(omnigen_fit_tests PRIVATE OMNIGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   OMNIGEN_REAL_DATA_DIR="${PROJECT_SOURCE_DIR}/data/real")
 add_test(NAME test_regressor_models COMMAND omnigen_fit_tests -sf=*test_regressor_models.cpp)
@@ -257,10 +257,13 @@ add_test(NAME test_fit_log_io COMMAND omnigen_fit_tests -sf=*test_fit_log_io.cpp
 add_test(NAME test_fit_open_loop COMMAND omnigen_fit_tests -sf=*test_fit_open_loop.cpp)
 add_test(NAME cli_fit COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fit.sh $<TARGET_FILE:omnisim> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_fit_spec_path COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fit_spec_path.sh $<TARGET_FILE:omnisim>)
+# The fit library's public headers compile without Ceres and yaml-cpp (they are its private dependencies).
+add_test(NAME fit_public_headers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fit/public_headers.sh ${CMAKE_CXX_COMPILER}
+  ${PROJECT_SOURCE_DIR}/runtime "$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>")
 # Identification benchmark (tests/bench/run_fit), built on demand.
 add_executable(bench_fit EXCLUDE_FROM_ALL bench/bench_fit.cpp)
 target_include_directories(bench_fit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/generated)
-target_link_libraries(bench_fit PRIVATE omnigen_runtime Ceres::ceres)
+target_link_libraries(bench_fit PRIVATE omnigen_fit)
 target_compile_options(bench_fit PRIVATE -O3)
 
 # ctest -j starts tests in descending COST (until it has timings of its own, which a fresh checkout never has):

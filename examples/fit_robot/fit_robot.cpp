@@ -1,7 +1,8 @@
 // A project with a robot of its own, at run time: derive its model from the spec in-process (omnigen::generate,
 // here with the certificate), load it through the model cache (derived, compiled, cached: nothing compiled by
 // hand), simulate a run with the platform heavier than the spec says, and fit the mass and inertia back from the
-// logged wheel angles (omnigen's identification). Prints name value lines for ./check.
+// logged wheel angles (omnigen::fit: identify() and its report). Prints the report's text, then name value lines
+// for ./check.
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -9,7 +10,7 @@
 
 #include "cache/model_cache.hpp"   // omnigen::core: load_spec_model
 #include "generate.hpp"            // omnigen::core: generate
-#include "omnigen/fit.hpp"         // omnigen::fit: fit_parameters
+#include "omnigen/fit_report.hpp"  // omnigen::fit: identify, FitReport
 
 namespace {
 
@@ -67,9 +68,14 @@ int main(int argc, char** argv) {
     std::vector<double> truth = m.default_params;
     truth[static_cast<size_t>(m.param("m0"))] *= 1.3;
     truth[static_cast<size_t>(m.param("J0"))] *= 0.8;
-    const omnigen::FitLog log = simulate(m, truth, 6.0);
 
-    const omnigen::FitReport r = omnigen::fit_parameters(m, {log}, {"m0", "J0"}, m.default_params);
+    omnigen::FitRequest request;
+    request.logs = {simulate(m, truth, 6.0)};
+    request.free = {"m0", "J0"};
+    request.reference = m.default_params;
+    const omnigen::FitReport report = omnigen::identify(m, request);
+    std::printf("%s", report.text().c_str());
+    const omnigen::FitResult& r = report.result;
     std::printf("converged %d\n", r.converged ? 1 : 0);
     for (size_t k = 0; k < r.free.size(); ++k)
       std::printf("%s_true %.9g\n%s_fit %.9g\n", r.free[k].c_str(), truth[static_cast<size_t>(m.param(r.free[k]))],

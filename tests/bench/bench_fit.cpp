@@ -28,7 +28,7 @@ int main() {
   std::printf("equation error: %.1f ms (best of 5); m0 %.4f J0 %.5f Ja %.4e (truth %.4f %.5f %.4e)\n", best * 1e3,
               ee.params[0], ee.params[1], ee.params[3], truth[0], truth[1], truth[3]);
   const auto t0 = clock::now();
-  const omnigen::FitReport r = omnigen::fit_parameters(m, logs, {"m0", "J0", "Ja"}, m.default_params);
+  const omnigen::FitResult r = omnigen::fit_parameters(m, logs, {"m0", "J0", "Ja"}, m.default_params);
   const double t_all = std::chrono::duration<double>(clock::now() - t0).count();
   std::printf("equation + output error: %.2f s, %d iterations, %s; m0 %.4f +- %.4f, J0 %.5f +- %.5f, Ja %.4e +- %.1e\n",
               t_all, r.iterations, r.converged ? "converged" : "NOT converged", r.estimate[0], r.std_error[0],
@@ -43,7 +43,7 @@ int main() {
   }
   std::printf("moderate run: equation error %.1f ms; m0 %.4f J0 %.5f Ja %.4e\n", best * 1e3, ee.params[0], ee.params[1], ee.params[3]);
   const auto t2 = clock::now();
-  const omnigen::FitReport rs = omnigen::fit_parameters(m, slow, {"m0", "J0", "Ja"}, m.default_params);
+  const omnigen::FitResult rs = omnigen::fit_parameters(m, slow, {"m0", "J0", "Ja"}, m.default_params);
   std::printf("moderate run: equation + output error %.2f s, %d iterations; m0 %.5f +- %.1e, J0 %.6f +- %.1e, Ja %.5e +- %.1e\n",
               std::chrono::duration<double>(clock::now() - t2).count(), rs.iterations, rs.estimate[0], rs.std_error[0],
               rs.estimate[1], rs.std_error[1], rs.estimate[2], rs.std_error[2]);

@@ -103,14 +103,14 @@ TEST_CASE("missing samples are skipped by the fit for that signal only: the nois
   const FitLog log = simulate_log(m, truth, {10, 200, 0.3, 0, 0, 2});
   // Marked: the other wheels' angles and the rest of angle_w1 determine the same parameters, noise-free, so the
   // estimate is the truth to the solver's tolerance (1e-6, as on the clean log).
-  const omnigen::FitReport r = omnigen::fit_parameters(m, {with_dead_block(log, 600, 1000, true)}, free, m.default_params);
+  const omnigen::FitResult r = omnigen::fit_parameters(m, {with_dead_block(log, 600, 1000, true)}, free, m.default_params);
   CHECK(r.converged);
   for (size_t k = 0; k < free.size(); ++k) {
     INFO(free[k] << " estimate " << r.estimate[k]);
     CHECK(std::abs(r.estimate[k] / truth[static_cast<size_t>(m.param(free[k]))] - 1) < 1e-6);
   }
   // Unmarked, the zeros are fitted as angles: at least one estimate is off by more than 1 %.
-  const omnigen::FitReport z = omnigen::fit_parameters(m, {with_dead_block(log, 600, 1000, false)}, free, m.default_params);
+  const omnigen::FitResult z = omnigen::fit_parameters(m, {with_dead_block(log, 600, 1000, false)}, free, m.default_params);
   double worst = 0;
   for (size_t k = 0; k < free.size(); ++k) worst = std::max(worst, std::abs(z.estimate[k] / truth[static_cast<size_t>(m.param(free[k]))] - 1));
   CHECK(worst > 0.01);

@@ -45,7 +45,7 @@ TEST_CASE("zeidis2019, noise-free: base parameters to 1e-6; m0 and m1 not separa
   std::vector<double> truth = m.default_params;
   truth[0] *= 1.15, truth[1] *= 0.8, truth[2] *= 1.2, truth[3] *= 0.9, truth[4] *= 1.3;  // m0 J0 m1 J1 J2
   const FitLog log = simulate_log(m, truth, {10, 200, 0.3, 0, 0, 1});
-  const omnigen::FitReport r = omnigen::fit_parameters(m, {log}, {"m0", "J0", "m1", "J1", "J2"}, m.default_params);
+  const omnigen::FitResult r = omnigen::fit_parameters(m, {log}, {"m0", "J0", "m1", "J1", "J2"}, m.default_params);
   INFO(r.message);
   CHECK(r.converged);
   const std::vector<double> bt = base_of(omnigen::models::zeidis2019::base_parameters<double>, truth, 3);
@@ -66,13 +66,13 @@ TEST_CASE("kiwi3, noise-free and with encoder quantisation and 1 % input noise")
   truth[0] *= 1.2, truth[1] *= 0.85, truth[3] *= 1.25;  // m0, J0, Ja
   const std::vector<std::string> free = {"m0", "J0", "Ja"};
   {
-    const omnigen::FitReport r = omnigen::fit_parameters(m, {simulate_log(m, truth, {10, 200, 0.3, 0, 0, 2})}, free, m.default_params);
+    const omnigen::FitResult r = omnigen::fit_parameters(m, {simulate_log(m, truth, {10, 200, 0.3, 0, 0, 2})}, free, m.default_params);
     CHECK(r.converged);
     for (size_t k = 0; k < free.size(); ++k) CHECK(std::abs(r.estimate[k] / truth[static_cast<size_t>(m.param(free[k]))] - 1) < 1e-6);
     CHECK(r.unidentifiable.empty());
   }
   // 4096 counts per revolution, 1 % (of the amplitude) white noise on the logged torques.
-  const omnigen::FitReport r = omnigen::fit_parameters(m, {simulate_log(m, truth, {20, 200, 0.3, 4096, 0.01, 3})}, free, m.default_params);
+  const omnigen::FitResult r = omnigen::fit_parameters(m, {simulate_log(m, truth, {20, 200, 0.3, 4096, 0.01, 3})}, free, m.default_params);
   CHECK(r.converged);
   for (size_t k = 0; k < free.size(); ++k) {
     const double t = truth[static_cast<size_t>(m.param(free[k]))];
@@ -89,8 +89,8 @@ TEST_CASE("a friction log: the model without friction misfits, with friction it 
   std::vector<double> truth = mf.default_params;
   truth[static_cast<size_t>(mf.param("b"))] = 0.004, truth[static_cast<size_t>(mf.param("cf"))] = 0.02;
   const FitLog log = simulate_log(mf, truth, {20, 200, 0.3, 4096, 0, 4});
-  const omnigen::FitReport with = omnigen::fit_parameters(mf, {log}, {"m0", "J0", "Ja", "b", "cf"}, mf.default_params);
-  const omnigen::FitReport without = omnigen::fit_parameters(m0, {log}, {"m0", "J0", "Ja"}, m0.default_params);
+  const omnigen::FitResult with = omnigen::fit_parameters(mf, {log}, {"m0", "J0", "Ja", "b", "cf"}, mf.default_params);
+  const omnigen::FitResult without = omnigen::fit_parameters(m0, {log}, {"m0", "J0", "Ja"}, m0.default_params);
   CHECK(with.converged);
   const double q = 2 * M_PI / 4096 / std::sqrt(12.0);  // quantisation noise of an angle
   for (const auto& entry : with.residual_rms) {
@@ -124,7 +124,7 @@ TEST_CASE("glitches in the logged angles: the robust fit despikes, down-weights 
   omnigen::OutputErrorOptions opt;
   opt.huber = 3;
   const std::vector<std::string> free = {"m0", "J0", "Ja"};
-  const omnigen::FitReport r = omnigen::fit_parameters(m, {log}, free, m.default_params, opt);
+  const omnigen::FitResult r = omnigen::fit_parameters(m, {log}, free, m.default_params, opt);
   CHECK(r.converged);
   CHECK(r.outliers >= spikes);
   for (size_t k = 0; k < free.size(); ++k) {
