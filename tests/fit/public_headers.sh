@@ -12,13 +12,16 @@ for d in "${eigen[@]}"; do flags+=(-isystem "$d"); done
 fail=0
 headers=$(cd "$runtime" && ls omnigen/fit*.hpp)
 [ -n "$headers" ] || { echo "FAIL: no fit header in $runtime/omnigen"; exit 1; }
-for h in $headers; do
-  printf '#include "%s"\nint main() { return 0; }\n' "$h" > "$tmp/use.cpp"
-  if ! "$cxx" "${flags[@]}" "$tmp/use.cpp" 2> "$tmp/tree"; then
-    echo "FAIL: $h does not compile on its own with only the runtime and Eigen include folders:"; grep -v '^\.' "$tmp/tree"; fail=1; continue
-  fi
-  if grep -E '/(ceres|yaml-cpp)/' "$tmp/tree"; then echo "FAIL: $h reaches the headers above"; fail=1; else echo "ok: $h needs neither Ceres nor yaml-cpp"; fi
-done
+# One translation unit with every header (one compile: Eigen's headers are the slow part).
+for h in $headers; do printf '#include "%s"\n' "$h"; done > "$tmp/use.cpp"
+echo 'int main() { return 0; }' >> "$tmp/use.cpp"
+if ! "$cxx" "${flags[@]}" "$tmp/use.cpp" 2> "$tmp/tree"; then
+  echo "FAIL: the fit headers do not compile with only the runtime and Eigen include folders:"; grep -v '^\.' "$tmp/tree"; fail=1
+elif grep -E '/(ceres|yaml-cpp)/' "$tmp/tree"; then
+  echo "FAIL: a fit header reaches the headers above"; fail=1
+else
+  echo "ok: "$headers" need neither Ceres nor yaml-cpp"
+fi
 # Control: the same check on a file that includes Ceres finds it.
 printf '#include <ceres/ceres.h>\nint main() { return 0; }\n' > "$tmp/control.cpp"
 "$cxx" "${flags[@]}" "$tmp/control.cpp" 2> "$tmp/tree" || true
