@@ -242,10 +242,10 @@ target_sources(omnigen_tests PRIVATE generator/test_spec_drive.cpp formalism/tes
 add_test(NAME test_spec_drive COMMAND omnigen_tests -sf=*test_spec_drive.cpp)
 add_test(NAME test_regressor_zeidis COMMAND omnigen_tests -sf=*test_regressor_zeidis.cpp)
 add_executable(omnigen_fit_tests main.cpp fit/test_regressor_models.cpp fit/test_fit_synthetic.cpp fit/test_fit_log_io.cpp
-  fit/test_fit_open_loop.cpp)
+  fit/test_fit_open_loop.cpp fit/test_fit_report.cpp)
 add_dependencies(omnigen_fit_tests fit_test_models)
 target_include_directories(omnigen_fit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/generated ${TEST_MODEL_DIR})
-target_link_libraries(omnigen_fit_tests PRIVATE omnigen_fit doctest::doctest)
+target_link_libraries(omnigen_fit_tests PRIVATE omnigen_fit doctest::doctest nlohmann_json::nlohmann_json)
 target_compile_definitions(omnigen_fit_tests PRIVATE OMNIGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   OMNIGEN_REAL_DATA_DIR="${PROJECT_SOURCE_DIR}/data/real")
 add_test(NAME test_regressor_models COMMAND omnigen_fit_tests -sf=*test_regressor_models.cpp)
@@ -255,6 +255,7 @@ add_test(NAME test_fit_synthetic COMMAND omnigen_fit_tests -sf=*test_fit_synthet
 add_test(NAME test_fit_synthetic_friction COMMAND omnigen_fit_tests -sf=*test_fit_synthetic.cpp "-tc=a friction log*")
 add_test(NAME test_fit_log_io COMMAND omnigen_fit_tests -sf=*test_fit_log_io.cpp)
 add_test(NAME test_fit_open_loop COMMAND omnigen_fit_tests -sf=*test_fit_open_loop.cpp)
+add_test(NAME test_fit_report COMMAND omnigen_fit_tests -sf=*test_fit_report.cpp)
 add_test(NAME cli_fit COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fit.sh $<TARGET_FILE:omnisim> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_fit_spec_path COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fit_spec_path.sh $<TARGET_FILE:omnisim>)
 # The fit library's public headers compile without Ceres and yaml-cpp (they are its private dependencies).

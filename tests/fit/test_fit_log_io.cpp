@@ -2,15 +2,7 @@
 // files (delimiter, header_rows, names_row, sign_from, max_gap) on small hand-written logs whose converted values
 // are worked out here from the raw numbers, every mapping error and every log error with its exact
 // file:line:column message, and one row of a real Robotino log read through docs/fit/robotino_map.yaml.
-// Ceres (through fit.hpp) brings glog, whose CHECK macros would shadow doctest's: include it first, undefine them.
 #include "omnigen/fit_log_io.hpp"
-#undef CHECK
-#undef CHECK_EQ
-#undef CHECK_NE
-#undef CHECK_LT
-#undef CHECK_GT
-#undef CHECK_LE
-#undef CHECK_GE
 #include <doctest/doctest.h>
 #include <unistd.h>
 

@@ -3,15 +3,7 @@
 // from its first sample by the true parameters (R^2 ~ 1, NRMSE fit ~ 100) and clearly worse by wrong ones; a
 // block of zeroed angle samples marked missing is skipped by the validation and by the fit (which then finds the
 // truth again), while the same zeros unmarked spoil both.
-// Ceres (through fit.hpp) brings glog, whose CHECK macros would shadow doctest's: include it first, undefine them.
 #include "omnigen/fit.hpp"
-#undef CHECK
-#undef CHECK_EQ
-#undef CHECK_NE
-#undef CHECK_LT
-#undef CHECK_GT
-#undef CHECK_LE
-#undef CHECK_GE
 #include <doctest/doctest.h>
 
 #include <cmath>

@@ -2,15 +2,7 @@
 // friction): noise-free logs give the base parameters back to 1e-6; encoder quantisation and 1 % input noise
 // keep them within 2 % with the truth inside 3 standard errors; m0 and m1 of zeidis2019 are reported as not
 // separately identifiable; a friction log fitted without friction shows the misfit.
-// Ceres (through fit.hpp) brings glog, whose CHECK macros would shadow doctest's: include it first, undefine them.
 #include "omnigen/fit.hpp"
-#undef CHECK
-#undef CHECK_EQ
-#undef CHECK_NE
-#undef CHECK_LT
-#undef CHECK_GT
-#undef CHECK_LE
-#undef CHECK_GE
 #include <doctest/doctest.h>
 
 #include <cmath>
