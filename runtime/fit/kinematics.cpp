@@ -84,10 +84,10 @@ void kinematics_from_pose(const FitLog& log, BodyKinematics& k) {
   }
 }
 
-// The pose names of the plane's layout: (x, y, phi) then (v1, v2, omega).
+// The states of a vehicle on the plane, by name: the pose (x, y, phi), then the body velocities (v1, v2, omega).
 bool plane_layout(const AnyModel& m) {
-  return m.nx == 6 && m.nz == 3 && m.state_names.size() == 6 && m.state_names[0] == "x" && m.state_names[1] == "y" &&
-         m.state_names[2] == "phi";
+  static const std::vector<std::string> plane = {"x", "y", "phi", "v1", "v2", "omega"};
+  return m.state_names == plane;
 }
 
 }  // namespace
