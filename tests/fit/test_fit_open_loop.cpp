@@ -3,15 +3,7 @@
 // from its first sample by the true parameters (R^2 ~ 1, NRMSE fit ~ 100) and clearly worse by wrong ones; a
 // block of zeroed angle samples marked missing is skipped by the validation and by the fit (which then finds the
 // truth again), while the same zeros unmarked spoil both.
-// Ceres (through fit.hpp) brings glog, whose CHECK macros would shadow doctest's: include it first, undefine them.
 #include "omnigen/fit.hpp"
-#undef CHECK
-#undef CHECK_EQ
-#undef CHECK_NE
-#undef CHECK_LT
-#undef CHECK_GT
-#undef CHECK_LE
-#undef CHECK_GE
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -103,14 +95,14 @@ TEST_CASE("missing samples are skipped by the fit for that signal only: the nois
   const FitLog log = simulate_log(m, truth, {10, 200, 0.3, 0, 0, 2});
   // Marked: the other wheels' angles and the rest of angle_w1 determine the same parameters, noise-free, so the
   // estimate is the truth to the solver's tolerance (1e-6, as on the clean log).
-  const omnigen::FitReport r = omnigen::fit_parameters(m, {with_dead_block(log, 600, 1000, true)}, free, m.default_params);
+  const omnigen::FitResult r = omnigen::fit_parameters(m, {with_dead_block(log, 600, 1000, true)}, free, m.default_params);
   CHECK(r.converged);
   for (size_t k = 0; k < free.size(); ++k) {
     INFO(free[k] << " estimate " << r.estimate[k]);
     CHECK(std::abs(r.estimate[k] / truth[static_cast<size_t>(m.param(free[k]))] - 1) < 1e-6);
   }
   // Unmarked, the zeros are fitted as angles: at least one estimate is off by more than 1 %.
-  const omnigen::FitReport z = omnigen::fit_parameters(m, {with_dead_block(log, 600, 1000, false)}, free, m.default_params);
+  const omnigen::FitResult z = omnigen::fit_parameters(m, {with_dead_block(log, 600, 1000, false)}, free, m.default_params);
   double worst = 0;
   for (size_t k = 0; k < free.size(); ++k) worst = std::max(worst, std::abs(z.estimate[k] / truth[static_cast<size_t>(m.param(free[k]))] - 1));
   CHECK(worst > 0.01);
