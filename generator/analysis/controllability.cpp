@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "spec/spec.hpp"
+
 namespace omnigen {
 
 namespace {
@@ -12,7 +14,55 @@ namespace {
 constexpr double kTol = 1e-9;
 
 Eigen::Vector3d column(const WheelGeometry& w) { return {w.ax, w.ay, w.x * w.ay - w.y * w.ax}; }
+
+// The plane's sentence: the rank of G and the body motions no torque drives (empty when controllable).
+std::string plane_shortfall(const Spec& spec) {
+  const GiNaC::exmap values = spec.parameter_values();
+  std::vector<WheelGeometry> geo;
+  for (const auto& w : spec.wheels)  // the reader checked that each is a real number
+    geo.push_back({w.name, evaluate(w.x.value, values), evaluate(w.y.value, values), evaluate(w.roller_x, values),
+                   evaluate(w.roller_y, values)});
+  const ControllabilityReport rep = analyse_controllability(geo);
+  return rep.rank_G < 3 ? rep.explanation() : std::string();
+}
+
+// The sphere's: the rank of the rho_i = r_i x alpha_i (empty when 3).
+std::string sphere_shortfall(const Spec& spec) {
+  const SphereSpec& sp = spec.sphere();
+  const GiNaC::exmap values = spec.parameter_values();
+  Eigen::MatrixXd G(3, static_cast<Eigen::Index>(sp.wheels.size()));
+  for (size_t i = 0; i < sp.wheels.size(); ++i) {
+    const auto& w = sp.wheels[i];
+    const GiNaC::ex r[3] = {w.position[0].value, w.position[1].value, w.position[2].value};
+    const GiNaC::ex rho[3] = {r[1] * w.roller[2] - r[2] * w.roller[1], r[2] * w.roller[0] - r[0] * w.roller[2],
+                              r[0] * w.roller[1] - r[1] * w.roller[0]};
+    for (int k = 0; k < 3; ++k) {
+      const double v = evaluate(rho[k], values);  // of numbers the reader checked; the reader's bound on magnitudes
+      if (!(std::abs(v) <= 1e300))
+        throw InputError(w.pos, "wheels[" + std::to_string(i) + "]", "expected a number of magnitude at most 1e300");
+      G(k, static_cast<Eigen::Index>(i)) = v;
+    }
+  }
+  int rank = 0;
+  if (G.cols() > 0) {
+    const Eigen::VectorXd sv = G.jacobiSvd().singularValues();
+    for (int k = 0; k < sv.size(); ++k) rank += sv(k) > kTol * std::max(1e-300, sv(0)) ? 1 : 0;
+  }
+  if (rank >= 3) return {};
+  return "the vectors rho_i = r_i x alpha_i of Borisov Eq. (5.2), through which the axle torques act, span rank " +
+         std::to_string(rank) + " < 3 (" + std::to_string(sp.wheels.size()) +
+         " wheels; at least 3 with independent rho_i are needed)";
+}
 }  // namespace
+
+void check_controllable(Spec& spec, bool allow_uncontrollable) {
+  const std::string shortfall = spec.on_sphere() ? sphere_shortfall(spec) : plane_shortfall(spec);
+  if (shortfall.empty()) return;
+  const std::string msg = "layout is not controllable: " + shortfall;
+  const SourcePos& where = spec.on_sphere() ? spec.sphere().wheels_pos : spec.wheels_pos;
+  if (!allow_uncontrollable) throw InputError(where, "wheels", msg + " (pass --allow-uncontrollable to derive it anyway)");
+  spec.warnings.push_back(msg);
+}
 
 ControllabilityReport analyse_controllability(const std::vector<WheelGeometry>& wheels) {
   ControllabilityReport r;

@@ -1,5 +1,7 @@
 // Controllability of a plane layout from its input matrix G (Borisov et al. 2015, Eq. 4.3-4.5, Prop. 1):
-// column i is (alpha_i, (J r_i, alpha_i)); rank 3 is needed to realise any trajectory.
+// column i is (alpha_i, (J r_i, alpha_i)); rank 3 is needed to realise any trajectory. On a sphere the torques
+// act through rho_i = r_i x alpha_i (Eq. 5.2), which must span R^3. check_controllable is the stage after the
+// spec is read (spec/spec.hpp): the spec reader validates the input, this stage judges the layout.
 #pragma once
 
 #include <array>
@@ -9,6 +11,8 @@
 #include "analysis/numeric_rank.hpp"
 
 namespace omnigen {
+
+struct Spec;
 
 struct WheelGeometry {
   std::string name;
@@ -36,5 +40,10 @@ ControllabilityReport analyse_controllability(const std::vector<WheelGeometry>& 
 // point (0.1, 0)", "yaw in place (rotation about O)", or a translation along a direction given by its components.
 // `size`: the layout's extent (a rotation about a point 1000 sizes away counts as a translation).
 std::string describe_body_motion(const std::array<double, 3>& z, double size);
+
+// The layout of a read spec (plane or sphere) must be controllable: else an InputError at the spec's wheels list
+// ("layout is not controllable: ..." and which body motion cannot be driven), or, with allow_uncontrollable, the
+// same sentence appended to spec.warnings.
+void check_controllable(Spec& spec, bool allow_uncontrollable);
 
 }  // namespace omnigen

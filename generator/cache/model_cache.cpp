@@ -7,6 +7,7 @@
 // rename: complete or absent.
 #include "cache/model_cache.hpp"
 
+#include "analysis/controllability.hpp"
 #include "emit/model.hpp"
 #include "process.hpp"
 #include "safe_text.hpp"
@@ -168,7 +169,8 @@ const AnyModel& load_spec_model(const std::string& spec_path, Formalism formalis
   }
   if (!table) {
     // Derived from the very text the key was made from (the file could change while we work).
-    const Spec parsed = parse_spec_string(content, spec_path);
+    Spec parsed = parse_spec_string(content, spec_path);
+    check_controllable(parsed, false);
     GenerateOptions gopt;
     gopt.formalism = formalism;
     const Generated g = generate(parsed, gopt);

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "analysis/certificate.hpp"
+#include "analysis/controllability.hpp"
 #include "analysis/sphere_certificate.hpp"
 #include "omnigen/atomic_file.hpp"
 #include "cli/ring.hpp"
@@ -88,10 +89,17 @@ void write_atomically(const std::filesystem::path& path, const std::string& cont
   }
 }
 
+// The spec read and validated, then its layout judged: not controllable is an error, or a warning when allowed.
+Spec read_spec(const std::string& path, bool allow_uncontrollable) {
+  Spec spec = parse_spec_file(path);
+  check_controllable(spec, allow_uncontrollable);
+  return spec;
+}
+
 int cmd_show(const std::vector<std::string>& argv) {
   const Args a = parse_args(argv, {}, {"--latex", "--allow-uncontrollable"});
   if (a.positional.size() != 1) throw UsageError("show expects one SPEC");
-  const Spec spec = parse_spec_file(a.positional[0], {a.has("--allow-uncontrollable")});
+  const Spec spec = read_spec(a.positional[0], a.has("--allow-uncontrollable"));
   for (const auto& w : spec.warnings) std::cerr << "warning: " << safe_text::for_terminal(w) << "\n";
   if (a.has("--latex")) {  // a complete LaTeX document (amsmath)
     if (spec.on_sphere()) latex_sphere(std::cout, spec, derive_sphere(spec));
@@ -141,7 +149,7 @@ int cmd_derive(const std::vector<std::string>& argv) {
     opt.formalism = *f;
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const Spec spec = parse_spec_file(a.positional[0], {a.has("--allow-uncontrollable")});
+  const Spec spec = read_spec(a.positional[0], a.has("--allow-uncontrollable"));
   if (std::getenv("OMNIGEN_TIMING"))
     std::cerr << "omnigen: parse " << std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() << " ms\n";
   for (const auto& w : spec.warnings) std::cerr << "warning: " << safe_text::for_terminal(w) << "\n";
@@ -179,7 +187,7 @@ int cmd_check(const std::vector<std::string>& argv) {
   if (formulas != "auto" && formulas != "symbolic" && formulas != "numeric")
     throw UsageError("--formulas expects auto, symbolic or numeric, got '" + formulas + "'");
   // Uncontrollable layouts are reported, not refused.
-  const Spec spec = parse_spec_file(a.positional[0], {true});
+  const Spec spec = read_spec(a.positional[0], true);
   if (spec.on_sphere()) {
     for (const auto& w : spec.warnings) std::cerr << "warning: " << safe_text::for_terminal(w) << "\n";
     const SphereCertificate c = make_sphere_certificate(spec, derive_sphere(spec));

@@ -10,7 +10,6 @@
 #include <set>
 #include <sstream>
 
-#include "analysis/controllability.hpp"
 #include "spec/fields.hpp"
 #include "spec/sphere_spec.hpp"
 #include "symbolic/symbols.hpp"
@@ -165,9 +164,15 @@ std::string exact_literals(const std::string& s) {
 // ---------------------------------------------------------------------------------------------------------------
 // The reader: walks the YAML tree, checks keys and types, builds the Spec.
 
+// A wheel's name and centre, for the checks on where the wheels stand.
+struct WheelCentre {
+  std::string name;
+  double x, y;
+};
+
 class Reader : public FieldReader {
  public:
-  Reader(std::string file, const SpecOptions& options) : FieldReader(std::move(file)), options_(options) {}
+  explicit Reader(std::string file) : FieldReader(std::move(file)) {}
 
   Spec read(const std::string& text) {
     YAML::Node root;
@@ -182,7 +187,7 @@ class Reader : public FieldReader {
     if (!root.IsMap()) throw InputError(pos_of(root, file_), "", "expected a mapping with keys name, surface, parameters, platform, wheels");
     read_surface(root, spec);
     if (spec.on_sphere()) {  // its own keys, reader and validation (sphere_spec.cpp)
-      read_sphere_spec(*this, root, spec, options_, [&] { read_parameters(root, spec); });
+      read_sphere_spec(*this, root, spec, [&] { read_parameters(root, spec); });
       spec.warnings.insert(spec.warnings.begin(), warnings_.begin(), warnings_.end());
       return spec;
     }
@@ -201,8 +206,6 @@ class Reader : public FieldReader {
   }
 
  private:
-  SpecOptions options_;
-
   void read_surface(const YAML::Node& root, Spec& spec) const {
     spec.surface = PlaneSurface{};
     if (!root["surface"]) return;
@@ -419,7 +422,7 @@ class Reader : public FieldReader {
 
   // The wheel centres must span the plane (not all on one line): otherwise the platform tips over the line and the
   // three balance equations of the normal loads (docs/contact.md) have no solution.
-  static void require_standing(const std::vector<WheelGeometry>& geo, const Spec& spec) {
+  static void require_standing(const std::vector<WheelCentre>& geo, const Spec& spec) {
     double mx = 0, my = 0;
     for (const auto& g : geo) mx += g.x / static_cast<double>(geo.size()), my += g.y / static_cast<double>(geo.size());
     double sxx = 0, sxy = 0, syy = 0;
@@ -443,7 +446,7 @@ class Reader : public FieldReader {
     return GiNaC::sqrt(a.value * a.value + b.value * b.value);
   }
 
-  void validate(Spec& spec) const {
+  void validate(const Spec& spec) const {
     require_sign(spec.platform.mass, true);
     require_sign(spec.platform.inertia, false);
     require_sign(spec.platform.com_height, false);
@@ -458,10 +461,12 @@ class Reader : public FieldReader {
       throw InputError(spec.wheels_pos, "wheels",
                        "expected at least 3 wheels (a plane vehicle needs three independent rolling constraints to be "
                        "controllable), got " + std::to_string(spec.wheels.size()));
-    std::vector<WheelGeometry> geo;
-    for (const auto& w : spec.wheels)
-      geo.push_back({w.name, number(w.x.value, w.x.pos, w.x.field), number(w.y.value, w.y.pos, w.y.field),
-                     number(w.roller_x, w.pos, "roller axis"), number(w.roller_y, w.pos, "roller axis")});
+    std::vector<WheelCentre> geo;
+    for (const auto& w : spec.wheels) {
+      geo.push_back({w.name, number(w.x.value, w.x.pos, w.x.field), number(w.y.value, w.y.pos, w.y.field)});
+      number(w.roller_x, w.pos, "roller axis");  // a real number (the controllability stage evaluates it)
+      number(w.roller_y, w.pos, "roller axis");
+    }
     // Two wheels at one place (on the plane: one contact point) would be one wheel with two constraints.
     double size = 0;
     for (const auto& g : geo) size = std::max(size, std::hypot(g.x, g.y));
@@ -474,13 +479,6 @@ class Reader : public FieldReader {
                                                "' (line " + std::to_string(spec.wheels[i].x.pos.line) +
                                                "): two wheels cannot touch the ground at one point; expected distinct positions");
         }
-    const ControllabilityReport rep = analyse_controllability(geo);
-    if (rep.rank_G < 3) {
-      const std::string msg = "layout is not controllable: " + rep.explanation();
-      if (!options_.allow_uncontrollable)
-        throw InputError(spec.wheels_pos, "wheels", msg + " (pass --allow-uncontrollable to derive it anyway)");
-      spec.warnings.push_back(msg);
-    }
     // Only where the spec asks for the contact analysis (a CoM height or a friction coefficient): a layout with
     // collinear wheels is otherwise a valid (uncontrollable) vehicle to derive and certify.
     bool contact = spec.platform.com_height_given;
@@ -561,16 +559,16 @@ GiNaC::lst Spec::parameter_symbols() const {
   return l;
 }
 
-Spec parse_spec_string(const std::string& text, const std::string& filename, const SpecOptions& options) {
-  return Reader(filename, options).read(text);
+Spec parse_spec_string(const std::string& text, const std::string& filename) {
+  return Reader(filename).read(text);
 }
 
-Spec parse_spec_file(const std::string& path, const SpecOptions& options) {
+Spec parse_spec_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError({path, 0, 0}, "", "cannot open the spec file");
   std::stringstream ss;
   ss << in.rdbuf();
-  return parse_spec_string(ss.str(), path, options);
+  return parse_spec_string(ss.str(), path);
 }
 
 }  // namespace omnigen

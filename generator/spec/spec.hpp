@@ -125,10 +125,6 @@ struct SphereSpec {
 struct PlaneSurface {};
 using Surface = std::variant<PlaneSurface, SphereSpec>;
 
-struct SpecOptions {
-  bool allow_uncontrollable = false;  // rank G < 3 becomes a warning instead of an error
-};
-
 struct Spec {
   std::string name;
   std::string file;    // as given by the user (used in messages and headers)
@@ -152,9 +148,10 @@ struct Spec {
   GiNaC::lst parameter_symbols() const;
 };
 
-// Parse and validate. Throws InputError on any problem in the file.
-Spec parse_spec_file(const std::string& path, const SpecOptions& options = {});
-Spec parse_spec_string(const std::string& text, const std::string& filename, const SpecOptions& options = {});
+// Parse and validate. Throws InputError on any problem in the file. Whether the layout is controllable is the
+// next stage's question (check_controllable, analysis/controllability.hpp).
+Spec parse_spec_file(const std::string& path);
+Spec parse_spec_string(const std::string& text, const std::string& filename);
 
 // Parse one expression as the spec does ("rho + l", "45deg", "sqrt(2)/2"); `known` are the allowed names.
 // Decimal literals become exact rationals. Throws InputError naming `field` at `pos`.

@@ -1,6 +1,5 @@
 #include "spec/sphere_spec.hpp"
 
-#include <Eigen/Dense>
 #include <array>
 #include <cmath>
 #include <set>
@@ -23,7 +22,7 @@ Ex3 values(const Vector3& v) { return {v[0].value, v[1].value, v[2].value}; }
 
 class SphereReader {
  public:
-  SphereReader(const FieldReader& r, const SpecOptions& options) : r_(r), options_(options) {}
+  explicit SphereReader(const FieldReader& r) : r_(r) {}
 
   void read(const YAML::Node& root, Spec& spec, const std::function<void()>& read_parameters) {
     r_.check_keys(root, "", {"name", "surface", "parameters", "platform", "vehicle", "wheels", "description"});
@@ -39,7 +38,6 @@ class SphereReader {
 
  private:
   const FieldReader& r_;
-  SpecOptions options_;
 
   double num(const Quantity& q) const { return r_.number(q.value, q.pos, q.field); }
   double num(const ex& e, const SourcePos& pos, const std::string& field) const { return r_.number(e, pos, field); }
@@ -230,25 +228,6 @@ class SphereReader {
                                   fmt_double(geo) + ": the model's wheel rates then violate the rolling constraint (not physical)");
       }
     }
-    // Controllability on SO(3): the torques act through rho_i = r_i x alpha_i (Eq. 5.2), which must span R^3.
-    Eigen::MatrixXd G(3, static_cast<Eigen::Index>(sp.wheels.size()));
-    for (size_t i = 0; i < sp.wheels.size(); ++i) {
-      const auto& w = sp.wheels[i];
-      const Ex3 rho = cross(values(w.position), w.roller);
-      for (int k = 0; k < 3; ++k) G(k, static_cast<Eigen::Index>(i)) = num(rho[k], w.pos, "wheels[" + std::to_string(i) + "]");
-    }
-    int rank = 0;
-    if (G.cols() > 0) {
-      const Eigen::VectorXd sv = G.jacobiSvd().singularValues();
-      for (int k = 0; k < sv.size(); ++k) rank += sv(k) > 1e-9 * std::max(1e-300, sv(0)) ? 1 : 0;
-    }
-    if (rank < 3) {
-      const std::string msg = "layout is not controllable: the vectors rho_i = r_i x alpha_i of Borisov Eq. (5.2), through which "
-                              "the axle torques act, span rank " + std::to_string(rank) + " < 3 (" + std::to_string(sp.wheels.size()) +
-                              " wheels; at least 3 with independent rho_i are needed)";
-      if (!options_.allow_uncontrollable) throw InputError(sp.wheels_pos, "wheels", msg + " (pass --allow-uncontrollable to derive it anyway)");
-      spec.warnings.push_back(msg);
-    }
   }
 };
 
@@ -259,9 +238,9 @@ ex sphere_geometric_s(const SphereSpec& sphere, const SphereWheelSpec& w) {
   return sigma * dot(cross(w.axle, values(w.position)), w.roller) / sphere.radius.value;
 }
 
-void read_sphere_spec(const FieldReader& reader, const YAML::Node& root, Spec& spec, const SpecOptions& options,
+void read_sphere_spec(const FieldReader& reader, const YAML::Node& root, Spec& spec,
                       const std::function<void()>& read_parameters) {
-  SphereReader(reader, options).read(root, spec, read_parameters);
+  SphereReader(reader).read(root, spec, read_parameters);
 }
 
 }  // namespace omnigen

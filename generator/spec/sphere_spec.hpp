@@ -19,7 +19,7 @@ namespace omnigen {
 // Reads everything of a sphere spec but the parameters (read_parameters does those, so that the plane and the
 // sphere share one parameter reader), then validates. Throws InputError.
 void read_sphere_spec(const spec_detail::FieldReader& reader, const YAML::Node& root, Spec& spec,
-                      const SpecOptions& options, const std::function<void()>& read_parameters);
+                      const std::function<void()>& read_parameters);
 
 // Borisov's s_i = sigma (n_i x r_i, alpha_i) / R (sigma = +1 inside, -1 outside; Sec. 5 defines it for the inside)
 // from the geometry, as an expression; the spec's `s` overrides it in the model.

@@ -11,7 +11,7 @@ using namespace omnigen;
 
 namespace {
 Certificate check(const std::string& spec_path, const std::vector<std::string>& independent = {}) {
-  const Spec spec = parse_spec_file(spec_path, {true});
+  const Spec spec = parse_spec_file(spec_path);
   return make_certificate(spec, derive_plane(spec), independent);
 }
 }  // namespace
@@ -65,7 +65,7 @@ TEST_CASE("a layout with all rollers parallel is reported uncontrollable, not cr
       "  - {name: a, position: [L, 0], drive_angle: 0, radius: 0.05, inertia_axial: 4e-4}\n"
       "  - {name: b, position: [0, L], drive_angle: 0, radius: 0.05, inertia_axial: 4e-4}\n"
       "  - {name: c, position: [0, -L], drive_angle: 0, radius: 0.05, inertia_axial: 4e-4}\n";
-  const Spec spec = parse_spec_string(text, "parallel.yaml", {true});
+  const Spec spec = parse_spec_string(text, "parallel.yaml");
   const Certificate c = make_certificate(spec, derive_plane(spec), {});
   CHECK_FALSE(c.controllable);
   CHECK(c.control.rank_G == 2);

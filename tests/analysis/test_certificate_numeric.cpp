@@ -52,7 +52,7 @@ double coefficient(const GiNaC::ex& e, const GiNaC::ex& s, const GiNaC::exmap& v
 
 // The rank rule of numeric_rank.hpp and the warning, for a layout made degenerate and then perturbed.
 void check_degenerate_then_perturbed(const std::string& exact, const std::string& perturbed) {
-  const Spec s0 = parse_spec_string(exact, "degenerate.yaml", {true});
+  const Spec s0 = parse_spec_string(exact, "degenerate.yaml");
   const Certificate c0 = make_certificate(s0, derive_plane(s0), {});
   CHECK(c0.control.rank_G == 2);
   CHECK_FALSE(c0.controllable);
@@ -60,7 +60,7 @@ void check_degenerate_then_perturbed(const std::string& exact, const std::string
   CHECK(c0.control.G.sigma_next < 1e-12 * c0.control.G.sigma_max);
   CHECK(certificate_text(c0).find("NOT controllable") != std::string::npos);
 
-  const Spec s1 = parse_spec_string(perturbed, "perturbed.yaml", {true});
+  const Spec s1 = parse_spec_string(perturbed, "perturbed.yaml");
   const Certificate c1 = make_certificate(s1, derive_plane(s1), {});
   CHECK(c1.control.rank_G == 3);
   CHECK(c1.controllable);
@@ -94,7 +94,7 @@ TEST_CASE("numeric formulas equal the exact path on random rational-friendly lay
   int compared = 0;
   for (unsigned seed = 1; seed <= 12; ++seed) {
     const int n = 3 + static_cast<int>(seed % 4);
-    const Spec spec = parse_spec_string(friendly_layout(n, seed), "friendly.yaml", {true});
+    const Spec spec = parse_spec_string(friendly_layout(n, seed), "friendly.yaml");
     const PlaneEquations eq = derive_plane(spec);
     const Certificate num = make_certificate(spec, eq, {}, FormulaMode::numeric);
     const Certificate exact = make_certificate(spec, eq, {}, FormulaMode::symbolic);
@@ -139,14 +139,14 @@ TEST_CASE("numeric formulas equal the exact path on random rational-friendly lay
 }
 
 TEST_CASE("automatic formula mode: symbolic for the bundled specs, numeric for measured decimals") {
-  const Spec z = parse_spec_file(OMNIGEN_SOURCE_DIR "/specs/zeidis2019.yaml", {true});
+  const Spec z = parse_spec_file(OMNIGEN_SOURCE_DIR "/specs/zeidis2019.yaml");
   CHECK(make_certificate(z, derive_plane(z), {}).formulas == "symbolic");
   std::vector<Wheel> w;
   for (int i = 0; i < 5; ++i) {
     const double a = 2 * M_PI * i / 5 + 0.1 * i;
     w.push_back({decimal(0.2 * std::cos(a)), decimal(0.2 * std::sin(a)), decimal(a + M_PI / 2), decimal(0.1 * i - 0.2)});
   }
-  const Spec d = parse_spec_string(layout("decimals", w), "decimals.yaml", {true});
+  const Spec d = parse_spec_string(layout("decimals", w), "decimals.yaml");
   const Certificate c = make_certificate(d, derive_plane(d), {});
   CHECK(c.formulas == "numeric");
   CHECK(c.closure_rank == 5);

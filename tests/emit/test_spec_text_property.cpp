@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "process.hpp"
+#include "analysis/controllability.hpp"
 #include "spec/spec.hpp"
 
 namespace fs = std::filesystem;
@@ -96,7 +97,8 @@ TEST_CASE("property: spec text never becomes code in the emitted header") {
   for (const auto& spec : corpus()) {
     CAPTURE(spec.string());
     try {
-      omnigen::parse_spec_file(spec.string(), {true});
+      omnigen::Spec parsed = omnigen::parse_spec_file(spec.string());
+      omnigen::check_controllable(parsed, true);  // as `omnigen derive --allow-uncontrollable`
     } catch (const omnigen::InputError&) {
       ++rejected;
       continue;

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/controllability.hpp"
 #include "spec/spec.hpp"
 
 namespace fs = std::filesystem;
@@ -47,7 +48,8 @@ TEST_CASE("fuzz regressions: the spec reader ends every input in an InputError")
     CAPTURE(f.string());
     std::string got;
     try {
-      omnigen::parse_spec_file(f.string(), {true});
+      omnigen::Spec parsed = omnigen::parse_spec_file(f.string());
+      omnigen::check_controllable(parsed, true);  // as `omnigen derive --allow-uncontrollable`
     } catch (const omnigen::InputError& e) {
       got = e.what();
     }

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "analysis/controllability.hpp"
 #include "spec/spec.hpp"
 #include "support/symbolic.hpp"
 #include "symbolic/symbols.hpp"
@@ -45,9 +46,17 @@ struct Expected {
   std::string fragment;
 };
 
-void expect_error(const std::string& text, const Expected& e, const SpecOptions& opt = {}) {
+// The two stages the programs run on a spec: read and validate (spec/), then the layout's controllability
+// (analysis/controllability.hpp).
+Spec read_and_check(const std::string& text, bool allow_uncontrollable = false) {
+  Spec spec = parse_spec_string(text, "case.yaml");
+  check_controllable(spec, allow_uncontrollable);
+  return spec;
+}
+
+void expect_error(const std::string& text, const Expected& e) {
   try {
-    parse_spec_string(text, "case.yaml", opt);
+    read_and_check(text);
     FAIL("no error for a spec that should be rejected: ", e.fragment);
   } catch (const InputError& err) {
     INFO(std::string(err.what()));
@@ -170,9 +179,11 @@ TEST_CASE("spec error catalogue") {
         "  - {name: c, position: [0, -L], drive_angle: 0, radius: r, inertia_axial: 4e-4}");
     expect_error(t, {8, "wheels", "all roller axes are parallel"});
     // With the flag it is a warning, and the spec parses.
-    const Spec s = parse_spec_string(t, "case.yaml", {true});
+    const Spec s = read_and_check(t, true);
     REQUIRE(s.warnings.size() == 1);
     CHECK(s.warnings[0].find("rank 2") != std::string::npos);
+    // The reader alone does not judge the layout: it is valid input.
+    CHECK(parse_spec_string(t, "case.yaml").warnings.empty());
   }
   SUBCASE("two wheels acting as one") {
     // a and b on one line along their common roller axis: equal columns of G; with c the rank is still < 3
@@ -214,6 +225,14 @@ TEST_CASE("spec error catalogue") {
     CHECK_NOTHROW(parse_spec_string(line, "case.yaml"));
     const std::string t = replace_line(line, 6, "platform: {mass: 4, inertia: 0.1, com: [0, 0], com_height: 0.05}");
     expect_error(t, {8, "wheels", "lie on one line"});
+    // Not standing and not controllable: the reader's error comes first (the layout is judged after reading).
+    const std::string both = replace_line(replace_line(replace_line(t, 8,
+        "  - {name: a, position: [L, 0], drive_angle: 0, radius: r, inertia_axial: 4e-4}"), 9,
+        "  - {name: b, position: [0, 0], drive_angle: 0, radius: r, inertia_axial: 4e-4}"), 10,
+        "  - {name: c, position: [-L, 0], drive_angle: 0, radius: r, inertia_axial: 4e-4}");
+    expect_error(both, {8, "wheels", "lie on one line"});
+    Spec no_contact = parse_spec_string(replace_line(both, 6, "platform: {mass: 4, inertia: 0.1, com: [0, 0]}"), "case.yaml");
+    CHECK_THROWS_WITH_AS(check_controllable(no_contact, false), doctest::Contains("not controllable"), InputError);
   }
   SUBCASE("mu not positive") {
     expect_error(replace_line(kGood, 8, "  - {name: a, position: [L, 0], drive_angle: 90deg, radius: r, inertia_axial: 4e-4, mu: 0}"),

@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "analysis/controllability.hpp"
 #include "omnigen/units.hpp"
 #include "spec/spec.hpp"
 #include "symbolic/symbols.hpp"
@@ -38,9 +39,11 @@ const Parameter& param(const Spec& s, const std::string& name) {
 
 bool equal(const GiNaC::ex& a, const GiNaC::ex& b) { return (a - b).normal().is_zero(); }
 
+// The spec read, then its layout judged (analysis/controllability.hpp), as the programs do.
 std::string error_of(const std::string& text) {
   try {
-    parse_spec_string(text, "case.yaml");
+    Spec spec = parse_spec_string(text, "case.yaml");
+    check_controllable(spec, false);
   } catch (const InputError& e) {
     return e.what();
   }

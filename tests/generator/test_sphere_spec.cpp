@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "analysis/controllability.hpp"
 #include "spec/sphere_spec.hpp"
 #include "spec/spec.hpp"
 #include "support/symbolic.hpp"
@@ -41,7 +42,8 @@ std::string replace_line(const std::string& text, int line, const std::string& w
 
 void expect_error(const std::string& text, int line, const std::string& field, const std::string& fragment) {
   try {
-    parse_spec_string(text, "sphere.yaml");
+    Spec spec = parse_spec_string(text, "sphere.yaml");
+    check_controllable(spec, false);  // the stage after reading, as the programs run it
     FAIL("no error for a spec that should be rejected: ", fragment);
   } catch (const InputError& err) {
     INFO(std::string(err.what()));
@@ -203,7 +205,8 @@ void expect_error_at(const std::string& extra, const std::string& at, const std:
   for (int n = 1; n < 6; ++n) start = text.find('\n', start) + 1;
   const size_t column = text.find(at, start) - start + 1;
   try {
-    parse_spec_string(text, "sphere.yaml");
+    Spec spec = parse_spec_string(text, "sphere.yaml");
+    check_controllable(spec, false);  // the stage after reading, as the programs run it
     FAIL("no error for a spec that should be rejected: ", fragment);
   } catch (const InputError& err) {
     const std::string what = err.what();
