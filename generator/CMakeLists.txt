@@ -67,7 +67,6 @@ if(OMNIGEN_STATIC_PROGRAM)
     message(STATUS "omnigen: static GiNaC/CLN/GMP/yaml-cpp archives not found; linking the program dynamically")
   endif()
 endif()
-target_include_directories(omnigen PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
 
 # ---- sphere (issue 7) ----
 target_sources(omnigen_core PRIVATE spec/fields.cpp spec/sphere_spec.cpp)

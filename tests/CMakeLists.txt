@@ -281,6 +281,9 @@ target_sources(omnigen_tests PRIVATE common/test_process.cpp common/test_safe_te
 target_compile_definitions(omnigen_tests PRIVATE OMNIGEN_TEST_CXX="${CMAKE_CXX_COMPILER}")
 add_test(NAME test_process COMMAND omnigen_tests -sf=*test_process.cpp)
 add_test(NAME test_safe_text COMMAND omnigen_tests -sf=*test_safe_text.cpp)
+# Outputs written whole or not at all (common/omnigen/atomic_file.hpp).
+target_sources(omnigen_tests PRIVATE common/test_atomic_file.cpp)
+add_test(NAME test_atomic_file COMMAND omnigen_tests -sf=*test_atomic_file.cpp)
 # Derives and compiles (-fsyntax-only) every accepted spec of the fuzz corpus: about 20 headers.
 add_test(NAME test_spec_text_property COMMAND omnigen_tests -sf=*test_spec_text_property.cpp)
 set_tests_properties(test_spec_text_property PROPERTIES TIMEOUT 600 COST 40)

@@ -16,7 +16,6 @@
 
 #include "bundled_models.hpp"
 #include "models.hpp"
-#include "omnigen/atomic_file.hpp"
 #include "omnigen/input_series.hpp"
 #include "omnigen/integrate.hpp"
 #include "omnigen/contact.hpp"

@@ -1,19 +1,18 @@
-// omnisim's CSV output, streamed row by row into a temporary file that becomes -o by a rename only when the run
-// has succeeded (an error or an interrupt leaves no half-written file); without -o the rows go to stdout. With
-// --plot the figure is drawn from the finished temporary file before it is renamed.
+// omnisim's CSV output, streamed row by row into an AtomicFile (omnigen/atomic_file.hpp) that becomes -o only when
+// the run has succeeded (an error or an interrupt leaves no half-written file); without -o the rows go to stdout.
+// With --plot the figure is drawn from the finished temporary file before it is renamed.
 #pragma once
 
-#include <unistd.h>
-
 #include <cctype>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "omnigen/atomic_file.hpp"
 #include "options.hpp"
 #include "plot.hpp"
 
@@ -25,18 +24,19 @@ class CsvOutput {
     if (o.count("--plot")) plot_ = o.at("--plot"), check_plot_path(plot_);
     if (o.count("-o")) target_ = o.at("-o");
     if (target_.empty() && plot_.empty()) return;  // stdout only
-    tmp_ = (target_.empty() ? (std::filesystem::temp_directory_path() / "omnisim").string() : target_) + ".tmp." +
-           std::to_string(::getpid());
-    file_.open(tmp_, std::ios::binary);
-    if (!file_) throw BadInput("-o: cannot write '" + (target_.empty() ? tmp_ : target_) + "' (does its folder exist?)");
+    // Without -o the rows wait in a scratch file for the figure and are then copied to stdout (never renamed).
+    const std::filesystem::path to = target_.empty() ? std::filesystem::temp_directory_path() / "omnisim" : std::filesystem::path(target_);
+    try {
+      file_.emplace(to);
+    } catch (const std::runtime_error&) {
+      throw BadInput("-o: cannot write '" + (target_.empty() ? omnigen::AtomicFile::temporary_for(to).string() : target_) +
+                     "' (does its folder exist?)");
+    }
   }
   CsvOutput(const CsvOutput&) = delete;
   CsvOutput& operator=(const CsvOutput&) = delete;
-  ~CsvOutput() {
-    if (!tmp_.empty()) std::remove(tmp_.c_str());
-  }
 
-  std::ostream& out() { return tmp_.empty() ? std::cout : static_cast<std::ostream&>(file_); }
+  std::ostream& out() { return file_ ? file_->stream() : std::cout; }
 
   // Column names are identifiers (the model's names, validated by the spec reader, with fixed prefixes): no
   // delimiter, quote, newline or spreadsheet formula (=, +, -, @) can reach the file (docs/security.md).
@@ -52,24 +52,29 @@ class CsvOutput {
 
   // Completes the output: the figure, then -o (rename) or stdout (copy).
   void finish() {
-    if (tmp_.empty()) return;
-    file_.close();
-    if (!file_) throw BadInput("-o: cannot write '" + target_ + "'");
-    if (!plot_.empty()) plot_csv(tmp_, columns_, plot_, title_);
+    if (!file_) return;
+    try {
+      file_->close();
+    } catch (const std::runtime_error&) {
+      throw BadInput("-o: cannot write '" + target_ + "'");
+    }
+    const std::string rows = file_->temporary().string();
+    if (!plot_.empty()) plot_csv(rows, columns_, plot_, title_);
     if (target_.empty()) {
-      std::ifstream in(tmp_, std::ios::binary);
+      std::ifstream in(rows, std::ios::binary);
       std::cout << in.rdbuf();
       return;
     }
-    std::error_code ec;
-    std::filesystem::rename(tmp_, target_, ec);
-    if (ec) throw BadInput("-o: cannot write '" + target_ + "': " + ec.message());
-    tmp_.clear();
+    try {
+      file_->commit();
+    } catch (const std::runtime_error& e) {
+      throw BadInput(std::string("-o: ") + e.what());
+    }
   }
 
  private:
-  std::string title_, plot_, target_, tmp_;
-  std::ofstream file_;
+  std::string title_, plot_, target_;
+  std::optional<omnigen::AtomicFile> file_;  // with -o or --plot; removed unless committed
   std::vector<std::string> columns_;
 };
 

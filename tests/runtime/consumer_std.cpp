@@ -2,7 +2,6 @@
 // and as C++20 with -Wall -Wextra -Wpedantic -Werror: every runtime header (the fit headers too) and the model
 // type requirements. Exits 0 when the templated model (Prepared) and the type-erased one (AnyModel) agree.
 #include "omnigen/any_model.hpp"
-#include "omnigen/atomic_file.hpp"
 #include "omnigen/body.hpp"
 #include "omnigen/contact.hpp"
 #include "omnigen/csv.hpp"
