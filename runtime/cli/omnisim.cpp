@@ -21,6 +21,7 @@
 #include "omnigen/contact.hpp"
 #include "omnigen/plan.hpp"
 #include "omnigen/simulate.hpp"
+#include "omnigen/simulate_stream.hpp"
 #include "omnigen/time_scaling.hpp"
 #include "omnigen/sphere_motion.hpp"
 #include "omnigen/track.hpp"
@@ -223,36 +224,17 @@ int cmd_simulate(const std::vector<std::string>& argv) {
     const Quaternion q0 = orientation_from_vertical(s.x.data() + 3);
     for (int k = 0; k < 4; ++k) x0(alongside_offset(m, opt) + k) = q0[static_cast<size_t>(k)];
   }
-  // An --input-csv is streamed: read and simulated in chunks of rows (each chunk starting with the previous one's
-  // last row), never held whole. Every method restarts at each input sample anyway (a breakpoint), so chunks
-  // joined at a sample give the same result as one run over the whole series.
-  std::optional<CsvReader> reader;
-  CsvTable chunk;
-  std::optional<InputSeries> series;
-  bool more = false;
-  const Hold how = hold == "zoh" ? Hold::zero_order : Hold::linear;
-  // Rows per chunk: 65536 (~0.5 MB per input column); OMNISIM_INPUT_CHUNK_ROWS overrides it (the tests use tiny
-  // chunks to compare chunked against whole runs).
-  std::size_t chunk_rows = 1 << 16;
-  if (const char* env = std::getenv("OMNISIM_INPUT_CHUNK_ROWS"); env && std::atol(env) >= 2) chunk_rows = static_cast<std::size_t>(std::atol(env));
-  auto next_chunk = [&] {  // the next chunk into `series`; `more`: rows remain after it
-    CsvTable next = table_header(*reader);
-    if (!chunk.lines.empty()) {  // overlap: the previous chunk's last row
-      for (std::size_t k = 0; k < chunk.columns.size(); ++k) next.columns[k].push_back(chunk.columns[k].back());
-      next.lines.push_back(chunk.lines.back());
-    }
-    more = append_rows(*reader, next, chunk_rows);
-    chunk = std::move(next);
-    series.emplace(chunk, m.input_names, s.u, how);
-  };
+  // An --input-csv is streamed: read and simulated in chunks of rows (simulate_stream.hpp), never held whole.
+  // Rows per chunk: 65536; OMNISIM_INPUT_CHUNK_ROWS overrides it (the tests use tiny chunks to compare chunked
+  // against whole runs).
+  std::optional<InputCsvStream> stream;
   if (o.count("--input-csv")) {
-    reader.emplace(o.at("--input-csv"));
-    next_chunk();  // errors in the header or the first chunk come before any output
+    std::size_t chunk_rows = InputCsvStream::kDefaultChunkRows;
+    if (const char* env = std::getenv("OMNISIM_INPUT_CHUNK_ROWS"); env && std::atol(env) >= 2) chunk_rows = static_cast<std::size_t>(std::atol(env));
+    // Errors in the header or the first chunk come before any output.
+    stream.emplace(o.at("--input-csv"), m.input_names, s.u, hold == "zoh" ? Hold::zero_order : Hold::linear, chunk_rows);
   }
-  const InputFn input = [&](double t, const double*, double* u) {
-    if (series) series->at(t, u);
-    else std::copy(s.u.begin(), s.u.end(), u);
-  };
+  const InputFn input = [&](double, const double*, double* u) { std::copy(s.u.begin(), s.u.end(), u); };
   opt.method = method == "rk4" ? Method::rk4 : method == "ros2" ? Method::ros2 : Method::dopri5;
   opt.rtol = rtol;
 
@@ -325,41 +307,8 @@ int cmd_simulate(const std::vector<std::string>& argv) {
     }
     csv << "\n";
   };
-  if (!series) {
-    simulate(m, s.c, input, x0, out_times, opt);
-  } else {
-    // Chunk by chunk over [lo, hi]: lo = the chunk's first sample (0 for the first), hi = its last sample (t_end for
-    // the last); the state at hi starts the next. Only the output grid reaches the observer.
-    const Observer write = opt.observer;
-    Vec x = x0;
-    double lo = out_times.front();
-    std::size_t next = 0;  // first output time not written yet
-    for (;;) {
-      const bool last = !more;
-      const double hi = last ? out_times.back() : std::min(out_times.back(), series->times().back());
-      if (hi > lo || next == 0) {
-        std::vector<double> times = {lo};
-        std::vector<char> grid = {static_cast<char>(next < out_times.size() && out_times[next] == lo)};
-        for (std::size_t k = next + (grid[0] ? 1 : 0); k < out_times.size() && out_times[k] <= hi; ++k)
-          if (out_times[k] > lo) times.push_back(out_times[k]), grid.push_back(1);
-        if (times.back() < hi) times.push_back(hi), grid.push_back(0);
-        std::size_t at = 0;
-        opt.observer = [&](double t, const double* xs, const double* u) {
-          if (grid[at++]) write(t, xs, u), ++next;
-        };
-        opt.breakpoints = series->times();  // the input jumps (zoh) or kinks (linear) at its samples
-        if (times.size() > 1) x = simulate(m, s.c, input, x, times, opt).back();
-        else if (grid[0]) {  // only the start (a series that ends before t = 0)
-          std::vector<double> u(static_cast<size_t>(m.nu));
-          input(lo, x.data(), u.data());
-          write(lo, x.data(), u.data()), ++next;
-        }
-        lo = std::max(lo, hi);
-      }
-      if (last) break;
-      next_chunk();  // also validates rows past t_end (every row of the file is checked)
-    }
-  }
+  if (stream) simulate_streamed(m, s.c, *stream, x0, out_times, opt);
+  else simulate(m, s.c, input, x0, out_times, opt);
   sink.finish();
   std::cerr << (contact ? contact_summary_line(m, summary) : no_contact_note(m)) << "\n";
   return 0;
