@@ -83,7 +83,7 @@ add_custom_target(test_models DEPENDS ${TEST_MODEL_HEADERS})
 
 add_executable(omnigen_model_tests main.cpp emit/test_generated_models.cpp formalism/test_formalisms_agree.cpp
   analysis/test_free_motion.cpp runtime/test_integrators.cpp runtime/test_rosenbrock.cpp runtime/test_plan.cpp
-  runtime/test_spline_track.cpp runtime/test_time_scaling.cpp)
+  runtime/test_spline_track.cpp runtime/test_time_scaling.cpp runtime/test_simulate_stream.cpp)
 add_dependencies(omnigen_model_tests test_models)
 target_include_directories(omnigen_model_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/generated ${TEST_MODEL_DIR})
 target_link_libraries(omnigen_model_tests PRIVATE omnigen_core omnigen_runtime Ceres::ceres doctest::doctest)
@@ -93,7 +93,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
 endif()
 target_compile_definitions(omnigen_model_tests PRIVATE OMNIGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   OMNIGEN_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/reference")
-add_test(NAME test_generated_models COMMAND omnigen_model_tests -sfe=*test_integrators.cpp,*test_rosenbrock.cpp,*test_plan.cpp,*test_spline_track.cpp,*test_sphere_model.cpp,*test_sphere_drive.cpp,*test_sphere_motion.cpp,*test_time_scaling.cpp)
+add_test(NAME test_generated_models COMMAND omnigen_model_tests -sfe=*test_integrators.cpp,*test_rosenbrock.cpp,*test_plan.cpp,*test_spline_track.cpp,*test_sphere_model.cpp,*test_sphere_drive.cpp,*test_sphere_motion.cpp,*test_time_scaling.cpp,*test_simulate_stream.cpp)
 # Contact forces and normal loads against Newton-Euler and the first-principles multipliers (docs/contact.md).
 add_executable(omnigen_contact_tests main.cpp emit/test_contact.cpp)
 add_dependencies(omnigen_contact_tests test_models)
@@ -108,6 +108,8 @@ add_test(NAME test_integrators COMMAND omnigen_model_tests -sf=*test_integrators
 add_test(NAME test_plan COMMAND omnigen_model_tests -sf=*test_plan.cpp,*test_spline_track.cpp)
 # plan --max-utilisation: time scaling under the friction cones (docs/contact.md).
 add_test(NAME test_time_scaling COMMAND omnigen_model_tests -sf=*test_time_scaling.cpp)
+# The chunked input stream of omnisim simulate --input-csv, as a library call (runtime/omnigen/simulate_stream.hpp).
+add_test(NAME test_simulate_stream COMMAND omnigen_model_tests -sf=*test_simulate_stream.cpp)
 
 # A header compiled on its own as C++17, warning-free, for double, float and ceres::Jet: an object library
 # standalone_<MODEL> built before CONSUMER, after the target MODELS that generates the header.

@@ -52,12 +52,15 @@ inline int integrated_size(const AnyModel& m, const SimulateOptions& opt) { retu
 namespace detail {
 
 // Integrates over [times.front(), times.back()], an interval with no breakpoint inside, with the input seen from
-// the left of the interval's end.
+// the left of the interval's end and from `input_from` on (the breakpoint's own time when it was snapped to an
+// output time just before it: the jump acts from the interval's start, its first stage included).
 inline std::vector<Vec> integrate_segment(const AnyModel& m, const std::vector<double>& c, const InputFn& input,
-                                          const SimulateOptions& opt, const Vec& x0, const std::vector<double>& times) {
+                                          const SimulateOptions& opt, const Vec& x0, const std::vector<double>& times,
+                                          double input_from) {
   std::vector<double> u(static_cast<size_t>(m.nu));
   const double last = std::nextafter(times.back(), times.front());
-  const auto held = [&](double t, const double* x) { input(std::min(t, last), x, u.data()); };
+  const double first = std::min(std::max(times.front(), input_from), last);
+  const auto held = [&](double t, const double* x) { input(std::min(std::max(t, first), last), x, u.data()); };
   const AlongsideStates& a = opt.alongside;
   const int n = integrated_size(m, opt), off = alongside_offset(m, opt);
   const Rhs f = [&](double t, const Vec& x, Vec& xdot) {
@@ -112,40 +115,62 @@ inline std::vector<Vec> integrate_segment(const AnyModel& m, const std::vector<d
   return dopri5(f, times.front(), x0, times, o);
 }
 
-// Breakpoints strictly inside (t0, t1), sorted, without duplicates, and snapped to an output time when within
-// rounding of one (a sample at 0.3 and an output time at 3 * 0.1 are the same instant).
-inline std::vector<double> clean_breakpoints(std::vector<double> b, const std::vector<double>& times) {
+// Two times within rounding of each other are the same instant (a sample at 0.3 and an output time at 3 * 0.1).
+inline bool same_instant(double a, double c) { return std::abs(a - c) <= 1e-12 * std::max({1.0, std::abs(a), std::abs(c)}); }
+
+// t, or the output time that is the same instant (times increasing).
+inline double snapped_to_output(double t, const std::vector<double>& times) {
+  const auto it = std::lower_bound(times.begin(), times.end(), t);
+  if (it != times.end() && same_instant(*it, t)) return *it;
+  if (it != times.begin() && same_instant(*(it - 1), t)) return *(it - 1);
+  return t;
+}
+
+// A restart of the integration: `at` (a breakpoint, snapped to an output time when within rounding of one) and
+// `input_from`, the latest breakpoint snapped there (the input is read from then on).
+struct Restart {
+  double at, input_from;
+};
+
+// The restarts strictly inside (t0, t1), sorted, one per instant; `start`: input_from of the first interval (a
+// breakpoint within rounding of t0 acts from t0).
+inline std::vector<Restart> clean_breakpoints(const std::vector<double>& b, const std::vector<double>& times, double& start) {
   const double t0 = times.front(), t1 = times.back();
-  const auto close = [](double a, double c) { return std::abs(a - c) <= 1e-12 * std::max({1.0, std::abs(a), std::abs(c)}); };
-  for (double& t : b) {
-    const auto it = std::lower_bound(times.begin(), times.end(), t);
-    if (it != times.end() && close(*it, t)) t = *it;
-    else if (it != times.begin() && close(*(it - 1), t)) t = *(it - 1);
+  std::vector<Restart> r;
+  for (double t : b) r.push_back({snapped_to_output(t, times), t});
+  std::sort(r.begin(), r.end(), [](const Restart& a, const Restart& c) { return a.at < c.at || (a.at == c.at && a.input_from < c.input_from); });
+  std::vector<Restart> out;
+  start = t0;
+  for (const Restart& x : r) {
+    if (same_instant(x.at, t0)) start = std::max(start, x.input_from);
+    else if (x.at > t0 && x.at < t1 && !same_instant(x.at, t1)) {
+      if (!out.empty() && same_instant(out.back().at, x.at)) out.back().input_from = std::max(out.back().input_from, x.input_from);
+      else out.push_back(x);
+    }
   }
-  std::sort(b.begin(), b.end());
-  std::vector<double> out;
-  for (double t : b)
-    if (t > t0 && t < t1 && !close(t, t0) && !close(t, t1) && (out.empty() || !close(out.back(), t))) out.push_back(t);
   return out;
 }
 
 inline std::vector<Vec> simulate_states(const AnyModel& m, const std::vector<double>& c, const InputFn& input,
                                         const Vec& x0, const std::vector<double>& times, const SimulateOptions& opt) {
-  std::vector<double> ends = clean_breakpoints(opt.breakpoints, times);
-  ends.push_back(times.back());
+  double from = times.front();
+  std::vector<Restart> ends = clean_breakpoints(opt.breakpoints, times, from);
+  ends.push_back({times.back(), times.back()});
   std::vector<Vec> xs = {x0};
   Vec x = x0;
   double t0 = times.front();
   size_t next = 1;
-  for (double b : ends) {
+  for (const Restart& e : ends) {
+    const double b = e.at;
     std::vector<double> seg = {t0};
     while (next < times.size() && times[next] < b) seg.push_back(times[next++]);
     seg.push_back(b);
-    const auto part = integrate_segment(m, c, input, opt, x, seg);
+    const auto part = integrate_segment(m, c, input, opt, x, seg, from);
     for (size_t k = 1; k + 1 < part.size(); ++k) xs.push_back(part[k]);
     x = part.back();
     if (next < times.size() && times[next] == b) xs.push_back(x), ++next;
     t0 = b;
+    from = e.input_from;
   }
   return xs;
 }

@@ -63,18 +63,18 @@ class InputCsvStream {
 
 namespace detail {
 
-// The output times in (lo, hi] not written yet (from `next` on), framed by lo and hi: `grid` marks the entries that
-// are output times (lo is one only at the very start; hi only when it falls on the grid).
+// The output times in (lo, hi] not written yet (from `next` on) and not after `until`, framed by lo and hi: `grid`
+// marks the entries that are output times (lo is one when the output time `next` is lo itself).
 struct ChunkTimes {
   std::vector<double> times;
   std::vector<char> grid;
 };
 
-inline ChunkTimes chunk_times(const std::vector<double>& out, std::size_t next, double lo, double hi) {
+inline ChunkTimes chunk_times(const std::vector<double>& out, std::size_t next, double lo, double hi, double until) {
   ChunkTimes c;
   c.times = {lo};
   c.grid = {static_cast<char>(next < out.size() && out[next] == lo)};
-  for (std::size_t k = next + (c.grid[0] ? 1 : 0); k < out.size() && out[k] <= hi; ++k)
+  for (std::size_t k = next + (c.grid[0] ? 1 : 0); k < out.size() && out[k] <= hi && out[k] <= until; ++k)
     if (out[k] > lo) c.times.push_back(out[k]), c.grid.push_back(1);
   if (c.times.back() < hi) c.times.push_back(hi), c.grid.push_back(0);
   return c;
@@ -97,9 +97,13 @@ inline Vec simulate_streamed(const AnyModel& m, const std::vector<double>& c, In
   std::size_t next = 0;  // first output time not written yet
   for (;;) {
     const bool last = !input.more();
-    const double hi = last ? times.back() : std::min(times.back(), input.series().times().back());
-    if (hi > lo || next == 0) {
-      const detail::ChunkTimes chunk = detail::chunk_times(times, next, lo, hi);
+    // The chunk ends at its last sample, or at the output time that is the same instant: simulate() snaps that
+    // breakpoint so, and both runs must cut the time axis at the same places. An output time after the last
+    // sample (the snapped one) is written by the next chunk, whose series holds the samples after it.
+    const double sample = input.series().times().back();
+    const double hi = last ? times.back() : std::min(times.back(), detail::snapped_to_output(sample, times));
+    if (hi > lo || (next < times.size() && times[next] == lo)) {
+      const detail::ChunkTimes chunk = detail::chunk_times(times, next, lo, hi, last ? times.back() : sample);
       std::size_t at = 0;
       opt.observer = [&](double t, const double* xs, const double* u) {
         if (chunk.grid[at++]) write(t, xs, u), ++next;
