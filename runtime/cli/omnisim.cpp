@@ -188,10 +188,17 @@ int cmd_eval(const std::vector<std::string>& argv) {
   return 0;
 }
 
-int cmd_simulate(const std::vector<std::string>& argv) {
-  const auto o = options(argv, {"--ros-names"});
-  require_known(o, {"--model", "--formalism", "--init", "--input", "--input-csv", "--hold", "--param", "--t-end", "--dt",
-                    "--method", "--rtol", "-o", "--plot", "--ros-names"});
+// simulate's options, checked in the order users meet them (the model is looked up between the flags about the
+// run and those about the model).
+struct SimulateRequest {
+  double t_end, dt;
+  std::string method, hold;
+  Setup s;
+  bool ros;
+  double rtol;
+};
+
+SimulateRequest simulate_request(const Options& o) {
   double t_end, dt;
   times(o, "simulate", t_end, dt);
   const std::string method = o.count("--method") ? o.at("--method") : "dopri5";
@@ -210,107 +217,144 @@ int cmd_simulate(const std::vector<std::string>& argv) {
                    " rolls on a sphere");
   const double rtol = o.count("--rtol") ? number(o.at("--rtol"), "--rtol") : (method == "ros2" ? 1e-8 : 1e-10);
   if (!(rtol >= 1e-14 && rtol < 1)) throw BadInput("--rtol: expected a tolerance in [1e-14, 1), got " + o.at("--rtol"));
+  return {t_end, dt, method, hold, std::move(s), ros, rtol};
+}
 
-  const std::vector<double> out_times = output_times(t_end, dt);
-  // On a sphere: the orientation (integrated alongside unless the state carries it) and the contact points.
-  const bool sphere = on_sphere(m);
-  const int q_state = sphere ? quaternion_index(m) : -1;
-  SimulateOptions opt;
-  opt.wheel_angles = true;  // angle_<wheel> columns, from 0 at the start: a run that omnisim fit reads back
-  if (sphere && q_state < 0) opt.alongside = quaternion_alongside(m);
+// The integrated state at the start: the model's, the wheel angles from 0 and, on a sphere whose header does not
+// carry it, the orientation alongside (from the initial vertical).
+Vec initial_state(const AnyModel& m, const std::vector<double>& x, const SimulateOptions& opt) {
   Vec x0 = Vec::Zero(integrated_size(m, opt));
-  x0.head(m.nx) = Eigen::Map<const Vec>(s.x.data(), m.nx);
-  if (sphere && q_state < 0) {
-    const Quaternion q0 = orientation_from_vertical(s.x.data() + 3);
+  x0.head(m.nx) = Eigen::Map<const Vec>(x.data(), m.nx);
+  if (opt.alongside.n) {
+    const Quaternion q0 = orientation_from_vertical(x.data() + 3);
     for (int k = 0; k < 4; ++k) x0(alongside_offset(m, opt) + k) = q0[static_cast<size_t>(k)];
   }
-  // An --input-csv is streamed: read and simulated in chunks of rows (simulate_stream.hpp), never held whole.
-  // Rows per chunk: 65536; OMNISIM_INPUT_CHUNK_ROWS overrides it (the tests use tiny chunks to compare chunked
-  // against whole runs).
-  std::optional<InputCsvStream> stream;
-  if (o.count("--input-csv")) {
-    std::size_t chunk_rows = InputCsvStream::kDefaultChunkRows;
-    if (const char* env = std::getenv("OMNISIM_INPUT_CHUNK_ROWS"); env && std::atol(env) >= 2) chunk_rows = static_cast<std::size_t>(std::atol(env));
-    // Errors in the header or the first chunk come before any output.
-    stream.emplace(o.at("--input-csv"), m.input_names, s.u, hold == "zoh" ? Hold::zero_order : Hold::linear, chunk_rows);
-  }
-  const InputFn input = [&](double, const double*, double* u) { std::copy(s.u.begin(), s.u.end(), u); };
-  opt.method = method == "rk4" ? Method::rk4 : method == "ros2" ? Method::ros2 : Method::dopri5;
-  opt.rtol = rtol;
+  return x0;
+}
 
-  // Columns: t, states, body velocities and wheel rates that are not states, reactions if the model has them.
-  std::vector<std::string> columns = {"t"};
-  columns.insert(columns.end(), m.state_names.begin(), m.state_names.end());
-  const bool body = !m.is_quasi();
-  if (body) columns.insert(columns.end(), {"v1", "v2", "omega"});
+// An --input-csv is streamed: read and simulated in chunks of rows (simulate_stream.hpp), never held whole. Rows
+// per chunk: 65536; OMNISIM_INPUT_CHUNK_ROWS overrides it (the tests use tiny chunks to compare chunked against
+// whole runs). Errors in the header or the first chunk come from here, before any output.
+std::optional<InputCsvStream> input_stream(const Options& o, const AnyModel& m, const std::vector<double>& u, const std::string& hold) {
+  if (!o.count("--input-csv")) return std::nullopt;
+  std::size_t chunk_rows = InputCsvStream::kDefaultChunkRows;
+  if (const char* env = std::getenv("OMNISIM_INPUT_CHUNK_ROWS"); env && std::atol(env) >= 2) chunk_rows = static_cast<std::size_t>(std::atol(env));
+  return std::make_optional<InputCsvStream>(o.at("--input-csv"), m.input_names, u, hold == "zoh" ? Hold::zero_order : Hold::linear, chunk_rows);
+}
+
+// What simulate's CSV holds besides the states: which wheel rates are not states.
+struct SimulateColumns {
+  std::vector<std::string> names;
   std::vector<int> rate_cols;
+  bool body, contact, sphere, ros;
+};
+
+// Columns: t, states, body velocities and wheel rates that are not states, reactions if the model has them, the
+// contact columns, on a sphere the orientation and contact points, the wheel angles, the inputs applied (as fit
+// reads them) and with --ros-names nav_msgs/Odometry's fields (REP-103 frames, the same as ours:
+// docs/conventions.md): the pose of the body frame in the world (position, yaw, and the orientation as the
+// quaternion (0, 0, qz, qw)), the twist in the body frame (child_frame_id base_link): linear x, y and angular z.
+SimulateColumns simulate_columns(const AnyModel& m, bool ros) {
+  SimulateColumns c;
+  c.names = {"t"};
+  c.names.insert(c.names.end(), m.state_names.begin(), m.state_names.end());
+  c.body = !m.is_quasi();
+  if (c.body) c.names.insert(c.names.end(), {"v1", "v2", "omega"});
   for (int w = 0; w < m.nw; ++w) {
     const std::string name = "rate_" + m.wheel_names[static_cast<size_t>(w)];
     if (std::find(m.state_names.begin(), m.state_names.end(), name) == m.state_names.end())
-      columns.push_back(name), rate_cols.push_back(w);
+      c.names.push_back(name), c.rate_cols.push_back(w);
   }
   if (m.reactions)
-    for (const auto& w : m.wheel_names) columns.push_back("lambda_" + w);
-  const bool contact = has_contact(m);
-  ContactSummary summary;
-  if (contact) {
+    for (const auto& w : m.wheel_names) c.names.push_back("lambda_" + w);
+  c.contact = has_contact(m);
+  if (c.contact) {
     const std::vector<std::string> cc = contact_columns(m);
-    columns.insert(columns.end(), cc.begin(), cc.end());
+    c.names.insert(c.names.end(), cc.begin(), cc.end());
   }
-  if (sphere) {
+  c.sphere = on_sphere(m);
+  if (c.sphere) {
     const std::vector<std::string> sc = sphere_columns(m);
-    columns.insert(columns.end(), sc.begin(), sc.end());
+    c.names.insert(c.names.end(), sc.begin(), sc.end());
   }
-  for (const auto& w : m.wheel_names) columns.push_back("angle_" + w);
-  columns.insert(columns.end(), m.input_names.begin(), m.input_names.end());  // the inputs applied, as fit reads them
-  // --ros-names: nav_msgs/Odometry's fields (REP-103 frames, the same as ours: docs/conventions.md): the pose of
-  // the body frame in the world (position, yaw, and the orientation as the quaternion (0, 0, qz, qw)), the twist
-  // in the body frame (child_frame_id base_link): linear x, y and angular z.
-  if (ros) columns.insert(columns.end(), {"pose_x", "pose_y", "pose_yaw", "pose_qz", "pose_qw", "twist_vx", "twist_vy", "twist_wz"});
-  CsvOutput sink(o, m.name + " (" + m.formalism + ")");
-  if (!m.reactions) sink.out() << "# reactions: " << no_reactions(m) << "\n";  // a comment: readers skip it
-  sink.header(columns);
-  std::ostream& csv = sink.out();
-  std::vector<double> r(static_cast<size_t>(m.nw)), l(static_cast<size_t>(m.nw));
-  opt.observer = [&](double t, const double* x, const double* u) {
+  for (const auto& w : m.wheel_names) c.names.push_back("angle_" + w);
+  c.names.insert(c.names.end(), m.input_names.begin(), m.input_names.end());
+  c.ros = ros;
+  if (ros) c.names.insert(c.names.end(), {"pose_x", "pose_y", "pose_yaw", "pose_qz", "pose_qw", "twist_vx", "twist_vy", "twist_wz"});
+  return c;
+}
+
+// One CSV row per output time, in the columns of `cols`; the contact samples go into `summary`.
+Observer simulate_row_writer(std::ostream& csv, const AnyModel& m, const std::vector<double>& c, const SimulateColumns& cols,
+                             const SimulateOptions& opt, ContactSummary& summary) {
+  const int q_state = cols.sphere ? quaternion_index(m) : -1;
+  const int q_alongside = alongside_offset(m, opt);
+  return [&csv, &m, &c, &cols, &summary, q_state, q_alongside, r = std::vector<double>(static_cast<size_t>(m.nw)),
+          l = std::vector<double>(static_cast<size_t>(m.nw))](double t, const double* x, const double* u) mutable {
     csv << fmt(t);
     for (int i = 0; i < m.nx; ++i) csv << "," << fmt(x[i]);
-    if (body) {
+    if (cols.body) {
       double z[3];
-      body_velocity_of(m, s.c, x, z);
+      body_velocity_of(m, c, x, z);
       csv << "," << fmt(z[0]) << "," << fmt(z[1]) << "," << fmt(z[2]);
     }
-    m.wheel_rates(x, s.c.data(), r.data());
-    for (int w : rate_cols) csv << "," << fmt(r[static_cast<size_t>(w)]);
+    m.wheel_rates(x, c.data(), r.data());
+    for (int w : cols.rate_cols) csv << "," << fmt(r[static_cast<size_t>(w)]);
     if (m.reactions) {
-      m.reactions(x, u, s.c.data(), l.data());
+      m.reactions(x, u, c.data(), l.data());
       for (double v : l) csv << "," << fmt(v);
     }
-    if (contact) {
-      const ContactSample cs = contact_at(m, s.c, x, u);
+    if (cols.contact) {
+      const ContactSample cs = contact_at(m, c, x, u);
       summary.add(t, cs);
       for (double v : contact_values(m, cs)) csv << "," << fmt(v);
     }
-    if (sphere) {
-      const double* q = x + (q_state < 0 ? alongside_offset(m, opt) : q_state);
+    if (cols.sphere) {
+      const double* q = x + (q_state < 0 ? q_alongside : q_state);
       if (q_state < 0)
         for (int k = 0; k < 4; ++k) csv << "," << fmt(q[k]);
-      for (double v : contact_points(m, s.c, q)) csv << "," << fmt(v);
+      for (double v : contact_points(m, c, q)) csv << "," << fmt(v);
     }
     for (int i = 0; i < m.nw; ++i) csv << "," << fmt(x[m.nx + i]);
     for (int i = 0; i < m.nu; ++i) csv << "," << fmt(u[i]);
-    if (ros) {
+    if (cols.ros) {
       double z[3];
-      body_velocity_of(m, s.c, x, z);
+      body_velocity_of(m, c, x, z);
       csv << "," << fmt(x[0]) << "," << fmt(x[1]) << "," << fmt(x[2]) << "," << fmt(std::sin(x[2] / 2)) << "," << fmt(std::cos(x[2] / 2))
           << "," << fmt(z[0]) << "," << fmt(z[1]) << "," << fmt(z[2]);
     }
     csv << "\n";
   };
+}
+
+int cmd_simulate(const std::vector<std::string>& argv) {
+  const auto o = options(argv, {"--ros-names"});
+  require_known(o, {"--model", "--formalism", "--init", "--input", "--input-csv", "--hold", "--param", "--t-end", "--dt",
+                    "--method", "--rtol", "-o", "--plot", "--ros-names"});
+  SimulateRequest req = simulate_request(o);
+  Setup& s = req.s;
+  const AnyModel& m = *s.model;
+  const std::vector<double> out_times = output_times(req.t_end, req.dt);
+  SimulateOptions opt;
+  opt.wheel_angles = true;  // angle_<wheel> columns, from 0 at the start: a run that omnisim fit reads back
+  // On a sphere: the orientation (integrated alongside unless the state carries it) and the contact points.
+  if (on_sphere(m) && quaternion_index(m) < 0) opt.alongside = quaternion_alongside(m);
+  const Vec x0 = initial_state(m, s.x, opt);
+  std::optional<InputCsvStream> stream = input_stream(o, m, s.u, req.hold);
+  const InputFn input = [&](double, const double*, double* u) { std::copy(s.u.begin(), s.u.end(), u); };
+  opt.method = req.method == "rk4" ? Method::rk4 : req.method == "ros2" ? Method::ros2 : Method::dopri5;
+  opt.rtol = req.rtol;
+
+  const SimulateColumns cols = simulate_columns(m, req.ros);
+  CsvOutput sink(o, m.name + " (" + m.formalism + ")");
+  if (!m.reactions) sink.out() << "# reactions: " << no_reactions(m) << "\n";  // a comment: readers skip it
+  sink.header(cols.names);
+  ContactSummary summary;
+  opt.observer = simulate_row_writer(sink.out(), m, s.c, cols, opt, summary);
   if (stream) simulate_streamed(m, s.c, *stream, x0, out_times, opt);
   else simulate(m, s.c, input, x0, out_times, opt);
   sink.finish();
-  std::cerr << (contact ? contact_summary_line(m, summary) : no_contact_note(m)) << "\n";
+  std::cerr << (cols.contact ? contact_summary_line(m, summary) : no_contact_note(m)) << "\n";
   return 0;
 }
 
@@ -385,6 +429,126 @@ PoseTrajectory trajectory(const Options& o, std::vector<std::pair<std::string, d
   return spline_trajectory(table, v[0]);
 }
 
+// --weights tau_<wheel>=w,...: positive, and only where the torques are not unique (more torques than velocity
+// equations). Empty without the option.
+std::vector<double> plan_weights(const Options& o, const AnyModel& m) {
+  std::vector<double> weights;
+  if (!o.count("--weights")) return weights;
+  weights.assign(static_cast<size_t>(m.nu), 1.0);
+  assign(o.at("--weights"), m.input_names, weights, "--weights");
+  for (size_t i = 0; i < weights.size(); ++i)
+    if (!(weights[i] > 0)) throw BadInput("--weights " + m.input_names[i] + ": expected a positive weight");
+  if (m.nx - 3 >= m.nu)
+    throw BadInput("--weights: the " + m.formalism + " model has as many velocity equations as torques, so its torques "
+                   "are unique and weights do not apply");
+  return weights;
+}
+
+// --max-utilisation: the same path with the slowest-where-needed timing (time_scaling.hpp); rows every
+// duration / round(duration / dt). Rescales traj, t_end and dt; returns the line for stderr.
+std::string scale_to_utilisation(const Options& o, const AnyModel& m, const std::vector<double>& c, const std::vector<double>& weights,
+                                 double max_util, PoseTrajectory& traj, double& t_end, double& dt) {
+  TimeScalingOptions opt;
+  opt.max_utilisation = max_util, opt.weights = weights;
+  opt.intervals = static_cast<int>(std::clamp(4 * std::lround(t_end / dt), 2000L, 100000L));  // 4 per row, bounded
+  TimeScaling ts;
+  try {
+    ts = time_scale(m, c, traj, t_end, opt);
+  } catch (const TimeScalingError& e) {
+    throw BadInput("--max-utilisation " + o.at("--max-utilisation") + ": " + e.what());
+  }
+  traj = scaled_trajectory(traj, ts);
+  const std::string note = ts.unchanged ? "time scaling: the original timing already keeps every wheel at utilisation <= " +
+                                              o.at("--max-utilisation") + "; duration " + fmt_short(t_end) + " s unchanged"
+                                        : "time scaling: utilisation <= " + o.at("--max-utilisation") + ": duration " +
+                                              fmt_short(t_end) + " s -> " + fmt_short(ts.duration) + " s (x" +
+                                              fmt_short(ts.duration / t_end) + "); slowest ds/dt = " + fmt_short(ts.min_sdot) +
+                                              " at t = " + fmt_short(ts.min_sdot_time);
+  dt = ts.duration / static_cast<double>(std::max(1L, std::lround(ts.duration / dt)));
+  t_end = ts.duration;
+  return note;
+}
+
+// The columns both plans end with: the torques, the reactions if the model has them, the contact columns.
+void add_torque_columns(std::vector<std::string>& columns, const AnyModel& m, const std::vector<std::string>& contact_cols) {
+  for (const auto& n : m.input_names) columns.push_back(n);
+  if (m.reactions)
+    for (const auto& w : m.wheel_names) columns.push_back("lambda_" + w);
+  columns.insert(columns.end(), contact_cols.begin(), contact_cols.end());
+}
+
+// The open-loop plan: t, pose, its first and second derivatives, torques, reactions, contact.
+void write_plan(CsvOutput& sink, const AnyModel& m, const std::vector<double>& c, const PoseTrajectory& traj, double t_end, double dt,
+                const std::vector<double>& weights, const std::vector<std::string>& contact_cols, ContactSummary& summary) {
+  std::vector<std::string> columns = {"t", "x", "y", "phi", "xdot", "ydot", "phidot", "xddot", "yddot", "phiddot"};
+  add_torque_columns(columns, m, contact_cols);
+  sink.header(columns);
+  std::ostream& csv = sink.out();
+  const bool contact = !contact_cols.empty();
+  for (const auto& r : plan(m, c, traj, t_end, dt, weights)) {
+    csv << fmt(r.t);
+    for (double v : r.pose.p) csv << "," << fmt(v);
+    for (double v : r.pose.v) csv << "," << fmt(v);
+    for (double v : r.pose.a) csv << "," << fmt(v);
+    for (double v : r.tau) csv << "," << fmt(v);
+    for (double v : r.lambda) csv << "," << fmt(v);
+    if (contact) {
+      double q[6], zdot[3];
+      body_motion(r.pose, q, zdot);  // pose and body velocities, then the model's own state
+      const std::vector<double> xm = state_from_body(m, c, q, q + 3);
+      const ContactSample cs = contact_at(m, c, xm.data(), r.tau.data());
+      summary.add(r.t, cs);
+      for (double v : contact_values(m, cs)) csv << "," << fmt(v);
+    }
+    csv << "\n";
+  }
+}
+
+// --track: the closed loop from --init (computed torque + PD, --set kp, kd), simulated and written: t, pose, body
+// velocities, the reference pose, torques, reactions, contact.
+void write_tracking(CsvOutput& sink, const Options& o, const AnyModel& m, const std::vector<double>& c, const PoseTrajectory& traj,
+                    double t_end, double dt, const std::vector<double>& weights, const std::vector<std::pair<std::string, double>>& extra,
+                    const std::vector<std::string>& contact_cols, ContactSummary& summary) {
+  TrackingGains gains;
+  gains.weights = weights;
+  for (const auto& [k, v] : extra) (k == "kp" ? gains.kp : gains.kd) = v;
+  // Start on the trajectory, at the pose and body velocities --init does not name.
+  double q0[6], zdot[3];
+  body_motion(traj(0), q0, zdot);
+  std::vector<double> pose_body(q0, q0 + 6);
+  if (o.count("--init")) assign(o.at("--init"), {"x", "y", "phi", "v1", "v2", "omega"}, pose_body, "--init");
+  const std::vector<double> start = state_from_body(m, c, pose_body.data(), pose_body.data() + 3);
+  const std::vector<double> ts = output_times(t_end, dt);
+  const auto xs = track(m, c, traj, gains, Eigen::Map<const Vec>(start.data(), m.nx), ts);
+  std::vector<std::string> columns = {"t", "x", "y", "phi", "v1", "v2", "omega", "x_ref", "y_ref", "phi_ref"};
+  add_torque_columns(columns, m, contact_cols);
+  sink.header(columns);
+  std::ostream& csv = sink.out();
+  const bool contact = !contact_cols.empty();
+  std::vector<double> u(static_cast<size_t>(m.nu)), l(static_cast<size_t>(m.nw));
+  for (size_t k = 0; k < xs.size(); ++k) {
+    tracking_torques(m, c, traj, gains, ts[k], xs[k].data(), u.data());
+    const PoseSample ref = traj(ts[k]);
+    double z[3];
+    body_velocity_of(m, c, xs[k].data(), z);
+    csv << fmt(ts[k]);
+    for (int i = 0; i < 3; ++i) csv << "," << fmt(xs[k](i));
+    for (double v : z) csv << "," << fmt(v);
+    for (double v : ref.p) csv << "," << fmt(v);
+    for (double v : u) csv << "," << fmt(v);
+    if (m.reactions) {
+      m.reactions(xs[k].data(), u.data(), c.data(), l.data());
+      for (double v : l) csv << "," << fmt(v);
+    }
+    if (contact) {
+      const ContactSample cs = contact_at(m, c, xs[k].data(), u.data());
+      summary.add(ts[k], cs);
+      for (double v : contact_values(m, cs)) csv << "," << fmt(v);
+    }
+    csv << "\n";
+  }
+}
+
 int cmd_plan(const std::vector<std::string>& argv) {
   const auto o = options(argv, {"--track"});
   require_known(o, {"--model", "--formalism", "--trajectory", "--set", "--param", "--t-end", "--dt", "-o", "--plot",
@@ -403,119 +567,22 @@ int cmd_plan(const std::vector<std::string>& argv) {
   std::vector<std::pair<std::string, double>> extra;
   double last_time;
   PoseTrajectory traj = trajectory(o, extra, last_time);
-  std::vector<double> weights;
-  if (o.count("--weights")) {
-    weights.assign(static_cast<size_t>(m.nu), 1.0);
-    assign(o.at("--weights"), m.input_names, weights, "--weights");
-    for (size_t i = 0; i < weights.size(); ++i)
-      if (!(weights[i] > 0)) throw BadInput("--weights " + m.input_names[i] + ": expected a positive weight");
-    if (m.nx - 3 >= m.nu)
-      throw BadInput("--weights: the " + m.formalism + " model has as many velocity equations as torques, so its torques "
-                     "are unique and weights do not apply");
-  }
+  const std::vector<double> weights = plan_weights(o, m);
   if (t_end > last_time * (1 + 1e-12))
     throw BadInput("--t-end " + fmt(t_end) + " is after the trajectory's last time " + fmt(last_time));
+  const std::string scaled_note =
+      o.count("--max-utilisation") ? scale_to_utilisation(o, m, s.c, weights, max_util, traj, t_end, dt) : std::string();
 
-  // --max-utilisation: the same path with the slowest-where-needed timing (time_scaling.hpp); rows every
-  // duration / round(duration / dt).
-  std::string scaled_note;
-  if (o.count("--max-utilisation")) {
-    TimeScalingOptions opt;
-    opt.max_utilisation = max_util, opt.weights = weights;
-    opt.intervals = static_cast<int>(std::clamp(4 * std::lround(t_end / dt), 2000L, 100000L));  // 4 per row, bounded
-    TimeScaling ts;
-    try {
-      ts = time_scale(m, s.c, traj, t_end, opt);
-    } catch (const TimeScalingError& e) {
-      throw BadInput("--max-utilisation " + o.at("--max-utilisation") + ": " + e.what());
-    }
-    traj = scaled_trajectory(traj, ts);
-    scaled_note = ts.unchanged ? "time scaling: the original timing already keeps every wheel at utilisation <= " +
-                                     o.at("--max-utilisation") + "; duration " + fmt_short(t_end) + " s unchanged"
-                               : "time scaling: utilisation <= " + o.at("--max-utilisation") + ": duration " +
-                                     fmt_short(t_end) + " s -> " + fmt_short(ts.duration) + " s (x" +
-                                     fmt_short(ts.duration / t_end) + "); slowest ds/dt = " + fmt_short(ts.min_sdot) +
-                                     " at t = " + fmt_short(ts.min_sdot_time);
-    dt = ts.duration / static_cast<double>(std::max(1L, std::lround(ts.duration / dt)));
-    t_end = ts.duration;
-  }
-
-  std::vector<std::string> columns = {"t", "x", "y", "phi"};
-  const bool contact = has_contact(m);
-  const std::vector<std::string> contact_cols = contact ? contact_columns(m) : std::vector<std::string>{};
+  const std::vector<std::string> contact_cols = has_contact(m) ? contact_columns(m) : std::vector<std::string>{};
   ContactSummary summary;
   CsvOutput sink(o, m.name + (o.count("--track") ? ": tracking " : ": plan along ") + o.at("--trajectory") +
                         (o.count("--init") ? " from " + o.at("--init") : "") +
                         (scaled_note.empty() ? "" : ", utilisation <= " + o.at("--max-utilisation") + ": " + fmt_short(t_end) + " s"));
-  std::ostream& csv = sink.out();
-  if (!o.count("--track")) {
-    columns.insert(columns.end(), {"xdot", "ydot", "phidot", "xddot", "yddot", "phiddot"});
-    for (const auto& n : m.input_names) columns.push_back(n);
-    if (m.reactions)
-      for (const auto& w : m.wheel_names) columns.push_back("lambda_" + w);
-    if (contact) columns.insert(columns.end(), contact_cols.begin(), contact_cols.end());
-    sink.header(columns);
-    for (const auto& r : plan(m, s.c, traj, t_end, dt, weights)) {
-      csv << fmt(r.t);
-      for (double v : r.pose.p) csv << "," << fmt(v);
-      for (double v : r.pose.v) csv << "," << fmt(v);
-      for (double v : r.pose.a) csv << "," << fmt(v);
-      for (double v : r.tau) csv << "," << fmt(v);
-      for (double v : r.lambda) csv << "," << fmt(v);
-      if (contact) {
-        double q[6], zdot[3];
-        body_motion(r.pose, q, zdot);  // pose and body velocities, then the model's own state
-        const std::vector<double> xm = state_from_body(m, s.c, q, q + 3);
-        const ContactSample cs = contact_at(m, s.c, xm.data(), r.tau.data());
-        summary.add(r.t, cs);
-        for (double v : contact_values(m, cs)) csv << "," << fmt(v);
-      }
-      csv << "\n";
-    }
-  } else {
-    TrackingGains gains;
-    gains.weights = weights;
-    for (const auto& [k, v] : extra) (k == "kp" ? gains.kp : gains.kd) = v;
-    // Start on the trajectory, at the pose and body velocities --init does not name.
-    double q0[6], zdot[3];
-    body_motion(traj(0), q0, zdot);
-    std::vector<double> pose_body(q0, q0 + 6);
-    if (o.count("--init")) assign(o.at("--init"), {"x", "y", "phi", "v1", "v2", "omega"}, pose_body, "--init");
-    const std::vector<double> start = state_from_body(m, s.c, pose_body.data(), pose_body.data() + 3);
-    const std::vector<double> ts = output_times(t_end, dt);
-    const auto xs = track(m, s.c, traj, gains, Eigen::Map<const Vec>(start.data(), m.nx), ts);
-    columns.insert(columns.end(), {"v1", "v2", "omega", "x_ref", "y_ref", "phi_ref"});
-    for (const auto& n : m.input_names) columns.push_back(n);
-    if (m.reactions)
-      for (const auto& w : m.wheel_names) columns.push_back("lambda_" + w);
-    if (contact) columns.insert(columns.end(), contact_cols.begin(), contact_cols.end());
-    sink.header(columns);
-    std::vector<double> u(static_cast<size_t>(m.nu)), l(static_cast<size_t>(m.nw));
-    for (size_t k = 0; k < xs.size(); ++k) {
-      tracking_torques(m, s.c, traj, gains, ts[k], xs[k].data(), u.data());
-      const PoseSample ref = traj(ts[k]);
-      double z[3];
-      body_velocity_of(m, s.c, xs[k].data(), z);
-      csv << fmt(ts[k]);
-      for (int i = 0; i < 3; ++i) csv << "," << fmt(xs[k](i));
-      for (double v : z) csv << "," << fmt(v);
-      for (double v : ref.p) csv << "," << fmt(v);
-      for (double v : u) csv << "," << fmt(v);
-      if (m.reactions) {
-        m.reactions(xs[k].data(), u.data(), s.c.data(), l.data());
-        for (double v : l) csv << "," << fmt(v);
-      }
-      if (contact) {
-        const ContactSample cs = contact_at(m, s.c, xs[k].data(), u.data());
-        summary.add(ts[k], cs);
-        for (double v : contact_values(m, cs)) csv << "," << fmt(v);
-      }
-      csv << "\n";
-    }
-  }
+  if (o.count("--track")) write_tracking(sink, o, m, s.c, traj, t_end, dt, weights, extra, contact_cols, summary);
+  else write_plan(sink, m, s.c, traj, t_end, dt, weights, contact_cols, summary);
   sink.finish();
   if (!scaled_note.empty()) std::cerr << scaled_note << "\n";
-  std::cerr << (contact ? contact_summary_line(m, summary) : no_contact_note(m)) << "\n";
+  std::cerr << (has_contact(m) ? contact_summary_line(m, summary) : no_contact_note(m)) << "\n";
   return 0;
 }
 
