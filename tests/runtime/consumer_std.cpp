@@ -11,6 +11,7 @@
 #include "omnigen/plan.hpp"
 #include "omnigen/rosenbrock.hpp"
 #include "omnigen/simulate.hpp"
+#include "omnigen/simulate_stream.hpp"
 #include "omnigen/spline.hpp"
 #include "omnigen/track.hpp"
 #include "omnigen/units.hpp"
