@@ -44,9 +44,8 @@ Eigen::MatrixXd rate_map(const ne::Vehicle& v) {
 }
 
 SphereCertificate check(const ne::Vehicle& v) {
-  SpecOptions options;
-  options.allow_uncontrollable = true;  // the degenerate layout below is the point
-  const Spec spec = parse_spec_string(ne::spec_text(v), "random_sphere.yaml", options);
+  // The reader does not judge controllability (analysis/controllability.hpp does): the degenerate layout below reads.
+  const Spec spec = parse_spec_string(ne::spec_text(v), "random_sphere.yaml");
   return make_sphere_certificate(spec, derive_sphere(spec));
 }
 
