@@ -367,7 +367,7 @@ if(OMNIGEN_SANITIZER_SUBSET)
   set_target_properties(omnigen_model_tests omnigen_paper_tests PROPERTIES EXCLUDE_FROM_ALL ON)
   set_tests_properties(
     test_generated_models test_integrators test_plan test_time_scaling test_sphere_model test_sphere_drive
-    test_sphere_motion test_zeidis_figures test_borisov_free_motion
+    test_sphere_motion test_simulate_stream test_zeidis_figures test_borisov_free_motion
     generated_deterministic generated_deterministic_sphere generated_deterministic_symbolic
     generated_deterministic_body_friction header_firmware runtime_consumer_std fit_public_headers
     test_fit_synthetic_friction test_fit_open_loop cli_fit_hints
