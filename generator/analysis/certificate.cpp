@@ -196,10 +196,6 @@ namespace {
 // `size`: the layout's extent; a rotation about a point 1000 sizes away is, for the vehicle, a translation.
 std::string motion_words(const Eigen::VectorXd& z, double size) { return describe_body_motion({z(0), z(1), z(2)}, size); }
 
-std::string ratio_words(const RankInfo& r) {
-  return "sigma_min = " + num(r.sigma_min) + " = " + num(r.sigma_min / r.sigma_max) + " sigma_max";
-}
-
 }  // namespace
 
 Certificate make_certificate(const Spec& spec, const PlaneEquations& eq, const std::vector<std::string>& independent,
@@ -237,7 +233,7 @@ Certificate make_certificate(const Spec& spec, const PlaneEquations& eq, const s
   c.control_fields_rank = c.control_fields_info.rank;
 
   if (c.control.G.nearly_degenerate())
-    c.warnings.push_back("nearly degenerate: rank G = " + std::to_string(c.control.rank_G) + " only by " + ratio_words(c.control.G) +
+    c.warnings.push_back("nearly degenerate: rank G = " + std::to_string(c.control.rank_G) + " only by " + sigma_words(c.control.G) +
                          "; the wheels barely drive the " + motion_words(c.control.G.weakest, size) +
                          " (a change of the layout's numbers in the 7th digit can make it uncontrollable)");
   const std::pair<const char*, const RankInfo*> others[] = {{"the rolling constraints", &c.constraint_info},
@@ -246,7 +242,7 @@ Certificate make_certificate(const Spec& spec, const PlaneEquations& eq, const s
                                                             {"the control fields", &c.control_fields_info}};
   for (const auto& [what, r] : others)
     if (r->nearly_degenerate())
-      c.warnings.push_back(std::string("nearly degenerate: the rank ") + std::to_string(r->rank) + " of " + what + " holds only by " + ratio_words(*r));
+      c.warnings.push_back(std::string("nearly degenerate: the rank ") + std::to_string(r->rank) + " of " + what + " holds only by " + sigma_words(*r));
 
   c.detail = certificate_formulas(spec, eq, independent, c.controllable, formulas);
   c.formulas = c.detail.mode;

@@ -36,4 +36,9 @@ nlohmann::ordered_json rank_json(const RankInfo& r) {
   return {{"rank", r.rank}, {"sigma_max", rounded(r.sigma_max)}, {"sigma_min", rounded(r.sigma_min)}, {"gap", rounded(r.gap())}};
 }
 
+std::string sigma_words(const RankInfo& r) {
+  return "sigma_min = " + certificate_number(r.sigma_min) + " = " +
+         certificate_number(r.sigma_max > 0 ? r.sigma_min / r.sigma_max : 0) + " sigma_max";
+}
+
 }  // namespace omnigen

@@ -33,5 +33,7 @@ RankInfo rank_info(const Eigen::MatrixXd& M, double scale = 1.0);
 std::string certificate_number(double v);
 // A rank in the certificates' JSON: rank, sigma_max, sigma_min and gap, each the double nearest its printed text.
 nlohmann::ordered_json rank_json(const RankInfo& r);
+// "sigma_min = s = q sigma_max": how firmly the rank holds, in the certificates' text.
+std::string sigma_words(const RankInfo& r);
 
 }  // namespace omnigen

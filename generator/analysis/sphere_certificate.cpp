@@ -63,10 +63,7 @@ Mat3 to_array(const Eigen::Matrix3d& A) {
 
 std::string num(double v) { return certificate_number(v); }
 
-std::string rank_text(const RankInfo& r) {
-  return "rank " + std::to_string(r.rank) + " (sigma_min = " + num(r.sigma_min) + " = " +
-         num(r.sigma_max > 0 ? r.sigma_min / r.sigma_max : 0) + " sigma_max)";
-}
+std::string rank_text(const RankInfo& r) { return "rank " + std::to_string(r.rank) + " (" + sigma_words(r) + ")"; }
 
 std::string mat(const Mat3& m) {
   std::string s = "[";
@@ -237,10 +234,11 @@ std::string sphere_certificate_text(const SphereCertificate& c) {
     o << " = const";
   }
   o << "\ncontrollability: G has " << rank_text(c.control) << (c.control.rank == 3 ? ": every omega is reached by the torques" : ": not controllable") << "\n";
-  for (const auto* r : {&c.control, &c.closure})
+  const std::pair<const char*, const RankInfo*> ranks[] = {{"G", &c.control}, {"the Lie closure", &c.closure}};
+  for (const auto& [what, r] : ranks)
     if (r->nearly_degenerate())
-      o << "warning: nearly degenerate: sigma_min/sigma_max = " << num(r->sigma_min / r->sigma_max)
-        << " < 1e-6; a rounding of the layout's numbers at the sixth digit could change this rank\n";
+      o << "warning: nearly degenerate: the rank " << r->rank << " of " << what << " holds only by " << sigma_words(*r)
+        << " (below 1e-6: a rounding of the layout's numbers at the sixth digit could change it)\n";
   return o.str();
 }
 
