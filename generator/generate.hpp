@@ -44,7 +44,9 @@ struct Generated {
 };
 
 // Derives the model of `spec`. Throws InputError (file:line:column) for what the spec cannot be derived with,
-// e.g. a formalism other than quasi on a sphere or an unknown independent wheel.
+// e.g. a formalism other than quasi on a sphere or an unknown independent wheel. Call check_controllable
+// (analysis/controllability.hpp) on the spec first: it refuses an uncontrollable layout, or marks it so that its
+// header is emitted without inverse_dynamics.
 Generated generate(const Spec& spec, const GenerateOptions& options = {});
 
 }  // namespace omnigen

@@ -12,6 +12,7 @@ set(OMNIGEN_TEST_SOURCES
   formalism/test_chaplygin_zeidis.cpp
   analysis/test_certificate.cpp
   analysis/test_certificate_numeric.cpp
+  emit/test_degenerate_layouts.cpp
   runtime/test_csv.cpp
 )
 add_executable(omnigen_tests main.cpp ${OMNIGEN_TEST_SOURCES})

@@ -61,7 +61,8 @@ void check_controllable(Spec& spec, bool allow_uncontrollable) {
   const std::string msg = "layout is not controllable: " + shortfall;
   const SourcePos& where = spec.on_sphere() ? spec.sphere().wheels_pos : spec.wheels_pos;
   if (!allow_uncontrollable) throw InputError(where, "wheels", msg + " (pass --allow-uncontrollable to derive it anyway)");
-  spec.warnings.push_back(msg);
+  spec.controllable = false;
+  spec.warnings.push_back(msg + "; its header has no inverse_dynamics");
 }
 
 ControllabilityReport analyse_controllability(const std::vector<WheelGeometry>& wheels) {

@@ -52,9 +52,12 @@ ContactConstants hoist_contact_constants(ModelBuilder& b, const Spec& spec) {
   k.force_map = b.hoist("Fmap", F, "ground force per unit reaction, -a_i / (r_i cos gamma_i)");
   // Loads N_i = alpha + beta x_i + gamma y_i (a rigid platform on equal vertical wheel stiffnesses): the
   // minimum-norm solution A^T (A A^T)^-1 of the three balance rows A N = (W, Mx, My); exact for three wheels.
-  const matrix AAt = b.hoist("AAt", A.mul(A.transpose()), "contact-position moments A A^T, A = [1; x_i; y_i]");
-  const matrix AAtinv = b.inverse("AAtinv", AAt, "A A^T");
-  k.load_map = b.hoist("Nmap", A.transpose().mul(AAtinv), "normal-load map A^T (A A^T)^-1");
+  // Undetermined loads (the wheel centres on one line, or fewer than three wheels): no load map.
+  if (spec.loads_determined) {
+    const matrix AAt = b.hoist("AAt", A.mul(A.transpose()), "contact-position moments A A^T, A = [1; x_i; y_i]");
+    const matrix AAtinv = b.inverse("AAtinv", AAt, "A A^T");
+    k.load_map = b.hoist("Nmap", A.transpose().mul(AAtinv), "normal-load map A^T (A A^T)^-1");
+  }
   matrix body(n + 1, 4), spin(n, 3);
   body(0, 0) = folded(b, spec.platform.mass.value);
   body(0, 1) = folded(b, spec.platform.com_x.value);
@@ -98,6 +101,14 @@ std::vector<Routine> contact_routines(ModelBuilder& b, const Spec& spec, const C
     const ex lam = local(r_force, "lambda_" + spec.wheels[i].name, m.lambda(i, 0));
     for (unsigned j = 0; j < 2; ++j) r_force.outputs.push_back({"F", static_cast<int>(2 * i + j), k.force_map(i, j) * lam});
   }
+  std::vector<bool> given;
+  for (const WheelSpec& w : spec.wheels) given.push_back(w.mu_given);
+  Model& model = b.model();
+  model.declarations.push_back("// Contact (contact_forces, normal_loads): whether the spec gives platform.com_height (else 0) and each wheel's mu.");
+  model.declarations.push_back(std::string("inline constexpr bool com_height_given = ") +
+                               (spec.platform.com_height_given ? "true" : "false") + ";");
+  model.declarations.push_back(mu_given_declaration(given));
+  if (!spec.loads_determined) return {r_force, friction_routine(b, given, k.mu)};
 
   // Balance of the whole vehicle about the ground point below O, horizontal components (docs/contact.md):
   //   sum_i N_i (y_i, -x_i) = sum_k m_k (g y_k - z_k a_ky, -g x_k + z_k a_kx) + sum_i I_i (ratedot_i n_i - rate_i omega tau_i)
@@ -139,14 +150,6 @@ std::vector<Routine> contact_routines(ModelBuilder& b, const Spec& spec, const C
     for (unsigned j = 0; j < 3; ++j) Ni += k.load_map(i, j) * rhs[j];
     r_load.outputs.push_back({"N", static_cast<int>(i), Ni});
   }
-
-  std::vector<bool> given;
-  for (const WheelSpec& w : spec.wheels) given.push_back(w.mu_given);
-  Model& model = b.model();
-  model.declarations.push_back("// Contact (contact_forces, normal_loads): whether the spec gives platform.com_height (else 0) and each wheel's mu.");
-  model.declarations.push_back(std::string("inline constexpr bool com_height_given = ") +
-                               (spec.platform.com_height_given ? "true" : "false") + ";");
-  model.declarations.push_back(mu_given_declaration(given));
   return {r_force, r_load, friction_routine(b, given, k.mu)};
 }
 
@@ -177,9 +180,12 @@ SphereContactConstants hoist_sphere_contact_constants(ModelBuilder& b, const Spe
   // sum_i N_i e_i = E N is all the linear momentum balance fixes. Equal radial stiffnesses: a small translation t of
   // the body (a rotation about the centre deflects no contact) loads wheel i by N_i ~ (e_i, t), N = E^T t: the
   // minimum-norm solution E^T (E E^T)^-1; E^-1 for three wheels.
-  const matrix EEt = b.hoist("EEt", E.mul(E.transpose()), "contact-normal moments E E^T, E = [e_1 ... e_nw]");
-  const matrix EEtinv = b.inverse("EEtinv", EEt, "E E^T");
-  k.load_map = b.hoist("Nmap", E.transpose().mul(EEtinv), "normal-load map E^T (E E^T)^-1");
+  // Undetermined loads (contacts in one plane through the centre, or fewer than three): no load map.
+  if (spec.loads_determined) {
+    const matrix EEt = b.hoist("EEt", E.mul(E.transpose()), "contact-normal moments E E^T, E = [e_1 ... e_nw]");
+    const matrix EEtinv = b.inverse("EEtinv", EEt, "E E^T");
+    k.load_map = b.hoist("Nmap", E.transpose().mul(EEtinv), "normal-load map E^T (E E^T)^-1");
+  }
   k.moment = b.hoist("mr0", b.folded(column({v.moment[0], v.moment[1], v.moment[2]})), "m r0 (first moment about the centre)");
   k.weight = b.hoist("gM", b.folded(matrix{{v.g * v.mass}}), "g m (weight)")(0, 0);
   k.mu = b.hoist("mu", mu, "friction coefficient of each wheel's contact");
@@ -224,6 +230,11 @@ std::vector<Routine> sphere_contact_routines(ModelBuilder& b, const Spec& spec, 
       "sum_i N_i e_i = m a_G + g m gamma - sum_i Lambda_i alpha_i; for more than three wheels the loads of equal "
       "radial wheel stiffnesses (the minimum-norm solution).",
       {ax, au, ac, {"N", true, "nw", "order of wheel_names"}}, {b.x(), b.u(), b.c()});
+  std::vector<bool> given;
+  for (const SphereWheelSpec& ws : wheels) given.push_back(ws.mu_given);
+  b.model().declarations.push_back("// Contact (contact_forces, normal_loads): whether the spec gives each wheel's mu.");
+  b.model().declarations.push_back(mu_given_declaration(given));
+  if (!spec.loads_determined) return {r_force, friction_routine(b, given, k.mu)};
   const auto [acc, lam] = reactions(r_load);
   const matrix& r0 = k.moment;
   const std::vector<ex>& w = m.omega;
@@ -240,11 +251,6 @@ std::vector<Routine> sphere_contact_routines(ModelBuilder& b, const Spec& spec, 
     for (unsigned a = 0; a < 3; ++a) Ni += k.load_map(i, a) * load[a];
     r_load.outputs.push_back({"N", static_cast<int>(i), Ni});
   }
-
-  std::vector<bool> given;
-  for (const SphereWheelSpec& ws : wheels) given.push_back(ws.mu_given);
-  b.model().declarations.push_back("// Contact (contact_forces, normal_loads): whether the spec gives each wheel's mu.");
-  b.model().declarations.push_back(mu_given_declaration(given));
   return {r_force, r_load, friction_routine(b, given, k.mu)};
 }
 

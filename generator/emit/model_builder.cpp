@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <set>
+#include <stdexcept>
 
 #include "emit/cpp_printer.hpp"
 #include "symbolic/linalg.hpp"
@@ -126,7 +127,10 @@ matrix ModelBuilder::hoist(const std::string& name, const matrix& M, const std::
 matrix ModelBuilder::inverse(const std::string& name, const matrix& M, const std::string& doc) {
   const unsigned k = M.rows();
   if (k <= 3) {
-    const ex det = constant(name + "_det", M.determinant(), "determinant of " + doc);
+    const ex d = M.determinant();
+    // Exactly singular (e.g. G G^T of an uncontrollable layout whose spec skipped check_controllable).
+    if (d.is_zero()) throw std::invalid_argument("the matrix " + doc + " is singular: it has no inverse");
+    const ex det = constant(name + "_det", d, "determinant of " + doc);
     const matrix Inv = GiNaC::ex_to<matrix>(adjugate(M).mul_scalar(1 / det));
     return hoist(name, Inv, "inverse of " + doc);
   }

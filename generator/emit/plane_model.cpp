@@ -62,9 +62,14 @@ Model build_plane_model(const Spec& spec, const PlaneEquations& eq, const EmitOp
   const matrix P = b.hoist("P", b.folded(eq.qv.P), "momentum map dT/dz = P z");
   const matrix B = b.hoist("B", b.folded(eq.qv.B), "wheel rates rate = B z");
   const matrix L = b.hoist("L", b.folded(eq.qv.L), "reaction map lambda = L zdot - tau");
-  const matrix GGt = b.hoist("GGt", G.mul(G.transpose()), "G G^T");
-  const matrix GGtinv = b.inverse("GGtinv", GGt, "G G^T");
-  const matrix Gpinv = b.hoist("Gpinv", G.transpose().mul(GGtinv), "minimum-norm right inverse G^T (G G^T)^-1");
+  // G G^T has an inverse only for a controllable layout (rank G = 3); otherwise there is no inverse_dynamics.
+  const bool drivable = spec.controllable && G.cols() >= 3;
+  matrix Gpinv;
+  if (drivable) {
+    const matrix GGt = b.hoist("GGt", G.mul(G.transpose()), "G G^T");
+    const matrix GGtinv = b.inverse("GGtinv", GGt, "G G^T");
+    Gpinv = b.hoist("Gpinv", G.transpose().mul(GGtinv), "minimum-norm right inverse G^T (G G^T)^-1");
+  }
   // Axle torques from inputs and wheel rates (actuator and friction law; its coefficients are constants).
   const std::vector<ex> z = {v.v1, v.v2, v.omega};
   const matrix rates = B.mul(column(z));
@@ -116,10 +121,12 @@ Model build_plane_model(const Spec& spec, const PlaneEquations& eq, const EmitOp
                             "for more than three wheels the minimum-norm solution (sum tau_i^2 minimal).",
                             {ax, {"zdot", false, "3", "desired (v1dot, v2dot, omegadot)"}, ac, {"u", true, "nu", "axle torques"}},
                             {b.x(), {"zdot", names_of(acc), "a_"}, b.c()});
-  const matrix tau = Gpinv.mul(S.mul(column(acc)).sub(column(K)));
-  for (unsigned i = 0; i < tau.rows(); ++i) {
-    // With an actuator or friction: solve tau_axle(u, rate) = tau for u (the law is affine in u).
-    r_inv.outputs.push_back({"u", static_cast<int>(i), input_for_torque(drives, i, axle[i], tau(i, 0))});
+  if (drivable) {
+    const matrix tau = Gpinv.mul(S.mul(column(acc)).sub(column(K)));
+    for (unsigned i = 0; i < tau.rows(); ++i) {
+      // With an actuator or friction: solve tau_axle(u, rate) = tau for u (the law is affine in u).
+      r_inv.outputs.push_back({"u", static_cast<int>(i), input_for_torque(drives, i, axle[i], tau(i, 0))});
+    }
   }
 
   // The regressor: S zdot - X0 - G tau_axle = Y theta - bu, linear in theta (masses, inertias, friction).
@@ -166,7 +173,9 @@ Model build_plane_model(const Spec& spec, const PlaneEquations& eq, const EmitOp
                              {b.arg_p(), {"beta", true, "nbase", "base parameters"}}, {b.p()});
   for (int k = 0; k < nb; ++k) r_base.outputs.push_back({"beta", k, reg.base[static_cast<size_t>(k)]});
 
-  m.routines.insert(m.routines.end(), {r_rates, r_react, r_energy, r_inv, r_reg, r_base});
+  m.routines.insert(m.routines.end(), {r_rates, r_react, r_energy});
+  if (drivable) m.routines.push_back(r_inv);
+  m.routines.insert(m.routines.end(), {r_reg, r_base});
   const std::vector<Routine> contact_rs = contact_routines(b, spec, contact, {z, zdot, B, rates, lam});
   m.routines.insert(m.routines.end(), contact_rs.begin(), contact_rs.end());
   m.summary =

@@ -86,9 +86,14 @@ Model build_sphere_model(const Spec& spec, const EmitOptions& options) {
     for (unsigned k = 0; k < 3; ++k) dirs(k, i) = r[k] / len;
   }
   const matrix D = b.hoist("d", dirs, "contact directions r_i / |r_i| (column i, body frame)");
-  const matrix GGt = b.hoist("GGt", G.mul(G.transpose()), "G G^T");
-  const matrix GGtinv = b.inverse("GGtinv", GGt, "G G^T");
-  const matrix Gpinv = b.hoist("Gpinv", G.transpose().mul(GGtinv), "minimum-norm right inverse G^T (G G^T)^-1");
+  // G G^T has an inverse only for a controllable layout (rank G = 3); otherwise there is no inverse_dynamics.
+  const bool drivable = spec.controllable && G.cols() >= 3;
+  matrix Gpinv;
+  if (drivable) {
+    const matrix GGt = b.hoist("GGt", G.mul(G.transpose()), "G G^T");
+    const matrix GGtinv = b.inverse("GGtinv", GGt, "G G^T");
+    Gpinv = b.hoist("Gpinv", G.transpose().mul(GGtinv), "minimum-norm right inverse G^T (G G^T)^-1");
+  }
   const std::vector<ex> w = {v.omega[0], v.omega[1], v.omega[2]};
   const matrix wc = column(w);
   const matrix rates = B.mul(wc);
@@ -158,9 +163,11 @@ Model build_sphere_model(const Spec& spec, const EmitOptions& options) {
                             "whose axle torque is the required one); for more than three wheels the minimum-norm axle torques.",
                             {ax, {"zdot", false, "3", "desired (omega1dot, omega2dot, omega3dot)"}, ac, {"u", true, "nu", "inputs, order of input_names"}},
                             {b.x(), {"zdot", names_of(acc), "a_"}, b.c()});
-  const matrix tau = Gpinv.mul(S.mul(column(acc)).sub(drift));
-  for (unsigned i = 0; i < tau.rows(); ++i)
-    r_inv.outputs.push_back({"u", static_cast<int>(i), input_for_torque(drives, i, axle[i], tau(i, 0))});
+  if (drivable) {
+    const matrix tau = Gpinv.mul(S.mul(column(acc)).sub(drift));
+    for (unsigned i = 0; i < tau.rows(); ++i)
+      r_inv.outputs.push_back({"u", static_cast<int>(i), input_for_torque(drives, i, axle[i], tau(i, 0))});
+  }
 
   Routine r_dir = b.routine("contact_directions",
                              "Unit vector from the sphere's centre to each wheel's contact point, body frame: d[3 i + k] = "
@@ -170,7 +177,9 @@ Model build_sphere_model(const Spec& spec, const EmitOptions& options) {
   for (unsigned i = 0; i < D.cols(); ++i)
     for (unsigned k = 0; k < 3; ++k) r_dir.outputs.push_back({"d", static_cast<int>(3 * i + k), D(k, i)});
 
-  m.routines.insert(m.routines.end(), {r_rates, r_react, r_energy, r_pot, r_int, r_inv, r_dir});
+  m.routines.insert(m.routines.end(), {r_rates, r_react, r_energy, r_pot, r_int});
+  if (drivable) m.routines.push_back(r_inv);
+  m.routines.push_back(r_dir);
   // Ground forces and normal loads (docs/contact.md, "On a sphere"), from the reactions and the linear momentum.
   const std::vector<Routine> contact_rs =
       sphere_contact_routines(b, spec, contact, {w, {v.gamma[0], v.gamma[1], v.gamma[2]}, wdot, L, axle});

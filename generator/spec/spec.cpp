@@ -420,9 +420,10 @@ class Reader : public FieldReader {
            "cannot drive and its rolling constraint degenerates; expected |roller_angle| < 90deg");
   }
 
-  // The wheel centres must span the plane (not all on one line): otherwise the platform tips over the line and the
-  // three balance equations of the normal loads (docs/contact.md) have no solution.
-  static void require_standing(const std::vector<WheelCentre>& geo, const Spec& spec) {
+  // The wheel centres must span the plane (not all on one line) for the normal loads: otherwise the platform tips
+  // over the line and the three balance equations of the loads (docs/contact.md) have no solution.
+  static bool stands(const std::vector<WheelCentre>& geo) {
+    if (geo.size() < 3) return false;
     double mx = 0, my = 0;
     for (const auto& g : geo) mx += g.x / static_cast<double>(geo.size()), my += g.y / static_cast<double>(geo.size());
     double sxx = 0, sxy = 0, syy = 0;
@@ -434,10 +435,7 @@ class Reader : public FieldReader {
     // Smallest eigenvalue of the scatter matrix against its trace: 0 exactly when the centres are collinear.
     const double tr = sxx + syy, det = sxx * syy - sxy * sxy;
     const double lmin = tr / 2 - std::sqrt(std::max(tr * tr / 4 - det, 0.0));
-    if (!(lmin > 1e-9 * tr))
-      throw InputError(spec.wheels_pos, "wheels",
-                       "the wheel centres lie on one line: the platform cannot stand on them (its normal loads are "
-                       "undetermined); expected wheels that span the plane");
+    return lmin > 1e-9 * tr;
   }
 
   ex unit_length(const Quantity& a, const Quantity& b, const YAML::Node& node, const std::string& field) const {
@@ -446,7 +444,7 @@ class Reader : public FieldReader {
     return GiNaC::sqrt(a.value * a.value + b.value * b.value);
   }
 
-  void validate(const Spec& spec) const {
+  void validate(Spec& spec) const {
     require_sign(spec.platform.mass, true);
     require_sign(spec.platform.inertia, false);
     require_sign(spec.platform.com_height, false);
@@ -483,7 +481,11 @@ class Reader : public FieldReader {
     // collinear wheels is otherwise a valid (uncontrollable) vehicle to derive and certify.
     bool contact = spec.platform.com_height_given;
     for (const auto& w : spec.wheels) contact = contact || w.mu_given;
-    if (contact) require_standing(geo, spec);
+    spec.loads_determined = stands(geo);
+    if (contact && !spec.loads_determined)
+      throw InputError(spec.wheels_pos, "wheels",
+                       "the wheel centres lie on one line: the platform cannot stand on them (its normal loads are "
+                       "undetermined); expected wheels that span the plane");
   }
 };
 

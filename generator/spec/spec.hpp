@@ -139,6 +139,13 @@ struct Spec {
   SourcePos wheels_pos;  // where the wheels list starts
   std::vector<std::string> chaplygin_independent;  // chaplygin: {independent: [...]}; empty = automatic
   std::vector<std::string> warnings;
+  // False once check_controllable let an uncontrollable layout through (--allow-uncontrollable): no torques
+  // realise an arbitrary body acceleration, so the headers have no inverse_dynamics.
+  bool controllable = true;
+  // The normal loads are determined by the balance equations (plane: the wheel centres span the plane; sphere: the
+  // contact directions span 3-D); else the header has no normal_loads. A spec that asks for the contact analysis
+  // (mu, com_height) must have this.
+  bool loads_determined = true;
 
   bool on_sphere() const { return std::holds_alternative<SphereSpec>(surface); }
   const SphereSpec& sphere() const { return std::get<SphereSpec>(surface); }

@@ -235,13 +235,18 @@ class SphereReader {
     }
     bool contact = false;
     for (const auto& w : sp.wheels) contact = contact || w.mu_given;
-    if (contact) require_loads_determined(sp);
+    spec.loads_determined = contacts_span_3d(sp);
+    if (contact && !spec.loads_determined)
+      throw InputError(sp.wheels_pos, "wheels",
+                       "the contact directions r_i / |r_i| lie in one plane through the sphere's centre: the normal loads "
+                       "cannot balance a force across that plane (they are undetermined); expected contacts that span 3-D");
   }
 
-  // Where the spec asks for the contact analysis (a wheel's mu), as on the plane: the normal forces act along the
-  // contact directions r_i / |r_i| and must balance any force, so those must span R^3 (not all in one plane
-  // through the centre, e.g. every contact on one great circle).
-  void require_loads_determined(const SphereSpec& sp) const {
+  // The normal forces act along the contact directions r_i / |r_i| and must balance any force, so those must span
+  // R^3 (not all in one plane through the centre, e.g. every contact on one great circle, or fewer than three
+  // wheels). Else the header has no normal_loads, and a spec that asks for the contact analysis (a wheel's mu,
+  // as on the plane) is refused.
+  bool contacts_span_3d(const SphereSpec& sp) const {
     Eigen::MatrixXd D(3, static_cast<Eigen::Index>(sp.wheels.size()));
     for (size_t i = 0; i < sp.wheels.size(); ++i) {
       const auto& w = sp.wheels[i];
@@ -250,10 +255,7 @@ class SphereReader {
       for (int k = 0; k < 3; ++k) D(k, static_cast<Eigen::Index>(i)) = num(w.position[static_cast<size_t>(k)]) / std::sqrt(len);
     }
     const Eigen::VectorXd sv = D.jacobiSvd().singularValues();
-    if (sv.size() < 3 || !(sv(2) > 1e-9 * sv(0)))
-      throw InputError(sp.wheels_pos, "wheels",
-                       "the contact directions r_i / |r_i| lie in one plane through the sphere's centre: the normal loads "
-                       "cannot balance a force across that plane (they are undetermined); expected contacts that span 3-D");
+    return sv.size() >= 3 && sv(2) > 1e-9 * sv(0);
   }
 };
 

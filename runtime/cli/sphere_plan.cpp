@@ -26,6 +26,9 @@ int plan_on_sphere(const Options& o, const AnyModel& m, const std::vector<double
   if (o.count("--set")) assign(o.at("--set"), names, v, "--set");
   if (v[1] == 0 && v[2] == 0 && v[3] == 0) throw BadInput("--set e1, e2, e3: the axis of the turn must be non-zero");
   if (v[4] == 0 && v[5] == 0 && v[6] == 0) throw BadInput("--set gamma1, gamma2, gamma3: the initial vertical must be non-zero");
+  if (!m.inverse_dynamics)
+    throw BadInput("--model " + m.name + ": its layout is not controllable (derived with --allow-uncontrollable), so its "
+                   "header has no inverse_dynamics: no inputs realise an arbitrary turn");
   const auto turn = omnigen::sphere_turn({v[1], v[2], v[3]}, v[0], {v[4], v[5], v[6]});
   const int qi = omnigen::quaternion_index(m);
 

@@ -121,10 +121,11 @@ inline void body_motion(const PoseSample& q, double x[6], double zdot[3]) {
 // accelerations zdot at state x. Every model is affine in the torques, xdot = a(x) + K(x) tau, so a and K are read
 // off the generated rhs; the velocity rows of xdot must equal zdot (quasi) or the rate accelerations R zdot
 // (Chaplygin, pseudo-inverse: rates = R z, body.hpp); then tau = W^-1 K^T (K W^-1 K^T)^-1 (target - a). For the
-// quasi-velocity model with equal weights this is the generated inverse_dynamics, which is used.
+// quasi-velocity model with equal weights this is the generated inverse_dynamics, which is used (an uncontrollable
+// layout's header has none: then this solve says that no torques give the motion).
 inline void inverse_dynamics_of(const AnyModel& m, const std::vector<double>& c, const double* x, const double* zdot,
                                 const std::vector<double>& w, double* tau) {
-  if (m.is_quasi() && w.empty()) return m.inverse_dynamics(x, zdot, c.data(), tau);
+  if (m.is_quasi() && w.empty() && m.inverse_dynamics) return m.inverse_dynamics(x, zdot, c.data(), tau);
   const int nu = m.nu, nv = m.nx - 3;
   const Eigen::Vector3d zd(zdot[0], zdot[1], zdot[2]);
   const Eigen::VectorXd target = m.is_quasi() ? Eigen::VectorXd(zd) : Eigen::VectorXd(rates_of_body_velocity(m, c) * zd);
