@@ -6,6 +6,7 @@ add_library(omnigen_core STATIC
   symbolic/vehicle.cpp
   symbolic/polynomial.cpp
   symbolic/linalg.cpp
+  symbolic/ordered_text.cpp
   formalism/quasi_velocity.cpp
   formalism/plane.cpp
   formalism/chaplygin.cpp

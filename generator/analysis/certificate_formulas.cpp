@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
-#include <sstream>
 
 #include "formalism/chaplygin.hpp"
+#include "symbolic/ordered_text.hpp"
 #include "symbolic/symbols.hpp"
 
 namespace omnigen {
@@ -16,11 +16,7 @@ namespace {
 
 std::string num(double v) { return certificate_number(v); }
 
-std::string str(const ex& e) {
-  std::ostringstream s;
-  s << e;
-  return s.str();
-}
+std::string str(const ex& e) { return ordered_text(e); }
 
 // c_1*t_1 + c_2*t_2 ... with coefficients below 1e-13 of the largest (rounding of exact zeros) left out.
 std::string linear(const std::vector<double>& c, const std::vector<std::string>& terms) {

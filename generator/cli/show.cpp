@@ -2,8 +2,11 @@
 
 #include <string>
 
+#include <sstream>
+
 #include "formalism/chaplygin.hpp"
 #include "symbolic/body_friction.hpp"
+#include "symbolic/ordered_text.hpp"
 
 namespace omnigen {
 
@@ -13,6 +16,14 @@ ex tidy(const ex& e) { return GiNaC::collect_common_factors(GiNaC::normal(e)); }
 
 namespace {
 
+// In a fixed term order (ordered_text), or GiNaC's LaTeX.
+std::string text(const ex& e, bool latex) {
+  if (!latex) return ordered_text(e);
+  std::ostringstream s;
+  s << GiNaC::latex << e;
+  return s.str();
+}
+
 void print_matrix(std::ostream& out, const std::string& title, const GiNaC::matrix& M,
                   const std::vector<std::string>& rows, const std::vector<std::string>& cols, bool latex) {
   out << title << "\n";
@@ -21,8 +32,7 @@ void print_matrix(std::ostream& out, const std::string& title, const GiNaC::matr
       const ex e = tidy(M(i, j));
       if (e.is_zero()) continue;
       out << "  " << title.substr(0, title.find(' ')) << "[" << rows[i] << (cols.empty() ? "" : ", " + cols[j]) << "] = ";
-      if (latex) out << GiNaC::latex;
-      out << e << GiNaC::dflt << "\n";
+      out << text(e, latex) << "\n";
     }
 }
 
@@ -37,9 +47,9 @@ void show_plane(std::ostream& out, const Spec& spec, const PlaneEquations& eq, b
   }
   out << "model " << spec.name << " (" << spec.file << "): plane, " << v.wheels.size() << " wheels\n";
   out << "quasi-velocity equations (Borisov et al. 2015, Eq. 2.3):  S zdot = X0(z) + G tau,  z = (v1, v2, omega)\n";
-  out << "  xdot = " << eq.kinematics[0] << "\n  ydot = " << eq.kinematics[1] << "\n  phidot = " << eq.kinematics[2] << "\n";
-  out << "totals: m = " << tidy(v.mass) << ", I_O = " << tidy(v.inertia_O) << ", r_c = (" << tidy(v.com_x) << ", "
-      << tidy(v.com_y) << ")\n";
+  out << "  xdot = " << ordered_text(eq.kinematics[0]) << "\n  ydot = " << ordered_text(eq.kinematics[1]) << "\n  phidot = " << ordered_text(eq.kinematics[2]) << "\n";
+  out << "totals: m = " << ordered_text(tidy(v.mass)) << ", I_O = " << ordered_text(tidy(v.inertia_O)) << ", r_c = (" << ordered_text(tidy(v.com_x)) << ", "
+      << ordered_text(tidy(v.com_y)) << ")\n";
   print_matrix(out, "S (reduced mass matrix)", eq.qv.S, w, w, latex);
   print_matrix(out, "X0 (drift)", eq.qv.X0, w, {}, latex);
   print_matrix(out, "G (input matrix, columns tau_<wheel>)", eq.qv.G, w, taus, latex);
@@ -54,7 +64,7 @@ void show_plane(std::ostream& out, const Spec& spec, const PlaneEquations& eq, b
   print_matrix(out, "B (wheel rates rate = B z)", eq.qv.B, wheels, w, latex);
   out << "reactions (Borisov Eq. 2.2): lambda_<wheel> = sum_j L[wheel, j] zdot_j - tau_<wheel>\n";
   print_matrix(out, "L", eq.qv.L, wheels, w, latex);
-  out << "energy T = " << tidy(eq.qv.energy) << "\n";
+  out << "energy T = " << ordered_text(tidy(eq.qv.energy)) << "\n";
 
   // Chaplygin's form (Zeidis & Zimmermann 2019, Eq. 22-25).
   const ChaplyginEquations ch = derive_chaplygin(spec, eq, spec.chaplygin_independent);
@@ -64,14 +74,13 @@ void show_plane(std::ostream& out, const Spec& spec, const PlaneEquations& eq, b
   for (size_t k = 0; k < q.size(); ++k) out << (k ? ", " : "") << q[k];
   out << ")" << (spec.chaplygin_independent.empty() ? " (automatic choice)" : "") << "\n";
   out << "integrable relations:\n";
-  for (const auto& [lhs, rhs] : ch.integrable) out << "  " << lhs << " = " << tidy(rhs) << " + const\n";
+  for (const auto& [lhs, rhs] : ch.integrable) out << "  " << lhs << " = " << ordered_text(tidy(rhs)) << " + const\n";
   print_matrix(out, "M* (T* = qdot^T M* qdot / 2)", ch.Mstar, q, q, latex);
   for (size_t s = 0; s < ch.extra.size(); ++s) {
     out << "  P_" << s + 1 << " = ";
-    if (latex) out << GiNaC::latex;
-    out << GiNaC::factor(tidy(ch.extra[s])) << GiNaC::dflt << "\n";
+    out << text(GiNaC::factor(tidy(ch.extra[s])), latex) << "\n";
   }
-  for (size_t s = 0; s < ch.forces.size(); ++s) out << "  Q_" << s + 1 << " = " << tidy(ch.forces[s]) << "\n";
+  for (size_t s = 0; s < ch.forces.size(); ++s) out << "  Q_" << s + 1 << " = " << ordered_text(tidy(ch.forces[s])) << "\n";
 }
 
 }  // namespace omnigen
