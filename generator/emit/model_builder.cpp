@@ -124,6 +124,12 @@ matrix ModelBuilder::hoist(const std::string& name, const matrix& M, const std::
   return R;
 }
 
+matrix ModelBuilder::input_right_inverse(const matrix& G) {
+  const matrix GGt = hoist("GGt", G.mul(G.transpose()), "G G^T");
+  const matrix GGtinv = inverse("GGtinv", GGt, "G G^T");
+  return hoist("Gpinv", G.transpose().mul(GGtinv), "minimum-norm right inverse G^T (G G^T)^-1");
+}
+
 matrix ModelBuilder::inverse(const std::string& name, const matrix& M, const std::string& doc) {
   const unsigned k = M.rows();
   if (k <= 3) {

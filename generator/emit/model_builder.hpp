@@ -33,6 +33,9 @@ class ModelBuilder {
   GiNaC::matrix hoist(const std::string& name, const GiNaC::matrix& M, const std::string& doc);
   GiNaC::ex constant(const std::string& name, const GiNaC::ex& value, const std::string& doc);
   GiNaC::matrix inverse(const std::string& name, const GiNaC::matrix& M, const std::string& doc);
+  // The minimum-norm right inverse G^T (G G^T)^-1 of the input matrix (constants GGt, GGtinv, Gpinv), for
+  // inverse_dynamics; G must have full row rank.
+  GiNaC::matrix input_right_inverse(const GiNaC::matrix& G);
 
   // After all constants: the prepare routine and input bindings for the routines below.
   void finish_constants();

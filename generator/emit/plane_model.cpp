@@ -64,12 +64,7 @@ Model build_plane_model(const Spec& spec, const PlaneEquations& eq, const EmitOp
   const matrix L = b.hoist("L", b.folded(eq.qv.L), "reaction map lambda = L zdot - tau");
   // G G^T has an inverse only for a controllable layout (rank G = 3); otherwise there is no inverse_dynamics.
   const bool drivable = spec.controllable && G.cols() >= 3;
-  matrix Gpinv;
-  if (drivable) {
-    const matrix GGt = b.hoist("GGt", G.mul(G.transpose()), "G G^T");
-    const matrix GGtinv = b.inverse("GGtinv", GGt, "G G^T");
-    Gpinv = b.hoist("Gpinv", G.transpose().mul(GGtinv), "minimum-norm right inverse G^T (G G^T)^-1");
-  }
+  const matrix Gpinv = drivable ? b.input_right_inverse(G) : matrix();
   // Axle torques from inputs and wheel rates (actuator and friction law; its coefficients are constants).
   const std::vector<ex> z = {v.v1, v.v2, v.omega};
   const matrix rates = B.mul(column(z));

@@ -88,12 +88,7 @@ Model build_sphere_model(const Spec& spec, const EmitOptions& options) {
   const matrix D = b.hoist("d", dirs, "contact directions r_i / |r_i| (column i, body frame)");
   // G G^T has an inverse only for a controllable layout (rank G = 3); otherwise there is no inverse_dynamics.
   const bool drivable = spec.controllable && G.cols() >= 3;
-  matrix Gpinv;
-  if (drivable) {
-    const matrix GGt = b.hoist("GGt", G.mul(G.transpose()), "G G^T");
-    const matrix GGtinv = b.inverse("GGtinv", GGt, "G G^T");
-    Gpinv = b.hoist("Gpinv", G.transpose().mul(GGtinv), "minimum-norm right inverse G^T (G G^T)^-1");
-  }
+  const matrix Gpinv = drivable ? b.input_right_inverse(G) : matrix();
   const std::vector<ex> w = {v.omega[0], v.omega[1], v.omega[2]};
   const matrix wc = column(w);
   const matrix rates = B.mul(wc);
