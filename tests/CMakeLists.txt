@@ -95,7 +95,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
 endif()
 target_compile_definitions(omnigen_model_tests PRIVATE OMNIGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   OMNIGEN_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/reference")
-add_test(NAME test_generated_models COMMAND omnigen_model_tests -sfe=*test_integrators.cpp,*test_rosenbrock.cpp,*test_plan.cpp,*test_spline_track.cpp,*test_sphere_model.cpp,*test_sphere_drive.cpp,*test_sphere_motion.cpp,*test_time_scaling.cpp,*test_simulate_stream.cpp)
+add_test(NAME test_generated_models COMMAND omnigen_model_tests -sfe=*test_integrators.cpp,*test_rosenbrock.cpp,*test_plan.cpp,*test_spline_track.cpp,*test_sphere_model.cpp,*test_sphere_drive.cpp,*test_sphere_body_friction.cpp,*test_sphere_motion.cpp,*test_time_scaling.cpp,*test_simulate_stream.cpp)
 # Contact forces and normal loads against Newton-Euler and the first-principles multipliers (docs/contact.md).
 add_executable(omnigen_contact_tests main.cpp emit/test_contact.cpp)
 add_dependencies(omnigen_contact_tests test_models)
@@ -194,7 +194,7 @@ add_test(NAME generated_deterministic_sphere COMMAND ${PROJECT_SOURCE_DIR}/scrip
 # Symbolic geometry and random layouts with every number a parameter (issue 18), plane and sphere, 10 processes each.
 set(D ${CMAKE_CURRENT_SOURCE_DIR}/data)
 add_test(NAME generated_deterministic_symbolic COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/emit/deterministic.sh $<TARGET_FILE:omnigen>
-  ${D}/sphere_symbolic.yaml ${D}/sphere_random3.yaml ${D}/sphere_random4.yaml ${D}/sphere_drive.yaml
+  ${D}/sphere_symbolic.yaml ${D}/sphere_random3.yaml ${D}/sphere_random4.yaml ${D}/sphere_drive.yaml ${D}/sphere_body_friction3.yaml
   ${D}/random3.yaml ${D}/random4.yaml ${D}/random5.yaml ${D}/random6.yaml ${D}/random7.yaml ${D}/random8.yaml
   "${D}/random4.yaml:--formalism chaplygin" "${D}/random6.yaml:--formalism chaplygin"
   "${D}/random4.yaml:--formalism pseudoinverse" "${D}/random5.yaml:--formalism pseudoinverse_nh")
@@ -208,18 +208,25 @@ add_test(NAME cli_sphere COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sphere.sh $<TAR
 add_custom_command(OUTPUT ${TEST_MODEL_DIR}/sphere_quat.hpp
   COMMAND omnigen derive ${CMAKE_CURRENT_SOURCE_DIR}/data/sphere_quat.yaml -o ${TEST_MODEL_DIR}
   DEPENDS omnigen ${CMAKE_CURRENT_SOURCE_DIR}/data/sphere_quat.yaml VERBATIM)
-foreach(name sphere_random3 sphere_random4 sphere_symbolic sphere_drive sphere_friction sphere_contact)
+foreach(name sphere_random3 sphere_random4 sphere_symbolic sphere_drive sphere_friction sphere_contact
+    sphere_body_friction3 sphere_body_friction4)
   add_custom_command(OUTPUT ${TEST_MODEL_DIR}/${name}.hpp
     COMMAND omnigen derive ${CMAKE_CURRENT_SOURCE_DIR}/data/${name}.yaml -o ${TEST_MODEL_DIR}
     DEPENDS omnigen ${CMAKE_CURRENT_SOURCE_DIR}/data/${name}.yaml VERBATIM)
 endforeach()
 add_custom_target(sphere_test_models DEPENDS ${TEST_MODEL_DIR}/sphere_quat.hpp ${TEST_MODEL_DIR}/sphere_random3.hpp
   ${TEST_MODEL_DIR}/sphere_random4.hpp ${TEST_MODEL_DIR}/sphere_symbolic.hpp
-  ${TEST_MODEL_DIR}/sphere_drive.hpp ${TEST_MODEL_DIR}/sphere_friction.hpp ${TEST_MODEL_DIR}/sphere_contact.hpp)
+  ${TEST_MODEL_DIR}/sphere_drive.hpp ${TEST_MODEL_DIR}/sphere_friction.hpp ${TEST_MODEL_DIR}/sphere_contact.hpp
+  ${TEST_MODEL_DIR}/sphere_body_friction3.hpp ${TEST_MODEL_DIR}/sphere_body_friction4.hpp)
 add_dependencies(omnigen_model_tests sphere_test_models)
 # Friction and actuators on sphere wheels (issue 18).
 target_sources(omnigen_model_tests PRIVATE emit/test_sphere_drive.cpp)
 add_test(NAME test_sphere_drive COMMAND omnigen_model_tests -sf=*test_sphere_drive.cpp)
+# Body friction on a sphere (platform.friction, issue 16).
+target_sources(omnigen_model_tests PRIVATE emit/test_sphere_body_friction.cpp)
+# -O1: its two headers (every number a parameter) make jac_p large; -O2 took > 15 min and 6 GB to compile.
+set_source_files_properties(emit/test_sphere_body_friction.cpp PROPERTIES COMPILE_OPTIONS -O1)
+add_test(NAME test_sphere_body_friction COMMAND omnigen_model_tests -sf=*test_sphere_body_friction.cpp)
 # Orientation and contact points on the sphere (issue 18).
 target_sources(omnigen_model_tests PRIVATE runtime/test_sphere_motion.cpp)
 add_test(NAME test_sphere_motion COMMAND omnigen_model_tests -sf=*test_sphere_motion.cpp)
@@ -366,7 +373,7 @@ add_test(NAME generated_deterministic_body_friction COMMAND ${CMAKE_CURRENT_SOUR
 if(OMNIGEN_SANITIZER_SUBSET)
   set_target_properties(omnigen_model_tests omnigen_paper_tests PROPERTIES EXCLUDE_FROM_ALL ON)
   set_tests_properties(
-    test_generated_models test_integrators test_plan test_time_scaling test_sphere_model test_sphere_drive
+    test_generated_models test_integrators test_plan test_time_scaling test_sphere_model test_sphere_drive test_sphere_body_friction
     test_sphere_motion test_simulate_stream test_zeidis_figures test_borisov_free_motion
     generated_deterministic generated_deterministic_sphere generated_deterministic_symbolic
     generated_deterministic_body_friction header_firmware runtime_consumer_std fit_public_headers

@@ -215,14 +215,16 @@ std::vector<Routine> sphere_contact_routines(ModelBuilder& b, const Spec& spec, 
     for (unsigned c = 0; c < 3; ++c) r_force.outputs.push_back({"F", static_cast<int>(3 * i + c), k.force_map(i, c) * lam_f[i]});
 
   // Linear momentum of the whole vehicle, body axes (the vehicle turns about the fixed centre O):
-  //   sum_i N_i e_i = m a_G + g m gamma - sum_i Lambda_i alpha_i,  m a_G = omegadot x m r0 + omega x (omega x m r0)
+  //   sum_i N_i e_i = m a_G + g m gamma - sum_i Lambda_i alpha_i (- F_c, the body friction's force, if any),
+  //   m a_G = omegadot x m r0 + omega x (omega x m r0)
   // (the wheels' masses sit at their centres, fixed in the body; gravity is -g gamma per unit mass).
   Routine r_load = b.routine(
       "normal_loads",
-      "Normal load on each wheel N[i] (N, > 0 while in contact), along the sphere's normal at the contact (pushing the "
-      "wheel toward the centre inside, away from it outside): from the whole vehicle's linear momentum balance, "
-      "sum_i N_i e_i = m a_G + g m gamma - sum_i Lambda_i alpha_i; for more than three wheels the loads of equal "
-      "radial wheel stiffnesses (the minimum-norm solution).",
+      std::string("Normal load on each wheel N[i] (N, > 0 while in contact), along the sphere's normal at the contact (pushing the "
+      "wheel toward the centre inside, away from it outside): from the whole vehicle's linear momentum balance, ") +
+      std::string("sum_i N_i e_i = m a_G + g m gamma - sum_i Lambda_i alpha_i") +
+          (m.body_force.empty() ? "" : " - F_c (the body friction's force at the centre of mass)") +
+          "; for more than three wheels the loads of equal radial wheel stiffnesses (the minimum-norm solution).",
       {ax, au, ac, {"N", true, "nw", "order of wheel_names"}}, {b.x(), b.u(), b.c()});
   const auto [acc, lam] = reactions(r_load);
   const matrix& r0 = k.moment;
@@ -233,6 +235,7 @@ std::vector<Routine> sphere_contact_routines(ModelBuilder& b, const Spec& spec, 
     const unsigned b1 = (a + 1) % 3, b2 = (a + 2) % 3;
     ex f = acc(b1, 0) * r0(b2, 0) - acc(b2, 0) * r0(b1, 0) + w[b1] * wr[b2] - w[b2] * wr[b1] + k.weight * m.gamma[a];
     for (unsigned i = 0; i < n; ++i) f -= k.force_map(i, a) * lam[i];
+    if (!m.body_force.empty()) f -= m.body_force[a];  // the body friction is a further floor force on the vehicle
     load[a] = local(r_load, "load_" + std::to_string(a + 1), f);
   }
   for (unsigned i = 0; i < n; ++i) {

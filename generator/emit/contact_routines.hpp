@@ -63,6 +63,7 @@ struct SphereContactMotion {
   GiNaC::matrix omegadot;               // 3 x 1
   GiNaC::matrix L;                      // nw x 3: lambda = L omegadot - tau_axle
   std::vector<GiNaC::ex> axle;          // axle torques
+  std::vector<GiNaC::ex> body_force;    // the body friction's force at the centre of mass, body axes (empty: none)
 };
 
 // contact_forces(x, u, c, F) with F[3 nw] (the tangential force Lambda_i alpha_i, body axes), normal_loads(x, u, c,

@@ -2,6 +2,7 @@
 
 #include "emit/contact_routines.hpp"
 #include "emit/drive_torques.hpp"
+#include "symbolic/body_friction.hpp"
 #include "symbolic/symbols.hpp"
 
 namespace omnigen::emit {
@@ -20,6 +21,31 @@ matrix cross(const matrix& a, const matrix& b) {
 }
 
 ex dot(const matrix& a, const matrix& b) { return a(0, 0) * b(0, 0) + a(1, 0) * b(1, 0) + a(2, 0) * b(2, 0); }
+
+// The body friction (platform.friction or vehicle.friction; docs/sphere.md, "Body friction") at omega: the plane's
+// law at the whole vehicle's centre of mass r_c = (m r0) / m, the moment about the unit radius n = r_c / |r_c|
+// through it. The coefficients, r_c and n are prepared constants.
+SphereBodyFriction hoisted_body_friction(ModelBuilder& b, const BodyFrictionSpec& f, const SphereVehicle& v, const std::vector<ex>& w) {
+  auto coefficient = [&](const std::string& what, const ex& value, const std::string& doc) {
+    const ex e = GiNaC::expand(value.subs(b.fold()));
+    return GiNaC::is_a<GiNaC::numeric>(e) ? e : b.constant("body_" + what, e, doc);
+  };
+  BodyFrictionCoefficients k{coefficient("coulomb", f.coulomb.value, "Coulomb friction force of the body (N)"),
+                             coefficient("viscous", f.viscous.value, "viscous friction of the body (N s/m)"),
+                             coefficient("yaw_coulomb", f.yaw_coulomb.value, "Coulomb friction moment of the body about n (N m)"),
+                             coefficient("yaw_viscous", f.yaw_viscous.value, "viscous friction of the body about n (N m s)"),
+                             coefficient("eps", f.eps.value, "Coulomb smoothing speed of the body (m/s)"),
+                             coefficient("eps_yaw", f.eps_yaw.value, "Coulomb smoothing turn rate of the body about n (rad/s)"),
+                             0, 0};
+  matrix com(3, 1);
+  for (unsigned a = 0; a < 3; ++a) com(a, 0) = v.moment[a] / v.mass;
+  const matrix rc = b.hoist("body_com", b.folded(com), "centre of mass r_c of the whole vehicle, body axes (m)");
+  const ex len = GiNaC::sqrt(rc(0, 0) * rc(0, 0) + rc(1, 0) * rc(1, 0) + rc(2, 0) * rc(2, 0));
+  matrix unit(3, 1);
+  for (unsigned a = 0; a < 3; ++a) unit(a, 0) = rc(a, 0) / len;
+  const matrix n = b.hoist("body_normal", unit, "unit radius n = r_c / |r_c| through the centre of mass (the body friction's normal)");
+  return sphere_body_friction(k, {rc(0, 0), rc(1, 0), rc(2, 0)}, {n(0, 0), n(1, 0), n(2, 0)}, w);
+}
 
 }  // namespace
 
@@ -94,13 +120,18 @@ Model build_sphere_model(const Spec& spec, const EmitOptions& options) {
   const matrix rates = B.mul(wc);
   // Axle torques from the inputs and the wheel rates (actuator and friction law; its coefficients are constants).
   const std::vector<ex> axle = axle_torques(b, drives, rates);
+  const BodyFrictionSpec& friction = spec.sphere().friction;
+  SphereBodyFriction body;
+  if (friction.present) body = hoisted_body_friction(b, friction, v, w);
   const SphereContactConstants contact = hoist_sphere_contact_constants(b, spec, v, D);
   b.finish_constants();
 
   const matrix gam = column({v.gamma[0], v.gamma[1], v.gamma[2]});
   const matrix Pw = P.mul(wc);
-  const std::vector<ex> K = so3_algebra(w[0], w[1], w[2]).coadjoint(w, {Pw(0, 0), Pw(1, 0), Pw(2, 0)});
-  const matrix drift = column(K).sub(cross(gm, gam));  // J-hat omega x omega - g m r0 x gamma
+  std::vector<ex> K = so3_algebra(w[0], w[1], w[2]).coadjoint(w, {Pw(0, 0), Pw(1, 0), Pw(2, 0)});
+  if (friction.present)
+    for (unsigned a = 0; a < 3; ++a) K[a] += body.Q[a];  // the body friction joins the drift, as on the plane
+  const matrix drift = column(K).sub(cross(gm, gam));  // J-hat omega x omega (+ Q_body) - g m r0 x gamma
   const matrix wdot = Sinv.mul(drift).add(H.mul(column(axle)));
   std::vector<ex> rhs;
   for (unsigned a = 0; a < 3; ++a) rhs.push_back(wdot(a, 0));
@@ -112,8 +143,9 @@ Model build_sphere_model(const Spec& spec, const EmitOptions& options) {
     rhs.push_back((q[0] * w[1] + q[3] * w[0] - q[1] * w[2]) / 2);
     rhs.push_back((q[0] * w[2] + q[1] * w[1] - q[2] * w[0]) / 2);
   }
-  b.add_dynamics_routines(rhs, std::string("State derivative: I-hat omegadot = J-hat omega x omega - g m r0 x gamma + G tau (Borisov Eq. 5.2), "
-                               "gammadot = gamma x omega") + (spec.sphere().quaternion ? ", qdot = q (x) (0, omega) / 2." : "."));
+  b.add_dynamics_routines(rhs, std::string("State derivative: I-hat omegadot = J-hat omega x omega - g m r0 x gamma + G tau (Borisov Eq. 5.2)") +
+                               (friction.present ? " + Q_body(omega) (the body friction: r_c x F_c + M n, docs/sphere.md)" : "") +
+                               ", gammadot = gamma x omega" + (spec.sphere().quaternion ? ", qdot = q (x) (0, omega) / 2." : "."));
 
   Model& m = b.model();
   const Argument ax = b.arg_x(), au = b.arg_u(), ac = b.arg_c();
@@ -137,9 +169,12 @@ Model build_sphere_model(const Spec& spec, const EmitOptions& options) {
   // With axle friction or motor damping the axle torque is not zero at zero input: E + U then decreases.
   bool damped = false;
   for (const auto& law : laws) damped = damped || !law.damping.is_zero() || !law.coulomb.is_zero();
-  const std::string balance = damped ? "; d(E + U)/dt = sum tau_axle_i rate_i (the axle friction and motor damping dissipate: "
-                                       "E + U is not conserved at zero input)."
-                                     : "; E + U is conserved without torques.";
+  std::string balance = damped ? "; d(E + U)/dt = sum tau_axle_i rate_i (the axle friction and motor damping dissipate: "
+                                 "E + U is not conserved at zero input)."
+                               : "; E + U is conserved without torques.";
+  if (friction.present)
+    balance = "; d(E + U)/dt = sum tau_axle_i rate_i + (F_c, v_c) + M (omega, n) (the body friction dissipates: E + U is not "
+              "conserved at zero input).";
   Routine r_pot = b.routine("potential_energy", "Potential energy in gravity, U = g m (r0, gamma) (J)" + balance,
                             {ax, ac, {"U", true, "1", "potential energy"}}, {b.x(), b.c()});
   r_pot.outputs.push_back({"U", 0, U});
@@ -172,8 +207,10 @@ Model build_sphere_model(const Spec& spec, const EmitOptions& options) {
 
   m.routines.insert(m.routines.end(), {r_rates, r_react, r_energy, r_pot, r_int, r_inv, r_dir});
   // Ground forces and normal loads (docs/contact.md, "On a sphere"), from the reactions and the linear momentum.
+  std::vector<ex> body_force;
+  if (friction.present) body_force.assign(body.force.begin(), body.force.end());
   const std::vector<Routine> contact_rs =
-      sphere_contact_routines(b, spec, contact, {w, {v.gamma[0], v.gamma[1], v.gamma[2]}, wdot, L, axle});
+      sphere_contact_routines(b, spec, contact, {w, {v.gamma[0], v.gamma[1], v.gamma[2]}, wdot, L, axle, body_force});
   m.routines.insert(m.routines.end(), contact_rs.begin(), contact_rs.end());
   m.summary =
       std::string("Vehicle on a sphere (") + (v.inside ? "inside" : "outside") +

@@ -108,12 +108,14 @@ namespace {
 // The dimension a spec field expects, from its last key (indices dropped); nullopt for fields without one.
 std::optional<units::Dimension> field_dimension(const std::string& field) {
   using namespace units::dims;
-  // The body friction's keys (a force and a speed where the axle friction has a torque and a rate).
+  // The body friction's keys (a force and a speed where the axle friction has a torque and a rate), under
+  // platform (plane, sphere) or vehicle (sphere totals).
   static const std::map<std::string, units::Dimension> body = {
-      {"platform.friction.coulomb", force}, {"platform.friction.viscous", units::Dimension{{0, 1, -1, 0, 0}}},
-      {"platform.friction.yaw_coulomb", torque}, {"platform.friction.yaw_viscous", viscous},
-      {"platform.friction.eps", speed}, {"platform.friction.eps_yaw", angular_rate}};
-  if (const auto b = body.find(field); b != body.end()) return b->second;
+      {"coulomb", force}, {"viscous", units::Dimension{{0, 1, -1, 0, 0}}}, {"yaw_coulomb", torque},
+      {"yaw_viscous", viscous}, {"eps", speed}, {"eps_yaw", angular_rate}};
+  for (const std::string prefix : {"platform.friction.", "vehicle.friction."})
+    if (field.compare(0, prefix.size(), prefix) == 0)
+      if (const auto b = body.find(field.substr(prefix.size())); b != body.end()) return b->second;
   std::string key = field.substr(field.rfind('.') == std::string::npos ? 0 : field.rfind('.') + 1);
   key = key.substr(0, key.find('['));
   static const std::map<std::string, units::Dimension> table = {
@@ -203,6 +205,32 @@ FrictionSpec FieldReader::read_friction(const YAML::Node& w, const std::string& 
   require_sign(fr.coulomb, false);
   require_sign(fr.eps, true);
   return fr;
+}
+
+BodyFrictionSpec FieldReader::read_body_friction(const YAML::Node& body, const std::string& where) const {
+  BodyFrictionSpec f;
+  const std::string field = where + ".friction";
+  const SourcePos at = pos_of(body, file_);
+  f.coulomb = {ex(0), at, field + ".coulomb"};
+  f.viscous = {ex(0), at, field + ".viscous"};
+  f.yaw_coulomb = {ex(0), at, field + ".yaw_coulomb"};
+  f.yaw_viscous = {ex(0), at, field + ".yaw_viscous"};
+  f.eps = {GiNaC::numeric(1, 100), at, field + ".eps"};
+  f.eps_yaw = {GiNaC::numeric(1, 100), at, field + ".eps_yaw"};
+  const YAML::Node n = body["friction"];
+  if (!n) return f;
+  if (!n.IsMap()) fail(n, field, "expected a mapping with keys coulomb, viscous, yaw_coulomb, yaw_viscous, eps, eps_yaw");
+  check_keys(n, field, {"coulomb", "viscous", "yaw_coulomb", "yaw_viscous", "eps", "eps_yaw"});
+  f.present = true;
+  f.pos = pos_of(n, file_);
+  for (Quantity* q : {&f.coulomb, &f.viscous, &f.yaw_coulomb, &f.yaw_viscous, &f.eps, &f.eps_yaw}) {
+    const std::string key = q->field.substr(field.size() + 1);
+    if (n[key]) *q = quantity(n[key], q->field);
+  }
+  for (const Quantity* q : {&f.coulomb, &f.viscous, &f.yaw_coulomb, &f.yaw_viscous}) require_sign(*q, false);
+  require_sign(f.eps, true);
+  require_sign(f.eps_yaw, true);
+  return f;
 }
 
 ActuatorSpec FieldReader::read_actuator(const YAML::Node& w, const std::string& where) const {

@@ -43,6 +43,9 @@ class FieldReader {
   //   actuator: {type: torque|current|voltage|pwm, torque_constant, gear_ratio, resistance, supply_voltage}.
   FrictionSpec read_friction(const YAML::Node& wheel, const std::string& where) const;
   ActuatorSpec read_actuator(const YAML::Node& wheel, const std::string& where) const;
+  // The body friction, the same on the plane and the sphere (where = "platform" or, on a sphere, "vehicle"):
+  //   friction: {coulomb: F, viscous: c, yaw_coulomb: Mz, yaw_viscous: cz, eps: v0, eps_yaw: w0}, every key optional.
+  BodyFrictionSpec read_body_friction(const YAML::Node& body, const std::string& where) const;
 
  protected:
   // A field written as one parameter with a unit must have the field's dimension (a mass given in mm is an

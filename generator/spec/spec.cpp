@@ -307,32 +307,7 @@ class Reader : public FieldReader {
       spec.platform.com_x = {ex(0), pos_of(n, file_), "platform.com[0]"};
       spec.platform.com_y = {ex(0), pos_of(n, file_), "platform.com[1]"};
     }
-    read_body_friction(n, spec.platform.friction);
-  }
-
-  // friction: {coulomb: F, viscous: c, yaw_coulomb: Mz, yaw_viscous: cz, eps: v0, eps_yaw: w0}, every key optional.
-  void read_body_friction(const YAML::Node& platform, BodyFrictionSpec& f) const {
-    const std::string field = "platform.friction";
-    const SourcePos at = pos_of(platform, file_);
-    f.coulomb = {ex(0), at, field + ".coulomb"};
-    f.viscous = {ex(0), at, field + ".viscous"};
-    f.yaw_coulomb = {ex(0), at, field + ".yaw_coulomb"};
-    f.yaw_viscous = {ex(0), at, field + ".yaw_viscous"};
-    f.eps = {GiNaC::numeric(1, 100), at, field + ".eps"};
-    f.eps_yaw = {GiNaC::numeric(1, 100), at, field + ".eps_yaw"};
-    const YAML::Node n = platform["friction"];
-    if (!n) return;
-    if (!n.IsMap()) fail(n, field, "expected a mapping with keys coulomb, viscous, yaw_coulomb, yaw_viscous, eps, eps_yaw");
-    check_keys(n, field, {"coulomb", "viscous", "yaw_coulomb", "yaw_viscous", "eps", "eps_yaw"});
-    f.present = true;
-    f.pos = pos_of(n, file_);
-    for (Quantity* q : {&f.coulomb, &f.viscous, &f.yaw_coulomb, &f.yaw_viscous, &f.eps, &f.eps_yaw}) {
-      const std::string key = q->field.substr(field.size() + 1);
-      if (n[key]) *q = quantity(n[key], q->field);
-    }
-    for (const Quantity* q : {&f.coulomb, &f.viscous, &f.yaw_coulomb, &f.yaw_viscous}) require_sign(*q, false);
-    require_sign(f.eps, true);
-    require_sign(f.eps_yaw, true);
+    spec.platform.friction = read_body_friction(n, "platform");
   }
 
   void read_wheels(const YAML::Node& n, Spec& spec) const {

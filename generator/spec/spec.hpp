@@ -118,6 +118,9 @@ struct SphereSpec {
   Quantity mass;
   Vector3 com;
   Tensor3 inertia;
+  // platform.friction or vehicle.friction: the plane's keys and law, at the whole vehicle's centre of mass, the yaw
+  // moment about the sphere's radius through it (docs/sphere.md, "Body friction").
+  BodyFrictionSpec friction;
   std::vector<SphereWheelSpec> wheels;
   SourcePos wheels_pos;
 };

@@ -106,13 +106,14 @@ class SphereReader {
     sp.totals = static_cast<bool>(root["vehicle"]);
     const std::string where = sp.totals ? "vehicle" : "platform";
     const YAML::Node n = root[where];
-    if (!n.IsMap()) r_.fail(n, where, "expected a mapping with keys mass, inertia, com");
-    r_.check_keys(n, where, {"mass", "inertia", "com"});
+    if (!n.IsMap()) r_.fail(n, where, "expected a mapping with keys mass, inertia, com, friction");
+    r_.check_keys(n, where, {"mass", "inertia", "com", "friction"});
     sp.mass = r_.quantity(r_.required(n, "mass", where), where + ".mass");
     sp.inertia = tensor(r_.required(n, "inertia", where), where + ".inertia");
     if (n["com"]) sp.com = vector3(n["com"], where + ".com");
     else
       for (int i = 0; i < 3; ++i) sp.com[i] = {ex(0), r_.pos(n), where + ".com[" + std::to_string(i) + "]"};
+    sp.friction = r_.read_body_friction(n, where);
   }
 
   // A unit vector from a spec vector (checked non-zero).
@@ -233,9 +234,31 @@ class SphereReader {
                                   fmt_double(geo) + ": the model's wheel rates then violate the rolling constraint (not physical)");
       }
     }
+    if (sp.friction.present) require_body_friction_centre(sp);
     bool contact = false;
     for (const auto& w : sp.wheels) contact = contact || w.mu_given;
     if (contact) require_loads_determined(sp);
+  }
+
+  // The body friction acts at the whole vehicle's centre of mass r_c and turns about the sphere's radius through
+  // it: both need r_c defined (a positive total mass) and away from the sphere's centre.
+  void require_body_friction_centre(const SphereSpec& sp) const {
+    double m = num(sp.mass), mc[3];
+    for (int k = 0; k < 3; ++k) mc[k] = num(sp.mass) * num(sp.com[static_cast<size_t>(k)]);
+    if (!sp.totals)
+      for (const auto& w : sp.wheels) {
+        m += num(w.mass);
+        for (int k = 0; k < 3; ++k) mc[k] += num(w.mass) * num(w.position[static_cast<size_t>(k)]);
+      }
+    const std::string field = (sp.totals ? "vehicle" : "platform") + std::string(".friction");
+    if (!(m > 0))
+      throw InputError(sp.friction.pos, field, "body friction acts at the vehicle's centre of mass, but its total mass is " +
+                                                   fmt_double(m) + "; expected a positive mass");
+    const double dist = std::sqrt(mc[0] * mc[0] + mc[1] * mc[1] + mc[2] * mc[2]) / m;
+    if (!(dist > 1e-9 * num(sp.radius)))
+      throw InputError(sp.friction.pos, field, "body friction acts at the vehicle's centre of mass and turns about the sphere's "
+                                               "radius through it, but the centre of mass is at the sphere's centre (|r_c| = " +
+                                                   fmt_double(dist) + "); expected a centre of mass away from the centre");
   }
 
   // Where the spec asks for the contact analysis (a wheel's mu), as on the plane: the normal forces act along the

@@ -3,6 +3,7 @@
 //   surface: {sphere: {radius: R, side: inside|outside, gravity: g}}   # gravity default 9.81
 //   platform: {mass: m0, inertia: [[..], [..], [..]] | [I1, I2, I3], com: [x, y, z]}  # about its own CoM
 //   vehicle:  {mass: m, inertia: ..., com: r0}      # or: totals of the whole vehicle about the sphere's centre
+//   (either with friction: {coulomb, viscous, yaw_coulomb, yaw_viscous, eps, eps_yaw}: the plane's body friction)
 //   wheels:
 //     - {name: w1, position: [x, y, z], axle: [nx, ny, nz], roller_axis: [ax, ay, az] | roller_angle: gamma,
 //        radius: h, inertia_axial: J, mass: 0, inertia_diametral: 0, s: <override of Borisov's s_i>,

@@ -300,3 +300,44 @@ TEST_CASE("with mu, contact directions in one plane through the centre are an er
   const std::string with_mu = replace_line(ring, 6, "  - {name: w1, position: [0.1, 0, 0], axle: [0, 0, 1], roller_angle: 30deg, radius: 0.1, inertia_axial: J, mu: 0.5}");
   expect_error(with_mu, 6, "wheels", "lie in one plane through the sphere's centre");
 }
+
+TEST_CASE("body friction on a sphere: vehicle.friction and platform.friction take the plane's keys, defaults and units") {
+  const std::string I = "inertia: [[0.06, 0, 0], [0, 0.05, 0.006], [0, 0.006, 0.04]]";
+  CHECK_FALSE(parse_spec_string(kSphere, "good.yaml").sphere().friction.present);
+  const std::string params = "parameters: {R: 0.2, h: 0.1, a: 0.06, b: 0.05, J: 1.5e-3, F: {value: 3, unit: N}, v0: {value: 20, unit: mm/s}}";
+  const Spec s = parse_spec_string(
+      replace_line(replace_line(kSphere, 3, params), 4, "vehicle: {mass: 2, com: [0, 0, -0.05], " + I + ", friction: {coulomb: F, eps: v0, yaw_viscous: 0.1}}"),
+      "good.yaml");
+  const BodyFrictionSpec& f = s.sphere().friction;
+  CHECK(f.present);
+  CHECK(value(s, f.coulomb.value) == 3);
+  CHECK(value(s, f.viscous.value) == 0);
+  CHECK(value(s, f.yaw_coulomb.value) == 0);
+  CHECK(value(s, f.yaw_viscous.value) == doctest::Approx(0.1).epsilon(1e-15));
+  CHECK(value(s, f.eps.value) == doctest::Approx(0.02).epsilon(1e-15));       // 20 mm/s in SI
+  CHECK(value(s, f.eps_yaw.value) == doctest::Approx(0.01).epsilon(1e-15));   // the default
+  const Spec p = parse_spec_string(
+      replace_line(kSphere, 4, "platform: {mass: 2, com: [0.01, 0, 0.05], inertia: [0.01, 0.02, 0.03], friction: {viscous: 1.5}}"), "good.yaml");
+  CHECK(p.sphere().friction.present);
+  CHECK(value(p, p.sphere().friction.viscous.value) == 1.5);
+}
+
+TEST_CASE("bad body friction on a sphere names file:line:column, the field and what was expected") {
+  const std::string I = "inertia: [[0.06, 0, 0], [0, 0.05, 0.006], [0, 0.006, 0.04]]";
+  const std::string params = "parameters: {R: 0.2, h: 0.1, a: 0.06, b: 0.05, J: 1.5e-3, Mt: {value: 1, unit: N m}}";
+  const std::string text = replace_line(kSphere, 3, params);
+  auto vehicle = [&](const std::string& rest) { return replace_line(text, 4, "vehicle: {mass: 2, com: [0, 0, -0.05], " + I + ", " + rest + "}"); };
+  expect_error(vehicle("friction: 0.1"), 4, "vehicle.friction", "expected a mapping with keys coulomb, viscous, yaw_coulomb");
+  expect_error(vehicle("friction: {colomb: 1}"), 4, "vehicle.friction.colomb", "did you mean 'coulomb'?");
+  expect_error(vehicle("friction: {viscous: -2}"), 4, "vehicle.friction.viscous", "expected a non-negative value");
+  expect_error(vehicle("friction: {eps: 0}"), 4, "vehicle.friction.eps", "expected a positive value, got 0");
+  // The body's Coulomb term is a force (the axle's a torque), as on the plane, under vehicle as under platform.
+  expect_error(vehicle("friction: {coulomb: Mt}"), 4, "vehicle.friction.coulomb", "expected a force");
+  expect_error(replace_line(text, 4, "platform: {mass: 2, com: [0, 0, 0.05], inertia: [0.01, 0.02, 0.03], friction: {coulomb: Mt}}"), 4,
+               "platform.friction.coulomb", "expected a force");
+  // The force acts at the centre of mass and the moment turns about the radius through it: both must exist.
+  expect_error(replace_line(text, 4, "vehicle: {mass: 2, " + I + ", friction: {coulomb: 1}}"), 4, "vehicle.friction",
+               "the centre of mass is at the sphere's centre");
+  expect_error(replace_line(text, 4, "vehicle: {mass: 0, com: [0, 0, -0.05], " + I + ", friction: {coulomb: 1}}"), 4, "vehicle.friction",
+               "its total mass is 0; expected a positive mass");
+}

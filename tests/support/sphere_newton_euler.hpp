@@ -52,7 +52,9 @@ struct Result {
 inline M3 wheel_inertia(const Wheel& w) { return w.Jt * M3::Identity() + (w.J - w.Jt) * w.n * w.n.transpose(); }
 inline M3 point_inertia(double m, const V3& r) { return m * (r.squaredNorm() * M3::Identity() - r * r.transpose()); }
 
-inline Result solve(const Vehicle& v, const V3& omega, const V3& gamma, const std::vector<double>& torque) {
+// external: the moment about O of any further force on the body (e.g. a friction force of the body, r_c x F).
+inline Result solve(const Vehicle& v, const V3& omega, const V3& gamma, const std::vector<double>& torque,
+                    const V3& external = V3::Zero()) {
   const int n = static_cast<int>(v.wheels.size());
   std::vector<V3> d(n);  // Q_i - r_i
   Result out;
@@ -81,9 +83,9 @@ inline Result solve(const Vehicle& v, const V3& omega, const V3& gamma, const st
   const int N = 3 + 2 * n;
   Eigen::MatrixXd M = Eigen::MatrixXd::Zero(N, N);
   Eigen::VectorXd b = Eigen::VectorXd::Zero(N);
-  // (1) K' + omega x K = sum Q_i x alpha_i Lambda_i - g moment x gamma
+  // (1) K' + omega x K = sum Q_i x alpha_i Lambda_i - g moment x gamma + external
   M.block<3, 3>(0, 0) = A;
-  b.head<3>() = -omega.cross(K) - v.g * moment.cross(gamma);
+  b.head<3>() = -omega.cross(K) - v.g * moment.cross(gamma) + external;
   for (int i = 0; i < n; ++i) {
     const Wheel& w = v.wheels[i];
     const V3 Q = w.r + d[i];
