@@ -1,6 +1,5 @@
 # The generator library (one folder per pipeline stage) and the omnigen program.
 add_library(omnigen_core STATIC
-  spec/error.cpp
   spec/spec.cpp
   symbolic/symbols.cpp
   symbolic/vehicle.cpp

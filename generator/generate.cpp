@@ -42,7 +42,7 @@ Generated generate(const Spec& given, const GenerateOptions& options) {
   const std::string formalism = formalism_name(options.formalism);
   const bool sphere = spec.on_sphere();
   if (sphere && options.formalism != Formalism::quasi)
-    throw InputError({spec.file, 0, 0}, "formalism",
+    throw UserError({spec.file, 0, 0}, "formalism",
                      formalism + ": a vehicle on a sphere has the quasi-velocity formalism only (SO(3), Borisov Eq. 5.2)");
   emit::EmitOptions opt;
   opt.fold = options.fold;

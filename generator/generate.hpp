@@ -43,7 +43,7 @@ struct Generated {
   std::optional<SphereCertificate> sphere_certificate;        // sphere, when asked for
 };
 
-// Derives the model of `spec`. Throws InputError (file:line:column) for what the spec cannot be derived with,
+// Derives the model of `spec`. Throws UserError (file:line:column) for what the spec cannot be derived with,
 // e.g. a formalism other than quasi on a sphere or an unknown independent wheel.
 Generated generate(const Spec& spec, const GenerateOptions& options = {});
 

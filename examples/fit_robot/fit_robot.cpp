@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
       std::printf("%s_true %.9g\n%s_fit %.9g\n", r.free[k].c_str(), truth[static_cast<size_t>(m.param(r.free[k]))],
                   r.free[k].c_str(), r.estimate[k]);
     return r.converged ? 0 : 1;
-  } catch (const omnigen::InputError& e) {
+  } catch (const omnigen::UserError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
   }

@@ -39,7 +39,7 @@ std::string sphere_shortfall(const Spec& spec) {
     for (int k = 0; k < 3; ++k) {
       const double v = evaluate(rho[k], values);  // of numbers the reader checked; the reader's bound on magnitudes
       if (!(std::abs(v) <= 1e300))
-        throw InputError(w.pos, "wheels[" + std::to_string(i) + "]", "expected a number of magnitude at most 1e300");
+        throw UserError(w.pos, "wheels[" + std::to_string(i) + "]", "expected a number of magnitude at most 1e300");
       G(k, static_cast<Eigen::Index>(i)) = v;
     }
   }
@@ -60,7 +60,7 @@ void check_controllable(Spec& spec, bool allow_uncontrollable) {
   if (shortfall.empty()) return;
   const std::string msg = "layout is not controllable: " + shortfall;
   const SourcePos& where = spec.on_sphere() ? spec.sphere().wheels_pos : spec.wheels_pos;
-  if (!allow_uncontrollable) throw InputError(where, "wheels", msg + " (pass --allow-uncontrollable to derive it anyway)");
+  if (!allow_uncontrollable) throw UserError(where, "wheels", msg + " (pass --allow-uncontrollable to derive it anyway)");
   spec.warnings.push_back(msg);
 }
 

@@ -41,7 +41,7 @@ ControllabilityReport analyse_controllability(const std::vector<WheelGeometry>& 
 // `size`: the layout's extent (a rotation about a point 1000 sizes away counts as a translation).
 std::string describe_body_motion(const std::array<double, 3>& z, double size);
 
-// The layout of a read spec (plane or sphere) must be controllable: else an InputError at the spec's wheels list
+// The layout of a read spec (plane or sphere) must be controllable: else an UserError at the spec's wheels list
 // ("layout is not controllable: ..." and which body motion cannot be driven), or, with allow_uncontrollable, the
 // same sentence appended to spec.warnings.
 void check_controllable(Spec& spec, bool allow_uncontrollable);

@@ -107,7 +107,7 @@ void build_entry(const std::string& shown_spec, const std::string& formalism, co
   try {
     compile = omnigen::process::command_words(compiler());
   } catch (const std::invalid_argument& e) {
-    throw InputError({"CXX", 0, 0}, "", e.what());
+    throw UserError({"CXX", 0, 0}, "", e.what());
   }
   if (compile.empty()) compile = {"c++"};
   compile.insert(compile.end(), {"-std=c++17", "-O2", "-fPIC", "-shared", "-I" + (dir / "header").string(),
@@ -133,7 +133,7 @@ const AnyModel& load_spec_model(const std::string& spec_path, Formalism formalis
   std::ostream& log = options.log ? *options.log : std::cerr;
   const std::string fname = formalism_name(formalism);
   const fs::path spec = fs::absolute(spec_path);
-  if (!fs::is_regular_file(spec)) throw InputError({spec_path, 0, 0}, "", "cannot read the spec (no such file)");
+  if (!fs::is_regular_file(spec)) throw UserError({spec_path, 0, 0}, "", "cannot read the spec (no such file)");
   const fs::path gen = generator_binary();
   std::error_code ec;
   const auto gen_size = fs::file_size(gen, ec);

@@ -21,7 +21,7 @@ struct ModelCacheOptions {
 // The model of the spec at spec_path, derived with `formalism`: from the cache when an entry of the same spec
 // content, formalism and generator is there and loads, else derived, compiled (with $CXX, else c++) and put there
 // (entries appear by rename: complete or absent). Loaded once per process; the reference stays valid until exit.
-// A spec that cannot be read or derived throws InputError (file:line:column); a compiler failure runtime_error.
+// A spec that cannot be read or derived throws UserError (file:line:column); a compiler failure runtime_error.
 const AnyModel& load_spec_model(const std::string& spec_path, Formalism formalism = Formalism::quasi,
                                 const ModelCacheOptions& options = {});
 

@@ -50,10 +50,6 @@ const char* kUsage =
     "  --version              print the generator version\n"
     "  --help                 this text\n";
 
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
 // Command-line arguments: positionals, flags and --key value options, checked against what a command accepts.
 struct Args {
   std::vector<std::string> positional;
@@ -68,12 +64,12 @@ Args parse_args(const std::vector<std::string>& argv, const std::vector<std::str
   for (size_t i = 0; i < argv.size(); ++i) {
     const std::string& s = argv[i];
     if (std::find(with_value.begin(), with_value.end(), s) != with_value.end()) {
-      if (i + 1 >= argv.size()) throw UsageError("option " + s + " expects a value");
+      if (i + 1 >= argv.size()) throw UserError("option " + s + " expects a value");
       a.options[s] = argv[++i];
     } else if (std::find(flags.begin(), flags.end(), s) != flags.end()) {
       a.flags.push_back(s);
     } else if (!s.empty() && s[0] == '-') {
-      throw UsageError("unknown option '" + s + "'");
+      throw UserError("unknown option '" + s + "'");
     } else {
       a.positional.push_back(s);
     }
@@ -85,7 +81,7 @@ void write_atomically(const std::filesystem::path& path, const std::string& cont
   try {
     write_file_atomically(path, content);
   } catch (const std::runtime_error& e) {
-    throw InputError({path.string(), 0, 0}, "", e.what());
+    throw UserError({path.string(), 0, 0}, "", e.what());
   }
 }
 
@@ -98,7 +94,7 @@ Spec read_spec(const std::string& path, bool allow_uncontrollable) {
 
 int cmd_show(const std::vector<std::string>& argv) {
   const Args a = parse_args(argv, {}, {"--latex", "--allow-uncontrollable"});
-  if (a.positional.size() != 1) throw UsageError("show expects one SPEC");
+  if (a.positional.size() != 1) throw UserError("show expects one SPEC");
   const Spec spec = read_spec(a.positional[0], a.has("--allow-uncontrollable"));
   for (const auto& w : spec.warnings) std::cerr << "warning: " << safe_text::for_terminal(w) << "\n";
   if (a.has("--latex")) {  // a complete LaTeX document (amsmath)
@@ -119,7 +115,7 @@ std::string identifier_option(const Args& a, const std::string& option) {
   const std::string& v = a.options.at(option);
   bool ok = !v.empty() && !std::isdigit(static_cast<unsigned char>(v[0]));
   for (char c : v) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
-  if (!ok) throw UsageError(option + " expects an identifier (letters, digits, _; not starting with a digit), got '" + v + "'");
+  if (!ok) throw UserError(option + " expects an identifier (letters, digits, _; not starting with a digit), got '" + v + "'");
   return v;
 }
 
@@ -140,12 +136,12 @@ std::vector<std::string> split_list(const std::string& s) {
 
 int cmd_derive(const std::vector<std::string>& argv) {
   const Args a = parse_args(argv, {"-o", "--formalism", "--fold", "--name", "--independent"}, {"--allow-uncontrollable"});
-  if (a.positional.size() != 1) throw UsageError("derive expects one SPEC");
-  if (!a.options.count("-o")) throw UsageError("derive expects -o DIR");
+  if (a.positional.size() != 1) throw UserError("derive expects one SPEC");
+  if (!a.options.count("-o")) throw UserError("derive expects -o DIR");
   GenerateOptions opt;
   if (a.options.count("--formalism")) {
     const auto f = parse_formalism(a.options.at("--formalism"));
-    if (!f) throw UsageError("--formalism expects quasi, chaplygin, pseudoinverse or pseudoinverse_nh, got '" + a.options.at("--formalism") + "'");
+    if (!f) throw UserError("--formalism expects quasi, chaplygin, pseudoinverse or pseudoinverse_nh, got '" + a.options.at("--formalism") + "'");
     opt.formalism = *f;
   }
   const auto t0 = std::chrono::steady_clock::now();
@@ -155,7 +151,7 @@ int cmd_derive(const std::vector<std::string>& argv) {
   for (const auto& w : spec.warnings) std::cerr << "warning: " << safe_text::for_terminal(w) << "\n";
   if (a.options.count("--name")) opt.name = identifier_option(a, "--name");  // namespace, guard, file name
   if (spec.on_sphere() && opt.formalism != Formalism::quasi)
-    throw UsageError("--formalism " + a.options.at("--formalism") + ": a vehicle on a sphere has the quasi-velocity formalism only (SO(3), Borisov Eq. 5.2)");
+    throw UserError("--formalism " + a.options.at("--formalism") + ": a vehicle on a sphere has the quasi-velocity formalism only (SO(3), Borisov Eq. 5.2)");
   if (a.options.count("--fold")) opt.fold = split_list(a.options.at("--fold"));
   if (a.options.count("--independent")) opt.independent = split_list(a.options.at("--independent"));
   // The banner names the command with the spec path as given, never a timestamp or an absolute temp path.
@@ -173,7 +169,7 @@ int cmd_derive(const std::vector<std::string>& argv) {
   const std::filesystem::path dir = a.options.at("-o");
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError({dir.string(), 0, 0}, "-o", "cannot create the output directory: " + ec.message());
+  if (ec) throw UserError({dir.string(), 0, 0}, "-o", "cannot create the output directory: " + ec.message());
   const std::filesystem::path out = dir / (g.name + ".hpp");
   write_atomically(out, g.header);
   std::cout << out.string() << "\n";
@@ -182,10 +178,10 @@ int cmd_derive(const std::vector<std::string>& argv) {
 
 int cmd_check(const std::vector<std::string>& argv) {
   const Args a = parse_args(argv, {"--independent", "--formulas"}, {"--json"});
-  if (a.positional.size() != 1) throw UsageError("check expects one SPEC");
+  if (a.positional.size() != 1) throw UserError("check expects one SPEC");
   const std::string formulas = a.options.count("--formulas") ? a.options.at("--formulas") : "auto";
   if (formulas != "auto" && formulas != "symbolic" && formulas != "numeric")
-    throw UsageError("--formulas expects auto, symbolic or numeric, got '" + formulas + "'");
+    throw UserError("--formulas expects auto, symbolic or numeric, got '" + formulas + "'");
   // Uncontrollable layouts are reported, not refused.
   const Spec spec = read_spec(a.positional[0], true);
   if (spec.on_sphere()) {
@@ -209,7 +205,7 @@ int cmd_check(const std::vector<std::string>& argv) {
 
 int cmd_ring(const std::vector<std::string>& argv) {
   const Args a = parse_args(argv, {"--wheels", "-o", "--name"}, {});
-  if (!a.positional.empty() || !a.options.count("--wheels")) throw UsageError("ring expects --wheels N");
+  if (!a.positional.empty() || !a.options.count("--wheels")) throw UserError("ring expects --wheels N");
   int n = 0;
   try {
     size_t used = 0;
@@ -218,7 +214,7 @@ int cmd_ring(const std::vector<std::string>& argv) {
   } catch (const std::exception&) {
     n = 0;
   }
-  if (n < 3 || n > 1024) throw UsageError("--wheels expects a whole number from 3 to 1024");
+  if (n < 3 || n > 1024) throw UserError("--wheels expects a whole number from 3 to 1024");
   const std::string name = a.options.count("--name") ? identifier_option(a, "--name") : "ring" + std::to_string(n);
   const std::string text = ring_spec(n, name);
   if (a.options.count("-o")) write_atomically(a.options.at("-o"), text);
@@ -227,7 +223,7 @@ int cmd_ring(const std::vector<std::string>& argv) {
 }
 
 int dispatch(const std::vector<std::string>& args) {
-  if (args.empty()) throw UsageError("missing command");
+  if (args.empty()) throw UserError("missing command");
   const std::string cmd = args[0];
   const std::vector<std::string> rest(args.begin() + 1, args.end());
   if (cmd == "--help" || cmd == "-h" || cmd == "help") {
@@ -246,19 +242,18 @@ int dispatch(const std::vector<std::string>& args) {
   if (cmd == "derive") return cmd_derive(rest);
   if (cmd == "ring") return cmd_ring(rest);
   if (cmd == "check") return cmd_check(rest);
-  throw UsageError("unknown command '" + cmd + "'");
+  throw UserError("unknown command '" + cmd + "'");
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  const std::string program = args.empty() || args[0].empty() || args[0][0] == '-' ? "omnigen" : "omnigen " + args[0];
   try {
-    return dispatch(std::vector<std::string>(argv + 1, argv + argc));
-  } catch (const UsageError& e) {  // messages quote file names and spec text: escaped for the terminal
-    std::cerr << "omnigen: " << safe_text::for_terminal(e.what()) << "\n\n" << kUsage;
-    return 2;
-  } catch (const omnigen::InputError& e) {
-    std::cerr << safe_text::for_terminal(e.what()) << "\n";
+    return dispatch(args);
+  } catch (const omnigen::UserError& e) {  // messages quote file names and spec text: escaped for the terminal
+    std::cerr << safe_text::for_terminal(e.report(program)) << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "omnigen: internal error: " << safe_text::for_terminal(e.what()) << "\n";

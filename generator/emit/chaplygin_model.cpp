@@ -51,7 +51,7 @@ Model build_chaplygin_model(const Spec& spec, const PlaneEquations& eq, const st
   b.set_state(state, info);
   for (const auto& w : spec.wheels)
     if (w.friction.present || w.actuator.type != "torque")
-      throw InputError(w.pos, "wheels", "wheel '" + w.name + "' has friction or an actuator: these are supported by the quasi formalism only (use --formalism quasi)");
+      throw UserError(w.pos, "wheels", "wheel '" + w.name + "' has friction or an actuator: these are supported by the quasi formalism only (use --formalism quasi)");
   b.set_inputs(eq.inputs(), torque_info(v));
 
   const matrix Ms = b.hoist("Mstar", ch.Mstar, "kinetic energy T* = qdot^T Mstar qdot / 2");

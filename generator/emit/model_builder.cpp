@@ -72,7 +72,7 @@ ModelBuilder::ModelBuilder(const Spec& spec, const std::string& formalism, const
     if (f == "all") continue;
     bool known = false;
     for (const auto& p : spec.parameters) known = known || p.name == f;
-    if (!known) throw InputError({spec.file, 0, 0}, "--fold", "unknown parameter '" + f + "' to fold");
+    if (!known) throw UserError({spec.file, 0, 0}, "--fold", "unknown parameter '" + f + "' to fold");
   }
   for (const auto& p : spec.parameters) {
     if (fold_all || std::find(options.fold.begin(), options.fold.end(), p.name) != options.fold.end()) {

@@ -111,12 +111,12 @@ std::vector<size_t> resolve_independent(const Spec& spec, const PlaneEquations& 
     ind = best_conditioned_triple(spec, eq);
   } else {
     if (names.size() != 3)
-      throw InputError({spec.file, 0, 0}, "--independent", "expected three wheel names (the plane vehicle has 3 degrees of freedom)");
+      throw UserError({spec.file, 0, 0}, "--independent", "expected three wheel names (the plane vehicle has 3 degrees of freedom)");
     for (const auto& name : names) {
       size_t k = n;
       for (size_t i = 0; i < n; ++i)
         if (v.wheels[i].name == name) k = i;
-      if (k == n) throw InputError({spec.file, 0, 0}, "--independent", "unknown wheel '" + name + "'");
+      if (k == n) throw UserError({spec.file, 0, 0}, "--independent", "unknown wheel '" + name + "'");
       ind.push_back(k);
     }
   }
@@ -124,7 +124,7 @@ std::vector<size_t> resolve_independent(const Spec& spec, const PlaneEquations& 
   for (unsigned r = 0; r < 3; ++r)
     for (unsigned j = 0; j < 3; ++j) BI(r, j) = eq.qv.B(static_cast<unsigned>(ind[r]), j);
   if (ind.size() != 3 || std::abs(evaluate(BI.determinant(), spec.parameter_values())) < 1e-12)
-    throw InputError({spec.file, 0, 0}, "--independent", "the rolling constraints of these wheels are dependent; choose three wheels whose rows of B are independent");
+    throw UserError({spec.file, 0, 0}, "--independent", "the rolling constraints of these wheels are dependent; choose three wheels whose rows of B are independent");
   return ind;
 }
 

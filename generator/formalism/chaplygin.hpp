@@ -34,7 +34,7 @@ struct ChaplyginEquations {
 };
 
 // Exact Chaplygin equations with the given independent wheels (names); empty = automatic, the best-conditioned
-// triple of the constraint matrix. Throws InputError for unknown names or a singular choice.
+// triple of the constraint matrix. Throws UserError for unknown names or a singular choice.
 ChaplyginEquations derive_chaplygin(const Spec& spec, const PlaneEquations& eq, const std::vector<std::string>& independent);
 
 // The pseudo-inverse model: z = B^+ rates with B^+ = (B^T B)^-1 B^T, all n wheel angles independent;
@@ -47,7 +47,7 @@ ChaplyginEquations chaplygin_equations(const PlaneEquations& eq, const GiNaC::ma
                                        const GiNaC::matrix& W, std::vector<size_t> independent, std::vector<GiNaC::ex> q,
                                        std::vector<GiNaC::ex> qdot, std::string kind, bool with_extra);
 
-// Indices of the named independent wheels (empty: automatic); throws InputError for unknown or dependent choices.
+// Indices of the named independent wheels (empty: automatic); throws UserError for unknown or dependent choices.
 std::vector<size_t> resolve_independent(const Spec& spec, const PlaneEquations& eq, const std::vector<std::string>& names);
 
 // The automatic choice: indices of the three wheels whose constraint rows are best conditioned.

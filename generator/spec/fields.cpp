@@ -50,7 +50,7 @@ std::string fmt_double(double v) {
 }
 
 void FieldReader::fail(const YAML::Node& node, const std::string& field, const std::string& message) const {
-  throw InputError(pos_of(node, file_), field, message);
+  throw UserError(pos_of(node, file_), field, message);
 }
 
 YAML::Node FieldReader::required(const YAML::Node& map, const std::string& key, const std::string& where) const {
@@ -172,16 +172,16 @@ double FieldReader::number(const ex& e, const SourcePos& pos, const std::string&
   } catch (const std::exception&) {
     std::ostringstream s;
     s << GiNaC::evalf(e.subs(values_));
-    throw InputError(pos, field, "expected a real number, the expression evaluates to " + s.str());
+    throw UserError(pos, field, "expected a real number, the expression evaluates to " + s.str());
   }
-  if (!(std::abs(v) <= 1e300)) throw InputError(pos, field, "expected a number of magnitude at most 1e300");
+  if (!(std::abs(v) <= 1e300)) throw UserError(pos, field, "expected a number of magnitude at most 1e300");
   return v;
 }
 
 void FieldReader::require_sign(const Quantity& q, bool strictly_positive) const {
   const double v = number(q.value, q.pos, q.field);
   if (strictly_positive ? !(v > 0) : !(v >= 0))
-    throw InputError(q.pos, q.field, std::string("expected a ") + (strictly_positive ? "positive" : "non-negative") +
+    throw UserError(q.pos, q.field, std::string("expected a ") + (strictly_positive ? "positive" : "non-negative") +
                                          " value, got " + fmt_double(v));
 }
 

@@ -179,12 +179,12 @@ class Reader : public FieldReader {
     try {
       root = YAML::Load(text);
     } catch (const YAML::ParserException& e) {
-      throw InputError({file_, e.mark.line + 1, e.mark.column + 1}, "", "YAML syntax error: " + e.msg);
+      throw UserError({file_, e.mark.line + 1, e.mark.column + 1}, "", "YAML syntax error: " + e.msg);
     }
     Spec spec;
     spec.file = file_;
     spec.text = text;
-    if (!root.IsMap()) throw InputError(pos_of(root, file_), "", "expected a mapping with keys name, surface, parameters, platform, wheels");
+    if (!root.IsMap()) throw UserError(pos_of(root, file_), "", "expected a mapping with keys name, surface, parameters, platform, wheels");
     read_surface(root, spec);
     if (spec.on_sphere()) {  // its own keys, reader and validation (sphere_spec.cpp)
       read_sphere_spec(*this, root, spec, [&] { read_parameters(root, spec); });
@@ -194,7 +194,7 @@ class Reader : public FieldReader {
     check_keys(root, "", {"name", "surface", "parameters", "platform", "wheels", "description", "chaplygin"});
     spec.name = string_field(required(root, "name", ""), "name");
     if (!is_identifier(spec.name))
-      throw InputError(pos_of(root["name"], file_), "name", "expected an identifier (letters, digits, _), got '" + spec.name + "'");
+      throw UserError(pos_of(root["name"], file_), "name", "expected an identifier (letters, digits, _), got '" + spec.name + "'");
     read_parameters(root, spec);
     read_plane_surface(root, spec);
     read_platform(required(root, "platform", ""), spec);
@@ -435,7 +435,7 @@ class Reader : public FieldReader {
     const double tr = sxx + syy, det = sxx * syy - sxy * sxy;
     const double lmin = tr / 2 - std::sqrt(std::max(tr * tr / 4 - det, 0.0));
     if (!(lmin > 1e-9 * tr))
-      throw InputError(spec.wheels_pos, "wheels",
+      throw UserError(spec.wheels_pos, "wheels",
                        "the wheel centres lie on one line: the platform cannot stand on them (its normal loads are "
                        "undetermined); expected wheels that span the plane");
   }
@@ -458,7 +458,7 @@ class Reader : public FieldReader {
       require_sign(w.inertia_diametral, false);
     }
     if (spec.wheels.size() < 3)
-      throw InputError(spec.wheels_pos, "wheels",
+      throw UserError(spec.wheels_pos, "wheels",
                        "expected at least 3 wheels (a plane vehicle needs three independent rolling constraints to be "
                        "controllable), got " + std::to_string(spec.wheels.size()));
     std::vector<WheelCentre> geo;
@@ -475,7 +475,7 @@ class Reader : public FieldReader {
         if (std::hypot(geo[j].x - geo[i].x, geo[j].y - geo[i].y) <= 1e-9 * std::max(size, 1e-300)) {
           const WheelSpec& w = spec.wheels[j];
           const std::string field = w.x.field.substr(0, w.x.field.rfind('['));
-          throw InputError(w.x.pos, field, "wheel '" + w.name + "' is at the same position as wheel '" + geo[i].name +
+          throw UserError(w.x.pos, field, "wheel '" + w.name + "' is at the same position as wheel '" + geo[i].name +
                                                "' (line " + std::to_string(spec.wheels[i].x.pos.line) +
                                                "): two wheels cannot touch the ground at one point; expected distinct positions");
         }
@@ -516,9 +516,9 @@ GiNaC::ex parse_spec_expression(const std::string& text, const std::vector<std::
   for (char& ch : spaced)
     if (std::isspace(static_cast<unsigned char>(ch))) ch = ' ';
   if (spaced.find_first_not_of(' ') == std::string::npos)
-    throw InputError(pos, field, "expected a number or an expression of parameters, got an empty value");
+    throw UserError(pos, field, "expected a number or an expression of parameters, got an empty value");
   if (const std::string limit = expression_limits(spaced); !limit.empty())
-    throw InputError(pos, field, limit + " in expression '" + spaced.substr(0, 80) + (spaced.size() > 80 ? "...'" : "'"));
+    throw UserError(pos, field, limit + " in expression '" + spaced.substr(0, 80) + (spaced.size() > 80 ? "...'" : "'"));
   GiNaC::symtab table;
   for (const auto& name : known) table[name] = sym(name);
   table["pi"] = GiNaC::Pi;
@@ -534,9 +534,9 @@ GiNaC::ex parse_spec_expression(const std::string& text, const std::vector<std::
       const std::string name = what.substr(q + 1, what.find('"', q + 1) - q - 1);
       std::string msg = "undefined parameter '" + name + "' in expression '" + spaced + "'";
       msg += known.empty() ? " (parameter values must be numbers)" : " (defined parameters: " + join(known, ", ") + ")";
-      throw InputError(pos, field, msg);
+      throw UserError(pos, field, msg);
     }
-    throw InputError(pos, field, "expected a number or an expression of parameters, could not parse '" + spaced + "'");
+    throw UserError(pos, field, "expected a number or an expression of parameters, could not parse '" + spaced + "'");
   }
 }
 
@@ -565,7 +565,7 @@ Spec parse_spec_string(const std::string& text, const std::string& filename) {
 
 Spec parse_spec_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path, 0, 0}, "", "cannot open the spec file");
+  if (!in) throw UserError({path, 0, 0}, "", "cannot open the spec file");
   std::stringstream ss;
   ss << in.rdbuf();
   return parse_spec_string(ss.str(), path);

@@ -9,7 +9,7 @@
 #include <variant>
 #include <vector>
 
-#include "spec/error.hpp"
+#include "omnigen/user_error.hpp"
 #include "omnigen/units.hpp"
 
 namespace omnigen {
@@ -150,13 +150,13 @@ struct Spec {
   GiNaC::lst parameter_symbols() const;
 };
 
-// Parse and validate. Throws InputError on any problem in the file. Whether the layout is controllable is the
+// Parse and validate. Throws UserError on any problem in the file. Whether the layout is controllable is the
 // next stage's question (check_controllable, analysis/controllability.hpp).
 Spec parse_spec_file(const std::string& path);
 Spec parse_spec_string(const std::string& text, const std::string& filename);
 
 // Parse one expression as the spec does ("rho + l", "45deg", "sqrt(2)/2"); `known` are the allowed names.
-// Decimal literals become exact rationals. Throws InputError naming `field` at `pos`.
+// Decimal literals become exact rationals. Throws UserError naming `field` at `pos`.
 GiNaC::ex parse_spec_expression(const std::string& text, const std::vector<std::string>& known, const SourcePos& pos,
                                 const std::string& field);
 

@@ -91,7 +91,7 @@ class SphereReader {
       for (int j = i + 1; j < 3; ++j) {
         const double a = num(t[i][j]), b = num(t[j][i]);
         if (std::abs(a - b) > 1e-12 * std::max({1.0, std::abs(a), std::abs(b)}))
-          throw InputError(t[j][i].pos, t[j][i].field, "the inertia tensor must be symmetric: [" + std::to_string(i) + "][" +
+          throw UserError(t[j][i].pos, t[j][i].field, "the inertia tensor must be symmetric: [" + std::to_string(i) + "][" +
                                                            std::to_string(j) + "] = " + fmt_double(a) + " but [" + std::to_string(j) +
                                                            "][" + std::to_string(i) + "] = " + fmt_double(b));
       }
@@ -145,7 +145,7 @@ class SphereReader {
       r_.require_sign(ws.radius, true);
       const double h = num(ws.radius);
       if (sp.inside && !(h < R))
-        throw InputError(ws.radius.pos, ws.radius.field, "a wheel inside the sphere needs radius h < R = " + fmt_double(R) + ", got " + fmt_double(h));
+        throw UserError(ws.radius.pos, ws.radius.field, "a wheel inside the sphere needs radius h < R = " + fmt_double(R) + ", got " + fmt_double(h));
       ws.position = vector3(r_.required(w, "position", where), where + ".position");
       ws.mass = r_.optional_quantity(w, "mass", where, 0);
       ws.inertia_axial = r_.quantity(r_.required(w, "inertia_axial", where), where + ".inertia_axial");
@@ -212,7 +212,7 @@ class SphereReader {
         ws.s_given = true;
         ws.s = r_.quantity(w["s"], where + ".s");
         if (std::abs(num(ws.s)) < 1e-12)
-          throw InputError(ws.s.pos, ws.s.field, "expected a non-zero s_i (the constraint is rate_i + (omega, rho_i)/(s_i h_i) = 0)");
+          throw UserError(ws.s.pos, ws.s.field, "expected a non-zero s_i (the constraint is rate_i + (omega, rho_i)/(s_i h_i) = 0)");
       }
       sp.wheels.push_back(ws);
     }
@@ -251,7 +251,7 @@ class SphereReader {
     }
     const Eigen::VectorXd sv = D.jacobiSvd().singularValues();
     if (sv.size() < 3 || !(sv(2) > 1e-9 * sv(0)))
-      throw InputError(sp.wheels_pos, "wheels",
+      throw UserError(sp.wheels_pos, "wheels",
                        "the contact directions r_i / |r_i| lie in one plane through the sphere's centre: the normal loads "
                        "cannot balance a force across that plane (they are undetermined); expected contacts that span 3-D");
   }

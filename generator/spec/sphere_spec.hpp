@@ -17,7 +17,7 @@
 namespace omnigen {
 
 // Reads everything of a sphere spec but the parameters (read_parameters does those, so that the plane and the
-// sphere share one parameter reader), then validates. Throws InputError.
+// sphere share one parameter reader), then validates. Throws UserError.
 void read_sphere_spec(const spec_detail::FieldReader& reader, const YAML::Node& root, Spec& spec,
                       const std::function<void()>& read_parameters);
 

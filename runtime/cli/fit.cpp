@@ -28,6 +28,8 @@
 
 namespace {
 
+using omnigen::UserError;
+
 const char* kFitUsage =
     "usage: omnisim fit --model M --log F.csv [--log F2.csv ...] [--map F.yaml] --free p1,p2,...|none\n"
     "                   [--validate F.csv ...] [--set k=v,...] [--segment SECONDS] [--max-iterations N]\n"
@@ -51,10 +53,6 @@ const char* kFitUsage =
     "  Progress: a line per iteration on stderr once the fit runs longer than 2 s (--progress: from the start,\n"
     "  --quiet: never).\n";
 
-
-struct Usage : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 std::vector<std::string> split(const std::string& s, char sep) {
   std::vector<std::string> out;
@@ -83,7 +81,7 @@ struct FitFlags {
 double number_flag(const std::string& v, bool positive, const std::string& error) {
   char* end = nullptr;
   const double x = std::strtod(v.c_str(), &end);
-  if (v.empty() || *end != '\0' || !(positive ? x > 0 : x >= 0) || !std::isfinite(x)) throw Usage(error + ", got '" + v + "'");
+  if (v.empty() || *end != '\0' || !(positive ? x > 0 : x >= 0) || !std::isfinite(x)) throw UserError(error + ", got '" + v + "'");
   return x;
 }
 
@@ -92,7 +90,7 @@ FitFlags parse_flags(const std::vector<std::string>& argv) {
   for (size_t i = 0; i < argv.size(); ++i) {
     const std::string& a = argv[i];
     auto value = [&]() -> std::string {
-      if (i + 1 >= argv.size()) throw Usage("option '" + a + "' expects a value");
+      if (i + 1 >= argv.size()) throw UserError("option '" + a + "' expects a value");
       return argv[++i];
     };
     if (a == "--model") f.model = value();
@@ -113,25 +111,19 @@ FitFlags parse_flags(const std::vector<std::string>& argv) {
     else if (a == "--save-predictions") f.save_dir = value();
     else if (a == "--inputs-from") f.inputs_from = number_flag(value(), false, "--inputs-from expects a non-negative time in seconds");
     else if (a == "--help" || a == "-h") return f.help = true, f;
-    else throw Usage("unknown option '" + a + "'");
+    else throw UserError("unknown option '" + a + "'");
   }
   return f;
 }
 
 // The flags each on their own, before anything is read.
 void check_flags(const FitFlags& f) {
-  if (f.model.empty()) throw Usage("fit expects --model M");
-  if (f.logs.empty()) throw Usage("fit expects at least one --log F.csv");
-  if (f.progress && f.quiet) throw Usage("--progress and --quiet exclude each other");
+  if (f.model.empty()) throw UserError("fit expects --model M");
+  if (f.logs.empty()) throw UserError("fit expects at least one --log F.csv");
+  if (f.progress && f.quiet) throw UserError("--progress and --quiet exclude each other");
   if (!f.save_dir.empty() && !std::filesystem::is_directory(f.save_dir))
-    throw Usage("--save-predictions: '" + f.save_dir + "' is not an existing folder");
-  if (!f.plot.empty()) {
-    try {
-      omnisim::check_plot_path(f.plot);
-    } catch (const omnisim::BadInput& e) {
-      throw Usage(e.what());
-    }
-  }
+    throw UserError("--save-predictions: '" + f.save_dir + "' is not an existing folder");
+  if (!f.plot.empty()) omnisim::check_plot_path(f.plot);
 }
 
 // A compiled-in model or a spec path (derived, compiled and cached), in quasi-velocities: the regressor and the
@@ -139,7 +131,7 @@ void check_flags(const FitFlags& f) {
 const omnigen::AnyModel& fit_model(const std::string& name) {
   const omnigen::AnyModel& m = omnisim::model_named(name, "quasi");
   if (!m.regressor || !m.jac_p || m.surface != "plane")
-    throw Usage("model '" + name + "' has no inertial-parameter regressor: fit takes a vehicle on the plane");
+    throw UserError("model '" + name + "' has no inertial-parameter regressor: fit takes a vehicle on the plane");
   return m;
 }
 
@@ -151,7 +143,7 @@ omnigen::FitRequest request_of(FitFlags& f, const omnigen::AnyModel& m) {
   if (mapped) mapping = omnigen::read_mapping(f.map_file, m);
   const omnigen::LogMapping::FitDefaults& fd = mapping.fit;
   if (!f.free_given && fd.has_free) f.free = fd.free.empty() ? std::vector<std::string>{"none"} : fd.free;
-  if (f.free.empty()) throw Usage("fit expects --free p1,p2,... (the parameters to estimate) or --free none (or a mapping whose fit: block has free)");
+  if (f.free.empty()) throw UserError("fit expects --free p1,p2,... (the parameters to estimate) or --free none (or a mapping whose fit: block has free)");
   if (f.free.size() == 1 && f.free[0] == "none") f.free.clear();
   if (!f.robust_given && fd.has_robust) f.huber = fd.robust ? 3 : 0;
   if (!f.segment_given && fd.has_segment) f.segment = fd.segment;
@@ -161,14 +153,14 @@ omnigen::FitRequest request_of(FitFlags& f, const omnigen::AnyModel& m) {
   for (const auto& kv : f.sets) {
     const auto eq = kv.find('=');
     const int k = eq == std::string::npos ? -1 : m.param(kv.substr(0, eq));
-    if (k < 0) throw Usage("--set: expected name=value with a parameter of " + m.name + ", got '" + kv + "'");
+    if (k < 0) throw UserError("--set: expected name=value with a parameter of " + m.name + ", got '" + kv + "'");
     rq.reference[static_cast<size_t>(k)] = std::stod(kv.substr(eq + 1));
   }
   for (const auto& name : f.free)
     if (m.param(name) < 0) {
       std::string p;
       for (const auto& n : m.param_names) p += (p.empty() ? "" : ", ") + n;
-      throw Usage("--free: unknown parameter '" + name + "' (parameters of " + m.name + ": " + p + ")");
+      throw UserError("--free: unknown parameter '" + name + "' (parameters of " + m.name + ": " + p + ")");
     }
   rq.free = f.free;
   for (const auto& file : f.logs) rq.logs.push_back(omnigen::read_fit_log(file, m, mapped ? &mapping : nullptr));
@@ -294,17 +286,8 @@ int cmd_fit(const std::vector<std::string>& argv) {
     std::cout << (flags.json ? report.json() : for_terminal(report.text())) << std::flush;
     write_outputs(flags, request, report);
     return report_hints(m, request, report.result);
-  } catch (const Usage& e) {
-    std::cerr << "omnisim fit: error: " << for_terminal(e.what()) << "\n" << kFitUsage;
-    return 2;
-  } catch (const omnisim::BadInput& e) {  // a bad spec path: omnigen's file:line:column message
-    std::cerr << "omnisim fit: " << for_terminal(e.what()) << "\n";
-    return 2;
-  } catch (const omnigen::CsvError& e) {
-    std::cerr << for_terminal(e.what()) << "\n";
-    return 2;
-  } catch (const omnigen::LogError& e) {
-    std::cerr << for_terminal(e.what()) << "\n";
+  } catch (const UserError& e) {  // the flags, a spec path, a log, a mapping: file:line:column when in a file
+    std::cerr << for_terminal(e.report("omnisim fit")) << "\n";
     return 2;
   } catch (const std::invalid_argument& e) {
     std::cerr << "omnisim fit: error: " << for_terminal(e.what()) << "\n";

@@ -21,25 +21,21 @@ const std::vector<std::string> kFormalisms = {"quasi", "chaplygin", "pseudoinver
 
 const AnyModel& model_named(const std::string& name, const std::string& formalism) {
   if (std::find(kFormalisms.begin(), kFormalisms.end(), formalism) == kFormalisms.end())
-    throw BadInput("--formalism expects one of: " + join(kFormalisms) + "; got '" + formalism + "'");
+    throw UserError("--formalism expects one of: " + join(kFormalisms) + "; got '" + formalism + "'");
   if (is_path(name)) {
-    try {
-      return omnigen::load_spec_model(name, *omnigen::parse_formalism(formalism));
-    } catch (const omnigen::InputError& e) {
-      throw BadInput(e.what());
-    }
+    return omnigen::load_spec_model(name, *omnigen::parse_formalism(formalism));
   }
   std::vector<std::string> names;
   for (const auto& m : omnigen::bundled_models()) {
     if (m.spec == name && m.formalism == formalism) return m;
     if (names.empty() || names.back() != m.spec) names.push_back(m.spec);
   }
-  throw BadInput("unknown model '" + name + "' (compiled-in models: " + join(names) +
+  throw UserError("unknown model '" + name + "' (compiled-in models: " + join(names) +
                  "; or give the path of a spec, e.g. specs/kiwi3.yaml)");
 }
 
 const AnyModel& find_model(const Options& o) {
-  if (!o.count("--model")) throw BadInput("missing --model M (a compiled-in model, see omnisim list, or a spec path)");
+  if (!o.count("--model")) throw UserError("missing --model M (a compiled-in model, see omnisim list, or a spec path)");
   return model_named(o.at("--model"), o.count("--formalism") ? o.at("--formalism") : "quasi");
 }
 
@@ -60,7 +56,7 @@ std::vector<double> state_from(const AnyModel& m, const std::vector<double>& c, 
   if (z.isZero()) return x;
   for (const auto& [k, v] : pairs(list, option))
     if (k.rfind("rate_", 0) == 0)
-      throw BadInput(option + ": give the body velocities (v1, v2, omega) or the wheel rates, not both ('" + k + "')");
+      throw UserError(option + ": give the body velocities (v1, v2, omega) or the wheel rates, not both ('" + k + "')");
   return omnigen::state_from_body(m, c, x.data(), z.data());
 }
 

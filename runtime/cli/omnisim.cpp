@@ -203,20 +203,20 @@ SimulateRequest simulate_request(const Options& o) {
   times(o, "simulate", t_end, dt);
   const std::string method = o.count("--method") ? o.at("--method") : "dopri5";
   if (method != "dopri5" && method != "rk4" && method != "ros2")
-    throw BadInput("--method expects dopri5, rk4 or ros2, got '" + method + "'");
+    throw UserError("--method expects dopri5, rk4 or ros2, got '" + method + "'");
   const std::string hold = o.count("--hold") ? o.at("--hold") : "zoh";
-  if (hold != "zoh" && hold != "linear") throw BadInput("--hold expects zoh or linear, got '" + hold + "'");
-  if (o.count("--hold") && !o.count("--input-csv")) throw BadInput("--hold applies to --input-csv only");
+  if (hold != "zoh" && hold != "linear") throw UserError("--hold expects zoh or linear, got '" + hold + "'");
+  if (o.count("--hold") && !o.count("--input-csv")) throw UserError("--hold applies to --input-csv only");
   if (o.count("--plot")) check_plot_path(o.at("--plot"));
-  if (o.count("--rtol") && method == "rk4") throw BadInput("--rtol applies to dopri5 and ros2; rk4 takes fixed steps of --dt");
+  if (o.count("--rtol") && method == "rk4") throw UserError("--rtol applies to dopri5 and ros2; rk4 takes fixed steps of --dt");
   Setup s = setup(o, "--init");
   const AnyModel& m = *s.model;
   const bool ros = o.count("--ros-names") > 0;
   if (ros && m.surface != "plane")
-    throw BadInput("--ros-names: odometry columns (pose x, y, yaw; twist in the body frame) are for a vehicle on the plane; " + m.name +
+    throw UserError("--ros-names: odometry columns (pose x, y, yaw; twist in the body frame) are for a vehicle on the plane; " + m.name +
                    " rolls on a sphere");
   const double rtol = o.count("--rtol") ? number(o.at("--rtol"), "--rtol") : (method == "ros2" ? 1e-8 : 1e-10);
-  if (!(rtol >= 1e-14 && rtol < 1)) throw BadInput("--rtol: expected a tolerance in [1e-14, 1), got " + o.at("--rtol"));
+  if (!(rtol >= 1e-14 && rtol < 1)) throw UserError("--rtol: expected a tolerance in [1e-14, 1), got " + o.at("--rtol"));
   return {t_end, dt, method, hold, std::move(s), ros, rtol};
 }
 
@@ -361,30 +361,30 @@ int cmd_simulate(const std::vector<std::string>& argv) {
 // --duration T or --speed v of a built-in path (Eq. 4.6/4.7 take 1 s): the path run in T seconds, or in the time
 // its reference point needs at the mean speed v (T = length / v). Printed on stderr when given.
 PoseTrajectory with_duration(const Options& o, const PoseTrajectory& path, const std::string& kind) {
-  if (o.count("--duration") && o.count("--speed")) throw BadInput("--duration and --speed exclude each other (the speed sets the duration)");
+  if (o.count("--duration") && o.count("--speed")) throw UserError("--duration and --speed exclude each other (the speed sets the duration)");
   double T = 1;
   if (o.count("--duration")) {
     const std::string& text = o.at("--duration");
     try {
       T = number(text, "--duration");
-    } catch (const BadInput&) {
+    } catch (const UserError&) {
       T = -1;
     }
-    if (!(T > 0) || T > 1e6) throw BadInput("--duration: expected the path's duration in seconds, a number in (0, 1e6], got '" + text + "'");
+    if (!(T > 0) || T > 1e6) throw UserError("--duration: expected the path's duration in seconds, a number in (0, 1e6], got '" + text + "'");
     std::cerr << "plan: " << kind << " in " << fmt(T) << " s\n";
   } else if (o.count("--speed")) {
     const std::string& text = o.at("--speed");
     double v = -1;
     try {
       v = number(text, "--speed");
-    } catch (const BadInput&) {
+    } catch (const UserError&) {
     }
-    if (!(v > 0)) throw BadInput("--speed: expected the mean speed of the reference point along the path in m/s, a positive number, got '" + text + "'");
+    if (!(v > 0)) throw UserError("--speed: expected the mean speed of the reference point along the path in m/s, a positive number, got '" + text + "'");
     const double length = path_length(path, 1.0);
     if (!(length > 1e-12))
-      throw BadInput("--speed: the " + kind + " path does not move the reference point (l0 = 0: a turn on the spot); give --duration instead");
+      throw UserError("--speed: the " + kind + " path does not move the reference point (l0 = 0: a turn on the spot); give --duration instead");
     T = length / v;
-    if (T > 1e6) throw BadInput("--speed " + text + ": the path would take " + fmt(T) + " s; expected at most 1e6 s");
+    if (T > 1e6) throw UserError("--speed " + text + ": the path would take " + fmt(T) + " s; expected at most 1e6 s");
     std::cerr << "plan: " << kind << " in " << fmt(T) << " s (" << fmt(length) << " m at a mean " << text << " m/s)\n";
   }
   return T == 1 ? path : time_scaled(path, T);
@@ -408,21 +408,21 @@ PoseTrajectory trajectory(const Options& o, std::vector<std::pair<std::string, d
     else {
       std::vector<std::string> valid = names;
       if (track) valid.insert(valid.end(), {"kp", "kd"});
-      throw BadInput("--set: unknown name '" + k + "' for --trajectory " + kind + " (expected one of: " + join(valid) + ")");
+      throw UserError("--set: unknown name '" + k + "' for --trajectory " + kind + " (expected one of: " + join(valid) + ")");
     }
   }
   last_time = 1e300;
   if (!csv) {
-    if (kind == "sine" && !(v[1] > 0)) throw BadInput("--set l0: expected a positive period length");
+    if (kind == "sine" && !(v[1] > 0)) throw UserError("--set l0: expected a positive period length");
     const PoseTrajectory path = kind == "line-rotate" ? line_rotate(v[0], v[1]) : sine(v[0], v[1]);
     return with_duration(o, path, kind);
   }
   if (o.count("--duration") || o.count("--speed"))
-    throw BadInput(std::string(o.count("--duration") ? "--duration" : "--speed") +
+    throw UserError(std::string(o.count("--duration") ? "--duration" : "--speed") +
                    " applies to line-rotate and sine; a CSV of poses has its own times");
   if (!(kind.size() > 4 && kind.compare(kind.size() - 4, 4, ".csv") == 0))
-    throw BadInput("--trajectory expects line-rotate, sine or a CSV file of poses (t, x, y, phi), got '" + kind + "'");
-  if (v[0] < 0) throw BadInput("--set smooth: expected alpha >= 0");
+    throw UserError("--trajectory expects line-rotate, sine or a CSV file of poses (t, x, y, phi), got '" + kind + "'");
+  if (v[0] < 0) throw UserError("--set smooth: expected alpha >= 0");
   const CsvTable table = read_csv(kind);
   for (const char* need : {"t", "x", "y", "phi"}) (void)table.column(need);
   last_time = table.column("t").back();
@@ -437,9 +437,9 @@ std::vector<double> plan_weights(const Options& o, const AnyModel& m) {
   weights.assign(static_cast<size_t>(m.nu), 1.0);
   assign(o.at("--weights"), m.input_names, weights, "--weights");
   for (size_t i = 0; i < weights.size(); ++i)
-    if (!(weights[i] > 0)) throw BadInput("--weights " + m.input_names[i] + ": expected a positive weight");
+    if (!(weights[i] > 0)) throw UserError("--weights " + m.input_names[i] + ": expected a positive weight");
   if (m.nx - 3 >= m.nu)
-    throw BadInput("--weights: the " + m.formalism + " model has as many velocity equations as torques, so its torques "
+    throw UserError("--weights: the " + m.formalism + " model has as many velocity equations as torques, so its torques "
                    "are unique and weights do not apply");
   return weights;
 }
@@ -455,7 +455,7 @@ std::string scale_to_utilisation(const Options& o, const AnyModel& m, const std:
   try {
     ts = time_scale(m, c, traj, t_end, opt);
   } catch (const TimeScalingError& e) {
-    throw BadInput("--max-utilisation " + o.at("--max-utilisation") + ": " + e.what());
+    throw UserError("--max-utilisation " + o.at("--max-utilisation") + ": " + e.what());
   }
   traj = scaled_trajectory(traj, ts);
   const std::string note = ts.unchanged ? "time scaling: the original timing already keeps every wheel at utilisation <= " +
@@ -557,9 +557,9 @@ int cmd_plan(const std::vector<std::string>& argv) {
   times(o, "plan", t_end, dt);
   const double max_util = o.count("--max-utilisation") ? number(o.at("--max-utilisation"), "--max-utilisation") : 0.0;
   if (o.count("--max-utilisation") && !(max_util > 0))
-    throw BadInput("--max-utilisation: expected a positive limit on |F| / (mu N), got '" + o.at("--max-utilisation") + "'");
-  if (!o.count("--trajectory")) throw BadInput("plan expects --trajectory line-rotate|sine|F.csv");
-  if (o.count("--init") && !o.count("--track")) throw BadInput("--init applies to plan --track only");
+    throw UserError("--max-utilisation: expected a positive limit on |F| / (mu N), got '" + o.at("--max-utilisation") + "'");
+  if (!o.count("--trajectory")) throw UserError("plan expects --trajectory line-rotate|sine|F.csv");
+  if (o.count("--init") && !o.count("--track")) throw UserError("--init applies to plan --track only");
   if (o.count("--plot")) check_plot_path(o.at("--plot"));
   Setup s = setup(o, "--no-state");
   const AnyModel& m = *s.model;
@@ -569,7 +569,7 @@ int cmd_plan(const std::vector<std::string>& argv) {
   PoseTrajectory traj = trajectory(o, extra, last_time);
   const std::vector<double> weights = plan_weights(o, m);
   if (t_end > last_time * (1 + 1e-12))
-    throw BadInput("--t-end " + fmt(t_end) + " is after the trajectory's last time " + fmt(last_time));
+    throw UserError("--t-end " + fmt(t_end) + " is after the trajectory's last time " + fmt(last_time));
   const std::string scaled_note =
       o.count("--max-utilisation") ? scale_to_utilisation(o, m, s.c, weights, max_util, traj, t_end, dt) : std::string();
 
@@ -603,8 +603,9 @@ int cmd_list() {
 
 int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
+  const std::string program = args.empty() || args[0].empty() || args[0][0] == '-' ? "omnisim" : "omnisim " + args[0];
   try {
-    if (args.empty()) throw BadInput("missing command (omnisim --help lists them)");
+    if (args.empty()) throw UserError("missing command (omnisim --help lists them)");
     const std::vector<std::string> rest(args.begin() + 1, args.end());
     const bool help = std::find(rest.begin(), rest.end(), "--help") != rest.end();
     if (args[0] == "--help" || args[0] == "-h") return std::cout << kUsage, 0;
@@ -615,12 +616,9 @@ int main(int argc, char** argv) {
     if (args[0] == "plan") return help ? (std::cout << kPlanUsage << kModelHelp, 0) : cmd_plan(rest);
     if (args[0] == "fit") return cmd_fit(rest);
     if (args[0] == "slip") return cmd_slip(rest);
-    throw BadInput("unknown command '" + args[0] + "' (omnisim --help lists them)");
-  } catch (const BadInput& e) {  // messages quote file names, log headers and options: escaped for the terminal
-    std::cerr << "omnisim: " << safe_text::for_terminal(e.what()) << "\n";
-    return 2;
-  } catch (const CsvError& e) {
-    std::cerr << "omnisim: " << safe_text::for_terminal(e.what()) << "\n";
+    throw UserError("unknown command '" + args[0] + "' (omnisim --help lists them)");
+  } catch (const UserError& e) {  // messages quote file names, log headers and options: escaped for the terminal
+    std::cerr << safe_text::for_terminal(e.report(program)) << "\n";
     return 2;
   } catch (const IntegrationError& e) {
     std::cerr << "omnisim: " << safe_text::for_terminal(e.what()) << "\n";

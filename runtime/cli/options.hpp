@@ -1,4 +1,4 @@
-// omnisim's command-line helpers: options, numbers and name=value lists, each failing with BadInput (exit 2).
+// omnisim's command-line helpers: options, numbers and name=value lists, each failing with UserError (exit 2).
 #pragma once
 
 #include <algorithm>
@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
+#include "omnigen/user_error.hpp"
+
 namespace omnisim {
 
-struct BadInput : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using omnigen::UserError;
 
 using Options = std::map<std::string, std::string>;
 
@@ -27,8 +27,8 @@ inline Options options(const std::vector<std::string>& argv, const std::vector<s
       o[a].assign(1, '1');  // assign, not = "1": g++ 12 -Wrestrict false positive
       continue;
     }
-    if (a.size() < 2 || a[0] != '-') throw BadInput("unexpected argument '" + a + "'");
-    if (i + 1 >= argv.size()) throw BadInput("option " + a + " expects a value");
+    if (a.size() < 2 || a[0] != '-') throw UserError("unexpected argument '" + a + "'");
+    if (i + 1 >= argv.size()) throw UserError("option " + a + " expects a value");
     o[a] = argv[++i];
   }
   return o;
@@ -36,7 +36,7 @@ inline Options options(const std::vector<std::string>& argv, const std::vector<s
 
 inline void require_known(const Options& o, const std::vector<std::string>& known) {
   for (const auto& [k, v] : o)
-    if (std::find(known.begin(), known.end(), k) == known.end()) throw BadInput("unknown option '" + k + "'");
+    if (std::find(known.begin(), known.end(), k) == known.end()) throw UserError("unknown option '" + k + "'");
 }
 
 inline double number(const std::string& s, const std::string& what) {
@@ -47,7 +47,7 @@ inline double number(const std::string& s, const std::string& what) {
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used != s.size() || s.empty() || !std::isfinite(v)) throw BadInput(what + ": expected a finite number, got '" + s + "'");
+  if (used != s.size() || s.empty() || !std::isfinite(v)) throw UserError(what + ": expected a finite number, got '" + s + "'");
   return v;
 }
 
@@ -65,7 +65,7 @@ inline std::vector<std::pair<std::string, double>> pairs(const std::string& list
   while (std::getline(ss, item, ',')) {
     if (item.empty()) continue;
     const auto eq = item.find('=');
-    if (eq == std::string::npos) throw BadInput(option + ": expected name=value, got '" + item + "'");
+    if (eq == std::string::npos) throw UserError(option + ": expected name=value, got '" + item + "'");
     out.emplace_back(item.substr(0, eq), number(item.substr(eq + 1), option + " " + item.substr(0, eq)));
   }
   return out;
@@ -76,7 +76,7 @@ inline void assign(const std::string& list, const std::vector<std::string>& name
                    const std::string& option) {
   for (const auto& [k, v] : pairs(list, option)) {
     const auto it = std::find(names.begin(), names.end(), k);
-    if (it == names.end()) throw BadInput(option + ": unknown name '" + k + "' (expected one of: " + join(names) + ")");
+    if (it == names.end()) throw UserError(option + ": unknown name '" + k + "' (expected one of: " + join(names) + ")");
     values[static_cast<size_t>(it - names.begin())] = v;
   }
 }
@@ -89,13 +89,13 @@ inline std::string fmt(double v) {
 
 // --t-end and --dt, checked: the output times are 0, dt, ..., t_end, so t_end must be a whole number of steps.
 inline void times(const Options& o, const std::string& command, double& t_end, double& dt) {
-  if (!o.count("--t-end") || !o.count("--dt")) throw BadInput(command + " expects --t-end T and --dt D");
+  if (!o.count("--t-end") || !o.count("--dt")) throw UserError(command + " expects --t-end T and --dt D");
   t_end = number(o.at("--t-end"), "--t-end"), dt = number(o.at("--dt"), "--dt");
-  if (!(t_end > 0) || !(dt > 0) || dt > t_end) throw BadInput("expected 0 < --dt <= --t-end");
-  if (t_end / dt > 1e7) throw BadInput("--t-end / --dt asks for more than 1e7 output rows");
+  if (!(t_end > 0) || !(dt > 0) || dt > t_end) throw UserError("expected 0 < --dt <= --t-end");
+  if (t_end / dt > 1e7) throw UserError("--t-end / --dt asks for more than 1e7 output rows");
   const double steps = t_end / dt;
   if (std::abs(steps - std::round(steps)) > 1e-9 * steps)
-    throw BadInput("--t-end " + o.at("--t-end") + " is not a whole number of --dt " + o.at("--dt") + " steps");
+    throw UserError("--t-end " + o.at("--t-end") + " is not a whole number of --dt " + o.at("--dt") + " steps");
 }
 
 // 0, dt, ..., t_end with the last one exactly t_end (k t_end / n, not k dt, which can overshoot by rounding).

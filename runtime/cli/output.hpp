@@ -29,7 +29,7 @@ class CsvOutput {
     try {
       file_.emplace(to);
     } catch (const std::runtime_error&) {
-      throw BadInput("-o: cannot write '" + (target_.empty() ? omnigen::AtomicFile::temporary_for(to).string() : target_) +
+      throw UserError("-o: cannot write '" + (target_.empty() ? omnigen::AtomicFile::temporary_for(to).string() : target_) +
                      "' (does its folder exist?)");
     }
   }
@@ -56,7 +56,7 @@ class CsvOutput {
     try {
       file_->close();
     } catch (const std::runtime_error&) {
-      throw BadInput("-o: cannot write '" + target_ + "'");
+      throw UserError("-o: cannot write '" + target_ + "'");
     }
     const std::string rows = file_->temporary().string();
     if (!plot_.empty()) plot_csv(rows, columns_, plot_, title_);
@@ -68,7 +68,7 @@ class CsvOutput {
     try {
       file_->commit();
     } catch (const std::runtime_error& e) {
-      throw BadInput(std::string("-o: ") + e.what());
+      throw UserError(std::string("-o: ") + e.what());
     }
   }
 

@@ -120,7 +120,7 @@ void render(const std::string& out, int rows, int cols, const std::string& title
   if (!ec) std::filesystem::rename(tmp, out, ec);
   if (ec) {
     std::filesystem::remove(tmp);
-    throw BadInput("--plot: cannot write '" + out + "': " + ec.message());
+    throw UserError("--plot: cannot write '" + out + "': " + ec.message());
   }
 }
 
@@ -128,9 +128,9 @@ void render(const std::string& out, int rows, int cols, const std::string& title
 
 void check_plot_path(const std::string& out) {
   if (!ends_with(out, ".png") && !ends_with(out, ".svg"))
-    throw BadInput("--plot expects a file name ending in .png or .svg, got '" + out + "'");
+    throw UserError("--plot expects a file name ending in .png or .svg, got '" + out + "'");
   const auto dir = std::filesystem::absolute(out).parent_path();
-  if (!std::filesystem::is_directory(dir)) throw BadInput("--plot: the folder '" + dir.string() + "' does not exist");
+  if (!std::filesystem::is_directory(dir)) throw UserError("--plot: the folder '" + dir.string() + "' does not exist");
 }
 
 void plot_csv(const std::string& csv, const std::vector<std::string>& columns, const std::string& out,

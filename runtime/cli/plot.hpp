@@ -7,7 +7,7 @@
 
 namespace omnisim {
 
-// Draws the CSV at `csv` (header `columns`) into `out` (.png or .svg), written atomically; throws BadInput for
+// Draws the CSV at `csv` (header `columns`) into `out` (.png or .svg), written atomically; throws UserError for
 // an unknown extension, std::runtime_error when gnuplot fails.
 void plot_csv(const std::string& csv, const std::vector<std::string>& columns, const std::string& out,
               const std::string& title);

@@ -28,9 +28,7 @@ const char* kSlipUsage =
     "  no-slip kinematics of M at its spec parameters) against the travel of the logged pose read through\n"
     "  POSE.yaml (x, y, phi: a camera, motion capture); slip = 1 - pose travel / wheel travel.\n";
 
-struct SlipUsage : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using omnigen::UserError;
 
 struct RunSlip {
   double wheel_travel = 0, pose_travel = 0, wheel_turn = 0, pose_turn = 0, duration = 0;
@@ -84,7 +82,7 @@ int cmd_slip(const std::vector<std::string>& argv) {
     for (size_t i = 0; i < argv.size(); ++i) {
       const std::string& a = argv[i];
       auto value = [&]() -> std::string {
-        if (i + 1 >= argv.size()) throw SlipUsage("option '" + a + "' expects a value");
+        if (i + 1 >= argv.size()) throw UserError("option '" + a + "' expects a value");
         return argv[++i];
       };
       if (a == "--model") model = value();
@@ -93,12 +91,12 @@ int cmd_slip(const std::vector<std::string>& argv) {
       else if (a == "--pose-map") pose_file = value();
       else if (a == "--json") json = true;
       else if (a == "--help" || a == "-h") return std::cout << kSlipUsage, 0;
-      else throw SlipUsage("unknown option '" + a + "'");
+      else throw UserError("unknown option '" + a + "'");
     }
     if (model.empty() || logs.empty() || map_file.empty() || pose_file.empty())
-      throw SlipUsage("slip expects --model, at least one --log, --map and --pose-map");
+      throw UserError("slip expects --model, at least one --log, --map and --pose-map");
     const omnigen::AnyModel& m = omnisim::model_named(model, "quasi");
-    if (m.surface != "plane" || !m.wheel_rates) throw SlipUsage("model '" + model + "' is not a vehicle on the plane");
+    if (m.surface != "plane" || !m.wheel_rates) throw UserError("model '" + model + "' is not a vehicle on the plane");
     const omnigen::LogMapping wheel_map = omnigen::read_mapping(map_file, m), pose_map = omnigen::read_mapping(pose_file, m);
     nlohmann::ordered_json j = nlohmann::ordered_json::array();
     std::ostringstream o;
@@ -115,17 +113,8 @@ int cmd_slip(const std::vector<std::string>& argv) {
     if (json) std::cout << j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
     else std::cout << omnigen::safe_text::for_terminal(o.str());
     return 0;
-  } catch (const SlipUsage& e) {
-    std::cerr << "omnisim slip: error: " << omnigen::safe_text::for_terminal(e.what()) << "\n" << kSlipUsage;
-    return 2;
-  } catch (const omnisim::BadInput& e) {
-    std::cerr << "omnisim slip: " << omnigen::safe_text::for_terminal(e.what()) << "\n";
-    return 2;
-  } catch (const omnigen::CsvError& e) {
-    std::cerr << omnigen::safe_text::for_terminal(e.what()) << "\n";
-    return 2;
-  } catch (const omnigen::LogError& e) {
-    std::cerr << omnigen::safe_text::for_terminal(e.what()) << "\n";
+  } catch (const UserError& e) {  // the flags, a spec path, a log, a mapping: file:line:column when in a file
+    std::cerr << omnigen::safe_text::for_terminal(e.report("omnisim slip")) << "\n";
     return 2;
   } catch (const std::invalid_argument& e) {
     std::cerr << "omnisim slip: error: " << omnigen::safe_text::for_terminal(e.what()) << "\n";

@@ -13,19 +13,19 @@ using omnigen::AnyModel;
 
 int plan_on_sphere(const Options& o, const AnyModel& m, const std::vector<double>& c, double t_end, double dt) {
   if (o.at("--trajectory") != "turn")
-    throw BadInput("--trajectory: a sphere model plans a turn about a body axis, --trajectory turn (--set psi0, e1, e2, e3, "
+    throw UserError("--trajectory: a sphere model plans a turn about a body axis, --trajectory turn (--set psi0, e1, e2, e3, "
                    "gamma1, gamma2, gamma3); got '" + o.at("--trajectory") + "'");
-  if (o.count("--track")) throw BadInput("--track: closed-loop tracking is for plane models; on a sphere plan gives the open-loop inputs");
-  if (o.count("--weights")) throw BadInput("--weights: not for a sphere model (its inputs are the minimum-norm axle torques)");
+  if (o.count("--track")) throw UserError("--track: closed-loop tracking is for plane models; on a sphere plan gives the open-loop inputs");
+  if (o.count("--weights")) throw UserError("--weights: not for a sphere model (its inputs are the minimum-norm axle torques)");
   if (o.count("--max-utilisation"))
-    throw BadInput("--max-utilisation: time scaling is for plane models (docs/contact.md); on a sphere plan reports the "
+    throw UserError("--max-utilisation: time scaling is for plane models (docs/contact.md); on a sphere plan reports the "
                    "turn's contact forces, loads and utilisation as timed");
   // Turn by psi0 (default one revolution) about body axis e (default 3), starting with the vertical gamma0.
   const std::vector<std::string> names = {"psi0", "e1", "e2", "e3", "gamma1", "gamma2", "gamma3"};
   std::vector<double> v = {2 * 3.14159265358979323846, 0, 0, 1, 0, 0, 1};
   if (o.count("--set")) assign(o.at("--set"), names, v, "--set");
-  if (v[1] == 0 && v[2] == 0 && v[3] == 0) throw BadInput("--set e1, e2, e3: the axis of the turn must be non-zero");
-  if (v[4] == 0 && v[5] == 0 && v[6] == 0) throw BadInput("--set gamma1, gamma2, gamma3: the initial vertical must be non-zero");
+  if (v[1] == 0 && v[2] == 0 && v[3] == 0) throw UserError("--set e1, e2, e3: the axis of the turn must be non-zero");
+  if (v[4] == 0 && v[5] == 0 && v[6] == 0) throw UserError("--set gamma1, gamma2, gamma3: the initial vertical must be non-zero");
   const auto turn = omnigen::sphere_turn({v[1], v[2], v[3]}, v[0], {v[4], v[5], v[6]});
   const int qi = omnigen::quaternion_index(m);
 

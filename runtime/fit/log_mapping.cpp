@@ -13,9 +13,15 @@ namespace omnigen {
 
 namespace fitio {
 
-std::string where(const std::string& file, const YAML::Node& n) {
+SourcePos at(const std::string& file, const YAML::Node& n) {
   const YAML::Mark mk = n.Mark();
-  return file + ":" + std::to_string(mk.line + 1) + ":" + std::to_string(mk.column + 1) + ": error: ";
+  return {file, mk.line + 1, mk.column + 1};
+}
+
+// "map.yaml:5:20", for a message about a log that points back at the mapping.
+std::string where(const std::string& file, const YAML::Node& n) {
+  const SourcePos p = at(file, n);
+  return p.file + ":" + std::to_string(p.line) + ":" + std::to_string(p.column);
 }
 
 }  // namespace fitio
@@ -52,11 +58,11 @@ YAML::Node MappingReader::load() {
   try {
     root = YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {
-    throw LogError(path + ": error: cannot open the mapping file");
+    throw UserError({path}, "cannot open the mapping file");
   } catch (const YAML::ParserException& e) {
-    throw LogError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) + ": error: YAML syntax error: " + e.msg);
+    throw UserError({path, e.mark.line + 1, e.mark.column + 1}, "YAML syntax error: " + e.msg);
   }
-  if (!root.IsMap()) throw LogError(path + ": error: expected a mapping with keys time, columns");
+  if (!root.IsMap()) throw UserError({path}, "expected a mapping with keys time, columns");
   return root;
 }
 
@@ -73,8 +79,8 @@ void MappingReader::key(const std::string& k, const YAML::Node& name, const YAML
   else if (k == "missing") read_missing(v);
   else if (k == "fit") read_fit_defaults(v);
   else if (k != "description")
-    throw LogError(fitio::where(path, name) + "field '" + k +
-                   "': unknown key (valid keys: time, columns, delimiter, header_rows, names_row, units_row, max_gap, non_increasing_times, missing, fit, description)");
+    throw UserError(fitio::at(path, name), k,
+                   "unknown key (valid keys: time, columns, delimiter, header_rows, names_row, units_row, max_gap, non_increasing_times, missing, fit, description)");
 }
 
 // A column: its name, or {column, unit, scale, offset, sign_from, missing_when}.
@@ -84,16 +90,16 @@ void MappingReader::read_column(const YAML::Node& n, const std::string& target, 
     c.column = n.Scalar();
     return;
   }
-  if (!n.IsMap()) throw LogError(fitio::where(path, n) + "field '" + field + "': expected a column name or {column, unit, scale, offset}");
+  if (!n.IsMap()) throw UserError(fitio::at(path, n), field, "expected a column name or {column, unit, scale, offset}");
   for (auto it = n.begin(); it != n.end(); ++it) {
     const std::string k = it->first.Scalar();
     if (k != "column" && k != "unit" && k != "scale" && k != "offset" && ((k != "sign_from" && k != "missing_when") || target == "t"))
-      throw LogError(fitio::where(path, it->first) + "field '" + field + "." + k + "': unknown key (valid keys: column, unit, scale, offset" +
+      throw UserError(fitio::at(path, it->first), field + "." + k, std::string("unknown key (valid keys: column, unit, scale, offset") +
                      (target == "t" ? ")" : ", sign_from, missing_when)"));
   }
   if (const YAML::Node mw = n["missing_when"]) {
     if (std::find(m.input_names.begin(), m.input_names.end(), target) != m.input_names.end())
-      throw LogError(fitio::where(path, mw) + "field '" + field + ".missing_when': '" + target +
+      throw UserError(fitio::at(path, mw), field + ".missing_when", "'" + target +
                      "' is an input, and the simulation needs every input at every step; expected missing_when only on measured signals");
     bool ok = mw.IsScalar();
     if (ok) {
@@ -104,20 +110,19 @@ void MappingReader::read_column(const YAML::Node& n, const std::string& target, 
       }
     }
     if (!ok || !std::isfinite(c.missing_when))
-      throw LogError(fitio::where(path, mw) + "field '" + field + ".missing_when': expected the raw value that means no reading (a number, e.g. 0), got '" +
+      throw UserError(fitio::at(path, mw), field + ".missing_when", "expected the raw value that means no reading (a number, e.g. 0), got '" +
                      (mw.IsScalar() ? mw.Scalar() : std::string(mw.IsMap() ? "a mapping" : "a list")) + "'");
     c.has_missing_when = true;
   }
-  if (!n["column"]) throw LogError(fitio::where(path, n) + "field '" + field + "': missing required field 'column'");
+  if (!n["column"]) throw UserError(fitio::at(path, n), field, "missing required field 'column'");
   c.column = n["column"].Scalar();
   if (n["unit"]) {
     c.unit = n["unit"].Scalar();
     c.unit_at = fitio::where(path, n["unit"]);
-    c.unit_at.resize(c.unit_at.size() - std::string(": error: ").size());
     const std::string dim = fitio::dimension_of(m, target);
     if (!fitio::unit_factor(c.unit, dim)) {
       const auto parsed = units::parse(c.unit);
-      throw LogError(fitio::where(path, n["unit"]) + "field '" + field + ".unit': unit '" + c.unit + "'" +
+      throw UserError(fitio::at(path, n["unit"]), field + ".unit", "unit '" + c.unit + "'" +
                      (parsed ? " is " + units::describe(parsed->dim) : std::string(" is unknown")) + "; '" + target + "' is " +
                      units::describe(fitio::dimension(dim)) + " (e.g. " + units::si_name(fitio::dimension(dim)) + ")");
     }
@@ -127,7 +132,7 @@ void MappingReader::read_column(const YAML::Node& n, const std::string& target, 
       try {
         (std::string(k) == "scale" ? c.scale : c.offset) = n[k].as<double>();
       } catch (const YAML::Exception&) {
-        throw LogError(fitio::where(path, n[k]) + "field '" + field + "." + k + "': expected a number, got '" + n[k].Scalar() + "'");
+        throw UserError(fitio::at(path, n[k]), field + "." + k, "expected a number, got '" + n[k].Scalar() + "'");
       }
     }
   if (const YAML::Node sf = n["sign_from"]) {
@@ -137,8 +142,8 @@ void MappingReader::read_column(const YAML::Node& n, const std::string& target, 
     if (sf.IsMap()) {
       for (auto it = sf.begin(); it != sf.end(); ++it)
         if (it->first.Scalar() != "column" && it->first.Scalar() != "dead_band")
-          throw LogError(fitio::where(path, it->first) + "field '" + sfield + "." + it->first.Scalar() + "': unknown key (valid keys: column, dead_band)");
-      if (!sf["column"]) throw LogError(fitio::where(path, sf) + "field '" + sfield + "': missing required field 'column'");
+          throw UserError(fitio::at(path, it->first), sfield + "." + it->first.Scalar(), "unknown key (valid keys: column, dead_band)");
+      if (!sf["column"]) throw UserError(fitio::at(path, sf), sfield, "missing required field 'column'");
       name.reset(sf["column"]);
       if (const YAML::Node db = sf["dead_band"]) {
         bool ok = db.IsScalar();
@@ -150,12 +155,12 @@ void MappingReader::read_column(const YAML::Node& n, const std::string& target, 
           }
         }
         if (!ok || !(c.dead_band >= 0) || !std::isfinite(c.dead_band))
-          throw LogError(fitio::where(path, db) + "field '" + sfield + ".dead_band': expected a number >= 0 (in the units of the sign column), got '" +
+          throw UserError(fitio::at(path, db), sfield + ".dead_band", "expected a number >= 0 (in the units of the sign column), got '" +
                          (db.IsScalar() ? db.Scalar() : std::string(db.IsMap() ? "a mapping" : "a list")) + "'");
       }
     }
     if (!name.IsScalar() || name.Scalar().empty())
-      throw LogError(fitio::where(path, name) + "field '" + sfield + (sf.IsMap() ? ".column" : "") + "': expected the name of the column whose sign '" +
+      throw UserError(fitio::at(path, name), sfield + (sf.IsMap() ? ".column" : ""), "expected the name of the column whose sign '" +
                      target + "' takes (e.g. a set speed), got " +
                      (name.IsScalar() ? std::string("an empty name") : std::string("a ").append(name.IsMap() ? "mapping" : "list")));
     c.sign_from = name.Scalar();
@@ -174,7 +179,7 @@ int MappingReader::whole(const YAML::Node& n, const std::string& field, int lo, 
     }
   }
   if (!ok || !(v >= lo && v <= hi) || v != std::floor(v))
-    throw LogError(fitio::where(path, n) + "field '" + field + "': expected a whole number " + range + ", got '" +
+    throw UserError(fitio::at(path, n), field, "expected a whole number " + range + ", got '" +
                    (n.IsScalar() ? n.Scalar() : std::string(n.IsMap() ? "a mapping" : "a list")) + "'");
   return static_cast<int>(v);
 }
@@ -184,14 +189,14 @@ std::string MappingReader::parameter_named(const YAML::Node& n, const std::strin
   if (!n.IsScalar() || m.param(n.Scalar()) < 0) {
     std::string ps;
     for (const auto& q : m.param_names) ps += (ps.empty() ? "" : ", ") + q;
-    throw LogError(fitio::where(path, n) + "field '" + field + "': expected a parameter of " + m.name + " (" + ps + "), got '" +
+    throw UserError(fitio::at(path, n), field, "expected a parameter of " + m.name + " (" + ps + "), got '" +
                    (n.IsScalar() ? n.Scalar() : std::string(n.IsMap() ? "a mapping" : "a list")) + "'");
   }
   return n.Scalar();
 }
 
 void MappingReader::read_fit_defaults(const YAML::Node& f) {
-  if (!f.IsMap()) throw LogError(fitio::where(path, f) + "field 'fit': expected a mapping with keys free, set, robust, segment");
+  if (!f.IsMap()) throw UserError(fitio::at(path, f), "fit", "expected a mapping with keys free, set, robust, segment");
   LogMapping::FitDefaults& d = map.fit;
   for (auto e = f.begin(); e != f.end(); ++e) {
     const std::string key = e->first.Scalar(), field = "fit." + key;
@@ -200,10 +205,10 @@ void MappingReader::read_fit_defaults(const YAML::Node& f) {
       d.has_free = true;
       if (v.IsScalar() && v.Scalar() == "none") continue;
       if (!v.IsSequence() || v.size() == 0)
-        throw LogError(fitio::where(path, v) + "field 'fit.free': expected a list of parameters [p1, p2, ...] or none");
+        throw UserError(fitio::at(path, v), "fit.free", "expected a list of parameters [p1, p2, ...] or none");
       for (const auto& q : v) d.free.push_back(parameter_named(q, field));
     } else if (key == "set") {
-      if (!v.IsMap()) throw LogError(fitio::where(path, v) + "field 'fit.set': expected a mapping parameter: value");
+      if (!v.IsMap()) throw UserError(fitio::at(path, v), "fit.set", "expected a mapping parameter: value");
       for (auto q = v.begin(); q != v.end(); ++q) {
         const std::string name = parameter_named(q->first, field);
         double x = 0;
@@ -214,7 +219,7 @@ void MappingReader::read_fit_defaults(const YAML::Node& f) {
             ok = false;
           }
         if (!ok || !std::isfinite(x))
-          throw LogError(fitio::where(path, q->second) + "field 'fit.set." + name + "': expected a number (in SI units), got '" +
+          throw UserError(fitio::at(path, q->second), "fit.set." + name, "expected a number (in SI units), got '" +
                          (q->second.IsScalar() ? q->second.Scalar() : std::string(q->second.IsMap() ? "a mapping" : "a list")) + "'");
         d.set.emplace_back(name, x);
       }
@@ -225,7 +230,7 @@ void MappingReader::read_fit_defaults(const YAML::Node& f) {
         } catch (const YAML::Exception&) {
           ok = false;
         }
-      if (!ok) throw LogError(fitio::where(path, v) + "field 'fit.robust': expected true or false, got '" + (v.IsScalar() ? v.Scalar() : std::string("a collection")) + "'");
+      if (!ok) throw UserError(fitio::at(path, v), "fit.robust", "expected true or false, got '" + (v.IsScalar() ? v.Scalar() : std::string("a collection")) + "'");
       d.has_robust = true;
     } else if (key == "segment") {
       bool ok = v.IsScalar();
@@ -235,16 +240,16 @@ void MappingReader::read_fit_defaults(const YAML::Node& f) {
           ok = false;
         }
       if (!ok || !(d.segment > 0) || !std::isfinite(d.segment))
-        throw LogError(fitio::where(path, v) + "field 'fit.segment': expected a positive number of seconds, got '" + (v.IsScalar() ? v.Scalar() : std::string("a collection")) + "'");
+        throw UserError(fitio::at(path, v), "fit.segment", "expected a positive number of seconds, got '" + (v.IsScalar() ? v.Scalar() : std::string("a collection")) + "'");
       d.has_segment = true;
     } else {
-      throw LogError(fitio::where(path, e->first) + "field '" + field + "': unknown key (valid keys: free, set, robust, segment)");
+      throw UserError(fitio::at(path, e->first), field, "unknown key (valid keys: free, set, robust, segment)");
     }
   }
 }
 
 void MappingReader::read_columns(const YAML::Node& v) {
-  if (!v.IsMap()) throw LogError(fitio::where(path, v) + "field 'columns': expected a mapping DESIGN name: {column, ...}");
+  if (!v.IsMap()) throw UserError(fitio::at(path, v), "columns", "expected a mapping DESIGN name: {column, ...}");
   for (auto c = v.begin(); c != v.end(); ++c) {
     const std::string target = c->first.Scalar();
     if (fitio::dimension_of(m, target).empty() || target == "t" || !fitio::model_has_signal(m, target)) {
@@ -252,7 +257,7 @@ void MappingReader::read_columns(const YAML::Node& v) {
       for (const auto& u : m.input_names) inputs += (inputs.empty() ? "" : ", ") + u;
       std::string wheels;
       for (const auto& w : m.wheel_names) wheels += (wheels.empty() ? "" : ", ") + w;
-      throw LogError(fitio::where(path, c->first) + "field 'columns." + target + "': model " + m.name +
+      throw UserError(fitio::at(path, c->first), "columns." + target, "model " + m.name +
                      " has no signal '" + target + "' (its inputs: " + inputs + "; angle_<wheel> and rate_<wheel> for the wheels " +
                      wheels + "; x, y, phi, v1, v2, omega)");
     }
@@ -265,7 +270,7 @@ void MappingReader::read_columns(const YAML::Node& v) {
 void MappingReader::read_delimiter(const YAML::Node& v) {
   const std::string d = v.IsScalar() ? v.Scalar() : std::string();
   if (d.size() != 1 || !CsvFormat::valid_delimiter(d[0]))
-    throw LogError(fitio::where(path, v) + "field 'delimiter': expected one of \",\", \";\", \"|\" or a tab (\"\\t\"), got '" +
+    throw UserError(fitio::at(path, v), "delimiter", "expected one of \",\", \";\", \"|\" or a tab (\"\\t\"), got '" +
                    (v.IsScalar() ? detail::shown(d) : std::string(v.IsMap() ? "a mapping" : "a list")) + "'");
   map.format.delimiter = d[0];
 }
@@ -277,8 +282,8 @@ void MappingReader::read_max_gap(const YAML::Node& name, const YAML::Node& v) {
   if (v.IsMap()) {
     for (auto q = v.begin(); q != v.end(); ++q)
       if (q->first.Scalar() != "value" && q->first.Scalar() != "unit")
-        throw LogError(fitio::where(path, q->first) + "field 'max_gap." + q->first.Scalar() + "': unknown key (valid keys: value, unit)");
-    if (!v["value"]) throw LogError(fitio::where(path, v) + "field 'max_gap': missing required field 'value'");
+        throw UserError(fitio::at(path, q->first), "max_gap." + q->first.Scalar(), "unknown key (valid keys: value, unit)");
+    if (!v["value"]) throw UserError(fitio::at(path, v), "max_gap", "missing required field 'value'");
     value.reset(v["value"]);
     if (v["unit"]) unit.reset(v["unit"]);
   }
@@ -292,49 +297,48 @@ void MappingReader::read_max_gap(const YAML::Node& name, const YAML::Node& v) {
     }
   }
   if (!ok || !(g > 0) || !std::isfinite(g))
-    throw LogError(fitio::where(path, value) + "field 'max_gap" + (v.IsMap() ? ".value" : "") +
-                   "': expected a positive time step (a number, or {value: 0.1, unit: s}), got '" +
+    throw UserError(fitio::at(path, value), std::string("max_gap") + (v.IsMap() ? ".value" : ""),
+                   "expected a positive time step (a number, or {value: 0.1, unit: s}), got '" +
                    (value.IsScalar() ? value.Scalar() : std::string(value.IsMap() ? "a mapping" : "a list")) + "'");
   std::string u = "s";
   if (v.IsMap() && v["unit"]) {
     u = unit.IsScalar() ? unit.Scalar() : std::string();
     if (!fitio::unit_factor(u, "time"))
-      throw LogError(fitio::where(path, unit) + "field 'max_gap.unit': expected a unit of time (s, ms, us, ns, min), got '" +
+      throw UserError(fitio::at(path, unit), "max_gap.unit", "expected a unit of time (s, ms, us, ns, min), got '" +
                      (unit.IsScalar() ? u : std::string(unit.IsMap() ? "a mapping" : "a list")) + "'");
   }
   map.max_gap = g * *fitio::unit_factor(u, "time");
   map.max_gap_text = value.Scalar() + " " + u;
   map.max_gap_at = fitio::where(path, name);
-  map.max_gap_at.resize(map.max_gap_at.size() - std::string(": error: ").size());
 }
 
 void MappingReader::read_non_increasing_times(const YAML::Node& v) {
   const std::string w = v.IsScalar() ? v.Scalar() : std::string();
   if (w != "error" && w != "drop")
-    throw LogError(fitio::where(path, v) + "field 'non_increasing_times': expected 'error' (refuse the log) or 'drop' (drop each row whose time is not above the last kept one), got '" +
+    throw UserError(fitio::at(path, v), "non_increasing_times", "expected 'error' (refuse the log) or 'drop' (drop each row whose time is not above the last kept one), got '" +
                    (v.IsScalar() ? w : std::string(v.IsMap() ? "a mapping" : "a list")) + "'");
   map.drop_non_increasing = w == "drop";
 }
 
 void MappingReader::read_missing(const YAML::Node& v) {
   if (!v.IsSequence())
-    throw LogError(fitio::where(path, v) + "field 'missing': expected a list of rules {columns: [c1, c2, ...], when: 0}");
+    throw UserError(fitio::at(path, v), "missing", "expected a list of rules {columns: [c1, c2, ...], when: 0}");
   for (size_t q = 0; q < v.size(); ++q) {
     const YAML::Node r = v[q];
     const std::string field = "missing[" + std::to_string(q) + "]";
-    if (!r.IsMap()) throw LogError(fitio::where(path, r) + "field '" + field + "': expected {columns: [c1, c2, ...], when: 0}");
+    if (!r.IsMap()) throw UserError(fitio::at(path, r), field, "expected {columns: [c1, c2, ...], when: 0}");
     for (auto e = r.begin(); e != r.end(); ++e)
       if (e->first.Scalar() != "columns" && e->first.Scalar() != "when")
-        throw LogError(fitio::where(path, e->first) + "field '" + field + "." + e->first.Scalar() + "': unknown key (valid keys: columns, when)");
+        throw UserError(fitio::at(path, e->first), field + "." + e->first.Scalar(), "unknown key (valid keys: columns, when)");
     for (const char* key : {"columns", "when"})
-      if (!r[key]) throw LogError(fitio::where(path, r) + "field '" + field + "': missing required field '" + key + "'");
+      if (!r[key]) throw UserError(fitio::at(path, r), field, std::string("missing required field '") + key + "'");
     LogMapping::MissingRule rule;
     const YAML::Node cs = r["columns"];
     if (!cs.IsSequence() || cs.size() == 0)
-      throw LogError(fitio::where(path, cs) + "field '" + field + ".columns': expected a non-empty list of log column names");
+      throw UserError(fitio::at(path, cs), field + ".columns", "expected a non-empty list of log column names");
     for (const auto& c : cs) {
       if (!c.IsScalar() || c.Scalar().empty())
-        throw LogError(fitio::where(path, c) + "field '" + field + ".columns': expected a log column name, got " +
+        throw UserError(fitio::at(path, c), field + ".columns", "expected a log column name, got " +
                        (c.IsScalar() ? std::string("an empty name") : std::string("a ").append(c.IsMap() ? "mapping" : "list")));
       rule.columns.push_back(c.Scalar());
     }
@@ -348,7 +352,7 @@ void MappingReader::read_missing(const YAML::Node& v) {
       }
     }
     if (!ok || !std::isfinite(rule.when))
-      throw LogError(fitio::where(path, wn) + "field '" + field + ".when': expected the raw value that means no reading (a number, e.g. 0), got '" +
+      throw UserError(fitio::at(path, wn), field + ".when", "expected the raw value that means no reading (a number, e.g. 0), got '" +
                      (wn.IsScalar() ? wn.Scalar() : std::string(wn.IsMap() ? "a mapping" : "a list")) + "'");
     rule_at.push_back(r);
     map.missing.push_back(rule);
@@ -365,13 +369,13 @@ for (size_t q = 0; q < map.missing.size(); ++q) {
     const bool reads = std::find(cs.begin(), cs.end(), c.column) != cs.end() || std::find(cs.begin(), cs.end(), c.sign_from) != cs.end();
     if (!reads) continue;
     if (std::find(m.input_names.begin(), m.input_names.end(), target) != m.input_names.end())
-      throw LogError(fitio::where(path, rule_at[q]) + "field 'missing[" + std::to_string(q) + "]': column '" + c.column + "' is read for the input '" + target +
+      throw UserError(fitio::at(path, rule_at[q]), "missing[" + std::to_string(q) + "]", "column '" + c.column + "' is read for the input '" + target +
                      "', and the simulation needs every input at every step; expected columns of measured signals only");
     used = true;
   }
   if (!used)
-    throw LogError(fitio::where(path, rule_at[q]) + "field 'missing[" + std::to_string(q) +
-                   "]': none of its columns is mapped to a signal under 'columns'; expected at least one (the rule would mark nothing)");
+    throw UserError(fitio::at(path, rule_at[q]), "missing[" + std::to_string(q) + "]",
+                   "none of its columns is mapped to a signal under 'columns'; expected at least one (the rule would mark nothing)");
 }
 }
 
@@ -385,7 +389,7 @@ if (has_units_row) {
   map.units_row = whole(units_row, "units_row", 1, map.format.header_rows,
                         "from 1 to header_rows (" + std::to_string(map.format.header_rows) + ")");
   if (map.units_row == map.format.names_row)
-    throw LogError(fitio::where(path, units_row) + "field 'units_row': the units row cannot be the names row (" +
+    throw UserError(fitio::at(path, units_row), "units_row", "the units row cannot be the names row (" +
                    std::to_string(map.format.names_row) + ")");
 }
 }

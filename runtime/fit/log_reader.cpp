@@ -101,7 +101,7 @@ void check_units(const std::string& path, const CsvTable& table, const LogMappin
     if (c.unit.empty() || k < 0 || static_cast<size_t>(k) >= cells.size()) return;
     const std::string cell(detail::trim(cells[static_cast<size_t>(k)]));
     if (cell.empty() || bare(cell) == bare(c.unit)) return;
-    throw CsvError(path, line, columns[static_cast<size_t>(k)],
+    throw UserError({path, line, columns[static_cast<size_t>(k)]},
                    "column '" + c.column + "' is in '" + cell + "' (units row " + std::to_string(map.units_row) + "), but the mapping reads it as '" +
                        c.unit + "' for '" + target + "' (" + c.unit_at + "); expected the mapping's unit to match the log");
   };
@@ -139,7 +139,7 @@ struct LogReader {
   CsvTable table;
   FitLog log;
 
-  CsvError missing(const std::string& name, const std::string& why) const;
+  UserError missing(const std::string& name, const std::string& why) const;
   std::vector<double> column(const LogMapping::Column& c, const std::string& target) const;
   void read_time();
   void read_signals();
@@ -147,10 +147,10 @@ struct LogReader {
   void require_motion() const;
 };
 
-CsvError LogReader::missing(const std::string& name, const std::string& why) const {
+UserError LogReader::missing(const std::string& name, const std::string& why) const {
   std::string have;
   for (const auto& n : table.names) have += (have.empty() ? "" : ", ") + n;
-  return CsvError(path, table.header_line, 0, "missing column '" + name + "'" + why + " (the header has: " + have + ")");
+  return UserError({path, table.header_line, 0}, "missing column '" + name + "'" + why + " (the header has: " + have + ")");
 }
 
 // A mapped column in SI units: scale x unit factor x raw + offset, with the sign of sign_from.
@@ -166,7 +166,7 @@ std::vector<double> LogReader::column(const LogMapping::Column& c, const std::st
     const std::vector<double>& ref = table.column(c.sign_from);
     for (size_t r = 0; r < v.size(); ++r) {
       if (raw[r] < 0)
-        throw CsvError(path, table.lines[r], field_column(table, r, static_cast<size_t>(table.index(c.column))),
+        throw UserError({path, table.lines[r], field_column(table, r, static_cast<size_t>(table.index(c.column)))},
                        "column '" + c.column + "': expected a magnitude >= 0 (the mapping gives '" + target + "' the sign of column '" +
                            c.sign_from + "'), got " + detail::number_text(raw[r]));
       v[r] *= ref[r] > c.dead_band ? 1.0 : ref[r] < -c.dead_band ? -1.0 : 0.0;
@@ -185,14 +185,14 @@ void LogReader::read_time() {
   if (map && map->max_gap > 0)
     for (size_t r = 1; r < log.t.size(); ++r)
       if (log.t[r] - log.t[r - 1] > map->max_gap)
-        throw CsvError(path, table.lines[r], field_column(table, r, static_cast<size_t>(table.index(tcol.column))),
+        throw UserError({path, table.lines[r], field_column(table, r, static_cast<size_t>(table.index(tcol.column)))},
                        "column '" + tcol.column + "': time step of " + detail::number_text(log.t[r] - log.t[r - 1]) + " s since line " +
                            std::to_string(table.lines[r - 1]) + " (t = " + detail::number_text(log.t[r - 1]) + " s, now " +
                            detail::number_text(log.t[r]) + " s); expected a gap of at most " + map->max_gap_text +
                            " (max_gap, " + map->max_gap_at + ")");
   const size_t need = static_cast<size_t>(2 * smoothing_half_width(log.t) + 1) * 3;
   if (log.t.size() < need)
-    throw CsvError(path, table.lines.back(), 0, "too few samples: " + std::to_string(log.t.size()) + " rows; the fit needs at least " +
+    throw UserError({path, table.lines.back(), 0}, "too few samples: " + std::to_string(log.t.size()) + " rows; the fit needs at least " +
                                                     std::to_string(need) + " (three smoothing windows of 2 x 50 ms)");
 }
 
@@ -262,7 +262,7 @@ void LogReader::require_motion() const {
       };
       detail = ": " + list(lack) + (lack.size() == 1 ? " is" : " are") + " missing; the log has " + list(have);
     }
-    throw CsvError(path, table.header_line, 0,
+    throw UserError({path, table.header_line, 0},
                    "no motion signals: expected all wheel angles (angle_<wheel>), all wheel rates (rate_<wheel>) or the pose (x, y, phi)" + detail);
   }
 }

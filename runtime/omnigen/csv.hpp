@@ -1,8 +1,8 @@
 // Reading CSV files with a header row of names (docs/conventions.md section 2): logs, input series, pose trajectories.
 //
 // CsvReader streams a file row by row (the text is never held whole, so a 1 GB log costs one line of memory);
-// read_csv() collects every column into a CsvTable. Every error is a CsvError that names file:line:column, the
-// column's name, and what was expected. Accepted quietly: a UTF-8 byte-order mark, CRLF line ends, blank lines,
+// read_csv() collects every column into a CsvTable. Every error is a UserError (omnigen/user_error.hpp) that names
+// file:line:column, the column's name, and what was expected. Accepted quietly: a UTF-8 byte-order mark, CRLF line ends, blank lines,
 // spaces around fields, and lines starting with '#' (comments).
 //
 // CsvFormat describes other loggers' files: the delimiter (',' by default; ';', tab, '|'), and several header
@@ -22,22 +22,9 @@
 #include <string_view>
 #include <vector>
 
+#include "omnigen/user_error.hpp"
+
 namespace omnigen {
-
-struct CsvError : std::runtime_error {
-  std::string file;
-  long line = 0, column = 0;  // 1-based; 0 = not about one place
-  CsvError(std::string file_, long line_, long column_, const std::string& what)
-      : std::runtime_error(location(file_, line_, column_) + "error: " + what),
-        file(std::move(file_)), line(line_), column(column_) {}
-
-  static std::string location(const std::string& f, long l, long c) {
-    std::string s = f;
-    if (l > 0) s.append(":").append(std::to_string(l));
-    if (c > 0) s.append(":").append(std::to_string(c));
-    return s.append(": ");
-  }
-};
 
 namespace detail {
 
@@ -113,21 +100,21 @@ class CsvReader {
     if (format_.header_rows < 1 || format_.names_row < 1 || format_.names_row > format_.header_rows)
       throw std::invalid_argument("CsvFormat: expected 1 <= names_row <= header_rows, got names_row " + std::to_string(format_.names_row) +
                                   ", header_rows " + std::to_string(format_.header_rows));
-    if (!in_) throw CsvError(path_, 0, 0, "cannot open the file for reading");
+    if (!in_) throw UserError({path_, 0, 0}, "cannot open the file for reading");
     const bool plain = format_.header_rows == 1;
     std::string text, names_text;
     for (int row = 1; row <= format_.header_rows; ++row) {
       if (!next_line(text)) {
         if (row == 1)
-          throw CsvError(path_, 1, 1, "the file is empty; expected a header row of column names (e.g. t,tau_fl,...)");
-        throw CsvError(path_, line_ + 1, 0,
+          throw UserError({path_, 1, 1}, "the file is empty; expected a header row of column names (e.g. t,tau_fl,...)");
+        throw UserError({path_, line_ + 1, 0},
                        "the file ends after " + std::to_string(row - 1) + " of its " + std::to_string(format_.header_rows) +
                            " header rows; expected " + (row <= format_.names_row ? "the row of column names (row " : "header row ") +
                            std::to_string(row <= format_.names_row ? format_.names_row : row) + ") and data rows");
       }
       // Old Mac line ends (CR alone) would make the whole file one header line.
       if (const std::size_t cr = text.find('\r'); cr != std::string::npos)
-        throw CsvError(path_, line_, static_cast<long>(cr + 1),
+        throw UserError({path_, line_, static_cast<long>(cr + 1)},
                        "line ends are a bare carriage return (CR); expected LF or CRLF line ends");
       if (row == format_.names_row) {
         header_line_ = line_;
@@ -142,7 +129,7 @@ class CsvReader {
         numbers = numbers && (f.empty() || detail::parse_double(f, ignored));
       }
       if (numbers)
-        throw CsvError(path_, line_, 1,
+        throw UserError({path_, line_, 1},
                        "header row " + std::to_string(row) + " of " + std::to_string(format_.header_rows) + " is '" +
                            detail::shown(detail::trim(text)) + "': expected a description or unit row, got numbers (does the file have " +
                            std::to_string(format_.header_rows) + " header rows?)");
@@ -160,7 +147,7 @@ class CsvReader {
       for (const char c : {',', ';', '\t', '|'})
         if (c != format_.delimiter && fields_[0].find(c) != std::string_view::npos) {
           const std::string d = c == '\t' ? std::string("a tab") : std::string("'").append(1, c).append("'");
-          throw CsvError(path_, header_line_, columns_[0] + static_cast<long>(fields_[0].find(c)),
+          throw UserError({path_, header_line_, columns_[0] + static_cast<long>(fields_[0].find(c))},
                          "the names row is one column holding " + d + ": expected " + format_.separated() + " names (for a " +
                              CsvFormat{c, 1, 1}.separated() + " file, set the delimiter to " + d + ")");
         }
@@ -168,15 +155,15 @@ class CsvReader {
     for (std::size_t k = 0; k < fields_.size(); ++k) {
       const std::string name(fields_[k]);
       double ignored;
-      if (name.empty()) throw CsvError(path_, header_line_, columns_[k], "empty column name in the header row");
+      if (name.empty()) throw UserError({path_, header_line_, columns_[k]}, "empty column name in the header row");
       if (detail::parse_double(name, ignored))
-        throw CsvError(path_, header_line_, columns_[k],
+        throw UserError({path_, header_line_, columns_[k]},
                        (plain ? std::string("the first row is '") : "header row " + std::to_string(format_.names_row) + " is '") +
                            detail::shown(detail::trim(names_text)) +
                            (plain ? "': expected a header row of column names (e.g. t,tau_fl,...), got a number"
                                   : "': expected the row of column names, got a number"));
       if (!seen.insert(name).second)
-        throw CsvError(path_, header_line_, columns_[k], "column '" + detail::shown(name) + "' appears twice in the header");
+        throw UserError({path_, header_line_, columns_[k]}, "column '" + detail::shown(name) + "' appears twice in the header");
       names_.push_back(name);
     }
   }
@@ -196,7 +183,7 @@ class CsvReader {
     detail::split(text, fields_, columns_, format_.delimiter);
     if (trailing_ && fields_.size() > 1 && fields_.back().empty()) fields_.pop_back(), columns_.pop_back();
     if (fields_.size() != names_.size())  // at the first extra field, or at the end of a short line
-      throw CsvError(path_, line_, fields_.size() > names_.size() ? columns_[names_.size()] : static_cast<long>(text.size()) + 1,
+      throw UserError({path_, line_, fields_.size() > names_.size() ? columns_[names_.size()] : static_cast<long>(text.size()) + 1},
                      "expected " + std::to_string(names_.size()) + " " + format_.separated() + " fields (as in the header" +
                          (trailing_ ? std::string(", and a trailing '").append(1, format_.delimiter).append("'") : std::string()) +
                          "), got " + std::to_string(fields_.size()));
@@ -204,11 +191,11 @@ class CsvReader {
     for (std::size_t k = 0; k < fields_.size(); ++k) {
       bool range = false;
       if (!detail::parse_double(fields_[k], row[k], &range))
-        throw CsvError(path_, line_, columns_[k],
+        throw UserError({path_, line_, columns_[k]},
                        "column '" + names_[k] + "': expected a " + (range ? "number within the range of a double" : "number") +
                            ", got '" + detail::shown(fields_[k]) + "'");
       if (!std::isfinite(row[k]))
-        throw CsvError(path_, line_, columns_[k],
+        throw UserError({path_, line_, columns_[k]},
                        "column '" + names_[k] + "': expected a finite number, got '" + detail::shown(fields_[k]) + "'");
     }
     return true;
@@ -261,7 +248,7 @@ struct CsvTable {
     if (k < 0) {
       std::string have;
       for (const auto& n : names) have.append(have.empty() ? "" : ", ").append(n);
-      throw CsvError(path, header_line, 0, "missing column '" + name + "' (the header has: " + have + ")");
+      throw UserError({path, header_line, 0}, "missing column '" + name + "' (the header has: " + have + ")");
     }
     return columns[static_cast<std::size_t>(k)];
   }
@@ -317,16 +304,16 @@ inline long field_column(const CsvTable& table, std::size_t row, std::size_t k) 
 inline void require_increasing(const CsvTable& table, const std::string& name, std::size_t min_rows = 2) {
   const auto& t = table.column(name);
   if (t.size() < min_rows)
-    throw CsvError(table.path, table.lines.empty() ? 1 : table.lines.back(), 0,
+    throw UserError({table.path, table.lines.empty() ? 1 : table.lines.back(), 0},
                    "expected at least " + std::to_string(min_rows) + " data rows, got " + std::to_string(t.size()));
   const auto k = static_cast<std::size_t>(table.index(name));
   for (std::size_t r = 1; r < t.size(); ++r) {
     if (t[r] == t[r - 1])
-      throw CsvError(table.path, table.lines[r], field_column(table, r, k),
+      throw UserError({table.path, table.lines[r], field_column(table, r, k)},
                      "column '" + name + "': duplicate time " + detail::number_text(t[r]) + " (also on line " +
                          std::to_string(table.lines[r - 1]) + "); expected strictly increasing times");
     if (t[r] < t[r - 1])
-      throw CsvError(table.path, table.lines[r], field_column(table, r, k),
+      throw UserError({table.path, table.lines[r], field_column(table, r, k)},
                      "column '" + name + "': time " + detail::number_text(t[r]) + " is before the previous row's " +
                          detail::number_text(t[r - 1]) + "; expected strictly increasing times");
   }

@@ -104,16 +104,11 @@ bool model_has_signal(const AnyModel& m, const std::string& name);
 
 }  // namespace fitio
 
-// Bad log or mapping input (exit status 2); the message names the file, line and column.
-struct LogError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-// Reads and checks a mapping file for model m (its signal and parameter names). Throws LogError.
+// Reads and checks a mapping file for model m (its signal and parameter names). Throws UserError (file:line:column).
 LogMapping read_mapping(const std::string& path, const AnyModel& m);
 
 // The log's units row against the mapping: every mapped column with a `unit` must be in that unit there (an
-// empty cell says nothing). Spaces are ignored ("N m" = "Nm"). Throws CsvError.
+// empty cell says nothing). Spaces are ignored ("N m" = "Nm"). Throws UserError.
 void check_units(const std::string& path, const CsvTable& table, const LogMapping& map);
 
 // non_increasing_times: drop. Keeps each row whose time (raw column `name`) is above the last kept row's, drops
@@ -122,7 +117,7 @@ int drop_non_increasing_rows(CsvTable& table, const std::string& name);
 
 // Reads one log for model m (through `map` if given): checks times (strictly increasing, no gap above the
 // mapping's max_gap, enough samples), that every input of the model is there and at least one signal to compare
-// with. Throws CsvError (file:line:column) or LogError.
+// with. Throws UserError (file:line:column).
 FitLog read_fit_log(const std::string& path, const AnyModel& m, const LogMapping* map);
 
 }  // namespace omnigen

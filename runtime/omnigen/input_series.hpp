@@ -28,7 +28,7 @@ class InputSeries {
       if (it == input_names.end()) {
         std::string valid;
         for (const auto& n : input_names) valid.append(valid.empty() ? "" : ", ").append(n);
-        throw CsvError(table.path, table.header_line, k < table.name_columns.size() ? table.name_columns[k] : 0,
+        throw UserError({table.path, table.header_line, k < table.name_columns.size() ? table.name_columns[k] : 0},
                        "unknown column '" + name + "' (expected t and inputs among: " + valid + ")");
       }
       const auto i = static_cast<std::size_t>(it - input_names.begin());

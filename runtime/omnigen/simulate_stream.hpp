@@ -28,7 +28,7 @@ class InputCsvStream {
  public:
   static constexpr std::size_t kDefaultChunkRows = std::size_t{1} << 16;  // ~0.5 MB per input column
 
-  // Reads the header and the first chunk: their errors (CsvError, file:line:column) come from here, before any
+  // Reads the header and the first chunk: their errors (UserError, file:line:column) come from here, before any
   // output. Inputs without a column stay at `fixed`. chunk_rows >= 2.
   InputCsvStream(const std::string& path, const std::vector<std::string>& input_names, std::vector<double> fixed, Hold hold,
                  std::size_t chunk_rows = kDefaultChunkRows)
@@ -38,7 +38,7 @@ class InputCsvStream {
 
   const InputSeries& series() const { return *series_; }  // the current chunk
   bool more() const { return more_; }                     // rows remain after the current chunk
-  // The next chunk (CsvError on a bad row; every row of the file is checked, also those past the end time).
+  // The next chunk (UserError on a bad row; every row of the file is checked, also those past the end time).
   void next() {
     CsvTable next = table_header(reader_);
     if (!chunk_.lines.empty()) {  // overlap: the previous chunk's last row

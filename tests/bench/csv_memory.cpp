@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
       rows = t.rows();
       for (double v : t.columns[0]) sum += v;
     }
-  } catch (const omnigen::CsvError& e) {
+  } catch (const omnigen::UserError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
   }

@@ -99,7 +99,7 @@ TEST_CASE("property: spec text never becomes code in the emitted header") {
     try {
       omnigen::Spec parsed = omnigen::parse_spec_file(spec.string());
       omnigen::check_controllable(parsed, true);  // as `omnigen derive --allow-uncontrollable`
-    } catch (const omnigen::InputError&) {
+    } catch (const omnigen::UserError&) {
       ++rejected;
       continue;
     }

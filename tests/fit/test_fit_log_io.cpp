@@ -36,7 +36,7 @@ std::string map_error(const std::string& name, const std::string& yaml) {
   std::string what;
   try {
     omnigen::read_mapping(path, robotino());
-  } catch (const omnigen::LogError& e) {
+  } catch (const omnigen::UserError& e) {
     what = e.what();
   }
   std::remove(path.c_str());
@@ -50,9 +50,7 @@ std::string log_error(const std::string& name, const std::string& csv, const std
   try {
     const omnigen::LogMapping mapping = omnigen::read_mapping(map, robotino());
     omnigen::read_fit_log(log, robotino(), &mapping);
-  } catch (const omnigen::CsvError& e) {
-    what = e.what();
-  } catch (const omnigen::LogError& e) {
+  } catch (const omnigen::UserError& e) {
     what = e.what();
   }
   std::remove(log.c_str());

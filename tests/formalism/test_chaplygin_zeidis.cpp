@@ -208,10 +208,10 @@ TEST_CASE("Chaplygin and quasi-velocity accelerations agree for random layouts n
 TEST_CASE("independent-coordinate errors name the problem") {
   const Spec spec = parse_spec_file(OMNIGEN_SOURCE_DIR "/specs/zeidis2019.yaml");
   const PlaneEquations eq = derive_plane(spec);
-  CHECK_THROWS_WITH_AS(derive_chaplygin(spec, eq, {"fl", "fr", "xx"}), doctest::Contains("unknown wheel 'xx'"), InputError);
-  CHECK_THROWS_WITH_AS(derive_chaplygin(spec, eq, {"fl", "fr"}), doctest::Contains("expected three wheel names"), InputError);
+  CHECK_THROWS_WITH_AS(derive_chaplygin(spec, eq, {"fl", "fr", "xx"}), doctest::Contains("unknown wheel 'xx'"), UserError);
+  CHECK_THROWS_WITH_AS(derive_chaplygin(spec, eq, {"fl", "fr"}), doctest::Contains("expected three wheel names"), UserError);
   // A triple with a repeated wheel has two equal constraint rows.
-  CHECK_THROWS_WITH_AS(derive_chaplygin(spec, eq, {"fl", "fl", "fr"}), doctest::Contains("dependent"), InputError);
+  CHECK_THROWS_WITH_AS(derive_chaplygin(spec, eq, {"fl", "fl", "fr"}), doctest::Contains("dependent"), UserError);
   // The spec key: an unknown wheel is reported at its line.
   std::string text;
   {
@@ -220,9 +220,9 @@ TEST_CASE("independent-coordinate errors name the problem") {
     ss << in.rdbuf();
     text = ss.str() + "chaplygin: {independent: [fl, fr, zz]}\n";
   }
-  CHECK_THROWS_WITH_AS(parse_spec_string(text, "z.yaml"), doctest::Contains("unknown wheel 'zz'"), InputError);
+  CHECK_THROWS_WITH_AS(parse_spec_string(text, "z.yaml"), doctest::Contains("unknown wheel 'zz'"), UserError);
   CHECK_THROWS_WITH_AS(parse_spec_string(text.substr(0, text.rfind("chaplygin")) + "chaplygin: {independent: [fl]}\n", "z.yaml"),
-                       doctest::Contains("three wheel names"), InputError);
+                       doctest::Contains("three wheel names"), UserError);
   CHECK(parse_spec_string(text.substr(0, text.rfind("chaplygin")) + "chaplygin: {independent: [fl, fr, rl]}\n", "z.yaml")
             .chaplygin_independent.size() == 3);
 }

@@ -1,5 +1,5 @@
 // libFuzzer target for the CSV log reader (runtime/omnigen/csv.hpp): any bytes become a file that read_csv and
-// require_increasing("t") read, as omnisim and fit do with a log. A bad file must end in omnigen::CsvError; any
+// require_increasing("t") read, as omnisim and fit do with a log. A bad file must end in omnigen::UserError; any
 // other exception, a crash, a sanitizer report or a hang is a bug. The reader takes a path, so each input is
 // written to one in-memory file per process (memfd, read back through /proc/self/fd/N): a file under /tmp cost a
 // truncate per input, which on a disk mounted with online discard waited for the device (about 300 inputs/s
@@ -41,7 +41,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const omnigen::CsvTable table = omnigen::read_csv(path);
     if (table.has("t")) omnigen::require_increasing(table, "t");
     for (const auto& name : table.names) (void)table.column(name);
-  } catch (const omnigen::CsvError&) {
+  } catch (const omnigen::UserError&) {
   }
   return 0;
 }

@@ -32,7 +32,7 @@ void expect_error(const std::string& platform, const std::string& field, const s
   try {
     parse_spec_string(with_platform(platform), "case.yaml");
     FAIL("no error for a spec that should be rejected: ", fragment);
-  } catch (const InputError& err) {
+  } catch (const UserError& err) {
     INFO(std::string(err.what()));
     CHECK(err.pos().file == "case.yaml");
     CHECK(err.pos().line == 8);

@@ -41,7 +41,7 @@ std::string expected(const fs::path& input) {
 
 }  // namespace
 
-TEST_CASE("fuzz regressions: the spec reader ends every input in an InputError") {
+TEST_CASE("fuzz regressions: the spec reader ends every input in an UserError") {
   const auto files = inputs("spec");
   CHECK(files.size() >= 8);
   for (const auto& f : files) {
@@ -50,21 +50,21 @@ TEST_CASE("fuzz regressions: the spec reader ends every input in an InputError")
     try {
       omnigen::Spec parsed = omnigen::parse_spec_file(f.string());
       omnigen::check_controllable(parsed, true);  // as `omnigen derive --allow-uncontrollable`
-    } catch (const omnigen::InputError& e) {
+    } catch (const omnigen::UserError& e) {
       got = e.what();
     }
     CHECK(got == expected(f));
   }
 }
 
-TEST_CASE("fuzz regressions: the CSV reader ends every input in a CsvError") {
+TEST_CASE("fuzz regressions: the CSV reader ends every input in a UserError") {
   for (const auto& f : inputs("csv")) {
     CAPTURE(f.string());
     std::string got;
     try {
       const omnigen::CsvTable t = omnigen::read_csv(f.string());
       if (t.has("t")) omnigen::require_increasing(t, "t");
-    } catch (const omnigen::CsvError& e) {
+    } catch (const omnigen::UserError& e) {
       got = e.what();
     }
     CHECK(got == expected(f));

@@ -34,7 +34,7 @@ void expect_error(const std::string& text, const std::string& field, const std::
   try {
     parse_spec_string(text, "case.yaml");
     FAIL("no error for a spec that should be rejected: ", fragment);
-  } catch (const InputError& err) {
+  } catch (const UserError& err) {
     INFO(std::string(err.what()));
     CHECK(err.pos().file == "case.yaml");
     CHECK(err.pos().line == line);

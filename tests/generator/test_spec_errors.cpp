@@ -1,4 +1,4 @@
-// The spec error catalogue: each bad input gives an InputError naming the file, line, column, field and what was
+// The spec error catalogue: each bad input gives an UserError naming the file, line, column, field and what was
 // expected (the CLI turns it into exit status 2). Also: what a good spec parses to.
 #include <doctest/doctest.h>
 
@@ -58,7 +58,7 @@ void expect_error(const std::string& text, const Expected& e) {
   try {
     read_and_check(text);
     FAIL("no error for a spec that should be rejected: ", e.fragment);
-  } catch (const InputError& err) {
+  } catch (const UserError& err) {
     INFO(std::string(err.what()));
     CHECK(err.pos().file == "case.yaml");
     if (e.line > 0) CHECK(err.pos().line == e.line);
@@ -232,7 +232,7 @@ TEST_CASE("spec error catalogue") {
         "  - {name: c, position: [-L, 0], drive_angle: 0, radius: r, inertia_axial: 4e-4}");
     expect_error(both, {8, "wheels", "lie on one line"});
     Spec no_contact = parse_spec_string(replace_line(both, 6, "platform: {mass: 4, inertia: 0.1, com: [0, 0]}"), "case.yaml");
-    CHECK_THROWS_WITH_AS(check_controllable(no_contact, false), doctest::Contains("not controllable"), InputError);
+    CHECK_THROWS_WITH_AS(check_controllable(no_contact, false), doctest::Contains("not controllable"), UserError);
   }
   SUBCASE("mu not positive") {
     expect_error(replace_line(kGood, 8, "  - {name: a, position: [L, 0], drive_angle: 90deg, radius: r, inertia_axial: 4e-4, mu: 0}"),
@@ -249,5 +249,5 @@ TEST_CASE("spec error catalogue") {
 }
 
 TEST_CASE("a missing file is reported") {
-  CHECK_THROWS_AS(parse_spec_file("/nonexistent/spec.yaml"), InputError);
+  CHECK_THROWS_AS(parse_spec_file("/nonexistent/spec.yaml"), UserError);
 }

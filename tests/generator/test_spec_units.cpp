@@ -44,7 +44,7 @@ std::string error_of(const std::string& text) {
   try {
     Spec spec = parse_spec_string(text, "case.yaml");
     check_controllable(spec, false);
-  } catch (const InputError& e) {
+  } catch (const UserError& e) {
     return e.what();
   }
   return "";

@@ -45,7 +45,7 @@ void expect_error(const std::string& text, int line, const std::string& field, c
     Spec spec = parse_spec_string(text, "sphere.yaml");
     check_controllable(spec, false);  // the stage after reading, as the programs run it
     FAIL("no error for a spec that should be rejected: ", fragment);
-  } catch (const InputError& err) {
+  } catch (const UserError& err) {
     INFO(std::string(err.what()));
     CHECK(err.pos().file == "sphere.yaml");
     CHECK(err.pos().line == line);
@@ -208,7 +208,7 @@ void expect_error_at(const std::string& extra, const std::string& at, const std:
     Spec spec = parse_spec_string(text, "sphere.yaml");
     check_controllable(spec, false);  // the stage after reading, as the programs run it
     FAIL("no error for a spec that should be rejected: ", fragment);
-  } catch (const InputError& err) {
+  } catch (const UserError& err) {
     const std::string what = err.what();
     INFO(what);
     CHECK(what.rfind("sphere.yaml:6:" + std::to_string(column) + ": error: field '" + field + "': ", 0) == 0);

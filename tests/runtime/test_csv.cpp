@@ -20,7 +20,7 @@ std::string error_of(const std::string& name, const std::string& text) {
   try {
     omnigen::CsvTable t = omnigen::read_csv(path);
     omnigen::require_increasing(t, "t");
-  } catch (const omnigen::CsvError& e) {
+  } catch (const omnigen::UserError& e) {
     std::remove(path.c_str());
     return e.what();
   }
@@ -68,7 +68,7 @@ TEST_CASE("csv: a file that does not exist") {
   try {
     omnigen::read_csv("/nonexistent/dir/log.csv");
     FAIL("expected an error");
-  } catch (const omnigen::CsvError& e) {
+  } catch (const omnigen::UserError& e) {
     CHECK(std::string(e.what()) == "/nonexistent/dir/log.csv: error: cannot open the file for reading");
   }
 }
@@ -80,7 +80,7 @@ std::string format_error_of(const std::string& name, const std::string& text, co
   std::string what;
   try {
     omnigen::read_csv(path, format);
-  } catch (const omnigen::CsvError& e) {
+  } catch (const omnigen::UserError& e) {
     what = e.what();
   }
   std::remove(path.c_str());

@@ -30,7 +30,7 @@ std::string error_of(const std::string& name, const std::string& text) {
   try {
     const omnigen::CsvTable t = omnigen::read_csv(path);
     omnigen::InputSeries series(t, {"tau_fl", "tau_fr"}, {0, 0}, omnigen::Hold::zero_order);
-  } catch (const omnigen::CsvError& e) {
+  } catch (const omnigen::UserError& e) {
     what = e.what();
   }
   std::remove(path.c_str());

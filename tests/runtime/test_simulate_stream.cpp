@@ -174,7 +174,7 @@ TEST_CASE("simulate_streamed: input errors name the file and line, the header's 
   const std::vector<double> zero(static_cast<size_t>(m.nu), 0.0);
   const TempCsv bad_column("t,tau_zz\n0,1\n1,2\n");
   CHECK_THROWS_WITH_AS(InputCsvStream(bad_column.path.string(), m.input_names, zero, Hold::zero_order),
-                       doctest::Contains(":1:3: error: unknown column 'tau_zz'"), CsvError);
+                       doctest::Contains(":1:3: error: unknown column 'tau_zz'"), UserError);
   // A bad row in the fourth chunk: read (and reported) when the simulation gets there.
   std::string text = "t,tau_fl\n";
   for (int k = 0; k < 10; ++k) text += std::to_string(0.1 * k) + "," + (k == 8 ? "x" : "0.1") + "\n";
@@ -185,6 +185,6 @@ TEST_CASE("simulate_streamed: input errors name the file and line, the header's 
   int rows = 0;
   SimulateOptions opt;
   opt.observer = [&](double, const double*, const double*) { ++rows; };
-  CHECK_THROWS_WITH_AS(simulate_streamed(m, c, in, Vec::Zero(m.nx), {0.0, 0.5, 1.0}, opt), doctest::Contains(":10:"), CsvError);
+  CHECK_THROWS_WITH_AS(simulate_streamed(m, c, in, Vec::Zero(m.nx), {0.0, 0.5, 1.0}, opt), doctest::Contains(":10:"), UserError);
   CHECK(rows >= 1);  // the rows before the bad one were simulated and written
 }

@@ -186,7 +186,7 @@ TEST_CASE("input series: zero-order hold and linear interpolation, held outside 
   CHECK(u[1] == 0.0);
   table.names[1] = "tau_xx";
   CHECK_THROWS_WITH_AS(InputSeries(table, names, {0, 0}, Hold::linear),
-                       "inputs:1: error: unknown column 'tau_xx' (expected t and inputs among: tau_fl, tau_fr)", CsvError);
+                       "inputs:1: error: unknown column 'tau_xx' (expected t and inputs among: tau_fl, tau_fr)", UserError);
 }
 
 TEST_CASE("closed-loop tracking from off the trajectory: the pose error obeys e'' + kd e' + kp e = 0") {
