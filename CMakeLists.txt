@@ -15,6 +15,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)  # the JSON the programs print (docs/security.md)
+find_package(CLI11 2.1 REQUIRED)         # the programs' command lines (header-only; docs/cli.md)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 

@@ -43,7 +43,7 @@ add_executable(omnigen cli/main.cpp cli/show.cpp cli/latex.cpp cli/ring.cpp)
 add_custom_target(regenerate
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/regenerate $<TARGET_FILE:omnigen>
   DEPENDS omnigen WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} VERBATIM)
-target_link_libraries(omnigen PRIVATE omnigen_core)
+target_link_libraries(omnigen PRIVATE omnigen_core CLI11::CLI11)
 # Start-up: linked to the shared GiNaC, CLN, yaml-cpp and libstdc++ the program spends ~12 ms of CPU before main
 # (dynamic loading and relocation); statically ~6 ms, most of it the kernel's exec and page faults. The static
 # archives come first on the link line, so --as-needed drops the shared libraries they replace.

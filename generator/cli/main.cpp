@@ -26,56 +26,19 @@
 #include "safe_text.hpp"
 #include "generate.hpp"
 #include "spec/spec.hpp"
+#include "command_line.hpp"
 
 namespace {
 
 using namespace omnigen;
 
-const char* kUsage =
-    "usage: omnigen <command> [options]\n"
-    "\n"
-    "commands:\n"
-    "  derive SPEC -o DIR [--formalism quasi|chaplygin|pseudoinverse|pseudoinverse_nh] [--independent w1,w2,w3]\n"
-    "                [--fold p1,p2,...|all] [--name NAME] [--allow-uncontrollable]\n"
-    "                         derive the equations of SPEC and write the C++ header DIR/<name>.hpp;\n"
-    "                         --fold turns the named parameters into numeric constants;\n"
-    "                         --name NAME overrides the model (namespace, file) name\n"
-    "  show SPEC [--latex]    print the derived equations (S, X0, G, B, reactions, energy; Chaplygin's form)\n"
-    "  check SPEC [--json] [--independent w1,w2,w3] [--formulas auto|symbolic|numeric]\n"
-    "                         the certificate: integrable and nonholonomic constraints, brackets, ranks,\n"
-    "                         controllability, free-motion integrals (Borisov Sec. 3); --formulas: exact\n"
-    "                         in the parameters or at the values (auto: symbolic where they stay small)\n"
-    "  ring --wheels N [-o FILE] [--name NAME]\n"
-    "                         write a spec of N omniwheels evenly spaced on a ring (scaling tests)\n"
-    "  --version              print the generator version\n"
-    "  --help                 this text\n";
-
-// Command-line arguments: positionals, flags and --key value options, checked against what a command accepts.
+// What a command was given: its positionals, and each option by name ("-o", "--json"; a flag as "1"), for the
+// command's own checks (their texts are in docs/cli.md and the tests).
 struct Args {
   std::vector<std::string> positional;
   std::map<std::string, std::string> options;
-  std::vector<std::string> flags;
-  bool has(const std::string& f) const { return std::find(flags.begin(), flags.end(), f) != flags.end(); }
+  bool has(const std::string& flag) const { return options.count(flag) > 0; }
 };
-
-Args parse_args(const std::vector<std::string>& argv, const std::vector<std::string>& with_value,
-                const std::vector<std::string>& flags) {
-  Args a;
-  for (size_t i = 0; i < argv.size(); ++i) {
-    const std::string& s = argv[i];
-    if (std::find(with_value.begin(), with_value.end(), s) != with_value.end()) {
-      if (i + 1 >= argv.size()) throw UserError("option " + s + " expects a value");
-      a.options[s] = argv[++i];
-    } else if (std::find(flags.begin(), flags.end(), s) != flags.end()) {
-      a.flags.push_back(s);
-    } else if (!s.empty() && s[0] == '-') {
-      throw UserError("unknown option '" + s + "'");
-    } else {
-      a.positional.push_back(s);
-    }
-  }
-  return a;
-}
 
 void write_atomically(const std::filesystem::path& path, const std::string& content) {
   try {
@@ -92,8 +55,7 @@ Spec read_spec(const std::string& path, bool allow_uncontrollable) {
   return spec;
 }
 
-int cmd_show(const std::vector<std::string>& argv) {
-  const Args a = parse_args(argv, {}, {"--latex", "--allow-uncontrollable"});
+int cmd_show(const Args& a) {
   if (a.positional.size() != 1) throw UserError("show expects one SPEC");
   const Spec spec = read_spec(a.positional[0], a.has("--allow-uncontrollable"));
   for (const auto& w : spec.warnings) std::cerr << "warning: " << safe_text::for_terminal(w) << "\n";
@@ -134,8 +96,7 @@ std::vector<std::string> split_list(const std::string& s) {
   return out;
 }
 
-int cmd_derive(const std::vector<std::string>& argv) {
-  const Args a = parse_args(argv, {"-o", "--formalism", "--fold", "--name", "--independent"}, {"--allow-uncontrollable"});
+int cmd_derive(const Args& a) {
   if (a.positional.size() != 1) throw UserError("derive expects one SPEC");
   if (!a.options.count("-o")) throw UserError("derive expects -o DIR");
   GenerateOptions opt;
@@ -176,8 +137,7 @@ int cmd_derive(const std::vector<std::string>& argv) {
   return 0;
 }
 
-int cmd_check(const std::vector<std::string>& argv) {
-  const Args a = parse_args(argv, {"--independent", "--formulas"}, {"--json"});
+int cmd_check(const Args& a) {
   if (a.positional.size() != 1) throw UserError("check expects one SPEC");
   const std::string formulas = a.options.count("--formulas") ? a.options.at("--formulas") : "auto";
   if (formulas != "auto" && formulas != "symbolic" && formulas != "numeric")
@@ -203,8 +163,7 @@ int cmd_check(const std::vector<std::string>& argv) {
   return 0;
 }
 
-int cmd_ring(const std::vector<std::string>& argv) {
-  const Args a = parse_args(argv, {"--wheels", "-o", "--name"}, {});
+int cmd_ring(const Args& a) {
   if (!a.positional.empty() || !a.options.count("--wheels")) throw UserError("ring expects --wheels N");
   int n = 0;
   try {
@@ -222,39 +181,83 @@ int cmd_ring(const std::vector<std::string>& argv) {
   return 0;
 }
 
-int dispatch(const std::vector<std::string>& args) {
-  if (args.empty()) throw UserError("missing command");
-  const std::string cmd = args[0];
-  const std::vector<std::string> rest(args.begin() + 1, args.end());
-  if (cmd == "--help" || cmd == "-h" || cmd == "help") {
-    std::cout << kUsage;
-    return 0;
+// The command line: one subcommand, its options declared once (with their help), parsed by CLI11.
+int run(int argc, char** argv) {
+  CLI::App app("derive, show and check the equations of motion of an omniwheel vehicle from its spec", "omnigen");
+  auto help = command_line::setup(app);
+  help->synopsis(&app, "omnigen <command> [options]     (omnigen <command> --help for its options)");
+  bool version = false;
+  app.add_flag("--version", version, "print the generator version");
+  std::map<const CLI::App*, Args> args;
+  std::map<const CLI::App*, int (*)(const Args&)> run_of;
+  auto add = [&](const std::string& name, const std::string& summary, const std::string& synopsis, int (*fn)(const Args&),
+                 const std::string& footer = "") {
+    CLI::App* c = command_line::command(app, *help, name, summary, synopsis, footer);
+    run_of[c] = fn;
+    return c;
+  };
+  std::map<const CLI::App*, std::string> spec_of;
+  auto spec = [&](CLI::App* c) { c->add_option("SPEC", spec_of[c], "the spec (YAML: docs/spec-errors.md lists what it may not be)")->type_name(""); };
+
+  CLI::App* derive = add("derive", "derive the equations of SPEC and write the C++ header DIR/<name>.hpp",
+                         "omnigen derive SPEC -o DIR [--formalism quasi|chaplygin|pseudoinverse|pseudoinverse_nh]\n"
+                         "                      [--independent w1,w2,w3] [--fold p1,p2,...|all] [--name NAME] [--allow-uncontrollable]",
+                         cmd_derive);
+  spec(derive);
+  derive->add_option("-o", "the folder the header goes to (created if missing)")->option_text("DIR");
+  derive->add_option("--formalism", "quasi (quasi-velocities, default), chaplygin, pseudoinverse or pseudoinverse_nh")->option_text("F");
+  derive->add_option("--independent", "Chaplygin's independent wheels (default: the spec's, else automatic)")->option_text("w1,w2,w3");
+  derive->add_option("--fold", "turn the named parameters (or all) into numeric constants")->option_text("p1,p2,...|all");
+  derive->add_option("--name", "override the model (namespace, file) name")->option_text("NAME");
+  derive->add_flag("--allow-uncontrollable")->description("derive a layout whose torques do not drive every body motion (a warning, not an error)");
+
+  CLI::App* show = add("show", "print the derived equations (S, X0, G, B, reactions, energy; Chaplygin's form)",
+                       "omnigen show SPEC [--latex] [--allow-uncontrollable]", cmd_show);
+  spec(show);
+  show->add_flag("--latex")->description("a complete LaTeX document (amsmath) instead of text");
+  show->add_flag("--allow-uncontrollable")->description("show a layout whose torques do not drive every body motion");
+
+  CLI::App* check = add("check", "the certificate: which constraints are integrable, brackets, ranks, controllability, integrals",
+                        "omnigen check SPEC [--json] [--independent w1,w2,w3] [--formulas auto|symbolic|numeric]", cmd_check,
+                        "The certificate (docs/certificate.md): integrable and nonholonomic constraints, brackets, ranks,\n"
+                        "controllability, free-motion integrals (Borisov Sec. 3). An uncontrollable layout is reported, not refused.");
+  spec(check);
+  check->add_flag("--json")->description("the certificate as one JSON object");
+  check->add_option("--independent", "Chaplygin's independent wheels for the certificate's Chaplygin part")->option_text("w1,w2,w3");
+  check->add_option("--formulas", "exact in the parameters (symbolic) or at the values (numeric); auto: symbolic\n"
+                                  "where they stay small (default)")->option_text("auto|symbolic|numeric");
+
+  CLI::App* ring = add("ring", "write a spec of N omniwheels evenly spaced on a ring (scaling tests)",
+                       "omnigen ring --wheels N [-o FILE] [--name NAME]", cmd_ring);
+  ring->add_option("--wheels", "the number of wheels, 3 to 1024")->option_text("N");
+  ring->add_option("-o", "write the spec to FILE (default: stdout)")->option_text("FILE");
+  ring->add_option("--name", "the spec's name (default ring<N>)")->option_text("NAME");
+
+  app.footer("Exit status: 0 success, 2 bad input (the command line, a spec: file:line:column), 1 internal failure.");
+
+  try {
+    if (argc > 1 && std::string(argv[1]) == "help") return std::cout << app.help(), 0;
+    if (const auto done = command_line::parse(app, argc, argv)) return *done;
+    if (version) return std::cout << "omnigen " << OMNIGEN_VERSION << "\n", 0;
+    for (const auto& [c, fn] : run_of)
+      if (c->parsed()) {
+        Args& a = args[c];
+        if (const CLI::Option* s = c->get_option_no_throw("SPEC"); s && s->count()) a.positional = {spec_of[c]};
+        a.options = command_line::given(*c);
+        return fn(a);
+      }
+    throw UserError("missing command (omnigen --help lists them)");
+  } catch (const UserError& e) {  // messages quote file names and spec text: escaped for the terminal
+    std::cerr << safe_text::for_terminal(e.report(command_line::program(app, argc, argv))) << "\n";
+    return 2;
   }
-  if (cmd == "--version") {
-    std::cout << "omnigen " << OMNIGEN_VERSION << "\n";
-    return 0;
-  }
-  if (std::find(rest.begin(), rest.end(), "--help") != rest.end()) {
-    std::cout << kUsage;
-    return 0;
-  }
-  if (cmd == "show") return cmd_show(rest);
-  if (cmd == "derive") return cmd_derive(rest);
-  if (cmd == "ring") return cmd_ring(rest);
-  if (cmd == "check") return cmd_check(rest);
-  throw UserError("unknown command '" + cmd + "'");
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::vector<std::string> args(argv + 1, argv + argc);
-  const std::string program = args.empty() || args[0].empty() || args[0][0] == '-' ? "omnigen" : "omnigen " + args[0];
   try {
-    return dispatch(args);
-  } catch (const omnigen::UserError& e) {  // messages quote file names and spec text: escaped for the terminal
-    std::cerr << safe_text::for_terminal(e.report(program)) << "\n";
-    return 2;
+    return run(argc, argv);
   } catch (const std::exception& e) {
     std::cerr << "omnigen: internal error: " << safe_text::for_terminal(e.what()) << "\n";
     return 1;
