@@ -30,6 +30,15 @@ class Help : public CLI::Formatter {
   // The synopsis printed after "usage: " for `app` (default: its name).
   void synopsis(const CLI::App* app, std::string text) { synopsis_[app] = std::move(text); }
 
+  // "  --name VALUE" then the description from column 24 (on the next line when the name reaches it).
+  std::string make_option(const CLI::Option* opt, bool is_positional) const override {
+    const std::size_t width = get_column_width();
+    std::string out = "  " + make_option_name(opt, is_positional) + make_option_opts(opt);
+    out += out.size() < width ? std::string(width - out.size(), ' ') : "\n" + std::string(width, ' ');
+    for (char c : make_option_desc(opt)) out += c == '\n' ? "\n" + std::string(width, ' ') : std::string(1, c);
+    return out + "\n";
+  }
+
   std::string make_help(const CLI::App* app, std::string name, CLI::AppFormatMode mode) const override {
     if (mode == CLI::AppFormatMode::Sub) return CLI::Formatter::make_help(app, name, mode);
     const auto s = synopsis_.find(app);
@@ -67,8 +76,9 @@ inline CLI::App* command(CLI::App& root, Help& help, const std::string& name, co
   CLI::App* sub = root.add_subcommand(name, summary);
   sub->group("commands");
   sub->allow_extras();
+  sub->get_help_ptr()->group("options");
   help.synopsis(sub, synopsis);
-  if (!footer.empty()) sub->footer(footer);
+  sub->footer(footer);  // not the root's, which a subcommand inherits
   return sub;
 }
 

@@ -25,7 +25,7 @@ endforeach()
 # Spec paths (--model path/to/spec.yaml) go through the model cache of the generator library (omnigen_core).
 add_executable(omnisim cli/omnisim.cpp cli/bundled_models.cpp cli/models.cpp cli/plot.cpp cli/sphere_plan.cpp ${OMNISIM_MODEL_HEADERS})
 target_include_directories(omnisim PRIVATE ${PROJECT_SOURCE_DIR}/generated ${OMNISIM_MODEL_DIR})
-target_link_libraries(omnisim PRIVATE omnigen_runtime omnigen_core omnigen_common nlohmann_json::nlohmann_json)
+target_link_libraries(omnisim PRIVATE omnigen_runtime omnigen_core omnigen_common nlohmann_json::nlohmann_json CLI11::CLI11)
 
 # ---- fit: identification as a compiled library (runtime/fit/), and omnisim fit ----
 # omnigen_fit (exported as omnigen::fit): its public headers are runtime/omnigen/fit*.hpp and name neither Ceres

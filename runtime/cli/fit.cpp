@@ -30,30 +30,6 @@ namespace {
 
 using omnigen::UserError;
 
-const char* kFitUsage =
-    "usage: omnisim fit --model M --log F.csv [--log F2.csv ...] [--map F.yaml] --free p1,p2,...|none\n"
-    "                   [--validate F.csv ...] [--set k=v,...] [--segment SECONDS] [--max-iterations N]\n"
-    "                   [--robust | --huber K] [--plot F.png|F.svg] [--progress | --quiet] [--json]\n"
-    "                   [--inputs-from SECONDS] [--save-predictions DIR] [--equation-error]\n"
-    "  M: a compiled-in model (omnisim list) or the path of a spec (derived, compiled and cached on first use).\n"
-    "  Fits the free parameters (masses, inertias, friction, motor constants) to logged runs: equation error on\n"
-    "  the regressor for a start, then output error with Ceres (multiple shooting). --map renames columns and\n"
-    "  converts units (see docs/fit.md); its fit: {free, set, robust, segment} block is the recommended fit,\n"
-    "  used for each of --free, --set (entry by entry), --robust and --segment not given. --validate\n"
-    "  (repeatable) simulates each held-out log open loop from its first sample under its logged inputs (RMS,\n"
-    "  NRMSE fit, R^2 per signal; the segment-restart RMS besides).\n"
-    "  --free none fits nothing: the parameters as given (--set) are evaluated on the logs and validated.\n"
-    "  --robust rejects outliers (Huber loss beyond 3 noise sigmas, --huber K for another threshold; equation-\n"
-    "  error rows beyond 4 RMS dropped). --plot draws logged versus predicted signals for every log.\n"
-    "  Predicted inputs: per log, the inputs the fitted model needs for the smoothed logged motion (inverse\n"
-    "  dynamics through friction and actuators) against the logged ones (RMS, R^2), from --inputs-from seconds\n"
-    "  after each log's start (default 0). --save-predictions DIR writes DIR/<log stem>.csv per log: t, each\n"
-    "  signal and <signal>_pred (open loop for --validate logs), each input and <input>_pred.\n"
-    "  --equation-error stops after the equation error (least squares of the inputs' equations on the regressor).\n"
-    "  Progress: a line per iteration on stderr once the fit runs longer than 2 s (--progress: from the start,\n"
-    "  --quiet: never).\n";
-
-
 std::vector<std::string> split(const std::string& s, char sep) {
   std::vector<std::string> out;
   std::stringstream ss(s);
@@ -74,7 +50,6 @@ struct FitFlags {
   double segment = 2.0, huber = 0;
   int max_iterations = 100;
   bool equation_only = false;  // --equation-error: the least-squares fit on the regressor only (no output error)
-  bool help = false;
 };
 
 // A number >= 0 (or > 0) that is finite, for --huber and --inputs-from.
@@ -85,35 +60,53 @@ double number_flag(const std::string& v, bool positive, const std::string& error
   return x;
 }
 
-FitFlags parse_flags(const std::vector<std::string>& argv) {
-  FitFlags f;
-  for (size_t i = 0; i < argv.size(); ++i) {
-    const std::string& a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argv.size()) throw UserError("option '" + a + "' expects a value");
-      return argv[++i];
-    };
-    if (a == "--model") f.model = value();
-    else if (a == "--log") f.logs.push_back(value());
-    else if (a == "--map") f.map_file = value();
-    else if (a == "--free") f.free = split(value(), ','), f.free_given = true;
-    else if (a == "--validate") f.validate.push_back(value());
-    else if (a == "--set") f.sets = split(value(), ',');
-    else if (a == "--segment") f.segment = std::stod(value()), f.segment_given = true;
-    else if (a == "--max-iterations") f.max_iterations = std::stoi(value());
-    else if (a == "--equation-error") f.equation_only = true;
-    else if (a == "--json") f.json = true;
-    else if (a == "--progress") f.progress = true;
-    else if (a == "--quiet") f.quiet = true;
-    else if (a == "--robust") f.huber = 3, f.robust_given = true;
-    else if (a == "--huber") f.huber = number_flag(value(), true, "--huber expects a positive threshold in noise sigmas"), f.robust_given = true;
-    else if (a == "--plot") f.plot = value();
-    else if (a == "--save-predictions") f.save_dir = value();
-    else if (a == "--inputs-from") f.inputs_from = number_flag(value(), false, "--inputs-from expects a non-negative time in seconds");
-    else if (a == "--help" || a == "-h") return f.help = true, f;
-    else throw UserError("unknown option '" + a + "'");
-  }
-  return f;
+// A whole number >= 1, for --max-iterations.
+int count_flag(const std::string& v, const std::string& error) {
+  char* end = nullptr;
+  const long n = std::strtol(v.c_str(), &end, 10);
+  if (v.empty() || *end != '\0' || n < 1 || n > 1000000) throw UserError(error + ", got '" + v + "'");
+  return static_cast<int>(n);
+}
+
+// The flags of `omnisim fit`, declared into `f` (the values are checked as they are read).
+void declare_flags(CLI::App* c, FitFlags& f) {
+  c->add_option("--model", f.model, "a compiled-in model (omnisim list) or the path of a spec (derived, compiled and\n"
+                                    "cached on first use)")->option_text("M");
+  c->add_option("--log", f.logs, "a logged run to fit (repeatable)")->option_text("F.csv")->allow_extra_args(false);
+  c->add_option("--map", f.map_file, "renames columns and converts units (docs/fit.md); its fit: {free, set, robust,\n"
+                                     "segment} block is the recommended fit, used for each option not given")->option_text("F.yaml");
+  c->add_option_function<std::string>("--free", [&f](const std::string& v) { f.free = split(v, ','), f.free_given = true; },
+                                      "the parameters to estimate; none: evaluate and validate the parameters as given")
+      ->option_text("p1,p2,...|none");
+  c->add_option("--validate", f.validate, "a held-out log (repeatable), simulated open loop from its first sample under its\n"
+                                          "logged inputs: RMS, NRMSE fit, R^2 per signal; the segment-restart RMS besides")
+      ->option_text("F.csv")->allow_extra_args(false);
+  c->add_option_function<std::string>("--set", [&f](const std::string& v) { f.sets = split(v, ','); },
+                                      "reference parameter values (after the mapping's set, entry by entry)")->option_text("k=v,...");
+  c->add_option_function<std::string>("--segment", [&f](const std::string& v) {
+    f.segment = number_flag(v, true, "--segment expects a positive length in seconds"), f.segment_given = true;
+  }, "the length of the output error's shooting segments (default 2)")->option_text("SECONDS");
+  c->add_option_function<std::string>("--max-iterations", [&f](const std::string& v) {
+    f.max_iterations = count_flag(v, "--max-iterations expects a whole number from 1 to 1000000");
+  }, "Ceres' iterations at most (default 100)")->option_text("N");
+  CLI::Option* robust = c->add_flag_callback("--robust", [&f] { f.huber = 3, f.robust_given = true; },
+                                             "reject outliers: Huber loss beyond 3 noise sigmas; equation-error rows beyond\n"
+                                             "4 RMS dropped");
+  c->add_option_function<std::string>("--huber", [&f](const std::string& v) {
+    f.huber = number_flag(v, true, "--huber expects a positive threshold in noise sigmas"), f.robust_given = true;
+  }, "--robust with another threshold K, in noise sigmas")->option_text("K")->excludes(robust);
+  c->add_option("--plot", f.plot, "draw logged versus predicted signals for every log")->option_text("F.png|F.svg");
+  c->add_flag("--progress", f.progress, "a line per iteration on stderr from the start (default: once the fit runs\n"
+                                        "longer than 2 s)");
+  c->add_flag("--quiet", f.quiet, "no progress lines");
+  c->add_flag("--json", f.json, "the report as one JSON object (docs/conventions.md section 7)");
+  c->add_option_function<std::string>("--inputs-from", [&f](const std::string& v) {
+    f.inputs_from = number_flag(v, false, "--inputs-from expects a non-negative time in seconds");
+  }, "predicted inputs from this many seconds after each log's start (default 0)")->option_text("SECONDS");
+  c->add_option("--save-predictions", f.save_dir, "write DIR/<log stem>.csv per log: t, each signal and <signal>_pred (open\n"
+                                                  "loop for --validate logs), each input and <input>_pred")->option_text("DIR");
+  c->add_flag("--equation-error", f.equation_only, "stop after the equation error (least squares of the inputs' equations on\n"
+                                                   "the regressor)");
 }
 
 // The flags each on their own, before anything is read.
@@ -275,16 +268,17 @@ int report_hints(const omnigen::AnyModel& m, const omnigen::FitRequest& rq, cons
 
 }  // namespace
 
-int cmd_fit(const std::vector<std::string>& argv) {
+namespace {
+
+// Runs the parsed command: flags checked, logs read, the fit, its report and outputs. Returns the exit status.
+int run_fit(FitFlags& f) {
   try {
-    FitFlags flags = parse_flags(argv);
-    if (flags.help) return std::cout << kFitUsage, 0;
-    check_flags(flags);
-    const omnigen::AnyModel& m = fit_model(flags.model);
-    const omnigen::FitRequest request = request_of(flags, m);
+    check_flags(f);
+    const omnigen::AnyModel& m = fit_model(f.model);
+    const omnigen::FitRequest request = request_of(f, m);
     const omnigen::FitReport report = omnigen::identify(m, request);
-    std::cout << (flags.json ? report.json() : for_terminal(report.text())) << std::flush;
-    write_outputs(flags, request, report);
+    std::cout << (f.json ? report.json() : for_terminal(report.text())) << std::flush;
+    write_outputs(f, request, report);
     return report_hints(m, request, report.result);
   } catch (const UserError& e) {  // the flags, a spec path, a log, a mapping: file:line:column when in a file
     std::cerr << for_terminal(e.report("omnisim fit")) << "\n";
@@ -296,4 +290,23 @@ int cmd_fit(const std::vector<std::string>& argv) {
     std::cerr << "omnisim fit: internal error: " << for_terminal(e.what()) << "\n";
     return 1;
   }
+}
+
+}  // namespace
+
+omnigen::command_line::Command add_fit_command(CLI::App& root, omnigen::command_line::Help& help) {
+  CLI::App* c = omnigen::command_line::command(
+      root, help, "fit", "fit parameters (masses, inertias, friction, motor constants) to logged runs",
+      "omnisim fit --model M --log F.csv [--log F2.csv ...] [--map F.yaml] --free p1,p2,...|none\n"
+      "                   [--validate F.csv ...] [--set k=v,...] [--segment SECONDS] [--max-iterations N]\n"
+      "                   [--robust | --huber K] [--plot F.png|F.svg] [--progress | --quiet] [--json]\n"
+      "                   [--inputs-from SECONDS] [--save-predictions DIR] [--equation-error]",
+      "Fits the free parameters to logged runs: equation error on the regressor for a start, then output error\n"
+      "with Ceres (multiple shooting); standard errors, base parameters, --validate on held-out logs.\n"
+      "Predicted inputs: per log, the inputs the fitted model needs for the smoothed logged motion (inverse\n"
+      "dynamics through friction and actuators) against the logged ones (RMS, R^2).\n"
+      "Exit status: 0, 1 when the fit does not converge (the report says so with Ceres' message), 2 bad input.");
+  auto flags = std::make_shared<FitFlags>();
+  declare_flags(c, *flags);
+  return {c, [flags] { return run_fit(*flags); }};
 }

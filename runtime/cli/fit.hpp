@@ -1,8 +1,7 @@
 // omnisim fit: identification of inertia, friction and motor parameters from logged runs.
 #pragma once
 
-#include <string>
-#include <vector>
+#include "command_line.hpp"
 
-// argv: the arguments after "fit". Returns the exit status (0, 1 not converged / internal, 2 bad input).
-int cmd_fit(const std::vector<std::string>& argv);
+// Declares `omnisim fit` under `root`; its run() returns the exit status (0, 1 not converged / internal, 2 bad input).
+omnigen::command_line::Command add_fit_command(CLI::App& root, omnigen::command_line::Help& help);

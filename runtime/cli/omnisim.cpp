@@ -6,6 +6,8 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <functional>
+#include <map>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -31,74 +33,28 @@
 #include "output.hpp"
 #include "safe_text.hpp"
 #include "sphere_plan.hpp"
+#include "command_line.hpp"
 
 namespace {
 
 using namespace omnigen;
 using namespace omnisim;
 
-const char* kModelHelp =
-    "  --model M          a compiled-in model (omnisim list) or the path of a spec: generated, compiled and cached\n"
-    "                     (in $OMNIGEN_CACHE_DIR, else $XDG_CACHE_HOME/omnigen, else ~/.cache/omnigen)\n"
-    "  --formalism F      quasi (default), chaplygin or pseudoinverse\n"
-    "  --param k=v,...    parameters (default: the spec's values)\n";
+// The options every model command takes.
+void model_options(CLI::App* c) {
+  c->add_option("--model", "a compiled-in model (omnisim list) or the path of a spec: generated, compiled and cached\n"
+                           "(in $OMNIGEN_CACHE_DIR, else $XDG_CACHE_HOME/omnigen, else ~/.cache/omnigen)")->option_text("M");
+  c->add_option("--formalism", "quasi (default), chaplygin or pseudoinverse")->option_text("F");
+  c->add_option("--param", "parameters (default: the spec's values)")->option_text("k=v,...");
+}
 
-const char* kUsage =
-    "usage: omnisim <command> [options]     (omnisim <command> --help for its options)\n"
-    "\n"
-    "commands:\n"
-    "  list       the compiled-in models and their formalisms\n"
-    "  eval       xdot, wheel rates, reactions and energy at one state (text or --json)\n"
-    "  simulate   integrate from an initial state under constant inputs or an input CSV; CSV out, --plot\n"
-    "  plan       torques (minimum norm) and reactions along a trajectory (Borisov Sec. 4.2); --track closes the\n"
-    "             loop (computed torque + PD) from an initial state off the trajectory\n"
-    "  fit        fit parameters (masses, inertias, friction, motor constants) to logged runs: equation error,\n"
-    "             then output error with Ceres; standard errors, base parameters, --validate on held-out logs\n"
-    "  slip       per log, the body travel the wheels claim against an external pose (camera): slip in %\n"
-    "  --version, --help\n"
-    "\n"
-    "Names (docs/conventions.md): states x, y, phi, v1, v2, omega (quasi) or x, y, phi, rate_<wheel>... (chaplygin,\n"
-    "pseudoinverse); every formalism also takes v1, v2, omega in --state/--init. Inputs tau_<wheel>.\n";
-
-const char* kEvalUsage =
-    "usage: omnisim eval --model M --state k=v,... [--input k=v,...] [--param k=v,...] [--formalism F] [--json]\n"
-    "  Prints xdot, wheel_rates (rate_<wheel>), reactions (lambda_<wheel>; null for formalisms without them) and\n"
-    "  energy; --json as one object with those keys. Names not given are 0.\n";
-
-const char* kSimulateUsage =
-    "usage: omnisim simulate --model M --t-end T --dt D [--init k=v,...] [--input k=v,... | --input-csv F\n"
-    "                        [--hold zoh|linear]] [--param k=v,...] [--formalism F] [--method dopri5|rk4|ros2]\n"
-    "                        [--rtol R] [-o out.csv] [--plot out.png|svg] [--ros-names]\n"
-    "  CSV: t, the states, v1, v2, omega (if not states), rate_<wheel> (if not states), lambda_<wheel> (quasi),\n"
-    "  the contact columns (docs/contact.md), angle_<wheel> (integrated from 0) and the inputs applied (tau_<wheel>):\n"
-    "  omnisim fit reads the file as it is. --ros-names adds odometry columns as nav_msgs/Odometry has them:\n"
-    "  pose_x, pose_y, pose_yaw, pose_qz, pose_qw (world), twist_vx, twist_vy, twist_wz (body frame, REP-103).\n"
-    "  On a sphere also q0..q3 (orientation, body to sphere-fixed) and per wheel its contact point cx_, cy_, cz_,\n"
-    "  lon_, lat_<wheel> (unit vector, rad; docs/sphere.md), before the angles.\n"
-    "  --input-csv: a CSV with t and some of tau_<wheel> (others from --input, else 0), held between samples\n"
-    "  (--hold zoh, default) or interpolated (--hold linear); held at the end values outside its time range.\n"
-    "  --method: dopri5 (adaptive, default rtol 1e-10), rk4 (fixed step --dt), ros2 (linearly implicit with the\n"
-    "  generated jac_x, for stiff runs; default rtol 1e-8).\n";
-
-const char* kPlanUsage =
-    "usage: omnisim plan --model M --trajectory line-rotate|sine|F.csv [--set k=v,...] --t-end T --dt D\n"
-    "                    [--duration S | --speed V] [--param k=v,...] [--weights tau_<wheel>=w,...]\n"
-    "                    [--track [--init k=v,...]] [-o out.csv] [--plot out.png|svg] [--max-utilisation U]\n"
-    "  line-rotate: Borisov Eq. 4.6 (--set l0=1,psi0=6.2832); sine: Eq. 4.7 (--set R=0.1,l0=1); both take 1 s:\n"
-    "  --duration S runs the same path in S seconds, --speed V at a mean speed of V m/s along it (torques ~ 1/S^2).\n"
-    "  F.csv: poses t, x, y, phi, smoothed and differentiated with a cubic smoothing spline (continuous\n"
-    "  acceleration; --set smooth=alpha, default 0 = interpolate).\n"
-    "  CSV: t, x, y, phi, xdot, ydot, phidot, xddot, yddot, phiddot, tau_<wheel>..., lambda_<wheel>...\n"
-    "  Torques: sum tau_i^2 minimal, or sum w_i tau_i^2 with --weights (default weight 1).\n"
-    "  --track: simulate the closed loop (computed torque + PD on the pose error, --set kp=25,kd=10) from --init\n"
-    "  (default: the trajectory's start); CSV: t, x, y, phi, v1, v2, omega, x_ref, y_ref, phi_ref, tau_..., lambda_...\n"
-    "  Any formalism: the torques are those that give the model itself the trajectory's accelerations (reactions:\n"
-    "  quasi only). --init names among x, y, phi, v1, v2, omega.\n"
-    "  --max-utilisation U: run the same path slower where needed (ds/dt <= 1, as little extra time as possible) so\n"
-    "  that every wheel with mu keeps |F| / (mu N) <= U (quasi-velocity or Chaplygin models of plane vehicles); the\n"
-    "  new duration on stderr, rows every duration / round(duration / D). U unreachable even at vanishing speed: exit 2.\n"
-    "  On a sphere: --trajectory turn (--set psi0=6.2832,e1=0,e2=0,e3=1,gamma1=0,gamma2=0,gamma3=1: a turn by psi0\n"
-    "  about body axis e with Eq. 4.6's ramp, from the vertical gamma); the inputs, reactions, q and contact points.\n";
+// The flags of the run length and the outputs (simulate, plan).
+void run_options(CLI::App* c) {
+  c->add_option("--t-end", "the end time T in s (rows at 0, D, ..., T: a whole number of steps)")->option_text("T");
+  c->add_option("--dt", "the output step D in s")->option_text("D");
+  c->add_option("-o", "the CSV (written whole or not at all; default stdout)")->option_text("out.csv");
+  c->add_option("--plot", "draw the CSV's columns into a figure (gnuplot)")->option_text("out.png|svg");
+}
 
 struct Setup {
   const AnyModel* model;
@@ -137,9 +93,7 @@ std::string no_contact_note(const AnyModel& m) {
   return "contact: this model has no contact routines (the quasi-velocity and Chaplygin models of plane vehicles and sphere models have them)";
 }
 
-int cmd_eval(const std::vector<std::string>& argv) {
-  const auto o = options(argv, {"--json"});
-  require_known(o, {"--model", "--formalism", "--state", "--input", "--param", "--json"});
+int cmd_eval(const Options& o) {
   Setup s = setup(o, "--state");
   const AnyModel& m = *s.model;
   std::vector<double> f(static_cast<size_t>(m.nx)), r(static_cast<size_t>(m.nw)), l(static_cast<size_t>(m.nw)), e(1);
@@ -327,10 +281,7 @@ Observer simulate_row_writer(std::ostream& csv, const AnyModel& m, const std::ve
   };
 }
 
-int cmd_simulate(const std::vector<std::string>& argv) {
-  const auto o = options(argv, {"--ros-names"});
-  require_known(o, {"--model", "--formalism", "--init", "--input", "--input-csv", "--hold", "--param", "--t-end", "--dt",
-                    "--method", "--rtol", "-o", "--plot", "--ros-names"});
+int cmd_simulate(const Options& o) {
   SimulateRequest req = simulate_request(o);
   Setup& s = req.s;
   const AnyModel& m = *s.model;
@@ -549,10 +500,7 @@ void write_tracking(CsvOutput& sink, const Options& o, const AnyModel& m, const 
   }
 }
 
-int cmd_plan(const std::vector<std::string>& argv) {
-  const auto o = options(argv, {"--track"});
-  require_known(o, {"--model", "--formalism", "--trajectory", "--set", "--param", "--t-end", "--dt", "-o", "--plot",
-                    "--track", "--init", "--weights", "--duration", "--speed", "--max-utilisation"});
+int cmd_plan(const Options& o) {
   double t_end, dt;
   times(o, "plan", t_end, dt);
   const double max_util = o.count("--max-utilisation") ? number(o.at("--max-utilisation"), "--max-utilisation") : 0.0;
@@ -599,27 +547,105 @@ int cmd_list() {
   return 0;
 }
 
+// The command line: the commands, each option declared once with its help, parsed by CLI11; the command's own
+// checks follow (their messages are in docs/cli.md and tests/cli/).
+int run(int argc, char** argv) {
+  CLI::App app("evaluate, simulate, plan and fit with generated models", "omnisim");
+  auto help = command_line::setup(app);
+  help->synopsis(&app, "omnisim <command> [options]     (omnisim <command> --help for its options)");
+  bool version = false;
+  app.add_flag("--version", version, "print the version");
+  app.footer("Names (docs/conventions.md): states x, y, phi, v1, v2, omega (quasi) or x, y, phi, rate_<wheel>... (chaplygin,\n"
+             "pseudoinverse); every formalism also takes v1, v2, omega in --state/--init. Inputs tau_<wheel>.\n"
+             "Exit status: 0 success, 2 bad input (the command line, a spec, a CSV, a mapping: file:line:column), 1 failure.");
+  std::map<const CLI::App*, std::function<int()>> run_of;
+
+  CLI::App* list = command_line::command(app, *help, "list", "the compiled-in models and their formalisms", "omnisim list");
+  run_of[list] = [] { return cmd_list(); };
+
+  CLI::App* eval = command_line::command(
+      app, *help, "eval", "xdot, wheel rates, reactions and energy at one state (text or --json)",
+      "omnisim eval --model M --state k=v,... [--input k=v,...] [--param k=v,...] [--formalism F] [--json]",
+      "Prints xdot, wheel_rates (rate_<wheel>), reactions (lambda_<wheel>; null for formalisms without them) and\n"
+      "energy; --json as one object with those keys. Names not given are 0.");
+  model_options(eval);
+  eval->add_option("--state", "the state (names not given are 0)")->option_text("k=v,...");
+  eval->add_option("--input", "the inputs tau_<wheel> (default 0)")->option_text("k=v,...");
+  eval->add_flag("--json")->description("one JSON object with the keys xdot, wheel_rates, reactions, energy and the contact's");
+
+  CLI::App* simulate = command_line::command(
+      app, *help, "simulate", "integrate from an initial state under constant inputs or an input CSV; CSV out, --plot",
+      "omnisim simulate --model M --t-end T --dt D [--init k=v,...] [--input k=v,... | --input-csv F\n"
+      "                        [--hold zoh|linear]] [--param k=v,...] [--formalism F] [--method dopri5|rk4|ros2]\n"
+      "                        [--rtol R] [-o out.csv] [--plot out.png|svg] [--ros-names]",
+      "CSV: t, the states, v1, v2, omega (if not states), rate_<wheel> (if not states), lambda_<wheel> (quasi),\n"
+      "the contact columns (docs/contact.md), angle_<wheel> (integrated from 0) and the inputs applied (tau_<wheel>):\n"
+      "omnisim fit reads the file as it is. On a sphere also q0..q3 (orientation, body to sphere-fixed) and per wheel\n"
+      "its contact point cx_, cy_, cz_, lon_, lat_<wheel> (unit vector, rad; docs/sphere.md), before the angles.");
+  model_options(simulate);
+  run_options(simulate);
+  simulate->add_option("--init", "the initial state (names not given are 0)")->option_text("k=v,...");
+  simulate->add_option("--input", "constant inputs tau_<wheel> (default 0)")->option_text("k=v,...");
+  simulate->add_option("--input-csv", "a CSV with t and some of tau_<wheel> (others from --input, else 0); held at the\n"
+                                      "end values outside its time range")->option_text("F");
+  simulate->add_option("--hold", "between the CSV's samples: held (zoh, default) or interpolated (linear)")->option_text("zoh|linear");
+  simulate->add_option("--method", "dopri5 (adaptive, default rtol 1e-10), rk4 (fixed step --dt), ros2 (linearly\n"
+                                   "implicit with the generated jac_x, for stiff runs; default rtol 1e-8)")->option_text("dopri5|rk4|ros2");
+  simulate->add_option("--rtol", "the relative tolerance of dopri5 and ros2, in [1e-14, 1)")->option_text("R");
+  simulate->add_flag("--ros-names")->description("add odometry columns as nav_msgs/Odometry has them: pose_x, pose_y, pose_yaw,\n"
+                                                 "pose_qz, pose_qw (world), twist_vx, twist_vy, twist_wz (body frame, REP-103)");
+
+  CLI::App* plan = command_line::command(
+      app, *help, "plan", "torques (minimum norm) and reactions along a trajectory (Borisov Sec. 4.2); --track closes the loop",
+      "omnisim plan --model M --trajectory line-rotate|sine|F.csv [--set k=v,...] --t-end T --dt D\n"
+      "                    [--duration S | --speed V] [--param k=v,...] [--weights tau_<wheel>=w,...]\n"
+      "                    [--track [--init k=v,...]] [-o out.csv] [--plot out.png|svg] [--max-utilisation U]",
+      "line-rotate: Borisov Eq. 4.6 (--set l0=1,psi0=6.2832); sine: Eq. 4.7 (--set R=0.1,l0=1); both take 1 s.\n"
+      "F.csv: poses t, x, y, phi, smoothed and differentiated with a cubic smoothing spline (continuous\n"
+      "acceleration; --set smooth=alpha, default 0 = interpolate).\n"
+      "CSV: t, x, y, phi, xdot, ydot, phidot, xddot, yddot, phiddot, tau_<wheel>..., lambda_<wheel>...\n"
+      "Any formalism: the torques are those that give the model itself the trajectory's accelerations (reactions:\n"
+      "quasi only).\n"
+      "On a sphere: --trajectory turn (--set psi0=6.2832,e1=0,e2=0,e3=1,gamma1=0,gamma2=0,gamma3=1: a turn by psi0\n"
+      "about body axis e with Eq. 4.6's ramp, from the vertical gamma); the inputs, reactions, q and contact points.");
+  model_options(plan);
+  run_options(plan);
+  plan->add_option("--trajectory", "the path: Borisov's Example 1 or 2, or a CSV of poses")->option_text("line-rotate|sine|F.csv");
+  plan->add_option("--set", "the trajectory's values (and kp, kd with --track)")->option_text("k=v,...");
+  plan->add_option("--duration", "run the same path in S seconds (torques ~ 1/S^2)")->option_text("S");
+  plan->add_option("--speed", "run it at a mean speed of V m/s along the path")->option_text("V");
+  plan->add_option("--weights", "minimise sum w_i tau_i^2 instead of sum tau_i^2 (default weight 1)")->option_text("tau_<wheel>=w,...");
+  plan->add_flag("--track")->description("simulate the closed loop (computed torque + PD on the pose error, --set kp=25,kd=10)\n"
+                                         "from --init; CSV: t, x, y, phi, v1, v2, omega, x_ref, y_ref, phi_ref, tau_..., lambda_...");
+  plan->add_option("--init", "--track's start among x, y, phi, v1, v2, omega (default: the trajectory's start)")->option_text("k=v,...");
+  plan->add_option("--max-utilisation", "run the same path slower where needed (ds/dt <= 1, as little extra time as possible)\n"
+                                        "so that every wheel with mu keeps |F| / (mu N) <= U (quasi-velocity or Chaplygin models\n"
+                                        "of plane vehicles); the new duration on stderr, rows every duration / round(duration / D).\n"
+                                        "U unreachable even at vanishing speed: exit 2")->option_text("U");
+
+  auto with_options = [](CLI::App* c, int (*fn)(const Options&)) { return [c, fn] { return fn(command_line::given(*c)); }; };
+  run_of[eval] = with_options(eval, cmd_eval);
+  run_of[simulate] = with_options(simulate, cmd_simulate);
+  run_of[plan] = with_options(plan, cmd_plan);
+  for (const command_line::Command& c : {add_fit_command(app, *help), add_slip_command(app, *help)}) run_of[c.app] = c.run;
+
+  try {
+    if (const auto done = command_line::parse(app, argc, argv)) return *done;
+    if (version) return std::cout << "omnisim " << OMNIGEN_VERSION << "\n", 0;
+    for (const auto& [c, fn] : run_of)
+      if (c->parsed()) return fn();
+    throw UserError("missing command (omnisim --help lists them)");
+  } catch (const UserError& e) {  // messages quote file names, log headers and options: escaped for the terminal
+    std::cerr << safe_text::for_terminal(e.report(command_line::program(app, argc, argv))) << "\n";
+    return 2;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::vector<std::string> args(argv + 1, argv + argc);
-  const std::string program = args.empty() || args[0].empty() || args[0][0] == '-' ? "omnisim" : "omnisim " + args[0];
   try {
-    if (args.empty()) throw UserError("missing command (omnisim --help lists them)");
-    const std::vector<std::string> rest(args.begin() + 1, args.end());
-    const bool help = std::find(rest.begin(), rest.end(), "--help") != rest.end();
-    if (args[0] == "--help" || args[0] == "-h") return std::cout << kUsage, 0;
-    if (args[0] == "--version") return std::cout << "omnisim " << OMNIGEN_VERSION << "\n", 0;
-    if (args[0] == "list") return help ? (std::cout << "usage: omnisim list\n", 0) : cmd_list();
-    if (args[0] == "eval") return help ? (std::cout << kEvalUsage << kModelHelp, 0) : cmd_eval(rest);
-    if (args[0] == "simulate") return help ? (std::cout << kSimulateUsage << kModelHelp, 0) : cmd_simulate(rest);
-    if (args[0] == "plan") return help ? (std::cout << kPlanUsage << kModelHelp, 0) : cmd_plan(rest);
-    if (args[0] == "fit") return cmd_fit(rest);
-    if (args[0] == "slip") return cmd_slip(rest);
-    throw UserError("unknown command '" + args[0] + "' (omnisim --help lists them)");
-  } catch (const UserError& e) {  // messages quote file names, log headers and options: escaped for the terminal
-    std::cerr << safe_text::for_terminal(e.report(program)) << "\n";
-    return 2;
+    return run(argc, argv);
   } catch (const IntegrationError& e) {
     std::cerr << "omnisim: " << safe_text::for_terminal(e.what()) << "\n";
     return 1;

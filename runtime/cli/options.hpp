@@ -1,4 +1,4 @@
-// omnisim's command-line helpers: options, numbers and name=value lists, each failing with UserError (exit 2).
+// omnisim's command-line helpers: numbers and name=value lists, each failing with UserError (exit 2).
 #pragma once
 
 #include <algorithm>
@@ -16,28 +16,8 @@ namespace omnisim {
 
 using omnigen::UserError;
 
+// What a command was given, by option name (a flag as "1"): omnigen::command_line::given().
 using Options = std::map<std::string, std::string>;
-
-// "--key value" pairs, and the given flags (no value) as "1".
-inline Options options(const std::vector<std::string>& argv, const std::vector<std::string>& flags) {
-  Options o;
-  for (size_t i = 0; i < argv.size(); ++i) {
-    const std::string& a = argv[i];
-    if (std::find(flags.begin(), flags.end(), a) != flags.end()) {
-      o[a].assign(1, '1');  // assign, not = "1": g++ 12 -Wrestrict false positive
-      continue;
-    }
-    if (a.size() < 2 || a[0] != '-') throw UserError("unexpected argument '" + a + "'");
-    if (i + 1 >= argv.size()) throw UserError("option " + a + " expects a value");
-    o[a] = argv[++i];
-  }
-  return o;
-}
-
-inline void require_known(const Options& o, const std::vector<std::string>& known) {
-  for (const auto& [k, v] : o)
-    if (std::find(known.begin(), known.end(), k) == known.end()) throw UserError("unknown option '" + k + "'");
-}
 
 inline double number(const std::string& s, const std::string& what) {
   size_t used = 0;

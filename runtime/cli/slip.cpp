@@ -22,12 +22,6 @@
 
 namespace {
 
-const char* kSlipUsage =
-    "usage: omnisim slip --model M --log F.csv [--log F2.csv ...] --map WHEELS.yaml --pose-map POSE.yaml [--json]\n"
-    "  Per log: the body travel the wheels claim (the pose integrated from the wheel angles or rates through the\n"
-    "  no-slip kinematics of M at its spec parameters) against the travel of the logged pose read through\n"
-    "  POSE.yaml (x, y, phi: a camera, motion capture); slip = 1 - pose travel / wheel travel.\n";
-
 using omnigen::UserError;
 
 struct RunSlip {
@@ -72,27 +66,18 @@ std::string num(double v, int digits = 4) {
   return b;
 }
 
-}  // namespace
+// The command line as given.
+struct SlipFlags {
+  std::string model, map_file, pose_file;
+  std::vector<std::string> logs;
+  bool json = false;
+};
 
-int cmd_slip(const std::vector<std::string>& argv) {
+int run_command(const SlipFlags& flags) {
   try {
-    std::string model, map_file, pose_file;
-    std::vector<std::string> logs;
-    bool json = false;
-    for (size_t i = 0; i < argv.size(); ++i) {
-      const std::string& a = argv[i];
-      auto value = [&]() -> std::string {
-        if (i + 1 >= argv.size()) throw UserError("option '" + a + "' expects a value");
-        return argv[++i];
-      };
-      if (a == "--model") model = value();
-      else if (a == "--log") logs.push_back(value());
-      else if (a == "--map") map_file = value();
-      else if (a == "--pose-map") pose_file = value();
-      else if (a == "--json") json = true;
-      else if (a == "--help" || a == "-h") return std::cout << kSlipUsage, 0;
-      else throw UserError("unknown option '" + a + "'");
-    }
+    const std::string &model = flags.model, &map_file = flags.map_file, &pose_file = flags.pose_file;
+    const std::vector<std::string>& logs = flags.logs;
+    const bool json = flags.json;
     if (model.empty() || logs.empty() || map_file.empty() || pose_file.empty())
       throw UserError("slip expects --model, at least one --log, --map and --pose-map");
     const omnigen::AnyModel& m = omnisim::model_named(model, "quasi");
@@ -120,4 +105,22 @@ int cmd_slip(const std::vector<std::string>& argv) {
     std::cerr << "omnisim slip: error: " << omnigen::safe_text::for_terminal(e.what()) << "\n";
     return 2;
   }
+}
+
+}  // namespace
+
+omnigen::command_line::Command add_slip_command(CLI::App& root, omnigen::command_line::Help& help) {
+  CLI::App* c = omnigen::command_line::command(
+      root, help, "slip", "per log, the body travel the wheels claim against an external pose (camera): slip in %",
+      "omnisim slip --model M --log F.csv [--log F2.csv ...] --map WHEELS.yaml --pose-map POSE.yaml [--json]",
+      "Per log: the body travel the wheels claim (the pose integrated from the wheel angles or rates through the\n"
+      "no-slip kinematics of M at its spec parameters) against the travel of the logged pose read through\n"
+      "POSE.yaml (x, y, phi: a camera, motion capture); slip = 1 - pose travel / wheel travel.");
+  auto f = std::make_shared<SlipFlags>();
+  c->add_option("--model", f->model, "a compiled-in model (omnisim list) or the path of a spec")->option_text("M");
+  c->add_option("--log", f->logs, "a logged run (repeatable)")->option_text("F.csv")->allow_extra_args(false);
+  c->add_option("--map", f->map_file, "the mapping that reads the wheel angles or rates")->option_text("WHEELS.yaml");
+  c->add_option("--pose-map", f->pose_file, "the mapping that reads the external pose x, y, phi")->option_text("POSE.yaml");
+  c->add_flag("--json", f->json, "one JSON array, an object per log");
+  return {c, [f] { return run_command(*f); }};
 }
