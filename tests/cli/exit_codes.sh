@@ -12,6 +12,16 @@ expect 2 "unknown option" -- "$omnigen" show "$root/specs/zeidis2019.yaml" --bog
 expect 2 "--formulas expects auto, symbolic or numeric" -- "$omnigen" check "$root/specs/zeidis2019.yaml" --formulas exact
 expect 0 "formulas: numeric" -- "$omnigen" check "$root/specs/zeidis2019.yaml" --formulas numeric
 expect 0 "usage" -- "$omnigen" --help
+# The command line (CLI11, docs/cli.md): each command's own help; a value missing, an option given twice, a stray
+# word: exit 2 with the command's name and the option.
+expect 0 "usage: omnigen derive SPEC -o DIR" -- "$omnigen" derive --help
+grep -q -- "--fold p1,p2,...|all  turn the named parameters" "$tmp/out" || { echo "FAIL: derive --help does not describe --fold"; fail=1; }
+expect 2 "omnigen derive: error: option -o expects a value" -- "$omnigen" derive "$root/specs/zeidis2019.yaml" -o
+expect 2 "omnigen derive: error: option -o is given more than once" -- "$omnigen" derive "$root/specs/zeidis2019.yaml" -o "$tmp/a" -o "$tmp/b"
+[ -e "$tmp/a" ] || [ -e "$tmp/b" ] && { echo "FAIL: derive wrote with a refused command line"; fail=1; }
+expect 2 "omnigen ring: error: unexpected argument 'extra'" -- "$omnigen" ring --wheels 3 extra
+expect 2 "omnigen: error: missing command" -- "$omnigen"
+expect 0 "formulas: numeric" -- "$omnigen" check "$root/specs/zeidis2019.yaml" --formulas=numeric
 expect 0 "omnigen" -- "$omnigen" --version
 expect 0 "" -- "$omnigen" derive "$root/specs/zeidis2019.yaml" -o "$tmp/gen"
 # Units convert, and the header says what was given; a bare angle beyond a turn warns on stderr (exit 0).

@@ -27,6 +27,20 @@ expect 2 "expected one of: x, y, phi, v1, v2, omega" -- "$omnisim" eval --model 
 expect 2 "expected a finite number" -- "$omnisim" eval --model kiwi3 --state v1=fast
 expect 2 "unknown option '--bogus'" -- "$omnisim" eval --model kiwi3 --bogus 1
 expect 2 "unknown command" -- "$omnisim" frobnicate
+# The command line (CLI11, docs/cli.md): every command's help has its options; refused: an option given twice, a
+# stray word, a value missing, fit's --robust with --huber, fit's --segment and --max-iterations not numbers.
+for c in eval simulate plan fit slip; do
+  expect 0 "usage: omnisim $c --model M" -- "$omnisim" $c --help
+  grep -q -- "--model M  *a compiled-in model" "$tmp/out" || { echo "FAIL: omnisim $c --help does not describe --model"; fail=1; }
+done
+expect 2 "omnisim simulate: error: option --dt is given more than once" -- "$omnisim" simulate --model kiwi3 --t-end 1 --dt 0.5 --dt 0.25 -o "$tmp/twice.csv"
+[ -e "$tmp/twice.csv" ] && { echo "FAIL: output written for a refused command line"; fail=1; }
+expect 2 "omnisim eval: error: unexpected argument 'v1=1'" -- "$omnisim" eval --model kiwi3 v1=1
+expect 2 "omnisim eval: error: option --state expects a value" -- "$omnisim" eval --model kiwi3 --state
+expect 0 "dx/dt = 0.5" -- "$omnisim" eval --model=kiwi3 --state=v1=0.5
+expect 2 "omnisim fit: error: --robust excludes --huber" -- "$omnisim" fit --model kiwi3 --log x.csv --robust --huber 2
+expect 2 "omnisim fit: error: --segment expects a positive length in seconds, got 'long'" -- "$omnisim" fit --model kiwi3 --log x.csv --segment long
+expect 2 "omnisim fit: error: --max-iterations expects a whole number from 1 to 1000000, got '2.5'" -- "$omnisim" fit --model kiwi3 --log x.csv --max-iterations 2.5
 expect 2 "0 < --dt <= --t-end" -- "$omnisim" simulate --model kiwi3 --t-end 1 --dt -1 -o "$tmp/bad.csv"
 [ -e "$tmp/bad.csv" ] && { echo "FAIL: output written for bad input"; fail=1; }
 expect 0 "" -- "$omnisim" simulate --model zeidis2019 --input "$T102" --t-end 1 --dt 0.25 --rtol 1e-12 -o "$tmp/z.csv"
