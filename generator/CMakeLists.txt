@@ -33,7 +33,7 @@ configure_file(emit/model_table_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/emit/mod
 target_sources(omnigen_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/emit/model_table_text.cpp)
 # omnigen_runtime: the model table and AnyModel the model cache hands out, the unit table (omnigen/units.hpp);
 # omnigen_common: process spawning and safe text; dl: the cache loads compiled models.
-target_link_libraries(omnigen_core PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt Eigen3::Eigen omnigen_common
+target_link_libraries(omnigen_core PUBLIC PkgConfig::GINAC yaml-cpp Eigen3::Eigen omnigen_common
                       nlohmann_json::nlohmann_json omnigen_runtime ${CMAKE_DL_LIBS})
 target_compile_definitions(omnigen_core PUBLIC OMNIGEN_VERSION="${OMNIGEN_VERSION}")
 
