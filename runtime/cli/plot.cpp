@@ -9,6 +9,7 @@
 #include <functional>
 #include <sstream>
 
+#include "omnigen/atomic_file.hpp"
 #include "options.hpp"
 #include "process.hpp"
 #include "safe_text.hpp"
@@ -114,13 +115,15 @@ void render(const std::string& out, int rows, int cols, const std::string& title
     msg << in.rdbuf();
     throw std::runtime_error("gnuplot failed (is gnuplot installed? scripts/setup installs gnuplot-nox): " + msg.str());
   }
-  const std::string tmp = out + ".tmp." + std::to_string(getpid()) + ext;  // beside the output: the rename is atomic
-  std::error_code ec;
-  std::filesystem::copy_file(figure, tmp, std::filesystem::copy_options::overwrite_existing, ec);
-  if (!ec) std::filesystem::rename(tmp, out, ec);
-  if (ec) {
-    std::filesystem::remove(tmp);
-    throw UserError("--plot: cannot write '" + out + "': " + ec.message());
+  // Copied into a temporary beside the output and renamed onto it (omnigen/atomic_file.hpp): a failure on the
+  // way leaves no half-written figure and an older figure as it was.
+  try {
+    omnigen::AtomicFile file(out);
+    std::ifstream in(figure, std::ios::binary);
+    file.stream() << in.rdbuf();
+    file.commit();
+  } catch (const std::runtime_error& e) {
+    throw UserError(std::string("--plot: ") + e.what());
   }
 }
 

@@ -32,6 +32,15 @@ mkdir -p sim/out.csv
 "$omnisim" simulate --model kiwi3 --t-end 0.1 --dt 0.05 -o sim/out.csv > /dev/null 2> err; rc=$?
 [ $rc = 2 ] && ok "omnisim -o onto a folder: exit 2" || fail "omnisim -o onto a folder: exit $rc"
 only "omnisim leaves no temporary" sim "./out.csv "
-only "no stray files in the working folder" . "./bad.yaml ./before.hpp ./blocked ./blocked/kiwi3.hpp ./err ./gen ./gen/kiwi3.hpp ./out ./sim ./sim/out.csv "
+# --plot: the figure is renamed into place too (omnigen/atomic_file.hpp); onto a folder it is refused, exit 2,
+# with nothing left beside it (needs gnuplot, as the plot tests do).
+mkdir -p fig/run.png
+"$omnisim" simulate --model kiwi3 --t-end 0.1 --dt 0.05 --plot fig/run.png > /dev/null 2> err; rc=$?
+[ $rc = 2 ] && grep -q -- "--plot: cannot write 'fig/run.png'" err && ok "omnisim --plot onto a folder: exit 2, named" ||
+  { fail "omnisim --plot onto a folder: exit $rc"; cat err; }
+only "omnisim --plot leaves no temporary" fig "./run.png "
+"$omnisim" simulate --model kiwi3 --t-end 0.1 --dt 0.05 --plot fig/ok.svg > /dev/null 2> err; rc=$?
+[ $rc = 0 ] && [ -s fig/ok.svg ] && ok "omnisim --plot writes the figure" || { fail "omnisim --plot: exit $rc"; cat err; }
+only "no stray files in the working folder" . "./bad.yaml ./before.hpp ./blocked ./blocked/kiwi3.hpp ./err ./fig ./fig/ok.svg ./fig/run.png ./gen ./gen/kiwi3.hpp ./out ./sim ./sim/out.csv "
 echo "output safety: $passed passed, $failed failed"
 [ $failed = 0 ]
