@@ -1,6 +1,5 @@
 # The generator library (one folder per pipeline stage) and the omnigen program.
 add_library(omnigen_core STATIC
-  spec/error.cpp
   spec/spec.cpp
   symbolic/symbols.cpp
   symbolic/vehicle.cpp
@@ -35,7 +34,7 @@ configure_file(emit/model_table_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/emit/mod
 target_sources(omnigen_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/emit/model_table_text.cpp)
 # omnigen_runtime: the model table and AnyModel the model cache hands out, the unit table (omnigen/units.hpp);
 # omnigen_common: process spawning and safe text; dl: the cache loads compiled models.
-target_link_libraries(omnigen_core PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt Eigen3::Eigen omnigen_common
+target_link_libraries(omnigen_core PUBLIC PkgConfig::GINAC yaml-cpp Eigen3::Eigen omnigen_common
                       nlohmann_json::nlohmann_json omnigen_runtime ${CMAKE_DL_LIBS})
 target_compile_definitions(omnigen_core PUBLIC OMNIGEN_VERSION="${OMNIGEN_VERSION}")
 
@@ -45,7 +44,7 @@ add_executable(omnigen cli/main.cpp cli/show.cpp cli/latex.cpp cli/ring.cpp)
 add_custom_target(regenerate
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/regenerate $<TARGET_FILE:omnigen>
   DEPENDS omnigen WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} VERBATIM)
-target_link_libraries(omnigen PRIVATE omnigen_core)
+target_link_libraries(omnigen PRIVATE omnigen_core CLI11::CLI11)
 # Start-up: linked to the shared GiNaC, CLN, yaml-cpp and libstdc++ the program spends ~12 ms of CPU before main
 # (dynamic loading and relocation); statically ~6 ms, most of it the kernel's exec and page faults. The static
 # archives come first on the link line, so --as-needed drops the shared libraries they replace.

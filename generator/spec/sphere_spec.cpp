@@ -91,7 +91,7 @@ class SphereReader {
       for (int j = i + 1; j < 3; ++j) {
         const double a = num(t[i][j]), b = num(t[j][i]);
         if (std::abs(a - b) > 1e-12 * std::max({1.0, std::abs(a), std::abs(b)}))
-          throw InputError(t[j][i].pos, t[j][i].field, "the inertia tensor must be symmetric: [" + std::to_string(i) + "][" +
+          throw UserError(t[j][i].pos, t[j][i].field, "the inertia tensor must be symmetric: [" + std::to_string(i) + "][" +
                                                            std::to_string(j) + "] = " + fmt_double(a) + " but [" + std::to_string(j) +
                                                            "][" + std::to_string(i) + "] = " + fmt_double(b));
       }
@@ -146,7 +146,7 @@ class SphereReader {
       r_.require_sign(ws.radius, true);
       const double h = num(ws.radius);
       if (sp.inside && !(h < R))
-        throw InputError(ws.radius.pos, ws.radius.field, "a wheel inside the sphere needs radius h < R = " + fmt_double(R) + ", got " + fmt_double(h));
+        throw UserError(ws.radius.pos, ws.radius.field, "a wheel inside the sphere needs radius h < R = " + fmt_double(R) + ", got " + fmt_double(h));
       ws.position = vector3(r_.required(w, "position", where), where + ".position");
       ws.mass = r_.optional_quantity(w, "mass", where, 0);
       ws.inertia_axial = r_.quantity(r_.required(w, "inertia_axial", where), where + ".inertia_axial");
@@ -213,7 +213,7 @@ class SphereReader {
         ws.s_given = true;
         ws.s = r_.quantity(w["s"], where + ".s");
         if (std::abs(num(ws.s)) < 1e-12)
-          throw InputError(ws.s.pos, ws.s.field, "expected a non-zero s_i (the constraint is rate_i + (omega, rho_i)/(s_i h_i) = 0)");
+          throw UserError(ws.s.pos, ws.s.field, "expected a non-zero s_i (the constraint is rate_i + (omega, rho_i)/(s_i h_i) = 0)");
       }
       sp.wheels.push_back(ws);
     }
@@ -239,7 +239,7 @@ class SphereReader {
     for (const auto& w : sp.wheels) contact = contact || w.mu_given;
     spec.loads_determined = contacts_span_3d(sp);
     if (contact && !spec.loads_determined)
-      throw InputError(sp.wheels_pos, "wheels",
+      throw UserError(sp.wheels_pos, "wheels",
                        "the contact directions r_i / |r_i| lie in one plane through the sphere's centre: the normal loads "
                        "cannot balance a force across that plane (they are undetermined); expected contacts that span 3-D");
   }
@@ -256,11 +256,11 @@ class SphereReader {
       }
     const std::string field = (sp.totals ? "vehicle" : "platform") + std::string(".friction");
     if (!(m > 0))
-      throw InputError(sp.friction.pos, field, "body friction acts at the vehicle's centre of mass, but its total mass is " +
+      throw UserError(sp.friction.pos, field, "body friction acts at the vehicle's centre of mass, but its total mass is " +
                                                    fmt_double(m) + "; expected a positive mass");
     const double dist = std::sqrt(mc[0] * mc[0] + mc[1] * mc[1] + mc[2] * mc[2]) / m;
     if (!(dist > 1e-9 * num(sp.radius)))
-      throw InputError(sp.friction.pos, field, "body friction acts at the vehicle's centre of mass and turns about the sphere's "
+      throw UserError(sp.friction.pos, field, "body friction acts at the vehicle's centre of mass and turns about the sphere's "
                                                "radius through it, but the centre of mass is at the sphere's centre (|r_c| = " +
                                                    fmt_double(dist) + "); expected a centre of mass away from the centre");
   }

@@ -53,7 +53,7 @@ TEST_CASE("an uncontrollable sphere layout derives without inverse_dynamics and 
   CHECK(has_routine(three, "inverse_dynamics"));
   CHECK(has_routine(three, "normal_loads"));
   // Without the flag the two-wheel layout is refused; with it, it derives (before: division by zero).
-  CHECK_THROWS_AS(derive(kSphereTwo, false), InputError);
+  CHECK_THROWS_AS(derive(kSphereTwo, false), UserError);
   const Generated two = derive(kSphereTwo, true);
   CHECK_FALSE(has_routine(two, "inverse_dynamics"));
   CHECK_FALSE(has_routine(two, "normal_loads"));
