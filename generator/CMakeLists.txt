@@ -6,6 +6,7 @@ add_library(omnigen_core STATIC
   symbolic/vehicle.cpp
   symbolic/polynomial.cpp
   symbolic/linalg.cpp
+  symbolic/derivative.cpp
   formalism/quasi_velocity.cpp
   formalism/plane.cpp
   formalism/chaplygin.cpp
@@ -38,7 +39,7 @@ target_link_libraries(omnigen_core PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt Eig
                       nlohmann_json::nlohmann_json omnigen_runtime ${CMAKE_DL_LIBS})
 target_compile_definitions(omnigen_core PUBLIC OMNIGEN_VERSION="${OMNIGEN_VERSION}")
 
-add_executable(omnigen cli/main.cpp cli/show.cpp cli/latex.cpp cli/ring.cpp)
+add_executable(omnigen cli/main.cpp cli/show.cpp cli/latex.cpp cli/ring.cpp cli/heap_pages.cpp)
 
 # Rewrites generated/ from specs/ (the freshness test says when this is needed).
 add_custom_target(regenerate

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "emit/cpp_printer.hpp"
+#include "symbolic/derivative.hpp"
 #include "symbolic/linalg.hpp"
 #include "symbolic/symbols.hpp"
 
@@ -205,7 +206,7 @@ void ModelBuilder::add_dynamics_routines(const std::vector<ex>& rhs_shared, cons
   for (int i = 0; i < nx; ++i) r_both.outputs.push_back({"xdot", i, rhs[static_cast<size_t>(i)]});
   for (int i = 0; i < nx; ++i)
     for (int j = 0; j < nx; ++j) {
-      const ex d = rhs[static_cast<size_t>(i)].diff(GiNaC::ex_to<GiNaC::symbol>(state[static_cast<size_t>(j)]));
+      const ex d = derivative(rhs[static_cast<size_t>(i)], GiNaC::ex_to<GiNaC::symbol>(state[static_cast<size_t>(j)]));
       r_jx.outputs.push_back({"J", i * nx + j, d});
       r_both.outputs.push_back({"J", i * nx + j, d});
     }
@@ -214,7 +215,7 @@ void ModelBuilder::add_dynamics_routines(const std::vector<ex>& rhs_shared, cons
                          {ax, au, ac, {"J", true, "nx*nu", "row-major"}}, {bx, bu, bc});
   for (int i = 0; i < nx; ++i)
     for (int j = 0; j < nu; ++j)
-      r_ju.outputs.push_back({"J", i * nu + j, rhs[static_cast<size_t>(i)].diff(GiNaC::ex_to<GiNaC::symbol>(inputs[static_cast<size_t>(j)]))});
+      r_ju.outputs.push_back({"J", i * nu + j, derivative(rhs[static_cast<size_t>(i)], GiNaC::ex_to<GiNaC::symbol>(inputs[static_cast<size_t>(j)]))});
 
   // jac_p: d xdot / d p through the prepared constants, d c_k/d p_j = de_k/dp_j + sum_l de_k/dc_l dc_l/dp_j.
   Routine r_jp = routine("jac_p", "Jacobian J[i*np + j] = d xdot_i / d p_j (row-major), through prepare().",
@@ -251,7 +252,7 @@ void ModelBuilder::add_dynamics_routines(const std::vector<ex>& rhs_shared, cons
         bool used = false;
         for (const ex& d : done[k->second].d) used = used || !d.is_zero();
         if (!used) continue;
-        ex d = GiNaC::expand(e.diff(done[k->second].symbol));
+        ex d = GiNaC::expand(derivative(e, done[k->second].symbol));
         if (!simple(d) && !owner.empty()) {
           const std::string local = "part_" + owner + "_wrt_" + n.substr(2);
           r_jp.locals.emplace_back(local, d);
@@ -264,7 +265,7 @@ void ModelBuilder::add_dynamics_routines(const std::vector<ex>& rhs_shared, cons
     auto chain = [&](const ex& e, const std::vector<std::pair<size_t, ex>>& parts, int j) {
       // has() first: differentiating a large constant that does not contain p_j still walks all of it.
       const GiNaC::symbol& pj = GiNaC::ex_to<GiNaC::symbol>(params[static_cast<size_t>(j)]);
-      ex s = e.has(pj) ? e.diff(pj) : ex(0);
+      ex s = derivative(e, pj);
       for (const auto& [k, de] : parts)
         if (!done[k].d[static_cast<size_t>(j)].is_zero()) s += de * done[k].d[static_cast<size_t>(j)];
       return GiNaC::expand(s);

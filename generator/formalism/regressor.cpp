@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "symbolic/body_friction.hpp"
+#include "symbolic/derivative.hpp"
 #include "symbolic/drive.hpp"
 #include "symbolic/symbols.hpp"
 
@@ -180,7 +181,7 @@ std::vector<ex> select_theta(const Spec& spec, const GiNaC::exmap& fold, const P
     changed = false;
     for (size_t j = 0; j < theta.size() && !changed; ++j) {
       const GiNaC::symbol& s = GiNaC::ex_to<GiNaC::symbol>(theta[j]);
-      if (std::any_of(roles.quantities.begin(), roles.quantities.end(), [&](const ex& q) { return has_any(GiNaC::expand(q.diff(s)), theta); })) {
+      if (std::any_of(roles.quantities.begin(), roles.quantities.end(), [&](const ex& q) { return has_any(GiNaC::expand(derivative(q, s)), theta); })) {
         theta.erase(theta.begin() + static_cast<long>(j));
         changed = true;
       }
@@ -197,7 +198,7 @@ void split_residual(const std::vector<ex>& r, Regressor& reg) {
   GiNaC::exmap theta_zero;
   for (const auto& t : reg.theta) theta_zero[t] = 0;
   for (unsigned a = 0; a < 3; ++a) {
-    for (unsigned j = 0; j < nt; ++j) reg.Y(a, j) = r[a].diff(GiNaC::ex_to<GiNaC::symbol>(reg.theta[j]));
+    for (unsigned j = 0; j < nt; ++j) reg.Y(a, j) = derivative(r[a], GiNaC::ex_to<GiNaC::symbol>(reg.theta[j]));
     reg.bu(a, 0) = -r[a].subs(theta_zero);
   }
 }
@@ -251,7 +252,7 @@ Dependence dependence(const std::vector<ex>& entries, const std::vector<ex>& the
   d.Wn = Eigen::MatrixXd::Zero(nr, nt);
   for (int i = 0; i < nr; ++i)
     for (unsigned j = 0; j < nt; ++j) {
-      d.W[static_cast<size_t>(i)][j] = GiNaC::expand(entries[static_cast<size_t>(i)].diff(GiNaC::ex_to<GiNaC::symbol>(theta[j])));
+      d.W[static_cast<size_t>(i)][j] = GiNaC::expand(derivative(entries[static_cast<size_t>(i)], GiNaC::ex_to<GiNaC::symbol>(theta[j])));
       d.Wn(i, j) = evaluate(d.W[static_cast<size_t>(i)][j], values);
     }
   return d;
