@@ -240,13 +240,20 @@ void ModelBuilder::add_dynamics_routines(const std::vector<ex>& rhs_shared, cons
              ((GiNaC::is_a<GiNaC::numeric>(d.op(0)) && GiNaC::is_a<GiNaC::symbol>(d.op(1))) ||
               (GiNaC::is_a<GiNaC::numeric>(d.op(1)) && GiNaC::is_a<GiNaC::symbol>(d.op(0))));
     };
+    std::map<std::string, size_t> param_index;
+    for (size_t j = 0; j < param_names.size(); ++j) param_index[param_names[j]] = j;
+    struct Partials {
+      std::vector<std::pair<size_t, ex>> by_quantity;  // (index into done, de/dc) for each quantity e uses directly
+      std::vector<char> has_parameter;                 // e contains p_j itself
+    };
     auto partials = [&](const ex& e, const std::string& owner) {
-      // (index into done, de/dc) for each constant e uses directly
-      std::vector<std::pair<size_t, ex>> out;
+      Partials out;
+      out.has_parameter.assign(params.size(), 0);
       std::set<std::string> names;
       for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it)
         if (GiNaC::is_a<GiNaC::symbol>(*it)) names.insert(GiNaC::ex_to<GiNaC::symbol>(*it).get_name());
       for (const auto& n : names) {
+        if (auto j = param_index.find(n); j != param_index.end()) out.has_parameter[j->second] = 1;
         auto k = index.find(n);
         if (k == index.end()) continue;
         bool used = false;
@@ -258,15 +265,14 @@ void ModelBuilder::add_dynamics_routines(const std::vector<ex>& rhs_shared, cons
           r_jp.locals.emplace_back(local, d);
           d = sym(local);
         }
-        out.emplace_back(k->second, d);
+        out.by_quantity.emplace_back(k->second, d);
       }
       return out;
     };
-    auto chain = [&](const ex& e, const std::vector<std::pair<size_t, ex>>& parts, int j) {
-      // has() first: differentiating a large constant that does not contain p_j still walks all of it.
-      const GiNaC::symbol& pj = GiNaC::ex_to<GiNaC::symbol>(params[static_cast<size_t>(j)]);
-      ex s = derivative(e, pj);
-      for (const auto& [k, de] : parts)
+    auto chain = [&](const ex& e, const Partials& parts, int j) {
+      // Only by the parameters e contains: differentiating a large constant by one it lacks still walks all of it.
+      ex s = parts.has_parameter[static_cast<size_t>(j)] ? derivative(e, GiNaC::ex_to<GiNaC::symbol>(params[static_cast<size_t>(j)])) : ex(0);
+      for (const auto& [k, de] : parts.by_quantity)
         if (!done[k].d[static_cast<size_t>(j)].is_zero()) s += de * done[k].d[static_cast<size_t>(j)];
       return GiNaC::expand(s);
     };
