@@ -35,9 +35,18 @@ bool Dag::same(const Node& a, const Node& b) const {
   return true;
 }
 
+std::uint64_t Dag::number_hash(const GiNaC::numeric& v) {
+  const bool small = v.is_rational() && abs(v.numer()) < GiNaC::numeric(1L << 40) && v.denom() < GiNaC::numeric(1L << 40);
+  if (!small) return fnv(numeric_text(v));
+  const std::pair<long, long> key{v.numer().to_long(), v.denom().to_long()};
+  auto it = number_hash_.find(key);
+  if (it == number_hash_.end()) it = number_hash_.emplace(key, fnv(numeric_text(v))).first;
+  return it->second;
+}
+
 int Dag::intern(Node n) {
   std::uint64_t h = mix(fnv(n.name), static_cast<std::uint64_t>(n.op));
-  if (n.op == Op::Number || n.op == Op::Pow) h = mix(h, fnv(numeric_text(n.value)));
+  if (n.op == Op::Number || n.op == Op::Pow) h = mix(h, number_hash(n.value));
   for (int c : n.children) h = mix(h, nodes_[static_cast<size_t>(c)].hash);
   n.hash = h;
   auto range = by_hash_.equal_range(h);

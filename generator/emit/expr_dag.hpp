@@ -52,8 +52,12 @@ class Dag {
   std::vector<Node> nodes_;
   std::unordered_multimap<std::uint64_t, int> by_hash_;
   std::map<std::string, int> aliases_;
-  // GiNaC subexpressions already converted in this Dag; keyed with ex_is_less (never the GiNaC hash).
-  std::map<GiNaC::ex, int, GiNaC::ex_is_less> memo_;
+  // GiNaC subexpressions already converted in this Dag. GiNaC's hash differs between runs, but the memo is only
+  // looked up, never iterated: what it returns is the same node in every run.
+  std::unordered_map<GiNaC::ex, int, std::hash<GiNaC::ex>, GiNaC::ex_is_equal> memo_;
+  // The structural hash of a number's text (printing a CLN number is slow), for the small rationals that recur.
+  std::map<std::pair<long, long>, std::uint64_t> number_hash_;
+  std::uint64_t number_hash(const GiNaC::numeric& v);
 };
 
 }  // namespace omnigen::emit
