@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "symbolic/kind.hpp"
+
 namespace omnigen::emit {
 
 namespace {
@@ -201,54 +203,73 @@ int Dag::from_ex(const GiNaC::ex& e) {
   auto it = memo_.find(e);
   if (it != memo_.end()) return it->second;
   int id;
-  if (GiNaC::is_a<GiNaC::numeric>(e)) {
-    const GiNaC::numeric v = GiNaC::ex_to<GiNaC::numeric>(e);
-    if (!v.is_real()) throw std::invalid_argument("complex number in an expression to emit");
-    id = number(v);
-  } else if (GiNaC::is_a<GiNaC::symbol>(e)) {
-    const std::string name = GiNaC::ex_to<GiNaC::symbol>(e).get_name();
-    auto a = aliases_.find(name);
-    id = a != aliases_.end() ? a->second : symbol(name);
-  } else if (GiNaC::is_a<GiNaC::constant>(e)) {
-    // Pi and friends are printed as their value; keep them exact until printing.
-    id = number(GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e)));
-  } else if (GiNaC::is_a<GiNaC::add>(e)) {
-    std::vector<int> terms;
-    for (size_t i = 0; i < e.nops(); ++i) terms.push_back(from_ex(e.op(i)));
-    id = add(std::move(terms));
-  } else if (GiNaC::is_a<GiNaC::mul>(e)) {
-    std::vector<int> factors;
-    bool negate = false;
-    for (size_t i = 0; i < e.nops(); ++i) {
-      if (GiNaC::is_a<GiNaC::numeric>(e.op(i))) continue;  // the coefficient, below with the signs of the powers
-      bool flip = false;
-      factors.push_back(is_sum_power(e.op(i)) ? sum_power(e.op(i), flip) : from_ex(e.op(i)));
-      negate = negate != flip;
+  switch (kind_of(e)) {
+    case Kind::Numeric: {
+      const GiNaC::numeric& v = GiNaC::ex_to<GiNaC::numeric>(e);
+      if (!v.is_real()) throw std::invalid_argument("complex number in an expression to emit");
+      id = number(v);
+      break;
     }
-    GiNaC::numeric coeff = 1;
-    for (size_t i = 0; i < e.nops(); ++i)
-      if (GiNaC::is_a<GiNaC::numeric>(e.op(i))) coeff = coeff.mul(GiNaC::ex_to<GiNaC::numeric>(e.op(i)));
-    if (negate) coeff = -coeff;
-    if (!coeff.is_equal(1)) factors.push_back(number(coeff));
-    id = mul(std::move(factors));
-  } else if (is_sum_power(e)) {
-    bool flip = false;
-    id = sum_power(e, flip);
-    if (flip) id = mul({id, number(-1)});
-  } else if (GiNaC::is_a<GiNaC::power>(e)) {
-    const GiNaC::ex ex_exp = e.op(1);
-    if (!GiNaC::is_a<GiNaC::numeric>(ex_exp)) throw std::invalid_argument("symbolic exponent in an expression to emit");
-    id = power(from_ex(e.op(0)), GiNaC::ex_to<GiNaC::numeric>(ex_exp));
-  } else if (GiNaC::is_a<GiNaC::function>(e)) {
-    const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
-    static const char* supported[] = {"sin", "cos", "tan", "exp", "log", "tanh", "atan", "abs"};
-    if (std::find(std::begin(supported), std::end(supported), name) == std::end(supported))
-      throw std::invalid_argument("function " + name + " cannot be emitted");
-    id = function(name, from_ex(e.op(0)));
-  } else {
-    std::ostringstream s;
-    s << e;
-    throw std::invalid_argument("cannot emit expression " + s.str());
+    case Kind::Symbol: {
+      const std::string name = GiNaC::ex_to<GiNaC::symbol>(e).get_name();
+      auto a = aliases_.find(name);
+      id = a != aliases_.end() ? a->second : symbol(name);
+      break;
+    }
+    case Kind::Constant:
+      // Pi and friends are printed as their value; keep them exact until printing.
+      id = number(GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e)));
+      break;
+    case Kind::Add: {
+      std::vector<int> terms;
+      terms.reserve(e.nops());
+      for (const GiNaC::ex& t : e) terms.push_back(from_ex(t));
+      id = add(std::move(terms));
+      break;
+    }
+    case Kind::Mul: {
+      std::vector<int> factors;
+      bool negate = false;
+      GiNaC::numeric coeff = 1;  // the coefficient, with the signs of the powers
+      for (const GiNaC::ex& f : e) {  // op(i) of a product builds each power anew: once each
+        if (GiNaC::is_a<GiNaC::numeric>(f)) {
+          coeff = coeff.mul(GiNaC::ex_to<GiNaC::numeric>(f));
+          continue;
+        }
+        bool flip = false;
+        factors.push_back(is_sum_power(f) ? sum_power(f, flip) : from_ex(f));
+        negate = negate != flip;
+      }
+      if (negate) coeff = -coeff;
+      if (!coeff.is_equal(1)) factors.push_back(number(coeff));
+      id = mul(std::move(factors));
+      break;
+    }
+    case Kind::Power: {
+      if (is_sum_power(e)) {
+        bool flip = false;
+        id = sum_power(e, flip);
+        if (flip) id = mul({id, number(-1)});
+        break;
+      }
+      const GiNaC::ex ex_exp = e.op(1);
+      if (!GiNaC::is_a<GiNaC::numeric>(ex_exp)) throw std::invalid_argument("symbolic exponent in an expression to emit");
+      id = power(from_ex(e.op(0)), GiNaC::ex_to<GiNaC::numeric>(ex_exp));
+      break;
+    }
+    case Kind::Function: {
+      const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+      static const char* supported[] = {"sin", "cos", "tan", "exp", "log", "tanh", "atan", "abs"};
+      if (std::find(std::begin(supported), std::end(supported), name) == std::end(supported))
+        throw std::invalid_argument("function " + name + " cannot be emitted");
+      id = function(name, from_ex(e.op(0)));
+      break;
+    }
+    default: {
+      std::ostringstream s;
+      s << e;
+      throw std::invalid_argument("cannot emit expression " + s.str());
+    }
   }
   memo_.emplace(e, id);
   return id;
