@@ -79,7 +79,48 @@ static void canonical_sort(std::vector<int>& ids, const Dag& dag) {
 // GiNaC merges equal bases and like terms itself, but "equal" is up to its own sign choice for integer powers of
 // sums: when it writes Q^-1 as -(-Q)^-1, Q^-1 and Q^(-3/2) stay apart, and so do the terms they were to combine
 // with. sum_power gives both the same base again; merging here makes the result independent of GiNaC's choice.
+// The hash intern() would give a product of `factors` (in this order).
+std::uint64_t Dag::product_hash(const std::vector<int>& factors) const {
+  std::uint64_t h = mix(fnv(""), static_cast<std::uint64_t>(Op::Mul));
+  for (int c : factors) h = mix(h, nodes_[static_cast<size_t>(c)].hash);
+  return h;
+}
+
+// True when no two terms have the same rest (the term without its numeric coefficient), at most one is a plain
+// nonzero number and no term is a number times a product of its own (a named local): then the sum below merges
+// nothing and its terms are the given ones. This is the common case (GiNaC
+// has combined like terms already), and it skips interning a product for each term's rest.
+bool Dag::terms_distinct(const std::vector<int>& terms) const {
+  std::vector<std::uint64_t> rests;
+  rests.reserve(terms.size());
+  int numbers = 0;
+  for (int t : terms) {
+    const Node& n = node(t);
+    if (n.op == Op::Number) {
+      if (n.value.is_zero() || ++numbers > 1) return false;
+      continue;
+    }
+    std::uint64_t rest = n.hash;
+    if (n.op == Op::Mul) {
+      std::vector<int> others;
+      for (int f : n.children)
+        if (node(f).op != Op::Number) others.push_back(f);
+      if (others.size() == 1 && node(others[0]).op == Op::Mul) return false;  // k * (a named product): merged below
+      if (others.size() != n.children.size()) rest = others.size() == 1 ? node(others[0]).hash : product_hash(others);
+    }
+    rests.push_back(rest);
+  }
+  std::sort(rests.begin(), rests.end());
+  return std::adjacent_find(rests.begin(), rests.end()) == rests.end();
+}
+
 int Dag::add(std::vector<int> terms) {
+  if (terms_distinct(terms)) {
+    if (terms.empty()) return number(0);
+    if (terms.size() == 1) return terms[0];
+    canonical_sort(terms, *this);
+    return intern(Node{Op::Add, "", 0, std::move(terms), 0});
+  }
   std::map<int, GiNaC::numeric> coeff;  // rest of a term (-1: none, a plain number) -> its coefficient
   std::vector<int> order;
   for (int t : terms) {
@@ -127,7 +168,33 @@ int Dag::add(std::vector<int> terms) {
   return intern(Node{Op::Add, "", 0, std::move(merged), 0});
 }
 
+// True when the product below merges nothing: distinct bases, none a number, and at most one plain number other
+// than 0 and 1. Then its factors are the given ones.
+bool Dag::factors_distinct(const std::vector<int>& factors) const {
+  std::vector<int> bases;
+  bases.reserve(factors.size());
+  int numbers = 0;
+  for (int f : factors) {
+    const Node& n = node(f);
+    if (n.op == Op::Number) {
+      if (n.value.is_zero() || n.value.is_equal(1) || ++numbers > 1) return false;
+      continue;
+    }
+    const int base = n.op == Op::Pow ? n.children[0] : f;
+    if (node(base).op == Op::Number) return false;
+    bases.push_back(base);
+  }
+  std::sort(bases.begin(), bases.end());
+  return std::adjacent_find(bases.begin(), bases.end()) == bases.end();
+}
+
 int Dag::mul(std::vector<int> factors) {
+  if (factors_distinct(factors)) {
+    if (factors.empty()) return number(1);
+    if (factors.size() == 1) return factors[0];
+    canonical_sort(factors, *this);
+    return intern(Node{Op::Mul, "", 0, std::move(factors), 0});
+  }
   GiNaC::numeric k = 1;
   std::map<int, GiNaC::numeric> exponent;  // base -> summed exponent
   std::vector<int> order;

@@ -49,6 +49,9 @@ class Dag {
   int sum_power(const GiNaC::ex& e, bool& flip);
   bool leading_negative(int sum) const;  // the first operand of a sorted Add has a negative coefficient
   bool same(const Node& a, const Node& b) const;
+  std::uint64_t product_hash(const std::vector<int>& factors) const;
+  bool terms_distinct(const std::vector<int>& terms) const;
+  bool factors_distinct(const std::vector<int>& factors) const;
   std::vector<Node> nodes_;
   std::unordered_multimap<std::uint64_t, int> by_hash_;
   std::map<std::string, int> aliases_;
