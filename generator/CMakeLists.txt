@@ -18,6 +18,7 @@ add_library(omnigen_core STATIC
   emit/cse.cpp
   emit/cpp_printer.cpp
   emit/model_builder.cpp
+  emit/parameter_jacobian.cpp
   emit/plane_model.cpp
   emit/drive_torques.cpp
   emit/contact_routines.cpp

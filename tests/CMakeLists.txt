@@ -61,6 +61,11 @@ add_custom_command(OUTPUT ${TEST_MODEL_DIR}/zeidis2019_pinv_nh.hpp
   COMMAND omnigen derive ${ZSPEC} -o ${TEST_MODEL_DIR} --formalism pseudoinverse_nh --name zeidis2019_pinv_nh
   DEPENDS omnigen ${ZSPEC} VERBATIM)
 list(APPEND TEST_MODEL_HEADERS ${TEST_MODEL_DIR}/zeidis2019_chaplygin.hpp ${TEST_MODEL_DIR}/zeidis2019_pinv.hpp ${TEST_MODEL_DIR}/zeidis2019_pinv_nh.hpp)
+# A pseudo-inverse header whose jac_p is accumulated in reverse (28 parameters; docs/check-performance.md).
+add_custom_command(OUTPUT ${TEST_MODEL_DIR}/random3_pinv_nh.hpp
+  COMMAND omnigen derive ${CMAKE_CURRENT_SOURCE_DIR}/data/random3.yaml -o ${TEST_MODEL_DIR} --formalism pseudoinverse_nh --name random3_pinv_nh
+  DEPENDS omnigen ${CMAKE_CURRENT_SOURCE_DIR}/data/random3.yaml VERBATIM)
+list(APPEND TEST_MODEL_HEADERS ${TEST_MODEL_DIR}/random3_pinv_nh.hpp)
 add_custom_command(OUTPUT ${TEST_MODEL_DIR}/zeidis2019_folded.hpp
   COMMAND omnigen derive ${PROJECT_SOURCE_DIR}/specs/zeidis2019.yaml -o ${TEST_MODEL_DIR} --fold all --name zeidis2019_folded
   DEPENDS omnigen ${PROJECT_SOURCE_DIR}/specs/zeidis2019.yaml VERBATIM)

@@ -221,7 +221,7 @@ void ModelBuilder::add_dynamics_routines(const std::vector<ex>& rhs_shared, cons
   Routine r_jp = routine("jac_p", "Jacobian J[i*np + j] = d xdot_i / d p_j (row-major), through prepare().",
                          {ax, au, ap, ac, {"J", true, "nx*np", "row-major"}}, {bx, bu, bp, bc});
   const GiNaC::exmap& fold = fold_;
-  {
+  if (!reverse_parameter_jacobian(r_jp, rhs_shared, intermediates)) {
     // Forward accumulation over the constants rhs needs, in definition order. Each constant's direct
     // dependencies and partials are computed once, not once per parameter.
     const std::set<std::string> need = constant_closure(rhs, m.constants);

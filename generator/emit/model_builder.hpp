@@ -60,6 +60,10 @@ class ModelBuilder {
                              const std::vector<Intermediate>& intermediates = {});
 
  private:
+  // jac_p by reverse accumulation (adjoints of the prepared constants per row of xdot) when that needs clearly fewer
+  // locals than the forward sweep (one per constant and parameter); false (r untouched) otherwise.
+  bool reverse_parameter_jacobian(Routine& r, const std::vector<GiNaC::ex>& rows, const std::vector<Intermediate>& intermediates) const;
+
   Model m_;
   GiNaC::exmap fold_;
   std::vector<GiNaC::ex> params_, state_, inputs_;

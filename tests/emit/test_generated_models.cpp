@@ -31,6 +31,7 @@
 #include "zeidis2019_chaplygin.hpp"
 #include "zeidis2019_pinv.hpp"
 #include "zeidis2019_pinv_nh.hpp"
+#include "random3_pinv_nh.hpp"
 #include "spec/spec.hpp"
 #include "support/fullcoord.hpp"
 #include "symbolic/symbols.hpp"
@@ -277,6 +278,8 @@ TEST_CASE("Chaplygin and pseudo-inverse headers: jac_x, jac_u, jac_p against Jet
   check_jacobians<spec_less<cz::zeidis2019_chaplygin::model>>(jet_tol, fd_tol);
   check_jacobians<spec_less<cz::zeidis2019_pinv::model>>(jet_tol, fd_tol);
   check_jacobians<spec_less<cz::zeidis2019_pinv_nh::model>>(jet_tol, fd_tol);
+  // jac_p by reverse accumulation (many parameters); the random quasi and Chaplygin headers above use it too.
+  check_jacobians<spec_less<cz::random3_pinv_nh::model>>(jet_tol, fd_tol);
 }
 
 TEST_CASE("float instantiation agrees with double to float precision") {
