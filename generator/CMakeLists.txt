@@ -36,8 +36,10 @@ configure_file(emit/model_table_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/emit/mod
 target_sources(omnigen_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/emit/model_table_text.cpp)
 # omnigen_runtime: the model table and AnyModel the model cache hands out, the unit table (omnigen/units.hpp);
 # omnigen_common: process spawning and safe text; dl: the cache loads compiled models.
-target_link_libraries(omnigen_core PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt Eigen3::Eigen omnigen_common
-                      nlohmann_json::nlohmann_json omnigen_runtime ${CMAKE_DL_LIBS})
+# A program with OMNIGEN_FULLY_STATIC set (the omnigen program, below) links their archives instead of these shared
+# libraries; their headers are in the system's include directory either way.
+target_link_libraries(omnigen_core PUBLIC "$<$<NOT:$<BOOL:$<TARGET_PROPERTY:OMNIGEN_FULLY_STATIC>>>:PkgConfig::GINAC;yaml-cpp;fmt::fmt>"
+                      Eigen3::Eigen omnigen_common nlohmann_json::nlohmann_json omnigen_runtime ${CMAKE_DL_LIBS})
 target_compile_definitions(omnigen_core PUBLIC OMNIGEN_VERSION="${OMNIGEN_VERSION}")
 
 add_executable(omnigen cli/main.cpp cli/show.cpp cli/latex.cpp cli/ring.cpp cli/heap_pages.cpp)
@@ -48,25 +50,29 @@ add_custom_target(regenerate
   DEPENDS omnigen WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} VERBATIM)
 target_link_libraries(omnigen PRIVATE omnigen_core)
 # Start-up: linked to the shared GiNaC, CLN, yaml-cpp and libstdc++ the program spends ~12 ms of CPU before main
-# (dynamic loading and relocation); statically ~6 ms, most of it the kernel's exec and page faults. The static
-# archives come first on the link line, so --as-needed drops the shared libraries they replace.
+# (dynamic loading and relocation); with those linked statically ~6 ms, most of it the kernel's exec and page faults;
+# linked fully statically (libc too: no dynamic loader, no relocations) ~4.5 ms, and derive of zeidis2019 13.6 ->
+# 12.0 ms (docs/check-performance.md). Debian ships every archive (libginac-dev, libcln-dev, libgmp-dev,
+# libyaml-cpp-dev, libc6-dev); fmt has no archive there, so the program uses fmt header-only.
 # Off under the sanitizers (their runtimes replace operator new and want the shared libstdc++).
 if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   set(omnigen_static_default OFF)
 else()
   set(omnigen_static_default ON)
 endif()
-option(OMNIGEN_STATIC_PROGRAM "link the omnigen program statically (GiNaC, CLN, GMP, yaml-cpp, libstdc++)" ${omnigen_static_default})
+option(OMNIGEN_STATIC_PROGRAM "link the omnigen program statically (GiNaC, CLN, GMP, yaml-cpp, libstdc++, libc)" ${omnigen_static_default})
 if(OMNIGEN_STATIC_PROGRAM)
   find_library(OMNIGEN_GINAC_A NAMES libginac.a)
   find_library(OMNIGEN_CLN_A NAMES libcln.a)
   find_library(OMNIGEN_GMP_A NAMES libgmp.a)
   find_library(OMNIGEN_YAML_A NAMES libyaml-cpp.a)
-  if(OMNIGEN_GINAC_A AND OMNIGEN_CLN_A AND OMNIGEN_GMP_A AND OMNIGEN_YAML_A)
-    target_link_libraries(omnigen PRIVATE ${OMNIGEN_GINAC_A} ${OMNIGEN_CLN_A} ${OMNIGEN_GMP_A} ${OMNIGEN_YAML_A})
-    target_link_options(omnigen PRIVATE -static-libstdc++ -static-libgcc -Wl,--as-needed)
+  find_library(OMNIGEN_LIBC_A NAMES libc.a)
+  if(OMNIGEN_GINAC_A AND OMNIGEN_CLN_A AND OMNIGEN_GMP_A AND OMNIGEN_YAML_A AND OMNIGEN_LIBC_A)
+    set_target_properties(omnigen PROPERTIES OMNIGEN_FULLY_STATIC ON)
+    target_link_libraries(omnigen PRIVATE ${OMNIGEN_GINAC_A} ${OMNIGEN_CLN_A} ${OMNIGEN_GMP_A} ${OMNIGEN_YAML_A} fmt::fmt-header-only)
+    target_link_options(omnigen PRIVATE -static)
   else()
-    message(STATUS "omnigen: static GiNaC/CLN/GMP/yaml-cpp archives not found; linking the program dynamically")
+    message(STATUS "omnigen: static GiNaC/CLN/GMP/yaml-cpp/libc archives not found; linking the program dynamically")
   endif()
 endif()
 
