@@ -17,19 +17,24 @@ ex derivative(const ex& e, const GiNaC::symbol& s) {
         ex d = derivative(t, s);
         if (!d.is_zero()) terms.push_back(std::move(d));
       }
-      return GiNaC::add(terms);
+      if (terms.empty()) return 0;
+      return terms.size() == 1 ? terms[0] : GiNaC::add(terms);
     }
     case Kind::Mul: {  // product rule over the factors that contain s
-      const GiNaC::exvector factors(e.begin(), e.end());  // op(i) of a product builds each power anew
-      GiNaC::exvector terms;
-      for (size_t i = 0; i < factors.size(); ++i) {
-        ex d = derivative(factors[i], s);
-        if (d.is_zero()) continue;
-        GiNaC::exvector term = factors;
-        term[i] = std::move(d);
-        terms.push_back(GiNaC::mul(term));
+      GiNaC::exvector factors, terms;  // factors: taken once, at the first that contains s (op(i) rebuilds powers)
+      size_t i = 0;
+      for (const ex& f : e) {
+        ex d = derivative(f, s);
+        if (!d.is_zero()) {
+          if (factors.empty()) factors.assign(e.begin(), e.end());
+          GiNaC::exvector term = factors;
+          term[i] = std::move(d);
+          terms.push_back(GiNaC::mul(term));
+        }
+        ++i;
       }
-      return GiNaC::add(terms);
+      if (terms.empty()) return 0;
+      return terms.size() == 1 ? terms[0] : GiNaC::add(terms);
     }
     case Kind::Power:
       if (GiNaC::is_a<GiNaC::numeric>(e.op(1))) {
