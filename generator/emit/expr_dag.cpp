@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "symbolic/kind.hpp"
+
 namespace omnigen::emit {
 
 namespace {
@@ -35,9 +37,18 @@ bool Dag::same(const Node& a, const Node& b) const {
   return true;
 }
 
+std::uint64_t Dag::number_hash(const GiNaC::numeric& v) {
+  const bool small = v.is_rational() && abs(v.numer()) < GiNaC::numeric(1L << 40) && v.denom() < GiNaC::numeric(1L << 40);
+  if (!small) return fnv(numeric_text(v));
+  const std::pair<long, long> key{v.numer().to_long(), v.denom().to_long()};
+  auto it = number_hash_.find(key);
+  if (it == number_hash_.end()) it = number_hash_.emplace(key, fnv(numeric_text(v))).first;
+  return it->second;
+}
+
 int Dag::intern(Node n) {
   std::uint64_t h = mix(fnv(n.name), static_cast<std::uint64_t>(n.op));
-  if (n.op == Op::Number || n.op == Op::Pow) h = mix(h, fnv(numeric_text(n.value)));
+  if (n.op == Op::Number || n.op == Op::Pow) h = mix(h, number_hash(n.value));
   for (int c : n.children) h = mix(h, nodes_[static_cast<size_t>(c)].hash);
   n.hash = h;
   auto range = by_hash_.equal_range(h);
@@ -68,7 +79,48 @@ static void canonical_sort(std::vector<int>& ids, const Dag& dag) {
 // GiNaC merges equal bases and like terms itself, but "equal" is up to its own sign choice for integer powers of
 // sums: when it writes Q^-1 as -(-Q)^-1, Q^-1 and Q^(-3/2) stay apart, and so do the terms they were to combine
 // with. sum_power gives both the same base again; merging here makes the result independent of GiNaC's choice.
+// The hash intern() would give a product of `factors` (in this order).
+std::uint64_t Dag::product_hash(const std::vector<int>& factors) const {
+  std::uint64_t h = mix(fnv(""), static_cast<std::uint64_t>(Op::Mul));
+  for (int c : factors) h = mix(h, nodes_[static_cast<size_t>(c)].hash);
+  return h;
+}
+
+// True when no two terms have the same rest (the term without its numeric coefficient), at most one is a plain
+// nonzero number and no term is a number times a product of its own (a named local): then the sum below merges
+// nothing and its terms are the given ones. This is the common case (GiNaC
+// has combined like terms already), and it skips interning a product for each term's rest.
+bool Dag::terms_distinct(const std::vector<int>& terms) const {
+  std::vector<std::uint64_t> rests;
+  rests.reserve(terms.size());
+  int numbers = 0;
+  for (int t : terms) {
+    const Node& n = node(t);
+    if (n.op == Op::Number) {
+      if (n.value.is_zero() || ++numbers > 1) return false;
+      continue;
+    }
+    std::uint64_t rest = n.hash;
+    if (n.op == Op::Mul) {
+      std::vector<int> others;
+      for (int f : n.children)
+        if (node(f).op != Op::Number) others.push_back(f);
+      if (others.size() == 1 && node(others[0]).op == Op::Mul) return false;  // k * (a named product): merged below
+      if (others.size() != n.children.size()) rest = others.size() == 1 ? node(others[0]).hash : product_hash(others);
+    }
+    rests.push_back(rest);
+  }
+  std::sort(rests.begin(), rests.end());
+  return std::adjacent_find(rests.begin(), rests.end()) == rests.end();
+}
+
 int Dag::add(std::vector<int> terms) {
+  if (terms_distinct(terms)) {
+    if (terms.empty()) return number(0);
+    if (terms.size() == 1) return terms[0];
+    canonical_sort(terms, *this);
+    return intern(Node{Op::Add, "", 0, std::move(terms), 0});
+  }
   std::map<int, GiNaC::numeric> coeff;  // rest of a term (-1: none, a plain number) -> its coefficient
   std::vector<int> order;
   for (int t : terms) {
@@ -116,7 +168,33 @@ int Dag::add(std::vector<int> terms) {
   return intern(Node{Op::Add, "", 0, std::move(merged), 0});
 }
 
+// True when the product below merges nothing: distinct bases, none a number, and at most one plain number other
+// than 0 and 1. Then its factors are the given ones.
+bool Dag::factors_distinct(const std::vector<int>& factors) const {
+  std::vector<int> bases;
+  bases.reserve(factors.size());
+  int numbers = 0;
+  for (int f : factors) {
+    const Node& n = node(f);
+    if (n.op == Op::Number) {
+      if (n.value.is_zero() || n.value.is_equal(1) || ++numbers > 1) return false;
+      continue;
+    }
+    const int base = n.op == Op::Pow ? n.children[0] : f;
+    if (node(base).op == Op::Number) return false;
+    bases.push_back(base);
+  }
+  std::sort(bases.begin(), bases.end());
+  return std::adjacent_find(bases.begin(), bases.end()) == bases.end();
+}
+
 int Dag::mul(std::vector<int> factors) {
+  if (factors_distinct(factors)) {
+    if (factors.empty()) return number(1);
+    if (factors.size() == 1) return factors[0];
+    canonical_sort(factors, *this);
+    return intern(Node{Op::Mul, "", 0, std::move(factors), 0});
+  }
   GiNaC::numeric k = 1;
   std::map<int, GiNaC::numeric> exponent;  // base -> summed exponent
   std::vector<int> order;
@@ -192,54 +270,73 @@ int Dag::from_ex(const GiNaC::ex& e) {
   auto it = memo_.find(e);
   if (it != memo_.end()) return it->second;
   int id;
-  if (GiNaC::is_a<GiNaC::numeric>(e)) {
-    const GiNaC::numeric v = GiNaC::ex_to<GiNaC::numeric>(e);
-    if (!v.is_real()) throw std::invalid_argument("complex number in an expression to emit");
-    id = number(v);
-  } else if (GiNaC::is_a<GiNaC::symbol>(e)) {
-    const std::string name = GiNaC::ex_to<GiNaC::symbol>(e).get_name();
-    auto a = aliases_.find(name);
-    id = a != aliases_.end() ? a->second : symbol(name);
-  } else if (GiNaC::is_a<GiNaC::constant>(e)) {
-    // Pi and friends are printed as their value; keep them exact until printing.
-    id = number(GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e)));
-  } else if (GiNaC::is_a<GiNaC::add>(e)) {
-    std::vector<int> terms;
-    for (size_t i = 0; i < e.nops(); ++i) terms.push_back(from_ex(e.op(i)));
-    id = add(std::move(terms));
-  } else if (GiNaC::is_a<GiNaC::mul>(e)) {
-    std::vector<int> factors;
-    bool negate = false;
-    for (size_t i = 0; i < e.nops(); ++i) {
-      if (GiNaC::is_a<GiNaC::numeric>(e.op(i))) continue;  // the coefficient, below with the signs of the powers
-      bool flip = false;
-      factors.push_back(is_sum_power(e.op(i)) ? sum_power(e.op(i), flip) : from_ex(e.op(i)));
-      negate = negate != flip;
+  switch (kind_of(e)) {
+    case Kind::Numeric: {
+      const GiNaC::numeric& v = GiNaC::ex_to<GiNaC::numeric>(e);
+      if (!v.is_real()) throw std::invalid_argument("complex number in an expression to emit");
+      id = number(v);
+      break;
     }
-    GiNaC::numeric coeff = 1;
-    for (size_t i = 0; i < e.nops(); ++i)
-      if (GiNaC::is_a<GiNaC::numeric>(e.op(i))) coeff = coeff.mul(GiNaC::ex_to<GiNaC::numeric>(e.op(i)));
-    if (negate) coeff = -coeff;
-    if (!coeff.is_equal(1)) factors.push_back(number(coeff));
-    id = mul(std::move(factors));
-  } else if (is_sum_power(e)) {
-    bool flip = false;
-    id = sum_power(e, flip);
-    if (flip) id = mul({id, number(-1)});
-  } else if (GiNaC::is_a<GiNaC::power>(e)) {
-    const GiNaC::ex ex_exp = e.op(1);
-    if (!GiNaC::is_a<GiNaC::numeric>(ex_exp)) throw std::invalid_argument("symbolic exponent in an expression to emit");
-    id = power(from_ex(e.op(0)), GiNaC::ex_to<GiNaC::numeric>(ex_exp));
-  } else if (GiNaC::is_a<GiNaC::function>(e)) {
-    const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
-    static const char* supported[] = {"sin", "cos", "tan", "exp", "log", "tanh", "atan", "abs"};
-    if (std::find(std::begin(supported), std::end(supported), name) == std::end(supported))
-      throw std::invalid_argument("function " + name + " cannot be emitted");
-    id = function(name, from_ex(e.op(0)));
-  } else {
-    std::ostringstream s;
-    s << e;
-    throw std::invalid_argument("cannot emit expression " + s.str());
+    case Kind::Symbol: {
+      const std::string name = GiNaC::ex_to<GiNaC::symbol>(e).get_name();
+      auto a = aliases_.find(name);
+      id = a != aliases_.end() ? a->second : symbol(name);
+      break;
+    }
+    case Kind::Constant:
+      // Pi and friends are printed as their value; keep them exact until printing.
+      id = number(GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e)));
+      break;
+    case Kind::Add: {
+      std::vector<int> terms;
+      terms.reserve(e.nops());
+      for (const GiNaC::ex& t : e) terms.push_back(from_ex(t));
+      id = add(std::move(terms));
+      break;
+    }
+    case Kind::Mul: {
+      std::vector<int> factors;
+      bool negate = false;
+      GiNaC::numeric coeff = 1;  // the coefficient, with the signs of the powers
+      for (const GiNaC::ex& f : e) {  // op(i) of a product builds each power anew: once each
+        if (GiNaC::is_a<GiNaC::numeric>(f)) {
+          coeff = coeff.mul(GiNaC::ex_to<GiNaC::numeric>(f));
+          continue;
+        }
+        bool flip = false;
+        factors.push_back(is_sum_power(f) ? sum_power(f, flip) : from_ex(f));
+        negate = negate != flip;
+      }
+      if (negate) coeff = -coeff;
+      if (!coeff.is_equal(1)) factors.push_back(number(coeff));
+      id = mul(std::move(factors));
+      break;
+    }
+    case Kind::Power: {
+      if (is_sum_power(e)) {
+        bool flip = false;
+        id = sum_power(e, flip);
+        if (flip) id = mul({id, number(-1)});
+        break;
+      }
+      const GiNaC::ex ex_exp = e.op(1);
+      if (!GiNaC::is_a<GiNaC::numeric>(ex_exp)) throw std::invalid_argument("symbolic exponent in an expression to emit");
+      id = power(from_ex(e.op(0)), GiNaC::ex_to<GiNaC::numeric>(ex_exp));
+      break;
+    }
+    case Kind::Function: {
+      const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+      static const char* supported[] = {"sin", "cos", "tan", "exp", "log", "tanh", "atan", "abs"};
+      if (std::find(std::begin(supported), std::end(supported), name) == std::end(supported))
+        throw std::invalid_argument("function " + name + " cannot be emitted");
+      id = function(name, from_ex(e.op(0)));
+      break;
+    }
+    default: {
+      std::ostringstream s;
+      s << e;
+      throw std::invalid_argument("cannot emit expression " + s.str());
+    }
   }
   memo_.emplace(e, id);
   return id;

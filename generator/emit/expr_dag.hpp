@@ -49,11 +49,18 @@ class Dag {
   int sum_power(const GiNaC::ex& e, bool& flip);
   bool leading_negative(int sum) const;  // the first operand of a sorted Add has a negative coefficient
   bool same(const Node& a, const Node& b) const;
+  std::uint64_t product_hash(const std::vector<int>& factors) const;
+  bool terms_distinct(const std::vector<int>& terms) const;
+  bool factors_distinct(const std::vector<int>& factors) const;
   std::vector<Node> nodes_;
   std::unordered_multimap<std::uint64_t, int> by_hash_;
   std::map<std::string, int> aliases_;
-  // GiNaC subexpressions already converted in this Dag; keyed with ex_is_less (never the GiNaC hash).
-  std::map<GiNaC::ex, int, GiNaC::ex_is_less> memo_;
+  // GiNaC subexpressions already converted in this Dag. GiNaC's hash differs between runs, but the memo is only
+  // looked up, never iterated: what it returns is the same node in every run.
+  std::unordered_map<GiNaC::ex, int, std::hash<GiNaC::ex>, GiNaC::ex_is_equal> memo_;
+  // The structural hash of a number's text (printing a CLN number is slow), for the small rationals that recur.
+  std::map<std::pair<long, long>, std::uint64_t> number_hash_;
+  std::uint64_t number_hash(const GiNaC::numeric& v);
 };
 
 }  // namespace omnigen::emit

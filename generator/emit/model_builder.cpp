@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "emit/cpp_printer.hpp"
+#include "symbolic/derivative.hpp"
 #include "symbolic/linalg.hpp"
 #include "symbolic/symbols.hpp"
 
@@ -215,7 +216,7 @@ void ModelBuilder::add_dynamics_routines(const std::vector<ex>& rhs_shared, cons
   for (int i = 0; i < nx; ++i) r_both.outputs.push_back({"xdot", i, rhs[static_cast<size_t>(i)]});
   for (int i = 0; i < nx; ++i)
     for (int j = 0; j < nx; ++j) {
-      const ex d = rhs[static_cast<size_t>(i)].diff(GiNaC::ex_to<GiNaC::symbol>(state[static_cast<size_t>(j)]));
+      const ex d = derivative(rhs[static_cast<size_t>(i)], GiNaC::ex_to<GiNaC::symbol>(state[static_cast<size_t>(j)]));
       r_jx.outputs.push_back({"J", i * nx + j, d});
       r_both.outputs.push_back({"J", i * nx + j, d});
     }
@@ -224,13 +225,13 @@ void ModelBuilder::add_dynamics_routines(const std::vector<ex>& rhs_shared, cons
                          {ax, au, ac, {"J", true, "nx*nu", "row-major"}}, {bx, bu, bc});
   for (int i = 0; i < nx; ++i)
     for (int j = 0; j < nu; ++j)
-      r_ju.outputs.push_back({"J", i * nu + j, rhs[static_cast<size_t>(i)].diff(GiNaC::ex_to<GiNaC::symbol>(inputs[static_cast<size_t>(j)]))});
+      r_ju.outputs.push_back({"J", i * nu + j, derivative(rhs[static_cast<size_t>(i)], GiNaC::ex_to<GiNaC::symbol>(inputs[static_cast<size_t>(j)]))});
 
   // jac_p: d xdot / d p through the prepared constants, d c_k/d p_j = de_k/dp_j + sum_l de_k/dc_l dc_l/dp_j.
   Routine r_jp = routine("jac_p", "Jacobian J[i*np + j] = d xdot_i / d p_j (row-major), through prepare().",
                          {ax, au, ap, ac, {"J", true, "nx*np", "row-major"}}, {bx, bu, bp, bc});
   const GiNaC::exmap& fold = fold_;
-  {
+  if (!reverse_parameter_jacobian(r_jp, rhs_shared, intermediates)) {
     // Forward accumulation over the constants rhs needs, in definition order. Each constant's direct
     // dependencies and partials are computed once, not once per parameter.
     const std::set<std::string> need = constant_closure(rhs, m.constants);
@@ -249,33 +250,39 @@ void ModelBuilder::add_dynamics_routines(const std::vector<ex>& rhs_shared, cons
              ((GiNaC::is_a<GiNaC::numeric>(d.op(0)) && GiNaC::is_a<GiNaC::symbol>(d.op(1))) ||
               (GiNaC::is_a<GiNaC::numeric>(d.op(1)) && GiNaC::is_a<GiNaC::symbol>(d.op(0))));
     };
+    std::map<std::string, size_t> param_index;
+    for (size_t j = 0; j < param_names.size(); ++j) param_index[param_names[j]] = j;
+    struct Partials {
+      std::vector<std::pair<size_t, ex>> by_quantity;  // (index into done, de/dc) for each quantity e uses directly
+      std::vector<char> has_parameter;                 // e contains p_j itself
+    };
     auto partials = [&](const ex& e, const std::string& owner) {
-      // (index into done, de/dc) for each constant e uses directly
-      std::vector<std::pair<size_t, ex>> out;
+      Partials out;
+      out.has_parameter.assign(params.size(), 0);
       std::set<std::string> names;
       for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it)
         if (GiNaC::is_a<GiNaC::symbol>(*it)) names.insert(GiNaC::ex_to<GiNaC::symbol>(*it).get_name());
       for (const auto& n : names) {
+        if (auto j = param_index.find(n); j != param_index.end()) out.has_parameter[j->second] = 1;
         auto k = index.find(n);
         if (k == index.end()) continue;
         bool used = false;
         for (const ex& d : done[k->second].d) used = used || !d.is_zero();
         if (!used) continue;
-        ex d = GiNaC::expand(e.diff(done[k->second].symbol));
+        ex d = GiNaC::expand(derivative(e, done[k->second].symbol));
         if (!simple(d) && !owner.empty()) {
           const std::string local = "part_" + owner + "_wrt_" + n.substr(2);
           r_jp.locals.emplace_back(local, d);
           d = sym(local);
         }
-        out.emplace_back(k->second, d);
+        out.by_quantity.emplace_back(k->second, d);
       }
       return out;
     };
-    auto chain = [&](const ex& e, const std::vector<std::pair<size_t, ex>>& parts, int j) {
-      // has() first: differentiating a large constant that does not contain p_j still walks all of it.
-      const GiNaC::symbol& pj = GiNaC::ex_to<GiNaC::symbol>(params[static_cast<size_t>(j)]);
-      ex s = e.has(pj) ? e.diff(pj) : ex(0);
-      for (const auto& [k, de] : parts)
+    auto chain = [&](const ex& e, const Partials& parts, int j) {
+      // Only by the parameters e contains: differentiating a large constant by one it lacks still walks all of it.
+      ex s = parts.has_parameter[static_cast<size_t>(j)] ? derivative(e, GiNaC::ex_to<GiNaC::symbol>(params[static_cast<size_t>(j)])) : ex(0);
+      for (const auto& [k, de] : parts.by_quantity)
         if (!done[k].d[static_cast<size_t>(j)].is_zero()) s += de * done[k].d[static_cast<size_t>(j)];
       return GiNaC::expand(s);
     };
