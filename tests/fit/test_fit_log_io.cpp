@@ -294,7 +294,9 @@ TEST_CASE("fit log io: units_row: the mapping's units must match the log's units
   agree.replace(agree.find("unit: mm, scale: -1.8371639"), std::string("unit: mm, scale: -1.8371639").size(), "scale: -1.8371639e-3");
   CHECK(log_error("units_ok", robotino_log(24), agree).empty());
   std::string log = robotino_log(24);
-  log.replace(log.find("ms;rad/s"), 2, "s");  // the log says t is in s, the mapping in ms
+  const size_t ms = log.find("ms;rad/s");
+  REQUIRE(ms != std::string::npos);
+  log = log.substr(0, ms) + log.substr(ms + 1);  // "ms" -> "s": the log says t is in s, the mapping in ms
   CHECK(log_error("units_t", log, agree).find("column 't' is in 's' (units row 2), but the mapping reads it as 'ms' for 't'") != std::string::npos);
   // The key itself.
   CHECK(map_error("units_row_range.yaml", "delimiter: \";\"\nheader_rows: 3\nunits_row: 4\n") ==
