@@ -42,23 +42,12 @@ Param params_of(const Names& names, const std::vector<double>& p) {
   };
 }
 
-// The layout by the spec's own definitions: axle normalised, roller axis cos(gam) drive + sin(gam) axle with
-// drive = axle x up, up = -sigma r / |r|; the spec gives the vehicle's totals about the centre (mass m, centre of
-// mass (cx, cy, cz), inertia I), the platform is what remains after the wheels.
+// The layout by the spec's own definitions (wheels: ne::spec_wheels); the spec gives the vehicle's totals about the
+// centre (mass m, centre of mass (cx, cy, cz), inertia I), the platform is what remains after the wheels.
 ne::Vehicle layout(const Param& p, int nw, bool inside) {
   ne::Vehicle v;
   v.R = p("R"), v.g = p("g"), v.inside = inside;
-  const double sigma = inside ? 1 : -1;
-  for (int i = 0; i < nw; ++i) {
-    const std::string k = std::to_string(i);
-    ne::Wheel w;
-    w.r = ne::V3(p("x" + k), p("y" + k), p("z" + k));
-    w.n = ne::V3(p("ax" + k), p("ay" + k), p("az" + k)).normalized();
-    const ne::V3 up = -sigma * w.r.normalized(), drive = w.n.cross(up);
-    w.alpha = std::cos(p("gam" + k)) * drive + std::sin(p("gam" + k)) * w.n;
-    w.h = p("h"), w.m = p("mw" + k), w.J = p("Ia" + k), w.Jt = p("Id" + k);
-    v.wheels.push_back(w);
-  }
+  v.wheels = ne::spec_wheels(p, nw, inside);
   ne::M3 I;
   I << p("I11"), p("I12"), p("I13"), p("I12"), p("I22"), p("I23"), p("I13"), p("I23"), p("I33");
   double m0 = p("m");

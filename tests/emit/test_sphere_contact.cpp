@@ -42,22 +42,12 @@ Param params_of(const Names& names, const std::vector<double>& p) {
   };
 }
 
-// sphere_random{3,4}.yaml by the spec's own definitions: axle normalised, roller axis cos(gam) drive + sin(gam)
-// axle with drive = axle x up, up = -sigma r / |r|; the platform about its own centre of mass.
+// sphere_random{3,4}.yaml by the spec's own definitions (wheels: ne::spec_wheels); the platform about its own
+// centre of mass.
 ne::Vehicle random_layout(const Param& p, int nw, bool inside) {
   ne::Vehicle v;
   v.R = p("R"), v.g = p("g"), v.inside = inside;
-  const double sigma = inside ? 1 : -1;
-  for (int i = 0; i < nw; ++i) {
-    const std::string k = std::to_string(i);
-    ne::Wheel w;
-    w.r = ne::V3(p("x" + k), p("y" + k), p("z" + k));
-    w.n = ne::V3(p("ax" + k), p("ay" + k), p("az" + k)).normalized();
-    const ne::V3 up = -sigma * w.r.normalized(), drive = w.n.cross(up);
-    w.alpha = std::cos(p("gam" + k)) * drive + std::sin(p("gam" + k)) * w.n;
-    w.h = p("h"), w.m = p("mw" + k), w.J = p("Ia" + k), w.Jt = p("Id" + k);
-    v.wheels.push_back(w);
-  }
+  v.wheels = ne::spec_wheels(p, nw, inside);
   v.m0 = p("m");
   v.c0 = ne::V3(p("cx"), p("cy"), p("cz"));
   v.Ic << p("I11"), p("I12"), p("I13"), p("I12"), p("I22"), p("I23"), p("I13"), p("I23"), p("I33");

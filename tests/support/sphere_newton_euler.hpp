@@ -20,7 +20,9 @@
 #endif
 
 #include <cmath>
+#include <functional>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace ne {
@@ -156,6 +158,26 @@ inline Vehicle random_vehicle(std::mt19937_64& rng, int nwheels, bool inside) {
     v.wheels.push_back(w);
   }
   return v;
+}
+
+// The wheels of a spec written as the sphere test specs write them (tests/data/sphere_random3.yaml): parameters
+// x<i>, y<i>, z<i> (centre), ax<i>, ay<i>, az<i> (axle), gam<i> (roller angle), h, mw<i>, Ia<i>, Id<i>, read
+// through p. By the spec's own definitions: axle normalised, roller axis cos(gam) drive + sin(gam) axle with
+// drive = axle x up, up = -sigma r / |r|.
+inline std::vector<Wheel> spec_wheels(const std::function<double(const std::string&)>& p, int nw, bool inside) {
+  const double sigma = inside ? 1 : -1;
+  std::vector<Wheel> wheels;
+  for (int i = 0; i < nw; ++i) {
+    const std::string k = std::to_string(i);
+    Wheel w;
+    w.r = V3(p("x" + k), p("y" + k), p("z" + k));
+    w.n = V3(p("ax" + k), p("ay" + k), p("az" + k)).normalized();
+    const V3 up = -sigma * w.r.normalized(), drive = w.n.cross(up);
+    w.alpha = std::cos(p("gam" + k)) * drive + std::sin(p("gam" + k)) * w.n;
+    w.h = p("h"), w.m = p("mw" + k), w.J = p("Ia" + k), w.Jt = p("Id" + k);
+    wheels.push_back(w);
+  }
+  return wheels;
 }
 
 }  // namespace ne
