@@ -19,6 +19,7 @@
 #include "body_friction3_chaplygin.hpp"
 #include "body_friction3_pinv.hpp"
 #include "body_friction_kiwi.hpp"
+#include "support/central_differences.hpp"
 #include "support/fullcoord.hpp"
 
 namespace {
@@ -69,23 +70,6 @@ std::vector<double> perturbed(const double* defaults, int n, std::mt19937& rng) 
   std::vector<double> p(defaults, defaults + n);
   for (auto& x : p) x *= 1 + 0.3 * U(rng);
   return p;
-}
-
-// Central differences of f: R^n -> R^m at x (step h relative), row-major m x n.
-template <class F>
-std::vector<double> central(F f, std::vector<double> x, int m, double h) {
-  const int n = static_cast<int>(x.size());
-  std::vector<double> J(static_cast<size_t>(m * n)), fp(static_cast<size_t>(m)), fm(static_cast<size_t>(m));
-  for (int j = 0; j < n; ++j) {
-    const double x0 = x[static_cast<size_t>(j)], d = h * std::max(1.0, std::abs(x0));
-    x[static_cast<size_t>(j)] = x0 + d;
-    f(x, fp);
-    x[static_cast<size_t>(j)] = x0 - d;
-    f(x, fm);
-    x[static_cast<size_t>(j)] = x0;
-    for (int i = 0; i < m; ++i) J[static_cast<size_t>(i * n + j)] = (fp[static_cast<size_t>(i)] - fm[static_cast<size_t>(i)]) / (2 * d);
-  }
-  return J;
 }
 
 // jac_x, jac_u, jac_p of model M against central differences of prepare + rhs. Step 1e-6: truncation ~1e-12 and

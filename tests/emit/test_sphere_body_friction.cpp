@@ -23,6 +23,8 @@
 #include "omnigen/integrate.hpp"
 #include "sphere_body_friction3.hpp"
 #include "sphere_body_friction4.hpp"
+#include "support/central_differences.hpp"
+#include "support/parameters_by_name.hpp"
 #include "support/sphere_newton_euler.hpp"
 
 namespace {
@@ -30,18 +32,6 @@ namespace {
 namespace b3 = omnigen::models::sphere_body_friction3;
 namespace b4 = omnigen::models::sphere_body_friction4;
 using omnigen::Vec;
-using Param = std::function<double(const std::string&)>;
-
-template <class Names>
-Param params_of(const Names& names, const std::vector<double>& p) {
-  return [&names, p](const std::string& n) -> double {
-    for (size_t i = 0; i < names.size(); ++i)
-      if (names[i] == n) return p[i];
-    FAIL("no parameter " << n);
-    return NAN;
-  };
-}
-
 // The layout by the spec's own definitions (wheels: ne::spec_wheels); the spec gives the vehicle's totals about the
 // centre (mass m, centre of mass (cx, cy, cz), inertia I), the platform is what remains after the wheels.
 ne::Vehicle layout(const Param& p, int nw, bool inside) {
@@ -166,23 +156,6 @@ Worst check_pointwise(const Case<Model>& k, unsigned seed) {
     for (int a = 0; a < 3; ++a) w.inverse = std::max(w.inverse, std::abs(g[a] - want[a]) / 2);
   }
   return w;
-}
-
-// Central differences of f: R^n -> R^m at x (step h relative), row-major m x n.
-template <class F>
-std::vector<double> central(F f, std::vector<double> x, int m, double h) {
-  const int n = static_cast<int>(x.size());
-  std::vector<double> J(static_cast<size_t>(m * n)), fp(static_cast<size_t>(m)), fm(static_cast<size_t>(m));
-  for (int j = 0; j < n; ++j) {
-    const double x0 = x[static_cast<size_t>(j)], d = h * std::max(1.0, std::abs(x0));
-    x[static_cast<size_t>(j)] = x0 + d;
-    f(x, fp);
-    x[static_cast<size_t>(j)] = x0 - d;
-    f(x, fm);
-    x[static_cast<size_t>(j)] = x0;
-    for (int i = 0; i < m; ++i) J[static_cast<size_t>(i * n + j)] = (fp[static_cast<size_t>(i)] - fm[static_cast<size_t>(i)]) / (2 * d);
-  }
-  return J;
 }
 
 // jac_x, jac_u, jac_p against central differences of prepare + rhs. Step 1e-6: truncation ~1e-12 and rounding

@@ -25,22 +25,10 @@
 #include "sphere_contact.hpp"
 #include "sphere_random3.hpp"
 #include "sphere_random4.hpp"
+#include "support/parameters_by_name.hpp"
 #include "support/sphere_newton_euler.hpp"
 
 namespace {
-
-using Param = std::function<double(const std::string&)>;
-
-// The header's parameter values by name.
-template <class Names>
-Param params_of(const Names& names, const std::vector<double>& p) {
-  return [&names, p](const std::string& n) -> double {
-    for (size_t i = 0; i < names.size(); ++i)
-      if (names[i] == n) return p[i];
-    FAIL("no parameter " << n);
-    return NAN;
-  };
-}
 
 // sphere_random{3,4}.yaml by the spec's own definitions (wheels: ne::spec_wheels); the platform about its own
 // centre of mass.
