@@ -7,6 +7,7 @@ add_library(omnigen_core STATIC
   symbolic/linalg.cpp
   symbolic/ordered_text.cpp
   symbolic/derivative.cpp
+  symbolic/numeric_value.cpp
   formalism/quasi_velocity.cpp
   formalism/plane.cpp
   formalism/chaplygin.cpp

@@ -14,6 +14,7 @@ set(OMNIGEN_TEST_SOURCES
   analysis/test_certificate_numeric.cpp
   emit/test_degenerate_layouts.cpp
   symbolic/test_ordered_text.cpp
+  symbolic/test_derivative.cpp
   runtime/test_csv.cpp
 )
 add_executable(omnigen_tests main.cpp ${OMNIGEN_TEST_SOURCES})

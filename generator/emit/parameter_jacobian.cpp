@@ -114,24 +114,36 @@ bool ModelBuilder::reverse_parameter_jacobian(Routine& r, const std::vector<ex>&
   // Direct partials of the needed quantities: by the earlier quantities they use, and by the parameters.
   std::vector<std::vector<std::pair<size_t, ex>>> by_quantity(qs.size());
   std::vector<std::vector<std::pair<size_t, ex>>> by_parameter(qs.size());
+  // The partials of e by the quantities `uses` (those reached) and the parameters `params`, in one walk of e.
+  auto partials = [&](const ex& e, const std::vector<size_t>& uses, const std::vector<size_t>& params) {
+    std::vector<GiNaC::symbol> wrt;
+    for (size_t l : uses)
+      if (qs[l].reached) wrt.push_back(qs[l].symbol);
+    for (size_t j : params) wrt.push_back(GiNaC::ex_to<GiNaC::symbol>(params_[j]));
+    return gradient(e, wrt);
+  };
   for (size_t q = 0; q < qs.size(); ++q) {
     if (!needed[q]) continue;
+    const std::vector<ex> g = partials(qs[q].value, qs[q].uses, qs[q].params);
+    size_t k = 0;
     for (size_t l : qs[q].uses)
       if (qs[l].reached) {
-        const ex d = GiNaC::expand(derivative(qs[q].value, qs[l].symbol));
+        const ex d = GiNaC::expand(g[k++]);
         if (!d.is_zero()) by_quantity[q].emplace_back(l, named("part_" + qs[q].stem + "_wrt_" + qs[l].stem, d));
       }
     for (size_t j : qs[q].params) {
-      const ex d = GiNaC::expand(derivative(qs[q].value, GiNaC::ex_to<GiNaC::symbol>(params_[j])));
+      const ex d = GiNaC::expand(g[k++]);
       if (!d.is_zero()) by_parameter[q].emplace_back(j, named("part_" + qs[q].stem + "_by_" + GiNaC::ex_to<GiNaC::symbol>(params_[j]).get_name(), d));
     }
   }
   for (size_t i = 0; i < rows.size(); ++i) {
     const Row& row = rs[i];
+    const std::vector<ex> g = partials(rows[i], row.uses, row.params);  // row.uses are all reached
     std::vector<GiNaC::exvector> adjoint(qs.size());  // terms, summed once when the quantity is reached
-    for (size_t q : row.uses) adjoint[q].push_back(derivative(rows[i], qs[q].symbol));
+    size_t k = 0;
+    for (size_t q : row.uses) adjoint[q].push_back(g[k++]);
     std::vector<GiNaC::exvector> J(np);
-    for (size_t j : row.params) J[j].push_back(derivative(rows[i], GiNaC::ex_to<GiNaC::symbol>(params_[j])));
+    for (size_t j : row.params) J[j].push_back(g[k++]);
     for (size_t q = qs.size(); q-- > 0;) {
       if (!row.upstream[q]) continue;
       const ex a = GiNaC::expand(GiNaC::add(adjoint[q]));

@@ -10,6 +10,7 @@
 
 #include "symbolic/body_friction.hpp"
 #include "symbolic/derivative.hpp"
+#include "symbolic/numeric_value.hpp"
 #include "symbolic/drive.hpp"
 #include "symbolic/symbols.hpp"
 
@@ -197,8 +198,11 @@ void split_residual(const std::vector<ex>& r, Regressor& reg) {
   reg.bu = matrix(3, 1);
   GiNaC::exmap theta_zero;
   for (const auto& t : reg.theta) theta_zero[t] = 0;
+  std::vector<GiNaC::symbol> wrt;
+  for (const auto& t : reg.theta) wrt.push_back(GiNaC::ex_to<GiNaC::symbol>(t));
   for (unsigned a = 0; a < 3; ++a) {
-    for (unsigned j = 0; j < nt; ++j) reg.Y(a, j) = derivative(r[a], GiNaC::ex_to<GiNaC::symbol>(reg.theta[j]));
+    const std::vector<ex> g = gradient(r[a], wrt);
+    for (unsigned j = 0; j < nt; ++j) reg.Y(a, j) = g[j];
     reg.bu(a, 0) = -r[a].subs(theta_zero);
   }
 }
@@ -250,11 +254,16 @@ Dependence dependence(const std::vector<ex>& entries, const std::vector<ex>& the
   Dependence d;
   d.W.assign(static_cast<size_t>(nr), std::vector<ex>(nt));
   d.Wn = Eigen::MatrixXd::Zero(nr, nt);
-  for (int i = 0; i < nr; ++i)
+  const NumericValue value(values);
+  std::vector<GiNaC::symbol> wrt;
+  for (const auto& t : theta) wrt.push_back(GiNaC::ex_to<GiNaC::symbol>(t));
+  for (int i = 0; i < nr; ++i) {
+    const std::vector<ex> g = gradient(entries[static_cast<size_t>(i)], wrt);
     for (unsigned j = 0; j < nt; ++j) {
-      d.W[static_cast<size_t>(i)][j] = GiNaC::expand(derivative(entries[static_cast<size_t>(i)], GiNaC::ex_to<GiNaC::symbol>(theta[j])));
-      d.Wn(i, j) = evaluate(d.W[static_cast<size_t>(i)][j], values);
+      d.W[static_cast<size_t>(i)][j] = GiNaC::expand(g[j]);
+      d.Wn(i, j) = value(d.W[static_cast<size_t>(i)][j]);
     }
+  }
   return d;
 }
 

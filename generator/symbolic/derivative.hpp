@@ -7,8 +7,15 @@
 
 #include <ginac/ginac.h>
 
+#include <vector>
+
 namespace omnigen {
 
 GiNaC::ex derivative(const GiNaC::ex& e, const GiNaC::symbol& s);
+
+// The partials of e by each of `wrt` in one walk of e: { d e / d wrt[0], d e / d wrt[1], ... }, each the same
+// expression derivative(e, wrt[k]) builds; the symbols must be distinct. One walk instead of one per symbol: the 64-wheel ring's jac_p took the
+// partials of each right-hand-side row by a few hundred quantities, each a walk of the whole row.
+std::vector<GiNaC::ex> gradient(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& wrt);
 
 }  // namespace omnigen
