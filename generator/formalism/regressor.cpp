@@ -85,7 +85,7 @@ namespace {
 struct ParameterRoles {
   std::set<std::string> dynamic, geometry;
   std::vector<ex> quantities;  // the dynamic quantities themselves (theta must enter each linearly)
-  ex com_x, com_y;             // the whole vehicle's centre of mass (body friction acts there)
+  ex com_x, com_y;             // the whole vehicle's centre of mass (body friction acts there; 0 without it)
 };
 
 ParameterRoles parameter_roles(const Spec& spec, const PlaneEquations& eq, const GiNaC::exmap& fold) {
@@ -111,9 +111,9 @@ ParameterRoles parameter_roles(const Spec& spec, const PlaneEquations& eq, const
   // layout): the masses are then geometry too (read from p), since F r_c(m) is not linear in F and m jointly.
   const BodyFrictionSpec& bf = spec.platform.friction;
   const Vehicle& v = eq.vehicle;
-  roles.com_x = GiNaC::normal(GiNaC::expand(folded(v.com_x)));
-  roles.com_y = GiNaC::normal(GiNaC::expand(folded(v.com_y)));
-  if (bf.present) {
+  if (bf.present) {  // normal() of the centre of mass is slow for many wheels, and only body friction needs it
+    roles.com_x = GiNaC::normal(GiNaC::expand(folded(v.com_x)));
+    roles.com_y = GiNaC::normal(GiNaC::expand(folded(v.com_y)));
     for (const Quantity* q : {&bf.coulomb, &bf.viscous, &bf.yaw_coulomb, &bf.yaw_viscous}) collect_symbols(folded(q->value), dynamic);
     for (const Quantity* q : {&bf.eps, &bf.eps_yaw}) collect_symbols(folded(q->value), geometry);
     collect_symbols(roles.com_x, geometry);
