@@ -8,6 +8,9 @@
 #include <limits>
 #include <sstream>
 
+#include "symbolic/ordered_text.hpp"
+#include "symbolic/polynomial.hpp"
+
 namespace omnigen {
 
 using GiNaC::ex;
@@ -15,6 +18,12 @@ using GiNaC::ex;
 namespace {
 
 double value(const ex& e, const GiNaC::exmap& at) { return evaluate(e, at); }
+
+bool has_symbol(const ex& e) {
+  for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it)
+    if (GiNaC::is_a<GiNaC::symbol>(*it)) return true;
+  return false;
+}
 
 Eigen::MatrixXd numeric(const GiNaC::matrix& M, const GiNaC::exmap& at) {
   Eigen::MatrixXd A(M.rows(), M.cols());
@@ -168,32 +177,39 @@ SphereCertificate make_sphere_certificate(const Spec& spec, const SphereEquation
       }
     }
   }
-  // Exact where the numbers stay short (the bundled specs); a layout of measured decimals gives rationals of
-  // hundreds of digits, printed at 10 significant digits instead.
+  // Exact where the numbers stay short (the bundled specs). A layout of measured decimals gives rationals of
+  // hundreds of digits and sines of its inline angles (sin(1259977557995133/125000000000000000)): E is then printed
+  // as the quadratic form in omega it is, E = 1/2 omega^T H omega, with H at 10 significant digits.
   const ex E = eq.qv.energy.subs(at);
   bool long_numbers = false;
   for (auto it = E.preorder_begin(); it != E.preorder_end() && !long_numbers; ++it)
     if (GiNaC::is_a<GiNaC::numeric>(*it)) {
       const GiNaC::numeric& x = GiNaC::ex_to<GiNaC::numeric>(*it);
       long_numbers = !x.is_rational() || abs(x.numer()) > 1000000 || x.denom() > 1000000;
+    } else if (GiNaC::is_a<GiNaC::function>(*it)) {
+      long_numbers = !has_symbol(*it);  // a function of a number
     }
   std::ostringstream e;
   if (long_numbers) {
-    const ex X = GiNaC::expand(E);
+    const std::vector<ex> state = eq.state();
+    const std::vector<ex> omega(state.begin(), state.begin() + 3);
+    const GiNaC::matrix H = quadratic_form(E, omega);
+    double largest = 0;
+    double h[3][3];
+    for (unsigned a = 0; a < 3; ++a)
+      for (unsigned b = 0; b < 3; ++b) largest = std::max(largest, std::abs(h[a][b] = value(H(a, b), at)));
     bool first = true;
-    for (size_t k = 0; k < (GiNaC::is_a<GiNaC::add>(X) ? X.nops() : 1); ++k) {
-      const ex t = GiNaC::is_a<GiNaC::add>(X) ? X.op(k) : X;
-      ex coeff = 1, rest = 1;
-      for (size_t f = 0; f < (GiNaC::is_a<GiNaC::mul>(t) ? t.nops() : 1); ++f) {
-        const ex u = GiNaC::is_a<GiNaC::mul>(t) ? t.op(f) : t;
-        (GiNaC::is_a<GiNaC::numeric>(u) ? coeff : rest) *= u;
+    for (unsigned a = 0; a < 3; ++a)
+      for (unsigned b = a; b < 3; ++b) {
+        const double v = a == b ? h[a][a] / 2 : h[a][b];
+        if (!(std::abs(v) > 1e-13 * largest)) continue;  // rounding of an exact zero
+        e << (v < 0 ? (first ? "-" : " - ") : (first ? "" : " + ")) << num(std::abs(v)) << "*" << omega[a]
+          << (a == b ? "^2" : "*" + GiNaC::ex_to<GiNaC::symbol>(omega[b]).get_name());
+        first = false;
       }
-      const double v = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(coeff)).to_double();
-      e << (v < 0 ? (first ? "-" : " - ") : (first ? "" : " + ")) << num(std::abs(v)) << "*" << rest;
-      first = false;
-    }
+    if (first) e << "0";
   } else {
-    e << E;
+    e << ordered_text(E);  // a fixed term order (GiNaC's depends on where the library was loaded)
   }
   c.energy_formula = e.str();
   constraint_analysis(c, eq, at);

@@ -187,3 +187,55 @@ TEST_CASE("sphere check with 17-digit decimals: the energy is printed at 10 digi
     CHECK(eb == doctest::Approx(ea).epsilon(1e-9));
   }
 }
+
+namespace {
+
+// E(omega) of a printed energy formula (omega1..3 its only symbols), parsed back with GiNaC.
+double printed_energy(const std::string& formula, const ne::V3& w) {
+  GiNaC::symtab table;
+  for (const char* s : {"omega1", "omega2", "omega3"}) table[s] = GiNaC::symbol(s);
+  const GiNaC::ex e = GiNaC::parser(table)(formula);
+  const GiNaC::exmap at = {{table["omega1"], w(0)}, {table["omega2"], w(1)}, {table["omega3"], w(2)}};
+  return GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e.subs(at))).to_double();
+}
+
+}  // namespace
+
+TEST_CASE("sphere check of a measured layout: E is the Newton-Euler model's kinetic energy, with no function of a number") {
+  // 17-digit positions and axles (the Newton-Euler model's vehicles, roller axes as vectors): E printed as a
+  // quadratic form at 10 significant digits equals the independent model's kinetic energy (bodies summed) to 1e-9.
+  std::mt19937_64 rng(1517);
+  for (bool inside : {true, false}) {
+    const ne::Vehicle v = ne::random_vehicle(rng, 4, inside);
+    const SphereCertificate c = check(v);
+    CAPTURE(c.energy_formula);
+    CHECK(c.energy_formula.find('/') == std::string::npos);
+    const std::vector<double> no_torque(v.wheels.size(), 0.0);
+    for (const ne::V3& w : {ne::V3(1, 0, 0), ne::V3(0.3, -1.2, 0.7), ne::V3(-2, 0.5, 1.5)}) {
+      const double T = ne::solve(v, w, ne::V3::UnitZ(), no_torque).kinetic;
+      CHECK(printed_energy(c.energy_formula, w) == doctest::Approx(T).epsilon(1e-9));
+    }
+  }
+  // Inline decimal roller angles left sin(1259977557995133/125000000000000000)-style atoms in E: none now, and E is
+  // still 1/2 omega^T I-hat omega (I-hat from the kinetic matrix, E from the energy expression: two paths).
+  const std::string text = R"(name: decimal_angles
+surface: {sphere: {radius: 0.88813140200829666, side: outside, gravity: 9.81}}
+platform: {mass: 2.1110988432127513, inertia: [[0.089154961187930301, -0.0030244863070661605, -0.00164777244285111], [-0.0030244863070661605, 0.089922001673803667, 0.0026822959481190402], [-0.00164777244285111, 0.0026822959481190402, 0.095582367896839215]], com: [0.0032381973477258325, -0.0013561768882703849, 0.012887092476192435]}
+wheels:
+  - {name: w0, position: [0.78367557148135125, -0.074198124283957306, 0.55946181393800065], axle: [-0.17914501684295597, 0.91088536622503313, 0.37174576330796871], roller_angle: 0.65375768405036505, radius: 0.07760680487733651, mass: 0.35428469118396044, inertia_axial: 0.0015759453941490247, inertia_diametral: 0.0003132820442846427}
+  - {name: w1, position: [0.21458030801025429, 0.87882748483111206, 0.33803524602964685], axle: [-0.91437506879334518, 0.31910497225371315, -0.24917915292440154], roller_angle: -0.56983530666169824, radius: 0.07760680487733651, mass: 0.42167070169079623, inertia_axial: 0.00073501863388112688, inertia_diametral: 0.00052075551539694682}
+  - {name: w2, position: [-0.56064645118460343, 0.68762582948754647, 0.38144011277571704], axle: [-0.5470864810231767, -0.70037124236632242, 0.45845011195105118], roller_angle: -0.4425610182374542, radius: 0.07760680487733651, mass: 0.30517295776175934, inertia_axial: 0.0017586683520389109, inertia_diametral: 0.00069011186607652905}
+)";
+  const Spec spec = parse_spec_string(text, "decimal_angles.yaml");
+  const SphereCertificate c = make_sphere_certificate(spec, derive_sphere(spec));
+  CAPTURE(c.energy_formula);
+  CHECK(c.energy_formula.find("sin(") == std::string::npos);
+  CHECK(c.energy_formula.find("cos(") == std::string::npos);
+  CHECK(c.energy_formula.size() < 300);
+  for (const ne::V3& w : {ne::V3(1, 0, 0), ne::V3(0.3, -1.2, 0.7), ne::V3(-2, 0.5, 1.5)}) {
+    double quadratic = 0;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) quadratic += 0.5 * w(a) * c.Ihat[static_cast<size_t>(a)][static_cast<size_t>(b)] * w(b);
+    CHECK(printed_energy(c.energy_formula, w) == doctest::Approx(quadratic).epsilon(1e-9));  // 10 printed digits
+  }
+}
