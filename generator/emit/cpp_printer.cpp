@@ -68,11 +68,8 @@ class Printer {
   // Integers print exactly while a double holds them exactly (|v| < 2^53); larger ones, which exact decimals such
   // as 0.8682431421244592 squared produce, would overflow an integer literal: they print as doubles.
   static std::string number(const GiNaC::numeric& v) {
-    if (v.is_integer() && abs(v) < GiNaC::numeric(9007199254740992)) {
-      std::ostringstream s;
-      s << v;
-      return "T(" + s.str() + ")";
-    }
+    if (v.is_integer() && abs(v) < GiNaC::numeric(9007199254740992))  // to_long: a stream per number is slow
+      return "T(" + std::to_string(v.to_long()) + ")";
     return "T(" + double_literal(v.to_double()) + ")";
   }
 

@@ -239,7 +239,7 @@ int Dag::power(int base, const GiNaC::numeric& exponent) {
 int Dag::function(const std::string& name, int arg) { return intern(Node{Op::Function, name, 0, {arg}, 0}); }
 
 bool Dag::is_sum_power(const GiNaC::ex& e) {
-  return GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::add>(e.op(0)) && GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
+  return kind_of(e) == Kind::Power && kind_of(e.op(0)) == Kind::Add && kind_of(e.op(1)) == Kind::Numeric &&
          GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_integer();
 }
 
@@ -299,7 +299,7 @@ int Dag::from_ex(const GiNaC::ex& e) {
       bool negate = false;
       GiNaC::numeric coeff = 1;  // the coefficient, with the signs of the powers
       for (const GiNaC::ex& f : e) {  // op(i) of a product builds each power anew: once each
-        if (GiNaC::is_a<GiNaC::numeric>(f)) {
+        if (kind_of(f) == Kind::Numeric) {
           coeff = coeff.mul(GiNaC::ex_to<GiNaC::numeric>(f));
           continue;
         }
