@@ -16,6 +16,7 @@ add_library(omnigen_core STATIC
   analysis/certificate.cpp
   emit/expr_dag.cpp
   emit/cse.cpp
+  emit/coefficients.cpp
   emit/cpp_printer.cpp
   emit/model_builder.cpp
   emit/parameter_jacobian.cpp

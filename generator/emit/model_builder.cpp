@@ -5,6 +5,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "emit/coefficients.hpp"
 #include "emit/cpp_printer.hpp"
 #include "symbolic/derivative.hpp"
 #include "symbolic/linalg.hpp"
@@ -166,6 +167,7 @@ matrix ModelBuilder::inverse(const std::string& name, const matrix& M, const std
 }
 
 void ModelBuilder::finish_constants() {
+  m_.prepare = Routine{};  // called again when hoist_coefficients adds constants
   std::vector<std::string> constant_names;
   for (const auto& c : m_.constants) constant_names.push_back(c.name);
   bx_ = {"x", names_of(state_), "x_"};
@@ -317,7 +319,41 @@ void ModelBuilder::add_dynamics_routines(const std::vector<ex>& rhs_shared, cons
     }
   }
 
+  // jac_p is built from the rows as derived (through the constants they use); the others are called per step.
+  hoist_coefficients({&r_rhs, &r_jx, &r_both, &r_ju});
   m.routines.insert(m.routines.begin(), {r_rhs, r_jx, r_both, r_ju, r_jp});
+}
+
+void ModelBuilder::hoist_coefficients(const std::vector<Routine*>& routines) {
+  std::set<std::string> names;
+  for (const auto& c : m_.constants) names.insert(c.name);
+  CoefficientHoister h(names, "coef");
+  for (Routine* r : routines) {
+    h.begin_routine();
+    for (Output& o : r->outputs) o.value = h.collect(o.value, r->locals);
+  }
+  for (const auto& [name, value] : h.new_constants())
+    m_.constants.push_back({name, value, "coefficient of a state part in rhs or its Jacobians"});
+  finish_constants();
+  for (Routine* r : routines) {
+    for (InputBinding& in : r->inputs)
+      if (in.argument == "c") in = bc_;
+    // A matrix that is at least a quarter exact zeros: cleared by one loop (a few vector stores), then written
+    // where nonzero. Still every entry is written, as the ABI promises.
+    std::map<std::string, std::pair<int, int>> zeros;  // argument -> (zero entries, entries)
+    for (const Output& o : r->outputs) {
+      auto& z = zeros[o.argument];
+      z.first += o.value.is_zero();
+      ++z.second;
+    }
+    for (const auto& [argument, z] : zeros) {
+      if (argument == "xdot" || 4 * z.first < z.second) continue;
+      r->zero_fill.push_back(argument + ":" + std::to_string(z.second));
+      r->outputs.erase(std::remove_if(r->outputs.begin(), r->outputs.end(),
+                                      [&](const Output& o) { return o.argument == argument && o.value.is_zero(); }),
+                       r->outputs.end());
+    }
+  }
 }
 
 }  // namespace omnigen::emit

@@ -67,6 +67,11 @@ class ModelBuilder {
   // locals than the forward sweep (one per constant and parameter); false (r untouched) otherwise.
   bool reverse_parameter_jacobian(Routine& r, const std::vector<GiNaC::ex>& rows, const std::vector<Intermediate>& intermediates) const;
 
+  // The per-call routines' outputs as sums of (constant coefficient) x (state part), each coefficient that is more
+  // than a number or a constant a new prepared constant (coefficients.hpp); prepare() and the routines' c binding
+  // are rebuilt. A matrix output that is mostly zeros is cleared first and written where nonzero.
+  void hoist_coefficients(const std::vector<Routine*>& routines);
+
   Model m_;
   GiNaC::exmap fold_;
   std::vector<GiNaC::ex> params_, state_, inputs_;
