@@ -8,7 +8,7 @@
 // (double, float, ceres::Jet, ...), allocates nothing, throws nothing and keeps no state. Arrays are plain
 // pointers; matrices are row-major. Outputs may alias inputs (all inputs are read first).
 //
-//   nx = 6 states, nu = 6 inputs, np = 7 parameters, nc = 95 prepared constants, nw = 6 wheels
+//   nx = 6 states, nu = 6 inputs, np = 7 parameters, nc = 96 prepared constants, nw = 6 wheels
 //
 //   state x:
 //     x[0] x [m] position of O, world
@@ -75,7 +75,7 @@ namespace omnigen::models::hex6 {
 inline constexpr int nx = 6;
 inline constexpr int nu = 6;
 inline constexpr int np = 7;
-inline constexpr int nc = 95;
+inline constexpr int nc = 96;
 inline constexpr int nw = 6;
 inline constexpr const char* model_name = "hex6";
 inline constexpr const char* formalism = "quasi";
@@ -212,6 +212,7 @@ void prepare(const T* p, T* c) {
   const T c_Nbody_5_2 = -T(0.5)*t5*p_L;
   const T c_Nspin_1_1 = -T(0.5)*t5;
   const T c_Nspin_4_1 = T(0.5)*t5;
+  const T c_coef_0 = c_Sinv_0_0*c_P_0_0;
   c[0] = c_S_0_0;
   c[1] = c_S_2_2;
   c[2] = c_Sinv_det;
@@ -307,6 +308,7 @@ void prepare(const T* p, T* c) {
   c[92] = p_Ja;
   c[93] = c_Nspin_1_1;
   c[94] = c_Nspin_4_1;
+  c[95] = c_coef_0;
 }
 
 // State derivative xdot = f(x, u) (Borisov Eq. 2.3 with the kinematics).
@@ -324,7 +326,6 @@ void rhs(const T* x, const T* u, const T* c, T* xdot) {
   const T u_tau_w4 = u[3];
   const T u_tau_w5 = u[4];
   const T u_tau_w6 = u[5];
-  const T c_Sinv_0_0 = c[3];
   const T c_H_0_1 = c[12];
   const T c_H_0_4 = c[13];
   const T c_H_1_0 = c[14];
@@ -332,14 +333,19 @@ void rhs(const T* x, const T* u, const T* c, T* xdot) {
   const T c_H_1_2 = c[16];
   const T c_H_1_3 = c[17];
   const T c_H_2_0 = c[18];
-  const T c_P_0_0 = c[19];
+  const T c_coef_0 = c[95];
   const T t0 = cos(x_phi);
+  const T sp0 = t0*x_v1;
+  const T sp2 = t0*x_v2;
   const T t1 = sin(x_phi);
-  xdot[0] = t0*x_v1 - x_v2*t1;
-  xdot[1] = t0*x_v2 + x_v1*t1;
+  const T sp3 = x_v1*t1;
+  const T sp4 = x_v2*x_omega;
+  const T sp5 = x_v1*x_omega;
+  xdot[0] = sp0 - x_v2*t1;
+  xdot[1] = sp2 + sp3;
   xdot[2] = x_omega;
-  xdot[3] = x_v2*x_omega*c_Sinv_0_0*c_P_0_0 + c_H_0_1*u_tau_w3 + c_H_0_1*u_tau_w2 + c_H_0_4*u_tau_w5 + c_H_0_4*u_tau_w6;
-  xdot[4] = c_H_1_3*u_tau_w4 + c_H_1_2*u_tau_w5 + c_H_1_2*u_tau_w3 + c_H_1_1*u_tau_w6 + c_H_1_1*u_tau_w2 + c_H_1_0*u_tau_w1 - x_v1*x_omega*c_Sinv_0_0*c_P_0_0;
+  xdot[3] = c_H_0_1*u_tau_w3 + c_H_0_1*u_tau_w2 + c_H_0_4*u_tau_w5 + c_H_0_4*u_tau_w6 + c_coef_0*sp4;
+  xdot[4] = c_H_1_3*u_tau_w4 + c_H_1_2*u_tau_w5 + c_H_1_2*u_tau_w3 + c_H_1_1*u_tau_w6 + c_H_1_1*u_tau_w2 + c_H_1_0*u_tau_w1 - c_coef_0*sp5;
   xdot[5] = c_H_2_0*u_tau_w2 + c_H_2_0*u_tau_w3 + c_H_2_0*u_tau_w6 + c_H_2_0*u_tau_w1 + c_H_2_0*u_tau_w4 + c_H_2_0*u_tau_w5;
 }
 
@@ -352,47 +358,23 @@ void jac_x(const T* x, const T* u, const T* c, T* J) {
   const T x_v1 = x[3];
   const T x_v2 = x[4];
   const T x_omega = x[5];
-  const T c_Sinv_0_0 = c[3];
-  const T c_P_0_0 = c[19];
+  const T c_coef_0 = c[95];
   (void)u;
   const T t0 = cos(x_phi);
+  const T sp2 = t0*x_v1;
   const T t1 = sin(x_phi);
-  J[0] = T(0);
-  J[1] = T(0);
+  for (int k = 0; k < 36; ++k) J[k] = T(0);
   J[2] = -t0*x_v2 - x_v1*t1;
   J[3] = t0;
   J[4] = -t1;
-  J[5] = T(0);
-  J[6] = T(0);
-  J[7] = T(0);
-  J[8] = t0*x_v1 - x_v2*t1;
+  J[8] = sp2 - x_v2*t1;
   J[9] = t1;
   J[10] = t0;
-  J[11] = T(0);
-  J[12] = T(0);
-  J[13] = T(0);
-  J[14] = T(0);
-  J[15] = T(0);
-  J[16] = T(0);
   J[17] = T(1);
-  J[18] = T(0);
-  J[19] = T(0);
-  J[20] = T(0);
-  J[21] = T(0);
-  J[22] = x_omega*c_Sinv_0_0*c_P_0_0;
-  J[23] = x_v2*c_Sinv_0_0*c_P_0_0;
-  J[24] = T(0);
-  J[25] = T(0);
-  J[26] = T(0);
-  J[27] = -x_omega*c_Sinv_0_0*c_P_0_0;
-  J[28] = T(0);
-  J[29] = -x_v1*c_Sinv_0_0*c_P_0_0;
-  J[30] = T(0);
-  J[31] = T(0);
-  J[32] = T(0);
-  J[33] = T(0);
-  J[34] = T(0);
-  J[35] = T(0);
+  J[22] = x_omega*c_coef_0;
+  J[23] = x_v2*c_coef_0;
+  J[27] = -x_omega*c_coef_0;
+  J[29] = -x_v1*c_coef_0;
 }
 
 // rhs and jac_x in one call; they share temporaries.
@@ -410,7 +392,6 @@ void rhs_jac_x(const T* x, const T* u, const T* c, T* xdot, T* J) {
   const T u_tau_w4 = u[3];
   const T u_tau_w5 = u[4];
   const T u_tau_w6 = u[5];
-  const T c_Sinv_0_0 = c[3];
   const T c_H_0_1 = c[12];
   const T c_H_0_4 = c[13];
   const T c_H_1_0 = c[14];
@@ -418,52 +399,33 @@ void rhs_jac_x(const T* x, const T* u, const T* c, T* xdot, T* J) {
   const T c_H_1_2 = c[16];
   const T c_H_1_3 = c[17];
   const T c_H_2_0 = c[18];
-  const T c_P_0_0 = c[19];
+  const T c_coef_0 = c[95];
   const T t0 = cos(x_phi);
+  const T sp0 = t0*x_v1;
+  const T sp2 = t0*x_v2;
   const T t1 = sin(x_phi);
-  const T t2 = t0*x_v1 - x_v2*t1;
+  const T sp3 = x_v1*t1;
+  const T sp4 = x_v2*x_omega;
+  const T sp5 = x_v1*x_omega;
+  const T t2 = sp0 - x_v2*t1;
+  for (int k = 0; k < 36; ++k) J[k] = T(0);
   xdot[0] = t2;
-  xdot[1] = t0*x_v2 + x_v1*t1;
+  xdot[1] = sp2 + sp3;
   xdot[2] = x_omega;
-  xdot[3] = x_v2*x_omega*c_Sinv_0_0*c_P_0_0 + c_H_0_1*u_tau_w3 + c_H_0_1*u_tau_w2 + c_H_0_4*u_tau_w5 + c_H_0_4*u_tau_w6;
-  xdot[4] = c_H_1_3*u_tau_w4 + c_H_1_2*u_tau_w5 + c_H_1_2*u_tau_w3 + c_H_1_1*u_tau_w6 + c_H_1_1*u_tau_w2 + c_H_1_0*u_tau_w1 - x_v1*x_omega*c_Sinv_0_0*c_P_0_0;
+  xdot[3] = c_H_0_1*u_tau_w3 + c_H_0_1*u_tau_w2 + c_H_0_4*u_tau_w5 + c_H_0_4*u_tau_w6 + c_coef_0*sp4;
+  xdot[4] = c_H_1_3*u_tau_w4 + c_H_1_2*u_tau_w5 + c_H_1_2*u_tau_w3 + c_H_1_1*u_tau_w6 + c_H_1_1*u_tau_w2 + c_H_1_0*u_tau_w1 - c_coef_0*sp5;
   xdot[5] = c_H_2_0*u_tau_w2 + c_H_2_0*u_tau_w3 + c_H_2_0*u_tau_w6 + c_H_2_0*u_tau_w1 + c_H_2_0*u_tau_w4 + c_H_2_0*u_tau_w5;
-  J[0] = T(0);
-  J[1] = T(0);
   J[2] = -t0*x_v2 - x_v1*t1;
   J[3] = t0;
   J[4] = -t1;
-  J[5] = T(0);
-  J[6] = T(0);
-  J[7] = T(0);
   J[8] = t2;
   J[9] = t1;
   J[10] = t0;
-  J[11] = T(0);
-  J[12] = T(0);
-  J[13] = T(0);
-  J[14] = T(0);
-  J[15] = T(0);
-  J[16] = T(0);
   J[17] = T(1);
-  J[18] = T(0);
-  J[19] = T(0);
-  J[20] = T(0);
-  J[21] = T(0);
-  J[22] = x_omega*c_Sinv_0_0*c_P_0_0;
-  J[23] = x_v2*c_Sinv_0_0*c_P_0_0;
-  J[24] = T(0);
-  J[25] = T(0);
-  J[26] = T(0);
-  J[27] = -x_omega*c_Sinv_0_0*c_P_0_0;
-  J[28] = T(0);
-  J[29] = -x_v1*c_Sinv_0_0*c_P_0_0;
-  J[30] = T(0);
-  J[31] = T(0);
-  J[32] = T(0);
-  J[33] = T(0);
-  J[34] = T(0);
-  J[35] = T(0);
+  J[22] = x_omega*c_coef_0;
+  J[23] = x_v2*c_coef_0;
+  J[27] = -x_omega*c_coef_0;
+  J[29] = -x_v1*c_coef_0;
 }
 
 // Jacobian J[i*nu + j] = d xdot_i / d u_j (row-major).
@@ -478,28 +440,9 @@ void jac_u(const T* x, const T* u, const T* c, T* J) {
   const T c_H_2_0 = c[18];
   (void)x;
   (void)u;
-  J[0] = T(0);
-  J[1] = T(0);
-  J[2] = T(0);
-  J[3] = T(0);
-  J[4] = T(0);
-  J[5] = T(0);
-  J[6] = T(0);
-  J[7] = T(0);
-  J[8] = T(0);
-  J[9] = T(0);
-  J[10] = T(0);
-  J[11] = T(0);
-  J[12] = T(0);
-  J[13] = T(0);
-  J[14] = T(0);
-  J[15] = T(0);
-  J[16] = T(0);
-  J[17] = T(0);
-  J[18] = T(0);
+  for (int k = 0; k < 36; ++k) J[k] = T(0);
   J[19] = c_H_0_1;
   J[20] = c_H_0_1;
-  J[21] = T(0);
   J[22] = c_H_0_4;
   J[23] = c_H_0_4;
   J[24] = c_H_1_0;
