@@ -13,6 +13,7 @@ set(OMNIGEN_TEST_SOURCES
   analysis/test_certificate.cpp
   analysis/test_certificate_numeric.cpp
   emit/test_degenerate_layouts.cpp
+  emit/test_coefficients.cpp
   symbolic/test_ordered_text.cpp
   runtime/test_csv.cpp
 )

@@ -73,9 +73,10 @@ ex CoefficientHoister::coefficient(const ex& k) {
 }
 
 ex CoefficientHoister::state_part(const ex& m, std::vector<std::pair<std::string, ex>>& locals) {
-  // Only a product needs a name: GiNaC would merge its factors into the coefficient's product, while a power or a
-  // function stays one node of the Dag, shared by the common-subexpression pass.
-  if (!GiNaC::is_a<GiNaC::mul>(m)) return m;
+  // Only a product or a sum needs a name: GiNaC would merge a product's factors into the coefficient's product,
+  // and the printer expands K (a + b); a power or a function stays one node of the Dag, shared by the
+  // common-subexpression pass.
+  if (!GiNaC::is_a<GiNaC::mul>(m) && !GiNaC::is_a<GiNaC::add>(m)) return m;
   auto it = locals_.find(m);
   if (it != locals_.end()) return it->second;
   // sp = state part; a local of this routine only, so a spec's own name "sp0" (a parameter, read as p_sp0 where it
@@ -114,11 +115,38 @@ ex CoefficientHoister::collect(const ex& e, std::vector<std::pair<std::string, e
   // New constants and locals are named in this order, which must not depend on GiNaC's term order.
   for (Group& g : groups) g.hash = hash(g.part);
   std::stable_sort(groups.begin(), groups.end(), [](const Group& a, const Group& b) { return a.hash < b.hash; });
+  // Terms with the same constant (up to sign) share one multiply: K a - K b = K (a - b), a named sum (the
+  // drive torques of wheels whose columns of S^-1 G are equal: K (tau_1 + tau_2)).
+  struct Factor {
+    ex constant;
+    std::vector<std::pair<int, ex>> parts;  // (sign, state part)
+  };
+  std::vector<Factor> factors;
+  std::map<ex, size_t, GiNaC::ex_is_less> by_constant;  // looked up only
   GiNaC::exvector out;
   for (const Group& g : groups) {
     const ex k = GiNaC::expand(GiNaC::add(g.coefficient));
     if (k.is_zero()) continue;
-    out.push_back(coefficient(k) * state_part(g.part, locals));
+    ex c = coefficient(k);
+    int sign = 1;
+    if (GiNaC::is_a<GiNaC::mul>(c) && c.nops() == 2 && c.op(1).is_equal(-1)) c = c.op(0), sign = -1;
+    if (!GiNaC::is_a<GiNaC::symbol>(c)) {  // a number times the part: nothing to merge it with
+      out.push_back(c * g.part);
+      continue;
+    }
+    auto it = by_constant.find(c);
+    if (it == by_constant.end()) {
+      it = by_constant.emplace(c, factors.size()).first;
+      factors.push_back({c, {}});
+    }
+    factors[it->second].parts.emplace_back(sign, g.part);
+  }
+  for (const Factor& f : factors) {
+    // The first part with a + sign: K (a - b), -K (a + b), never K (-a - b).
+    const int first = f.parts[0].first;
+    GiNaC::exvector sum;
+    for (const auto& [sign, part] : f.parts) sum.push_back(sign == first ? part : -part);
+    out.push_back(first * f.constant * state_part(GiNaC::add(sum), locals));
   }
   return GiNaC::add(out);
 }

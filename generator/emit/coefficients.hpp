@@ -5,7 +5,8 @@
 // with coefficients K_k that depend on prepared constants only,
 //     xdot_3 = K_0 m_0 + K_1 m_1 + ...,   m_0 = v2 w, K_0 = Sinv_02 P_02 + Sinv_00 P_00,
 // each term is one multiply-add: K_k becomes a new prepared constant (when it is more than a number or a plain
-// constant) and m_k a named local of the routine, shared by every output that has it.
+// constant) and m_k a named local of the routine, shared by every output that has it. The names follow the
+// structural order of the Dag (expr_dag.hpp), never GiNaC's run-dependent term order.
 #pragma once
 
 #include <ginac/ginac.h>
@@ -26,9 +27,10 @@ class CoefficientHoister {
   // c_<stem>_0, c_<stem>_1, ... in the order they are first needed.
   CoefficientHoister(std::set<std::string> constants, std::string stem);
 
-  // e rewritten as sum_k K_k m_k. A state part that is more than one symbol becomes a local of the routine
-  // (appended to `locals`, named m<k>; one per distinct value in the routine). Call begin_routine() before the
-  // first output of each routine; constants are shared between routines.
+  // e rewritten as sum_k K_k m_k; terms whose K_k are the same constant up to sign as K (m_1 - m_2 ...). A state
+  // part that is a product or a sum becomes a local of the routine (appended to `locals`, named sp<k>; one per
+  // distinct value in the routine). Call begin_routine() before the first output of each routine; the constants
+  // are shared between routines.
   GiNaC::ex collect(const GiNaC::ex& e, std::vector<std::pair<std::string, GiNaC::ex>>& locals);
   void begin_routine();
 

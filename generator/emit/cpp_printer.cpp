@@ -107,11 +107,26 @@ class Printer {
     return {false, print(id)};
   }
 
-  std::string sum(const Node& n) {
+  std::string sum(const Node& n) { return sum_of(n.children, 0, n.children.size()); }
+
+  // Terms [begin, end) of a sum. Without -ffast-math the compiler adds them in the order written, one after the
+  // other: a 35-term row of a 32-wheel rhs is a chain of 35 dependent multiply-adds. Above 8 terms the sum is
+  // written as up to 4 parenthesised parts, each again so, which bounds the chain by about 8 log4(n) additions.
+  std::string sum_of(const std::vector<int>& terms, size_t begin, size_t end) {
+    constexpr size_t kLinear = 8, kParts = 4;
     std::string s;
-    for (size_t i = 0; i < n.children.size(); ++i) {
-      auto [neg, text] = term(n.children[i]);
-      if (i == 0) s = neg ? "-" + text : text;
+    if (end - begin > kLinear) {
+      const size_t n = end - begin;
+      for (size_t k = 0; k < kParts; ++k) {
+        const size_t b = begin + n * k / kParts, e = begin + n * (k + 1) / kParts;
+        s += (k ? " + (" : "(") + sum_of(terms, b, e) + ")";
+        if (k) ++ops_;
+      }
+      return s;
+    }
+    for (size_t i = begin; i < end; ++i) {
+      auto [neg, text] = term(terms[i]);
+      if (i == begin) s = neg ? "-" + text : text;
       else s += (neg ? " - " : " + ") + text, ++ops_;
     }
     return s;
@@ -217,10 +232,26 @@ PrintedRoutine print_routine(const Routine& r) {
   Printer printer(dag, names, symbols);
   std::vector<std::string> lines;
   for (int id : cse.temporaries) lines.push_back("  const T " + names[id] + " = " + printer.print(id, true) + ";\n");
+  // Every output is computed into a local before the first store: an output may alias an input, so the compiler
+  // must load every input before the first store it sees, and with the stores in between it keeps them all live
+  // (a 32-wheel rhs spilled ~80 of them to the stack). An output that is a name or a number is stored as it is.
+  std::set<std::string> taken;
+  for (const auto& [name, local] : symbols) taken.insert(local);
+  for (const auto& [id, name] : names) taken.insert(name);
   std::vector<std::string> stores;
-  for (size_t i = 0; i < r.outputs.size(); ++i)
-    stores.push_back("  " + r.outputs[i].argument + "[" + std::to_string(r.outputs[i].index) + "] = " +
-                     printer.print(roots[i]) + ";\n");
+  for (size_t i = 0; i < r.outputs.size(); ++i) {
+    const std::string target = r.outputs[i].argument + "[" + std::to_string(r.outputs[i].index) + "]";
+    const Node& n = dag.node(roots[i]);
+    const bool plain = names.count(roots[i]) || n.op == Op::Number || n.op == Op::Symbol;
+    if (plain) {
+      stores.push_back("  " + target + " = " + printer.print(roots[i]) + ";\n");
+      continue;
+    }
+    const std::string local = r.outputs[i].argument + "_" + std::to_string(r.outputs[i].index);
+    if (!taken.insert(local).second) throw std::logic_error("output local " + local + " of " + r.name + " is taken");
+    lines.push_back("  const T " + local + " = " + printer.print(roots[i]) + ";\n");
+    stores.push_back("  " + target + " = " + local + ";\n");
+  }
 
   std::ostringstream out;
   out << "template <class T>\n";

@@ -9,6 +9,9 @@
 #include <ceres/jet.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -146,12 +149,18 @@ void check_jacobians(double jet_tol = 1e-12, double fd_tol = 1e-6) {
   std::mt19937_64 rng(7);
   for (int trial = 0; trial < 5; ++trial) {
     const Sample s = sample<M>(rng, true);
-    std::vector<double> c(M::nc), Jx(M::nx * M::nx), Ju(M::nx * M::nu), Jp(M::nx * M::np), f(M::nx), J2(M::nx * M::nx);
+    // The outputs start as NaN: every entry must be written (a mostly-zero matrix is cleared by a loop, then
+    // written where nonzero), and rel_err's std::max would let a NaN pass.
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    std::vector<double> c(M::nc), Jx(M::nx * M::nx, nan), Ju(M::nx * M::nu, nan), Jp(M::nx * M::np, nan), f(M::nx, nan),
+        J2(M::nx * M::nx, nan);
     M::prepare(s.p.data(), c.data());
     M::jac_x(s.x.data(), s.u.data(), c.data(), Jx.data());
     M::jac_u(s.x.data(), s.u.data(), c.data(), Ju.data());
     M::jac_p(s.x.data(), s.u.data(), s.p.data(), c.data(), Jp.data());
     M::rhs_jac_x(s.x.data(), s.u.data(), c.data(), f.data(), J2.data());
+    for (const auto* out : {&Jx, &Ju, &Jp, &f, &J2})
+      CHECK(std::all_of(out->begin(), out->end(), [](double v) { return std::isfinite(v); }));
     CHECK(rel_err(J2, Jx) == 0.0);
 
     // Jets through rhs (x, u) and through prepare + rhs (p); derivatives exact to rounding: 1e-12.
