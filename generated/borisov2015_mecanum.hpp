@@ -280,21 +280,26 @@ void rhs(const T* x, const T* u, const T* c, T* xdot) {
   const T c_H_2_0 = c[11];
   const T c_H_2_1 = c[12];
   const T c_coef_0 = c[70];
+  const T sp0 = x_v2*x_omega;
+  const T sp1 = u_tau_w1 + u_tau_w3;
+  const T sp2 = u_tau_w4 + u_tau_w2;
+  const T sp3 = x_v1*x_omega;
+  const T sp4 = u_tau_w1 + u_tau_w4 + u_tau_w3 + u_tau_w2;
+  const T sp5 = u_tau_w1 + u_tau_w4;
+  const T sp6 = u_tau_w3 + u_tau_w2;
   const T t0 = cos(x_phi);
-  const T sp0 = t0*x_v1;
-  const T sp2 = t0*x_v2;
   const T t1 = sin(x_phi);
-  const T sp3 = x_v1*t1;
-  const T sp4 = x_v2*x_omega;
-  const T sp5 = x_v1*x_omega;
-  const T t2 = c_H_0_1*u_tau_w4;
-  const T t3 = c_H_0_1*u_tau_w2;
-  xdot[0] = sp0 - x_v2*t1;
-  xdot[1] = sp2 + sp3;
+  const T xdot_0 = t0*x_v1 - x_v2*t1;
+  const T xdot_1 = t0*x_v2 + x_v1*t1;
+  const T xdot_3 = c_H_0_0*sp1 + c_H_0_1*sp2 + c_coef_0*sp0;
+  const T xdot_4 = c_H_0_1*sp4 - c_coef_0*sp3;
+  const T xdot_5 = c_H_2_1*sp6 + c_H_2_0*sp5;
+  xdot[0] = xdot_0;
+  xdot[1] = xdot_1;
   xdot[2] = x_omega;
-  xdot[3] = c_H_0_0*u_tau_w3 + c_H_0_0*u_tau_w1 + t2 + t3 + c_coef_0*sp4;
-  xdot[4] = t2 + c_H_0_1*u_tau_w1 + c_H_0_1*u_tau_w3 + t3 - c_coef_0*sp5;
-  xdot[5] = c_H_2_1*u_tau_w2 + c_H_2_1*u_tau_w3 + c_H_2_0*u_tau_w1 + c_H_2_0*u_tau_w4;
+  xdot[3] = xdot_3;
+  xdot[4] = xdot_4;
+  xdot[5] = xdot_5;
 }
 
 // Jacobian J[i*nx + j] = d xdot_i / d x_j (row-major).
@@ -309,20 +314,26 @@ void jac_x(const T* x, const T* u, const T* c, T* J) {
   const T c_coef_0 = c[70];
   (void)u;
   const T t0 = cos(x_phi);
-  const T sp2 = t0*x_v1;
   const T t1 = sin(x_phi);
+  const T J_2 = -t0*x_v2 - x_v1*t1;
+  const T J_4 = -t1;
+  const T J_8 = t0*x_v1 - x_v2*t1;
+  const T J_22 = x_omega*c_coef_0;
+  const T J_23 = x_v2*c_coef_0;
+  const T J_27 = -x_omega*c_coef_0;
+  const T J_29 = -x_v1*c_coef_0;
   for (int k = 0; k < 36; ++k) J[k] = T(0);
-  J[2] = -t0*x_v2 - x_v1*t1;
+  J[2] = J_2;
   J[3] = t0;
-  J[4] = -t1;
-  J[8] = sp2 - x_v2*t1;
+  J[4] = J_4;
+  J[8] = J_8;
   J[9] = t1;
   J[10] = t0;
   J[17] = T(1);
-  J[22] = x_omega*c_coef_0;
-  J[23] = x_v2*c_coef_0;
-  J[27] = -x_omega*c_coef_0;
-  J[29] = -x_v1*c_coef_0;
+  J[22] = J_22;
+  J[23] = J_23;
+  J[27] = J_27;
+  J[29] = J_29;
 }
 
 // rhs and jac_x in one call; they share temporaries.
@@ -343,34 +354,44 @@ void rhs_jac_x(const T* x, const T* u, const T* c, T* xdot, T* J) {
   const T c_H_2_0 = c[11];
   const T c_H_2_1 = c[12];
   const T c_coef_0 = c[70];
+  const T sp0 = x_v2*x_omega;
+  const T sp1 = u_tau_w1 + u_tau_w3;
+  const T sp2 = u_tau_w4 + u_tau_w2;
+  const T sp3 = x_v1*x_omega;
+  const T sp4 = u_tau_w1 + u_tau_w4 + u_tau_w3 + u_tau_w2;
+  const T sp5 = u_tau_w1 + u_tau_w4;
+  const T sp6 = u_tau_w3 + u_tau_w2;
   const T t0 = cos(x_phi);
-  const T sp0 = t0*x_v1;
-  const T sp2 = t0*x_v2;
   const T t1 = sin(x_phi);
-  const T sp3 = x_v1*t1;
-  const T sp4 = x_v2*x_omega;
-  const T sp5 = x_v1*x_omega;
-  const T t2 = sp0 - x_v2*t1;
-  const T t3 = c_H_0_1*u_tau_w4;
-  const T t4 = c_H_0_1*u_tau_w2;
+  const T t2 = t0*x_v1 - x_v2*t1;
+  const T xdot_1 = t0*x_v2 + x_v1*t1;
+  const T xdot_3 = c_H_0_0*sp1 + c_H_0_1*sp2 + c_coef_0*sp0;
+  const T xdot_4 = c_H_0_1*sp4 - c_coef_0*sp3;
+  const T xdot_5 = c_H_2_1*sp6 + c_H_2_0*sp5;
+  const T J_2 = -t0*x_v2 - x_v1*t1;
+  const T J_4 = -t1;
+  const T J_22 = x_omega*c_coef_0;
+  const T J_23 = x_v2*c_coef_0;
+  const T J_27 = -x_omega*c_coef_0;
+  const T J_29 = -x_v1*c_coef_0;
   for (int k = 0; k < 36; ++k) J[k] = T(0);
   xdot[0] = t2;
-  xdot[1] = sp2 + sp3;
+  xdot[1] = xdot_1;
   xdot[2] = x_omega;
-  xdot[3] = c_H_0_0*u_tau_w3 + c_H_0_0*u_tau_w1 + t3 + t4 + c_coef_0*sp4;
-  xdot[4] = t3 + c_H_0_1*u_tau_w1 + c_H_0_1*u_tau_w3 + t4 - c_coef_0*sp5;
-  xdot[5] = c_H_2_1*u_tau_w2 + c_H_2_1*u_tau_w3 + c_H_2_0*u_tau_w1 + c_H_2_0*u_tau_w4;
-  J[2] = -t0*x_v2 - x_v1*t1;
+  xdot[3] = xdot_3;
+  xdot[4] = xdot_4;
+  xdot[5] = xdot_5;
+  J[2] = J_2;
   J[3] = t0;
-  J[4] = -t1;
+  J[4] = J_4;
   J[8] = t2;
   J[9] = t1;
   J[10] = t0;
   J[17] = T(1);
-  J[22] = x_omega*c_coef_0;
-  J[23] = x_v2*c_coef_0;
-  J[27] = -x_omega*c_coef_0;
-  J[29] = -x_v1*c_coef_0;
+  J[22] = J_22;
+  J[23] = J_23;
+  J[27] = J_27;
+  J[29] = J_29;
 }
 
 // Jacobian J[i*nu + j] = d xdot_i / d u_j (row-major).
@@ -490,6 +511,18 @@ void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) {
   const T t15 = x_v2*x_omega*d_Sinv_0_0_by_a*c_P_0_0 + t13 + u_tau_w1*d_H_0_0_by_a + u_tau_w3*d_H_0_0_by_a + t14;
   const T t16 = -x_v1*x_omega*d_Sinv_0_0_by_a*c_P_0_0 + t13 + u_tau_w1*d_H_0_1_by_a + u_tau_w3*d_H_0_1_by_a + t14;
   const T t17 = d_H_2_0_by_a*u_tau_w1 + d_H_2_0_by_a*u_tau_w4 + d_H_2_1_by_a*u_tau_w3 + d_H_2_1_by_a*u_tau_w2;
+  const T J_24 = t5 + t6 + d_H_0_0_by_m*u_tau_w1 + d_H_0_0_by_m*u_tau_w3 + x_v2*x_omega*c_Sinv_0_0 + x_v2*x_omega*d_Sinv_0_0_by_m*c_P_0_0;
+  const T J_25 = d_H_0_0_by_I_O*u_tau_w3 + d_H_0_0_by_I_O*u_tau_w1 + d_Sinv_0_0_by_I_O*x_v2*x_omega*c_P_0_0 + t7 + t8;
+  const T J_26 = x_v2*x_omega*d_Sinv_0_0_by_Iw*c_P_0_0 + u_tau_w3*d_H_0_0_by_Iw + t9 + t10 + u_tau_w1*d_H_0_0_by_Iw;
+  const T J_27 = d_Sinv_0_0_by_h*x_v2*x_omega*c_P_0_0 + t11 + t12 + d_H_0_0_by_h*u_tau_w1 + d_H_0_0_by_h*u_tau_w3;
+  const T J_32 = -x_v1*x_omega*d_Sinv_0_0_by_m*c_P_0_0 + d_H_0_1_by_m*u_tau_w1 + t5 + d_H_0_1_by_m*u_tau_w3 + t6 - x_v1*x_omega*c_Sinv_0_0;
+  const T J_33 = -d_Sinv_0_0_by_I_O*x_v1*x_omega*c_P_0_0 + d_H_0_1_by_I_O*u_tau_w1 + t7 + t8 + d_H_0_1_by_I_O*u_tau_w3;
+  const T J_34 = -x_v1*x_omega*d_Sinv_0_0_by_Iw*c_P_0_0 + t9 + u_tau_w3*d_H_0_1_by_Iw + t10 + u_tau_w1*d_H_0_1_by_Iw;
+  const T J_35 = d_H_0_1_by_h*u_tau_w3 + t11 + t12 + d_H_0_1_by_h*u_tau_w1 - d_Sinv_0_0_by_h*x_v1*x_omega*c_P_0_0;
+  const T J_40 = d_H_2_0_by_m*u_tau_w1 + d_H_2_0_by_m*u_tau_w4 + d_H_2_1_by_m*u_tau_w3 + d_H_2_1_by_m*u_tau_w2;
+  const T J_41 = d_H_2_1_by_I_O*u_tau_w2 + d_H_2_1_by_I_O*u_tau_w3 + d_H_2_0_by_I_O*u_tau_w4 + d_H_2_0_by_I_O*u_tau_w1;
+  const T J_42 = d_H_2_0_by_Iw*u_tau_w4 + d_H_2_0_by_Iw*u_tau_w1 + d_H_2_1_by_Iw*u_tau_w3 + d_H_2_1_by_Iw*u_tau_w2;
+  const T J_43 = d_H_2_1_by_h*u_tau_w2 + d_H_2_1_by_h*u_tau_w3 + d_H_2_0_by_h*u_tau_w1 + d_H_2_0_by_h*u_tau_w4;
   J[0] = T(0);
   J[1] = T(0);
   J[2] = T(0);
@@ -514,26 +547,26 @@ void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) {
   J[21] = T(0);
   J[22] = T(0);
   J[23] = T(0);
-  J[24] = t5 + t6 + d_H_0_0_by_m*u_tau_w1 + d_H_0_0_by_m*u_tau_w3 + x_v2*x_omega*c_Sinv_0_0 + x_v2*x_omega*d_Sinv_0_0_by_m*c_P_0_0;
-  J[25] = d_H_0_0_by_I_O*u_tau_w3 + d_H_0_0_by_I_O*u_tau_w1 + d_Sinv_0_0_by_I_O*x_v2*x_omega*c_P_0_0 + t7 + t8;
-  J[26] = x_v2*x_omega*d_Sinv_0_0_by_Iw*c_P_0_0 + u_tau_w3*d_H_0_0_by_Iw + t9 + t10 + u_tau_w1*d_H_0_0_by_Iw;
-  J[27] = d_Sinv_0_0_by_h*x_v2*x_omega*c_P_0_0 + t11 + t12 + d_H_0_0_by_h*u_tau_w1 + d_H_0_0_by_h*u_tau_w3;
+  J[24] = J_24;
+  J[25] = J_25;
+  J[26] = J_26;
+  J[27] = J_27;
   J[28] = t15;
   J[29] = t15;
   J[30] = T(0);
   J[31] = T(0);
-  J[32] = -x_v1*x_omega*d_Sinv_0_0_by_m*c_P_0_0 + d_H_0_1_by_m*u_tau_w1 + t5 + d_H_0_1_by_m*u_tau_w3 + t6 - x_v1*x_omega*c_Sinv_0_0;
-  J[33] = -d_Sinv_0_0_by_I_O*x_v1*x_omega*c_P_0_0 + d_H_0_1_by_I_O*u_tau_w1 + t7 + t8 + d_H_0_1_by_I_O*u_tau_w3;
-  J[34] = -x_v1*x_omega*d_Sinv_0_0_by_Iw*c_P_0_0 + t9 + u_tau_w3*d_H_0_1_by_Iw + t10 + u_tau_w1*d_H_0_1_by_Iw;
-  J[35] = d_H_0_1_by_h*u_tau_w3 + t11 + t12 + d_H_0_1_by_h*u_tau_w1 - d_Sinv_0_0_by_h*x_v1*x_omega*c_P_0_0;
+  J[32] = J_32;
+  J[33] = J_33;
+  J[34] = J_34;
+  J[35] = J_35;
   J[36] = t16;
   J[37] = t16;
   J[38] = T(0);
   J[39] = T(0);
-  J[40] = d_H_2_0_by_m*u_tau_w1 + d_H_2_0_by_m*u_tau_w4 + d_H_2_1_by_m*u_tau_w3 + d_H_2_1_by_m*u_tau_w2;
-  J[41] = d_H_2_1_by_I_O*u_tau_w2 + d_H_2_1_by_I_O*u_tau_w3 + d_H_2_0_by_I_O*u_tau_w4 + d_H_2_0_by_I_O*u_tau_w1;
-  J[42] = d_H_2_0_by_Iw*u_tau_w4 + d_H_2_0_by_Iw*u_tau_w1 + d_H_2_1_by_Iw*u_tau_w3 + d_H_2_1_by_Iw*u_tau_w2;
-  J[43] = d_H_2_1_by_h*u_tau_w2 + d_H_2_1_by_h*u_tau_w3 + d_H_2_0_by_h*u_tau_w1 + d_H_2_0_by_h*u_tau_w4;
+  J[40] = J_40;
+  J[41] = J_41;
+  J[42] = J_42;
+  J[43] = J_43;
   J[44] = t17;
   J[45] = t17;
   J[46] = T(0);
@@ -555,10 +588,14 @@ void wheel_rates(const T* x, const T* c, T* rates) {
   const T t2 = c_B_0_2*x_omega;
   const T t3 = c_B_0_1*x_v1;
   const T t4 = c_B_1_2*x_omega;
-  rates[0] = t0 + t1 + t2;
-  rates[1] = t0 + t3 + t4;
-  rates[2] = t0 + t1 + t4;
-  rates[3] = t0 + t3 + t2;
+  const T rates_0 = t0 + t1 + t2;
+  const T rates_1 = t0 + t3 + t4;
+  const T rates_2 = t0 + t1 + t4;
+  const T rates_3 = t0 + t3 + t2;
+  rates[0] = rates_0;
+  rates[1] = rates_1;
+  rates[2] = rates_2;
+  rates[3] = rates_3;
 }
 
 // Constraint torques on the wheel spins, Borisov Eq. 2.2: lambda = L zdot - tau (N m).
@@ -591,10 +628,14 @@ void reactions(const T* x, const T* u, const T* c, T* lambda) {
   const T t4 = c_L_0_2*acc_omega;
   const T t5 = acc_v1*c_L_0_1;
   const T t6 = acc_omega*c_L_1_2;
-  lambda[0] = t2 - u_tau_w1 + t3 + t4;
-  lambda[1] = t5 + t6 - u_tau_w2 + t3;
-  lambda[2] = t2 + t6 - u_tau_w3 + t3;
-  lambda[3] = t5 - u_tau_w4 + t3 + t4;
+  const T lambda_0 = t2 - u_tau_w1 + t3 + t4;
+  const T lambda_1 = t5 + t6 - u_tau_w2 + t3;
+  const T lambda_2 = t2 + t6 - u_tau_w3 + t3;
+  const T lambda_3 = t5 - u_tau_w4 + t3 + t4;
+  lambda[0] = lambda_0;
+  lambda[1] = lambda_1;
+  lambda[2] = lambda_2;
+  lambda[3] = lambda_3;
 }
 
 // Kinetic energy of platform and wheels on the constraint, E[0] = z^T S z / 2 (J).
@@ -605,7 +646,8 @@ void energy(const T* x, const T* c, T* E) {
   const T x_omega = x[5];
   const T c_S_0_0 = c[0];
   const T c_S_2_2 = c[1];
-  E[0] = T(0.5)*(x_omega*x_omega)*c_S_2_2 + T(0.5)*c_S_0_0*(x_v1*x_v1) + T(0.5)*c_S_0_0*(x_v2*x_v2);
+  const T E_0 = T(0.5)*(x_omega*x_omega)*c_S_2_2 + T(0.5)*c_S_0_0*(x_v1*x_v1) + T(0.5)*c_S_0_0*(x_v2*x_v2);
+  E[0] = E_0;
 }
 
 // Axle torques that produce the body accelerations zdot = (v1dot, v2dot, omegadot) at state x; for more than three wheels the minimum-norm solution (sum tau_i^2 minimal).
@@ -632,10 +674,14 @@ void inverse_dynamics(const T* x, const T* zdot, const T* c, T* u) {
   const T c_Gpinv_3_0 = c[45];
   const T c_Gpinv_3_1 = c[46];
   const T c_Gpinv_3_2 = c[47];
-  u[0] = x_v1*x_omega*c_Gpinv_0_1*c_P_0_0 + c_Gpinv_0_2*c_S_2_2*a_omegadot + c_S_0_0*c_Gpinv_0_0*a_v1dot - x_v2*x_omega*c_Gpinv_0_0*c_P_0_0 + c_S_0_0*c_Gpinv_0_1*a_v2dot;
-  u[1] = c_S_0_0*c_Gpinv_1_0*a_v1dot + c_S_0_0*a_v2dot*c_Gpinv_1_1 - x_v2*x_omega*c_Gpinv_1_0*c_P_0_0 + c_S_2_2*a_omegadot*c_Gpinv_1_2 + x_v1*x_omega*c_Gpinv_1_1*c_P_0_0;
-  u[2] = c_Gpinv_2_2*c_S_2_2*a_omegadot + c_S_0_0*c_Gpinv_2_1*a_v2dot + c_Gpinv_2_1*x_v1*x_omega*c_P_0_0 + c_S_0_0*c_Gpinv_2_0*a_v1dot - c_Gpinv_2_0*x_v2*x_omega*c_P_0_0;
-  u[3] = x_v1*x_omega*c_Gpinv_3_1*c_P_0_0 + c_S_0_0*a_v2dot*c_Gpinv_3_1 + c_S_0_0*a_v1dot*c_Gpinv_3_0 + c_S_2_2*a_omegadot*c_Gpinv_3_2 - x_v2*x_omega*c_Gpinv_3_0*c_P_0_0;
+  const T u_0 = x_v1*x_omega*c_Gpinv_0_1*c_P_0_0 + c_Gpinv_0_2*c_S_2_2*a_omegadot + c_S_0_0*c_Gpinv_0_0*a_v1dot - x_v2*x_omega*c_Gpinv_0_0*c_P_0_0 + c_S_0_0*c_Gpinv_0_1*a_v2dot;
+  const T u_1 = c_S_0_0*c_Gpinv_1_0*a_v1dot + c_S_0_0*a_v2dot*c_Gpinv_1_1 - x_v2*x_omega*c_Gpinv_1_0*c_P_0_0 + c_S_2_2*a_omegadot*c_Gpinv_1_2 + x_v1*x_omega*c_Gpinv_1_1*c_P_0_0;
+  const T u_2 = c_Gpinv_2_2*c_S_2_2*a_omegadot + c_S_0_0*c_Gpinv_2_1*a_v2dot + c_Gpinv_2_1*x_v1*x_omega*c_P_0_0 + c_S_0_0*c_Gpinv_2_0*a_v1dot - c_Gpinv_2_0*x_v2*x_omega*c_P_0_0;
+  const T u_3 = x_v1*x_omega*c_Gpinv_3_1*c_P_0_0 + c_S_0_0*a_v2dot*c_Gpinv_3_1 + c_S_0_0*a_v1dot*c_Gpinv_3_0 + c_S_2_2*a_omegadot*c_Gpinv_3_2 - x_v2*x_omega*c_Gpinv_3_0*c_P_0_0;
+  u[0] = u_0;
+  u[1] = u_1;
+  u[2] = u_2;
+  u[3] = u_3;
 }
 
 // Inverse-dynamics regressor: residual = Y theta - bu = S zdot - X0(z) - G tau_axle(u, rates), zero exactly on the equations of motion; Y[a*ntheta + j] (row-major 3 x ntheta) = d residual_a / d theta_j, theta = p[theta_index[j]] (masses, inertias, friction); bu = the theta-free part (actuator torques through G). Geometry and actuator constants are read from p.
@@ -658,18 +704,26 @@ void regressor(const T* x, const T* zdot, const T* u, const T* p, T* Y, T* bu) {
   const T t1 = T(1)/p_h;
   const T t2 = t1*u_tau_w2;
   const T t3 = t1*u_tau_w4;
-  Y[0] = a_v1dot - x_v2*x_omega;
+  const T Y_0 = a_v1dot - x_v2*x_omega;
+  const T Y_2 = T(4)*t0*a_v1dot;
+  const T bu_0 = t2 + t3 - t1*u_tau_w1 - t1*u_tau_w3;
+  const T Y_3 = x_v1*x_omega + a_v2dot;
+  const T Y_5 = T(4)*t0*a_v2dot;
+  const T bu_1 = t2 + t3 + t1*u_tau_w3 + t1*u_tau_w1;
+  const T Y_8 = T(4)*t0*(p_b*p_b)*a_omegadot + T(4)*t0*(p_a*p_a)*a_omegadot + T(8)*t0*p_a*p_b*a_omegadot;
+  const T bu_2 = -t1*p_b*u_tau_w2 - t1*p_b*u_tau_w3 - t1*p_a*u_tau_w3 - t1*p_a*u_tau_w2 + t1*p_b*u_tau_w4 + t1*p_b*u_tau_w1 + t1*p_a*u_tau_w4 + t1*p_a*u_tau_w1;
+  Y[0] = Y_0;
   Y[1] = T(0);
-  Y[2] = T(4)*t0*a_v1dot;
-  bu[0] = t2 + t3 - t1*u_tau_w1 - t1*u_tau_w3;
-  Y[3] = x_v1*x_omega + a_v2dot;
+  Y[2] = Y_2;
+  bu[0] = bu_0;
+  Y[3] = Y_3;
   Y[4] = T(0);
-  Y[5] = T(4)*t0*a_v2dot;
-  bu[1] = t2 + t3 + t1*u_tau_w3 + t1*u_tau_w1;
+  Y[5] = Y_5;
+  bu[1] = bu_1;
   Y[6] = T(0);
   Y[7] = a_omegadot;
-  Y[8] = T(4)*t0*(p_b*p_b)*a_omegadot + T(4)*t0*(p_a*p_a)*a_omegadot + T(8)*t0*p_a*p_b*a_omegadot;
-  bu[2] = -t1*p_b*u_tau_w2 - t1*p_b*u_tau_w3 - t1*p_a*u_tau_w3 - t1*p_a*u_tau_w2 + t1*p_b*u_tau_w4 + t1*p_b*u_tau_w1 + t1*p_a*u_tau_w4 + t1*p_a*u_tau_w1;
+  Y[8] = Y_8;
+  bu[2] = bu_2;
 }
 
 // Base parameters beta[k] (formulas in base_formulas): Y theta = Y[:, base_columns] beta for every state, so beta is what the data can determine.
@@ -721,12 +775,16 @@ void contact_forces(const T* x, const T* u, const T* c, T* F) {
   const T lambda_w4 = t5 - u_tau_w4 + t3 + t4;
   const T t7 = lambda_w2*c_Fmap_0_1;
   const T t8 = lambda_w4*c_Fmap_0_1;
-  F[0] = lambda_w1*c_Fmap_0_0;
-  F[1] = lambda_w1*c_Fmap_0_1;
+  const T F_0 = lambda_w1*c_Fmap_0_0;
+  const T F_1 = lambda_w1*c_Fmap_0_1;
+  const T F_4 = lambda_w3*c_Fmap_0_0;
+  const T F_5 = lambda_w3*c_Fmap_0_1;
+  F[0] = F_0;
+  F[1] = F_1;
   F[2] = t7;
   F[3] = t7;
-  F[4] = lambda_w3*c_Fmap_0_0;
-  F[5] = lambda_w3*c_Fmap_0_1;
+  F[4] = F_4;
+  F[5] = F_5;
   F[6] = t8;
   F[7] = t8;
 }
@@ -781,10 +839,14 @@ void normal_loads(const T* x, const T* u, const T* c, T* N) {
   const T t9 = load_sum*c_Nmap_0_0;
   const T t10 = load_moment_x*c_Nmap_1_1;
   const T t11 = c_Nmap_2_2*load_moment_y;
-  N[0] = t7 + t8 + t9;
-  N[1] = t7 + t10 + t9;
-  N[2] = t11 + t10 + t9;
-  N[3] = t11 + t8 + t9;
+  const T N_0 = t7 + t8 + t9;
+  const T N_1 = t7 + t10 + t9;
+  const T N_2 = t11 + t10 + t9;
+  const T N_3 = t11 + t8 + t9;
+  N[0] = N_0;
+  N[1] = N_1;
+  N[2] = N_2;
+  N[3] = N_3;
 }
 
 // Friction coefficient mu of each wheel's contact (0 where the spec gives none: see mu_given).

@@ -334,19 +334,26 @@ void rhs(const T* x, const T* u, const T* c, T* xdot) {
   const T c_H_1_3 = c[17];
   const T c_H_2_0 = c[18];
   const T c_coef_0 = c[95];
+  const T sp0 = x_v2*x_omega;
+  const T sp1 = u_tau_w5 + u_tau_w6;
+  const T sp2 = u_tau_w3 + u_tau_w2;
+  const T sp3 = x_v1*x_omega;
+  const T sp4 = u_tau_w5 + u_tau_w3;
+  const T sp5 = u_tau_w2 + u_tau_w6;
+  const T sp6 = u_tau_w1 + u_tau_w5 + u_tau_w4 + u_tau_w3 + u_tau_w2 + u_tau_w6;
   const T t0 = cos(x_phi);
-  const T sp0 = t0*x_v1;
-  const T sp2 = t0*x_v2;
   const T t1 = sin(x_phi);
-  const T sp3 = x_v1*t1;
-  const T sp4 = x_v2*x_omega;
-  const T sp5 = x_v1*x_omega;
-  xdot[0] = sp0 - x_v2*t1;
-  xdot[1] = sp2 + sp3;
+  const T xdot_0 = t0*x_v1 - x_v2*t1;
+  const T xdot_1 = t0*x_v2 + x_v1*t1;
+  const T xdot_3 = c_H_0_1*sp2 + c_coef_0*sp0 + c_H_0_4*sp1;
+  const T xdot_4 = c_H_1_3*u_tau_w4 + c_H_1_0*u_tau_w1 + sp4*c_H_1_2 - c_coef_0*sp3 + sp5*c_H_1_1;
+  const T xdot_5 = sp6*c_H_2_0;
+  xdot[0] = xdot_0;
+  xdot[1] = xdot_1;
   xdot[2] = x_omega;
-  xdot[3] = c_H_0_1*u_tau_w3 + c_H_0_1*u_tau_w2 + c_H_0_4*u_tau_w5 + c_H_0_4*u_tau_w6 + c_coef_0*sp4;
-  xdot[4] = c_H_1_3*u_tau_w4 + c_H_1_2*u_tau_w5 + c_H_1_2*u_tau_w3 + c_H_1_1*u_tau_w6 + c_H_1_1*u_tau_w2 + c_H_1_0*u_tau_w1 - c_coef_0*sp5;
-  xdot[5] = c_H_2_0*u_tau_w2 + c_H_2_0*u_tau_w3 + c_H_2_0*u_tau_w6 + c_H_2_0*u_tau_w1 + c_H_2_0*u_tau_w4 + c_H_2_0*u_tau_w5;
+  xdot[3] = xdot_3;
+  xdot[4] = xdot_4;
+  xdot[5] = xdot_5;
 }
 
 // Jacobian J[i*nx + j] = d xdot_i / d x_j (row-major).
@@ -361,20 +368,26 @@ void jac_x(const T* x, const T* u, const T* c, T* J) {
   const T c_coef_0 = c[95];
   (void)u;
   const T t0 = cos(x_phi);
-  const T sp2 = t0*x_v1;
   const T t1 = sin(x_phi);
+  const T J_2 = -t0*x_v2 - x_v1*t1;
+  const T J_4 = -t1;
+  const T J_8 = t0*x_v1 - x_v2*t1;
+  const T J_22 = x_omega*c_coef_0;
+  const T J_23 = x_v2*c_coef_0;
+  const T J_27 = -x_omega*c_coef_0;
+  const T J_29 = -x_v1*c_coef_0;
   for (int k = 0; k < 36; ++k) J[k] = T(0);
-  J[2] = -t0*x_v2 - x_v1*t1;
+  J[2] = J_2;
   J[3] = t0;
-  J[4] = -t1;
-  J[8] = sp2 - x_v2*t1;
+  J[4] = J_4;
+  J[8] = J_8;
   J[9] = t1;
   J[10] = t0;
   J[17] = T(1);
-  J[22] = x_omega*c_coef_0;
-  J[23] = x_v2*c_coef_0;
-  J[27] = -x_omega*c_coef_0;
-  J[29] = -x_v1*c_coef_0;
+  J[22] = J_22;
+  J[23] = J_23;
+  J[27] = J_27;
+  J[29] = J_29;
 }
 
 // rhs and jac_x in one call; they share temporaries.
@@ -400,32 +413,44 @@ void rhs_jac_x(const T* x, const T* u, const T* c, T* xdot, T* J) {
   const T c_H_1_3 = c[17];
   const T c_H_2_0 = c[18];
   const T c_coef_0 = c[95];
+  const T sp0 = x_v2*x_omega;
+  const T sp1 = u_tau_w5 + u_tau_w6;
+  const T sp2 = u_tau_w3 + u_tau_w2;
+  const T sp3 = x_v1*x_omega;
+  const T sp4 = u_tau_w5 + u_tau_w3;
+  const T sp5 = u_tau_w2 + u_tau_w6;
+  const T sp6 = u_tau_w1 + u_tau_w5 + u_tau_w4 + u_tau_w3 + u_tau_w2 + u_tau_w6;
   const T t0 = cos(x_phi);
-  const T sp0 = t0*x_v1;
-  const T sp2 = t0*x_v2;
   const T t1 = sin(x_phi);
-  const T sp3 = x_v1*t1;
-  const T sp4 = x_v2*x_omega;
-  const T sp5 = x_v1*x_omega;
-  const T t2 = sp0 - x_v2*t1;
+  const T t2 = t0*x_v1 - x_v2*t1;
+  const T xdot_1 = t0*x_v2 + x_v1*t1;
+  const T xdot_3 = c_H_0_1*sp2 + c_coef_0*sp0 + c_H_0_4*sp1;
+  const T xdot_4 = c_H_1_3*u_tau_w4 + c_H_1_0*u_tau_w1 + sp4*c_H_1_2 - c_coef_0*sp3 + sp5*c_H_1_1;
+  const T xdot_5 = sp6*c_H_2_0;
+  const T J_2 = -t0*x_v2 - x_v1*t1;
+  const T J_4 = -t1;
+  const T J_22 = x_omega*c_coef_0;
+  const T J_23 = x_v2*c_coef_0;
+  const T J_27 = -x_omega*c_coef_0;
+  const T J_29 = -x_v1*c_coef_0;
   for (int k = 0; k < 36; ++k) J[k] = T(0);
   xdot[0] = t2;
-  xdot[1] = sp2 + sp3;
+  xdot[1] = xdot_1;
   xdot[2] = x_omega;
-  xdot[3] = c_H_0_1*u_tau_w3 + c_H_0_1*u_tau_w2 + c_H_0_4*u_tau_w5 + c_H_0_4*u_tau_w6 + c_coef_0*sp4;
-  xdot[4] = c_H_1_3*u_tau_w4 + c_H_1_2*u_tau_w5 + c_H_1_2*u_tau_w3 + c_H_1_1*u_tau_w6 + c_H_1_1*u_tau_w2 + c_H_1_0*u_tau_w1 - c_coef_0*sp5;
-  xdot[5] = c_H_2_0*u_tau_w2 + c_H_2_0*u_tau_w3 + c_H_2_0*u_tau_w6 + c_H_2_0*u_tau_w1 + c_H_2_0*u_tau_w4 + c_H_2_0*u_tau_w5;
-  J[2] = -t0*x_v2 - x_v1*t1;
+  xdot[3] = xdot_3;
+  xdot[4] = xdot_4;
+  xdot[5] = xdot_5;
+  J[2] = J_2;
   J[3] = t0;
-  J[4] = -t1;
+  J[4] = J_4;
   J[8] = t2;
   J[9] = t1;
   J[10] = t0;
   J[17] = T(1);
-  J[22] = x_omega*c_coef_0;
-  J[23] = x_v2*c_coef_0;
-  J[27] = -x_omega*c_coef_0;
-  J[29] = -x_v1*c_coef_0;
+  J[22] = J_22;
+  J[23] = J_23;
+  J[27] = J_27;
+  J[29] = J_29;
 }
 
 // Jacobian J[i*nu + j] = d xdot_i / d u_j (row-major).
@@ -583,6 +608,27 @@ void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) {
   const T d_H_2_0_by_Jd = d_Sinv_2_2_by_Jd*c_G_2_0;
   const T d_H_2_0_by_r = c_Sinv_2_2*d_G_2_0_by_r + d_Sinv_2_2_by_r*c_G_2_0;
   const T d_H_2_0_by_L = d_Sinv_2_2_by_L*c_G_2_0 + d_G_2_0_by_L*c_Sinv_2_2;
+  const T J_21 = d_H_0_1_by_m0*u_tau_w3 + d_H_0_1_by_m0*u_tau_w2 + d_H_0_4_by_m0*u_tau_w6 + d_H_0_4_by_m0*u_tau_w5 + x_v2*x_omega*c_Sinv_0_0 + x_v2*x_omega*d_Sinv_0_0_by_m0*c_P_0_0;
+  const T J_22 = d_Sinv_0_0_by_J0*x_v2*x_omega*c_P_0_0 + d_H_0_4_by_J0*u_tau_w5 + d_H_0_4_by_J0*u_tau_w6 + d_H_0_1_by_J0*u_tau_w2 + d_H_0_1_by_J0*u_tau_w3;
+  const T J_23 = T(6)*x_v2*x_omega*c_Sinv_0_0 + d_Sinv_0_0_by_mw*x_v2*x_omega*c_P_0_0 + d_H_0_4_by_mw*u_tau_w5 + d_H_0_4_by_mw*u_tau_w6 + d_H_0_1_by_mw*u_tau_w2 + d_H_0_1_by_mw*u_tau_w3;
+  const T J_24 = d_H_0_4_by_Ja*u_tau_w5 + d_H_0_4_by_Ja*u_tau_w6 + d_H_0_1_by_Ja*u_tau_w3 + d_H_0_1_by_Ja*u_tau_w2 + x_v2*x_omega*d_Sinv_0_0_by_Ja*c_P_0_0;
+  const T J_25 = d_H_0_1_by_Jd*u_tau_w2 + d_H_0_1_by_Jd*u_tau_w3 + d_H_0_4_by_Jd*u_tau_w5 + d_H_0_4_by_Jd*u_tau_w6 + x_v2*x_omega*d_Sinv_0_0_by_Jd*c_P_0_0;
+  const T J_26 = d_H_0_4_by_r*u_tau_w6 + d_H_0_4_by_r*u_tau_w5 + d_H_0_1_by_r*u_tau_w3 + d_H_0_1_by_r*u_tau_w2 + x_v2*x_omega*d_Sinv_0_0_by_r*c_P_0_0;
+  const T J_27 = d_Sinv_0_0_by_L*x_v2*x_omega*c_P_0_0 + d_H_0_4_by_L*u_tau_w5 + d_H_0_4_by_L*u_tau_w6 + d_H_0_1_by_L*u_tau_w2 + d_H_0_1_by_L*u_tau_w3;
+  const T J_28 = d_H_1_1_by_m0*u_tau_w6 + d_H_1_1_by_m0*u_tau_w2 + d_H_1_0_by_m0*u_tau_w1 - x_v1*x_omega*d_Sinv_0_0_by_m0*c_P_0_0 + d_H_1_3_by_m0*u_tau_w4 + d_H_1_2_by_m0*u_tau_w3 + d_H_1_2_by_m0*u_tau_w5 - x_v1*x_omega*c_Sinv_0_0;
+  const T J_29 = d_H_1_2_by_J0*u_tau_w5 + d_H_1_2_by_J0*u_tau_w3 - d_Sinv_0_0_by_J0*x_v1*x_omega*c_P_0_0 + d_H_1_0_by_J0*u_tau_w1 + d_H_1_1_by_J0*u_tau_w2 + d_H_1_1_by_J0*u_tau_w6 + d_H_1_3_by_J0*u_tau_w4;
+  const T J_30 = d_H_1_1_by_mw*u_tau_w6 + d_H_1_1_by_mw*u_tau_w2 + d_H_1_3_by_mw*u_tau_w4 + d_H_1_0_by_mw*u_tau_w1 - d_Sinv_0_0_by_mw*x_v1*x_omega*c_P_0_0 - T(6)*x_v1*x_omega*c_Sinv_0_0 + d_H_1_2_by_mw*u_tau_w3 + d_H_1_2_by_mw*u_tau_w5;
+  const T J_31 = d_H_1_3_by_Ja*u_tau_w4 + d_H_1_2_by_Ja*u_tau_w5 + d_H_1_2_by_Ja*u_tau_w3 + d_H_1_0_by_Ja*u_tau_w1 + d_H_1_1_by_Ja*u_tau_w6 + d_H_1_1_by_Ja*u_tau_w2 - x_v1*x_omega*d_Sinv_0_0_by_Ja*c_P_0_0;
+  const T J_32 = d_H_1_3_by_Jd*u_tau_w4 + d_H_1_2_by_Jd*u_tau_w5 + d_H_1_2_by_Jd*u_tau_w3 - x_v1*x_omega*d_Sinv_0_0_by_Jd*c_P_0_0 + d_H_1_0_by_Jd*u_tau_w1 + d_H_1_1_by_Jd*u_tau_w6 + d_H_1_1_by_Jd*u_tau_w2;
+  const T J_33 = d_H_1_3_by_r*u_tau_w4 + d_H_1_1_by_r*u_tau_w2 + d_H_1_1_by_r*u_tau_w6 + d_H_1_2_by_r*u_tau_w5 + d_H_1_2_by_r*u_tau_w3 + d_H_1_0_by_r*u_tau_w1 - x_v1*x_omega*d_Sinv_0_0_by_r*c_P_0_0;
+  const T J_34 = d_H_1_3_by_L*u_tau_w4 - d_Sinv_0_0_by_L*x_v1*x_omega*c_P_0_0 + d_H_1_2_by_L*u_tau_w5 + d_H_1_2_by_L*u_tau_w3 + d_H_1_1_by_L*u_tau_w6 + d_H_1_1_by_L*u_tau_w2 + d_H_1_0_by_L*u_tau_w1;
+  const T J_35 = d_H_2_0_by_m0*u_tau_w1 + d_H_2_0_by_m0*u_tau_w3 + d_H_2_0_by_m0*u_tau_w4 + d_H_2_0_by_m0*u_tau_w5 + d_H_2_0_by_m0*u_tau_w2 + d_H_2_0_by_m0*u_tau_w6;
+  const T J_36 = d_H_2_0_by_J0*u_tau_w6 + d_H_2_0_by_J0*u_tau_w4 + d_H_2_0_by_J0*u_tau_w3 + d_H_2_0_by_J0*u_tau_w2 + d_H_2_0_by_J0*u_tau_w5 + d_H_2_0_by_J0*u_tau_w1;
+  const T J_37 = d_H_2_0_by_mw*u_tau_w1 + d_H_2_0_by_mw*u_tau_w5 + d_H_2_0_by_mw*u_tau_w2 + d_H_2_0_by_mw*u_tau_w4 + d_H_2_0_by_mw*u_tau_w3 + d_H_2_0_by_mw*u_tau_w6;
+  const T J_38 = d_H_2_0_by_Ja*u_tau_w6 + d_H_2_0_by_Ja*u_tau_w3 + d_H_2_0_by_Ja*u_tau_w2 + d_H_2_0_by_Ja*u_tau_w5 + d_H_2_0_by_Ja*u_tau_w4 + d_H_2_0_by_Ja*u_tau_w1;
+  const T J_39 = d_H_2_0_by_Jd*u_tau_w5 + d_H_2_0_by_Jd*u_tau_w4 + d_H_2_0_by_Jd*u_tau_w3 + d_H_2_0_by_Jd*u_tau_w2 + d_H_2_0_by_Jd*u_tau_w1 + d_H_2_0_by_Jd*u_tau_w6;
+  const T J_40 = d_H_2_0_by_r*u_tau_w6 + d_H_2_0_by_r*u_tau_w1 + d_H_2_0_by_r*u_tau_w2 + d_H_2_0_by_r*u_tau_w3 + d_H_2_0_by_r*u_tau_w4 + d_H_2_0_by_r*u_tau_w5;
+  const T J_41 = d_H_2_0_by_L*u_tau_w6 + d_H_2_0_by_L*u_tau_w4 + d_H_2_0_by_L*u_tau_w5 + d_H_2_0_by_L*u_tau_w2 + d_H_2_0_by_L*u_tau_w3 + d_H_2_0_by_L*u_tau_w1;
   J[0] = T(0);
   J[1] = T(0);
   J[2] = T(0);
@@ -604,27 +650,27 @@ void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) {
   J[18] = T(0);
   J[19] = T(0);
   J[20] = T(0);
-  J[21] = d_H_0_1_by_m0*u_tau_w3 + d_H_0_1_by_m0*u_tau_w2 + d_H_0_4_by_m0*u_tau_w6 + d_H_0_4_by_m0*u_tau_w5 + x_v2*x_omega*c_Sinv_0_0 + x_v2*x_omega*d_Sinv_0_0_by_m0*c_P_0_0;
-  J[22] = d_Sinv_0_0_by_J0*x_v2*x_omega*c_P_0_0 + d_H_0_4_by_J0*u_tau_w5 + d_H_0_4_by_J0*u_tau_w6 + d_H_0_1_by_J0*u_tau_w2 + d_H_0_1_by_J0*u_tau_w3;
-  J[23] = T(6)*x_v2*x_omega*c_Sinv_0_0 + d_Sinv_0_0_by_mw*x_v2*x_omega*c_P_0_0 + d_H_0_4_by_mw*u_tau_w5 + d_H_0_4_by_mw*u_tau_w6 + d_H_0_1_by_mw*u_tau_w2 + d_H_0_1_by_mw*u_tau_w3;
-  J[24] = d_H_0_4_by_Ja*u_tau_w5 + d_H_0_4_by_Ja*u_tau_w6 + d_H_0_1_by_Ja*u_tau_w3 + d_H_0_1_by_Ja*u_tau_w2 + x_v2*x_omega*d_Sinv_0_0_by_Ja*c_P_0_0;
-  J[25] = d_H_0_1_by_Jd*u_tau_w2 + d_H_0_1_by_Jd*u_tau_w3 + d_H_0_4_by_Jd*u_tau_w5 + d_H_0_4_by_Jd*u_tau_w6 + x_v2*x_omega*d_Sinv_0_0_by_Jd*c_P_0_0;
-  J[26] = d_H_0_4_by_r*u_tau_w6 + d_H_0_4_by_r*u_tau_w5 + d_H_0_1_by_r*u_tau_w3 + d_H_0_1_by_r*u_tau_w2 + x_v2*x_omega*d_Sinv_0_0_by_r*c_P_0_0;
-  J[27] = d_Sinv_0_0_by_L*x_v2*x_omega*c_P_0_0 + d_H_0_4_by_L*u_tau_w5 + d_H_0_4_by_L*u_tau_w6 + d_H_0_1_by_L*u_tau_w2 + d_H_0_1_by_L*u_tau_w3;
-  J[28] = d_H_1_1_by_m0*u_tau_w6 + d_H_1_1_by_m0*u_tau_w2 + d_H_1_0_by_m0*u_tau_w1 - x_v1*x_omega*d_Sinv_0_0_by_m0*c_P_0_0 + d_H_1_3_by_m0*u_tau_w4 + d_H_1_2_by_m0*u_tau_w3 + d_H_1_2_by_m0*u_tau_w5 - x_v1*x_omega*c_Sinv_0_0;
-  J[29] = d_H_1_2_by_J0*u_tau_w5 + d_H_1_2_by_J0*u_tau_w3 - d_Sinv_0_0_by_J0*x_v1*x_omega*c_P_0_0 + d_H_1_0_by_J0*u_tau_w1 + d_H_1_1_by_J0*u_tau_w2 + d_H_1_1_by_J0*u_tau_w6 + d_H_1_3_by_J0*u_tau_w4;
-  J[30] = d_H_1_1_by_mw*u_tau_w6 + d_H_1_1_by_mw*u_tau_w2 + d_H_1_3_by_mw*u_tau_w4 + d_H_1_0_by_mw*u_tau_w1 - d_Sinv_0_0_by_mw*x_v1*x_omega*c_P_0_0 - T(6)*x_v1*x_omega*c_Sinv_0_0 + d_H_1_2_by_mw*u_tau_w3 + d_H_1_2_by_mw*u_tau_w5;
-  J[31] = d_H_1_3_by_Ja*u_tau_w4 + d_H_1_2_by_Ja*u_tau_w5 + d_H_1_2_by_Ja*u_tau_w3 + d_H_1_0_by_Ja*u_tau_w1 + d_H_1_1_by_Ja*u_tau_w6 + d_H_1_1_by_Ja*u_tau_w2 - x_v1*x_omega*d_Sinv_0_0_by_Ja*c_P_0_0;
-  J[32] = d_H_1_3_by_Jd*u_tau_w4 + d_H_1_2_by_Jd*u_tau_w5 + d_H_1_2_by_Jd*u_tau_w3 - x_v1*x_omega*d_Sinv_0_0_by_Jd*c_P_0_0 + d_H_1_0_by_Jd*u_tau_w1 + d_H_1_1_by_Jd*u_tau_w6 + d_H_1_1_by_Jd*u_tau_w2;
-  J[33] = d_H_1_3_by_r*u_tau_w4 + d_H_1_1_by_r*u_tau_w2 + d_H_1_1_by_r*u_tau_w6 + d_H_1_2_by_r*u_tau_w5 + d_H_1_2_by_r*u_tau_w3 + d_H_1_0_by_r*u_tau_w1 - x_v1*x_omega*d_Sinv_0_0_by_r*c_P_0_0;
-  J[34] = d_H_1_3_by_L*u_tau_w4 - d_Sinv_0_0_by_L*x_v1*x_omega*c_P_0_0 + d_H_1_2_by_L*u_tau_w5 + d_H_1_2_by_L*u_tau_w3 + d_H_1_1_by_L*u_tau_w6 + d_H_1_1_by_L*u_tau_w2 + d_H_1_0_by_L*u_tau_w1;
-  J[35] = d_H_2_0_by_m0*u_tau_w1 + d_H_2_0_by_m0*u_tau_w3 + d_H_2_0_by_m0*u_tau_w4 + d_H_2_0_by_m0*u_tau_w5 + d_H_2_0_by_m0*u_tau_w2 + d_H_2_0_by_m0*u_tau_w6;
-  J[36] = d_H_2_0_by_J0*u_tau_w6 + d_H_2_0_by_J0*u_tau_w4 + d_H_2_0_by_J0*u_tau_w3 + d_H_2_0_by_J0*u_tau_w2 + d_H_2_0_by_J0*u_tau_w5 + d_H_2_0_by_J0*u_tau_w1;
-  J[37] = d_H_2_0_by_mw*u_tau_w1 + d_H_2_0_by_mw*u_tau_w5 + d_H_2_0_by_mw*u_tau_w2 + d_H_2_0_by_mw*u_tau_w4 + d_H_2_0_by_mw*u_tau_w3 + d_H_2_0_by_mw*u_tau_w6;
-  J[38] = d_H_2_0_by_Ja*u_tau_w6 + d_H_2_0_by_Ja*u_tau_w3 + d_H_2_0_by_Ja*u_tau_w2 + d_H_2_0_by_Ja*u_tau_w5 + d_H_2_0_by_Ja*u_tau_w4 + d_H_2_0_by_Ja*u_tau_w1;
-  J[39] = d_H_2_0_by_Jd*u_tau_w5 + d_H_2_0_by_Jd*u_tau_w4 + d_H_2_0_by_Jd*u_tau_w3 + d_H_2_0_by_Jd*u_tau_w2 + d_H_2_0_by_Jd*u_tau_w1 + d_H_2_0_by_Jd*u_tau_w6;
-  J[40] = d_H_2_0_by_r*u_tau_w6 + d_H_2_0_by_r*u_tau_w1 + d_H_2_0_by_r*u_tau_w2 + d_H_2_0_by_r*u_tau_w3 + d_H_2_0_by_r*u_tau_w4 + d_H_2_0_by_r*u_tau_w5;
-  J[41] = d_H_2_0_by_L*u_tau_w6 + d_H_2_0_by_L*u_tau_w4 + d_H_2_0_by_L*u_tau_w5 + d_H_2_0_by_L*u_tau_w2 + d_H_2_0_by_L*u_tau_w3 + d_H_2_0_by_L*u_tau_w1;
+  J[21] = J_21;
+  J[22] = J_22;
+  J[23] = J_23;
+  J[24] = J_24;
+  J[25] = J_25;
+  J[26] = J_26;
+  J[27] = J_27;
+  J[28] = J_28;
+  J[29] = J_29;
+  J[30] = J_30;
+  J[31] = J_31;
+  J[32] = J_32;
+  J[33] = J_33;
+  J[34] = J_34;
+  J[35] = J_35;
+  J[36] = J_36;
+  J[37] = J_37;
+  J[38] = J_38;
+  J[39] = J_39;
+  J[40] = J_40;
+  J[41] = J_41;
 }
 
 // Wheel spin rates rate_<wheel> = B z from the rolling constraints.
@@ -645,12 +691,18 @@ void wheel_rates(const T* x, const T* c, T* rates) {
   const T t2 = c_B_1_1*x_v2;
   const T t3 = c_B_2_1*x_v2;
   const T t4 = x_v1*c_B_4_0;
-  rates[0] = c_B_0_1*x_v2 + t0;
-  rates[1] = t0 + t1 + t2;
-  rates[2] = t3 + t0 + t1;
-  rates[3] = t0 + c_B_3_1*x_v2;
-  rates[4] = t3 + t0 + t4;
-  rates[5] = t0 + t4 + t2;
+  const T rates_0 = c_B_0_1*x_v2 + t0;
+  const T rates_1 = t0 + t1 + t2;
+  const T rates_2 = t3 + t0 + t1;
+  const T rates_3 = t0 + c_B_3_1*x_v2;
+  const T rates_4 = t3 + t0 + t4;
+  const T rates_5 = t0 + t4 + t2;
+  rates[0] = rates_0;
+  rates[1] = rates_1;
+  rates[2] = rates_2;
+  rates[3] = rates_3;
+  rates[4] = rates_4;
+  rates[5] = rates_5;
 }
 
 // Constraint torques on the wheel spins, Borisov Eq. 2.2: lambda = L zdot - tau (N m).
@@ -689,12 +741,18 @@ void reactions(const T* x, const T* u, const T* c, T* lambda) {
   const T t2 = acc_v1*c_L_1_0;
   const T t3 = acc_v2*c_L_2_1;
   const T t4 = acc_v1*c_L_4_0;
-  lambda[0] = t0 - u_tau_w1 + c_L_0_1*acc_v2;
-  lambda[1] = t0 - u_tau_w2 + t1 + t2;
-  lambda[2] = t0 - u_tau_w3 + t3 + t2;
-  lambda[3] = t0 - u_tau_w4 + acc_v2*c_L_3_1;
-  lambda[4] = t0 - u_tau_w5 + t3 + t4;
-  lambda[5] = t0 - u_tau_w6 + t4 + t1;
+  const T lambda_0 = t0 - u_tau_w1 + c_L_0_1*acc_v2;
+  const T lambda_1 = t0 - u_tau_w2 + t1 + t2;
+  const T lambda_2 = t0 - u_tau_w3 + t3 + t2;
+  const T lambda_3 = t0 - u_tau_w4 + acc_v2*c_L_3_1;
+  const T lambda_4 = t0 - u_tau_w5 + t3 + t4;
+  const T lambda_5 = t0 - u_tau_w6 + t4 + t1;
+  lambda[0] = lambda_0;
+  lambda[1] = lambda_1;
+  lambda[2] = lambda_2;
+  lambda[3] = lambda_3;
+  lambda[4] = lambda_4;
+  lambda[5] = lambda_5;
 }
 
 // Kinetic energy of platform and wheels on the constraint, E[0] = z^T S z / 2 (J).
@@ -705,7 +763,8 @@ void energy(const T* x, const T* c, T* E) {
   const T x_omega = x[5];
   const T c_S_0_0 = c[0];
   const T c_S_2_2 = c[1];
-  E[0] = T(0.5)*(x_omega*x_omega)*c_S_2_2 + T(0.5)*c_S_0_0*(x_v1*x_v1) + T(0.5)*c_S_0_0*(x_v2*x_v2);
+  const T E_0 = T(0.5)*(x_omega*x_omega)*c_S_2_2 + T(0.5)*c_S_0_0*(x_v1*x_v1) + T(0.5)*c_S_0_0*(x_v2*x_v2);
+  E[0] = E_0;
 }
 
 // Axle torques that produce the body accelerations zdot = (v1dot, v2dot, omegadot) at state x; for more than three wheels the minimum-norm solution (sum tau_i^2 minimal).
@@ -738,12 +797,18 @@ void inverse_dynamics(const T* x, const T* zdot, const T* c, T* u) {
   const T c_Gpinv_5_0 = c[63];
   const T c_Gpinv_5_1 = c[64];
   const T c_Gpinv_5_2 = c[65];
-  u[0] = x_v1*x_omega*c_Gpinv_0_1*c_P_0_0 + c_Gpinv_0_2*c_S_2_2*a_omegadot + c_S_0_0*c_Gpinv_0_0*a_v1dot - x_v2*x_omega*c_Gpinv_0_0*c_P_0_0 + c_S_0_0*c_Gpinv_0_1*a_v2dot;
-  u[1] = c_S_0_0*c_Gpinv_1_0*a_v1dot + c_S_0_0*a_v2dot*c_Gpinv_1_1 - x_v2*x_omega*c_Gpinv_1_0*c_P_0_0 + c_S_2_2*a_omegadot*c_Gpinv_1_2 + x_v1*x_omega*c_Gpinv_1_1*c_P_0_0;
-  u[2] = c_Gpinv_2_2*c_S_2_2*a_omegadot + c_S_0_0*c_Gpinv_2_1*a_v2dot + c_Gpinv_2_1*x_v1*x_omega*c_P_0_0 + c_S_0_0*c_Gpinv_2_0*a_v1dot - c_Gpinv_2_0*x_v2*x_omega*c_P_0_0;
-  u[3] = x_v1*x_omega*c_Gpinv_3_1*c_P_0_0 + c_S_0_0*a_v2dot*c_Gpinv_3_1 + c_S_0_0*a_v1dot*c_Gpinv_3_0 + c_S_2_2*a_omegadot*c_Gpinv_3_2 - x_v2*x_omega*c_Gpinv_3_0*c_P_0_0;
-  u[4] = -x_v2*x_omega*c_P_0_0*c_Gpinv_4_0 + c_S_0_0*a_v2dot*c_Gpinv_4_1 + c_S_2_2*a_omegadot*c_Gpinv_4_2 + c_S_0_0*a_v1dot*c_Gpinv_4_0 + x_v1*x_omega*c_P_0_0*c_Gpinv_4_1;
-  u[5] = c_Gpinv_5_1*x_v1*x_omega*c_P_0_0 + c_S_0_0*c_Gpinv_5_1*a_v2dot - c_Gpinv_5_0*x_v2*x_omega*c_P_0_0 + c_S_0_0*c_Gpinv_5_0*a_v1dot + c_Gpinv_5_2*c_S_2_2*a_omegadot;
+  const T u_0 = x_v1*x_omega*c_Gpinv_0_1*c_P_0_0 + c_Gpinv_0_2*c_S_2_2*a_omegadot + c_S_0_0*c_Gpinv_0_0*a_v1dot - x_v2*x_omega*c_Gpinv_0_0*c_P_0_0 + c_S_0_0*c_Gpinv_0_1*a_v2dot;
+  const T u_1 = c_S_0_0*c_Gpinv_1_0*a_v1dot + c_S_0_0*a_v2dot*c_Gpinv_1_1 - x_v2*x_omega*c_Gpinv_1_0*c_P_0_0 + c_S_2_2*a_omegadot*c_Gpinv_1_2 + x_v1*x_omega*c_Gpinv_1_1*c_P_0_0;
+  const T u_2 = c_Gpinv_2_2*c_S_2_2*a_omegadot + c_S_0_0*c_Gpinv_2_1*a_v2dot + c_Gpinv_2_1*x_v1*x_omega*c_P_0_0 + c_S_0_0*c_Gpinv_2_0*a_v1dot - c_Gpinv_2_0*x_v2*x_omega*c_P_0_0;
+  const T u_3 = x_v1*x_omega*c_Gpinv_3_1*c_P_0_0 + c_S_0_0*a_v2dot*c_Gpinv_3_1 + c_S_0_0*a_v1dot*c_Gpinv_3_0 + c_S_2_2*a_omegadot*c_Gpinv_3_2 - x_v2*x_omega*c_Gpinv_3_0*c_P_0_0;
+  const T u_4 = -x_v2*x_omega*c_P_0_0*c_Gpinv_4_0 + c_S_0_0*a_v2dot*c_Gpinv_4_1 + c_S_2_2*a_omegadot*c_Gpinv_4_2 + c_S_0_0*a_v1dot*c_Gpinv_4_0 + x_v1*x_omega*c_P_0_0*c_Gpinv_4_1;
+  const T u_5 = c_Gpinv_5_1*x_v1*x_omega*c_P_0_0 + c_S_0_0*c_Gpinv_5_1*a_v2dot - c_Gpinv_5_0*x_v2*x_omega*c_P_0_0 + c_S_0_0*c_Gpinv_5_0*a_v1dot + c_Gpinv_5_2*c_S_2_2*a_omegadot;
+  u[0] = u_0;
+  u[1] = u_1;
+  u[2] = u_2;
+  u[3] = u_3;
+  u[4] = u_4;
+  u[5] = u_5;
 }
 
 // Inverse-dynamics regressor: residual = Y theta - bu = S zdot - X0(z) - G tau_axle(u, rates), zero exactly on the equations of motion; Y[a*ntheta + j] (row-major 3 x ntheta) = d residual_a / d theta_j, theta = p[theta_index[j]] (masses, inertias, friction); bu = the theta-free part (actuator torques through G). Geometry and actuator constants are read from p.
@@ -768,24 +833,36 @@ void regressor(const T* x, const T* zdot, const T* u, const T* p, T* Y, T* bu) {
   const T t1 = T(1)/p_r;
   const T t2 = sqrt(T(3));
   const T t3 = (p_L*p_L);
-  Y[0] = a_v1dot - x_v2*x_omega;
+  const T Y_0 = a_v1dot - x_v2*x_omega;
+  const T Y_2 = T(6)*a_v1dot - T(6)*x_v2*x_omega;
+  const T Y_3 = T(3)*t0*a_v1dot;
+  const T bu_0 = -T(0.5)*t1*t2*u_tau_w3 - T(0.5)*t1*t2*u_tau_w2 + T(0.5)*t1*t2*u_tau_w5 + T(0.5)*t1*t2*u_tau_w6;
+  const T Y_5 = x_v1*x_omega + a_v2dot;
+  const T Y_7 = T(6)*a_v2dot + T(6)*x_v1*x_omega;
+  const T Y_8 = T(3)*t0*a_v2dot;
+  const T bu_1 = t1*u_tau_w1 - t1*u_tau_w4 - T(0.5)*t1*u_tau_w3 - T(0.5)*t1*u_tau_w5 + T(0.5)*t1*u_tau_w2 + T(0.5)*t1*u_tau_w6;
+  const T Y_12 = T(6)*t3*a_omegadot;
+  const T Y_13 = T(6)*t0*t3*a_omegadot;
+  const T Y_14 = T(6)*a_omegadot;
+  const T bu_2 = t1*p_L*u_tau_w1 + t1*p_L*u_tau_w4 + t1*p_L*u_tau_w3 + t1*p_L*u_tau_w2 + t1*p_L*u_tau_w5 + t1*p_L*u_tau_w6;
+  Y[0] = Y_0;
   Y[1] = T(0);
-  Y[2] = T(6)*a_v1dot - T(6)*x_v2*x_omega;
-  Y[3] = T(3)*t0*a_v1dot;
+  Y[2] = Y_2;
+  Y[3] = Y_3;
   Y[4] = T(0);
-  bu[0] = -T(0.5)*t1*t2*u_tau_w3 - T(0.5)*t1*t2*u_tau_w2 + T(0.5)*t1*t2*u_tau_w5 + T(0.5)*t1*t2*u_tau_w6;
-  Y[5] = x_v1*x_omega + a_v2dot;
+  bu[0] = bu_0;
+  Y[5] = Y_5;
   Y[6] = T(0);
-  Y[7] = T(6)*a_v2dot + T(6)*x_v1*x_omega;
-  Y[8] = T(3)*t0*a_v2dot;
+  Y[7] = Y_7;
+  Y[8] = Y_8;
   Y[9] = T(0);
-  bu[1] = t1*u_tau_w1 - t1*u_tau_w4 - T(0.5)*t1*u_tau_w3 - T(0.5)*t1*u_tau_w5 + T(0.5)*t1*u_tau_w2 + T(0.5)*t1*u_tau_w6;
+  bu[1] = bu_1;
   Y[10] = T(0);
   Y[11] = a_omegadot;
-  Y[12] = T(6)*t3*a_omegadot;
-  Y[13] = T(6)*t0*t3*a_omegadot;
-  Y[14] = T(6)*a_omegadot;
-  bu[2] = t1*p_L*u_tau_w1 + t1*p_L*u_tau_w4 + t1*p_L*u_tau_w3 + t1*p_L*u_tau_w2 + t1*p_L*u_tau_w5 + t1*p_L*u_tau_w6;
+  Y[12] = Y_12;
+  Y[13] = Y_13;
+  Y[14] = Y_14;
+  bu[2] = bu_2;
 }
 
 // Base parameters beta[k] (formulas in base_formulas): Y theta = Y[:, base_columns] beta for every state, so beta is what the data can determine.
@@ -797,8 +874,10 @@ void base_parameters(const T* p, T* beta) {
   const T p_Ja = p[3];
   const T p_Jd = p[4];
   const T p_L = p[6];
-  beta[0] = p_m0 + T(6)*p_mw;
-  beta[1] = p_J0 + T(6)*p_mw*(p_L*p_L) + T(6)*p_Jd;
+  const T beta_0 = p_m0 + T(6)*p_mw;
+  const T beta_1 = p_J0 + T(6)*p_mw*(p_L*p_L) + T(6)*p_Jd;
+  beta[0] = beta_0;
+  beta[1] = beta_1;
   beta[2] = p_Ja;
 }
 
@@ -850,18 +929,28 @@ void contact_forces(const T* x, const T* u, const T* c, T* F) {
   const T t4 = acc_v1*c_L_4_0;
   const T lambda_w5 = t0 - u_tau_w5 + t3 + t4;
   const T lambda_w6 = t0 - u_tau_w6 + t4 + t1;
+  const T F_1 = lambda_w1*c_Fmap_0_1;
+  const T F_2 = lambda_w2*c_Fmap_1_0;
+  const T F_3 = lambda_w2*c_Fmap_1_1;
+  const T F_4 = c_Fmap_1_0*lambda_w3;
+  const T F_5 = lambda_w3*c_Fmap_2_1;
+  const T F_7 = c_Fmap_3_1*lambda_w4;
+  const T F_8 = c_Fmap_4_0*lambda_w5;
+  const T F_9 = lambda_w5*c_Fmap_2_1;
+  const T F_10 = c_Fmap_4_0*lambda_w6;
+  const T F_11 = c_Fmap_1_1*lambda_w6;
   F[0] = T(0);
-  F[1] = lambda_w1*c_Fmap_0_1;
-  F[2] = lambda_w2*c_Fmap_1_0;
-  F[3] = lambda_w2*c_Fmap_1_1;
-  F[4] = c_Fmap_1_0*lambda_w3;
-  F[5] = lambda_w3*c_Fmap_2_1;
+  F[1] = F_1;
+  F[2] = F_2;
+  F[3] = F_3;
+  F[4] = F_4;
+  F[5] = F_5;
   F[6] = T(0);
-  F[7] = c_Fmap_3_1*lambda_w4;
-  F[8] = c_Fmap_4_0*lambda_w5;
-  F[9] = lambda_w5*c_Fmap_2_1;
-  F[10] = c_Fmap_4_0*lambda_w6;
-  F[11] = c_Fmap_1_1*lambda_w6;
+  F[7] = F_7;
+  F[8] = F_8;
+  F[9] = F_9;
+  F[10] = F_10;
+  F[11] = F_11;
 }
 
 // Normal load on each wheel N[i] (N, > 0 while in contact): the whole vehicle's balance of weight, the moments of the horizontal inertial forces at the bodies' heights and the wheels' spin momentum rate; for more than three wheels the loads of a rigid platform on equal vertical wheel stiffnesses (linear in the contact position).
@@ -927,19 +1016,25 @@ void normal_loads(const T* x, const T* u, const T* c, T* N) {
   const T rate_w6 = t0 + t4 + t2;
   const T load_sum = T(9.8100000000000005)*c_Nbody_0_0 + T(58.859999999999999)*c_Nbody_1_0;
   const T t5 = (x_omega*x_omega);
-  const T load_moment_x = -c_Nspin_0_0*c_B_1_1*acc_v2*c_Nspin_4_1 + c_Nspin_0_0*rate_w1*x_omega - c_Nspin_0_0*c_B_1_1*c_Nspin_1_1*acc_v2 + T(19.620000000000001)*c_Nbody_1_0*c_Nbody_3_1 + T(0.5)*c_Nspin_0_0*x_omega*rate_w2 - c_Nspin_0_0*rate_w4*x_omega + c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*t5 + T(2)*c_Nbody_1_3*c_Nbody_1_0*acc_omega*c_Nbody_5_2 - T(2)*c_Nspin_0_0*c_B_4_0*acc_v1*c_Nspin_4_1 - T(2)*c_Nspin_0_0*c_B_0_2*acc_omega*c_Nspin_1_1 + T(0.5)*c_Nspin_0_0*x_omega*rate_w6 - T(0.5)*c_Nspin_0_0*rate_w3*x_omega + T(2)*c_Nbody_1_3*c_Nbody_1_0*t5*c_Nbody_3_1 - c_Nspin_0_0*c_B_2_1*c_Nspin_1_1*acc_v2 - c_Nspin_0_0*c_B_2_1*acc_v2*c_Nspin_4_1 - T(0.5)*c_Nspin_0_0*x_omega*rate_w5 + T(6)*c_Nbody_1_3*c_Nbody_1_0*x_v2*x_omega - T(2)*c_Nspin_0_0*c_B_1_0*acc_v1*c_Nspin_1_1 - T(6)*c_Nbody_1_3*c_Nbody_1_0*acc_v1 + T(2)*c_Nbody_1_3*c_Nbody_1_0*acc_omega*c_Nbody_2_2 + T(19.620000000000001)*c_Nbody_1_0*c_Nbody_2_1 - T(2)*c_Nspin_0_0*c_B_0_2*acc_omega*c_Nspin_4_1 + T(9.8100000000000005)*c_Nbody_1_0*c_Nbody_4_1 + T(9.8100000000000005)*c_Nbody_1_0*c_Nbody_1_1 + c_Nbody_1_3*c_Nbody_1_0*c_Nbody_4_1*t5 + T(2)*c_Nbody_1_3*c_Nbody_1_0*t5*c_Nbody_2_1;
-  const T load_moment_y = -T(6)*c_Nbody_1_3*c_Nbody_1_0*x_v1*x_omega + c_Nspin_0_0*c_B_3_1*acc_v2 - c_Nspin_0_0*x_omega*rate_w6*c_Nspin_4_1 - c_Nspin_0_0*x_omega*c_Nspin_1_1*rate_w2 - c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*acc_omega - c_Nspin_0_0*rate_w3*x_omega*c_Nspin_1_1 - T(2)*c_Nbody_1_3*c_Nbody_1_0*acc_omega*c_Nbody_2_1 + T(2)*c_Nbody_1_3*c_Nbody_1_0*t5*c_Nbody_5_2 - T(6)*c_Nbody_1_3*c_Nbody_1_0*acc_v2 + c_Nspin_0_0*c_B_2_1*acc_v2 - T(2)*c_Nbody_1_3*c_Nbody_1_0*acc_omega*c_Nbody_3_1 - c_Nspin_0_0*c_B_0_1*acc_v2 - c_Nspin_0_0*x_omega*rate_w5*c_Nspin_4_1 + T(19.620000000000001)*c_Nbody_1_0*c_Nbody_2_2 - c_Nspin_0_0*c_B_1_1*acc_v2 + T(19.620000000000001)*c_Nbody_1_0*c_Nbody_5_2 - c_Nbody_1_3*c_Nbody_1_0*c_Nbody_4_1*acc_omega + T(2)*c_Nbody_1_3*c_Nbody_1_0*t5*c_Nbody_2_2;
+  const T load_moment_x = (-c_Nspin_0_0*c_B_1_1*acc_v2*c_Nspin_4_1 + c_Nspin_0_0*rate_w1*x_omega - c_Nspin_0_0*c_B_1_1*c_Nspin_1_1*acc_v2 + T(19.620000000000001)*c_Nbody_1_0*c_Nbody_3_1 + T(0.5)*c_Nspin_0_0*x_omega*rate_w2 - c_Nspin_0_0*rate_w4*x_omega) + (c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*t5 + T(2)*c_Nbody_1_3*c_Nbody_1_0*acc_omega*c_Nbody_5_2 - T(2)*c_Nspin_0_0*c_B_4_0*acc_v1*c_Nspin_4_1 - T(2)*c_Nspin_0_0*c_B_0_2*acc_omega*c_Nspin_1_1 + T(0.5)*c_Nspin_0_0*x_omega*rate_w6 - T(0.5)*c_Nspin_0_0*rate_w3*x_omega + T(2)*c_Nbody_1_3*c_Nbody_1_0*t5*c_Nbody_3_1) + (-c_Nspin_0_0*c_B_2_1*c_Nspin_1_1*acc_v2 - c_Nspin_0_0*c_B_2_1*acc_v2*c_Nspin_4_1 - T(0.5)*c_Nspin_0_0*x_omega*rate_w5 + T(6)*c_Nbody_1_3*c_Nbody_1_0*x_v2*x_omega - T(2)*c_Nspin_0_0*c_B_1_0*acc_v1*c_Nspin_1_1 - T(6)*c_Nbody_1_3*c_Nbody_1_0*acc_v1) + (T(2)*c_Nbody_1_3*c_Nbody_1_0*acc_omega*c_Nbody_2_2 + T(19.620000000000001)*c_Nbody_1_0*c_Nbody_2_1 - T(2)*c_Nspin_0_0*c_B_0_2*acc_omega*c_Nspin_4_1 + T(9.8100000000000005)*c_Nbody_1_0*c_Nbody_4_1 + T(9.8100000000000005)*c_Nbody_1_0*c_Nbody_1_1 + c_Nbody_1_3*c_Nbody_1_0*c_Nbody_4_1*t5 + T(2)*c_Nbody_1_3*c_Nbody_1_0*t5*c_Nbody_2_1);
+  const T load_moment_y = (-T(6)*c_Nbody_1_3*c_Nbody_1_0*x_v1*x_omega + c_Nspin_0_0*c_B_3_1*acc_v2 - c_Nspin_0_0*x_omega*rate_w6*c_Nspin_4_1 - c_Nspin_0_0*x_omega*c_Nspin_1_1*rate_w2) + (-c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*acc_omega - c_Nspin_0_0*rate_w3*x_omega*c_Nspin_1_1 - T(2)*c_Nbody_1_3*c_Nbody_1_0*acc_omega*c_Nbody_2_1 + T(2)*c_Nbody_1_3*c_Nbody_1_0*t5*c_Nbody_5_2 - T(6)*c_Nbody_1_3*c_Nbody_1_0*acc_v2) + (c_Nspin_0_0*c_B_2_1*acc_v2 - T(2)*c_Nbody_1_3*c_Nbody_1_0*acc_omega*c_Nbody_3_1 - c_Nspin_0_0*c_B_0_1*acc_v2 - c_Nspin_0_0*x_omega*rate_w5*c_Nspin_4_1) + (T(19.620000000000001)*c_Nbody_1_0*c_Nbody_2_2 - c_Nspin_0_0*c_B_1_1*acc_v2 + T(19.620000000000001)*c_Nbody_1_0*c_Nbody_5_2 - c_Nbody_1_3*c_Nbody_1_0*c_Nbody_4_1*acc_omega + T(2)*c_Nbody_1_3*c_Nbody_1_0*t5*c_Nbody_2_2);
   const T t6 = c_Nmap_0_0*load_sum;
   const T t7 = load_moment_x*c_Nmap_1_1;
   const T t8 = c_Nmap_1_2*load_moment_y;
   const T t9 = c_Nmap_2_1*load_moment_x;
   const T t10 = c_Nmap_4_2*load_moment_y;
-  N[0] = t6 + load_moment_x*c_Nmap_0_1;
-  N[1] = t7 + t8 + t6;
-  N[2] = t8 + t6 + t9;
-  N[3] = load_moment_x*c_Nmap_3_1 + t6;
-  N[4] = t10 + t6 + t9;
-  N[5] = t10 + t7 + t6;
+  const T N_0 = t6 + load_moment_x*c_Nmap_0_1;
+  const T N_1 = t7 + t8 + t6;
+  const T N_2 = t8 + t6 + t9;
+  const T N_3 = load_moment_x*c_Nmap_3_1 + t6;
+  const T N_4 = t10 + t6 + t9;
+  const T N_5 = t10 + t7 + t6;
+  N[0] = N_0;
+  N[1] = N_1;
+  N[2] = N_2;
+  N[3] = N_3;
+  N[4] = N_4;
+  N[5] = N_5;
 }
 
 // Friction coefficient mu of each wheel's contact (0 where the spec gives none: see mu_given).

@@ -277,19 +277,23 @@ void rhs(const T* x, const T* u, const T* c, T* xdot) {
   const T c_H_1_1 = c[13];
   const T c_H_2_0 = c[14];
   const T c_coef_0 = c[72];
+  const T sp0 = x_v2*x_omega;
+  const T sp1 = x_v1*x_omega;
+  const T sp2 = u_tau_w3 + u_tau_w2;
+  const T sp3 = u_tau_w1 + u_tau_w3 + u_tau_w2;
   const T t0 = cos(x_phi);
-  const T sp0 = t0*x_v1;
-  const T sp2 = t0*x_v2;
   const T t1 = sin(x_phi);
-  const T sp3 = x_v1*t1;
-  const T sp4 = x_v2*x_omega;
-  const T sp5 = x_v1*x_omega;
-  xdot[0] = sp0 - x_v2*t1;
-  xdot[1] = sp2 + sp3;
+  const T xdot_0 = t0*x_v1 - x_v2*t1;
+  const T xdot_1 = t0*x_v2 + x_v1*t1;
+  const T xdot_3 = c_H_0_1*u_tau_w2 + c_H_0_2*u_tau_w3 + c_coef_0*sp0;
+  const T xdot_4 = c_H_1_0*u_tau_w1 - c_coef_0*sp1 + sp2*c_H_1_1;
+  const T xdot_5 = c_H_2_0*sp3;
+  xdot[0] = xdot_0;
+  xdot[1] = xdot_1;
   xdot[2] = x_omega;
-  xdot[3] = c_H_0_1*u_tau_w2 + c_H_0_2*u_tau_w3 + c_coef_0*sp4;
-  xdot[4] = c_H_1_1*u_tau_w3 + c_H_1_1*u_tau_w2 + c_H_1_0*u_tau_w1 - c_coef_0*sp5;
-  xdot[5] = c_H_2_0*u_tau_w2 + c_H_2_0*u_tau_w3 + c_H_2_0*u_tau_w1;
+  xdot[3] = xdot_3;
+  xdot[4] = xdot_4;
+  xdot[5] = xdot_5;
 }
 
 // Jacobian J[i*nx + j] = d xdot_i / d x_j (row-major).
@@ -304,20 +308,26 @@ void jac_x(const T* x, const T* u, const T* c, T* J) {
   const T c_coef_0 = c[72];
   (void)u;
   const T t0 = cos(x_phi);
-  const T sp2 = t0*x_v1;
   const T t1 = sin(x_phi);
+  const T J_2 = -t0*x_v2 - x_v1*t1;
+  const T J_4 = -t1;
+  const T J_8 = t0*x_v1 - x_v2*t1;
+  const T J_22 = x_omega*c_coef_0;
+  const T J_23 = x_v2*c_coef_0;
+  const T J_27 = -x_omega*c_coef_0;
+  const T J_29 = -x_v1*c_coef_0;
   for (int k = 0; k < 36; ++k) J[k] = T(0);
-  J[2] = -t0*x_v2 - x_v1*t1;
+  J[2] = J_2;
   J[3] = t0;
-  J[4] = -t1;
-  J[8] = sp2 - x_v2*t1;
+  J[4] = J_4;
+  J[8] = J_8;
   J[9] = t1;
   J[10] = t0;
   J[17] = T(1);
-  J[22] = x_omega*c_coef_0;
-  J[23] = x_v2*c_coef_0;
-  J[27] = -x_omega*c_coef_0;
-  J[29] = -x_v1*c_coef_0;
+  J[22] = J_22;
+  J[23] = J_23;
+  J[27] = J_27;
+  J[29] = J_29;
 }
 
 // rhs and jac_x in one call; they share temporaries.
@@ -338,32 +348,41 @@ void rhs_jac_x(const T* x, const T* u, const T* c, T* xdot, T* J) {
   const T c_H_1_1 = c[13];
   const T c_H_2_0 = c[14];
   const T c_coef_0 = c[72];
+  const T sp0 = x_v2*x_omega;
+  const T sp1 = x_v1*x_omega;
+  const T sp2 = u_tau_w3 + u_tau_w2;
+  const T sp3 = u_tau_w1 + u_tau_w3 + u_tau_w2;
   const T t0 = cos(x_phi);
-  const T sp0 = t0*x_v1;
-  const T sp2 = t0*x_v2;
   const T t1 = sin(x_phi);
-  const T sp3 = x_v1*t1;
-  const T sp4 = x_v2*x_omega;
-  const T sp5 = x_v1*x_omega;
-  const T t2 = sp0 - x_v2*t1;
+  const T t2 = t0*x_v1 - x_v2*t1;
+  const T xdot_1 = t0*x_v2 + x_v1*t1;
+  const T xdot_3 = c_H_0_1*u_tau_w2 + c_H_0_2*u_tau_w3 + c_coef_0*sp0;
+  const T xdot_4 = c_H_1_0*u_tau_w1 - c_coef_0*sp1 + sp2*c_H_1_1;
+  const T xdot_5 = c_H_2_0*sp3;
+  const T J_2 = -t0*x_v2 - x_v1*t1;
+  const T J_4 = -t1;
+  const T J_22 = x_omega*c_coef_0;
+  const T J_23 = x_v2*c_coef_0;
+  const T J_27 = -x_omega*c_coef_0;
+  const T J_29 = -x_v1*c_coef_0;
   for (int k = 0; k < 36; ++k) J[k] = T(0);
   xdot[0] = t2;
-  xdot[1] = sp2 + sp3;
+  xdot[1] = xdot_1;
   xdot[2] = x_omega;
-  xdot[3] = c_H_0_1*u_tau_w2 + c_H_0_2*u_tau_w3 + c_coef_0*sp4;
-  xdot[4] = c_H_1_1*u_tau_w3 + c_H_1_1*u_tau_w2 + c_H_1_0*u_tau_w1 - c_coef_0*sp5;
-  xdot[5] = c_H_2_0*u_tau_w2 + c_H_2_0*u_tau_w3 + c_H_2_0*u_tau_w1;
-  J[2] = -t0*x_v2 - x_v1*t1;
+  xdot[3] = xdot_3;
+  xdot[4] = xdot_4;
+  xdot[5] = xdot_5;
+  J[2] = J_2;
   J[3] = t0;
-  J[4] = -t1;
+  J[4] = J_4;
   J[8] = t2;
   J[9] = t1;
   J[10] = t0;
   J[17] = T(1);
-  J[22] = x_omega*c_coef_0;
-  J[23] = x_v2*c_coef_0;
-  J[27] = -x_omega*c_coef_0;
-  J[29] = -x_v1*c_coef_0;
+  J[22] = J_22;
+  J[23] = J_23;
+  J[27] = J_27;
+  J[29] = J_29;
 }
 
 // Jacobian J[i*nu + j] = d xdot_i / d u_j (row-major).
@@ -491,6 +510,27 @@ void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) {
   const T d_H_2_0_by_Jd = d_Sinv_2_2_by_Jd*c_G_2_0;
   const T d_H_2_0_by_r = c_Sinv_2_2*d_G_2_0_by_r + d_Sinv_2_2_by_r*c_G_2_0;
   const T d_H_2_0_by_L = d_G_2_0_by_L*c_Sinv_2_2 + d_Sinv_2_2_by_L*c_G_2_0;
+  const T J_21 = d_H_0_1_by_m0*u_tau_w2 + x_v2*x_omega*c_Sinv_0_0 + d_H_0_2_by_m0*u_tau_w3 + x_v2*x_omega*d_Sinv_0_0_by_m0*c_P_0_0;
+  const T J_22 = d_Sinv_0_0_by_J0*x_v2*x_omega*c_P_0_0 + d_H_0_2_by_J0*u_tau_w3 + d_H_0_1_by_J0*u_tau_w2;
+  const T J_23 = T(3)*x_v2*x_omega*c_Sinv_0_0 + d_H_0_2_by_mw*u_tau_w3 + x_v2*x_omega*d_Sinv_0_0_by_mw*c_P_0_0 + d_H_0_1_by_mw*u_tau_w2;
+  const T J_24 = d_H_0_2_by_Ja*u_tau_w3 + d_Sinv_0_0_by_Ja*x_v2*x_omega*c_P_0_0 + d_H_0_1_by_Ja*u_tau_w2;
+  const T J_25 = d_H_0_2_by_Jd*u_tau_w3 + x_v2*x_omega*d_Sinv_0_0_by_Jd*c_P_0_0 + d_H_0_1_by_Jd*u_tau_w2;
+  const T J_26 = d_Sinv_0_0_by_r*x_v2*x_omega*c_P_0_0 + d_H_0_1_by_r*u_tau_w2 + d_H_0_2_by_r*u_tau_w3;
+  const T J_27 = d_Sinv_0_0_by_L*x_v2*x_omega*c_P_0_0 + d_H_0_2_by_L*u_tau_w3 + d_H_0_1_by_L*u_tau_w2;
+  const T J_28 = d_H_1_1_by_m0*u_tau_w3 + d_H_1_1_by_m0*u_tau_w2 + d_H_1_0_by_m0*u_tau_w1 - x_v1*x_omega*d_Sinv_0_0_by_m0*c_P_0_0 - x_v1*x_omega*c_Sinv_0_0;
+  const T J_29 = -d_Sinv_0_0_by_J0*x_v1*x_omega*c_P_0_0 + d_H_1_0_by_J0*u_tau_w1 + d_H_1_1_by_J0*u_tau_w2 + d_H_1_1_by_J0*u_tau_w3;
+  const T J_30 = -x_v1*x_omega*d_Sinv_0_0_by_mw*c_P_0_0 - T(3)*x_v1*x_omega*c_Sinv_0_0 + d_H_1_0_by_mw*u_tau_w1 + d_H_1_1_by_mw*u_tau_w2 + d_H_1_1_by_mw*u_tau_w3;
+  const T J_31 = d_H_1_0_by_Ja*u_tau_w1 + d_H_1_1_by_Ja*u_tau_w2 + d_H_1_1_by_Ja*u_tau_w3 - d_Sinv_0_0_by_Ja*x_v1*x_omega*c_P_0_0;
+  const T J_32 = -x_v1*x_omega*d_Sinv_0_0_by_Jd*c_P_0_0 + d_H_1_0_by_Jd*u_tau_w1 + d_H_1_1_by_Jd*u_tau_w2 + d_H_1_1_by_Jd*u_tau_w3;
+  const T J_33 = d_H_1_0_by_r*u_tau_w1 - d_Sinv_0_0_by_r*x_v1*x_omega*c_P_0_0 + d_H_1_1_by_r*u_tau_w3 + d_H_1_1_by_r*u_tau_w2;
+  const T J_34 = u_tau_w3*d_H_1_1_by_L + u_tau_w2*d_H_1_1_by_L + u_tau_w1*d_H_1_0_by_L - d_Sinv_0_0_by_L*x_v1*x_omega*c_P_0_0;
+  const T J_35 = d_H_2_0_by_m0*u_tau_w1 + d_H_2_0_by_m0*u_tau_w3 + d_H_2_0_by_m0*u_tau_w2;
+  const T J_36 = d_H_2_0_by_J0*u_tau_w3 + d_H_2_0_by_J0*u_tau_w2 + d_H_2_0_by_J0*u_tau_w1;
+  const T J_37 = d_H_2_0_by_mw*u_tau_w1 + d_H_2_0_by_mw*u_tau_w3 + d_H_2_0_by_mw*u_tau_w2;
+  const T J_38 = d_H_2_0_by_Ja*u_tau_w1 + d_H_2_0_by_Ja*u_tau_w2 + d_H_2_0_by_Ja*u_tau_w3;
+  const T J_39 = d_H_2_0_by_Jd*u_tau_w1 + d_H_2_0_by_Jd*u_tau_w2 + d_H_2_0_by_Jd*u_tau_w3;
+  const T J_40 = d_H_2_0_by_r*u_tau_w2 + d_H_2_0_by_r*u_tau_w3 + d_H_2_0_by_r*u_tau_w1;
+  const T J_41 = d_H_2_0_by_L*u_tau_w2 + d_H_2_0_by_L*u_tau_w3 + d_H_2_0_by_L*u_tau_w1;
   J[0] = T(0);
   J[1] = T(0);
   J[2] = T(0);
@@ -512,27 +552,27 @@ void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) {
   J[18] = T(0);
   J[19] = T(0);
   J[20] = T(0);
-  J[21] = d_H_0_1_by_m0*u_tau_w2 + x_v2*x_omega*c_Sinv_0_0 + d_H_0_2_by_m0*u_tau_w3 + x_v2*x_omega*d_Sinv_0_0_by_m0*c_P_0_0;
-  J[22] = d_Sinv_0_0_by_J0*x_v2*x_omega*c_P_0_0 + d_H_0_2_by_J0*u_tau_w3 + d_H_0_1_by_J0*u_tau_w2;
-  J[23] = T(3)*x_v2*x_omega*c_Sinv_0_0 + d_H_0_2_by_mw*u_tau_w3 + x_v2*x_omega*d_Sinv_0_0_by_mw*c_P_0_0 + d_H_0_1_by_mw*u_tau_w2;
-  J[24] = d_H_0_2_by_Ja*u_tau_w3 + d_Sinv_0_0_by_Ja*x_v2*x_omega*c_P_0_0 + d_H_0_1_by_Ja*u_tau_w2;
-  J[25] = d_H_0_2_by_Jd*u_tau_w3 + x_v2*x_omega*d_Sinv_0_0_by_Jd*c_P_0_0 + d_H_0_1_by_Jd*u_tau_w2;
-  J[26] = d_Sinv_0_0_by_r*x_v2*x_omega*c_P_0_0 + d_H_0_1_by_r*u_tau_w2 + d_H_0_2_by_r*u_tau_w3;
-  J[27] = d_Sinv_0_0_by_L*x_v2*x_omega*c_P_0_0 + d_H_0_2_by_L*u_tau_w3 + d_H_0_1_by_L*u_tau_w2;
-  J[28] = d_H_1_1_by_m0*u_tau_w3 + d_H_1_1_by_m0*u_tau_w2 + d_H_1_0_by_m0*u_tau_w1 - x_v1*x_omega*d_Sinv_0_0_by_m0*c_P_0_0 - x_v1*x_omega*c_Sinv_0_0;
-  J[29] = -d_Sinv_0_0_by_J0*x_v1*x_omega*c_P_0_0 + d_H_1_0_by_J0*u_tau_w1 + d_H_1_1_by_J0*u_tau_w2 + d_H_1_1_by_J0*u_tau_w3;
-  J[30] = -x_v1*x_omega*d_Sinv_0_0_by_mw*c_P_0_0 - T(3)*x_v1*x_omega*c_Sinv_0_0 + d_H_1_0_by_mw*u_tau_w1 + d_H_1_1_by_mw*u_tau_w2 + d_H_1_1_by_mw*u_tau_w3;
-  J[31] = d_H_1_0_by_Ja*u_tau_w1 + d_H_1_1_by_Ja*u_tau_w2 + d_H_1_1_by_Ja*u_tau_w3 - d_Sinv_0_0_by_Ja*x_v1*x_omega*c_P_0_0;
-  J[32] = -x_v1*x_omega*d_Sinv_0_0_by_Jd*c_P_0_0 + d_H_1_0_by_Jd*u_tau_w1 + d_H_1_1_by_Jd*u_tau_w2 + d_H_1_1_by_Jd*u_tau_w3;
-  J[33] = d_H_1_0_by_r*u_tau_w1 - d_Sinv_0_0_by_r*x_v1*x_omega*c_P_0_0 + d_H_1_1_by_r*u_tau_w3 + d_H_1_1_by_r*u_tau_w2;
-  J[34] = u_tau_w3*d_H_1_1_by_L + u_tau_w2*d_H_1_1_by_L + u_tau_w1*d_H_1_0_by_L - d_Sinv_0_0_by_L*x_v1*x_omega*c_P_0_0;
-  J[35] = d_H_2_0_by_m0*u_tau_w1 + d_H_2_0_by_m0*u_tau_w3 + d_H_2_0_by_m0*u_tau_w2;
-  J[36] = d_H_2_0_by_J0*u_tau_w3 + d_H_2_0_by_J0*u_tau_w2 + d_H_2_0_by_J0*u_tau_w1;
-  J[37] = d_H_2_0_by_mw*u_tau_w1 + d_H_2_0_by_mw*u_tau_w3 + d_H_2_0_by_mw*u_tau_w2;
-  J[38] = d_H_2_0_by_Ja*u_tau_w1 + d_H_2_0_by_Ja*u_tau_w2 + d_H_2_0_by_Ja*u_tau_w3;
-  J[39] = d_H_2_0_by_Jd*u_tau_w1 + d_H_2_0_by_Jd*u_tau_w2 + d_H_2_0_by_Jd*u_tau_w3;
-  J[40] = d_H_2_0_by_r*u_tau_w2 + d_H_2_0_by_r*u_tau_w3 + d_H_2_0_by_r*u_tau_w1;
-  J[41] = d_H_2_0_by_L*u_tau_w2 + d_H_2_0_by_L*u_tau_w3 + d_H_2_0_by_L*u_tau_w1;
+  J[21] = J_21;
+  J[22] = J_22;
+  J[23] = J_23;
+  J[24] = J_24;
+  J[25] = J_25;
+  J[26] = J_26;
+  J[27] = J_27;
+  J[28] = J_28;
+  J[29] = J_29;
+  J[30] = J_30;
+  J[31] = J_31;
+  J[32] = J_32;
+  J[33] = J_33;
+  J[34] = J_34;
+  J[35] = J_35;
+  J[36] = J_36;
+  J[37] = J_37;
+  J[38] = J_38;
+  J[39] = J_39;
+  J[40] = J_40;
+  J[41] = J_41;
 }
 
 // Wheel spin rates rate_<wheel> = B z from the rolling constraints.
@@ -548,9 +588,12 @@ void wheel_rates(const T* x, const T* c, T* rates) {
   const T c_B_2_0 = c[21];
   const T t0 = c_B_0_2*x_omega;
   const T t1 = c_B_1_1*x_v2;
-  rates[0] = c_B_0_1*x_v2 + t0;
-  rates[1] = t0 + c_B_1_0*x_v1 + t1;
-  rates[2] = c_B_2_0*x_v1 + t0 + t1;
+  const T rates_0 = c_B_0_1*x_v2 + t0;
+  const T rates_1 = t0 + c_B_1_0*x_v1 + t1;
+  const T rates_2 = c_B_2_0*x_v1 + t0 + t1;
+  rates[0] = rates_0;
+  rates[1] = rates_1;
+  rates[2] = rates_2;
 }
 
 // Constraint torques on the wheel spins, Borisov Eq. 2.2: lambda = L zdot - tau (N m).
@@ -579,9 +622,12 @@ void reactions(const T* x, const T* u, const T* c, T* lambda) {
   const T acc_omega = c_H_2_0*u_tau_w2 + c_H_2_0*u_tau_w3 + c_H_2_0*u_tau_w1;
   const T t0 = c_L_0_2*acc_omega;
   const T t1 = acc_v2*c_L_1_1;
-  lambda[0] = -u_tau_w1 + acc_v2*c_L_0_1 + t0;
-  lambda[1] = t1 - u_tau_w2 + acc_v1*c_L_1_0 + t0;
-  lambda[2] = t1 - u_tau_w3 + t0 + acc_v1*c_L_2_0;
+  const T lambda_0 = -u_tau_w1 + acc_v2*c_L_0_1 + t0;
+  const T lambda_1 = t1 - u_tau_w2 + acc_v1*c_L_1_0 + t0;
+  const T lambda_2 = t1 - u_tau_w3 + t0 + acc_v1*c_L_2_0;
+  lambda[0] = lambda_0;
+  lambda[1] = lambda_1;
+  lambda[2] = lambda_2;
 }
 
 // Kinetic energy of platform and wheels on the constraint, E[0] = z^T S z / 2 (J).
@@ -592,7 +638,8 @@ void energy(const T* x, const T* c, T* E) {
   const T x_omega = x[5];
   const T c_S_0_0 = c[0];
   const T c_S_2_2 = c[1];
-  E[0] = T(0.5)*(x_omega*x_omega)*c_S_2_2 + T(0.5)*c_S_0_0*(x_v1*x_v1) + T(0.5)*c_S_0_0*(x_v2*x_v2);
+  const T E_0 = T(0.5)*(x_omega*x_omega)*c_S_2_2 + T(0.5)*c_S_0_0*(x_v1*x_v1) + T(0.5)*c_S_0_0*(x_v2*x_v2);
+  E[0] = E_0;
 }
 
 // Axle torques that produce the body accelerations zdot = (v1dot, v2dot, omegadot) at state x; for more than three wheels the minimum-norm solution (sum tau_i^2 minimal).
@@ -616,9 +663,12 @@ void inverse_dynamics(const T* x, const T* zdot, const T* c, T* u) {
   const T c_Gpinv_2_0 = c[46];
   const T c_Gpinv_2_1 = c[47];
   const T c_Gpinv_2_2 = c[48];
-  u[0] = x_v1*x_omega*c_Gpinv_0_1*c_P_0_0 + c_Gpinv_0_2*c_S_2_2*a_omegadot + c_S_0_0*c_Gpinv_0_0*a_v1dot - x_v2*x_omega*c_Gpinv_0_0*c_P_0_0 + c_S_0_0*c_Gpinv_0_1*a_v2dot;
-  u[1] = c_S_0_0*c_Gpinv_1_0*a_v1dot + c_S_0_0*a_v2dot*c_Gpinv_1_1 - x_v2*x_omega*c_Gpinv_1_0*c_P_0_0 + c_S_2_2*a_omegadot*c_Gpinv_1_2 + x_v1*x_omega*c_Gpinv_1_1*c_P_0_0;
-  u[2] = c_Gpinv_2_2*c_S_2_2*a_omegadot + c_S_0_0*c_Gpinv_2_1*a_v2dot + c_Gpinv_2_1*x_v1*x_omega*c_P_0_0 + c_S_0_0*c_Gpinv_2_0*a_v1dot - c_Gpinv_2_0*x_v2*x_omega*c_P_0_0;
+  const T u_0 = x_v1*x_omega*c_Gpinv_0_1*c_P_0_0 + c_Gpinv_0_2*c_S_2_2*a_omegadot + c_S_0_0*c_Gpinv_0_0*a_v1dot - x_v2*x_omega*c_Gpinv_0_0*c_P_0_0 + c_S_0_0*c_Gpinv_0_1*a_v2dot;
+  const T u_1 = c_S_0_0*c_Gpinv_1_0*a_v1dot + c_S_0_0*a_v2dot*c_Gpinv_1_1 - x_v2*x_omega*c_Gpinv_1_0*c_P_0_0 + c_S_2_2*a_omegadot*c_Gpinv_1_2 + x_v1*x_omega*c_Gpinv_1_1*c_P_0_0;
+  const T u_2 = c_Gpinv_2_2*c_S_2_2*a_omegadot + c_S_0_0*c_Gpinv_2_1*a_v2dot + c_Gpinv_2_1*x_v1*x_omega*c_P_0_0 + c_S_0_0*c_Gpinv_2_0*a_v1dot - c_Gpinv_2_0*x_v2*x_omega*c_P_0_0;
+  u[0] = u_0;
+  u[1] = u_1;
+  u[2] = u_2;
 }
 
 // Inverse-dynamics regressor: residual = Y theta - bu = S zdot - X0(z) - G tau_axle(u, rates), zero exactly on the equations of motion; Y[a*ntheta + j] (row-major 3 x ntheta) = d residual_a / d theta_j, theta = p[theta_index[j]] (masses, inertias, friction); bu = the theta-free part (actuator torques through G). Geometry and actuator constants are read from p.
@@ -640,24 +690,36 @@ void regressor(const T* x, const T* zdot, const T* u, const T* p, T* Y, T* bu) {
   const T t1 = T(1)/p_r;
   const T t2 = sqrt(T(3));
   const T t3 = (p_L*p_L);
-  Y[0] = a_v1dot - x_v2*x_omega;
+  const T Y_0 = a_v1dot - x_v2*x_omega;
+  const T Y_2 = T(3)*a_v1dot - T(3)*x_v2*x_omega;
+  const T Y_3 = T(1.5)*t0*a_v1dot;
+  const T bu_0 = -T(0.5)*t1*t2*u_tau_w2 + T(0.5)*t1*t2*u_tau_w3;
+  const T Y_5 = x_v1*x_omega + a_v2dot;
+  const T Y_7 = T(3)*a_v2dot + T(3)*x_v1*x_omega;
+  const T Y_8 = T(1.5)*t0*a_v2dot;
+  const T bu_1 = t1*u_tau_w1 - T(0.5)*t1*u_tau_w3 - T(0.5)*t1*u_tau_w2;
+  const T Y_12 = T(3)*t3*a_omegadot;
+  const T Y_13 = T(3)*t0*t3*a_omegadot;
+  const T Y_14 = T(3)*a_omegadot;
+  const T bu_2 = t1*p_L*u_tau_w1 + t1*p_L*u_tau_w3 + t1*p_L*u_tau_w2;
+  Y[0] = Y_0;
   Y[1] = T(0);
-  Y[2] = T(3)*a_v1dot - T(3)*x_v2*x_omega;
-  Y[3] = T(1.5)*t0*a_v1dot;
+  Y[2] = Y_2;
+  Y[3] = Y_3;
   Y[4] = T(0);
-  bu[0] = -T(0.5)*t1*t2*u_tau_w2 + T(0.5)*t1*t2*u_tau_w3;
-  Y[5] = x_v1*x_omega + a_v2dot;
+  bu[0] = bu_0;
+  Y[5] = Y_5;
   Y[6] = T(0);
-  Y[7] = T(3)*a_v2dot + T(3)*x_v1*x_omega;
-  Y[8] = T(1.5)*t0*a_v2dot;
+  Y[7] = Y_7;
+  Y[8] = Y_8;
   Y[9] = T(0);
-  bu[1] = t1*u_tau_w1 - T(0.5)*t1*u_tau_w3 - T(0.5)*t1*u_tau_w2;
+  bu[1] = bu_1;
   Y[10] = T(0);
   Y[11] = a_omegadot;
-  Y[12] = T(3)*t3*a_omegadot;
-  Y[13] = T(3)*t0*t3*a_omegadot;
-  Y[14] = T(3)*a_omegadot;
-  bu[2] = t1*p_L*u_tau_w1 + t1*p_L*u_tau_w3 + t1*p_L*u_tau_w2;
+  Y[12] = Y_12;
+  Y[13] = Y_13;
+  Y[14] = Y_14;
+  bu[2] = bu_2;
 }
 
 // Base parameters beta[k] (formulas in base_formulas): Y theta = Y[:, base_columns] beta for every state, so beta is what the data can determine.
@@ -669,8 +731,10 @@ void base_parameters(const T* p, T* beta) {
   const T p_Ja = p[3];
   const T p_Jd = p[4];
   const T p_L = p[6];
-  beta[0] = p_m0 + T(3)*p_mw;
-  beta[1] = p_J0 + T(3)*p_mw*(p_L*p_L) + T(3)*p_Jd;
+  const T beta_0 = p_m0 + T(3)*p_mw;
+  const T beta_1 = p_J0 + T(3)*p_mw*(p_L*p_L) + T(3)*p_Jd;
+  beta[0] = beta_0;
+  beta[1] = beta_1;
   beta[2] = p_Ja;
 }
 
@@ -707,12 +771,17 @@ void contact_forces(const T* x, const T* u, const T* c, T* F) {
   const T t1 = acc_v2*c_L_1_1;
   const T lambda_w2 = t1 - u_tau_w2 + acc_v1*c_L_1_0 + t0;
   const T lambda_w3 = t1 - u_tau_w3 + t0 + acc_v1*c_L_2_0;
+  const T F_1 = c_Fmap_0_1*lambda_w1;
+  const T F_2 = c_Fmap_1_0*lambda_w2;
+  const T F_3 = c_Fmap_1_1*lambda_w2;
+  const T F_4 = lambda_w3*c_Fmap_2_0;
+  const T F_5 = lambda_w3*c_Fmap_1_1;
   F[0] = T(0);
-  F[1] = c_Fmap_0_1*lambda_w1;
-  F[2] = c_Fmap_1_0*lambda_w2;
-  F[3] = c_Fmap_1_1*lambda_w2;
-  F[4] = lambda_w3*c_Fmap_2_0;
-  F[5] = lambda_w3*c_Fmap_1_1;
+  F[1] = F_1;
+  F[2] = F_2;
+  F[3] = F_3;
+  F[4] = F_4;
+  F[5] = F_5;
 }
 
 // Normal load on each wheel N[i] (N, > 0 while in contact): the whole vehicle's balance of weight, the moments of the horizontal inertial forces at the bodies' heights and the wheels' spin momentum rate; for more than three wheels the loads of a rigid platform on equal vertical wheel stiffnesses (linear in the contact position).
@@ -761,13 +830,16 @@ void normal_loads(const T* x, const T* u, const T* c, T* N) {
   const T rate_w3 = c_B_2_0*x_v1 + t0 + t1;
   const T load_sum = T(9.8100000000000005)*c_Nbody_0_0 + T(29.43)*c_Nbody_1_0;
   const T t2 = (x_omega*x_omega);
-  const T load_moment_x = -c_Nspin_0_0*acc_v2*c_B_1_1*c_Nspin_2_1 + c_Nspin_0_0*rate_w1*x_omega + c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*t2 - c_Nspin_0_0*acc_v2*c_B_1_1*c_Nspin_1_1 - c_Nspin_0_0*c_B_0_2*c_Nspin_1_1*acc_omega - T(0.5)*c_Nspin_0_0*x_omega*rate_w3 - T(0.5)*c_Nspin_0_0*x_omega*rate_w2 - T(3)*c_Nbody_1_3*c_Nbody_1_0*acc_v1 + c_Nbody_1_3*c_Nbody_1_0*acc_omega*c_Nbody_3_2 - c_Nspin_0_0*c_B_2_0*c_Nspin_2_1*acc_v1 + T(3)*c_Nbody_1_3*c_Nbody_1_0*x_v2*x_omega - c_Nspin_0_0*c_B_0_2*c_Nspin_2_1*acc_omega - c_Nspin_0_0*c_B_1_0*c_Nspin_1_1*acc_v1 + T(19.620000000000001)*c_Nbody_1_0*c_Nbody_2_1 + T(9.8100000000000005)*c_Nbody_1_0*c_Nbody_1_1 + c_Nbody_1_3*c_Nbody_1_0*c_Nbody_2_2*acc_omega + T(2)*c_Nbody_1_3*c_Nbody_1_0*t2*c_Nbody_2_1;
-  const T load_moment_y = -c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*acc_omega + c_Nspin_0_0*acc_v2*c_B_1_1 + c_Nbody_1_3*c_Nbody_1_0*t2*c_Nbody_3_2 - T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_2_1*acc_omega - T(3)*c_Nbody_1_3*c_Nbody_1_0*x_v1*x_omega + T(0.5)*c_Nspin_0_0*c_B_1_0*acc_v1 + T(9.8100000000000005)*c_Nbody_1_0*c_Nbody_2_2 - c_Nspin_0_0*x_omega*c_Nspin_1_1*rate_w2 - T(3)*c_Nbody_1_3*c_Nbody_1_0*acc_v2 + T(9.8100000000000005)*c_Nbody_1_0*c_Nbody_3_2 + c_Nbody_1_3*c_Nbody_1_0*t2*c_Nbody_2_2 - c_Nspin_0_0*c_B_0_1*acc_v2 - c_Nspin_0_0*c_Nspin_2_1*x_omega*rate_w3 + T(0.5)*c_Nspin_0_0*c_B_2_0*acc_v1;
+  const T load_moment_x = (-c_Nspin_0_0*acc_v2*c_B_1_1*c_Nspin_2_1 + c_Nspin_0_0*rate_w1*x_omega + c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*t2 - c_Nspin_0_0*acc_v2*c_B_1_1*c_Nspin_1_1) + (-c_Nspin_0_0*c_B_0_2*c_Nspin_1_1*acc_omega - T(0.5)*c_Nspin_0_0*x_omega*rate_w3 - T(0.5)*c_Nspin_0_0*x_omega*rate_w2 - T(3)*c_Nbody_1_3*c_Nbody_1_0*acc_v1) + (c_Nbody_1_3*c_Nbody_1_0*acc_omega*c_Nbody_3_2 - c_Nspin_0_0*c_B_2_0*c_Nspin_2_1*acc_v1 + T(3)*c_Nbody_1_3*c_Nbody_1_0*x_v2*x_omega - c_Nspin_0_0*c_B_0_2*c_Nspin_2_1*acc_omega) + (-c_Nspin_0_0*c_B_1_0*c_Nspin_1_1*acc_v1 + T(19.620000000000001)*c_Nbody_1_0*c_Nbody_2_1 + T(9.8100000000000005)*c_Nbody_1_0*c_Nbody_1_1 + c_Nbody_1_3*c_Nbody_1_0*c_Nbody_2_2*acc_omega + T(2)*c_Nbody_1_3*c_Nbody_1_0*t2*c_Nbody_2_1);
+  const T load_moment_y = (-c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*acc_omega + c_Nspin_0_0*acc_v2*c_B_1_1 + c_Nbody_1_3*c_Nbody_1_0*t2*c_Nbody_3_2) + (-T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_2_1*acc_omega - T(3)*c_Nbody_1_3*c_Nbody_1_0*x_v1*x_omega + T(0.5)*c_Nspin_0_0*c_B_1_0*acc_v1 + T(9.8100000000000005)*c_Nbody_1_0*c_Nbody_2_2) + (-c_Nspin_0_0*x_omega*c_Nspin_1_1*rate_w2 - T(3)*c_Nbody_1_3*c_Nbody_1_0*acc_v2 + T(9.8100000000000005)*c_Nbody_1_0*c_Nbody_3_2) + (c_Nbody_1_3*c_Nbody_1_0*t2*c_Nbody_2_2 - c_Nspin_0_0*c_B_0_1*acc_v2 - c_Nspin_0_0*c_Nspin_2_1*x_omega*rate_w3 + T(0.5)*c_Nspin_0_0*c_B_2_0*acc_v1);
   const T t3 = c_Nmap_0_0*load_sum;
   const T t4 = c_Nmap_1_1*load_moment_x;
-  N[0] = c_Nmap_0_1*load_moment_x + t3;
-  N[1] = t4 + c_Nmap_1_2*load_moment_y + t3;
-  N[2] = t4 + c_Nmap_2_2*load_moment_y + t3;
+  const T N_0 = c_Nmap_0_1*load_moment_x + t3;
+  const T N_1 = t4 + c_Nmap_1_2*load_moment_y + t3;
+  const T N_2 = t4 + c_Nmap_2_2*load_moment_y + t3;
+  N[0] = N_0;
+  N[1] = N_1;
+  N[2] = N_2;
 }
 
 // Friction coefficient mu of each wheel's contact (0 where the spec gives none: see mu_given).

@@ -277,19 +277,25 @@ void rhs(const T* x, const T* u, const T* c, T* xdot) {
   const T c_coef_1 = c[61];
   const T c_coef_2 = c[62];
   const T c_coef_3 = c[63];
+  const T sp0 = x_v2*x_omega;
+  const T sp1 = u_tau_fl + u_tau_rl;
+  const T sp2 = u_tau_fr + u_tau_rr;
+  const T sp3 = x_v1*x_omega;
+  const T sp4 = u_tau_fl + u_tau_fr;
+  const T sp5 = u_tau_rl + u_tau_rr;
   const T t0 = cos(x_phi);
-  const T sp0 = t0*x_v1;
-  const T sp2 = t0*x_v2;
   const T t1 = sin(x_phi);
-  const T sp3 = x_v1*t1;
-  const T sp4 = x_v2*x_omega;
-  const T sp5 = x_v1*x_omega;
-  xdot[0] = sp0 - x_v2*t1;
-  xdot[1] = sp2 + sp3;
+  const T xdot_0 = t0*x_v1 - x_v2*t1;
+  const T xdot_1 = t0*x_v2 + x_v1*t1;
+  const T xdot_3 = sp2*c_H_0_2 + c_coef_1*sp0 + sp1*c_H_0_0 + (x_omega*x_omega)*c_coef_0;
+  const T xdot_4 = -c_coef_2*sp3 + sp5*c_H_1_1 + sp4*c_H_1_0;
+  const T xdot_5 = -c_coef_3*sp3 + c_H_2_0*sp4 + c_H_2_1*sp5;
+  xdot[0] = xdot_0;
+  xdot[1] = xdot_1;
   xdot[2] = x_omega;
-  xdot[3] = c_H_0_0*u_tau_fl + c_H_0_2*u_tau_fr + c_H_0_0*u_tau_rl + c_H_0_2*u_tau_rr + c_coef_1*sp4 + (x_omega*x_omega)*c_coef_0;
-  xdot[4] = c_H_1_1*u_tau_rr + c_H_1_1*u_tau_rl - c_coef_2*sp5 + c_H_1_0*u_tau_fl + c_H_1_0*u_tau_fr;
-  xdot[5] = c_H_2_0*u_tau_fr + c_H_2_0*u_tau_fl + c_H_2_1*u_tau_rr + c_H_2_1*u_tau_rl - c_coef_3*sp5;
+  xdot[3] = xdot_3;
+  xdot[4] = xdot_4;
+  xdot[5] = xdot_5;
 }
 
 // Jacobian J[i*nx + j] = d xdot_i / d x_j (row-major).
@@ -307,22 +313,30 @@ void jac_x(const T* x, const T* u, const T* c, T* J) {
   const T c_coef_4 = c[64];
   (void)u;
   const T t0 = cos(x_phi);
-  const T sp2 = t0*x_v1;
   const T t1 = sin(x_phi);
+  const T J_2 = -t0*x_v2 - x_v1*t1;
+  const T J_4 = -t1;
+  const T J_8 = t0*x_v1 - x_v2*t1;
+  const T J_22 = x_omega*c_coef_1;
+  const T J_23 = x_v2*c_coef_1 + x_omega*c_coef_4;
+  const T J_27 = -x_omega*c_coef_2;
+  const T J_29 = -x_v1*c_coef_2;
+  const T J_33 = -x_omega*c_coef_3;
+  const T J_35 = -x_v1*c_coef_3;
   for (int k = 0; k < 36; ++k) J[k] = T(0);
-  J[2] = -t0*x_v2 - x_v1*t1;
+  J[2] = J_2;
   J[3] = t0;
-  J[4] = -t1;
-  J[8] = sp2 - x_v2*t1;
+  J[4] = J_4;
+  J[8] = J_8;
   J[9] = t1;
   J[10] = t0;
   J[17] = T(1);
-  J[22] = x_omega*c_coef_1;
-  J[23] = x_v2*c_coef_1 + x_omega*c_coef_4;
-  J[27] = -x_omega*c_coef_2;
-  J[29] = -x_v1*c_coef_2;
-  J[33] = -x_omega*c_coef_3;
-  J[35] = -x_v1*c_coef_3;
+  J[22] = J_22;
+  J[23] = J_23;
+  J[27] = J_27;
+  J[29] = J_29;
+  J[33] = J_33;
+  J[35] = J_35;
 }
 
 // rhs and jac_x in one call; they share temporaries.
@@ -349,34 +363,47 @@ void rhs_jac_x(const T* x, const T* u, const T* c, T* xdot, T* J) {
   const T c_coef_2 = c[62];
   const T c_coef_3 = c[63];
   const T c_coef_4 = c[64];
+  const T sp0 = x_v2*x_omega;
+  const T sp1 = u_tau_fl + u_tau_rl;
+  const T sp2 = u_tau_fr + u_tau_rr;
+  const T sp3 = x_v1*x_omega;
+  const T sp4 = u_tau_fl + u_tau_fr;
+  const T sp5 = u_tau_rl + u_tau_rr;
   const T t0 = cos(x_phi);
-  const T sp0 = t0*x_v1;
-  const T sp2 = t0*x_v2;
   const T t1 = sin(x_phi);
-  const T sp3 = x_v1*t1;
-  const T sp4 = x_v2*x_omega;
-  const T sp5 = x_v1*x_omega;
-  const T t2 = sp0 - x_v2*t1;
+  const T t2 = t0*x_v1 - x_v2*t1;
+  const T xdot_1 = t0*x_v2 + x_v1*t1;
+  const T xdot_3 = sp2*c_H_0_2 + c_coef_1*sp0 + sp1*c_H_0_0 + (x_omega*x_omega)*c_coef_0;
+  const T xdot_4 = -c_coef_2*sp3 + sp5*c_H_1_1 + sp4*c_H_1_0;
+  const T xdot_5 = -c_coef_3*sp3 + c_H_2_0*sp4 + c_H_2_1*sp5;
+  const T J_2 = -t0*x_v2 - x_v1*t1;
+  const T J_4 = -t1;
+  const T J_22 = x_omega*c_coef_1;
+  const T J_23 = x_v2*c_coef_1 + x_omega*c_coef_4;
+  const T J_27 = -x_omega*c_coef_2;
+  const T J_29 = -x_v1*c_coef_2;
+  const T J_33 = -x_omega*c_coef_3;
+  const T J_35 = -x_v1*c_coef_3;
   for (int k = 0; k < 36; ++k) J[k] = T(0);
   xdot[0] = t2;
-  xdot[1] = sp2 + sp3;
+  xdot[1] = xdot_1;
   xdot[2] = x_omega;
-  xdot[3] = c_H_0_0*u_tau_fl + c_H_0_2*u_tau_fr + c_H_0_0*u_tau_rl + c_H_0_2*u_tau_rr + c_coef_1*sp4 + (x_omega*x_omega)*c_coef_0;
-  xdot[4] = c_H_1_1*u_tau_rr + c_H_1_1*u_tau_rl - c_coef_2*sp5 + c_H_1_0*u_tau_fl + c_H_1_0*u_tau_fr;
-  xdot[5] = c_H_2_0*u_tau_fr + c_H_2_0*u_tau_fl + c_H_2_1*u_tau_rr + c_H_2_1*u_tau_rl - c_coef_3*sp5;
-  J[2] = -t0*x_v2 - x_v1*t1;
+  xdot[3] = xdot_3;
+  xdot[4] = xdot_4;
+  xdot[5] = xdot_5;
+  J[2] = J_2;
   J[3] = t0;
-  J[4] = -t1;
+  J[4] = J_4;
   J[8] = t2;
   J[9] = t1;
   J[10] = t0;
   J[17] = T(1);
-  J[22] = x_omega*c_coef_1;
-  J[23] = x_v2*c_coef_1 + x_omega*c_coef_4;
-  J[27] = -x_omega*c_coef_2;
-  J[29] = -x_v1*c_coef_2;
-  J[33] = -x_omega*c_coef_3;
-  J[35] = -x_v1*c_coef_3;
+  J[22] = J_22;
+  J[23] = J_23;
+  J[27] = J_27;
+  J[29] = J_29;
+  J[33] = J_33;
+  J[35] = J_35;
 }
 
 // Jacobian J[i*nu + j] = d xdot_i / d u_j (row-major).
@@ -585,6 +612,30 @@ void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) {
   const T d_H_2_1_by_L = t34 + t35 + c_G_0_0*d_Sinv_1_2_by_L;
   const T d_H_2_1_by_cx = c_G_0_0*d_Sinv_1_2_by_cx + t36;
   const T t37 = (x_omega*x_omega);
+  const T J_24 = x_v2*x_omega*d_Sinv_0_0_by_m0*c_P_0_0 + d_H_0_0_by_m0*u_tau_fl + d_H_0_0_by_m0*u_tau_rl + x_v2*x_omega*c_Sinv_0_0 + c_P_1_2*t37*d_Sinv_0_0_by_m0 + d_H_0_2_by_m0*u_tau_rr + p_cx*c_Sinv_0_0*t37 + d_H_0_2_by_m0*u_tau_fr;
+  const T J_25 = d_H_0_0_by_J0*u_tau_fl + d_H_0_2_by_J0*u_tau_fr + d_Sinv_0_0_by_J0*x_v2*x_omega*c_P_0_0 + d_H_0_0_by_J0*u_tau_rl + d_H_0_2_by_J0*u_tau_rr + d_Sinv_0_0_by_J0*c_P_1_2*t37;
+  const T J_26 = T(4)*x_v2*x_omega*c_Sinv_0_0 + d_H_0_0_by_mw*u_tau_fl + d_H_0_2_by_mw*u_tau_rr + d_H_0_2_by_mw*u_tau_fr + c_P_1_2*d_Sinv_0_0_by_mw*t37 + d_Sinv_0_0_by_mw*x_v2*x_omega*c_P_0_0 + d_H_0_0_by_mw*u_tau_rl;
+  const T J_27 = c_P_1_2*d_Sinv_0_0_by_Ja*t37 + d_H_0_0_by_Ja*u_tau_fl + d_H_0_0_by_Ja*u_tau_rl + d_H_0_2_by_Ja*u_tau_fr + d_H_0_2_by_Ja*u_tau_rr + d_Sinv_0_0_by_Ja*x_v2*x_omega*c_P_0_0;
+  const T J_28 = x_v2*x_omega*d_Sinv_0_0_by_Jd*c_P_0_0 + d_H_0_0_by_Jd*u_tau_rl + d_H_0_0_by_Jd*u_tau_fl + d_H_0_2_by_Jd*u_tau_rr + d_H_0_2_by_Jd*u_tau_fr + c_P_1_2*t37*d_Sinv_0_0_by_Jd;
+  const T J_29 = d_H_0_0_by_r*u_tau_fl + c_P_1_2*t37*d_Sinv_0_0_by_r + d_H_0_0_by_r*u_tau_rl + d_H_0_2_by_r*u_tau_fr + x_v2*x_omega*c_P_0_0*d_Sinv_0_0_by_r + d_H_0_2_by_r*u_tau_rr;
+  const T J_30 = d_H_0_2_by_L*u_tau_rr + d_H_0_2_by_L*u_tau_fr + d_H_0_0_by_L*u_tau_rl + d_Sinv_0_0_by_L*x_v2*x_omega*c_P_0_0 + c_P_1_2*d_Sinv_0_0_by_L*t37 + d_H_0_0_by_L*u_tau_fl;
+  const T J_31 = u_tau_fr*d_H_0_2_by_cx + u_tau_fl*d_H_0_0_by_cx + c_P_1_2*t37*d_Sinv_0_0_by_cx + d_H_0_2_by_cx*u_tau_rr + d_H_0_0_by_cx*u_tau_rl + x_v2*x_omega*d_Sinv_0_0_by_cx*c_P_0_0 + p_m0*c_Sinv_0_0*t37;
+  const T J_32 = -x_v1*x_omega*c_Sinv_1_1 - c_P_1_2*d_Sinv_1_2_by_m0*x_v1*x_omega - p_cx*x_v1*x_omega*c_Sinv_1_2 + d_H_1_0_by_m0*u_tau_fl + d_H_1_0_by_m0*u_tau_fr + d_H_1_1_by_m0*u_tau_rr + d_H_1_1_by_m0*u_tau_rl - d_Sinv_1_1_by_m0*x_v1*x_omega*c_P_0_0;
+  const T J_33 = -d_Sinv_1_1_by_J0*x_v1*x_omega*c_P_0_0 - c_P_1_2*x_v1*x_omega*d_Sinv_1_2_by_J0 + d_H_1_0_by_J0*u_tau_fr + d_H_1_0_by_J0*u_tau_fl + d_H_1_1_by_J0*u_tau_rl + d_H_1_1_by_J0*u_tau_rr;
+  const T J_34 = d_H_1_0_by_mw*u_tau_fr + d_H_1_0_by_mw*u_tau_fl + d_H_1_1_by_mw*u_tau_rl + d_H_1_1_by_mw*u_tau_rr - T(4)*x_v1*x_omega*c_Sinv_1_1 - c_P_1_2*x_v1*x_omega*d_Sinv_1_2_by_mw - x_v1*x_omega*c_P_0_0*d_Sinv_1_1_by_mw;
+  const T J_35 = d_H_1_0_by_Ja*u_tau_fr + d_H_1_0_by_Ja*u_tau_fl + d_H_1_1_by_Ja*u_tau_rl + d_H_1_1_by_Ja*u_tau_rr - c_P_1_2*x_v1*x_omega*d_Sinv_1_2_by_Ja - x_v1*x_omega*d_Sinv_1_1_by_Ja*c_P_0_0;
+  const T J_36 = d_H_1_1_by_Jd*u_tau_rl + d_H_1_1_by_Jd*u_tau_rr - x_v1*x_omega*d_Sinv_1_1_by_Jd*c_P_0_0 - c_P_1_2*x_v1*x_omega*d_Sinv_1_2_by_Jd + d_H_1_0_by_Jd*u_tau_fl + d_H_1_0_by_Jd*u_tau_fr;
+  const T J_37 = u_tau_fr*d_H_1_0_by_r + u_tau_fl*d_H_1_0_by_r - x_v1*x_omega*d_Sinv_1_1_by_r*c_P_0_0 - c_P_1_2*x_v1*x_omega*d_Sinv_1_2_by_r + d_H_1_1_by_r*u_tau_rl + d_H_1_1_by_r*u_tau_rr;
+  const T J_38 = -c_P_1_2*d_Sinv_1_2_by_L*x_v1*x_omega - d_Sinv_1_1_by_L*x_v1*x_omega*c_P_0_0 + d_H_1_0_by_L*u_tau_fl + d_H_1_0_by_L*u_tau_fr + d_H_1_1_by_L*u_tau_rl + d_H_1_1_by_L*u_tau_rr;
+  const T J_39 = u_tau_fr*d_H_1_0_by_cx - c_P_1_2*d_Sinv_1_2_by_cx*x_v1*x_omega + u_tau_fl*d_H_1_0_by_cx - p_m0*x_v1*x_omega*c_Sinv_1_2 - x_v1*x_omega*c_P_0_0*d_Sinv_1_1_by_cx + d_H_1_1_by_cx*u_tau_rl + d_H_1_1_by_cx*u_tau_rr;
+  const T J_40 = -d_Sinv_1_2_by_m0*x_v1*x_omega*c_P_0_0 - x_v1*x_omega*c_Sinv_1_2 + d_H_2_1_by_m0*u_tau_rl + d_H_2_1_by_m0*u_tau_rr + d_H_2_0_by_m0*u_tau_fr + d_H_2_0_by_m0*u_tau_fl - p_cx*c_Sinv_2_2*x_v1*x_omega - c_P_1_2*x_v1*x_omega*d_Sinv_2_2_by_m0;
+  const T J_41 = -x_v1*x_omega*d_Sinv_1_2_by_J0*c_P_0_0 + d_H_2_1_by_J0*u_tau_rr + d_H_2_1_by_J0*u_tau_rl + d_H_2_0_by_J0*u_tau_fl + d_H_2_0_by_J0*u_tau_fr - c_P_1_2*x_v1*x_omega*d_Sinv_2_2_by_J0;
+  const T J_42 = d_H_2_1_by_mw*u_tau_rl + d_H_2_1_by_mw*u_tau_rr - x_v1*x_omega*d_Sinv_1_2_by_mw*c_P_0_0 - T(4)*x_v1*x_omega*c_Sinv_1_2 + d_H_2_0_by_mw*u_tau_fl + d_H_2_0_by_mw*u_tau_fr - c_P_1_2*d_Sinv_2_2_by_mw*x_v1*x_omega;
+  const T J_43 = d_H_2_0_by_Ja*u_tau_fl + d_H_2_0_by_Ja*u_tau_fr + d_H_2_1_by_Ja*u_tau_rr + d_H_2_1_by_Ja*u_tau_rl - c_P_1_2*x_v1*x_omega*d_Sinv_2_2_by_Ja - x_v1*x_omega*c_P_0_0*d_Sinv_1_2_by_Ja;
+  const T J_44 = d_H_2_0_by_Jd*u_tau_fr + d_H_2_0_by_Jd*u_tau_fl - x_v1*x_omega*d_Sinv_1_2_by_Jd*c_P_0_0 - c_P_1_2*x_v1*x_omega*d_Sinv_2_2_by_Jd + d_H_2_1_by_Jd*u_tau_rl + d_H_2_1_by_Jd*u_tau_rr;
+  const T J_45 = -x_v1*x_omega*d_Sinv_1_2_by_r*c_P_0_0 + d_H_2_0_by_r*u_tau_fr + d_H_2_0_by_r*u_tau_fl - c_P_1_2*x_v1*x_omega*d_Sinv_2_2_by_r + d_H_2_1_by_r*u_tau_rr + d_H_2_1_by_r*u_tau_rl;
+  const T J_46 = -d_Sinv_1_2_by_L*x_v1*x_omega*c_P_0_0 + d_H_2_1_by_L*u_tau_rr + d_H_2_1_by_L*u_tau_rl - c_P_1_2*x_v1*x_omega*d_Sinv_2_2_by_L + d_H_2_0_by_L*u_tau_fl + d_H_2_0_by_L*u_tau_fr;
+  const T J_47 = -c_P_1_2*d_Sinv_2_2_by_cx*x_v1*x_omega - p_m0*c_Sinv_2_2*x_v1*x_omega + d_H_2_1_by_cx*u_tau_rr + d_H_2_1_by_cx*u_tau_rl + d_H_2_0_by_cx*u_tau_fr + d_H_2_0_by_cx*u_tau_fl - d_Sinv_1_2_by_cx*x_v1*x_omega*c_P_0_0;
   J[0] = T(0);
   J[1] = T(0);
   J[2] = T(0);
@@ -609,30 +660,30 @@ void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) {
   J[21] = T(0);
   J[22] = T(0);
   J[23] = T(0);
-  J[24] = x_v2*x_omega*d_Sinv_0_0_by_m0*c_P_0_0 + d_H_0_0_by_m0*u_tau_fl + d_H_0_0_by_m0*u_tau_rl + x_v2*x_omega*c_Sinv_0_0 + c_P_1_2*t37*d_Sinv_0_0_by_m0 + d_H_0_2_by_m0*u_tau_rr + p_cx*c_Sinv_0_0*t37 + d_H_0_2_by_m0*u_tau_fr;
-  J[25] = d_H_0_0_by_J0*u_tau_fl + d_H_0_2_by_J0*u_tau_fr + d_Sinv_0_0_by_J0*x_v2*x_omega*c_P_0_0 + d_H_0_0_by_J0*u_tau_rl + d_H_0_2_by_J0*u_tau_rr + d_Sinv_0_0_by_J0*c_P_1_2*t37;
-  J[26] = T(4)*x_v2*x_omega*c_Sinv_0_0 + d_H_0_0_by_mw*u_tau_fl + d_H_0_2_by_mw*u_tau_rr + d_H_0_2_by_mw*u_tau_fr + c_P_1_2*d_Sinv_0_0_by_mw*t37 + d_Sinv_0_0_by_mw*x_v2*x_omega*c_P_0_0 + d_H_0_0_by_mw*u_tau_rl;
-  J[27] = c_P_1_2*d_Sinv_0_0_by_Ja*t37 + d_H_0_0_by_Ja*u_tau_fl + d_H_0_0_by_Ja*u_tau_rl + d_H_0_2_by_Ja*u_tau_fr + d_H_0_2_by_Ja*u_tau_rr + d_Sinv_0_0_by_Ja*x_v2*x_omega*c_P_0_0;
-  J[28] = x_v2*x_omega*d_Sinv_0_0_by_Jd*c_P_0_0 + d_H_0_0_by_Jd*u_tau_rl + d_H_0_0_by_Jd*u_tau_fl + d_H_0_2_by_Jd*u_tau_rr + d_H_0_2_by_Jd*u_tau_fr + c_P_1_2*t37*d_Sinv_0_0_by_Jd;
-  J[29] = d_H_0_0_by_r*u_tau_fl + c_P_1_2*t37*d_Sinv_0_0_by_r + d_H_0_0_by_r*u_tau_rl + d_H_0_2_by_r*u_tau_fr + x_v2*x_omega*c_P_0_0*d_Sinv_0_0_by_r + d_H_0_2_by_r*u_tau_rr;
-  J[30] = d_H_0_2_by_L*u_tau_rr + d_H_0_2_by_L*u_tau_fr + d_H_0_0_by_L*u_tau_rl + d_Sinv_0_0_by_L*x_v2*x_omega*c_P_0_0 + c_P_1_2*d_Sinv_0_0_by_L*t37 + d_H_0_0_by_L*u_tau_fl;
-  J[31] = u_tau_fr*d_H_0_2_by_cx + u_tau_fl*d_H_0_0_by_cx + c_P_1_2*t37*d_Sinv_0_0_by_cx + d_H_0_2_by_cx*u_tau_rr + d_H_0_0_by_cx*u_tau_rl + x_v2*x_omega*d_Sinv_0_0_by_cx*c_P_0_0 + p_m0*c_Sinv_0_0*t37;
-  J[32] = -x_v1*x_omega*c_Sinv_1_1 - c_P_1_2*d_Sinv_1_2_by_m0*x_v1*x_omega - p_cx*x_v1*x_omega*c_Sinv_1_2 + d_H_1_0_by_m0*u_tau_fl + d_H_1_0_by_m0*u_tau_fr + d_H_1_1_by_m0*u_tau_rr + d_H_1_1_by_m0*u_tau_rl - d_Sinv_1_1_by_m0*x_v1*x_omega*c_P_0_0;
-  J[33] = -d_Sinv_1_1_by_J0*x_v1*x_omega*c_P_0_0 - c_P_1_2*x_v1*x_omega*d_Sinv_1_2_by_J0 + d_H_1_0_by_J0*u_tau_fr + d_H_1_0_by_J0*u_tau_fl + d_H_1_1_by_J0*u_tau_rl + d_H_1_1_by_J0*u_tau_rr;
-  J[34] = d_H_1_0_by_mw*u_tau_fr + d_H_1_0_by_mw*u_tau_fl + d_H_1_1_by_mw*u_tau_rl + d_H_1_1_by_mw*u_tau_rr - T(4)*x_v1*x_omega*c_Sinv_1_1 - c_P_1_2*x_v1*x_omega*d_Sinv_1_2_by_mw - x_v1*x_omega*c_P_0_0*d_Sinv_1_1_by_mw;
-  J[35] = d_H_1_0_by_Ja*u_tau_fr + d_H_1_0_by_Ja*u_tau_fl + d_H_1_1_by_Ja*u_tau_rl + d_H_1_1_by_Ja*u_tau_rr - c_P_1_2*x_v1*x_omega*d_Sinv_1_2_by_Ja - x_v1*x_omega*d_Sinv_1_1_by_Ja*c_P_0_0;
-  J[36] = d_H_1_1_by_Jd*u_tau_rl + d_H_1_1_by_Jd*u_tau_rr - x_v1*x_omega*d_Sinv_1_1_by_Jd*c_P_0_0 - c_P_1_2*x_v1*x_omega*d_Sinv_1_2_by_Jd + d_H_1_0_by_Jd*u_tau_fl + d_H_1_0_by_Jd*u_tau_fr;
-  J[37] = u_tau_fr*d_H_1_0_by_r + u_tau_fl*d_H_1_0_by_r - x_v1*x_omega*d_Sinv_1_1_by_r*c_P_0_0 - c_P_1_2*x_v1*x_omega*d_Sinv_1_2_by_r + d_H_1_1_by_r*u_tau_rl + d_H_1_1_by_r*u_tau_rr;
-  J[38] = -c_P_1_2*d_Sinv_1_2_by_L*x_v1*x_omega - d_Sinv_1_1_by_L*x_v1*x_omega*c_P_0_0 + d_H_1_0_by_L*u_tau_fl + d_H_1_0_by_L*u_tau_fr + d_H_1_1_by_L*u_tau_rl + d_H_1_1_by_L*u_tau_rr;
-  J[39] = u_tau_fr*d_H_1_0_by_cx - c_P_1_2*d_Sinv_1_2_by_cx*x_v1*x_omega + u_tau_fl*d_H_1_0_by_cx - p_m0*x_v1*x_omega*c_Sinv_1_2 - x_v1*x_omega*c_P_0_0*d_Sinv_1_1_by_cx + d_H_1_1_by_cx*u_tau_rl + d_H_1_1_by_cx*u_tau_rr;
-  J[40] = -d_Sinv_1_2_by_m0*x_v1*x_omega*c_P_0_0 - x_v1*x_omega*c_Sinv_1_2 + d_H_2_1_by_m0*u_tau_rl + d_H_2_1_by_m0*u_tau_rr + d_H_2_0_by_m0*u_tau_fr + d_H_2_0_by_m0*u_tau_fl - p_cx*c_Sinv_2_2*x_v1*x_omega - c_P_1_2*x_v1*x_omega*d_Sinv_2_2_by_m0;
-  J[41] = -x_v1*x_omega*d_Sinv_1_2_by_J0*c_P_0_0 + d_H_2_1_by_J0*u_tau_rr + d_H_2_1_by_J0*u_tau_rl + d_H_2_0_by_J0*u_tau_fl + d_H_2_0_by_J0*u_tau_fr - c_P_1_2*x_v1*x_omega*d_Sinv_2_2_by_J0;
-  J[42] = d_H_2_1_by_mw*u_tau_rl + d_H_2_1_by_mw*u_tau_rr - x_v1*x_omega*d_Sinv_1_2_by_mw*c_P_0_0 - T(4)*x_v1*x_omega*c_Sinv_1_2 + d_H_2_0_by_mw*u_tau_fl + d_H_2_0_by_mw*u_tau_fr - c_P_1_2*d_Sinv_2_2_by_mw*x_v1*x_omega;
-  J[43] = d_H_2_0_by_Ja*u_tau_fl + d_H_2_0_by_Ja*u_tau_fr + d_H_2_1_by_Ja*u_tau_rr + d_H_2_1_by_Ja*u_tau_rl - c_P_1_2*x_v1*x_omega*d_Sinv_2_2_by_Ja - x_v1*x_omega*c_P_0_0*d_Sinv_1_2_by_Ja;
-  J[44] = d_H_2_0_by_Jd*u_tau_fr + d_H_2_0_by_Jd*u_tau_fl - x_v1*x_omega*d_Sinv_1_2_by_Jd*c_P_0_0 - c_P_1_2*x_v1*x_omega*d_Sinv_2_2_by_Jd + d_H_2_1_by_Jd*u_tau_rl + d_H_2_1_by_Jd*u_tau_rr;
-  J[45] = -x_v1*x_omega*d_Sinv_1_2_by_r*c_P_0_0 + d_H_2_0_by_r*u_tau_fr + d_H_2_0_by_r*u_tau_fl - c_P_1_2*x_v1*x_omega*d_Sinv_2_2_by_r + d_H_2_1_by_r*u_tau_rr + d_H_2_1_by_r*u_tau_rl;
-  J[46] = -d_Sinv_1_2_by_L*x_v1*x_omega*c_P_0_0 + d_H_2_1_by_L*u_tau_rr + d_H_2_1_by_L*u_tau_rl - c_P_1_2*x_v1*x_omega*d_Sinv_2_2_by_L + d_H_2_0_by_L*u_tau_fl + d_H_2_0_by_L*u_tau_fr;
-  J[47] = -c_P_1_2*d_Sinv_2_2_by_cx*x_v1*x_omega - p_m0*c_Sinv_2_2*x_v1*x_omega + d_H_2_1_by_cx*u_tau_rr + d_H_2_1_by_cx*u_tau_rl + d_H_2_0_by_cx*u_tau_fr + d_H_2_0_by_cx*u_tau_fl - d_Sinv_1_2_by_cx*x_v1*x_omega*c_P_0_0;
+  J[24] = J_24;
+  J[25] = J_25;
+  J[26] = J_26;
+  J[27] = J_27;
+  J[28] = J_28;
+  J[29] = J_29;
+  J[30] = J_30;
+  J[31] = J_31;
+  J[32] = J_32;
+  J[33] = J_33;
+  J[34] = J_34;
+  J[35] = J_35;
+  J[36] = J_36;
+  J[37] = J_37;
+  J[38] = J_38;
+  J[39] = J_39;
+  J[40] = J_40;
+  J[41] = J_41;
+  J[42] = J_42;
+  J[43] = J_43;
+  J[44] = J_44;
+  J[45] = J_45;
+  J[46] = J_46;
+  J[47] = J_47;
 }
 
 // Wheel spin rates rate_<wheel> = B z from the rolling constraints.
@@ -649,10 +700,14 @@ void wheel_rates(const T* x, const T* c, T* rates) {
   const T t2 = c_B_0_2*x_omega;
   const T t3 = c_B_0_0*x_v2;
   const T t4 = c_B_0_1*x_v1;
-  rates[0] = t0 + t1 + t2;
-  rates[1] = t3 + t1 + t2;
-  rates[2] = t4 + t3 + t2;
-  rates[3] = t0 + t4 + t2;
+  const T rates_0 = t0 + t1 + t2;
+  const T rates_1 = t3 + t1 + t2;
+  const T rates_2 = t4 + t3 + t2;
+  const T rates_3 = t0 + t4 + t2;
+  rates[0] = rates_0;
+  rates[1] = rates_1;
+  rates[2] = rates_2;
+  rates[3] = rates_3;
 }
 
 // Constraint torques on the wheel spins, Borisov Eq. 2.2: lambda = L zdot - tau (N m).
@@ -688,10 +743,14 @@ void reactions(const T* x, const T* u, const T* c, T* lambda) {
   const T t2 = acc_v1*c_L_0_0;
   const T t3 = c_L_0_0*acc_v2;
   const T t4 = acc_v1*c_L_0_1;
-  lambda[0] = t0 + t1 - u_tau_fl + t2;
-  lambda[1] = t3 + t1 - u_tau_rl + t2;
-  lambda[2] = t3 + t1 - u_tau_rr + t4;
-  lambda[3] = t0 + t1 - u_tau_fr + t4;
+  const T lambda_0 = t0 + t1 - u_tau_fl + t2;
+  const T lambda_1 = t3 + t1 - u_tau_rl + t2;
+  const T lambda_2 = t3 + t1 - u_tau_rr + t4;
+  const T lambda_3 = t0 + t1 - u_tau_fr + t4;
+  lambda[0] = lambda_0;
+  lambda[1] = lambda_1;
+  lambda[2] = lambda_2;
+  lambda[3] = lambda_3;
 }
 
 // Kinetic energy of platform and wheels on the constraint, E[0] = z^T S z / 2 (J).
@@ -703,7 +762,8 @@ void energy(const T* x, const T* c, T* E) {
   const T c_S_0_0 = c[0];
   const T c_S_1_2 = c[1];
   const T c_S_2_2 = c[2];
-  E[0] = T(0.5)*(x_omega*x_omega)*c_S_2_2 + T(0.5)*c_S_0_0*(x_v1*x_v1) + x_v2*x_omega*c_S_1_2 + T(0.5)*c_S_0_0*(x_v2*x_v2);
+  const T E_0 = T(0.5)*(x_omega*x_omega)*c_S_2_2 + T(0.5)*c_S_0_0*(x_v1*x_v1) + x_v2*x_omega*c_S_1_2 + T(0.5)*c_S_0_0*(x_v2*x_v2);
+  E[0] = E_0;
 }
 
 // Axle torques that produce the body accelerations zdot = (v1dot, v2dot, omegadot) at state x; for more than three wheels the minimum-norm solution (sum tau_i^2 minimal).
@@ -731,10 +791,14 @@ void inverse_dynamics(const T* x, const T* zdot, const T* c, T* u) {
   const T t1 = c_Gpinv_0_2*c_S_2_2*a_omegadot;
   const T t2 = c_P_1_2*x_v1*x_omega*c_Gpinv_0_2;
   const T t3 = (x_omega*x_omega);
-  u[0] = t0 + x_v1*x_omega*c_Gpinv_0_1*c_P_0_0 + t1 + t2 + c_Gpinv_0_1*a_omegadot*c_S_1_2 - c_P_1_2*t3*c_Gpinv_0_0 + c_S_0_0*c_Gpinv_0_0*a_v1dot - x_v2*x_omega*c_Gpinv_0_0*c_P_0_0 + c_S_0_0*c_Gpinv_0_1*a_v2dot;
-  u[1] = a_omegadot*c_S_1_2*c_Gpinv_1_0 + c_P_1_2*x_v1*x_omega*c_Gpinv_1_2 + c_S_0_0*c_Gpinv_1_0*a_v1dot + c_S_0_0*a_v2dot*c_Gpinv_1_0 - x_v2*x_omega*c_Gpinv_1_0*c_P_0_0 + c_S_2_2*a_omegadot*c_Gpinv_1_2 + c_S_1_2*a_v2dot*c_Gpinv_1_2 - c_P_1_2*t3*c_Gpinv_1_0 + x_v1*x_omega*c_Gpinv_1_0*c_P_0_0;
-  u[2] = t0 + x_v1*x_omega*c_Gpinv_0_0*c_P_0_0 + t1 + t2 + c_S_0_0*c_Gpinv_0_0*a_v2dot - c_P_1_2*t3*c_Gpinv_0_1 + c_Gpinv_0_0*a_omegadot*c_S_1_2 + c_S_0_0*c_Gpinv_0_1*a_v1dot - x_v2*x_omega*c_Gpinv_0_1*c_P_0_0;
-  u[3] = x_v1*x_omega*c_Gpinv_3_0*c_P_0_0 + a_omegadot*c_S_1_2*c_Gpinv_3_0 + c_S_1_2*a_v2dot*c_Gpinv_3_2 + c_S_0_0*a_v2dot*c_Gpinv_3_0 + c_P_1_2*x_v1*x_omega*c_Gpinv_3_2 + c_S_0_0*a_v1dot*c_Gpinv_3_0 + c_S_2_2*a_omegadot*c_Gpinv_3_2 - c_P_1_2*t3*c_Gpinv_3_0 - x_v2*x_omega*c_Gpinv_3_0*c_P_0_0;
+  const T u_0 = (t0 + x_v1*x_omega*c_Gpinv_0_1*c_P_0_0) + (t1 + t2) + (c_Gpinv_0_1*a_omegadot*c_S_1_2 - c_P_1_2*t3*c_Gpinv_0_0) + (c_S_0_0*c_Gpinv_0_0*a_v1dot - x_v2*x_omega*c_Gpinv_0_0*c_P_0_0 + c_S_0_0*c_Gpinv_0_1*a_v2dot);
+  const T u_1 = (a_omegadot*c_S_1_2*c_Gpinv_1_0 + c_P_1_2*x_v1*x_omega*c_Gpinv_1_2) + (c_S_0_0*c_Gpinv_1_0*a_v1dot + c_S_0_0*a_v2dot*c_Gpinv_1_0) + (-x_v2*x_omega*c_Gpinv_1_0*c_P_0_0 + c_S_2_2*a_omegadot*c_Gpinv_1_2) + (c_S_1_2*a_v2dot*c_Gpinv_1_2 - c_P_1_2*t3*c_Gpinv_1_0 + x_v1*x_omega*c_Gpinv_1_0*c_P_0_0);
+  const T u_2 = (t0 + x_v1*x_omega*c_Gpinv_0_0*c_P_0_0) + (t1 + t2) + (c_S_0_0*c_Gpinv_0_0*a_v2dot - c_P_1_2*t3*c_Gpinv_0_1) + (c_Gpinv_0_0*a_omegadot*c_S_1_2 + c_S_0_0*c_Gpinv_0_1*a_v1dot - x_v2*x_omega*c_Gpinv_0_1*c_P_0_0);
+  const T u_3 = (x_v1*x_omega*c_Gpinv_3_0*c_P_0_0 + a_omegadot*c_S_1_2*c_Gpinv_3_0) + (c_S_1_2*a_v2dot*c_Gpinv_3_2 + c_S_0_0*a_v2dot*c_Gpinv_3_0) + (c_P_1_2*x_v1*x_omega*c_Gpinv_3_2 + c_S_0_0*a_v1dot*c_Gpinv_3_0) + (c_S_2_2*a_omegadot*c_Gpinv_3_2 - c_P_1_2*t3*c_Gpinv_3_0 - x_v2*x_omega*c_Gpinv_3_0*c_P_0_0);
+  u[0] = u_0;
+  u[1] = u_1;
+  u[2] = u_2;
+  u[3] = u_3;
 }
 
 // Inverse-dynamics regressor: residual = Y theta - bu = S zdot - X0(z) - G tau_axle(u, rates), zero exactly on the equations of motion; Y[a*ntheta + j] (row-major 3 x ntheta) = d residual_a / d theta_j, theta = p[theta_index[j]] (masses, inertias, friction); bu = the theta-free part (actuator torques through G). Geometry and actuator constants are read from p.
@@ -760,24 +824,37 @@ void regressor(const T* x, const T* zdot, const T* u, const T* p, T* Y, T* bu) {
   const T t3 = -T(0.5)*t1*t2*u_tau_rl;
   const T t4 = T(0.5)*t1*t2*u_tau_fr;
   const T t5 = (p_L*p_L);
-  Y[0] = -p_cx*(x_omega*x_omega) + a_v1dot - x_v2*x_omega;
+  const T Y_0 = -p_cx*(x_omega*x_omega) + a_v1dot - x_v2*x_omega;
+  const T Y_2 = T(4)*a_v1dot - T(4)*x_v2*x_omega;
+  const T Y_3 = T(2)*t0*a_v1dot;
+  const T bu_0 = t3 - T(0.5)*t1*t2*u_tau_fl + t4 + T(0.5)*t1*t2*u_tau_rr;
+  const T Y_5 = p_cx*a_omegadot + x_v1*x_omega + a_v2dot;
+  const T Y_7 = T(4)*a_v2dot + T(4)*x_v1*x_omega;
+  const T Y_8 = T(2)*t0*a_v2dot;
+  const T bu_1 = t3 - T(0.5)*t1*t2*u_tau_rr + T(0.5)*t1*t2*u_tau_fl + t4;
+  const T Y_10 = p_cx*x_v1*x_omega + (p_cx*p_cx)*a_omegadot + p_cx*a_v2dot;
+  const T Y_12 = T(4)*t5*a_omegadot;
+  const T Y_13 = T(4)*t0*t5*a_omegadot;
+  const T Y_14 = T(4)*a_omegadot;
+  const T bu_2 = t1*p_L*u_tau_rl + t1*p_L*u_tau_rr + t1*p_L*u_tau_fl + t1*p_L*u_tau_fr;
+  Y[0] = Y_0;
   Y[1] = T(0);
-  Y[2] = T(4)*a_v1dot - T(4)*x_v2*x_omega;
-  Y[3] = T(2)*t0*a_v1dot;
+  Y[2] = Y_2;
+  Y[3] = Y_3;
   Y[4] = T(0);
-  bu[0] = t3 - T(0.5)*t1*t2*u_tau_fl + t4 + T(0.5)*t1*t2*u_tau_rr;
-  Y[5] = p_cx*a_omegadot + x_v1*x_omega + a_v2dot;
+  bu[0] = bu_0;
+  Y[5] = Y_5;
   Y[6] = T(0);
-  Y[7] = T(4)*a_v2dot + T(4)*x_v1*x_omega;
-  Y[8] = T(2)*t0*a_v2dot;
+  Y[7] = Y_7;
+  Y[8] = Y_8;
   Y[9] = T(0);
-  bu[1] = t3 - T(0.5)*t1*t2*u_tau_rr + T(0.5)*t1*t2*u_tau_fl + t4;
-  Y[10] = p_cx*x_v1*x_omega + (p_cx*p_cx)*a_omegadot + p_cx*a_v2dot;
+  bu[1] = bu_1;
+  Y[10] = Y_10;
   Y[11] = a_omegadot;
-  Y[12] = T(4)*t5*a_omegadot;
-  Y[13] = T(4)*t0*t5*a_omegadot;
-  Y[14] = T(4)*a_omegadot;
-  bu[2] = t1*p_L*u_tau_rl + t1*p_L*u_tau_rr + t1*p_L*u_tau_fl + t1*p_L*u_tau_fr;
+  Y[12] = Y_12;
+  Y[13] = Y_13;
+  Y[14] = Y_14;
+  bu[2] = bu_2;
 }
 
 // Base parameters beta[k] (formulas in base_formulas): Y theta = Y[:, base_columns] beta for every state, so beta is what the data can determine.
@@ -788,8 +865,9 @@ void base_parameters(const T* p, T* beta) {
   const T p_mw = p[2];
   const T p_Ja = p[3];
   const T p_Jd = p[4];
+  const T beta_1 = p_J0 + T(4)*p_Jd;
   beta[0] = p_m0;
-  beta[1] = p_J0 + T(4)*p_Jd;
+  beta[1] = beta_1;
   beta[2] = p_mw;
   beta[3] = p_Ja;
 }
@@ -835,12 +913,16 @@ void contact_forces(const T* x, const T* u, const T* c, T* F) {
   const T lambda_fr = t0 + t1 - u_tau_fr + t4;
   const T t5 = c_Fmap_0_0*lambda_rl;
   const T t6 = c_Fmap_0_1*lambda_fr;
-  F[0] = c_Fmap_0_0*lambda_fl;
-  F[1] = c_Fmap_0_1*lambda_fl;
+  const T F_0 = c_Fmap_0_0*lambda_fl;
+  const T F_1 = c_Fmap_0_1*lambda_fl;
+  const T F_4 = c_Fmap_0_1*lambda_rr;
+  const T F_5 = c_Fmap_0_0*lambda_rr;
+  F[0] = F_0;
+  F[1] = F_1;
   F[2] = t5;
   F[3] = t5;
-  F[4] = c_Fmap_0_1*lambda_rr;
-  F[5] = c_Fmap_0_0*lambda_rr;
+  F[4] = F_4;
+  F[5] = F_5;
   F[6] = t6;
   F[7] = t6;
 }
@@ -902,17 +984,21 @@ void normal_loads(const T* x, const T* u, const T* c, T* N) {
   const T t9 = T(19.620000000000001)*c_Nbody_1_0*c_Nbody_2_1;
   const T t10 = -T(2)*acc_omega*c_Nspin_0_2*c_Nspin_0_0*c_B_0_2;
   const T t11 = T(2)*c_Nbody_1_3*c_Nbody_1_0*t0*c_Nbody_2_1;
-  const T load_moment_x = c_Nspin_0_1*c_Nspin_0_0*rate_rl*x_omega - T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*acc_v1 - c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*acc_v2 - T(4)*c_Nbody_1_3*c_Nbody_1_0*acc_v1 + T(9.8100000000000005)*c_Nbody_0_1*c_Nbody_0_0 + T(2)*acc_omega*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1 + t6 + c_Nspin_0_1*c_Nspin_0_0*x_omega*rate_rr - T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*acc_v1 + T(2)*acc_omega*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_2_1 - c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*acc_v2 - c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*acc_v2 + t7 + c_Nspin_0_2*c_Nspin_0_0*rate_fl*x_omega + t8 - c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*acc_v2 + T(4)*c_Nbody_1_3*c_Nbody_1_0*x_v2*x_omega + t9 + t10 + t11 + c_Nspin_0_2*c_Nspin_0_0*x_omega*rate_fr;
-  const T load_moment_y = -c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*acc_v1 - c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*acc_v1 - T(4)*c_Nbody_1_3*c_Nbody_1_0*x_v1*x_omega - c_Nspin_0_1*c_Nspin_0_0*rate_fl*x_omega + t6 - c_Nspin_0_2*c_Nspin_0_0*x_omega*rate_fr - c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*acc_v1 - T(4)*c_Nbody_1_3*c_Nbody_1_0*acc_v2 - T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*acc_v2 - c_Nspin_0_2*c_Nspin_0_0*x_omega*rate_rr - T(2)*acc_omega*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1 + t7 - c_Nspin_0_1*c_Nspin_0_0*rate_rl*x_omega + t8 - T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*acc_v2 - c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*acc_v1 + t9 + t10 - T(2)*acc_omega*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_2_1 + t11;
+  const T load_moment_x = (c_Nspin_0_1*c_Nspin_0_0*rate_rl*x_omega - T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*acc_v1 - c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*acc_v2 - T(4)*c_Nbody_1_3*c_Nbody_1_0*acc_v1 + T(9.8100000000000005)*c_Nbody_0_1*c_Nbody_0_0) + (T(2)*acc_omega*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1 + t6 + c_Nspin_0_1*c_Nspin_0_0*x_omega*rate_rr - T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*acc_v1 + T(2)*acc_omega*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_2_1) + (-c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*acc_v2 - c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*acc_v2 + t7 + c_Nspin_0_2*c_Nspin_0_0*rate_fl*x_omega + t8) + (-c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*acc_v2 + T(4)*c_Nbody_1_3*c_Nbody_1_0*x_v2*x_omega + t9 + t10 + t11 + c_Nspin_0_2*c_Nspin_0_0*x_omega*rate_fr);
+  const T load_moment_y = (-c_Nspin_0_1*c_Nspin_0_0*c_B_0_1*acc_v1 - c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*acc_v1 - T(4)*c_Nbody_1_3*c_Nbody_1_0*x_v1*x_omega - c_Nspin_0_1*c_Nspin_0_0*rate_fl*x_omega + t6) + (-c_Nspin_0_2*c_Nspin_0_0*x_omega*rate_fr - c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*acc_v1 - T(4)*c_Nbody_1_3*c_Nbody_1_0*acc_v2 - T(2)*c_Nspin_0_1*c_Nspin_0_0*c_B_0_0*acc_v2 - c_Nspin_0_2*c_Nspin_0_0*x_omega*rate_rr) + (-T(2)*acc_omega*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1 + t7 - c_Nspin_0_1*c_Nspin_0_0*rate_rl*x_omega + t8 - T(2)*c_Nspin_0_2*c_Nspin_0_0*c_B_0_1*acc_v2) + (-c_Nspin_0_2*c_Nspin_0_0*c_B_0_0*acc_v1 + t9 + t10 - T(2)*acc_omega*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_2_1 + t11);
   const T t12 = load_moment_x*c_Nmap_0_1;
   const T t13 = c_Nmap_0_0*load_sum;
   const T t14 = c_Nmap_0_1*load_moment_y;
   const T t15 = load_moment_x*c_Nmap_1_1;
   const T t16 = c_Nmap_1_1*load_moment_y;
-  N[0] = t12 + t13 + t14;
-  N[1] = t13 + t15 + t14;
-  N[2] = t13 + t15 + t16;
-  N[3] = t12 + t13 + t16;
+  const T N_0 = t12 + t13 + t14;
+  const T N_1 = t13 + t15 + t14;
+  const T N_2 = t13 + t15 + t16;
+  const T N_3 = t12 + t13 + t16;
+  N[0] = N_0;
+  N[1] = N_1;
+  N[2] = N_2;
+  N[3] = N_3;
 }
 
 // Friction coefficient mu of each wheel's contact (0 where the spec gives none: see mu_given).
