@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <string>
@@ -65,15 +66,20 @@ double now_s() {
 }
 
 // The timed loop: cycle through the input sets, consume two outputs so the calls are not dead; the function
-// is behind a pointer into another TU.
+// is behind a pointer into another TU. The output buffer starts on a 64-byte boundary for every function: where
+// the heap puts a small vector decides whether a function's vector stores straddle a cache line or a page, and
+// that lottery had moved one function by 60% (ring4's rhs, its 6 outputs at page offset 0xff0: a 32-byte store
+// across the page boundary, 24 ns instead of 15; the floor, stored as scalars, did not notice).
 double ns_per_call(Fn f, const double* X, const double* U, int nu, const double* P, int nout, long evals,
                    double& sink) {
-  std::vector<double> out(nout, 0.0);
+  std::vector<double> storage(static_cast<size_t>(nout) + 8, 0.0);
+  double* out = storage.data();
+  while (reinterpret_cast<std::uintptr_t>(out) % 64 != 0) ++out;  // doubles are 8-aligned: at most 7 steps
   double acc = 0.0;
   const double t0 = now_s();
   for (long k = 0; k < evals; ++k) {
     const long j = k & (kSets - 1);
-    f(X + 6 * j, U + nu * j, P, out.data());
+    f(X + 6 * j, U + nu * j, P, out);
     acc += out[0] + out[nout / 2];
   }
   const double t1 = now_s();
