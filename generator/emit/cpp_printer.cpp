@@ -124,11 +124,15 @@ class Printer {
       }
       return s;
     }
-    for (size_t i = begin; i < end; ++i) {
-      auto [neg, text] = term(terms[i]);
-      if (i == begin) s = neg ? "-" + text : text;
-      else s += (neg ? " - " : " + ") + text, ++ops_;
-    }
+    std::vector<std::pair<bool, std::string>> parts;
+    for (size_t i = begin; i < end; ++i) parts.push_back(term(terms[i]));
+    // A positive term first where there is one: "b - a", not "-a + b", which costs a negation.
+    size_t first = 0;
+    while (first < parts.size() && parts[first].first) ++first;
+    if (first == parts.size()) first = 0;
+    s = (parts[first].first ? "-" : "") + parts[first].second;
+    for (size_t i = 0; i < parts.size(); ++i)
+      if (i != first) s += (parts[i].first ? " - " : " + ") + parts[i].second, ++ops_;
     return s;
   }
 
