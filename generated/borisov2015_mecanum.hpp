@@ -144,7 +144,7 @@ void prepare(const T* p, T* c) {
   const T c_GGtinv_det = c_GGt_0_0*c_GGt_2_2*c_GGt_1_1 - c_GGt_2_2*t7 - c_GGt_0_0*t8 - t9*c_GGt_1_1 + T(2)*c_GGt_0_2*c_GGt_0_1*c_GGt_1_2;
   const T t10 = T(1)/c_GGtinv_det;
   const T c_GGtinv_0_0 = t10*c_GGt_2_2*c_GGt_1_1 - t10*t8;
-  const T c_GGtinv_0_1 = -t10*c_GGt_2_2*c_GGt_0_1 + c_GGt_0_2*t10*c_GGt_1_2;
+  const T c_GGtinv_0_1 = c_GGt_0_2*t10*c_GGt_1_2 - t10*c_GGt_2_2*c_GGt_0_1;
   const T c_GGtinv_0_2 = t10*c_GGt_0_1*c_GGt_1_2 - c_GGt_0_2*t10*c_GGt_1_1;
   const T c_GGtinv_1_1 = c_GGt_0_0*t10*c_GGt_2_2 - t10*t9;
   const T c_GGtinv_1_2 = c_GGt_0_2*t10*c_GGt_0_1 - c_GGt_0_0*t10*c_GGt_1_2;
@@ -509,15 +509,15 @@ void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) {
   const T t13 = u_tau_w4*d_H_0_1_by_a;
   const T t14 = u_tau_w2*d_H_0_1_by_a;
   const T t15 = x_v2*x_omega*d_Sinv_0_0_by_a*c_P_0_0 + t13 + u_tau_w1*d_H_0_0_by_a + u_tau_w3*d_H_0_0_by_a + t14;
-  const T t16 = -x_v1*x_omega*d_Sinv_0_0_by_a*c_P_0_0 + t13 + u_tau_w1*d_H_0_1_by_a + u_tau_w3*d_H_0_1_by_a + t14;
+  const T t16 = t13 - x_v1*x_omega*d_Sinv_0_0_by_a*c_P_0_0 + u_tau_w1*d_H_0_1_by_a + u_tau_w3*d_H_0_1_by_a + t14;
   const T t17 = d_H_2_0_by_a*u_tau_w1 + d_H_2_0_by_a*u_tau_w4 + d_H_2_1_by_a*u_tau_w3 + d_H_2_1_by_a*u_tau_w2;
   const T J_24 = t5 + t6 + d_H_0_0_by_m*u_tau_w1 + d_H_0_0_by_m*u_tau_w3 + x_v2*x_omega*c_Sinv_0_0 + x_v2*x_omega*d_Sinv_0_0_by_m*c_P_0_0;
   const T J_25 = d_H_0_0_by_I_O*u_tau_w3 + d_H_0_0_by_I_O*u_tau_w1 + d_Sinv_0_0_by_I_O*x_v2*x_omega*c_P_0_0 + t7 + t8;
   const T J_26 = x_v2*x_omega*d_Sinv_0_0_by_Iw*c_P_0_0 + u_tau_w3*d_H_0_0_by_Iw + t9 + t10 + u_tau_w1*d_H_0_0_by_Iw;
   const T J_27 = d_Sinv_0_0_by_h*x_v2*x_omega*c_P_0_0 + t11 + t12 + d_H_0_0_by_h*u_tau_w1 + d_H_0_0_by_h*u_tau_w3;
-  const T J_32 = -x_v1*x_omega*d_Sinv_0_0_by_m*c_P_0_0 + d_H_0_1_by_m*u_tau_w1 + t5 + d_H_0_1_by_m*u_tau_w3 + t6 - x_v1*x_omega*c_Sinv_0_0;
-  const T J_33 = -d_Sinv_0_0_by_I_O*x_v1*x_omega*c_P_0_0 + d_H_0_1_by_I_O*u_tau_w1 + t7 + t8 + d_H_0_1_by_I_O*u_tau_w3;
-  const T J_34 = -x_v1*x_omega*d_Sinv_0_0_by_Iw*c_P_0_0 + t9 + u_tau_w3*d_H_0_1_by_Iw + t10 + u_tau_w1*d_H_0_1_by_Iw;
+  const T J_32 = d_H_0_1_by_m*u_tau_w1 - x_v1*x_omega*d_Sinv_0_0_by_m*c_P_0_0 + t5 + d_H_0_1_by_m*u_tau_w3 + t6 - x_v1*x_omega*c_Sinv_0_0;
+  const T J_33 = d_H_0_1_by_I_O*u_tau_w1 - d_Sinv_0_0_by_I_O*x_v1*x_omega*c_P_0_0 + t7 + t8 + d_H_0_1_by_I_O*u_tau_w3;
+  const T J_34 = t9 - x_v1*x_omega*d_Sinv_0_0_by_Iw*c_P_0_0 + u_tau_w3*d_H_0_1_by_Iw + t10 + u_tau_w1*d_H_0_1_by_Iw;
   const T J_35 = d_H_0_1_by_h*u_tau_w3 + t11 + t12 + d_H_0_1_by_h*u_tau_w1 - d_Sinv_0_0_by_h*x_v1*x_omega*c_P_0_0;
   const T J_40 = d_H_2_0_by_m*u_tau_w1 + d_H_2_0_by_m*u_tau_w4 + d_H_2_1_by_m*u_tau_w3 + d_H_2_1_by_m*u_tau_w2;
   const T J_41 = d_H_2_1_by_I_O*u_tau_w2 + d_H_2_1_by_I_O*u_tau_w3 + d_H_2_0_by_I_O*u_tau_w4 + d_H_2_0_by_I_O*u_tau_w1;
@@ -621,7 +621,7 @@ void reactions(const T* x, const T* u, const T* c, T* lambda) {
   const T t0 = c_H_0_1*u_tau_w4;
   const T t1 = c_H_0_1*u_tau_w2;
   const T acc_v1 = x_v2*x_omega*c_Sinv_0_0*c_P_0_0 + c_H_0_0*u_tau_w3 + c_H_0_0*u_tau_w1 + t0 + t1;
-  const T acc_v2 = -x_v1*x_omega*c_Sinv_0_0*c_P_0_0 + t0 + c_H_0_1*u_tau_w1 + c_H_0_1*u_tau_w3 + t1;
+  const T acc_v2 = t0 - x_v1*x_omega*c_Sinv_0_0*c_P_0_0 + c_H_0_1*u_tau_w1 + c_H_0_1*u_tau_w3 + t1;
   const T acc_omega = c_H_2_1*u_tau_w2 + c_H_2_1*u_tau_w3 + c_H_2_0*u_tau_w1 + c_H_2_0*u_tau_w4;
   const T t2 = acc_v1*c_L_0_0;
   const T t3 = c_L_0_1*acc_v2;
@@ -711,7 +711,7 @@ void regressor(const T* x, const T* zdot, const T* u, const T* p, T* Y, T* bu) {
   const T Y_5 = T(4)*t0*a_v2dot;
   const T bu_1 = t2 + t3 + t1*u_tau_w3 + t1*u_tau_w1;
   const T Y_8 = T(4)*t0*(p_b*p_b)*a_omegadot + T(4)*t0*(p_a*p_a)*a_omegadot + T(8)*t0*p_a*p_b*a_omegadot;
-  const T bu_2 = -t1*p_b*u_tau_w2 - t1*p_b*u_tau_w3 - t1*p_a*u_tau_w3 - t1*p_a*u_tau_w2 + t1*p_b*u_tau_w4 + t1*p_b*u_tau_w1 + t1*p_a*u_tau_w4 + t1*p_a*u_tau_w1;
+  const T bu_2 = t1*p_b*u_tau_w4 - t1*p_b*u_tau_w2 - t1*p_b*u_tau_w3 - t1*p_a*u_tau_w3 - t1*p_a*u_tau_w2 + t1*p_b*u_tau_w1 + t1*p_a*u_tau_w4 + t1*p_a*u_tau_w1;
   Y[0] = Y_0;
   Y[1] = T(0);
   Y[2] = Y_2;
@@ -762,7 +762,7 @@ void contact_forces(const T* x, const T* u, const T* c, T* F) {
   const T t0 = c_H_0_1*u_tau_w4;
   const T t1 = c_H_0_1*u_tau_w2;
   const T acc_v1 = x_v2*x_omega*c_Sinv_0_0*c_P_0_0 + c_H_0_0*u_tau_w3 + c_H_0_0*u_tau_w1 + t0 + t1;
-  const T acc_v2 = -x_v1*x_omega*c_Sinv_0_0*c_P_0_0 + t0 + c_H_0_1*u_tau_w1 + c_H_0_1*u_tau_w3 + t1;
+  const T acc_v2 = t0 - x_v1*x_omega*c_Sinv_0_0*c_P_0_0 + c_H_0_1*u_tau_w1 + c_H_0_1*u_tau_w3 + t1;
   const T acc_omega = c_H_2_1*u_tau_w2 + c_H_2_1*u_tau_w3 + c_H_2_0*u_tau_w1 + c_H_2_0*u_tau_w4;
   const T t2 = acc_v1*c_L_0_0;
   const T t3 = c_L_0_1*acc_v2;
@@ -820,7 +820,7 @@ void normal_loads(const T* x, const T* u, const T* c, T* N) {
   const T t0 = c_H_0_1*u_tau_w4;
   const T t1 = c_H_0_1*u_tau_w2;
   const T acc_v1 = x_v2*x_omega*c_Sinv_0_0*c_P_0_0 + c_H_0_0*u_tau_w3 + c_H_0_0*u_tau_w1 + t0 + t1;
-  const T acc_v2 = -x_v1*x_omega*c_Sinv_0_0*c_P_0_0 + t0 + c_H_0_1*u_tau_w1 + c_H_0_1*u_tau_w3 + t1;
+  const T acc_v2 = t0 - x_v1*x_omega*c_Sinv_0_0*c_P_0_0 + c_H_0_1*u_tau_w1 + c_H_0_1*u_tau_w3 + t1;
   const T acc_omega = c_H_2_1*u_tau_w2 + c_H_2_1*u_tau_w3 + c_H_2_0*u_tau_w1 + c_H_2_0*u_tau_w4;
   const T t2 = c_B_0_1*x_v2;
   const T t3 = c_B_0_0*x_v1;

@@ -152,11 +152,11 @@ void prepare(const T* p, T* c) {
   const T t6 = (c_GGt_0_2*c_GGt_0_2);
   const T t7 = (c_GGt_1_2*c_GGt_1_2);
   const T t8 = (c_GGt_0_1*c_GGt_0_1);
-  const T c_GGtinv_det = -t6*c_GGt_1_1 + T(2)*c_GGt_0_1*c_GGt_1_2*c_GGt_0_2 - c_GGt_0_0*t7 + c_GGt_2_2*c_GGt_1_1*c_GGt_0_0 - c_GGt_2_2*t8;
+  const T c_GGtinv_det = T(2)*c_GGt_0_1*c_GGt_1_2*c_GGt_0_2 - t6*c_GGt_1_1 - c_GGt_0_0*t7 + c_GGt_2_2*c_GGt_1_1*c_GGt_0_0 - c_GGt_2_2*t8;
   const T t9 = T(1)/c_GGtinv_det;
-  const T c_GGtinv_0_0 = -t7*t9 + c_GGt_2_2*c_GGt_1_1*t9;
+  const T c_GGtinv_0_0 = c_GGt_2_2*c_GGt_1_1*t9 - t7*t9;
   const T c_GGtinv_0_1 = c_GGt_1_2*c_GGt_0_2*t9 - c_GGt_0_1*c_GGt_2_2*t9;
-  const T c_GGtinv_0_2 = -c_GGt_0_2*c_GGt_1_1*t9 + c_GGt_0_1*c_GGt_1_2*t9;
+  const T c_GGtinv_0_2 = c_GGt_0_1*c_GGt_1_2*t9 - c_GGt_0_2*c_GGt_1_1*t9;
   const T c_GGtinv_1_1 = c_GGt_2_2*c_GGt_0_0*t9 - t6*t9;
   const T c_GGtinv_1_2 = c_GGt_0_1*c_GGt_0_2*t9 - c_GGt_1_2*c_GGt_0_0*t9;
   const T c_GGtinv_2_2 = c_GGt_1_1*c_GGt_0_0*t9 - t8*t9;
@@ -801,7 +801,7 @@ void inverse_dynamics(const T* x, const T* zdot, const T* c, T* u) {
   const T u_1 = c_S_0_0*c_Gpinv_1_0*a_v1dot + c_S_0_0*a_v2dot*c_Gpinv_1_1 - x_v2*x_omega*c_Gpinv_1_0*c_P_0_0 + c_S_2_2*a_omegadot*c_Gpinv_1_2 + x_v1*x_omega*c_Gpinv_1_1*c_P_0_0;
   const T u_2 = c_Gpinv_2_2*c_S_2_2*a_omegadot + c_S_0_0*c_Gpinv_2_1*a_v2dot + c_Gpinv_2_1*x_v1*x_omega*c_P_0_0 + c_S_0_0*c_Gpinv_2_0*a_v1dot - c_Gpinv_2_0*x_v2*x_omega*c_P_0_0;
   const T u_3 = x_v1*x_omega*c_Gpinv_3_1*c_P_0_0 + c_S_0_0*a_v2dot*c_Gpinv_3_1 + c_S_0_0*a_v1dot*c_Gpinv_3_0 + c_S_2_2*a_omegadot*c_Gpinv_3_2 - x_v2*x_omega*c_Gpinv_3_0*c_P_0_0;
-  const T u_4 = -x_v2*x_omega*c_P_0_0*c_Gpinv_4_0 + c_S_0_0*a_v2dot*c_Gpinv_4_1 + c_S_2_2*a_omegadot*c_Gpinv_4_2 + c_S_0_0*a_v1dot*c_Gpinv_4_0 + x_v1*x_omega*c_P_0_0*c_Gpinv_4_1;
+  const T u_4 = c_S_0_0*a_v2dot*c_Gpinv_4_1 - x_v2*x_omega*c_P_0_0*c_Gpinv_4_0 + c_S_2_2*a_omegadot*c_Gpinv_4_2 + c_S_0_0*a_v1dot*c_Gpinv_4_0 + x_v1*x_omega*c_P_0_0*c_Gpinv_4_1;
   const T u_5 = c_Gpinv_5_1*x_v1*x_omega*c_P_0_0 + c_S_0_0*c_Gpinv_5_1*a_v2dot - c_Gpinv_5_0*x_v2*x_omega*c_P_0_0 + c_S_0_0*c_Gpinv_5_0*a_v1dot + c_Gpinv_5_2*c_S_2_2*a_omegadot;
   u[0] = u_0;
   u[1] = u_1;
@@ -836,7 +836,7 @@ void regressor(const T* x, const T* zdot, const T* u, const T* p, T* Y, T* bu) {
   const T Y_0 = a_v1dot - x_v2*x_omega;
   const T Y_2 = T(6)*a_v1dot - T(6)*x_v2*x_omega;
   const T Y_3 = T(3)*t0*a_v1dot;
-  const T bu_0 = -T(0.5)*t1*t2*u_tau_w3 - T(0.5)*t1*t2*u_tau_w2 + T(0.5)*t1*t2*u_tau_w5 + T(0.5)*t1*t2*u_tau_w6;
+  const T bu_0 = T(0.5)*t1*t2*u_tau_w5 - T(0.5)*t1*t2*u_tau_w3 - T(0.5)*t1*t2*u_tau_w2 + T(0.5)*t1*t2*u_tau_w6;
   const T Y_5 = x_v1*x_omega + a_v2dot;
   const T Y_7 = T(6)*a_v2dot + T(6)*x_v1*x_omega;
   const T Y_8 = T(3)*t0*a_v2dot;
@@ -1016,8 +1016,8 @@ void normal_loads(const T* x, const T* u, const T* c, T* N) {
   const T rate_w6 = t0 + t4 + t2;
   const T load_sum = T(9.8100000000000005)*c_Nbody_0_0 + T(58.859999999999999)*c_Nbody_1_0;
   const T t5 = (x_omega*x_omega);
-  const T load_moment_x = (-c_Nspin_0_0*c_B_1_1*acc_v2*c_Nspin_4_1 + c_Nspin_0_0*rate_w1*x_omega - c_Nspin_0_0*c_B_1_1*c_Nspin_1_1*acc_v2 + T(19.620000000000001)*c_Nbody_1_0*c_Nbody_3_1 + T(0.5)*c_Nspin_0_0*x_omega*rate_w2 - c_Nspin_0_0*rate_w4*x_omega) + (c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*t5 + T(2)*c_Nbody_1_3*c_Nbody_1_0*acc_omega*c_Nbody_5_2 - T(2)*c_Nspin_0_0*c_B_4_0*acc_v1*c_Nspin_4_1 - T(2)*c_Nspin_0_0*c_B_0_2*acc_omega*c_Nspin_1_1 + T(0.5)*c_Nspin_0_0*x_omega*rate_w6 - T(0.5)*c_Nspin_0_0*rate_w3*x_omega + T(2)*c_Nbody_1_3*c_Nbody_1_0*t5*c_Nbody_3_1) + (-c_Nspin_0_0*c_B_2_1*c_Nspin_1_1*acc_v2 - c_Nspin_0_0*c_B_2_1*acc_v2*c_Nspin_4_1 - T(0.5)*c_Nspin_0_0*x_omega*rate_w5 + T(6)*c_Nbody_1_3*c_Nbody_1_0*x_v2*x_omega - T(2)*c_Nspin_0_0*c_B_1_0*acc_v1*c_Nspin_1_1 - T(6)*c_Nbody_1_3*c_Nbody_1_0*acc_v1) + (T(2)*c_Nbody_1_3*c_Nbody_1_0*acc_omega*c_Nbody_2_2 + T(19.620000000000001)*c_Nbody_1_0*c_Nbody_2_1 - T(2)*c_Nspin_0_0*c_B_0_2*acc_omega*c_Nspin_4_1 + T(9.8100000000000005)*c_Nbody_1_0*c_Nbody_4_1 + T(9.8100000000000005)*c_Nbody_1_0*c_Nbody_1_1 + c_Nbody_1_3*c_Nbody_1_0*c_Nbody_4_1*t5 + T(2)*c_Nbody_1_3*c_Nbody_1_0*t5*c_Nbody_2_1);
-  const T load_moment_y = (-T(6)*c_Nbody_1_3*c_Nbody_1_0*x_v1*x_omega + c_Nspin_0_0*c_B_3_1*acc_v2 - c_Nspin_0_0*x_omega*rate_w6*c_Nspin_4_1 - c_Nspin_0_0*x_omega*c_Nspin_1_1*rate_w2) + (-c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*acc_omega - c_Nspin_0_0*rate_w3*x_omega*c_Nspin_1_1 - T(2)*c_Nbody_1_3*c_Nbody_1_0*acc_omega*c_Nbody_2_1 + T(2)*c_Nbody_1_3*c_Nbody_1_0*t5*c_Nbody_5_2 - T(6)*c_Nbody_1_3*c_Nbody_1_0*acc_v2) + (c_Nspin_0_0*c_B_2_1*acc_v2 - T(2)*c_Nbody_1_3*c_Nbody_1_0*acc_omega*c_Nbody_3_1 - c_Nspin_0_0*c_B_0_1*acc_v2 - c_Nspin_0_0*x_omega*rate_w5*c_Nspin_4_1) + (T(19.620000000000001)*c_Nbody_1_0*c_Nbody_2_2 - c_Nspin_0_0*c_B_1_1*acc_v2 + T(19.620000000000001)*c_Nbody_1_0*c_Nbody_5_2 - c_Nbody_1_3*c_Nbody_1_0*c_Nbody_4_1*acc_omega + T(2)*c_Nbody_1_3*c_Nbody_1_0*t5*c_Nbody_2_2);
+  const T load_moment_x = (c_Nspin_0_0*rate_w1*x_omega - c_Nspin_0_0*c_B_1_1*acc_v2*c_Nspin_4_1 - c_Nspin_0_0*c_B_1_1*c_Nspin_1_1*acc_v2 + T(19.620000000000001)*c_Nbody_1_0*c_Nbody_3_1 + T(0.5)*c_Nspin_0_0*x_omega*rate_w2 - c_Nspin_0_0*rate_w4*x_omega) + (c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*t5 + T(2)*c_Nbody_1_3*c_Nbody_1_0*acc_omega*c_Nbody_5_2 - T(2)*c_Nspin_0_0*c_B_4_0*acc_v1*c_Nspin_4_1 - T(2)*c_Nspin_0_0*c_B_0_2*acc_omega*c_Nspin_1_1 + T(0.5)*c_Nspin_0_0*x_omega*rate_w6 - T(0.5)*c_Nspin_0_0*rate_w3*x_omega + T(2)*c_Nbody_1_3*c_Nbody_1_0*t5*c_Nbody_3_1) + (T(6)*c_Nbody_1_3*c_Nbody_1_0*x_v2*x_omega - c_Nspin_0_0*c_B_2_1*c_Nspin_1_1*acc_v2 - c_Nspin_0_0*c_B_2_1*acc_v2*c_Nspin_4_1 - T(0.5)*c_Nspin_0_0*x_omega*rate_w5 - T(2)*c_Nspin_0_0*c_B_1_0*acc_v1*c_Nspin_1_1 - T(6)*c_Nbody_1_3*c_Nbody_1_0*acc_v1) + (T(2)*c_Nbody_1_3*c_Nbody_1_0*acc_omega*c_Nbody_2_2 + T(19.620000000000001)*c_Nbody_1_0*c_Nbody_2_1 - T(2)*c_Nspin_0_0*c_B_0_2*acc_omega*c_Nspin_4_1 + T(9.8100000000000005)*c_Nbody_1_0*c_Nbody_4_1 + T(9.8100000000000005)*c_Nbody_1_0*c_Nbody_1_1 + c_Nbody_1_3*c_Nbody_1_0*c_Nbody_4_1*t5 + T(2)*c_Nbody_1_3*c_Nbody_1_0*t5*c_Nbody_2_1);
+  const T load_moment_y = (c_Nspin_0_0*c_B_3_1*acc_v2 - T(6)*c_Nbody_1_3*c_Nbody_1_0*x_v1*x_omega - c_Nspin_0_0*x_omega*rate_w6*c_Nspin_4_1 - c_Nspin_0_0*x_omega*c_Nspin_1_1*rate_w2) + (T(2)*c_Nbody_1_3*c_Nbody_1_0*t5*c_Nbody_5_2 - c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*acc_omega - c_Nspin_0_0*rate_w3*x_omega*c_Nspin_1_1 - T(2)*c_Nbody_1_3*c_Nbody_1_0*acc_omega*c_Nbody_2_1 - T(6)*c_Nbody_1_3*c_Nbody_1_0*acc_v2) + (c_Nspin_0_0*c_B_2_1*acc_v2 - T(2)*c_Nbody_1_3*c_Nbody_1_0*acc_omega*c_Nbody_3_1 - c_Nspin_0_0*c_B_0_1*acc_v2 - c_Nspin_0_0*x_omega*rate_w5*c_Nspin_4_1) + (T(19.620000000000001)*c_Nbody_1_0*c_Nbody_2_2 - c_Nspin_0_0*c_B_1_1*acc_v2 + T(19.620000000000001)*c_Nbody_1_0*c_Nbody_5_2 - c_Nbody_1_3*c_Nbody_1_0*c_Nbody_4_1*acc_omega + T(2)*c_Nbody_1_3*c_Nbody_1_0*t5*c_Nbody_2_2);
   const T t6 = c_Nmap_0_0*load_sum;
   const T t7 = load_moment_x*c_Nmap_1_1;
   const T t8 = c_Nmap_1_2*load_moment_y;

@@ -143,12 +143,12 @@ void prepare(const T* p, T* c) {
   const T t6 = (c_GGt_1_2*c_GGt_1_2);
   const T t7 = (c_GGt_0_2*c_GGt_0_2);
   const T t8 = (c_GGt_0_1*c_GGt_0_1);
-  const T c_GGtinv_det = -c_GGt_0_0*t6 + T(2)*c_GGt_0_1*c_GGt_0_2*c_GGt_1_2 - t7*c_GGt_1_1 + c_GGt_0_0*c_GGt_2_2*c_GGt_1_1 - c_GGt_2_2*t8;
+  const T c_GGtinv_det = T(2)*c_GGt_0_1*c_GGt_0_2*c_GGt_1_2 - c_GGt_0_0*t6 - t7*c_GGt_1_1 + c_GGt_0_0*c_GGt_2_2*c_GGt_1_1 - c_GGt_2_2*t8;
   const T t9 = T(1)/c_GGtinv_det;
   const T c_GGtinv_0_0 = c_GGt_2_2*c_GGt_1_1*t9 - t6*t9;
   const T c_GGtinv_0_1 = c_GGt_0_2*c_GGt_1_2*t9 - c_GGt_0_1*c_GGt_2_2*t9;
-  const T c_GGtinv_0_2 = -c_GGt_0_2*c_GGt_1_1*t9 + c_GGt_0_1*c_GGt_1_2*t9;
-  const T c_GGtinv_1_1 = -t7*t9 + c_GGt_0_0*c_GGt_2_2*t9;
+  const T c_GGtinv_0_2 = c_GGt_0_1*c_GGt_1_2*t9 - c_GGt_0_2*c_GGt_1_1*t9;
+  const T c_GGtinv_1_1 = c_GGt_0_0*c_GGt_2_2*t9 - t7*t9;
   const T c_GGtinv_1_2 = c_GGt_0_1*c_GGt_0_2*t9 - c_GGt_0_0*c_GGt_1_2*t9;
   const T c_GGtinv_2_2 = c_GGt_0_0*c_GGt_1_1*t9 - t8*t9;
   const T t10 = c_GGtinv_0_2*c_G_2_0;
@@ -518,10 +518,10 @@ void jac_p(const T* x, const T* u, const T* p, const T* c, T* J) {
   const T J_26 = d_Sinv_0_0_by_r*x_v2*x_omega*c_P_0_0 + d_H_0_1_by_r*u_tau_w2 + d_H_0_2_by_r*u_tau_w3;
   const T J_27 = d_Sinv_0_0_by_L*x_v2*x_omega*c_P_0_0 + d_H_0_2_by_L*u_tau_w3 + d_H_0_1_by_L*u_tau_w2;
   const T J_28 = d_H_1_1_by_m0*u_tau_w3 + d_H_1_1_by_m0*u_tau_w2 + d_H_1_0_by_m0*u_tau_w1 - x_v1*x_omega*d_Sinv_0_0_by_m0*c_P_0_0 - x_v1*x_omega*c_Sinv_0_0;
-  const T J_29 = -d_Sinv_0_0_by_J0*x_v1*x_omega*c_P_0_0 + d_H_1_0_by_J0*u_tau_w1 + d_H_1_1_by_J0*u_tau_w2 + d_H_1_1_by_J0*u_tau_w3;
-  const T J_30 = -x_v1*x_omega*d_Sinv_0_0_by_mw*c_P_0_0 - T(3)*x_v1*x_omega*c_Sinv_0_0 + d_H_1_0_by_mw*u_tau_w1 + d_H_1_1_by_mw*u_tau_w2 + d_H_1_1_by_mw*u_tau_w3;
+  const T J_29 = d_H_1_0_by_J0*u_tau_w1 - d_Sinv_0_0_by_J0*x_v1*x_omega*c_P_0_0 + d_H_1_1_by_J0*u_tau_w2 + d_H_1_1_by_J0*u_tau_w3;
+  const T J_30 = d_H_1_0_by_mw*u_tau_w1 - x_v1*x_omega*d_Sinv_0_0_by_mw*c_P_0_0 - T(3)*x_v1*x_omega*c_Sinv_0_0 + d_H_1_1_by_mw*u_tau_w2 + d_H_1_1_by_mw*u_tau_w3;
   const T J_31 = d_H_1_0_by_Ja*u_tau_w1 + d_H_1_1_by_Ja*u_tau_w2 + d_H_1_1_by_Ja*u_tau_w3 - d_Sinv_0_0_by_Ja*x_v1*x_omega*c_P_0_0;
-  const T J_32 = -x_v1*x_omega*d_Sinv_0_0_by_Jd*c_P_0_0 + d_H_1_0_by_Jd*u_tau_w1 + d_H_1_1_by_Jd*u_tau_w2 + d_H_1_1_by_Jd*u_tau_w3;
+  const T J_32 = d_H_1_0_by_Jd*u_tau_w1 - x_v1*x_omega*d_Sinv_0_0_by_Jd*c_P_0_0 + d_H_1_1_by_Jd*u_tau_w2 + d_H_1_1_by_Jd*u_tau_w3;
   const T J_33 = d_H_1_0_by_r*u_tau_w1 - d_Sinv_0_0_by_r*x_v1*x_omega*c_P_0_0 + d_H_1_1_by_r*u_tau_w3 + d_H_1_1_by_r*u_tau_w2;
   const T J_34 = u_tau_w3*d_H_1_1_by_L + u_tau_w2*d_H_1_1_by_L + u_tau_w1*d_H_1_0_by_L - d_Sinv_0_0_by_L*x_v1*x_omega*c_P_0_0;
   const T J_35 = d_H_2_0_by_m0*u_tau_w1 + d_H_2_0_by_m0*u_tau_w3 + d_H_2_0_by_m0*u_tau_w2;
@@ -622,7 +622,7 @@ void reactions(const T* x, const T* u, const T* c, T* lambda) {
   const T acc_omega = c_H_2_0*u_tau_w2 + c_H_2_0*u_tau_w3 + c_H_2_0*u_tau_w1;
   const T t0 = c_L_0_2*acc_omega;
   const T t1 = acc_v2*c_L_1_1;
-  const T lambda_0 = -u_tau_w1 + acc_v2*c_L_0_1 + t0;
+  const T lambda_0 = acc_v2*c_L_0_1 - u_tau_w1 + t0;
   const T lambda_1 = t1 - u_tau_w2 + acc_v1*c_L_1_0 + t0;
   const T lambda_2 = t1 - u_tau_w3 + t0 + acc_v1*c_L_2_0;
   lambda[0] = lambda_0;
@@ -693,7 +693,7 @@ void regressor(const T* x, const T* zdot, const T* u, const T* p, T* Y, T* bu) {
   const T Y_0 = a_v1dot - x_v2*x_omega;
   const T Y_2 = T(3)*a_v1dot - T(3)*x_v2*x_omega;
   const T Y_3 = T(1.5)*t0*a_v1dot;
-  const T bu_0 = -T(0.5)*t1*t2*u_tau_w2 + T(0.5)*t1*t2*u_tau_w3;
+  const T bu_0 = T(0.5)*t1*t2*u_tau_w3 - T(0.5)*t1*t2*u_tau_w2;
   const T Y_5 = x_v1*x_omega + a_v2dot;
   const T Y_7 = T(3)*a_v2dot + T(3)*x_v1*x_omega;
   const T Y_8 = T(1.5)*t0*a_v2dot;
@@ -767,7 +767,7 @@ void contact_forces(const T* x, const T* u, const T* c, T* F) {
   const T acc_v2 = c_H_1_1*u_tau_w3 + c_H_1_1*u_tau_w2 + c_H_1_0*u_tau_w1 - x_v1*x_omega*c_Sinv_0_0*c_P_0_0;
   const T acc_omega = c_H_2_0*u_tau_w2 + c_H_2_0*u_tau_w3 + c_H_2_0*u_tau_w1;
   const T t0 = c_L_0_2*acc_omega;
-  const T lambda_w1 = -u_tau_w1 + acc_v2*c_L_0_1 + t0;
+  const T lambda_w1 = acc_v2*c_L_0_1 - u_tau_w1 + t0;
   const T t1 = acc_v2*c_L_1_1;
   const T lambda_w2 = t1 - u_tau_w2 + acc_v1*c_L_1_0 + t0;
   const T lambda_w3 = t1 - u_tau_w3 + t0 + acc_v1*c_L_2_0;
@@ -830,8 +830,8 @@ void normal_loads(const T* x, const T* u, const T* c, T* N) {
   const T rate_w3 = c_B_2_0*x_v1 + t0 + t1;
   const T load_sum = T(9.8100000000000005)*c_Nbody_0_0 + T(29.43)*c_Nbody_1_0;
   const T t2 = (x_omega*x_omega);
-  const T load_moment_x = (-c_Nspin_0_0*acc_v2*c_B_1_1*c_Nspin_2_1 + c_Nspin_0_0*rate_w1*x_omega + c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*t2 - c_Nspin_0_0*acc_v2*c_B_1_1*c_Nspin_1_1) + (-c_Nspin_0_0*c_B_0_2*c_Nspin_1_1*acc_omega - T(0.5)*c_Nspin_0_0*x_omega*rate_w3 - T(0.5)*c_Nspin_0_0*x_omega*rate_w2 - T(3)*c_Nbody_1_3*c_Nbody_1_0*acc_v1) + (c_Nbody_1_3*c_Nbody_1_0*acc_omega*c_Nbody_3_2 - c_Nspin_0_0*c_B_2_0*c_Nspin_2_1*acc_v1 + T(3)*c_Nbody_1_3*c_Nbody_1_0*x_v2*x_omega - c_Nspin_0_0*c_B_0_2*c_Nspin_2_1*acc_omega) + (-c_Nspin_0_0*c_B_1_0*c_Nspin_1_1*acc_v1 + T(19.620000000000001)*c_Nbody_1_0*c_Nbody_2_1 + T(9.8100000000000005)*c_Nbody_1_0*c_Nbody_1_1 + c_Nbody_1_3*c_Nbody_1_0*c_Nbody_2_2*acc_omega + T(2)*c_Nbody_1_3*c_Nbody_1_0*t2*c_Nbody_2_1);
-  const T load_moment_y = (-c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*acc_omega + c_Nspin_0_0*acc_v2*c_B_1_1 + c_Nbody_1_3*c_Nbody_1_0*t2*c_Nbody_3_2) + (-T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_2_1*acc_omega - T(3)*c_Nbody_1_3*c_Nbody_1_0*x_v1*x_omega + T(0.5)*c_Nspin_0_0*c_B_1_0*acc_v1 + T(9.8100000000000005)*c_Nbody_1_0*c_Nbody_2_2) + (-c_Nspin_0_0*x_omega*c_Nspin_1_1*rate_w2 - T(3)*c_Nbody_1_3*c_Nbody_1_0*acc_v2 + T(9.8100000000000005)*c_Nbody_1_0*c_Nbody_3_2) + (c_Nbody_1_3*c_Nbody_1_0*t2*c_Nbody_2_2 - c_Nspin_0_0*c_B_0_1*acc_v2 - c_Nspin_0_0*c_Nspin_2_1*x_omega*rate_w3 + T(0.5)*c_Nspin_0_0*c_B_2_0*acc_v1);
+  const T load_moment_x = (c_Nspin_0_0*rate_w1*x_omega - c_Nspin_0_0*acc_v2*c_B_1_1*c_Nspin_2_1 + c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*t2 - c_Nspin_0_0*acc_v2*c_B_1_1*c_Nspin_1_1) + (-c_Nspin_0_0*c_B_0_2*c_Nspin_1_1*acc_omega - T(0.5)*c_Nspin_0_0*x_omega*rate_w3 - T(0.5)*c_Nspin_0_0*x_omega*rate_w2 - T(3)*c_Nbody_1_3*c_Nbody_1_0*acc_v1) + (c_Nbody_1_3*c_Nbody_1_0*acc_omega*c_Nbody_3_2 - c_Nspin_0_0*c_B_2_0*c_Nspin_2_1*acc_v1 + T(3)*c_Nbody_1_3*c_Nbody_1_0*x_v2*x_omega - c_Nspin_0_0*c_B_0_2*c_Nspin_2_1*acc_omega) + (T(19.620000000000001)*c_Nbody_1_0*c_Nbody_2_1 - c_Nspin_0_0*c_B_1_0*c_Nspin_1_1*acc_v1 + T(9.8100000000000005)*c_Nbody_1_0*c_Nbody_1_1 + c_Nbody_1_3*c_Nbody_1_0*c_Nbody_2_2*acc_omega + T(2)*c_Nbody_1_3*c_Nbody_1_0*t2*c_Nbody_2_1);
+  const T load_moment_y = (c_Nspin_0_0*acc_v2*c_B_1_1 - c_Nbody_1_3*c_Nbody_1_0*c_Nbody_1_1*acc_omega + c_Nbody_1_3*c_Nbody_1_0*t2*c_Nbody_3_2) + (T(0.5)*c_Nspin_0_0*c_B_1_0*acc_v1 - T(2)*c_Nbody_1_3*c_Nbody_1_0*c_Nbody_2_1*acc_omega - T(3)*c_Nbody_1_3*c_Nbody_1_0*x_v1*x_omega + T(9.8100000000000005)*c_Nbody_1_0*c_Nbody_2_2) + (T(9.8100000000000005)*c_Nbody_1_0*c_Nbody_3_2 - c_Nspin_0_0*x_omega*c_Nspin_1_1*rate_w2 - T(3)*c_Nbody_1_3*c_Nbody_1_0*acc_v2) + (c_Nbody_1_3*c_Nbody_1_0*t2*c_Nbody_2_2 - c_Nspin_0_0*c_B_0_1*acc_v2 - c_Nspin_0_0*c_Nspin_2_1*x_omega*rate_w3 + T(0.5)*c_Nspin_0_0*c_B_2_0*acc_v1);
   const T t3 = c_Nmap_0_0*load_sum;
   const T t4 = c_Nmap_1_1*load_moment_x;
   const T N_0 = c_Nmap_0_1*load_moment_x + t3;
