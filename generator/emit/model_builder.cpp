@@ -216,9 +216,15 @@ void ModelBuilder::add_dynamics_routines(const std::vector<ex>& rhs_shared, cons
   Routine r_both = routine("rhs_jac_x", "rhs and jac_x in one call; they share temporaries.",
                            {ax, au, ac, {"xdot", true, "nx", "state derivative"}, {"J", true, "nx*nx", "row-major"}}, {bx, bu, bc});
   for (int i = 0; i < nx; ++i) r_both.outputs.push_back({"xdot", i, rhs[static_cast<size_t>(i)]});
+  // Each row's partials by the states and the inputs in one walk of the row.
+  std::vector<GiNaC::symbol> wrt;
+  for (const ex& x : state) wrt.push_back(GiNaC::ex_to<GiNaC::symbol>(x));
+  for (const ex& u : inputs) wrt.push_back(GiNaC::ex_to<GiNaC::symbol>(u));
+  std::vector<std::vector<ex>> partials;
+  for (int i = 0; i < nx; ++i) partials.push_back(gradient(rhs[static_cast<size_t>(i)], wrt));
   for (int i = 0; i < nx; ++i)
     for (int j = 0; j < nx; ++j) {
-      const ex d = derivative(rhs[static_cast<size_t>(i)], GiNaC::ex_to<GiNaC::symbol>(state[static_cast<size_t>(j)]));
+      const ex& d = partials[static_cast<size_t>(i)][static_cast<size_t>(j)];
       r_jx.outputs.push_back({"J", i * nx + j, d});
       r_both.outputs.push_back({"J", i * nx + j, d});
     }
@@ -226,8 +232,7 @@ void ModelBuilder::add_dynamics_routines(const std::vector<ex>& rhs_shared, cons
   Routine r_ju = routine("jac_u", "Jacobian J[i*nu + j] = d xdot_i / d u_j (row-major).",
                          {ax, au, ac, {"J", true, "nx*nu", "row-major"}}, {bx, bu, bc});
   for (int i = 0; i < nx; ++i)
-    for (int j = 0; j < nu; ++j)
-      r_ju.outputs.push_back({"J", i * nu + j, derivative(rhs[static_cast<size_t>(i)], GiNaC::ex_to<GiNaC::symbol>(inputs[static_cast<size_t>(j)]))});
+    for (int j = 0; j < nu; ++j) r_ju.outputs.push_back({"J", i * nu + j, partials[static_cast<size_t>(i)][static_cast<size_t>(nx + j)]});
 
   // jac_p: d xdot / d p through the prepared constants, d c_k/d p_j = de_k/dp_j + sum_l de_k/dc_l dc_l/dp_j.
   Routine r_jp = routine("jac_p", "Jacobian J[i*np + j] = d xdot_i / d p_j (row-major), through prepare().",
