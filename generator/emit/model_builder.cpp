@@ -351,7 +351,9 @@ void ModelBuilder::hoist_coefficients(const std::vector<Routine*>& routines) {
       z.first += o.value.is_zero();
       ++z.second;
     }
-    for (const auto& [argument, z] : zeros) {
+    for (const auto& entry : zeros) {
+      const std::string& argument = entry.first;  // a named variable: clang 14 cannot capture a structured binding
+      const auto& z = entry.second;
       if (argument == "xdot" || 4 * z.first < z.second) continue;
       r->zero_fill.push_back(argument + ":" + std::to_string(z.second));
       r->outputs.erase(std::remove_if(r->outputs.begin(), r->outputs.end(),
