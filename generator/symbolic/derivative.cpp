@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -136,10 +137,18 @@ struct GradientWalk {
         break;
       case Kind::Other: break;
     }
-    Partials p;  // anything else: as derivative() does, one symbol at a time
-    for (size_t k = 0; k < wrt.size(); ++k)
-      if (e.has(wrt[k]))
-        if (GiNaC::ex d = derivative(e, wrt[k]); !d.is_zero()) p.emplace_back(k, std::move(d));
+    // Anything else (tanh, atan, a symbolic exponent): derivative() by each symbol of wrt that e contains, found by
+    // name as above. Not e.has(wrt[k]): has() compares by class too, and the callers' wrt are symbols sliced from
+    // the realsymbols of the expressions, which has() never finds (tanh's partials were lost that way).
+    std::set<size_t> in_e;
+    for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it)
+      if (kind_of(*it) == Kind::Symbol) {
+        const auto [first, last] = index.equal_range(GiNaC::ex_to<GiNaC::symbol>(*it).get_name());
+        for (auto i = first; i != last; ++i) in_e.insert(i->second);
+      }
+    Partials p;
+    for (size_t k : in_e)
+      if (GiNaC::ex d = derivative(e, wrt[k]); !d.is_zero()) p.emplace_back(k, std::move(d));
     return p;
   }
 };

@@ -6,6 +6,7 @@
 //  - inverse_dynamics with actuators inverts rhs.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <random>
@@ -14,6 +15,7 @@
 #include "kiwi3.hpp"
 #include "kiwi3_friction.hpp"
 #include "kiwi3_pwm.hpp"
+#include "support/central_differences.hpp"
 #include "zeidis2019.hpp"
 
 namespace {
@@ -65,7 +67,51 @@ void check_regressor(unsigned seed) {
   }
 }
 
+// jac_x, jac_u, rhs_jac_x and jac_p of a model with Coulomb friction (tanh of each wheel's rate) against central
+// differences of rhs (through prepare for jac_p). Step 1e-6: the truncation error, h^2/6 times the third derivative,
+// with tanh's third derivative up to 2/eps^3 (eps = 0.01: 2e6) stays below ~1e-6 of the entries; 1e-5 of the
+// largest entry allows it.
+template <class M>
+void check_jacobians(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> U(-1, 1);
+  constexpr int nx = M::nx, nu = M::nu, np = M::np;
+  const std::vector<double> p(M::default_params.begin(), M::default_params.end());
+  std::vector<double> c(M::nc);
+  M::prepare(p.data(), c.data());
+  auto near = [](const std::vector<double>& J, const std::vector<double>& fd) {
+    double scale = 1;
+    for (double v : fd) scale = std::max(scale, std::abs(v));
+    for (size_t k = 0; k < J.size(); ++k) {
+      CAPTURE(k);
+      CHECK(std::abs(J[k] - fd[k]) <= 1e-5 * scale);
+    }
+  };
+  for (int trial = 0; trial < 10; ++trial) {
+    std::vector<double> x(nx), u(nu), Jx(nx * nx), Ju(nx * nu), Jp(nx * np), f(nx), Jboth(nx * nx);
+    for (auto& v : x) v = 0.1 * U(rng);  // small rates: the wheels' tanh(rate / eps) away from saturation
+    for (auto& v : u) v = 0.3 * U(rng);
+    M::jac_x(x.data(), u.data(), c.data(), Jx.data());
+    M::jac_u(x.data(), u.data(), c.data(), Ju.data());
+    M::jac_p(x.data(), u.data(), p.data(), c.data(), Jp.data());
+    M::rhs_jac_x(x.data(), u.data(), c.data(), f.data(), Jboth.data());
+    CHECK(Jboth == Jx);
+    near(Jx, central([&](const std::vector<double>& xx, std::vector<double>& out) { M::rhs(xx.data(), u.data(), c.data(), out.data()); }, x, nx, 1e-6));
+    near(Ju, central([&](const std::vector<double>& uu, std::vector<double>& out) { M::rhs(x.data(), uu.data(), c.data(), out.data()); }, u, nx, 1e-6));
+    near(Jp, central([&](const std::vector<double>& pp, std::vector<double>& out) {
+      std::vector<double> cp(M::nc);
+      M::prepare(pp.data(), cp.data());
+      M::rhs(x.data(), u.data(), cp.data(), out.data());
+    }, p, nx, 1e-6));
+  }
+}
+
 }  // namespace
+
+TEST_CASE("friction and PWM models: jac_x, jac_u, rhs_jac_x, jac_p against central differences of rhs") {
+  check_jacobians<omnigen::models::kiwi3_friction::model>(11);
+  check_jacobians<omnigen::models::kiwi3_pwm::model>(12);
+}
 
 TEST_CASE("regressor: Y theta - bu = 0 on the equations of motion, Y theta = Y_base beta") {
   check_regressor<zeidis2019_r>(1);

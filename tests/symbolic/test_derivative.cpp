@@ -87,3 +87,26 @@ TEST_CASE("NumericValue equals GiNaC's evalf of the substituted expression") {
   CHECK_THROWS(value(a * symbol("free")));
   CHECK_THROWS(value(pow(b, numeric(1, 2))));
 }
+
+TEST_CASE("gradient by symbols sliced from the expressions' realsymbols, as the generator calls it") {
+  // The generator's expressions hold realsymbols (symbolic/symbols.hpp) and its callers pass them as GiNaC::symbol
+  // copies: every rule must find them by serial, also inside functions derivative() leaves to GiNaC (tanh of a
+  // wheel's rate in Coulomb friction, atan, exp). The first gradient() lost those partials (has() never matches).
+  const realsymbol a("a"), b("b"), c("c"), phi("phi");
+  const std::vector<symbol> wrt = {ex_to<symbol>(ex(a)), ex_to<symbol>(ex(phi)), ex_to<symbol>(ex(b)), ex_to<symbol>(ex(c))};
+  std::vector<ex> cases = expressions(a, b, c, phi);
+  cases.push_back(-c * tanh((a * cos(phi) + b) / 20) + 3 * b);
+  cases.push_back(tanh(a) * tanh(b * c));
+  int nonzero = 0;
+  for (const ex& e : cases) {
+    CAPTURE(e);
+    const std::vector<ex> g = omnigen::gradient(e, wrt);
+    for (size_t k = 0; k < wrt.size(); ++k) {
+      const ex reference = e.diff(wrt[k]);  // GiNaC's diff matches by serial
+      CAPTURE(wrt[k]);
+      CHECK(expand(g[k] - reference).is_zero());
+      nonzero += !reference.is_zero();
+    }
+  }
+  CHECK(nonzero > 35);
+}
