@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "spec/spec.hpp"
 #include "symbolic/kind.hpp"
@@ -11,14 +12,15 @@ namespace omnigen {
 using GiNaC::ex;
 
 NumericValue::NumericValue(const GiNaC::exmap& values) : values_(values) {
+  std::unordered_map<std::string, int> uses;
   for (const auto& [s, v] : values)
-    if (GiNaC::is_a<GiNaC::symbol>(s)) symbols_.emplace(GiNaC::ex_to<GiNaC::symbol>(s).get_name(), s);
+    if (GiNaC::is_a<GiNaC::symbol>(s)) ++uses[GiNaC::ex_to<GiNaC::symbol>(s).get_name()];
   // A name shared by two symbols is looked up in the map itself (by serial), never by name.
-  for (const auto& [name, s] : symbols_)
-    if (symbols_.count(name) == 1) {
-      const ex& v = values.at(s);
-      by_name_[name] = GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::ex_to<GiNaC::numeric>(v).is_real() ? GiNaC::ex_to<GiNaC::numeric>(v).to_double()
-                                                                                                   : evaluate(v, values);
+  for (const auto& [s, v] : values)
+    if (GiNaC::is_a<GiNaC::symbol>(s) && uses[GiNaC::ex_to<GiNaC::symbol>(s).get_name()] == 1) {
+      const bool number = GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::ex_to<GiNaC::numeric>(v).is_real();
+      by_name_.emplace(GiNaC::ex_to<GiNaC::symbol>(s).get_name(),
+                       std::make_pair(s, number ? GiNaC::ex_to<GiNaC::numeric>(v).to_double() : evaluate(v, values)));
     }
 }
 
@@ -30,10 +32,8 @@ double NumericValue::operator()(const ex& e) const {
       return n.to_double();
     }
     case Kind::Symbol:
-      if (const auto it = by_name_.find(GiNaC::ex_to<GiNaC::symbol>(e).get_name()); it != by_name_.end()) {
-        const auto [first, last] = symbols_.equal_range(it->first);
-        if (first != last && e.is_equal(first->second)) return it->second;
-      }
+      if (const auto it = by_name_.find(GiNaC::ex_to<GiNaC::symbol>(e).get_name()); it != by_name_.end() && e.is_equal(it->second.first))
+        return it->second.second;
       break;
     case Kind::Add: {
       double s = 0;

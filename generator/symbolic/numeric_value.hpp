@@ -9,6 +9,7 @@
 
 #include <string>
 #include <unordered_map>
+#include <utility>
 
 namespace omnigen {
 
@@ -20,8 +21,7 @@ class NumericValue {
   double operator()(const GiNaC::ex& e) const;
 
  private:
-  std::unordered_map<std::string, double> by_name_;
-  std::unordered_multimap<std::string, GiNaC::ex> symbols_;  // the symbols by name (names may repeat)
+  std::unordered_map<std::string, std::pair<GiNaC::ex, double>> by_name_;  // name -> its symbol, its value
   const GiNaC::exmap& values_;
 };
 
