@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "symbolic/ordered_text.hpp"
+#include "symbolic/symbols.hpp"
 #include "symbolic/polynomial.hpp"
 
 namespace omnigen {
@@ -19,11 +20,6 @@ namespace {
 
 double value(const ex& e, const GiNaC::exmap& at) { return evaluate(e, at); }
 
-bool has_symbol(const ex& e) {
-  for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it)
-    if (GiNaC::is_a<GiNaC::symbol>(*it)) return true;
-  return false;
-}
 
 Eigen::MatrixXd numeric(const GiNaC::matrix& M, const GiNaC::exmap& at) {
   Eigen::MatrixXd A(M.rows(), M.cols());
@@ -187,7 +183,7 @@ SphereCertificate make_sphere_certificate(const Spec& spec, const SphereEquation
       const GiNaC::numeric& x = GiNaC::ex_to<GiNaC::numeric>(*it);
       long_numbers = !x.is_rational() || abs(x.numer()) > 1000000 || x.denom() > 1000000;
     } else if (GiNaC::is_a<GiNaC::function>(*it)) {
-      long_numbers = !has_symbol(*it);  // a function of a number
+      long_numbers = symbol_names(*it).empty();  // a function of a number
     }
   std::ostringstream e;
   if (long_numbers) {

@@ -19,13 +19,6 @@ using GiNaC::ex;
 
 namespace {
 
-std::set<std::string> symbol_names(const ex& e) {
-  std::set<std::string> names;
-  for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it)
-    if (GiNaC::is_a<GiNaC::symbol>(*it)) names.insert(GiNaC::ex_to<GiNaC::symbol>(*it).get_name());
-  return names;
-}
-
 // A number, a symbol, or a number times a symbol: written out where used rather than named.
 bool simple(const ex& d) {
   if (GiNaC::is_a<GiNaC::numeric>(d) || GiNaC::is_a<GiNaC::symbol>(d)) return true;

@@ -21,11 +21,6 @@ using GiNaC::matrix;
 
 namespace {
 
-void collect_symbols(const ex& e, std::set<std::string>& out) {
-  for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it)
-    if (GiNaC::is_a<GiNaC::symbol>(*it)) out.insert(GiNaC::ex_to<GiNaC::symbol>(*it).get_name());
-}
-
 size_t node_count(const ex& e) {
   size_t n = 0;
   for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it) ++n;
@@ -93,18 +88,18 @@ ParameterRoles parameter_roles(const Spec& spec, const PlaneEquations& eq, const
   auto folded = [&](const ex& e) { return e.subs(fold); };
   std::set<std::string>& dynamic = roles.dynamic;
   std::set<std::string>& geometry = roles.geometry;
-  collect_symbols(folded(spec.platform.mass.value), dynamic);
-  collect_symbols(folded(spec.platform.inertia.value), dynamic);
-  collect_symbols(folded(spec.platform.com_x.value), geometry);
-  collect_symbols(folded(spec.platform.com_y.value), geometry);
+  collect_symbol_names(folded(spec.platform.mass.value), dynamic);
+  collect_symbol_names(folded(spec.platform.inertia.value), dynamic);
+  collect_symbol_names(folded(spec.platform.com_x.value), geometry);
+  collect_symbol_names(folded(spec.platform.com_y.value), geometry);
   for (const auto& w : spec.wheels) {
     for (const Quantity* q : {&w.mass, &w.inertia_axial, &w.inertia_diametral, &w.friction.viscous, &w.friction.coulomb})
-      collect_symbols(folded(q->value), dynamic);
+      collect_symbol_names(folded(q->value), dynamic);
     for (const Quantity* q : {&w.x, &w.y, &w.radius, &w.friction.eps, &w.actuator.torque_constant, &w.actuator.gear_ratio,
                               &w.actuator.resistance, &w.actuator.supply_voltage})
-      collect_symbols(folded(q->value), geometry);
+      collect_symbol_names(folded(q->value), geometry);
     for (const ex& d : {w.drive_x, w.drive_y, w.roller_x, w.roller_y, w.cos_gamma, w.sin_gamma})
-      collect_symbols(folded(d), geometry);
+      collect_symbol_names(folded(d), geometry);
   }
   // Body friction: linear in its four coefficients; the smoothing speeds and the point it acts at are geometry. That
   // point, the vehicle's centre of mass, depends on the masses unless it is at O for every mass (a symmetric
@@ -114,10 +109,10 @@ ParameterRoles parameter_roles(const Spec& spec, const PlaneEquations& eq, const
   if (bf.present) {  // normal() of the centre of mass is slow for many wheels, and only body friction needs it
     roles.com_x = GiNaC::normal(GiNaC::expand(folded(v.com_x)));
     roles.com_y = GiNaC::normal(GiNaC::expand(folded(v.com_y)));
-    for (const Quantity* q : {&bf.coulomb, &bf.viscous, &bf.yaw_coulomb, &bf.yaw_viscous}) collect_symbols(folded(q->value), dynamic);
-    for (const Quantity* q : {&bf.eps, &bf.eps_yaw}) collect_symbols(folded(q->value), geometry);
-    collect_symbols(roles.com_x, geometry);
-    collect_symbols(roles.com_y, geometry);
+    for (const Quantity* q : {&bf.coulomb, &bf.viscous, &bf.yaw_coulomb, &bf.yaw_viscous}) collect_symbol_names(folded(q->value), dynamic);
+    for (const Quantity* q : {&bf.eps, &bf.eps_yaw}) collect_symbol_names(folded(q->value), geometry);
+    collect_symbol_names(roles.com_x, geometry);
+    collect_symbol_names(roles.com_y, geometry);
   }
   roles.quantities = {folded(spec.platform.mass.value), folded(spec.platform.inertia.value)};
   for (const auto& w : spec.wheels)

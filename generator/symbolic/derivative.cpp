@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "symbolic/kind.hpp"
+#include "symbolic/symbols.hpp"
 
 namespace omnigen {
 
@@ -141,11 +142,10 @@ struct GradientWalk {
     // name as above. Not e.has(wrt[k]): has() compares by class too, and the callers' wrt are symbols sliced from
     // the realsymbols of the expressions, which has() never finds (tanh's partials were lost that way).
     std::set<size_t> in_e;
-    for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it)
-      if (kind_of(*it) == Kind::Symbol) {
-        const auto [first, last] = index.equal_range(GiNaC::ex_to<GiNaC::symbol>(*it).get_name());
-        for (auto i = first; i != last; ++i) in_e.insert(i->second);
-      }
+    for (const std::string& name : symbol_names(e)) {
+      const auto [first, last] = index.equal_range(name);
+      for (auto i = first; i != last; ++i) in_e.insert(i->second);
+    }
     Partials p;
     for (size_t k : in_e)
       if (GiNaC::ex d = derivative(e, wrt[k]); !d.is_zero()) p.emplace_back(k, std::move(d));

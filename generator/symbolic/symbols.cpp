@@ -24,4 +24,15 @@ const GiNaC::realsymbol& sym(const std::string& name) {
   return it->second;
 }
 
+void collect_symbol_names(const GiNaC::ex& e, std::set<std::string>& out) {
+  for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it)
+    if (GiNaC::is_a<GiNaC::symbol>(*it)) out.insert(GiNaC::ex_to<GiNaC::symbol>(*it).get_name());
+}
+
+std::set<std::string> symbol_names(const GiNaC::ex& e) {
+  std::set<std::string> names;
+  collect_symbol_names(e, names);
+  return names;
+}
+
 }  // namespace omnigen
