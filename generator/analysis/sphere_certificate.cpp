@@ -9,8 +9,8 @@
 #include <sstream>
 
 #include "symbolic/ordered_text.hpp"
-#include "symbolic/symbols.hpp"
 #include "symbolic/polynomial.hpp"
+#include "symbolic/symbols.hpp"
 
 namespace omnigen {
 
@@ -19,7 +19,6 @@ using GiNaC::ex;
 namespace {
 
 double value(const ex& e, const GiNaC::exmap& at) { return evaluate(e, at); }
-
 
 Eigen::MatrixXd numeric(const GiNaC::matrix& M, const GiNaC::exmap& at) {
   Eigen::MatrixXd A(M.rows(), M.cols());
