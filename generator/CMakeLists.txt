@@ -44,7 +44,9 @@ target_link_libraries(omnigen_core PUBLIC "$<$<NOT:$<BOOL:$<TARGET_PROPERTY:OMNI
                       Eigen3::Eigen omnigen_common nlohmann_json::nlohmann_json omnigen_runtime ${CMAKE_DL_LIBS})
 target_compile_definitions(omnigen_core PUBLIC OMNIGEN_VERSION="${OMNIGEN_VERSION}")
 
-add_executable(omnigen cli/main.cpp cli/show.cpp cli/latex.cpp cli/ring.cpp cli/heap_pages.cpp)
+# heap_pages.cpp puts glibc's heap on huge pages; small_heap.cpp replaces operator new and delete for small blocks
+# (both the program only: the library leaves the allocator to whoever links it).
+add_executable(omnigen cli/main.cpp cli/show.cpp cli/latex.cpp cli/ring.cpp cli/heap_pages.cpp cli/small_heap.cpp)
 
 # Rewrites generated/ from specs/ (the freshness test says when this is needed).
 add_custom_target(regenerate

@@ -34,6 +34,12 @@ endforeach()
 
 add_test(NAME cli_exit_codes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/exit_codes.sh $<TARGET_FILE:omnigen> ${PROJECT_SOURCE_DIR})
 
+# The omnigen program's operator new and delete, linked into a test executable of their own as into the program.
+find_package(Threads REQUIRED)
+add_executable(omnigen_small_heap_tests main.cpp cli/test_small_heap.cpp ${PROJECT_SOURCE_DIR}/generator/cli/small_heap.cpp)
+target_link_libraries(omnigen_small_heap_tests PRIVATE doctest::doctest Threads::Threads)
+add_test(NAME test_small_heap COMMAND omnigen_small_heap_tests)
+
 # ---------------------------------------------------------------------------------------------------------------
 # Generated models used by the tests: the committed generated/ headers, plus random layouts and a folded variant
 # derived at build time.
