@@ -167,7 +167,6 @@ matrix ModelBuilder::inverse(const std::string& name, const matrix& M, const std
 }
 
 void ModelBuilder::finish_constants() {
-  m_.prepare = Routine{};  // called again when hoist_coefficients adds constants
   std::vector<std::string> constant_names;
   for (const auto& c : m_.constants) constant_names.push_back(c.name);
   bx_ = {"x", names_of(state_), "x_"};
@@ -178,7 +177,8 @@ void ModelBuilder::finish_constants() {
   m_.prepare.doc = "Computes the nc prepared constants c from the np parameters p; call once per parameter set.";
   m_.prepare.arguments = {{"p", false, "np", "parameters, order of param_names"}, {"c", true, "nc", "prepared constants"}};
   m_.prepare.inputs = {bp_};
-  for (size_t k = 0; k < m_.constants.size(); ++k) {
+  // Called again when hoist_coefficients adds constants: the ones already in prepare stay as they are.
+  for (size_t k = m_.prepare.outputs.size(); k < m_.constants.size(); ++k) {
     m_.prepare.locals.emplace_back(m_.constants[k].name, m_.constants[k].value.subs(fold_));
     m_.prepare.outputs.push_back({"c", static_cast<int>(k), sym(m_.constants[k].name)});
   }
