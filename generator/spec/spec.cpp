@@ -496,6 +496,9 @@ GiNaC::ex parse_spec_expression(const std::string& text, const std::vector<std::
     throw UserError(pos, field, "expected a number or an expression of parameters, got an empty value");
   if (const std::string limit = expression_limits(spaced); !limit.empty())
     throw UserError(pos, field, limit + " in expression '" + spaced.substr(0, 80) + (spaced.size() > 80 ? "...'" : "'"));
+  // A bare parameter name (most fields of a spec with named parameters) is that parameter's symbol, as the parser
+  // would return; building the parser and its table costs more than the rest of the field.
+  if (std::find(known.begin(), known.end(), spaced) != known.end()) return sym(spaced);
   GiNaC::symtab table;
   for (const auto& name : known) table[name] = sym(name);
   table["pi"] = GiNaC::Pi;
