@@ -3,6 +3,8 @@
 #include <map>
 #include <mutex>
 
+#include "symbolic/kind.hpp"
+
 namespace omnigen {
 
 namespace {
@@ -26,7 +28,7 @@ const GiNaC::realsymbol& sym(const std::string& name) {
 
 void collect_symbol_names(const GiNaC::ex& e, std::set<std::string>& out) {
   for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it)
-    if (GiNaC::is_a<GiNaC::symbol>(*it)) out.insert(GiNaC::ex_to<GiNaC::symbol>(*it).get_name());
+    if (kind_of(*it) == Kind::Symbol) out.insert(GiNaC::ex_to<GiNaC::symbol>(*it).get_name());  // is_a: a dynamic_cast
 }
 
 std::set<std::string> symbol_names(const GiNaC::ex& e) {
