@@ -38,6 +38,7 @@ add_test(NAME cli_exit_codes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/exit_codes.
 find_package(Threads REQUIRED)
 add_executable(omnigen_small_heap_tests main.cpp cli/test_small_heap.cpp ${PROJECT_SOURCE_DIR}/generator/cli/small_heap.cpp)
 target_link_libraries(omnigen_small_heap_tests PRIVATE doctest::doctest Threads::Threads)
+target_include_directories(omnigen_small_heap_tests PRIVATE ${PROJECT_SOURCE_DIR}/generator)
 add_test(NAME test_small_heap COMMAND omnigen_small_heap_tests)
 
 # ---------------------------------------------------------------------------------------------------------------

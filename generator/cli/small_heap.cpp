@@ -11,6 +11,8 @@
 // - The lists are per thread, the region's bump pointer is atomic: safe should a thread ever appear.
 // Only this program: the library (omnigen_core) leaves the allocator to whoever links it. Off under the
 // sanitizers, whose own operator new finds the errors this one would hide.
+#include "cli/small_heap.hpp"
+
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
@@ -131,4 +133,8 @@ void operator delete(void* p, std::size_t) noexcept { release(p); }
 void operator delete[](void* p, std::size_t) noexcept { release(p); }
 void operator delete(void* p, const std::nothrow_t&) noexcept { release(p); }
 void operator delete[](void* p, const std::nothrow_t&) noexcept { release(p); }
+
+bool omnigen::small_heap_active() { return region_end != 0; }
+#else
+bool omnigen::small_heap_active() { return false; }
 #endif

@@ -13,19 +13,9 @@
 
 #include <sys/resource.h>
 
-namespace {
+#include "cli/small_heap.hpp"
 
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
-constexpr bool sanitized = true;
-#else
-constexpr bool sanitized = false;
-#endif
-#elif defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr bool sanitized = true;
-#else
-constexpr bool sanitized = false;
-#endif
+namespace {
 
 std::uintptr_t address(const void* p) { return reinterpret_cast<std::uintptr_t>(p); }
 
@@ -78,7 +68,7 @@ TEST_CASE("every size from 0 to 2000 bytes is aligned for any type, and the bloc
 }
 
 TEST_CASE("freed blocks are reused: a million allocations of a few live blocks do not grow the process") {
-  if (sanitized) return;  // ASan holds freed blocks in quarantine on purpose
+  if (!omnigen::small_heap_active()) return;  // of this allocator (ASan's holds freed blocks in quarantine on purpose)
   const long before = max_rss_kb();
   std::vector<void*> live(64, nullptr);
   for (int round = 0; round < 1000000; ++round) {
@@ -93,7 +83,7 @@ TEST_CASE("freed blocks are reused: a million allocations of a few live blocks d
 }
 
 TEST_CASE("an impossible size throws bad_alloc, and the nothrow form returns null") {
-  if (sanitized) return;  // ASan reports such a size as an error of its own (and small_heap.cpp is off there)
+  if (!omnigen::small_heap_active()) return;  // of this allocator (ASan reports such a size as an error of its own)
   const std::size_t huge = std::numeric_limits<std::size_t>::max() / 2;
   CHECK_THROWS_AS(static_cast<void>(::operator new(huge)), std::bad_alloc);
   CHECK(::operator new(huge, std::nothrow) == nullptr);
@@ -139,7 +129,7 @@ TEST_CASE("blocks allocated on one thread and freed on another stay intact") {
 }
 
 TEST_CASE("the linked operator new is the small-block one: new blocks of a size class are carved back to back") {
-  if (sanitized) return;  // the sanitizers keep their own operator new (small_heap.cpp is off there)
+  if (!omnigen::small_heap_active()) return;  // the sanitizers keep their own operator new
   // glibc's malloc puts an 8-byte header before each block (a 496-byte request takes 512). Here, once the class's
   // free list (blocks freed by the tests above) is used up, new blocks follow each other 496 bytes apart.
   std::vector<void*> p;
